@@ -1,0 +1,648 @@
+"""Reading and checking scene files.
+
+Holds:
+    load_scene -- a bundled scene by name, or a user's YAML file by path -> Scene.
+    parse_scene -- YAML text -> Scene.
+    bundled_scenes -- names of the scenes shipped in ``taskdecomp/scene/scenes``.
+    SceneError and its subclasses -- every way a scene file can be wrong, each naming the
+        file, the line and the field at fault and what would fix it.
+
+Rooms are found, not drawn: free cells joined without crossing a wall or a door form a room,
+and the file names each room once by any one of its cells.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from taskdecomp.errors import TaskdecompError
+from taskdecomp.scene.model import (
+    COLORS,
+    DIRECTIONS,
+    KINDS,
+    MOVABLE_KINDS,
+    Cell,
+    Door,
+    Room,
+    Scene,
+    SceneObject,
+)
+
+__all__ = [
+    "SceneError",
+    "SceneFieldError",
+    "SceneMapError",
+    "SceneObjectError",
+    "SceneRoomError",
+    "SceneSyntaxError",
+    "bundled_scenes",
+    "load_scene",
+    "parse_scene",
+]
+
+TOP_FIELDS = ("name", "description", "map", "rooms", "objects", "agent", "task")
+OBJECT_FIELDS = ("name", "kind", "state", "color", "in", "on")
+AGENT_FIELDS = ("direction",)
+TASK_FIELDS = ("object", "support", "room")
+STATES = {"door": ("open", "closed", "locked"), "container": ("open", "closed")}
+DEFAULT_COLORS = {
+    "movable": "red",
+    "key": "yellow",
+    "container": "blue",
+    "support": "purple",
+    "door": "yellow",
+}
+WALL, FLOOR, AGENT = "#", ".", "@"
+STEPS = {"east": (1, 0), "south": (0, 1), "west": (-1, 0), "north": (0, -1)}
+OPPOSITE = {"east": "west", "west": "east", "north": "south", "south": "north"}
+
+
+class SceneError(TaskdecompError):
+    """A scene file that cannot be used, with the place at fault and how to fix it.
+
+    Attributes:
+        file: the scene file (or "<text>").
+        line: 1-based line in the file, when known.
+        field: the field at fault, dotted ("objects.F.kind"), when there is one.
+        problem: what is wrong.
+        fix: what would fix it.
+    """
+
+    def __init__(
+        self,
+        problem: str,
+        *,
+        file: str = "<text>",
+        line: int | None = None,
+        field: str | None = None,
+        fix: str | None = None,
+    ) -> None:
+        self.file, self.line, self.field, self.problem, self.fix = file, line, field, problem, fix
+        place = file if line is None else f"{file}:{line}"
+        text = f"{place}: {field}: {problem}" if field else f"{place}: {problem}"
+        super().__init__(f"{text}. {fix}" if fix else text)
+
+
+class SceneSyntaxError(SceneError):
+    """The file is not YAML, or not a mapping of fields."""
+
+
+class SceneFieldError(SceneError):
+    """A field is unknown, missing, duplicated or has a value of the wrong type."""
+
+
+class SceneMapError(SceneError):
+    """The ASCII map is ragged, open, has an unknown letter or a wrong agent count."""
+
+
+class SceneRoomError(SceneError):
+    """Rooms are unnamed, named twice, or named by a cell outside every room."""
+
+
+class SceneObjectError(SceneError):
+    """An object has an unknown kind or colour, a wrong state, placement or contents."""
+
+
+def bundled_scenes() -> list[str]:
+    """Names of the scenes that ship with taskdecomp, sorted."""
+    folder = resources.files("taskdecomp.scene") / "scenes"
+    return sorted(p.name[: -len(".yaml")] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
+def load_scene(source: str | Path) -> Scene:
+    """Load a bundled scene by name ("medium") or a scene file by path.
+
+    Raises:
+        SceneError: the name is neither a bundled scene nor a readable file, or the file is bad.
+    """
+    text_source = str(source)
+    if text_source in bundled_scenes():
+        resource = resources.files("taskdecomp.scene") / "scenes" / f"{text_source}.yaml"
+        return parse_scene(resource.read_text(encoding="utf-8"), source=Path(str(resource)))
+    path = Path(source)
+    if not path.is_file():
+        raise SceneError(
+            f"no scene '{source}': not a bundled scene and not a file",
+            file=text_source,
+            fix=f"Give a path to a YAML scene file or one of: {', '.join(bundled_scenes())}",
+        )
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise SceneSyntaxError(f"cannot read the file ({error})", file=str(path)) from error
+    return parse_scene(text, source=path)
+
+
+def parse_scene(text: str, source: Path | None = None) -> Scene:
+    """Build a Scene from YAML text, checking everything a later stage relies on."""
+    return _SceneParser(text, source).parse()
+
+
+def _did_you_mean(word: str, choices: Iterable[str]) -> str:
+    choices = list(choices)
+    close = difflib.get_close_matches(str(word), choices, n=1, cutoff=0.6)
+    listing = ", ".join(choices)
+    return f"Did you mean '{close[0]}'? Allowed: {listing}" if close else f"Allowed: {listing}"
+
+
+class _SceneParser:
+    """One pass over one file: YAML nodes for line numbers, plain values for the content."""
+
+    def __init__(self, text: str, source: Path | None) -> None:
+        self.text = text
+        self.source = source
+        self.file = str(source) if source else "<text>"
+        self.lines: dict[tuple[Any, ...], int] = {}
+        self.map_first_line = 1
+
+    # -- errors ---------------------------------------------------------------------------
+
+    def fail(self, kind: type[SceneError], problem: str, path: tuple[Any, ...] = (), fix=None):
+        field = ".".join(str(p) for p in path) or None
+        line = None
+        for depth in range(len(path), 0, -1):
+            if path[:depth] in self.lines:
+                line = self.lines[path[:depth]]
+                break
+        raise kind(problem, file=self.file, line=line, field=field, fix=fix)
+
+    def fail_at_cell(self, kind: type[SceneError], problem: str, cell: Cell, fix=None):
+        line = self.map_first_line + cell[1]
+        where = f"map row {cell[1]}, column {cell[0]}"
+        raise kind(f"{where}: {problem}", file=self.file, line=line, field="map", fix=fix)
+
+    # -- YAML -----------------------------------------------------------------------------
+
+    def read_yaml(self) -> dict[str, Any]:
+        try:
+            root = yaml.compose(self.text, Loader=yaml.SafeLoader)
+            data = yaml.safe_load(self.text)
+        except yaml.MarkedYAMLError as error:
+            mark = error.problem_mark or error.context_mark
+            line = mark.line + 1 if mark else None
+            raise SceneSyntaxError(
+                f"not valid YAML: {error.problem or error}",
+                file=self.file,
+                line=line,
+                fix="Check the indentation and quoting on that line",
+            ) from error
+        except yaml.YAMLError as error:
+            raise SceneSyntaxError(f"not valid YAML: {error}", file=self.file) from error
+        if not isinstance(data, dict) or not isinstance(root, yaml.MappingNode):
+            raise SceneSyntaxError(
+                "a scene file is a YAML mapping of fields",
+                file=self.file,
+                fix=f"Start it with the fields {', '.join(TOP_FIELDS)}",
+            )
+        self.index_lines(root, ())
+        map_node = next((v for k, v in root.value if k.value == "map"), None)
+        if map_node is not None:
+            block = isinstance(map_node, yaml.ScalarNode) and map_node.style in ("|", ">")
+            self.map_first_line = map_node.start_mark.line + 1 + int(block)
+        return data
+
+    def index_lines(self, node: yaml.Node, path: tuple[Any, ...]) -> None:
+        if isinstance(node, yaml.MappingNode):
+            seen: dict[str, int] = {}
+            for key, value in node.value:
+                line = key.start_mark.line + 1
+                if key.value in seen:
+                    raise SceneFieldError(
+                        f"'{key.value}' is used twice (first on line {seen[key.value]})",
+                        file=self.file,
+                        line=line,
+                        field=".".join(str(p) for p in (*path, key.value)),
+                        fix="Give each entry its own name",
+                    )
+                seen[key.value] = line
+                self.lines[(*path, key.value)] = line
+                self.index_lines(value, (*path, key.value))
+        elif isinstance(node, yaml.SequenceNode):
+            for i, value in enumerate(node.value):
+                self.lines[(*path, i)] = value.start_mark.line + 1
+                self.index_lines(value, (*path, i))
+
+    def check_fields(self, data: dict, allowed: tuple[str, ...], path: tuple[Any, ...]) -> None:
+        for key in data:
+            if key not in allowed:
+                self.fail(
+                    SceneFieldError, "unknown field", (*path, key), _did_you_mean(key, allowed)
+                )
+
+    def mapping(self, data: dict, key: str, path: tuple[Any, ...], required: bool) -> dict:
+        value = data.get(key)
+        if value is None:
+            if required:
+                self.fail(SceneFieldError, "missing", (*path, key), f"Add a '{key}:' mapping")
+            return {}
+        if not isinstance(value, dict):
+            self.fail(SceneFieldError, "must be a mapping of name: value", (*path, key))
+        return value
+
+    # -- the scene ------------------------------------------------------------------------
+
+    def parse(self) -> Scene:
+        data = self.read_yaml()
+        self.check_fields(data, TOP_FIELDS, ())
+        if not isinstance(data.get("map"), str):
+            self.fail(SceneFieldError, "missing or not text", ("map",), "Add 'map: |' and the rows")
+        rows = self.parse_map(data["map"])
+        legend = self.mapping(data, "objects", (), required=False)
+        letters = self.place_letters(rows, legend)
+        agent_cell = self.find_agent(rows)
+        walls = frozenset(
+            (x, y) for y, row in enumerate(rows) for x, char in enumerate(row) if char == WALL
+        )
+        door_cells = {
+            cell: key for key, cell in letters.items() if self.entry_kind(legend, key) == "door"
+        }
+        components = self.find_components(rows, walls, set(door_cells))
+        rooms = self.name_rooms(data, components, rows)
+        room_of = {cell: room.name for room in rooms for cell in room.cells}
+        objects = self.build_objects(legend, letters, rooms)
+        doors = tuple(self.build_door(obj, room_of) for obj in objects if obj.kind == "door")
+        self.check_locks(objects)
+        direction = self.parse_agent(data)
+        task = self.parse_task(data)
+        name = data.get("name", self.source.stem if self.source else "scene")
+        return Scene(
+            name=str(name),
+            description=str(data.get("description", "")),
+            width=len(rows[0]),
+            height=len(rows),
+            map_rows=tuple(rows),
+            walls=walls,
+            rooms=rooms,
+            doors=doors,
+            objects=objects,
+            agent_cell=agent_cell,
+            agent_direction=direction,
+            task=task,
+            source=self.source,
+        )
+
+    def parse_map(self, text: str) -> list[str]:
+        rows = [row.rstrip() for row in text.split("\n")]
+        while rows and not rows[-1]:
+            rows.pop()
+        if len(rows) < 3:
+            self.fail(SceneMapError, "a map needs at least 3 rows", ("map",))
+        width = len(rows[0])
+        for y, row in enumerate(rows):
+            if len(row) != width:
+                self.fail_at_cell(
+                    SceneMapError,
+                    f"ragged map: this row has {len(row)} cells, the first has {width}",
+                    (0, y),
+                    "Make every row the same length",
+                )
+        return rows
+
+    def entry_kind(self, legend: dict, key: str) -> str | None:
+        entry = legend.get(key)
+        return entry.get("kind") if isinstance(entry, dict) else None
+
+    def place_letters(self, rows: list[str], legend: dict) -> dict[str, Cell]:
+        letters: dict[str, Cell] = {}
+        for y, row in enumerate(rows):
+            for x, char in enumerate(row):
+                if char in (WALL, FLOOR, AGENT):
+                    continue
+                if char not in legend:
+                    self.fail_at_cell(
+                        SceneMapError,
+                        f"letter '{char}' has no entry under objects",
+                        (x, y),
+                        f"Add '{char}: {{name: ..., kind: ...}}' under objects, "
+                        "or use '#' for wall and '.' for floor",
+                    )
+                if char in letters:
+                    first = letters[char]
+                    self.fail_at_cell(
+                        SceneMapError,
+                        f"letter '{char}' is also at column {first[0]}, row {first[1]}",
+                        (x, y),
+                        "Each letter places one object: give the second its own letter",
+                    )
+                letters[char] = (x, y)
+        height, width = len(rows), len(rows[0])
+        for y, row in enumerate(rows):
+            for x, char in enumerate(row):
+                if x in (0, width - 1) or y in (0, height - 1):
+                    if char in letters:
+                        self.fail_at_cell(
+                            SceneObjectError,
+                            f"object '{char}' stands on the outer wall",
+                            (x, y),
+                            "Objects stand inside rooms and doors in inner walls: move it in",
+                        )
+                    if char != WALL:
+                        self.fail_at_cell(
+                            SceneMapError,
+                            "the map is not closed by walls",
+                            (x, y),
+                            "Make the first and last row and column all '#'",
+                        )
+        return letters
+
+    def find_agent(self, rows: list[str]) -> Cell:
+        cells = [
+            (x, y) for y, row in enumerate(rows) for x, char in enumerate(row) if char == AGENT
+        ]
+        if not cells:
+            self.fail(
+                SceneMapError,
+                "no agent: the map has no '@'",
+                ("map",),
+                "Put one '@' on a free cell",
+            )
+        if len(cells) > 1:
+            self.fail_at_cell(
+                SceneMapError,
+                f"a second agent '@' (the first is at column {cells[0][0]}, row {cells[0][1]})",
+                cells[1],
+                "Keep exactly one '@'",
+            )
+        return cells[0]
+
+    def find_components(self, rows, walls, door_cells) -> list[frozenset[Cell]]:
+        """Free cells joined without crossing a wall or a door, in reading order."""
+        seen: set[Cell] = set()
+        components = []
+        for y, row in enumerate(rows):
+            for x, _ in enumerate(row):
+                start = (x, y)
+                if start in walls or start in door_cells or start in seen:
+                    continue
+                component, frontier = {start}, [start]
+                while frontier:
+                    cx, cy = frontier.pop()
+                    for dx, dy in STEPS.values():
+                        nxt = (cx + dx, cy + dy)
+                        if nxt in walls or nxt in door_cells or nxt in component:
+                            continue
+                        component.add(nxt)
+                        frontier.append(nxt)
+                seen |= component
+                components.append(frozenset(component))
+        return components
+
+    def name_rooms(self, data, components, rows) -> tuple[Room, ...]:
+        names = self.mapping(data, "rooms", (), required=True)
+        owner: dict[int, str] = {}
+        for name, cell in names.items():
+            path = ("rooms", name)
+            if (
+                not isinstance(cell, list)
+                or len(cell) != 2
+                or not all(isinstance(c, int) and not isinstance(c, bool) for c in cell)
+            ):
+                self.fail(SceneRoomError, "a room is named by one of its cells, [x, y]", path)
+            x, y = cell
+            if not (0 <= y < len(rows) and 0 <= x < len(rows[0])):
+                self.fail(SceneRoomError, f"cell [{x}, {y}] is outside the map", path)
+            index = next((i for i, comp in enumerate(components) if (x, y) in comp), None)
+            if index is None:
+                what = "a wall" if rows[y][x] == WALL else "a door"
+                self.fail(
+                    SceneRoomError,
+                    f"cell [{x}, {y}] is {what}, not inside a room",
+                    path,
+                    "Name the room by one of its free cells",
+                )
+            if index in owner:
+                self.fail(
+                    SceneRoomError,
+                    f"this room is already named '{owner[index]}' (cell [{x}, {y}] is in it)",
+                    path,
+                    "Name each room once; a wall or a door between them makes two rooms",
+                )
+            owner[index] = str(name)
+        for i, component in enumerate(components):
+            if i not in owner:
+                x, y = min(component, key=lambda c: (c[1], c[0]))
+                self.fail(
+                    SceneRoomError,
+                    f"the room holding cell [{x}, {y}] has no name",
+                    ("rooms",),
+                    f"Add 'NAME: [{x}, {y}]' under rooms",
+                )
+        return tuple(Room(owner[i], comp) for i, comp in enumerate(components))
+
+    def build_objects(self, legend, letters, rooms) -> tuple[SceneObject, ...]:
+        taken = {room.name.lower(): ("rooms", room.name) for room in rooms}
+        entries = []
+        for key, entry in legend.items():
+            path = ("objects", key)
+            if not isinstance(entry, dict):
+                self.fail(SceneObjectError, "must be a mapping like {kind: ..., color: ...}", path)
+            self.check_fields(entry, OBJECT_FIELDS, path)
+            kind = entry.get("kind")
+            if kind is None:
+                self.fail(
+                    SceneObjectError, "has no kind", path, f"Add 'kind:', one of {', '.join(KINDS)}"
+                )
+            if kind not in KINDS:
+                self.fail(
+                    SceneObjectError,
+                    f"unknown kind '{kind}'",
+                    (*path, "kind"),
+                    _did_you_mean(kind, KINDS),
+                )
+            is_letter = len(str(key)) == 1
+            if is_letter and key not in letters:
+                self.fail(
+                    SceneObjectError,
+                    f"letter '{key}' is not on the map",
+                    path,
+                    "Put the letter on the map, or give the object a name as its key",
+                )
+            if is_letter and "name" not in entry:
+                self.fail(SceneObjectError, "a map letter needs a name", path, "Add 'name: ...'")
+            name = str(entry.get("name", key))
+            if not is_letter and name != str(key):
+                self.fail(
+                    SceneObjectError,
+                    f"name '{name}' differs from its key '{key}'",
+                    (*path, "name"),
+                    "Drop 'name:' or make it equal the key",
+                )
+            if name.lower() in taken:
+                other = ".".join(str(p) for p in taken[name.lower()])
+                self.fail(
+                    SceneObjectError,
+                    f"name '{name}' is already used by {other}",
+                    (*path, "name") if is_letter else path,
+                    "Give each object and room its own name",
+                )
+            taken[name.lower()] = path
+            color = entry.get("color", DEFAULT_COLORS[kind])
+            if color not in COLORS:
+                self.fail(
+                    SceneObjectError,
+                    f"unknown color '{color}'",
+                    (*path, "color"),
+                    _did_you_mean(color, COLORS),
+                )
+            entries.append((key, entry, name, kind, color, is_letter))
+
+        kinds_by_name = {name: kind for _, _, name, kind, _, _ in entries}
+        cells_by_name = {name: letters[key] for key, _, name, _, _, letter in entries if letter}
+        objects = []
+        for key, entry, name, kind, color, is_letter in entries:
+            path = ("objects", key)
+            state = self.object_state(entry, kind, path)
+            relation, holder = self.placement(entry, kind, is_letter, kinds_by_name, path)
+            if holder is not None and holder not in cells_by_name:
+                self.fail(
+                    SceneObjectError, f"'{holder}' is itself not on the map", (*path, relation)
+                )
+            cell = letters[key] if is_letter else cells_by_name[holder]
+            objects.append(
+                SceneObject(
+                    name=name,
+                    kind=kind,
+                    color=color,
+                    state=state,
+                    cell=cell,
+                    letter=key if is_letter else None,
+                    holder=holder,
+                    relation=relation,
+                )
+            )
+        return tuple(objects)
+
+    def object_state(self, entry: dict, kind: str, path) -> str | None:
+        allowed = STATES.get(kind)
+        if "state" not in entry:
+            return "closed" if allowed else None
+        state = entry["state"]
+        if allowed is None:
+            self.fail(
+                SceneObjectError, f"a {kind} has no state", (*path, "state"), "Remove 'state:'"
+            )
+        if state not in allowed:
+            self.fail(
+                SceneObjectError,
+                f"a {kind} cannot be '{state}'",
+                (*path, "state"),
+                _did_you_mean(state, allowed),
+            )
+        return state
+
+    def placement(
+        self, entry, kind, is_letter, kinds_by_name, path
+    ) -> tuple[str | None, str | None]:
+        given = [rel for rel in ("in", "on") if rel in entry]
+        if len(given) > 1:
+            self.fail(SceneObjectError, "is both 'in' and 'on' something", path, "Keep one of them")
+        if not given:
+            if not is_letter:
+                what = (
+                    "'in: CONTAINER' or 'on: SUPPORT'" if kind in MOVABLE_KINDS else "a map letter"
+                )
+                self.fail(
+                    SceneObjectError,
+                    "is not on the map and not in or on anything",
+                    path,
+                    f"Give it {what}",
+                )
+            return None, None
+        relation = given[0]
+        holder = str(entry[relation])
+        field = (*path, relation)
+        if kind not in MOVABLE_KINDS:
+            self.fail(
+                SceneObjectError,
+                f"a {kind} cannot be {relation} something",
+                field,
+                "Only movables and keys can",
+            )
+        if is_letter:
+            self.fail(
+                SceneObjectError,
+                f"is on the map and also {relation} '{holder}'",
+                field,
+                f"Remove its letter from the map or remove '{relation}:'",
+            )
+        if holder not in kinds_by_name:
+            self.fail(
+                SceneObjectError,
+                f"no object named '{holder}'",
+                field,
+                _did_you_mean(holder, kinds_by_name),
+            )
+        wanted = "container" if relation == "in" else "support"
+        if kinds_by_name[holder] != wanted:
+            self.fail(
+                SceneObjectError,
+                f"'{holder}' is a {kinds_by_name[holder]}, not a {wanted}",
+                field,
+                "Things go 'in:' a container and 'on:' a support",
+            )
+        return relation, holder
+
+    def build_door(self, door: SceneObject, room_of: dict[Cell, str]) -> Door:
+        x, y = door.cell
+        for side_a, side_b in (("west", "east"), ("north", "south")):
+            (ax, ay), (bx, by) = STEPS[side_a], STEPS[side_b]
+            room_a, room_b = room_of.get((x + ax, y + ay)), room_of.get((x + bx, y + by))
+            across = [
+                room_of.get((x + dx, y + dy))
+                for dx, dy in (STEPS[s] for s in STEPS if s not in (side_a, side_b))
+            ]
+            if room_a and room_b and room_a != room_b and not any(across):
+                # the door lies on room_a's side_b wall and on room_b's side_a wall
+                return Door(door.name, door.cell, (room_a, room_b), (side_b, side_a))
+        self.fail_at_cell(
+            SceneObjectError,
+            f"door '{door.letter}' ({door.name}) is not between two rooms",
+            door.cell,
+            "Put a door in a wall with a different room on each side and wall on the other two",
+        )
+
+    def check_locks(self, objects: tuple[SceneObject, ...]) -> None:
+        key_colors = {obj.color for obj in objects if obj.kind == "key"}
+        for obj in objects:
+            if obj.kind == "door" and obj.state == "locked" and obj.color not in key_colors:
+                self.fail(
+                    SceneObjectError,
+                    f"locked door '{obj.name}' has no {obj.color} key anywhere",
+                    ("objects", obj.letter, "state"),
+                    f"Add a key with 'kind: key, color: {obj.color}', or make the door closed",
+                )
+
+    def parse_agent(self, data: dict) -> int | None:
+        agent = self.mapping(data, "agent", (), required=False)
+        self.check_fields(agent, AGENT_FIELDS, ("agent",))
+        direction = agent.get("direction", "random")
+        choices = ("random", *DIRECTIONS)
+        if direction not in choices:
+            self.fail(
+                SceneFieldError,
+                f"unknown direction '{direction}'",
+                ("agent", "direction"),
+                _did_you_mean(direction, choices),
+            )
+        return None if direction == "random" else DIRECTIONS.index(direction)
+
+    def parse_task(self, data: dict) -> dict[str, str] | None:
+        if "task" not in data:
+            return None
+        task = self.mapping(data, "task", (), required=True)
+        self.check_fields(task, TASK_FIELDS, ("task",))
+        for key in TASK_FIELDS:
+            if key not in task:
+                self.fail(
+                    SceneFieldError,
+                    f"missing '{key}'",
+                    ("task",),
+                    "A task is {object, support, room}",
+                )
+        return {key: str(task[key]) for key in TASK_FIELDS}

@@ -1,0 +1,143 @@
+"""The scene: a home as data (the white box of assumption A1).
+
+Holds:
+    Cell, Kind, SceneObject, Room, Door, Scene -- immutable values built by the loader.
+    DIRECTIONS -- compass names of MiniGrid's four agent directions.
+
+Coordinates are MiniGrid's: x to the right, y down, (0, 0) the top-left wall.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+__all__ = [
+    "COLORS",
+    "DIRECTIONS",
+    "KINDS",
+    "MOVABLE_KINDS",
+    "Cell",
+    "Door",
+    "Room",
+    "Scene",
+    "SceneObject",
+]
+
+Cell = tuple[int, int]
+
+#: Object kinds a scene may hold. A key is a movable that unlocks the door of its colour.
+KINDS = ("movable", "key", "container", "support", "door")
+MOVABLE_KINDS = ("movable", "key")
+#: MiniGrid's colours, the only ones its observation encodes.
+COLORS = ("red", "green", "blue", "purple", "yellow", "grey")
+#: MiniGrid's agent directions by index: 0 east (+x), 1 south (+y), 2 west, 3 north.
+DIRECTIONS = ("east", "south", "west", "north")
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    """One object of the scene as it starts.
+
+    Attributes:
+        name: unique name, as the task and the text game call it ("apple").
+        kind: one of KINDS.
+        color: one of COLORS.
+        state: "open", "closed" or "locked" for doors, "open" or "closed" for containers,
+            None for the others.
+        cell: the map cell it stands on; for an object in or on another, that one's cell.
+        letter: its map letter, None for an object placed with ``in:`` or ``on:``.
+        holder: the container or support it starts in or on, if any.
+        relation: "in" or "on" when it has a holder, else None.
+    """
+
+    name: str
+    kind: str
+    color: str
+    state: str | None
+    cell: Cell
+    letter: str | None = None
+    holder: str | None = None
+    relation: str | None = None
+
+    @property
+    def is_movable(self) -> bool:
+        return self.kind in MOVABLE_KINDS
+
+
+@dataclass(frozen=True)
+class Room:
+    """A room: a connected set of free cells bounded by walls and doors."""
+
+    name: str
+    cells: frozenset[Cell]
+
+
+@dataclass(frozen=True)
+class Door:
+    """A door and the two rooms it joins, with the side of each room it lies on."""
+
+    name: str
+    cell: Cell
+    rooms: tuple[str, str]
+    #: compass side of rooms[0] and of rooms[1] the door is on, e.g. ("east", "west").
+    sides: tuple[str, str]
+
+
+@dataclass(frozen=True)
+class Scene:
+    """A validated scene. Build one with :func:`taskdecomp.scene.load_scene`."""
+
+    name: str
+    description: str
+    width: int
+    height: int
+    map_rows: tuple[str, ...]
+    walls: frozenset[Cell]
+    rooms: tuple[Room, ...]
+    doors: tuple[Door, ...]
+    objects: tuple[SceneObject, ...]
+    agent_cell: Cell
+    #: index into DIRECTIONS, or None for a direction drawn at every reset.
+    agent_direction: int | None
+    #: the default task as the file wrote it: {"object": .., "support": .., "room": ..}.
+    task: dict[str, str] | None = None
+    source: Path | None = None
+    _room_of_cell: dict[Cell, str] = field(default_factory=dict, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        if not self._room_of_cell:
+            for room in self.rooms:
+                for cell in room.cells:
+                    self._room_of_cell[cell] = room.name
+
+    def room_of(self, cell: Cell) -> str | None:
+        """The room a cell belongs to; None for walls and door cells."""
+        return self._room_of_cell.get(tuple(cell))
+
+    def object(self, name: str) -> SceneObject:
+        """The object called ``name`` (KeyError if there is none)."""
+        for obj in self.objects:
+            if obj.name == name:
+                return obj
+        raise KeyError(name)
+
+    def objects_of_kind(self, *kinds: str) -> tuple[SceneObject, ...]:
+        return tuple(obj for obj in self.objects if obj.kind in kinds)
+
+    def room(self, name: str) -> Room:
+        for room in self.rooms:
+            if room.name == name:
+                return room
+        raise KeyError(name)
+
+    def door(self, name: str) -> Door:
+        for door in self.doors:
+            if door.name == name:
+                return door
+        raise KeyError(name)
+
+    @property
+    def label(self) -> str:
+        """How messages name the scene: its file when it has one, else its name."""
+        return str(self.source) if self.source else self.name

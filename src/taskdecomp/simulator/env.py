@@ -1,0 +1,240 @@
+"""The MiniGrid environment of a scene.
+
+Holds:
+    SceneEnv -- one MiniGrid env class for any scene file and task.
+    HomeActions -- the paper's six actions.
+"""
+
+from __future__ import annotations
+
+from enum import IntEnum
+from pathlib import Path
+from typing import Any
+
+from gymnasium import spaces
+from minigrid.core.actions import Actions
+from minigrid.core.grid import Grid
+from minigrid.core.mission import MissionSpace
+from minigrid.core.world_object import Door, Key, Wall, WorldObj
+from minigrid.minigrid_env import MiniGridEnv
+
+from taskdecomp.scene import Scene, SceneObject, load_scene
+from taskdecomp.simulator.objects import Container, Holder, Movable, Support
+from taskdecomp.simulator.state import ObjectState, SimState
+from taskdecomp.task import Task, default_task
+
+__all__ = ["HomeActions", "SceneEnv"]
+
+
+class HomeActions(IntEnum):
+    """The paper's actions: navigation {left, right, forward}, manipulation {pickup, drop, toggle}.
+
+    The values are MiniGrid's, so a policy trained on stock MiniGrid ids reads them the same.
+    """
+
+    left = 0
+    right = 1
+    forward = 2
+    pickup = 3
+    drop = 4
+    toggle = 5
+
+
+NAVIGATION = frozenset({HomeActions.left, HomeActions.right, HomeActions.forward})
+AGENT_ARROWS = ">v<^"
+
+
+def _mission(text: str) -> str:
+    return text
+
+
+def _build_object(obj: SceneObject) -> WorldObj:
+    if obj.kind == "door":
+        world = Door(obj.color, is_open=obj.state == "open", is_locked=obj.state == "locked")
+    elif obj.kind == "key":
+        world = Key(obj.color)
+    elif obj.kind == "container":
+        world = Container(obj.name, obj.color, is_open=obj.state == "open")
+    elif obj.kind == "support":
+        world = Support(obj.name, obj.color)
+    else:
+        world = Movable(obj.name, obj.color)
+    world.name = obj.name
+    return world
+
+
+class SceneEnv(MiniGridEnv):
+    """A home from a scene file, with a pick-and-place task.
+
+    ## Description
+    The grid, walls, doors, containers, supports and movable objects of the scene. The agent
+    starts on the scene's '@' facing the scene's direction, or one drawn from ``np_random`` when
+    the scene says ``random``. It holds at most one object.
+
+    ## Mission
+    The task as text: "put the apple on the table in the living room".
+
+    ## Action space
+    | Num | Name    | Action                                                          |
+    |-----|---------|-----------------------------------------------------------------|
+    | 0   | left    | Turn left                                                       |
+    | 1   | right   | Turn right                                                      |
+    | 2   | forward | Move forward                                                    |
+    | 3   | pickup  | Pick up the object ahead, or the top item of an open container  |
+    |     |         | or a support ahead                                              |
+    | 4   | drop    | Drop on the free cell ahead, into an open container, onto a     |
+    |     |         | support                                                         |
+    | 5   | toggle  | Open/close a door or container; unlock a door with its key      |
+
+    ## Observation encoding
+    MiniGrid's 7x7x3 partial view of (type, colour, state); see
+    :mod:`taskdecomp.simulator.objects` for the container and support codes.
+
+    ## Rewards
+    ``1 - 0.9 * (step_count / max_steps)`` when the goal holds, 0 otherwise (MiniGrid's own).
+    The paper's dense and sparse rewards are wrappers over this env.
+
+    ## Termination
+    Terminated when the object is on (in) the support and the agent is in the task's room;
+    truncated after ``max_steps`` (1000 by default, the seed code's value).
+
+    ## Registered ids
+    ``taskdecomp/Easy-v0``, ``taskdecomp/Medium-v0``, ``taskdecomp/Hard-v0``, and
+    ``taskdecomp/Scene-v0`` with ``scene=PATH`` for a user's file.
+    """
+
+    def __init__(
+        self,
+        scene: Scene | str | Path = "medium",
+        task: Task | None = None,
+        max_steps: int = 1000,
+        **kwargs: Any,
+    ) -> None:
+        self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
+        self.task = task if task is not None else default_task(self.scene)
+        self.objects: dict[str, WorldObj] = {}
+        # the whole mission as MiniGrid's one placeholder: a module function pickles, a lambda not
+        mission_space = MissionSpace(_mission, ordered_placeholders=[[self.task.mission]])
+        super().__init__(
+            mission_space=mission_space,
+            width=self.scene.width,
+            height=self.scene.height,
+            max_steps=max_steps,
+            **kwargs,
+        )
+        self.action_space = spaces.Discrete(len(HomeActions))
+
+    def _gen_grid(self, width: int, height: int) -> None:
+        self.grid = Grid(width, height)
+        for x, y in self.scene.walls:
+            self.grid.set(x, y, Wall())
+        # objects anew each episode: they are mutable and the episode changes them
+        self.objects = {obj.name: _build_object(obj) for obj in self.scene.objects}
+        for obj in self.scene.objects:
+            if obj.holder is None:
+                self.put_obj(self.objects[obj.name], *obj.cell)
+            else:
+                self.objects[obj.holder].items.append(self.objects[obj.name])
+        self.agent_pos = self.scene.agent_cell
+        direction = self.scene.agent_direction
+        self.agent_dir = self._rand_int(0, 4) if direction is None else direction
+        self.mission = self.task.mission
+
+    def step(self, action):
+        if not 0 <= int(action) < len(HomeActions):
+            raise ValueError(f"Unknown action {action}: the actions are 0..5 {list(HomeActions)}")
+        action = HomeActions(int(action))
+        ahead = self.grid.get(*self.front_pos)
+        if isinstance(ahead, Holder) and action in (HomeActions.pickup, HomeActions.drop):
+            self._use_holder(ahead, action)
+            # MiniGrid's no-op still counts the step and renders the observation
+            action = Actions.done
+        obs, reward, terminated, truncated, info = super().step(action)
+        if self.goal_reached():
+            reward, terminated = self._reward(), True
+        return obs, reward, terminated, truncated, info
+
+    def _use_holder(self, holder: Holder, action: HomeActions) -> None:
+        if action == HomeActions.pickup and self.carrying is None and holder.gives():
+            self.carrying = holder.items.pop()
+            self.carrying.cur_pos = (-1, -1)
+        elif action == HomeActions.drop and self.carrying is not None and holder.accepts():
+            holder.items.append(self.carrying)
+            self.carrying.cur_pos = holder.cur_pos
+            self.carrying = None
+
+    def goal_reached(self) -> bool:
+        """Definition 8: on(object, support) and at(P, room)."""
+        support = self.objects[self.task.support]
+        target = self.objects[self.task.object]
+        return any(item is target for item in support.items) and (
+            self.scene.room_of(self.agent_pos) == self.task.room
+        )
+
+    def dfa_state(self) -> SimState:
+        """The current state of the simulator's DFA (Definition 3)."""
+        agent_cell = tuple(int(v) for v in self.agent_pos)
+        holder_of = {
+            id(item): holder
+            for holder in self.objects.values()
+            if isinstance(holder, Holder)
+            for item in holder.items
+        }
+        states = []
+        for obj in self.scene.objects:
+            world = self.objects[obj.name]
+            holder = holder_of.get(id(world))
+            carried = world is self.carrying
+            if carried:
+                cell = agent_cell
+            elif holder is not None:
+                cell = tuple(int(v) for v in holder.cur_pos)
+            else:
+                cell = tuple(int(v) for v in world.cur_pos)
+            states.append(
+                ObjectState(
+                    name=obj.name,
+                    kind=obj.kind,
+                    cell=cell,
+                    room=self.scene.room_of(cell),
+                    status=_status(world),
+                    carried=carried,
+                    holder=holder.name if holder is not None else None,
+                )
+            )
+        return SimState(
+            agent_cell=agent_cell,
+            agent_direction=int(self.agent_dir),
+            agent_room=self.scene.room_of(agent_cell),
+            carrying=self.carrying.name if self.carrying is not None else None,
+            objects=tuple(states),
+        )
+
+    def pprint_grid(self) -> str:
+        """The map as the scene file draws it, in the current state; '_' is an open door."""
+        letters = {id(w): self.scene.object(n).letter or n[0] for n, w in self.objects.items()}
+        rows = []
+        for y in range(self.height):
+            row = ""
+            for x in range(self.width):
+                cell = self.grid.get(x, y)
+                if (x, y) == tuple(self.agent_pos):
+                    row += AGENT_ARROWS[self.agent_dir]
+                elif cell is None:
+                    row += "."
+                elif isinstance(cell, Wall):
+                    row += "#"
+                elif isinstance(cell, Door) and cell.is_open:
+                    row += "_"
+                else:
+                    row += letters.get(id(cell), "?")
+            rows.append(row)
+        return "\n".join(rows)
+
+
+def _status(world: WorldObj) -> str | None:
+    if isinstance(world, Door):
+        return "locked" if world.is_locked else "open" if world.is_open else "closed"
+    if isinstance(world, Container):
+        return "open" if world.is_open else "closed"
+    return None
