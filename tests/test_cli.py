@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 from PIL import Image
 
@@ -47,3 +48,73 @@ def test_a_bad_scene_exits_non_zero_and_writes_nothing(tmp_path):
     assert done.returncode == 2
     assert f"{path}:3" in done.stderr and "letter 'X'" in done.stderr
     assert list(tmp_path.iterdir()) == [path]
+
+
+def test_task_flags_and_text(capsys, tmp_path):
+    assert main(["task", "medium", "--object", "apple", "--support", "table"]) == 0
+    assert "put the apple on the table in the living room" in capsys.readouterr().out
+    out = tmp_path / "task.json"
+    assert (
+        main(["task", "medium", "grab the apple and set it on the table", "--json", str(out)]) == 0
+    )
+    assert '"support": "table"' in out.read_text()
+    assert main(["task", "medium", "--object", "apple", "--support", "sofa"]) == 2
+    assert "choose one of: fridge, table" in capsys.readouterr().err
+
+
+def test_task_menu_reads_answers_from_stdin():
+    done = subprocess.run(
+        [sys.executable, "-m", "taskdecomp.cli", "task", "medium"],
+        input="1\n2\n1\nn\n",
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "objective 1: put the apple on the table in the living room" in done.stdout
+
+
+def test_plan_prints_writes_json_and_plot_and_refuses_to_overwrite(capsys, tmp_path):
+    import json
+
+    from taskdecomp.planner import load_plan
+    from taskdecomp.scene import load_scene
+
+    out, plot = tmp_path / "plan.json", tmp_path / "q.png"
+    assert main(["plan", "medium", "--json", str(out), "--plot", str(plot)]) == 0
+    printed = capsys.readouterr().out
+    assert "exact search 6: optimal" in printed and "4. put apple on table  [R2.2]" in printed
+    data = json.loads(out.read_text())
+    assert data["lengths"] == {"q_learning": 6, "shortest": 6, "subtasks": 4}
+    assert len(data["q_learning"]["moves"]) == 750
+    subtasks = load_plan(out, load_scene("medium"))
+    assert [s.text for s in subtasks][-1] == "put apple on table"
+    assert Image.open(plot).size[0] > 300
+    before = out.read_text()
+    assert main(["plan", "medium", "--json", str(out)]) == 2
+    assert "pass --force" in capsys.readouterr().err and out.read_text() == before
+
+
+def test_plan_of_an_impossible_task_fails_and_writes_nothing(tmp_path, capsys):
+    scene = Path(__file__).parent / "data" / "key_locked_in_kitchen.yaml"
+    out = tmp_path / "plan.json"
+    assert (
+        main(["plan", str(scene), "--object", "apple", "--support", "table", "--json", str(out)])
+        == 2
+    )
+    assert "cannot be done" in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_play_the_compiled_game_from_stdin(tmp_path):
+    import os
+
+    done = subprocess.run(
+        [sys.executable, "-m", "taskdecomp.cli", "play", "easy"],
+        input="help\ntake apple\nput apple on table\n",
+        capture_output=True,
+        text=True,
+        env={**os.environ, "TASKDECOMP_CACHE": str(tmp_path)},
+    )
+    assert done.returncode == 0, done.stderr
+    assert "admissible: " in done.stdout and "take apple" in done.stdout
+    assert "won in 2 moves" in done.stdout

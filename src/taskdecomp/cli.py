@@ -3,6 +3,9 @@
 Commands:
     scenes [PATH ...]             list the bundled scenes (and any scene files given)
     show SCENE_OR_PATH --out PNG  render a scene as it starts
+    task SCENE [TEXT]             choose a task: a menu, flags, or free text
+    plan SCENE [TEXT]             plan it on the TextWorld game: plan, sub-tasks, timings
+    play SCENE [TEXT]             play the TextWorld game of the scene as text
 
 Every bad input ends in one line on stderr naming the place at fault, exit status 2, and no
 file written.
@@ -11,6 +14,7 @@ file written.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 import tempfile
@@ -19,6 +23,7 @@ from pathlib import Path
 
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.scene import Scene, bundled_scenes, load_scene
+from taskdecomp.task.model import TaskError
 
 __all__ = ["main"]
 
@@ -70,6 +75,108 @@ def _cmd_show(args: argparse.Namespace) -> int:
     return 0
 
 
+def _add_task_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("scene", metavar="SCENE_OR_PATH", help="a bundled scene or a YAML file")
+    parser.add_argument(
+        "text", nargs="?", help='the task in words, e.g. "put the apple on the table"'
+    )
+    parser.add_argument("--object", help="the movable object to place")
+    parser.add_argument("--support", help="the support (or container) it goes on (in)")
+    parser.add_argument("--room", help="the room of the support (default: where it stands)")
+
+
+def _tasks(args: argparse.Namespace, scene: Scene, menu: bool = False):
+    """The tasks the arguments ask for: text, flags, the menu, or the scene's default."""
+    from taskdecomp.task import ask_tasks, default_task, make_task, parse_text
+
+    flags = [args.object, args.support, args.room]
+    if args.text and any(flags):
+        raise TaskError("give the task as text or as --object/--support/--room, not both")
+    if args.text:
+        return parse_text(scene, args.text)
+    if any(flags):
+        if not (args.object and args.support):
+            raise TaskError("--object and --support go together (--room is optional)")
+        room = args.room
+        if room is None and args.support in {o.name for o in scene.objects}:
+            room = scene.room_of(scene.object(args.support).cell)
+        return [make_task(scene, args.object, args.support, room or "")]
+    if menu:
+        return ask_tasks(scene)
+    return [default_task(scene)]
+
+
+def _refuse_existing(path: Path | None, force: bool) -> None:
+    if path is not None and path.exists() and not force:
+        raise TaskdecompError(f"{path} exists; choose another path or pass --force to replace it")
+
+
+def _write_json(path: Path, data) -> None:
+    write_atomically(path, lambda tmp: tmp.write_text(json.dumps(data, indent=2) + "\n"))
+
+
+def _cmd_task(args: argparse.Namespace) -> int:
+    scene = load_scene(args.scene)
+    out = Path(args.json) if args.json else None
+    _refuse_existing(out, args.force)
+    tasks = _tasks(args, scene, menu=True)
+    for number, task in enumerate(tasks, start=1):
+        print(f"objective {number}: {task.mission}")
+    if out is not None:
+        _write_json(out, [vars(task) for task in tasks])
+        print(f"wrote {out}")
+    return 0
+
+
+def _cmd_plan(args: argparse.Namespace) -> int:
+    from taskdecomp.planner import QLearningConfig, make_plan
+
+    scene = load_scene(args.scene)
+    out_json = Path(args.json) if args.json else None
+    out_plot = Path(args.plot) if args.plot else None
+    _refuse_existing(out_json, args.force)
+    _refuse_existing(out_plot, args.force)
+    tasks = _tasks(args, scene)
+    plan = make_plan(scene, tasks, seed=args.seed, config=QLearningConfig(), budget=args.budget)
+    print(f"scene: {scene.name} ({scene.label})")
+    for task in tasks:
+        print(f"task: {task.mission}")
+    verdict = "optimal" if plan.optimal else "NOT optimal"
+    learned = plan.learning.length if plan.learning.plan is not None else "no plan"
+    print(
+        f"plan from {plan.source}: {len(plan.commands)} commands "
+        f"(Q-learning {learned}, exact search {len(plan.shortest)}: {verdict})"
+    )
+    for number, command in enumerate(plan.commands, start=1):
+        print(f"  {number}. {command}")
+    print(f"sub-tasks: {len(plan.subtasks)}")
+    for number, sub in enumerate(plan.subtasks, start=1):
+        print(f"  {number}. {sub.text}  [{sub.rule}]")
+    seconds = plan.seconds
+    print(
+        f"time: abstraction {seconds['abstraction']:.3f} s, exact search "
+        f"{seconds['search']:.3f} s ({plan.search.states_explored} states), Q-learning "
+        f"{seconds['q_learning']:.3f} s ({len(plan.learning.moves)} episodes, "
+        f"{sum(plan.learning.won)} won), merge {seconds['merge']:.4f} s"
+    )
+    if out_json is not None:
+        _write_json(out_json, plan.to_dict())
+        print(f"wrote {out_json}")
+    if out_plot is not None:
+        from taskdecomp.planner.plots import plot_learning
+
+        write_atomically(out_plot, lambda tmp: plot_learning(plan, tmp))
+        print(f"wrote {out_plot}")
+    return 0
+
+
+def _cmd_play(args: argparse.Namespace) -> int:
+    from taskdecomp.abstraction.play import play
+
+    scene = load_scene(args.scene)
+    return play(scene, _tasks(args, scene))
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="taskdecomp",
@@ -87,6 +194,25 @@ def build_parser() -> argparse.ArgumentParser:
     show.add_argument("--seed", type=int, default=1, help="seed of the start direction")
     show.add_argument("--tile-size", type=int, default=64, help="pixels per cell")
     show.set_defaults(run=_cmd_show)
+
+    task = commands.add_parser("task", help="choose a task from a menu, flags or free text")
+    _add_task_arguments(task)
+    task.add_argument("--json", metavar="PATH", help="also write the tasks as JSON")
+    task.add_argument("--force", action="store_true", help="replace an existing --json file")
+    task.set_defaults(run=_cmd_task)
+
+    plan = commands.add_parser("plan", help="plan a task on the TextWorld game of the scene")
+    _add_task_arguments(plan)
+    plan.add_argument("--seed", type=int, default=1, help="seed of Q-learning (default 1)")
+    plan.add_argument("--json", metavar="PATH", help="write the plan and sub-tasks as JSON")
+    plan.add_argument("--plot", metavar="PNG", help="save Q-learning's moves and exploration")
+    plan.add_argument("--budget", type=int, default=1_000_000, help="exact search's states")
+    plan.add_argument("--force", action="store_true", help="replace existing output files")
+    plan.set_defaults(run=_cmd_plan)
+
+    play = commands.add_parser("play", help="play the TextWorld game of a scene as text")
+    _add_task_arguments(play)
+    play.set_defaults(run=_cmd_play)
     return parser
 
 

@@ -244,3 +244,17 @@ def test_unknown_color_and_state(tmp_path):
 def test_unknown_scene_name_lists_the_bundled_ones():
     with pytest.raises(SceneError, match="easy, hard, medium"):
         load_scene("mediun")
+
+
+def test_on_a_support_is_read_as_the_word_on_not_a_yaml_boolean():
+    text = MEDIUM.replace(
+        "apple: {kind: movable, in: fridge, color: red}", "apple: {kind: movable, on: table}"
+    )
+    apple = load_scene_text(text).object("apple")
+    assert (apple.relation, apple.holder, apple.cell) == ("on", "table", (2, 4))
+
+
+def load_scene_text(text: str):
+    from taskdecomp.scene import parse_scene
+
+    return parse_scene(text)

@@ -14,6 +14,7 @@ and the file names each room once by any one of its cells.
 from __future__ import annotations
 
 import difflib
+import re
 from collections.abc import Iterable
 from importlib import resources
 from pathlib import Path
@@ -61,6 +62,20 @@ DEFAULT_COLORS = {
 WALL, FLOOR, AGENT = "#", ".", "@"
 STEPS = {"east": (1, 0), "south": (0, 1), "west": (-1, 0), "north": (0, -1)}
 OPPOSITE = {"east": "west", "west": "east", "north": "south", "south": "north"}
+
+
+class _SceneLoader(yaml.SafeLoader):
+    """YAML 1.2 booleans: only true/false. PyYAML's YAML 1.1 reads the key 'on' (as in
+    'on: table') and the words yes/no/off as booleans."""
+
+
+_SceneLoader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+_SceneLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF")
+)
 
 
 class SceneError(TaskdecompError):
@@ -181,8 +196,8 @@ class _SceneParser:
 
     def read_yaml(self) -> dict[str, Any]:
         try:
-            root = yaml.compose(self.text, Loader=yaml.SafeLoader)
-            data = yaml.safe_load(self.text)
+            root = yaml.compose(self.text, Loader=_SceneLoader)
+            data = yaml.load(self.text, Loader=_SceneLoader)
         except yaml.MarkedYAMLError as error:
             mark = error.problem_mark or error.context_mark
             line = mark.line + 1 if mark else None

@@ -1,0 +1,207 @@
+"""Scene -> TextWorld game (Definitions 5-7), built with TextWorld's GameMaker.
+
+Holds:
+    AbstractionError -- what TextWorld cannot express, naming the rooms and doors at fault.
+    TextGame -- the built game, its entity names, and the paths of its compiled files.
+    build_game -- a scene and its tasks -> a TextWorld Game (not compiled).
+    compile_game -- the same, written as .json (logic-only env) and .z8 (Inform7), cached by
+        content under a cache folder.
+
+Rooms keep the scene's names; each door is an exit on the side of each room its cell lies on;
+containers, supports and movables keep their names; keys match the locked doors of their colour.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from textworld import GameMaker
+from textworld.generator.game import Event, Game, GameOptions, Quest
+
+from taskdecomp import __version__
+from taskdecomp.abstraction.knowledge import knowledge_base, logic_digest
+from taskdecomp.errors import TaskdecompError
+from taskdecomp.scene.model import Scene
+from taskdecomp.task.model import Task
+
+__all__ = ["AbstractionError", "TextGame", "build_game", "cache_dir", "compile_game"]
+
+#: scene kind -> TextWorld type
+TEXTWORLD_TYPES = {"movable": "o", "key": "k", "container": "c", "support": "s", "door": "d"}
+
+
+class AbstractionError(TaskdecompError):
+    """A scene that TextWorld cannot express (two exits on one side, two doors between the
+    same rooms, two keys for one lock, ...)."""
+
+
+@dataclass
+class TextGame:
+    """A TextWorld game of a scene and its tasks.
+
+    Attributes:
+        game: TextWorld's Game (its world, knowledge base and quest).
+        scene: the scene it abstracts.
+        tasks: the objectives its quest asks for, together.
+        json_path / z8_path: the compiled files, once compiled.
+    """
+
+    game: Game
+    scene: Scene
+    tasks: tuple[Task, ...]
+    json_path: Path | None = None
+    z8_path: Path | None = None
+    maker: GameMaker | None = field(default=None, repr=False, compare=False)
+
+    def name_of(self, entity_id: str) -> str:
+        """A TextWorld entity id ('r_0', 'c_0', 'P', 'I') -> the scene's name for it."""
+        if entity_id in ("P", "I"):
+            return entity_id
+        return self.game.infos[entity_id].name
+
+
+def _check_expressible(scene: Scene) -> None:
+    exits: dict[tuple[str, str], str] = {}
+    joined: dict[frozenset[str], str] = {}
+    for door in scene.doors:
+        for room, side in zip(door.rooms, door.sides, strict=True):
+            if (room, side) in exits:
+                raise AbstractionError(
+                    f"{scene.label}: the {room} has two doors on its {side} side "
+                    f"('{exits[room, side]}' and '{door.name}'); TextWorld gives a room one exit "
+                    "per compass direction. Move one door to another wall of the room"
+                )
+            exits[room, side] = door.name
+        pair = frozenset(door.rooms)
+        if pair in joined:
+            raise AbstractionError(
+                f"{scene.label}: the {door.rooms[0]} and the {door.rooms[1]} are joined by two "
+                f"doors ('{joined[pair]}' and '{door.name}'); TextWorld links two rooms once. "
+                "Remove one door or put a room between them"
+            )
+        joined[pair] = door.name
+    for door in scene.objects_of_kind("door"):
+        if door.state != "locked":
+            continue
+        keys = [k.name for k in scene.objects_of_kind("key") if k.color == door.color]
+        if len(keys) > 1:
+            raise AbstractionError(
+                f"{scene.label}: locked door '{door.name}' has {len(keys)} {door.color} keys "
+                f"({', '.join(keys)}); TextWorld matches one key to one lock. Recolour one"
+            )
+    for color in {d.color for d in scene.objects_of_kind("door") if d.state == "locked"}:
+        doors = [
+            d.name
+            for d in scene.objects_of_kind("door")
+            if d.state == "locked" and d.color == color
+        ]
+        if len(doors) > 1:
+            raise AbstractionError(
+                f"{scene.label}: the {color} key would open {len(doors)} locked doors "
+                f"({', '.join(doors)}); TextWorld matches one key to one lock. Recolour one"
+            )
+
+
+def goal_room(tasks: tuple[Task, ...]) -> str:
+    """Where the player must end: the room of the last objective (Definition 8)."""
+    return tasks[-1].room
+
+
+def build_game(scene: Scene, tasks: tuple[Task, ...] | list[Task]) -> TextGame:
+    """The TextWorld game of a scene whose quest is all ``tasks`` together.
+
+    Raises:
+        AbstractionError: the scene has what TextWorld cannot express.
+    """
+    tasks = tuple(tasks)
+    if not tasks:
+        raise AbstractionError(f"{scene.label}: a game needs at least one task")
+    _check_expressible(scene)
+    options = GameOptions()
+    options.kb = knowledge_base()
+    maker = GameMaker(options)
+    rooms = {room.name: maker.new_room(room.name) for room in scene.rooms}
+    entities = {}
+    for door in scene.doors:
+        (room_a, room_b), (side_a, side_b) = door.rooms, door.sides
+        path = maker.connect(getattr(rooms[room_a], side_a), getattr(rooms[room_b], side_b))
+        entity = maker.new_door(path, name=door.name)
+        entity.add_property(scene.object(door.name).state)
+        entities[door.name] = entity
+    for obj in scene.objects:
+        if obj.kind != "door":
+            entities[obj.name] = maker.new(type=TEXTWORLD_TYPES[obj.kind], name=obj.name)
+            if obj.kind == "container":
+                entities[obj.name].add_property(obj.state)
+    for obj in scene.objects:
+        if obj.kind == "door":
+            continue
+        if obj.holder is not None:
+            entities[obj.holder].add(entities[obj.name])
+        else:
+            rooms[scene.room_of(obj.cell)].add(entities[obj.name])
+    for key in scene.objects_of_kind("key"):
+        for door in scene.objects_of_kind("door"):
+            if door.state == "locked" and door.color == key.color:
+                maker.add_fact("match", entities[key.name], entities[door.name])
+    maker.set_player(rooms[scene.room_of(scene.agent_cell)])
+    maker.add_fact("handsfree", maker.inventory)
+    conditions = {
+        maker.new_fact(task.relation, entities[task.object], entities[task.support])
+        for task in tasks
+    }
+    conditions.add(maker.new_fact("at", maker.player, rooms[goal_room(tasks)]))
+    maker.quests = [Quest(win_events=[Event(conditions=conditions)])]
+    game = maker.build()
+    game.metadata["taskdecomp_scene"] = scene.name
+    game.metadata["taskdecomp_tasks"] = [task.mission for task in tasks]
+    return TextGame(game=game, scene=scene, tasks=tasks, maker=maker)
+
+
+def cache_dir() -> Path:
+    """Where compiled games are kept: $TASKDECOMP_CACHE, else ~/.cache/taskdecomp."""
+    root = os.environ.get("TASKDECOMP_CACHE") or Path.home() / ".cache" / "taskdecomp"
+    return Path(root)
+
+
+def content_key(scene: Scene, tasks: tuple[Task, ...]) -> str:
+    """A hash of everything the compiled game depends on."""
+    content = {
+        "map": scene.map_rows,
+        "rooms": sorted((r.name, sorted(r.cells)) for r in scene.rooms),
+        "objects": [repr(o) for o in scene.objects],
+        "agent": scene.agent_cell,
+        "tasks": [repr(t) for t in tasks],
+        "logic": logic_digest(),
+        "version": __version__,
+    }
+    return hashlib.sha256(json.dumps(content, sort_keys=True).encode()).hexdigest()[:20]
+
+
+def compile_game(
+    scene: Scene, tasks: tuple[Task, ...] | list[Task], folder: Path | None = None
+) -> TextGame:
+    """Build the game and compile it with the Inform7 compiler TextWorld ships.
+
+    The .json (for TextWorld's logic-only env) and .z8 (for play) are cached by the content of
+    the scene and tasks, so a second call with the same scene compiles nothing.
+    """
+    tasks = tuple(tasks)
+    text_game = build_game(scene, tasks)
+    folder = Path(folder) if folder is not None else cache_dir() / "games"
+    stem = f"{scene.name.replace(' ', '_')}-{content_key(scene, tasks)}"
+    json_path, z8_path = folder / f"{stem}.json", folder / f"{stem}.z8"
+    if not (json_path.is_file() and z8_path.is_file()):
+        folder.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryDirectory(dir=folder, prefix=".compile-") as tmp:
+            tmp_z8 = text_game.maker.compile(str(Path(tmp) / f"{stem}.z8"))
+            text_game.game.save(str(Path(tmp) / f"{stem}.json"))
+            os.replace(Path(tmp) / f"{stem}.json", json_path)
+            os.replace(tmp_z8, z8_path)
+    text_game.json_path, text_game.z8_path = json_path, z8_path
+    return text_game

@@ -1,0 +1,142 @@
+"""Sub-tasks: the plan's commands parsed, and the merge of Section 2.7a.
+
+Holds:
+    Command -- one TextWorld command parsed against the scene's names.
+    SubTask -- one manipulation of sigma' (open, close, take, put, insert, drop).
+    parse_command -- 'take apple from fridge' -> Command.
+    merge -- sigma -> sigma': navigation dropped, 'unlock d with k' folded into the next
+        'open d' (MiniGrid's toggle unlocks and opens a door in one action).
+
+The sub-task list is the only thing that crosses from the TextWorld side to the MiniGrid
+side; its JSON form (``SubTask.to_dict``) is what the reward wrapper reads.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import asdict, dataclass
+
+from taskdecomp.errors import TaskdecompError
+from taskdecomp.scene.model import Scene
+
+__all__ = ["Command", "PlanError", "SubTask", "merge", "parse_command"]
+
+#: sub-task verbs and the rule of Section 2.7b each follows (drop is ours: faithful plans
+#: put a key down on the floor before taking the apple).
+RULES = {
+    "open": "R1.1",
+    "close": "R1.2",
+    "take": "R2.1",
+    "put": "R2.2",
+    "insert": "R2.3",
+    "drop": "R2.4 (drop on the floor)",
+}
+
+
+class PlanError(TaskdecompError):
+    """A command or sub-task that does not fit the scene."""
+
+
+@dataclass(frozen=True)
+class Command:
+    """verb in go, open, close, unlock, lock, take, put, insert, drop; object is the thing
+    acted on (or the direction for go); target is the holder (take from / put on / insert
+    into) or the key (unlock with)."""
+
+    verb: str
+    object: str
+    target: str | None = None
+
+
+@dataclass(frozen=True)
+class SubTask:
+    """One manipulation sub-task of sigma'.
+
+    Attributes:
+        verb: open, close, take, put, insert or drop.
+        object: what is opened, closed, taken, put, inserted or dropped.
+        target: the container or support taken from, put on or inserted into, if any.
+        key: for 'open' of a locked door, the key that unlocks it.
+    """
+
+    verb: str
+    object: str
+    target: str | None = None
+    key: str | None = None
+
+    @property
+    def text(self) -> str:
+        if self.verb == "take" and self.target:
+            return f"take {self.object} from {self.target}"
+        if self.verb == "put":
+            return f"put {self.object} on {self.target}"
+        if self.verb == "insert":
+            return f"insert {self.object} into {self.target}"
+        if self.verb == "open" and self.key:
+            return f"open {self.object} (unlock with {self.key})"
+        return f"{self.verb} {self.object}"
+
+    @property
+    def rule(self) -> str:
+        return RULES[self.verb]
+
+    def to_dict(self) -> dict:
+        return {**asdict(self), "text": self.text, "rule": self.rule}
+
+    @classmethod
+    def from_dict(cls, data: dict, where: str = "sub-task") -> SubTask:
+        if not isinstance(data, dict) or data.get("verb") not in RULES or "object" not in data:
+            raise PlanError(
+                f"{where}: a sub-task is {{verb, object[, target, key]}} with verb one of "
+                f"{', '.join(RULES)}; got {data!r}"
+            )
+        return cls(data["verb"], data["object"], data.get("target"), data.get("key"))
+
+
+def _names_pattern(names) -> str:
+    return "|".join(re.escape(n) for n in sorted(names, key=len, reverse=True))
+
+
+def parse_command(scene: Scene, command: str) -> Command:
+    """Parse a TextWorld command with the scene's names (names may hold spaces)."""
+    names = _names_pattern([o.name for o in scene.objects])
+    patterns = [
+        (r"go (north|south|east|west)", "go"),
+        (rf"unlock ({names}) with ({names})", "unlock"),
+        (rf"lock ({names}) with ({names})", "lock"),
+        (rf"take ({names}) from ({names})", "take"),
+        (rf"put ({names}) on ({names})", "put"),
+        (rf"insert ({names}) into ({names})", "insert"),
+        (rf"(open|close|take|drop) ({names})", None),
+    ]
+    for pattern, verb in patterns:
+        match = re.fullmatch(pattern, command)
+        if match:
+            groups = match.groups()
+            if verb is None:
+                return Command(groups[0], groups[1])
+            return Command(verb, groups[0], groups[1] if len(groups) > 1 else None)
+    raise PlanError(f"{scene.label}: cannot read the command '{command}'")
+
+
+def merge(scene: Scene, commands: tuple[str, ...] | list[str]) -> tuple[SubTask, ...]:
+    """sigma -> sigma' (Section 2.7a)."""
+    subtasks: list[SubTask] = []
+    pending_keys: dict[str, str] = {}  # door -> key of an unlock not yet followed by its open
+    for text in commands:
+        command = parse_command(scene, text)
+        if command.verb == "go":
+            continue
+        if command.verb == "unlock":
+            pending_keys[command.object] = command.target
+        elif command.verb == "lock":
+            raise PlanError(f"{scene.label}: '{text}': MiniGrid cannot lock a door again")
+        elif command.verb == "open":
+            subtasks.append(
+                SubTask("open", command.object, key=pending_keys.pop(command.object, None))
+            )
+        else:
+            subtasks.append(SubTask(command.verb, command.object, command.target))
+    # an unlock with no later open still opens the door in MiniGrid
+    subtasks.extend(SubTask("open", door, key=key) for door, key in pending_keys.items())
+    return tuple(subtasks)

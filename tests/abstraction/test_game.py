@@ -1,0 +1,184 @@
+"""The TextWorld game built from a scene: compiled for real, played by TextWorld's envs."""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+import textworld
+
+from taskdecomp.abstraction.game import AbstractionError, build_game, compile_game
+from taskdecomp.planner import TextWorldModel, make_plan
+from taskdecomp.scene import load_scene, parse_scene
+from taskdecomp.task import default_task, make_task
+
+SCENES = ["easy", "medium", "hard"]
+INFOS = textworld.EnvInfos(admissible_commands=True, facts=True, won=True)
+
+
+def compiled(name: str):
+    scene = load_scene(name)
+    return compile_game(scene, [default_task(scene)])
+
+
+@pytest.mark.parametrize("name", SCENES)
+def test_the_plan_wins_the_compiled_inform7_game(name):
+    game = compiled(name)
+    plan = make_plan(game.scene, game.tasks)
+    env = textworld.start(str(game.z8_path), request_infos=INFOS)
+    state = env.reset()
+    for command in plan.commands:
+        assert not state["won"]
+        state, _, _ = env.step(command)
+    assert state["won"]
+    env.close()
+
+
+@pytest.mark.parametrize("name", SCENES)
+def test_logic_env_compiled_game_and_model_agree(name):
+    """TextWorld's logic-only env (.json), the Inform7 game (.z8) and the planner's model give
+    the same admissible commands, facts and won flag along the plan."""
+    game = compiled(name)
+    model = TextWorldModel(game)
+    plan = make_plan(game.scene, game.tasks, learn=False)
+    envs = [textworld.start(str(p), request_infos=INFOS) for p in (game.json_path, game.z8_path)]
+    states = [env.reset() for env in envs]
+    facts = model.start
+    for command in (*plan.commands, None):
+        ours = sorted(t.command for t in model.transitions(facts))
+        for state in states:
+            admissible = [
+                c
+                for c in state["admissible_commands"]
+                if c.split()[0] not in ("look", "inventory", "examine", "lock")
+            ]
+            assert admissible == ours
+            assert named(state["facts"]) == model.named_facts(facts)
+            assert state["won"] == model.is_goal(facts)
+        if command is None:
+            break
+        states = [env.step(command)[0] for env in envs]
+        facts = model.step(facts, command)
+    assert all(state["won"] for state in states)
+
+
+def named(facts):
+    """TextWorld's human-readable facts (names as arguments) as tuples."""
+    return frozenset((f.name, *(v.name for v in f.arguments)) for f in facts)
+
+
+def start_facts(name: str):
+    scene = load_scene(name)
+    model = TextWorldModel(build_game(scene, [default_task(scene)]))
+    return model.named_facts(model.start)
+
+
+def test_exits_take_their_direction_from_the_geometry():
+    facts = start_facts("medium")
+    assert ("east_of", "kitchen", "living room") in facts
+    assert ("west_of", "living room", "kitchen") in facts
+    assert {("closed", "door"), ("in", "apple", "fridge"), ("at", "P", "living room")} <= facts
+
+
+def test_a_locked_door_is_matched_to_its_key():
+    assert {("locked", "door"), ("match", "key", "door")} <= start_facts("hard")
+
+
+def test_one_hand_the_model_never_takes_a_second_object():
+    scene = load_scene("hard")
+    model = TextWorldModel(build_game(scene, [default_task(scene)]))
+    facts = model.start
+    for command in ("take key", "unlock door with key", "open door", "go east", "open fridge"):
+        facts = model.step(facts, command)
+    commands = [t.command for t in model.transitions(facts)]
+    assert "take apple from fridge" not in commands
+    assert "drop key" in commands and "insert key into fridge" in commands
+    facts = model.step(facts, "drop key")
+    assert "take apple from fridge" in [t.command for t in model.transitions(facts)]
+
+
+def test_one_hand_the_compiled_game_refuses_a_second_object():
+    game = compiled("hard")
+    env = textworld.start(str(game.z8_path), request_infos=INFOS)
+    env.reset()
+    for command in ("take key", "unlock door with key", "open door", "go east", "open fridge"):
+        env.step(command)
+    state, _, _ = env.step("take apple from fridge")
+    assert "carrying too many things" in state.feedback
+    assert ("in", "apple", "fridge") in named(state["facts"])
+
+
+def test_hard_plan_puts_the_key_down_before_taking_the_apple():
+    scene = load_scene("hard")
+    plan = make_plan(scene, [default_task(scene)])
+    commands = list(plan.commands)
+    releases = [
+        i
+        for i, c in enumerate(commands)
+        if c.split()[:2] in (["drop", "key"], ["put", "key"], ["insert", "key"])
+    ]
+    assert releases and releases[0] < commands.index("take apple from fridge")
+
+
+def test_compiled_game_is_cached_by_content(tmp_path):
+    scene = load_scene("easy")
+    first = compile_game(scene, [default_task(scene)], folder=tmp_path)
+    stamp = os.stat(first.z8_path).st_mtime_ns
+    again = compile_game(scene, [default_task(scene)], folder=tmp_path)
+    assert again.z8_path == first.z8_path and os.stat(again.z8_path).st_mtime_ns == stamp
+    moved = parse_scene(scene.source.read_text().replace("#@.A#", "#.@A#"), source=scene.source)
+    assert compile_game(moved, [default_task(moved)], folder=tmp_path).z8_path != first.z8_path
+
+
+TWO_DOORS_ONE_SIDE = """\
+map: |
+  #######
+  #@.#..#
+  #..a..#
+  #..####
+  #..b..#
+  #.T####
+  #######
+rooms: {hall: [1, 1], kitchen: [4, 1], pantry: [4, 4]}
+objects:
+  T: {name: table, kind: support}
+  a: {name: door a, kind: door}
+  b: {name: door b, kind: door}
+  apple: {kind: movable, on: table}
+"""
+
+
+TWO_DOORS_SAME_ROOMS = """\
+map: |
+  #######
+  #@.a..#
+  #..#..#
+  #..##b#
+  #.....#
+  #.T...#
+  #######
+rooms: {hall: [1, 1], kitchen: [4, 1]}
+objects:
+  T: {name: table, kind: support}
+  a: {name: door a, kind: door}
+  b: {name: door b, kind: door}
+  apple: {kind: movable, on: table}
+"""
+
+
+def test_two_exits_on_one_side_are_refused_with_the_rooms_and_doors():
+    scene = parse_scene(TWO_DOORS_ONE_SIDE)
+    with pytest.raises(AbstractionError, match="hall has two doors on its east side") as caught:
+        build_game(scene, [make_task(scene, "apple", "table", "hall")])
+    assert "'door a' and 'door b'" in str(caught.value)
+
+
+def test_two_doors_between_the_same_rooms_are_refused():
+    scene = parse_scene(TWO_DOORS_SAME_ROOMS)
+    assert {(d.rooms, d.sides) for d in scene.doors} == {
+        (("hall", "kitchen"), ("east", "west")),
+        (("kitchen", "hall"), ("south", "north")),
+    }
+    with pytest.raises(AbstractionError, match="joined by two doors") as caught:
+        build_game(scene, [make_task(scene, "apple", "table", "hall")])
+    assert "'door a' and 'door b'" in str(caught.value)
