@@ -17,6 +17,7 @@ install: $(STAMP)
 
 demo: install
 	$(BIN)/taskdecomp show medium --out out/medium.png
+	$(BIN)/taskdecomp plan medium --json out/medium-plan.json --plot out/medium-qlearning.png --force
 
 test: install
 	$(BIN)/pytest -q
@@ -30,4 +31,5 @@ format: install
 	$(BIN)/ruff format src tests bench
 
 bench: install
-	$(BIN)/python bench/step_rate.py
+	$(BIN)/python bench/step_rate.py | tee bench/results/step_rate.txt
+	$(BIN)/python bench/planner.py | tee bench/results/planner.txt
