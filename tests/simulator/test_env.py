@@ -15,7 +15,13 @@ from taskdecomp.simulator import HomeActions as A
 from taskdecomp.simulator import SceneEnv, make_env
 from taskdecomp.simulator.objects import CONTAINER_TYPE, SUPPORT_TYPE
 
-IDS = sorted(i for i in gym.registry if i.startswith("taskdecomp/") and i != "taskdecomp/Scene-v0")
+IDS = sorted(
+    i
+    for i in gym.registry
+    if i.startswith("taskdecomp/")
+    and i.count("-") == 1
+    and i not in ("taskdecomp/Scene-v0", "taskdecomp/SceneReward-v0")
+)
 EAST, SOUTH, WEST, NORTH = range(4)
 
 

@@ -2,7 +2,7 @@
 
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 from taskdecomp.simulator.objects import Container, Movable, Support
-from taskdecomp.simulator.registration import env_id, make_env, register_envs
+from taskdecomp.simulator.registration import env_id, make_env
 from taskdecomp.simulator.state import ObjectState, SimState
 
 __all__ = [
@@ -15,5 +15,4 @@ __all__ = [
     "Support",
     "env_id",
     "make_env",
-    "register_envs",
 ]

@@ -163,6 +163,45 @@ class SceneEnv(MiniGridEnv):
             self.carrying.cur_pos = holder.cur_pos
             self.carrying = None
 
+    def checkpoint(self) -> tuple:
+        """What one manipulation action can change: the cell ahead, its object's state and
+        what is carried. ``rollback`` puts it back (Algorithm 1's x^c <- x^p)."""
+        pos = tuple(int(v) for v in self.front_pos)
+        ahead = self.grid.get(*pos)
+        if isinstance(ahead, Door):
+            inner = (ahead.is_open, ahead.is_locked)
+        elif isinstance(ahead, Holder):
+            inner = (getattr(ahead, "is_open", None), list(ahead.items))
+        else:
+            inner = None
+        carried = self.carrying
+        return (
+            pos,
+            ahead,
+            inner,
+            None if ahead is None else ahead.cur_pos,
+            carried,
+            None if carried is None else carried.cur_pos,
+        )
+
+    def rollback(self, checkpoint: tuple) -> None:
+        """Undo the manipulation since ``checkpoint`` (the agent's pose is not touched)."""
+        pos, ahead, inner, ahead_pos, carried, carried_pos = checkpoint
+        if self.carrying is not None and self.carrying is not carried:
+            self.carrying.cur_pos = pos  # picked up since: it goes back where it was
+        self.grid.set(*pos, ahead)
+        if ahead is not None:
+            ahead.cur_pos = ahead_pos
+        if isinstance(ahead, Door):
+            ahead.is_open, ahead.is_locked = inner
+        elif isinstance(ahead, Holder):
+            if inner[0] is not None:
+                ahead.is_open = inner[0]
+            ahead.items[:] = inner[1]
+        self.carrying = carried
+        if carried is not None:
+            carried.cur_pos = carried_pos
+
     def goal_reached(self) -> bool:
         """Definition 8: on(object, support) and at(P, room)."""
         support = self.objects[self.task.support]
@@ -171,37 +210,44 @@ class SceneEnv(MiniGridEnv):
             self.scene.room_of(self.agent_pos) == self.task.room
         )
 
+    def object_state(self, name: str, holders: dict[int, Holder] | None = None) -> ObjectState:
+        """The state o_i of one object (Definition 3)."""
+        world = self.objects[name]
+        if holders is None:
+            holders = {
+                id(item): holder
+                for holder in self.objects.values()
+                if isinstance(holder, Holder)
+                for item in holder.items
+            }
+        holder = holders.get(id(world))
+        carried = world is self.carrying
+        if carried:
+            cell = tuple(int(v) for v in self.agent_pos)
+        elif holder is not None:
+            cell = tuple(int(v) for v in holder.cur_pos)
+        else:
+            cell = tuple(int(v) for v in world.cur_pos)
+        return ObjectState(
+            name=name,
+            kind=self.scene.object(name).kind,
+            cell=cell,
+            room=self.scene.room_of(cell),
+            status=_status(world),
+            carried=carried,
+            holder=holder.name if holder is not None else None,
+        )
+
     def dfa_state(self) -> SimState:
         """The current state of the simulator's DFA (Definition 3)."""
         agent_cell = tuple(int(v) for v in self.agent_pos)
-        holder_of = {
+        holders = {
             id(item): holder
             for holder in self.objects.values()
             if isinstance(holder, Holder)
             for item in holder.items
         }
-        states = []
-        for obj in self.scene.objects:
-            world = self.objects[obj.name]
-            holder = holder_of.get(id(world))
-            carried = world is self.carrying
-            if carried:
-                cell = agent_cell
-            elif holder is not None:
-                cell = tuple(int(v) for v in holder.cur_pos)
-            else:
-                cell = tuple(int(v) for v in world.cur_pos)
-            states.append(
-                ObjectState(
-                    name=obj.name,
-                    kind=obj.kind,
-                    cell=cell,
-                    room=self.scene.room_of(cell),
-                    status=_status(world),
-                    carried=carried,
-                    holder=holder.name if holder is not None else None,
-                )
-            )
+        states = [self.object_state(obj.name, holders) for obj in self.scene.objects]
         return SimState(
             agent_cell=agent_cell,
             agent_direction=int(self.agent_dir),

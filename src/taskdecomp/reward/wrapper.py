@@ -1,0 +1,167 @@
+"""The reward wrapper: any scene env plus any sub-task list -> sparse, dense or shaped reward.
+
+Holds:
+    SubTaskReward -- the Gymnasium wrapper (Algorithm 1 and its variants, with the shield as
+        a separate switch).
+    REWARDS -- the reward names, and the shield each takes by default.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import gymnasium as gym
+from gymnasium import spaces
+
+from taskdecomp.errors import TaskdecompError
+from taskdecomp.planner.subtasks import SubTask
+from taskdecomp.registry import DEFAULT_SHIELD
+from taskdecomp.reward.rules import completes, potential, subtask_reward, time_factor
+from taskdecomp.simulator.env import HomeActions, SceneEnv
+
+__all__ = ["MANIPULATION", "REWARDS", "RewardError", "SubTaskReward"]
+
+#: reward name -> the shield it takes unless told
+REWARDS = DEFAULT_SHIELD
+MANIPULATION = frozenset({HomeActions.pickup, HomeActions.drop, HomeActions.toggle})
+
+
+class RewardError(TaskdecompError):
+    """A reward wrapper asked for something it cannot do."""
+
+
+class SubTaskReward(gym.Wrapper):
+    """Sub-task progress, reward and shield over a SceneEnv.
+
+    Rewards, each times MiniGrid's time factor ``1 - 0.9 * step_count / max_steps``:
+
+    - ``sparse``: 100 when the task's goal holds (the seed code's), 0 before.
+    - ``dense``: Algorithm 1: 10 / (n' - t + 1) when sub-task t of n' is completed in order;
+      100 at the goal (the last sub-task).
+    - ``potential``: ``gamma * Phi(s') - Phi(s)`` with Phi the dense rewards of the sub-tasks
+      done (0 at a terminal state), plus 100 at the goal: Ng et al. (1999) shaping, which keeps
+      the optimal policy of the sparse reward.
+
+    The shield (Algorithm 1's x^c <- x^p): a pickup, drop or toggle that does not complete the
+    current sub-task is undone; navigation always applies. Progress starts afresh at every
+    reset, whether the last episode reached the goal or was cut at max_steps.
+
+    ``info`` holds ``subtask_index`` (0-based, n' once all are done), ``subtask`` (its text),
+    ``subtasks_done``, ``subtasks_total``, ``success`` and, for ``potential``, ``shaping``.
+    With ``observe_subtask`` the observation gains ``subtask``, the index, for policies
+    without memory.
+
+    Example:
+        >>> from taskdecomp.planner import SubTask
+        >>> from taskdecomp.simulator import make_env
+        >>> subtasks = [SubTask("take", "apple"), SubTask("put", "apple", "table")]
+        >>> env = SubTaskReward(make_env("easy"), subtasks, reward="dense")
+        >>> obs, info = env.reset(seed=1)
+        >>> info["subtask"], info["subtasks_total"], env.shield
+        ('take apple', 2, True)
+    """
+
+    def __init__(
+        self,
+        env: gym.Env,
+        subtasks: Sequence[SubTask],
+        reward: str = "dense",
+        shield: bool | None = None,
+        gamma: float = 0.99,
+        observe_subtask: bool = False,
+    ) -> None:
+        super().__init__(env)
+        if not isinstance(env.unwrapped, SceneEnv):
+            raise RewardError(
+                f"SubTaskReward wraps a taskdecomp SceneEnv, got {type(env.unwrapped).__name__}; "
+                "make the env with taskdecomp.simulator.make_env or a taskdecomp/ id"
+            )
+        if reward not in REWARDS:
+            raise RewardError(f"unknown reward '{reward}'; choose one of: {', '.join(REWARDS)}")
+        subtasks = tuple(subtasks)
+        if not subtasks:
+            raise RewardError("the sub-task list is empty; plan the task first (taskdecomp plan)")
+        names = {obj.name for obj in env.unwrapped.scene.objects}
+        for number, sub in enumerate(subtasks, start=1):
+            if not isinstance(sub, SubTask):
+                raise RewardError(f"sub-task {number} is a {type(sub).__name__}, not a SubTask")
+            for name in (sub.object, sub.target, sub.key):
+                if name is not None and name not in names:
+                    raise RewardError(
+                        f"sub-task {number} '{sub.text}' names '{name}', which the scene "
+                        f"{env.unwrapped.scene.name} lacks; it has: {', '.join(sorted(names))}"
+                    )
+        if not 0.0 < gamma <= 1.0:
+            raise RewardError(f"gamma must be in (0, 1], got {gamma}")
+        self.subtasks = subtasks
+        self.reward_name = reward
+        self.shield = REWARDS[reward] if shield is None else bool(shield)
+        self.gamma = gamma
+        self.observe_subtask = observe_subtask
+        self.done = 0
+        if observe_subtask:
+            self.observation_space = spaces.Dict(
+                {**env.observation_space.spaces, "subtask": spaces.Discrete(len(subtasks) + 1)}
+            )
+
+    @property
+    def scene_env(self) -> SceneEnv:
+        return self.env.unwrapped
+
+    def _observe(self, obs: dict) -> dict:
+        if self.observe_subtask:
+            obs = {**obs, "subtask": self.done}
+        return obs
+
+    def _info(self, info: dict, success: bool) -> dict:
+        current = self.subtasks[self.done] if self.done < len(self.subtasks) else None
+        return {
+            **info,
+            "subtask_index": self.done,
+            "subtask": current.text if current else None,
+            "subtasks_done": self.done,
+            "subtasks_total": len(self.subtasks),
+            "success": success,
+        }
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        self.done = 0
+        obs, info = self.env.reset(seed=seed, options=options)
+        return self._observe(obs), self._info(info, False)
+
+    def step(self, action):
+        env = self.scene_env
+        current = self.subtasks[self.done] if self.done < len(self.subtasks) else None
+        manipulation = int(action) in MANIPULATION and current is not None
+        if manipulation:
+            before = env.object_state(current.object)
+            checkpoint = env.checkpoint() if self.shield else None
+        obs, _, terminated, truncated, info = self.env.step(action)
+        progressed = False
+        if manipulation:
+            progressed = completes(current, before, env.object_state(current.object))
+            if not progressed and self.shield:
+                env.rollback(checkpoint)
+                obs = env.gen_obs()
+                terminated = env.goal_reached()
+        done_before = self.done
+        success = bool(terminated and env.goal_reached())
+        if progressed:
+            self.done += 1
+        if success:
+            self.done = len(self.subtasks)
+        factor = time_factor(env.step_count, env.max_steps)
+        n = len(self.subtasks)
+        goal = 100.0 * factor if success else 0.0
+        if self.reward_name == "sparse":
+            reward = goal
+        elif self.reward_name == "dense":
+            intermediate = progressed and self.done < n and not success
+            reward = goal + (subtask_reward(self.done, n) * factor if intermediate else 0.0)
+        else:
+            after = 0.0 if terminated else potential(self.done, n)
+            shaping = self.gamma * after - potential(done_before, n)
+            info = {**info, "shaping": shaping}
+            reward = goal + shaping
+        return self._observe(obs), reward, terminated, truncated, self._info(info, success)
