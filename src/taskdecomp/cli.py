@@ -6,6 +6,7 @@ Commands:
     task SCENE [TEXT]             choose a task: a menu, flags, or free text
     plan SCENE [TEXT]             plan it on the TextWorld game: plan, sub-tasks, timings
     play SCENE [TEXT]             play the TextWorld game of the scene as text
+    verify SCENE [TEXT]           check A1-A4, Theorem 1 and the abstraction; the optimum
 
 Every bad input ends in one line on stderr naming the place at fault, exit status 2, and no
 file written.
@@ -177,6 +178,50 @@ def _cmd_play(args: argparse.Namespace) -> int:
     return play(scene, _tasks(args, scene))
 
 
+def _cmd_verify(args: argparse.Namespace) -> int:
+    from taskdecomp.planner import load_plan, make_plan
+    from taskdecomp.planner.search import ImpossibleTaskError
+    from taskdecomp.verify import verify
+
+    scene = load_scene(args.scene)
+    out = Path(args.json) if args.json else None
+    _refuse_existing(out, args.force)
+    tasks = _tasks(args, scene)
+    if len(tasks) != 1:
+        raise TaskError("verify checks one objective at a time; give one task")
+    (task,) = tasks
+    print(f"scene: {scene.name} ({scene.label})")
+    print(f"task: {task.mission}")
+    commands = None
+    if args.plan:
+        subtasks = load_plan(args.plan, scene)
+    else:
+        try:
+            plan = make_plan(scene, tasks)
+        except ImpossibleTaskError as error:
+            print(f"FAIL  plan: {error}")
+            return 1
+        subtasks, commands = plan.subtasks, plan.commands
+    print("sub-tasks: " + "; ".join(s.text for s in subtasks))
+    report = verify(scene, task, subtasks, commands, budget=args.budget)
+    for check in report.checks:
+        print(check.line())
+    for direction, (ours, free) in report.optimum.items():
+        if ours is None:
+            continue
+        returns = report.returns(ours)
+        goal_only = f"{free.length} actions" if free else "none"
+        print(
+            f"  facing {direction:<5}: {ours.length} actions with the sub-tasks "
+            f"(dense return {returns['dense']:.2f}, sparse {returns['sparse']:.2f}); "
+            f"goal alone: {goal_only}"
+        )
+    if out is not None:
+        _write_json(out, report.to_dict())
+        print(f"wrote {out}")
+    return 0 if report.passed else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="taskdecomp",
@@ -213,6 +258,14 @@ def build_parser() -> argparse.ArgumentParser:
     play = commands.add_parser("play", help="play the TextWorld game of a scene as text")
     _add_task_arguments(play)
     play.set_defaults(run=_cmd_play)
+
+    verify = commands.add_parser("verify", help="check A1-A4, Theorem 1 and the abstraction")
+    _add_task_arguments(verify)
+    verify.add_argument("--plan", metavar="JSON", help="check these sub-tasks (plan --json)")
+    verify.add_argument("--json", metavar="PATH", help="write the report as JSON")
+    verify.add_argument("--budget", type=int, default=2_000_000, help="states per search")
+    verify.add_argument("--force", action="store_true", help="replace an existing --json file")
+    verify.set_defaults(run=_cmd_verify)
     return parser
 
 

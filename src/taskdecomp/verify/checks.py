@@ -1,0 +1,241 @@
+"""The formal checks of a scene, task and plan: A1-A4, Theorem 1, and the abstraction.
+
+Holds:
+    verify -- every check on one instance -> VerifyReport.
+    Check, VerifyReport -- pass or fail with a counterexample, and the optimum per start
+        direction (the best return any policy can reach) beside the unconstrained optimum.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from taskdecomp.errors import TaskdecompError
+from taskdecomp.planner.subtasks import SubTask
+from taskdecomp.reward.rules import time_factor
+from taskdecomp.scene.loader import STEPS
+from taskdecomp.scene.model import DIRECTIONS, Cell, Scene
+from taskdecomp.task.model import Task
+from taskdecomp.verify.dfa import SceneDFA
+from taskdecomp.verify.search import DEFAULT_STATE_BUDGET, Solution, returns_of, solve
+
+__all__ = ["Check", "VerifyReport", "verify"]
+
+
+@dataclass
+class Check:
+    name: str
+    passed: bool
+    detail: str
+
+    def line(self) -> str:
+        return f"{'PASS' if self.passed else 'FAIL'}  {self.name}: {self.detail}"
+
+
+@dataclass
+class VerifyReport:
+    scene: Scene
+    task: Task
+    subtasks: tuple[SubTask, ...]
+    max_steps: int
+    checks: list[Check] = field(default_factory=list)
+    #: start direction -> (with sub-tasks and shield, goal only)
+    optimum: dict[str, tuple[Solution | None, Solution | None]] = field(default_factory=dict)
+
+    @property
+    def passed(self) -> bool:
+        return all(check.passed for check in self.checks)
+
+    def returns(self, solution: Solution) -> dict:
+        return returns_of(solution.completions, len(self.subtasks), solution.length, self.max_steps)
+
+    def to_dict(self) -> dict:
+        optimum = {}
+        for direction, (ours, free) in self.optimum.items():
+            optimum[direction] = {
+                "length": ours.length if ours else None,
+                "actions": [a.name for a in ours.actions] if ours else None,
+                "returns": self.returns(ours) if ours else None,
+                "goal_only_length": free.length if free else None,
+                "goal_only_sparse_return": (
+                    100.0 * time_factor(free.length, self.max_steps) if free else None
+                ),
+            }
+        return {
+            "scene": self.scene.name,
+            "task": self.task.mission,
+            "subtasks": [s.text for s in self.subtasks],
+            "passed": self.passed,
+            "checks": [
+                {"name": c.name, "passed": c.passed, "detail": c.detail} for c in self.checks
+            ],
+            "optimum": optimum,
+        }
+
+
+def _components(cells: set[Cell]) -> list[set[Cell]]:
+    left, parts = set(cells), []
+    while left:
+        start = min(left, key=lambda c: (c[1], c[0]))
+        part, frontier = {start}, [start]
+        while frontier:
+            x, y = frontier.pop()
+            for dx, dy in STEPS.values():
+                nxt = (x + dx, y + dy)
+                if nxt in left and nxt not in part:
+                    part.add(nxt)
+                    frontier.append(nxt)
+        left -= part
+        parts.append(part)
+    return parts
+
+
+def _obstacles(scene: Scene) -> dict[Cell, str]:
+    """Cells no agent stands on, whatever is moved: supports and containers."""
+    return {o.cell: o.name for o in scene.objects if o.kind in ("support", "container")}
+
+
+def check_a1(scene: Scene, task: Task, subtasks: tuple[SubTask, ...]) -> Check:
+    """Every object of the task and the plan exists and is identified in both worlds."""
+    from taskdecomp.abstraction.game import build_game
+
+    game = build_game(scene, [task])
+    text_names = {info.name for info in game.game.infos.values()}
+    named = [task.object, task.support, task.room]
+    named += [n for s in subtasks for n in (s.object, s.target, s.key) if n is not None]
+    scene_names = {o.name for o in scene.objects} | {r.name for r in scene.rooms}
+    missing_scene = sorted({n for n in named if n not in scene_names})
+    missing_text = sorted(scene_names - text_names)
+    if missing_scene or missing_text:
+        parts = []
+        if missing_scene:
+            parts.append(f"not in the scene: {', '.join(missing_scene)}")
+        if missing_text:
+            parts.append(f"not in the TextWorld game: {', '.join(missing_text)}")
+        return Check("A1 objects identified", False, "; ".join(parts))
+    return Check(
+        "A1 objects identified",
+        True,
+        f"{len(scene.objects)} objects and {len(scene.rooms)} rooms in both worlds",
+    )
+
+
+def check_a2_a3(scene: Scene) -> Check:
+    """Every room's free cells (supports and containers are obstacles) are connected."""
+    obstacles = _obstacles(scene)
+    for room in scene.rooms:
+        parts = _components(set(room.cells) - set(obstacles))
+        if len(parts) > 1:
+            shown = "; ".join(str(sorted(p)[:4]) + ("..." if len(p) > 4 else "") for p in parts)
+            return Check(
+                "A2/A3 rooms connected",
+                False,
+                f"the {room.name}'s free cells fall apart into {len(parts)} parts: {shown}",
+            )
+    return Check(
+        "A2/A3 rooms connected", True, f"all {len(scene.rooms)} rooms' free cells connected"
+    )
+
+
+def check_a4(scene: Scene) -> Check:
+    """Each door, open, joins its two rooms: the cell on each side is free."""
+    obstacles = _obstacles(scene)
+    for door in scene.doors:
+        for room, side in zip(door.rooms, door.sides, strict=True):
+            # the door is on `side` of `room`, so the room's cell is the other way
+            dx, dy = STEPS[DIRECTIONS[(DIRECTIONS.index(side) + 2) % 4]]
+            cell = (door.cell[0] + dx, door.cell[1] + dy)
+            if cell in obstacles:
+                return Check(
+                    "A4 doors join rooms",
+                    False,
+                    f"door '{door.name}' at {door.cell}: the {room}'s cell {cell} in front of it "
+                    f"holds the {obstacles[cell]}",
+                )
+    return Check(
+        "A4 doors join rooms", True, f"all {len(scene.doors)} doors pass between free cells"
+    )
+
+
+def check_theorem(report: VerifyReport, dfa: SceneDFA, budget: int) -> Check:
+    failures = []
+    for start in dfa.start_states():
+        direction = DIRECTIONS[start.direction]
+        ours = solve(dfa, start, report.subtasks, budget)
+        free = solve(dfa, start, None, budget)
+        report.optimum[direction] = (
+            ours if isinstance(ours, Solution) else None,
+            free if isinstance(free, Solution) else None,
+        )
+        if not isinstance(ours, Solution):
+            failures.append(f"facing {direction}: {ours.reason}")
+    if failures:
+        return Check("Theorem 1 sub-tasks leave a solution", False, "; ".join(failures))
+    lengths = [ours.length for ours, _ in report.optimum.values()]
+    return Check(
+        "Theorem 1 sub-tasks leave a solution",
+        True,
+        f"shortest solution {min(lengths)}-{max(lengths)} actions over "
+        f"{len(lengths)} start direction(s)",
+    )
+
+
+def check_abstraction(scene: Scene, task: Task, commands: tuple[str, ...]) -> Check:
+    """Every TextWorld command of the plan can be carried out in the simulator from the
+    matching state, and the facts agree after each."""
+    from taskdecomp.abstraction.facts import facts_of_state
+    from taskdecomp.abstraction.game import build_game
+    from taskdecomp.abstraction.realize import realize
+    from taskdecomp.planner.model import TextWorldModel
+    from taskdecomp.simulator.env import SceneEnv
+
+    model = TextWorldModel(build_game(scene, [task]))
+    directions = range(4) if scene.agent_direction is None else [scene.agent_direction]
+    for direction in directions:
+        env = SceneEnv(scene, task)
+        env.reset(seed=0)
+        env.agent_dir = direction
+        facts = model.start
+        for number, command in enumerate(commands, start=1):
+            try:
+                realize(env, command)
+                facts = model.step(facts, command)
+            except (TaskdecompError, KeyError) as error:
+                return Check(
+                    "abstraction faithful",
+                    False,
+                    f"facing {DIRECTIONS[direction]}: command {number} '{command}' cannot be "
+                    f"carried out: {error}",
+                )
+            ours, theirs = facts_of_state(scene, env.dfa_state()), model.named_facts(facts)
+            if ours != theirs:
+                diff = sorted(map(str, ours ^ theirs))
+                return Check(
+                    "abstraction faithful",
+                    False,
+                    f"after command {number} '{command}' the worlds disagree on: {', '.join(diff)}",
+                )
+    return Check(
+        "abstraction faithful",
+        True,
+        f"all {len(commands)} commands carried out, facts agree after each",
+    )
+
+
+def verify(
+    scene: Scene,
+    task: Task,
+    subtasks: tuple[SubTask, ...],
+    commands: tuple[str, ...] | None = None,
+    max_steps: int = 1000,
+    budget: int = DEFAULT_STATE_BUDGET,
+) -> VerifyReport:
+    """Run every check; ``commands`` (the TextWorld plan) enables the abstraction check."""
+    report = VerifyReport(scene, task, tuple(subtasks), max_steps)
+    report.checks.append(check_a1(scene, task, report.subtasks))
+    report.checks.append(check_a2_a3(scene))
+    report.checks.append(check_a4(scene))
+    if commands is not None:
+        report.checks.append(check_abstraction(scene, task, commands))
+    report.checks.append(check_theorem(report, SceneDFA(scene, task), budget))
+    return report

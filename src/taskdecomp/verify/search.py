@@ -1,0 +1,128 @@
+"""Theorem 1 for an instance: breadth-first search over the product of the simulator's DFA and
+the sub-task counter.
+
+Holds:
+    solve -- the shortest MiniGrid action sequence that completes the sub-tasks in order
+        under the shield (or, with no sub-tasks, reaches the goal with no shield), from one
+        start state; with its length and the return it earns.
+    Solution, SearchFailure -- what ``solve`` returns.
+    returns_of -- the undiscounted dense and sparse returns of an action sequence.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+from taskdecomp.planner.subtasks import SubTask
+from taskdecomp.reward.rules import completes, subtask_reward, time_factor
+from taskdecomp.reward.wrapper import MANIPULATION
+from taskdecomp.simulator.env import HomeActions
+from taskdecomp.verify.dfa import DFAState, SceneDFA
+
+__all__ = ["DEFAULT_STATE_BUDGET", "SearchFailure", "Solution", "returns_of", "solve"]
+
+DEFAULT_STATE_BUDGET = 2_000_000
+ACTIONS = tuple(HomeActions)
+
+
+@dataclass(frozen=True)
+class Solution:
+    actions: tuple[HomeActions, ...]
+    #: step (1-based) at which each sub-task was completed
+    completions: tuple[int, ...]
+    states_explored: int
+
+    @property
+    def length(self) -> int:
+        return len(self.actions)
+
+
+@dataclass(frozen=True)
+class SearchFailure:
+    reason: str
+    states_explored: int
+    exhausted_budget: bool = False
+    #: the most sub-tasks any reachable state completes
+    furthest: int = 0
+
+
+def returns_of(completions: tuple[int, ...], n: int, steps: int, max_steps: int) -> dict:
+    """Undiscounted returns of an episode that completes sub-task t at step completions[t-1]
+    and reaches the goal at ``steps``: dense (Algorithm 1) and sparse."""
+    dense = sum(
+        subtask_reward(t, n) * time_factor(k, max_steps)
+        for t, k in enumerate(completions[: n - 1], start=1)
+    )
+    goal = 100.0 * time_factor(steps, max_steps)
+    return {"dense": dense + goal, "sparse": goal}
+
+
+def solve(
+    dfa: SceneDFA,
+    start: DFAState,
+    subtasks: tuple[SubTask, ...] | None,
+    budget: int = DEFAULT_STATE_BUDGET,
+) -> Solution | SearchFailure:
+    """BFS from ``start``. With ``subtasks``: the product with the sub-task counter, the
+    shield on (a manipulation that does not complete the current sub-task changes nothing),
+    the goal reached with every sub-task done. With None: the goal alone, no shield."""
+    n = len(subtasks) if subtasks else 0
+    root = (start, 0)
+    parent: dict[tuple[DFAState, int], tuple[tuple[DFAState, int], HomeActions] | None] = {
+        root: None
+    }
+    frontier = deque([root])
+    furthest = 0
+    while frontier:
+        node = frontier.popleft()
+        state, done = node
+        for action in ACTIONS:
+            after = dfa.step(state, action)
+            if after == state:
+                continue
+            progress = done
+            if subtasks and action in MANIPULATION:
+                current = subtasks[done] if done < n else None
+                if current is None or not completes(
+                    current,
+                    dfa.object_state(state, current.object),
+                    dfa.object_state(after, current.object),
+                ):
+                    continue  # the shield undoes it
+                progress = done + 1
+            child = (after, progress)
+            if child in parent:
+                continue
+            parent[child] = (node, action)
+            furthest = max(furthest, progress)
+            if dfa.is_goal(after) and progress == n:
+                return _unwind(parent, child, len(parent))
+            frontier.append(child)
+        if len(parent) > budget:
+            return SearchFailure(
+                f"the search stopped after {budget:,} states", len(parent), True, furthest
+            )
+    if subtasks:
+        reason = (
+            f"sub-task {furthest + 1} of {n}, '{subtasks[min(furthest, n - 1)].text}', is "
+            f"never completed in any of the {len(parent):,} states reachable with the shield on"
+            if furthest < n
+            else "every sub-task is done but the goal is never reached afterwards"
+        )
+    else:
+        reason = f"no state of the {len(parent):,} reachable from the start reaches the goal"
+    return SearchFailure(reason, len(parent), False, furthest)
+
+
+def _unwind(parent, node, explored: int) -> Solution:
+    actions, progress = [], []
+    while parent[node] is not None:
+        previous, action = parent[node]
+        actions.append(action)
+        progress.append(node[1] > previous[1])
+        node = previous
+    actions.reverse()
+    progress.reverse()
+    completions = tuple(step for step, advanced in enumerate(progress, start=1) if advanced)
+    return Solution(tuple(actions), completions, explored)
