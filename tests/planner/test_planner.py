@@ -94,10 +94,11 @@ def test_exploration_follows_table_a1():
 def test_merge_drops_navigation_and_folds_unlock_into_open():
     scene = load_scene("hard")
     commands = ["take key", "unlock door with key", "drop key", "open door", "go east"]
+    # the door opens where it is unlocked, with the key still in hand
     assert merge(scene, commands) == (
         SubTask("take", "key"),
-        SubTask("drop", "key"),
         SubTask("open", "door", key="key"),
+        SubTask("drop", "key"),
     )
 
 

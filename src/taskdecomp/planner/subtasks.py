@@ -4,8 +4,8 @@ Holds:
     Command -- one TextWorld command parsed against the scene's names.
     SubTask -- one manipulation of sigma' (open, close, take, put, insert, drop).
     parse_command -- 'take apple from fridge' -> Command.
-    merge -- sigma -> sigma': navigation dropped, 'unlock d with k' folded into the next
-        'open d' (MiniGrid's toggle unlocks and opens a door in one action).
+    merge -- sigma -> sigma': navigation dropped, 'unlock d with k' and the next 'open d'
+        folded into one (MiniGrid's toggle unlocks and opens a door in one action).
 
 The sub-task list is the only thing that crosses from the TextWorld side to the MiniGrid
 side; its JSON form (``SubTask.to_dict``) is what the reward wrapper reads.
@@ -120,23 +120,25 @@ def parse_command(scene: Scene, command: str) -> Command:
 
 
 def merge(scene: Scene, commands: tuple[str, ...] | list[str]) -> tuple[SubTask, ...]:
-    """sigma -> sigma' (Section 2.7a)."""
+    """sigma -> sigma' (Section 2.7a).
+
+    'unlock d with k' and the next 'open d' become one 'open d' sub-task at the unlock's
+    place: MiniGrid's toggle opens the door as it unlocks it, while the key is in hand, even
+    when the TextWorld plan puts the key down between the two.
+    """
     subtasks: list[SubTask] = []
-    pending_keys: dict[str, str] = {}  # door -> key of an unlock not yet followed by its open
+    unlocked: set[str] = set()  # doors whose 'open' was already folded into their unlock
     for text in commands:
         command = parse_command(scene, text)
         if command.verb == "go":
             continue
         if command.verb == "unlock":
-            pending_keys[command.object] = command.target
+            subtasks.append(SubTask("open", command.object, key=command.target))
+            unlocked.add(command.object)
         elif command.verb == "lock":
             raise PlanError(f"{scene.label}: '{text}': MiniGrid cannot lock a door again")
-        elif command.verb == "open":
-            subtasks.append(
-                SubTask("open", command.object, key=pending_keys.pop(command.object, None))
-            )
+        elif command.verb == "open" and command.object in unlocked:
+            unlocked.discard(command.object)
         else:
             subtasks.append(SubTask(command.verb, command.object, command.target))
-    # an unlock with no later open still opens the door in MiniGrid
-    subtasks.extend(SubTask("open", door, key=key) for door, key in pending_keys.items())
     return tuple(subtasks)

@@ -2,6 +2,7 @@
 
 Holds:
     completes -- whether a step from o^p to o^c satisfies a sub-task's rule.
+    ACTION_OF_VERB -- the one MiniGrid action that can satisfy each rule (Lemma 3).
     subtask_reward -- Algorithm 1: 10 / (n' - t + 1) for sub-task t of n', 100 for the last.
     time_factor -- MiniGrid's 1 - 0.9 * steps / max_steps, applied to every reward.
     potential -- Phi(t), the sub-task progress used for potential-based shaping.
@@ -18,12 +19,24 @@ Rules (o^p before the step, o^c after, both of the sub-task's object):
 from __future__ import annotations
 
 from taskdecomp.planner.subtasks import SubTask
-from taskdecomp.simulator.state import ObjectState
+from taskdecomp.simulator.env import HomeActions
+from taskdecomp.simulator.state import ObjectState, ObjectView
 
-__all__ = ["completes", "potential", "subtask_reward", "time_factor"]
+__all__ = ["ACTION_OF_VERB", "completes", "potential", "subtask_reward", "time_factor"]
+
+ACTION_OF_VERB = {
+    "open": HomeActions.toggle,
+    "close": HomeActions.toggle,
+    "take": HomeActions.pickup,
+    "put": HomeActions.drop,
+    "insert": HomeActions.drop,
+    "drop": HomeActions.drop,
+}
 
 
-def completes(subtask: SubTask, before: ObjectState, after: ObjectState) -> bool:
+def completes(
+    subtask: SubTask, before: ObjectState | ObjectView, after: ObjectState | ObjectView
+) -> bool:
     """Whether the change from ``before`` to ``after`` satisfies the sub-task's rule."""
     verb = subtask.verb
     if verb == "open":

@@ -17,7 +17,7 @@ from gymnasium import spaces
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.registry import DEFAULT_SHIELD
-from taskdecomp.reward.rules import completes, potential, subtask_reward, time_factor
+from taskdecomp.reward.rules import ACTION_OF_VERB, completes, potential, subtask_reward
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 
 __all__ = ["MANIPULATION", "REWARDS", "RewardError", "SubTaskReward"]
@@ -44,7 +44,9 @@ class SubTaskReward(gym.Wrapper):
       the optimal policy of the sparse reward.
 
     The shield (Algorithm 1's x^c <- x^p): a pickup, drop or toggle that does not complete the
-    current sub-task is undone; navigation always applies. Progress starts afresh at every
+    current sub-task is undone (the step still counts); navigation always applies. Apply the
+    wrapper directly over the scene env (``gym.make``'s checker wrappers are fine): a kept
+    state returns the last observation. Progress starts afresh at every
     reset, whether the last episode reached the goal or was cut at max_steps.
 
     ``info`` holds ``subtask_index`` (0-based, n' once all are done), ``subtask`` (its text),
@@ -100,6 +102,10 @@ class SubTaskReward(gym.Wrapper):
         self.gamma = gamma
         self.observe_subtask = observe_subtask
         self.done = 0
+        n = len(subtasks)
+        self._dense = [0.0] + [subtask_reward(t, n) for t in range(1, n + 1)]
+        self._potential = [potential(done, n) for done in range(n + 1)]
+        self._texts = [sub.text for sub in subtasks] + [None]
         if observe_subtask:
             self.observation_space = spaces.Dict(
                 {**env.observation_space.spaces, "subtask": spaces.Discrete(len(subtasks) + 1)}
@@ -109,17 +115,21 @@ class SubTaskReward(gym.Wrapper):
     def scene_env(self) -> SceneEnv:
         return self.env.unwrapped
 
+    def _unchanged(self) -> dict:
+        """The observation of a state the shield kept: the last one (a manipulation never
+        moves the agent), copied so that no caller shares its array."""
+        return {**self._last_obs, "image": self._last_obs["image"].copy()}
+
     def _observe(self, obs: dict) -> dict:
         if self.observe_subtask:
             obs = {**obs, "subtask": self.done}
         return obs
 
     def _info(self, info: dict, success: bool) -> dict:
-        current = self.subtasks[self.done] if self.done < len(self.subtasks) else None
         return {
             **info,
             "subtask_index": self.done,
-            "subtask": current.text if current else None,
+            "subtask": self._texts[self.done],
             "subtasks_done": self.done,
             "subtasks_total": len(self.subtasks),
             "success": success,
@@ -128,40 +138,46 @@ class SubTaskReward(gym.Wrapper):
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         self.done = 0
         obs, info = self.env.reset(seed=seed, options=options)
+        self._last_obs = obs
         return self._observe(obs), self._info(info, False)
 
     def step(self, action):
         env = self.scene_env
-        current = self.subtasks[self.done] if self.done < len(self.subtasks) else None
-        manipulation = int(action) in MANIPULATION and current is not None
-        if manipulation:
-            before = env.object_state(current.object)
-            checkpoint = env.checkpoint() if self.shield else None
-        obs, _, terminated, truncated, info = self.env.step(action)
+        n = len(self.subtasks)
+        current = self.subtasks[self.done] if self.done < n else None
+        action = int(action)
         progressed = False
-        if manipulation:
-            progressed = completes(current, before, env.object_state(current.object))
+        if action not in MANIPULATION or current is None:
+            obs, _, terminated, truncated, info = self.env.step(action)
+        elif action != ACTION_OF_VERB[current.verb]:
+            # this action cannot satisfy the current rule (Lemma 3)
+            if self.shield:
+                obs, terminated, truncated, info = self._unchanged(), False, env.count_step(), {}
+            else:
+                obs, _, terminated, truncated, info = self.env.step(action)
+        else:
+            before = env.object_view(current.object)
+            checkpoint = env.checkpoint() if self.shield else None
+            obs, _, terminated, truncated, info = self.env.step(action)
+            progressed = completes(current, before, env.object_view(current.object))
             if not progressed and self.shield:
                 env.rollback(checkpoint)
-                obs = env.gen_obs()
-                terminated = env.goal_reached()
+                obs, terminated = self._unchanged(), False
+        self._last_obs = obs
         done_before = self.done
-        success = bool(terminated and env.goal_reached())
+        success = bool(terminated) and env.goal_reached()
         if progressed:
             self.done += 1
         if success:
-            self.done = len(self.subtasks)
-        factor = time_factor(env.step_count, env.max_steps)
-        n = len(self.subtasks)
-        goal = 100.0 * factor if success else 0.0
-        if self.reward_name == "sparse":
-            reward = goal
-        elif self.reward_name == "dense":
-            intermediate = progressed and self.done < n and not success
-            reward = goal + (subtask_reward(self.done, n) * factor if intermediate else 0.0)
-        else:
-            after = 0.0 if terminated else potential(self.done, n)
-            shaping = self.gamma * after - potential(done_before, n)
+            self.done = n
+        factor = 1.0 - 0.9 * (env.step_count / env.max_steps)  # time_factor, inlined
+        reward = 100.0 * factor if success else 0.0
+        if self.reward_name == "dense":
+            if progressed and self.done < n and not success:
+                reward += self._dense[self.done] * factor
+        elif self.reward_name == "potential":
+            after = 0.0 if terminated else self._potential[self.done]
+            shaping = self.gamma * after - self._potential[done_before]
             info = {**info, "shaping": shaping}
-            reward = goal + shaping
+            reward += shaping
         return self._observe(obs), reward, terminated, truncated, self._info(info, success)

@@ -20,7 +20,7 @@ from minigrid.minigrid_env import MiniGridEnv
 
 from taskdecomp.scene import Scene, SceneObject, load_scene
 from taskdecomp.simulator.objects import Container, Holder, Movable, Support
-from taskdecomp.simulator.state import ObjectState, SimState
+from taskdecomp.simulator.state import ObjectState, ObjectView, SimState
 from taskdecomp.task import Task, default_task
 
 __all__ = ["HomeActions", "SceneEnv"]
@@ -130,6 +130,7 @@ class SceneEnv(MiniGridEnv):
             self.grid.set(x, y, Wall())
         # objects anew each episode: they are mutable and the episode changes them
         self.objects = {obj.name: _build_object(obj) for obj in self.scene.objects}
+        self._holders = [w for w in self.objects.values() if isinstance(w, Holder)]
         for obj in self.scene.objects:
             if obj.holder is None:
                 self.put_obj(self.objects[obj.name], *obj.cell)
@@ -153,6 +154,15 @@ class SceneEnv(MiniGridEnv):
         if self.goal_reached():
             reward, terminated = self._reward(), True
         return obs, reward, terminated, truncated, info
+
+    def count_step(self) -> bool:
+        """Count a step in which nothing changes, as MiniGrid's no-op does, without computing
+        an observation (it is the last one); returns whether the episode is now truncated.
+        The shield blocks a manipulation this way."""
+        self.step_count += 1
+        if self.render_mode == "human":
+            self.render()
+        return self.step_count >= self.max_steps
 
     def _use_holder(self, holder: Holder, action: HomeActions) -> None:
         if action == HomeActions.pickup and self.carrying is None and holder.gives():
@@ -209,6 +219,16 @@ class SceneEnv(MiniGridEnv):
         return any(item is target for item in support.items) and (
             self.scene.room_of(self.agent_pos) == self.task.room
         )
+
+    def object_view(self, name: str) -> ObjectView:
+        """What the sub-task rules read of one object: status, carried, holder (cheap)."""
+        world = self.objects[name]
+        holder = None
+        for candidate in self._holders:
+            if any(item is world for item in candidate.items):
+                holder = candidate.name
+                break
+        return ObjectView(_status(world), world is self.carrying, holder)
 
     def object_state(self, name: str, holders: dict[int, Holder] | None = None) -> ObjectState:
         """The state o_i of one object (Definition 3)."""

@@ -2,6 +2,7 @@
 
 Holds:
     ObjectState -- one object: cell, kind, open/closed/locked, carried, what it is in or on.
+    ObjectView -- status, carried and holder alone, which is what the sub-task rules read.
     SimState -- the agent's cell, direction, room and load, and every object's ObjectState.
 
 The room of every cell is static and lives on the scene (``Scene.room_of``); each state also
@@ -11,10 +12,19 @@ carries the room of the agent and of each object, which the abstraction's facts 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from taskdecomp.scene.model import Cell
 
-__all__ = ["ObjectState", "SimState"]
+__all__ = ["ObjectState", "ObjectView", "SimState"]
+
+
+class ObjectView(NamedTuple):
+    """The part of an object's state the sub-task rules read."""
+
+    status: str | None
+    carried: bool
+    holder: str | None
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,87 @@
+"""verify's time and states explored (Theorem 1's product search) on the bundled scenes and on
+rows of 2-16 rooms, and the reward wrapper's step-rate overhead over the bare scene env.
+
+    python bench/verify_reward.py [--rows 2 4 8 16] [--steps 20000] [--rounds 5]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from taskdecomp.planner import make_plan
+from taskdecomp.reward import make_reward_env
+from taskdecomp.scene import load_scene, parse_scene
+from taskdecomp.scene.generate import row_of_rooms
+from taskdecomp.simulator import make_env
+from taskdecomp.task import default_task
+from taskdecomp.verify import SceneDFA, solve
+
+
+def search_figures(scene) -> str:
+    """Product search (sub-tasks, shield) and goal-only search from every start direction."""
+    task = default_task(scene)
+    subtasks = make_plan(scene, [task], learn=False).subtasks
+    dfa = SceneDFA(scene, task)
+    columns = []
+    for constrained in (subtasks, None):
+        started, states, lengths = time.perf_counter(), 0, []
+        for start in dfa.start_states():
+            solution = solve(dfa, start, constrained)
+            states += solution.states_explored
+            lengths.append(solution.length)
+        seconds = time.perf_counter() - started
+        columns.append(
+            f"{seconds * 1000:>9.1f} ms {states:>9,} {min(lengths):>4}-{max(lengths):<4}"
+        )
+    return "   ".join(columns)
+
+
+def step_rate(env, steps: int, seed: int) -> float:
+    actions = np.random.default_rng(seed).integers(0, 6, size=steps)
+    env.reset(seed=seed)
+    started = time.perf_counter()
+    for action in actions:
+        _, _, terminated, truncated, _ = env.step(action)
+        if terminated or truncated:
+            env.reset()
+    return steps / (time.perf_counter() - started)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--rows", type=int, nargs="*", default=[2, 4, 8, 16])
+    parser.add_argument("--steps", type=int, default=20000)
+    parser.add_argument("--rounds", type=int, default=5)
+    args = parser.parse_args()
+    header = f"{'time':>12} {'states':>9} {'length':>9}"
+    print("Theorem 1 search from every start direction: with sub-tasks and shield | goal alone")
+    print(f"  {'scene':<8} {header}   {header}")
+    for name in ("easy", "medium", "hard"):
+        print(f"  {name:<8} {search_figures(load_scene(name))}")
+    for rooms in args.rows:
+        print(f"  {f'row{rooms}':<8} {search_figures(parse_scene(row_of_rooms(rooms)))}")
+    envs = {
+        "bare medium env": make_env("medium"),
+        "dense + shield": make_reward_env("medium", reward="dense"),
+        "dense, no shield": make_reward_env("medium", reward="dense", shield=False),
+        "sparse": make_reward_env("medium", reward="sparse"),
+        "potential": make_reward_env("medium", reward="potential"),
+    }
+    best = dict.fromkeys(envs, 0.0)
+    for round_index in range(args.rounds):
+        for label, env in envs.items():
+            best[label] = max(best[label], step_rate(env, args.steps, round_index))
+    print(f"reward wrapper step rate on medium, random actions ({args.steps} steps x "
+          f"{args.rounds} rounds, best round; goal: overhead < 10%;")  # fmt: skip
+    print("  the shield skips the observation of a step it blocks, so it can beat the bare env)")
+    bare = best["bare medium env"]
+    for label, rate in best.items():
+        overhead = "" if label.startswith("bare") else f"  overhead {100 * (bare / rate - 1):.1f}%"
+        print(f"  {label:<17} {rate:>10,.0f} steps/s{overhead}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,242 @@
+"""The reward wrapper on the real scene envs: rules, rewards, shield, resets, ids."""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+
+import taskdecomp  # noqa: F401  (registers the ids)
+from taskdecomp.planner import SubTask
+from taskdecomp.reward import (
+    RewardError,
+    SubTaskReward,
+    make_reward_env,
+    potential,
+    subtask_reward,
+    time_factor,
+)
+from taskdecomp.simulator import HomeActions as A
+from taskdecomp.simulator import make_env
+from taskdecomp.verify import SceneDFA, Solution, returns_of, solve
+
+REWARD_IDS = sorted(i for i in gym.registry if i.startswith("taskdecomp/") and i.count("-") == 2)
+EAST, SOUTH, WEST, NORTH = range(4)
+EASY = (SubTask("take", "apple"), SubTask("put", "apple", "table"))
+
+
+def wrapped(reward: str, shield: bool | None = None, scene: str = "easy", **kwargs):
+    subtasks = EASY if scene == "easy" else None
+    return make_reward_env(scene, reward=reward, shield=shield, subtasks=subtasks, **kwargs)
+
+
+def face(env, direction):
+    while env.unwrapped.agent_dir != direction:
+        env.step(A.right)
+
+
+def test_the_reward_ids_are_registered():
+    assert len(REWARD_IDS) == 9 and "taskdecomp/Medium-Dense-v0" in REWARD_IDS
+
+
+@pytest.mark.parametrize("env_id", REWARD_IDS)
+def test_check_env_and_same_seed(env_id):
+    env = gym.make(env_id)
+    check_env(env.unwrapped, skip_render_check=True)
+    first, second = gym.make(env_id), gym.make(env_id)
+    obs_a, _ = first.reset(seed=5)
+    obs_b, _ = second.reset(seed=5)
+    for action in np.random.default_rng(1).integers(0, 6, size=200):
+        a, b = first.step(action), second.step(action)
+        assert np.array_equal(a[0]["image"], b[0]["image"]) and a[1:4] == b[1:4]
+        assert a[4]["subtask_index"] == b[4]["subtask_index"]
+        if a[2] or a[3]:
+            first.reset(), second.reset()
+
+
+@pytest.mark.filterwarnings("ignore:.*is different from the unwrapped version")
+def test_check_env_on_the_wrapper_itself():
+    check_env(wrapped("dense", observe_subtask=True), skip_render_check=True)
+
+
+def test_algorithm_1_rewards_by_hand():
+    assert [subtask_reward(t, 4) for t in (1, 2, 3, 4)] == [2.5, 10 / 3, 5.0, 100.0]
+    assert time_factor(0, 1000) == 1.0 and time_factor(1000, 1000) == pytest.approx(0.1)
+    assert potential(0, 4) == 0 and potential(2, 4) == pytest.approx(2.5 + 10 / 3)
+    assert potential(4, 4) == potential(3, 4)  # the last sub-task's 100 is the goal reward
+
+
+def solve_easy(env):
+    """East to the apple, take it, round to the table, put it. Returns (step_count, reward,
+    terminated, info) of each step."""
+    env.reset(seed=0)
+    results = []
+
+    def act(*actions):
+        for action in actions:
+            _, reward, terminated, _, info = env.step(action)
+            results.append((env.unwrapped.step_count, reward, terminated, info))
+
+    face(env, EAST)
+    act(A.forward, A.pickup)
+    face(env, SOUTH)
+    act(A.forward)
+    face(env, WEST)
+    act(A.forward)
+    face(env, SOUTH)
+    act(A.drop)
+    return results
+
+
+def test_dense_pays_each_sub_task_in_order_and_100_at_the_goal():
+    results = solve_easy(wrapped("dense"))
+    (_, first, *_), (taken_at, take, _, info), *middle, (put_at, put, done, last) = results
+    assert first == 0 and all(r == 0 for _, r, *_ in middle)
+    assert take == pytest.approx(5.0 * time_factor(taken_at, 1000))  # 10 / (2 - 1 + 1)
+    assert info["subtask"] == "put apple on table" and info["subtasks_done"] == 1
+    assert put == pytest.approx(100 * time_factor(put_at, 1000))
+    assert done and last["success"] and last["subtasks_done"] == 2
+
+
+def test_sparse_pays_nothing_before_the_goal():
+    env = wrapped("sparse")
+    results = solve_easy(env)
+    assert all(reward == 0 for _, reward, *_ in results[:-1])
+    put_at, put, done, _ = results[-1]
+    assert done and put == pytest.approx(100 * time_factor(put_at, 1000))
+    assert env.shield is False
+
+
+def test_shield_blocks_out_of_order_manipulation():
+    env = wrapped("dense", scene="medium")
+    env.reset(seed=0)
+    base = env.unwrapped
+    # walk to the door's west cell (2, 3) facing east: open door is the first sub-task, but
+    # first try a toggle elsewhere and a pickup and drop that complete nothing
+    face(env, SOUTH)
+    env.step(A.forward)
+    env.step(A.forward)
+    face(env, EAST)
+    env.step(A.forward)
+    assert tuple(base.agent_pos) == (2, 3)
+    face(env, SOUTH)  # the table at (2, 4)
+    before = base.dfa_state()
+    for action in (A.pickup, A.drop, A.toggle):
+        env.step(action)
+        assert base.dfa_state() == before
+    face(env, EAST)
+    _, reward, _, _, info = env.step(A.toggle)
+    assert base.dfa_state().object("door").status == "open"
+    assert info["subtask_index"] == 1 and reward > 0
+    env.step(A.toggle)  # closing the door now is out of order: blocked
+    assert base.dfa_state().object("door").status == "open"
+
+
+@pytest.mark.parametrize("scene", ["medium", "hard"])
+def test_a_blocked_step_returns_the_observation_of_the_kept_state(scene):
+    env = wrapped("dense", scene=scene)
+    env.reset(seed=2)
+    before = env.unwrapped.step_count
+    for number, action in enumerate(np.random.default_rng(2).integers(0, 6, size=800), 1):
+        obs, _, terminated, truncated, _ = env.step(action)
+        assert np.array_equal(obs["image"], env.unwrapped.gen_obs()["image"])
+        assert env.unwrapped.step_count == before + number  # a blocked step still counts
+        if terminated or truncated:
+            break
+
+
+def test_without_shield_it_acts_as_stock_minigrid():
+    shielded = wrapped("dense", shield=False, scene="medium")
+    bare = make_env("medium")
+    shielded.reset(seed=3)
+    bare.reset(seed=3)
+    for action in np.random.default_rng(7).integers(0, 6, size=400):
+        obs_a, *_ = shielded.step(action)
+        obs_b, *_ = bare.step(action)
+        assert np.array_equal(obs_a["image"], obs_b["image"])
+        assert shielded.unwrapped.dfa_state() == bare.dfa_state()
+
+
+def test_shield_undoes_a_pickup_from_the_floor_and_a_drop():
+    env = wrapped("dense", scene="hard")  # sub-tasks: take key, open door, ...
+    env.reset(seed=0)
+    face(env, EAST)
+    env.step(A.forward)
+    env.step(A.pickup)  # take key: the current sub-task
+    assert env.unwrapped.carrying is not None
+    face(env, SOUTH)
+    env.step(A.drop)  # out of order: blocked, the key stays in hand
+    state = env.unwrapped.dfa_state()
+    assert state.carrying == "key" and state.object("key").carried
+
+
+def test_progress_restarts_after_a_truncated_episode():
+    env = wrapped("dense", max_steps=5)
+    env.reset(seed=0)
+    face(env, EAST)
+    env.step(A.forward)
+    _, _, _, _, info = env.step(A.pickup)
+    assert info["subtasks_done"] == 1
+    truncated = False
+    while not truncated:
+        *_, truncated, info = env.step(A.left)
+    _, info = env.reset(seed=0)
+    assert info["subtasks_done"] == 0 and info["subtask"] == "take apple"
+
+
+def test_observe_subtask_adds_the_index():
+    env = wrapped("dense", observe_subtask=True)
+    obs, _ = env.reset(seed=0)
+    assert obs["subtask"] == 0 and env.observation_space["subtask"].n == 3
+    face(env, EAST)
+    env.step(A.forward)
+    obs, *_ = env.step(A.pickup)
+    assert obs["subtask"] == 1
+
+
+def test_potential_shaping_sums_to_discounted_potential_differences():
+    gamma = 0.9
+    for seed in range(5):
+        env = wrapped("potential", gamma=gamma, scene="medium", shield=True)
+        env.reset(seed=seed)
+        rng = np.random.default_rng(seed)
+        total, discount, terminated = 0.0, 1.0, False
+        for _ in range(600):
+            _, _, terminated, truncated, info = env.step(rng.integers(0, 6))
+            total += discount * info["shaping"]
+            discount *= gamma
+            if terminated or truncated:
+                break
+        final = 0.0 if terminated else potential(info["subtasks_done"], info["subtasks_total"])
+        # sum_t gamma^t (gamma Phi(s_t+1) - Phi(s_t)) = gamma^T Phi(s_T) - Phi(s_0), Phi(s_0) = 0
+        assert total == pytest.approx(discount * final)
+
+
+def test_the_optimum_replayed_through_the_wrapper_earns_its_return():
+    env = make_reward_env("medium", reward="dense")
+    scene, task = env.unwrapped.scene, env.unwrapped.task
+    dfa = SceneDFA(scene, task)
+    for start in dfa.start_states():
+        solution = solve(dfa, start, env.subtasks)
+        assert isinstance(solution, Solution)
+        env.reset(seed=0)
+        env.unwrapped.agent_dir = start.direction
+        total = 0.0
+        for action in solution.actions:
+            _, reward, terminated, *_ = env.step(action)
+            total += reward
+        assert terminated
+        expected = returns_of(solution.completions, 4, solution.length, 1000)["dense"]
+        assert total == pytest.approx(expected)
+
+
+def test_bad_arguments_are_refused():
+    with pytest.raises(RewardError, match="choose one of: sparse, dense, potential"):
+        wrapped("shaped")
+    with pytest.raises(RewardError, match="names 'sofa'"):
+        SubTaskReward(make_env("easy"), [SubTask("put", "apple", "sofa")])
+    with pytest.raises(RewardError, match="empty"):
+        SubTaskReward(make_env("easy"), [])
+    with pytest.raises(RewardError, match="wraps a taskdecomp SceneEnv"):
+        SubTaskReward(gym.make("MiniGrid-Empty-5x5-v0"), list(EASY))

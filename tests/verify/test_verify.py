@@ -1,0 +1,167 @@
+"""verify: the DFA model against the real env, the checks on good and broken scenes."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from taskdecomp.cli import main
+from taskdecomp.planner import SubTask, make_plan
+from taskdecomp.scene import load_scene, parse_scene
+from taskdecomp.simulator import make_env
+from taskdecomp.task import default_task, make_task
+from taskdecomp.verify import SceneDFA, Solution, solve, verify
+
+SCENES = ["easy", "medium", "hard"]
+DATA = Path(__file__).parents[1] / "data"
+
+
+@pytest.mark.parametrize("name", SCENES)
+def test_the_dfa_model_agrees_with_the_env_step_by_step(name):
+    scene = load_scene(name)
+    for seed in range(3):
+        env = make_env(scene)
+        env.reset(seed=seed)
+        dfa = SceneDFA(scene, env.task)
+        state = dfa.from_env(env)
+        # biased to manipulation so that doors, the fridge and carrying all change
+        actions = np.random.default_rng(seed).choice(6, size=1500, p=[0.2, 0.2, 0.3, 0.1, 0.1, 0.1])
+        for action in actions:
+            _, _, terminated, _, _ = env.step(action)
+            state = dfa.step(state, int(action))
+            assert state == dfa.from_env(env)
+            assert dfa.is_goal(state) == env.goal_reached()
+            if terminated:
+                break
+
+
+def report_of(name: str):
+    scene = load_scene(name)
+    plan = make_plan(scene, [default_task(scene)])
+    return verify(scene, default_task(scene), plan.subtasks, plan.commands)
+
+
+@pytest.mark.parametrize("name", SCENES)
+def test_verify_passes_on_the_bundled_scenes(name):
+    report = report_of(name)
+    assert report.passed, [c.line() for c in report.checks if not c.passed]
+    assert len(report.optimum) == 4  # a random start direction: every one is checked
+
+
+def test_the_medium_optimum_is_19_to_21_and_reproducible():
+    first, second = report_of("medium"), report_of("medium")
+    lengths = {d: ours.length for d, (ours, _) in first.optimum.items()}
+    assert sorted(lengths.values()) == [19, 20, 20, 21]
+    assert first.to_dict() == second.to_dict()
+    # the decomposition costs medium nothing: the goal alone needs as many actions
+    assert all(ours.length == free.length for ours, free in first.optimum.values())
+
+
+def test_hard_shows_the_cost_of_the_decomposition():
+    report = report_of("hard")
+    for ours, free in report.optimum.values():
+        assert free.length <= ours.length
+
+
+def test_the_returns_follow_algorithm_1():
+    report = report_of("medium")
+    ours, _ = report.optimum["south"]
+    returns = report.returns(ours)
+    k = ours.completions
+    factor = [1 - 0.9 * step / 1000 for step in k]
+    dense = 2.5 * factor[0] + 10 / 3 * factor[1] + 5 * factor[2] + 100 * factor[3]
+    assert returns["dense"] == pytest.approx(dense)
+    assert returns["sparse"] == pytest.approx(100 * (1 - 0.9 * ours.length / 1000))
+
+
+def test_seed_code_fault_hard_without_putting_the_key_down_is_caught():
+    scene = load_scene("hard")
+    subtasks = (
+        SubTask("take", "key"),
+        SubTask("open", "door", key="key"),
+        SubTask("open", "fridge"),
+        SubTask("take", "apple", "fridge"),
+        SubTask("put", "apple", "table"),
+    )
+    report = verify(scene, default_task(scene), subtasks)
+    theorem = report.checks[-1]
+    assert not theorem.passed and not report.passed
+    assert "sub-task 4 of 5, 'take apple from fridge', is never completed" in theorem.detail
+
+
+SPLIT_ROOM = """\
+map: |
+  #######
+  #@AT..#
+  #######
+rooms: {hall: [1, 1]}
+objects:
+  A: {name: apple, kind: movable}
+  T: {name: table, kind: support}
+"""
+
+
+def test_a_room_cut_in_two_by_a_support_fails_a2_a3():
+    scene = parse_scene(SPLIT_ROOM)
+    task = make_task(scene, "apple", "table", "hall")
+    report = verify(scene, task, (SubTask("take", "apple"), SubTask("put", "apple", "table")))
+    (check,) = [c for c in report.checks if c.name.startswith("A2")]
+    assert not check.passed and "fall apart into 2 parts" in check.detail
+    assert not report.passed
+
+
+def test_a_table_in_front_of_a_door_fails_a4_and_the_theorem():
+    text = load_scene("medium").source.read_text().replace("#..D.#\n  #.T#.#", "#.TD.#\n  #..#.#")
+    scene = parse_scene(text)
+    plan = make_plan(scene, [default_task(scene)], learn=False)
+    report = verify(scene, default_task(scene), plan.subtasks, plan.commands)
+    failed = {c.name: c.detail for c in report.checks if not c.passed}
+    assert "holds the table" in failed["A4 doors join rooms"]
+    assert "cannot be carried out" in failed["abstraction faithful"]
+    assert "'open door', is never completed" in failed["Theorem 1 sub-tasks leave a solution"]
+
+
+def test_the_search_budget_says_when_it_runs_out():
+    scene = load_scene("medium")
+    dfa = SceneDFA(scene, default_task(scene))
+    result = solve(dfa, dfa.start_states()[0], None, budget=50)
+    assert not isinstance(result, Solution) and result.exhausted_budget
+    assert "stopped after 50 states" in result.reason
+
+
+def test_verify_command_exit_status_and_json(tmp_path, capsys):
+    out = tmp_path / "verify.json"
+    assert main(["verify", "medium", "--json", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert printed.count("PASS") == 5 and "facing south: 19 actions" in printed
+    assert json.loads(out.read_text())["passed"] is True
+    locked = DATA / "key_locked_in_kitchen.yaml"
+    assert main(["verify", str(locked), "--object", "apple", "--support", "table"]) == 1
+    assert "door 'door' is never unlocked" in capsys.readouterr().out
+
+
+def test_verify_a_given_plan_file(tmp_path, capsys):
+    plan = tmp_path / "plan.json"
+    assert main(["plan", "hard", "--json", str(plan)]) == 0
+    data = json.loads(plan.read_text())
+    data["subtasks"] = [
+        s for s in data["subtasks"] if not s["text"].startswith(("drop key", "put key"))
+    ]
+    plan.write_text(json.dumps(data))
+    capsys.readouterr()
+    assert main(["verify", "hard", "--plan", str(plan)]) == 1
+    assert "is never completed" in capsys.readouterr().out
+
+
+def test_the_exact_search_plan_of_hard_is_realisable_too():
+    """The search's plan puts the key down between unlocking and opening: its merged
+    sub-tasks must still leave a MiniGrid solution (they did not, before the merge kept the
+    unlock's place)."""
+    scene = load_scene("hard")
+    plan = make_plan(scene, [default_task(scene)], learn=False)
+    assert plan.commands.index("drop key") < plan.commands.index("open door")
+    report = verify(scene, default_task(scene), plan.subtasks, plan.commands)
+    assert report.passed, [c.line() for c in report.checks if not c.passed]
