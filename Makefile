@@ -18,6 +18,7 @@ install: $(STAMP)
 demo: install
 	$(BIN)/taskdecomp show medium --out out/medium.png
 	$(BIN)/taskdecomp plan medium --json out/medium-plan.json --plot out/medium-qlearning.png --force
+	$(BIN)/taskdecomp verify medium --json out/medium-verify.json --force
 
 test: install
 	$(BIN)/pytest -q
@@ -33,3 +34,4 @@ format: install
 bench: install
 	$(BIN)/python bench/step_rate.py | tee bench/results/step_rate.txt
 	$(BIN)/python bench/planner.py | tee bench/results/planner.txt
+	$(BIN)/python bench/verify_reward.py | tee bench/results/verify_reward.txt

@@ -1,7 +1,7 @@
 """verify's time and states explored (Theorem 1's product search) on the bundled scenes and on
 rows of 2-16 rooms, and the reward wrapper's step-rate overhead over the bare scene env.
 
-    python bench/verify_reward.py [--rows 2 4 8 16] [--steps 20000] [--rounds 5]
+    python bench/verify_reward.py [--rows 2 4 8 16] [--steps 10000] [--rounds 12]
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from taskdecomp.scene import load_scene, parse_scene
 from taskdecomp.scene.generate import row_of_rooms
 from taskdecomp.simulator import make_env
 from taskdecomp.task import default_task
-from taskdecomp.verify import SceneDFA, solve
+from taskdecomp.verify import SceneDFA, Solution, solve
 
 
 def search_figures(scene) -> str:
@@ -31,6 +31,8 @@ def search_figures(scene) -> str:
         for start in dfa.start_states():
             solution = solve(dfa, start, constrained)
             states += solution.states_explored
+            if not isinstance(solution, Solution):
+                return f"search failed: {solution.reason}"
             lengths.append(solution.length)
         seconds = time.perf_counter() - started
         columns.append(
@@ -53,11 +55,12 @@ def step_rate(env, steps: int, seed: int) -> float:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rows", type=int, nargs="*", default=[2, 4, 8, 16])
-    parser.add_argument("--steps", type=int, default=20000)
-    parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--steps", type=int, default=10000)
+    parser.add_argument("--rounds", type=int, default=12)
     args = parser.parse_args()
     header = f"{'time':>12} {'states':>9} {'length':>9}"
-    print("Theorem 1 search from every start direction: with sub-tasks and shield | goal alone")
+    print("Theorem 1 search from every start direction, sub-tasks of the exact search's plan:")
+    print("  with sub-tasks and shield | the goal alone")
     print(f"  {'scene':<8} {header}   {header}")
     for name in ("easy", "medium", "hard"):
         print(f"  {name:<8} {search_figures(load_scene(name))}")

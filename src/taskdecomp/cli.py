@@ -7,6 +7,11 @@ Commands:
     plan SCENE [TEXT]             plan it on the TextWorld game: plan, sub-tasks, timings
     play SCENE [TEXT]             play the TextWorld game of the scene as text
     verify SCENE [TEXT]           check A1-A4, Theorem 1 and the abstraction; the optimum
+    train --scene S --reward R    train PPO + LSTM on a reward env (Table A2)
+    experiment [--grid FILE]      run a grid of scenes x rewards x shields x seeds, and report
+    report RUNS_DIR --out DIR     rebuild the table, plots and report from run logs
+    demo                          the paper's running example end to end (about ten minutes)
+    reproduce                     the paper's protocol: 3 scenes x dense, sparse x 3 seeds
 
 Every bad input ends in one line on stderr naming the place at fault, exit status 2, and no
 file written.
@@ -222,6 +227,182 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     return 0 if report.passed else 1
 
 
+def _add_config_arguments(parser: argparse.ArgumentParser, skip=()) -> None:
+    """One flag per TrainConfig field, its help from the field's description."""
+    import dataclasses
+
+    from taskdecomp.train.config import TrainConfig
+
+    for item in dataclasses.fields(TrainConfig):
+        if item.name in skip:
+            continue
+        flag = "--" + item.name.replace("_", "-")
+        if item.type in ("bool", "bool | None"):
+            parser.add_argument(flag, action=argparse.BooleanOptionalAction, default=None,
+                                help=item.metadata["help"])  # fmt: skip
+        else:
+            kind = {"int": int, "float": float}.get(item.type, str)
+            parser.add_argument(
+                flag,
+                type=kind,
+                default=None,
+                help=f"{item.metadata['help']} (default {item.default})",
+            )
+
+
+def _config_from(args: argparse.Namespace, **fixed):
+    import dataclasses
+
+    from taskdecomp.train.config import TrainConfig
+
+    values = {
+        f.name: getattr(args, f.name)
+        for f in dataclasses.fields(TrainConfig)
+        if getattr(args, f.name, None) is not None
+    }
+    values.update(fixed)
+    return TrainConfig(**values).check()
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    from taskdecomp.scene import load_scene as check_scene
+    from taskdecomp.train.trainer import train
+
+    config = _config_from(args)
+    check_scene(config.scene)
+    run_dir = Path(args.runs_dir) / config.run_name
+    print(f"run {config.run_name} in {run_dir}")
+    summary = train(
+        config,
+        run_dir,
+        resume=args.resume,
+        force=args.force,
+        progress=not args.no_progress,
+        evaluate_episodes=args.eval_episodes,
+    )
+    _print_summary(summary)
+    return 0
+
+
+def _print_summary(summary: dict) -> None:
+    solved = summary["frames_to_solve"]
+    print(f"{summary['run']}: frames to solve {solved if solved is not None else 'never'} "
+          f"({summary['frames']} frames, {summary['seconds']} s)")  # fmt: skip
+    evaluation = summary.get("evaluation")
+    if evaluation:
+        for mode in ("greedy", "sampled"):
+            e = evaluation[mode]
+            print(
+                f"  {mode} evaluation: success {e['success_rate']:.2f}, mean length "
+                f"{e['mean_length']}, length / optimum {e['length_over_optimum']}"
+            )
+
+
+def _grid_from(args: argparse.Namespace):
+    from taskdecomp.experiments.grid import Grid, load_grid
+
+    if args.grid:
+        return load_grid(args.grid)
+    settings = {}
+    for item in args.set or []:
+        key, _, value = item.partition("=")
+        settings[key] = yaml_value(value)
+    if args.frames is not None:
+        settings["frames"] = args.frames
+    shields = tuple({"default": None, "on": True, "off": False}[s] for s in args.shields)
+    return Grid(tuple(args.scenes), tuple(args.rewards), shields, tuple(args.seeds), settings)
+
+
+def yaml_value(text: str):
+    import yaml
+
+    return yaml.safe_load(text)
+
+
+def _run_experiment(grid, runs_dir: Path, args, report_dir: Path | None, title: str) -> int:
+    from taskdecomp.experiments.report import build_report
+    from taskdecomp.experiments.runner import plan_runs, run_grid
+    from taskdecomp.scene import load_scene as check_scene
+
+    configs = grid.configs()
+    for scene in {c.scene for c in configs}:
+        check_scene(scene)
+    planned = plan_runs(configs, runs_dir)
+    for _, run_dir, action in planned:
+        print(f"  {action:<6} {run_dir}")
+    if getattr(args, "dry_run", False):
+        return 0
+    run_grid(configs, runs_dir, backend=args.backend, workers=args.workers, address=args.address)
+    if report_dir is not None:
+        print(f"report: {build_report(runs_dir, report_dir, title)}")
+    return 0
+
+
+def _cmd_experiment(args: argparse.Namespace) -> int:
+    grid = _grid_from(args)
+    report = Path(args.report) if args.report else Path(args.runs_dir) / "report"
+    return _run_experiment(grid, Path(args.runs_dir), args, report, "taskdecomp experiment")
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from taskdecomp.experiments.report import build_report
+
+    print(f"report: {build_report(args.runs_dir, args.out, args.title)}")
+    return 0
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    from taskdecomp.experiments.grid import Grid
+
+    scene = load_scene("medium")
+    from taskdecomp.planner import make_plan
+    from taskdecomp.task import default_task
+    from taskdecomp.verify import verify
+
+    task = default_task(scene)
+    print(f"task: {task.mission}")
+    plan = make_plan(scene, [task])
+    print("plan: " + ", ".join(plan.commands))
+    print("sub-tasks: " + "; ".join(s.text for s in plan.subtasks))
+    report = verify(scene, task, plan.subtasks, plan.commands)
+    for check in report.checks:
+        print(check.line())
+    runs_dir = Path(args.runs_dir)
+    if args.force and runs_dir.exists():
+        import shutil
+
+        shutil.rmtree(runs_dir)
+    grid = Grid(("medium",), ("dense", "sparse"), (None,), (1,),
+                {"frames": args.frames, "stop_when_solved": 10})  # fmt: skip
+    print(
+        "training PPO + LSTM with the dense and the sparse reward, "
+        f"{args.frames:,} frames at most each"
+    )
+    return _run_experiment(
+        grid, runs_dir, args, Path(args.report), "taskdecomp demo: medium, apple -> table"
+    )
+
+
+def _cmd_reproduce(args: argparse.Namespace) -> int:
+    from taskdecomp.experiments.grid import Grid
+
+    grid = Grid(("easy", "medium", "hard"), ("dense", "sparse"), (None,), tuple(args.seeds),
+                {"frames": 614_400, "stop_when_solved": 50})  # fmt: skip
+    return _run_experiment(
+        grid, Path(args.runs_dir), args, Path(args.report), "The paper's protocol, reproduced"
+    )
+
+
+def _add_backend_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--backend", choices=("local", "ray"), default="local", help="where runs go"
+    )
+    parser.add_argument("--address", help="an existing Ray cluster (ray backend)")
+    parser.add_argument(
+        "--workers", type=int, help="local worker processes (default: one per core)"
+    )
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="taskdecomp",
@@ -266,6 +447,61 @@ def build_parser() -> argparse.ArgumentParser:
     verify.add_argument("--budget", type=int, default=2_000_000, help="states per search")
     verify.add_argument("--force", action="store_true", help="replace an existing --json file")
     verify.set_defaults(run=_cmd_verify)
+
+    train = commands.add_parser("train", help="train PPO + LSTM on a reward env (Table A2)")
+    _add_config_arguments(train)
+    train.add_argument("--runs-dir", default="runs", help="runs go in RUNS_DIR/scene__reward__seed")
+    train.add_argument(
+        "--resume", action="store_true", help="continue a killed run from its checkpoint"
+    )
+    train.add_argument(
+        "--force", action="store_true", help="delete an existing run and start again"
+    )
+    train.add_argument("--no-progress", action="store_true", help="no progress bar")
+    train.add_argument("--eval-episodes", type=int, default=20, help="evaluation episodes after")
+    train.set_defaults(run=_cmd_train)
+
+    experiment = commands.add_parser("experiment", help="run a grid of runs and report on it")
+    experiment.add_argument(
+        "--grid", help="a YAML grid (scenes, rewards, shields, seeds, settings)"
+    )
+    experiment.add_argument("--scenes", nargs="+", default=["medium"])
+    experiment.add_argument("--rewards", nargs="+", default=["dense", "sparse"])
+    experiment.add_argument(
+        "--shields", nargs="+", default=["default"], choices=("default", "on", "off")
+    )
+    experiment.add_argument("--seeds", nargs="+", type=int, default=[1])
+    experiment.add_argument("--frames", type=int, help="frames per run (default 614,400)")
+    experiment.add_argument(
+        "--set", action="append", metavar="KEY=VALUE", help="any other training setting"
+    )
+    experiment.add_argument("--runs-dir", default="runs/experiment")
+    experiment.add_argument("--report", help="report folder (default RUNS_DIR/report)")
+    experiment.add_argument("--dry-run", action="store_true", help="list the runs and stop")
+    _add_backend_arguments(experiment)
+    experiment.set_defaults(run=_cmd_experiment)
+
+    report = commands.add_parser("report", help="rebuild table, plots and report from run logs")
+    report.add_argument("runs_dir", metavar="RUNS_DIR")
+    report.add_argument("--out", required=True, help="the report folder (replaced when whole)")
+    report.add_argument("--title", default="taskdecomp experiment")
+    report.set_defaults(run=_cmd_report)
+
+    demo = commands.add_parser("demo", help="the paper's running example end to end")
+    demo.add_argument("--frames", type=int, default=204_800, help="frames at most per run")
+    demo.add_argument("--runs-dir", default="runs/demo")
+    demo.add_argument("--report", default="out/demo")
+    demo.add_argument("--force", action="store_true", help="train again from scratch")
+    _add_backend_arguments(demo)
+    demo.set_defaults(run=_cmd_demo)
+
+    reproduce = commands.add_parser("reproduce", help="the paper's protocol, 614,400 frames")
+    reproduce.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3])
+    reproduce.add_argument("--runs-dir", default="runs/reproduce")
+    reproduce.add_argument("--report", default="out/reproduce")
+    reproduce.add_argument("--dry-run", action="store_true", help="list the runs and stop")
+    _add_backend_arguments(reproduce)
+    reproduce.set_defaults(run=_cmd_reproduce)
     return parser
 
 

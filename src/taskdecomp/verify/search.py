@@ -66,7 +66,10 @@ def solve(
 ) -> Solution | SearchFailure:
     """BFS from ``start``. With ``subtasks``: the product with the sub-task counter, the
     shield on (a manipulation that does not complete the current sub-task changes nothing),
-    the goal reached with every sub-task done. With None: the goal alone, no shield."""
+    the goal reached with every sub-task done. With None: the goal alone, no shield; toggles
+    that close a door or container are left out, since a goal of Definition 8 needs nothing
+    closed and closing only makes re-opening possible (the length is the same, and the
+    state space grows with the doors rather than their subsets)."""
     n = len(subtasks) if subtasks else 0
     root = (start, 0)
     parent: dict[tuple[DFAState, int], tuple[tuple[DFAState, int], HomeActions] | None] = {
@@ -82,6 +85,8 @@ def solve(
             if after == state:
                 continue
             progress = done
+            if not subtasks and action == HomeActions.toggle and _closes(state, after):
+                continue  # closing only makes re-opening possible: no shortest path closes
             if subtasks and action in MANIPULATION:
                 current = subtasks[done] if done < n else None
                 if current is None or not completes(
@@ -113,6 +118,12 @@ def solve(
     else:
         reason = f"no state of the {len(parent):,} reachable from the start reaches the goal"
     return SearchFailure(reason, len(parent), False, furthest)
+
+
+def _closes(state: DFAState, after: DFAState) -> bool:
+    return any(
+        a == "open" and b == "closed" for a, b in zip(state.status, after.status, strict=True)
+    )
 
 
 def _unwind(parent, node, explored: int) -> Solution:

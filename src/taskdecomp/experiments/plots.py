@@ -1,0 +1,103 @@
+"""Plots like the paper's Figures 4 and 6, over seeds, and a GIF of a trained agent.
+
+Holds:
+    plot_curves -- mean over seeds of a log column against frames, a band of one standard
+        deviation, one panel per scene, one line per reward variant.
+    rollout_gif -- an episode of a trained policy (sampled actions), as an animated GIF.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from taskdecomp.experiments.aggregate import RunRecord
+
+__all__ = ["plot_curves", "rollout_gif"]
+
+
+def _series(runs: list[RunRecord], column: str):
+    """Frames and the mean and std over the seeds that logged each update."""
+    longest = max(len(r.rows) for r in runs)
+    frames, means, stds = [], [], []
+    for index in range(longest):
+        values = [
+            r.rows[index][column]
+            for r in runs
+            if index < len(r.rows) and r.rows[index][column] is not None
+        ]
+        row = next(r.rows[index] for r in runs if index < len(r.rows))
+        if values:
+            frames.append(row["frames"])
+            means.append(float(np.mean(values)))
+            stds.append(float(np.std(values)))
+    return np.array(frames), np.array(means), np.array(stds)
+
+
+def plot_curves(records: list[RunRecord], column: str, path: Path, ylabel: str) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    order = {"easy": 0, "medium": 1, "hard": 2}
+    scenes = sorted({r.config.scene_label for r in records}, key=lambda s: (order.get(s, 3), s))
+    figure, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 3.6), squeeze=False)
+    for axis, scene in zip(axes[0], scenes, strict=True):
+        variants: dict[str, list[RunRecord]] = {}
+        for record in records:
+            if record.config.scene_label == scene and record.rows:
+                variants.setdefault(record.config.reward_label, []).append(record)
+        for label, runs in sorted(variants.items()):
+            frames, mean, std = _series(runs, column)
+            if not len(frames):
+                continue
+            line = axis.plot(
+                frames / 1000, mean, label=f"{label} ({len(runs)} seeds)", linewidth=1.2
+            )
+            axis.fill_between(
+                frames / 1000, mean - std, mean + std, alpha=0.2, color=line[0].get_color()
+            )
+        axis.set_title(scene)
+        axis.set_xlabel("frames (thousands)")
+        axis.set_ylabel(ylabel)
+        if axis.get_lines():
+            axis.legend(fontsize=7)
+        axis.grid(alpha=0.3)
+    figure.tight_layout()
+    figure.savefig(path, format=path.suffix.lstrip(".") or "png", dpi=110)
+    plt.close(figure)
+
+
+def rollout_gif(run_dir: Path, path: Path, seed: int = 10_000, max_frames: int = 200) -> int:
+    """Save one episode of the run's trained policy; returns the number of frames."""
+    from PIL import Image
+
+    from taskdecomp.reward import make_reward_env
+    from taskdecomp.train.envs import PolicyObservation
+    from taskdecomp.train.trainer import load_model
+
+    config, model = load_model(run_dir)
+    env = PolicyObservation(
+        make_reward_env(config.scene, reward=config.reward, shield=config.shield,
+                        observe_subtask=config.observe_subtask, render_mode="rgb_array")
+    )  # fmt: skip
+    obs, _ = env.reset(seed=seed)
+    images = [env.unwrapped.get_frame(highlight=True, tile_size=24)]
+    state, start = None, np.ones((1,), dtype=bool)
+    for _ in range(max_frames):
+        if config.algorithm == "recurrent-ppo":
+            action, state = model.predict(obs, state=state, episode_start=start)
+        else:
+            action, _ = model.predict(obs)
+        start = np.zeros((1,), dtype=bool)
+        obs, _, terminated, truncated, _ = env.step(int(action))
+        images.append(env.unwrapped.get_frame(highlight=True, tile_size=24))
+        if terminated or truncated:
+            break
+    frames = [Image.fromarray(image) for image in images]
+    frames[0].save(
+        path, format="GIF", save_all=True, append_images=frames[1:], duration=150, loop=0
+    )
+    return len(frames)

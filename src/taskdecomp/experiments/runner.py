@@ -1,0 +1,99 @@
+"""Running a grid: local worker processes (one run per core) or Ray for a cluster.
+
+Holds:
+    plan_runs -- each config with its folder and what will happen: skip (finished), resume
+        (a checkpoint), or start.
+    run_grid -- run what is not finished; a stopped sweep resumes where it was.
+
+No scheduler of our own beyond the local pool: Ray schedules on a cluster.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+from pathlib import Path
+
+from taskdecomp.train.config import TrainConfig
+
+__all__ = ["BACKENDS", "plan_runs", "run_grid", "run_one"]
+
+BACKENDS = ("local", "ray")
+
+
+def plan_runs(configs: list[TrainConfig], runs_dir: Path) -> list[tuple[TrainConfig, Path, str]]:
+    planned = []
+    for config in configs:
+        run_dir = Path(runs_dir) / config.run_name
+        if (run_dir / "summary.json").is_file():
+            action = "skip"
+        elif (run_dir / "checkpoint.json").is_file():
+            action = "resume"
+        else:
+            action = "start"
+        planned.append((config, run_dir, action))
+    return planned
+
+
+def run_one(config_dict: dict, run_dir: str, action: str) -> dict:
+    """One run in this process (a pool worker or a Ray task)."""
+    from taskdecomp.train.trainer import train
+
+    config = TrainConfig.from_dict(config_dict)
+    return train(
+        config, run_dir, resume=action == "resume", force=action == "start", progress=False
+    )
+
+
+def _run_one_star(job):
+    return run_one(*job)
+
+
+def run_grid(
+    configs: list[TrainConfig],
+    runs_dir: Path,
+    backend: str = "local",
+    workers: int | None = None,
+    address: str | None = None,
+    say=print,
+) -> list[dict]:
+    """Run every unfinished config; returns the summaries of the runs done now."""
+    jobs = [
+        (config.to_dict(), str(run_dir), action)
+        for config, run_dir, action in plan_runs(configs, runs_dir)
+        if action != "skip"
+    ]
+    if not jobs:
+        say("every run of the grid is finished")
+        return []
+    if backend == "ray":
+        return _run_ray(jobs, address, say)
+    workers = workers or max(1, min(len(jobs), os.cpu_count() or 1))
+    say(f"running {len(jobs)} run(s) on {workers} local worker(s)")
+    if workers == 1:
+        return [_announce(run_one(*job), say) for job in jobs]
+    context = multiprocessing.get_context("spawn")
+    with context.Pool(workers, maxtasksperchild=1) as pool:
+        return [_announce(summary, say) for summary in pool.imap_unordered(_run_one_star, jobs)]
+
+
+def _announce(summary: dict, say) -> dict:
+    solved = summary["frames_to_solve"]
+    say(f"finished {summary['run']}: frames to solve {solved if solved is not None else 'never'}")
+    return summary
+
+
+def _run_ray(jobs, address: str | None, say) -> list[dict]:
+    import ray
+
+    ray.init(
+        address=address, ignore_reinit_error=True, include_dashboard=False, log_to_driver=False
+    )
+    say(f"running {len(jobs)} run(s) on Ray ({ray.cluster_resources().get('CPU', 0):.0f} CPUs)")
+    remote = ray.remote(num_cpus=1)(run_one)
+    pending = [remote.remote(*job) for job in jobs]
+    summaries = []
+    while pending:
+        done, pending = ray.wait(pending, num_returns=1)
+        summaries.append(_announce(ray.get(done[0]), say))
+    return summaries

@@ -1,0 +1,140 @@
+"""A training run's settings: the paper's Table A2 with rl-starter-files' defaults.
+
+Holds:
+    TrainConfig -- every setting of one run, each with a one-line description (the command
+        line's --help); ``run_name`` gives ``scene__reward__seed``.
+    ALGORITHMS -- recurrent-ppo (PPO + LSTM, the paper's) and ppo (no memory, for the
+        observation with the sub-task index).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from taskdecomp.errors import TaskdecompError
+from taskdecomp.registry import DEFAULT_SHIELD
+
+__all__ = ["ALGORITHMS", "ConfigError", "TrainConfig"]
+
+ALGORITHMS = ("recurrent-ppo", "ppo")
+
+
+class ConfigError(TaskdecompError):
+    """A training setting out of range or unknown."""
+
+
+def _doc(text: str, **kwargs):
+    return field(metadata={"help": text}, **kwargs)
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """One training run (Table A2; the rest rl-starter-files' defaults)."""
+
+    scene: str = _doc("a bundled scene or a scene file", default="medium")
+    reward: str = _doc("sparse, dense or potential", default="dense")
+    shield: bool | None = _doc(
+        "block out-of-order manipulation (default: the reward's)", default=None
+    )
+    seed: int = _doc("seed of the policy and the envs (sub-tasks: planned with seed 1)", default=1)
+    frames: int = _doc("frames to train (Table A2: 614,400)", default=614_400)
+    algorithm: str = _doc("recurrent-ppo (PPO + LSTM) or ppo (no memory)", default="recurrent-ppo")
+    observe_subtask: bool = _doc("add the sub-task index to the observation", default=False)
+    procs: int = _doc("parallel environments (Table A2: 16)", default=16)
+    frames_per_proc: int = _doc("frames per environment per update (Table A2: 128)", default=128)
+    learning_rate: float = _doc("Adam's learning rate", default=0.001)
+    discount: float = _doc("gamma", default=0.99)
+    gae_lambda: float = _doc("GAE's lambda", default=0.95)
+    entropy_coef: float = _doc("entropy bonus", default=0.01)
+    value_loss_coef: float = _doc("value loss weight", default=0.5)
+    max_grad_norm: float = _doc("gradient clipping", default=0.5)
+    clip_eps: float = _doc("PPO's clip range", default=0.2)
+    epochs: int = _doc("PPO epochs per update", default=4)
+    batch_size: int = _doc("minibatch size in frames", default=256)
+    adam_eps: float = _doc("Adam's epsilon", default=1e-8)
+    memory_size: int = _doc("LSTM hidden units (rl-starter-files: 64)", default=64)
+    max_steps: int = _doc("episode limit in steps (the seed code's 1000)", default=1000)
+    save_interval: int = _doc("updates between checkpoints (Table A2: 10)", default=10)
+    stop_when_solved: int = _doc(
+        "stop after success >= 0.9 held this many updates (0: never)", default=0
+    )
+    torch_threads: int = _doc("torch CPU threads (0: torch's default)", default=1)
+
+    @property
+    def frames_per_update(self) -> int:
+        return self.procs * self.frames_per_proc
+
+    @property
+    def shield_on(self) -> bool:
+        return DEFAULT_SHIELD[self.reward] if self.shield is None else self.shield
+
+    @property
+    def reward_label(self) -> str:
+        """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the
+        reward's default; 'dense-subtask' adds the observation option."""
+        label = self.reward
+        if self.shield is not None and self.shield != DEFAULT_SHIELD[self.reward]:
+            label += "-shield" if self.shield else "-noshield"
+        if self.observe_subtask:
+            label += "-subtask"
+        if self.algorithm != "recurrent-ppo":
+            label += f"-{self.algorithm}"
+        return label
+
+    @property
+    def scene_label(self) -> str:
+        return Path(self.scene).stem if self.scene.endswith((".yaml", ".yml")) else self.scene
+
+    @property
+    def run_name(self) -> str:
+        return f"{self.scene_label}__{self.reward_label}__seed{self.seed}"
+
+    def check(self) -> TrainConfig:
+        """Raise ConfigError for a setting no run can use; return self."""
+        if self.reward not in DEFAULT_SHIELD:
+            raise ConfigError(
+                f"unknown reward '{self.reward}'; choose one of: {', '.join(DEFAULT_SHIELD)}"
+            )
+        if self.algorithm not in ALGORITHMS:
+            raise ConfigError(
+                f"unknown algorithm '{self.algorithm}'; choose one of: {', '.join(ALGORITHMS)}"
+            )
+        positive = (
+            "frames",
+            "procs",
+            "frames_per_proc",
+            "epochs",
+            "batch_size",
+            "memory_size",
+            "max_steps",
+            "save_interval",
+        )
+        for name in positive:
+            if getattr(self, name) <= 0:
+                raise ConfigError(f"{name} must be positive, got {getattr(self, name)}")
+        if self.frames_per_update % self.batch_size:
+            raise ConfigError(
+                f"batch_size {self.batch_size} must divide the {self.frames_per_update} "
+                "frames of an update"
+            )
+        if not 0 < self.discount <= 1 or not 0 <= self.gae_lambda <= 1:
+            raise ConfigError("discount must be in (0, 1] and gae_lambda in [0, 1]")
+        if self.stop_when_solved < 0:
+            raise ConfigError("stop_when_solved must be 0 or more")
+        return self
+
+    def to_dict(self) -> dict:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: dict, where: str = "config") -> TrainConfig:
+        names = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(data) - names)
+        if unknown:
+            raise ConfigError(
+                f"{where}: unknown setting(s) {', '.join(unknown)}; "
+                f"known: {', '.join(sorted(names))}"
+            )
+        return cls(**data)

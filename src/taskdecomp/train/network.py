@@ -1,0 +1,62 @@
+"""rl-starter-files' network, as a Stable-Baselines3 features extractor.
+
+Holds:
+    MiniGridCNN -- three small convolutions over MiniGrid's 7x7x3 view (16, 32, 64 channels,
+        2x2 kernels, a 2x2 max-pool after the first), 64 features; with the sub-task index in
+        the observation, its one-hot code is appended.
+    policy_kwargs -- the rest of that network for SB3's policies: an LSTM of 64 units shared
+        by actor and critic, and 64-unit tanh heads.
+
+The image is fed as the integers MiniGrid encodes (no division by 255), as rl-starter-files
+does.
+"""
+
+from __future__ import annotations
+
+import torch
+from gymnasium import spaces
+from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
+from torch import nn
+
+__all__ = ["MiniGridCNN", "policy_kwargs"]
+
+
+class MiniGridCNN(BaseFeaturesExtractor):
+    """Image convolutions (+ the one-hot sub-task index when the observation has one)."""
+
+    def __init__(self, observation_space: spaces.Dict) -> None:
+        image = observation_space["image"]
+        channels, height, width = image.shape  # SB3 gives images channels-first
+        embedding = ((height - 1) // 2 - 2) * ((width - 1) // 2 - 2) * 64
+        extra = observation_space["subtask"].n if "subtask" in observation_space.spaces else 0
+        super().__init__(observation_space, features_dim=embedding + extra)
+        self.image_conv = nn.Sequential(
+            nn.Conv2d(channels, 16, (2, 2)),
+            nn.ReLU(),
+            nn.MaxPool2d((2, 2)),
+            nn.Conv2d(16, 32, (2, 2)),
+            nn.ReLU(),
+            nn.Conv2d(32, 64, (2, 2)),
+            nn.ReLU(),
+            nn.Flatten(),
+        )
+        self.has_subtask = extra > 0
+
+    def forward(self, observations: dict[str, torch.Tensor]) -> torch.Tensor:
+        features = self.image_conv(observations["image"].float())
+        if self.has_subtask:  # SB3 one-hot encodes a Discrete observation itself
+            features = torch.cat([features, observations["subtask"].float().flatten(1)], dim=1)
+        return features
+
+
+def policy_kwargs(memory_size: int, adam_eps: float, recurrent: bool) -> dict:
+    kwargs = {
+        "features_extractor_class": MiniGridCNN,
+        "normalize_images": False,
+        "net_arch": {"pi": [64], "vf": [64]},
+        "activation_fn": nn.Tanh,
+        "optimizer_kwargs": {"eps": adam_eps},
+    }
+    if recurrent:
+        kwargs.update(lstm_hidden_size=memory_size, shared_lstm=True, enable_critic_lstm=False)
+    return kwargs

@@ -1,0 +1,129 @@
+"""The experiment runner and the report: grids, skipping finished runs, Ray, fixture logs."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+import pytest
+
+from taskdecomp.cli import main
+from taskdecomp.experiments.aggregate import collect, markdown_table, summarize
+from taskdecomp.experiments.grid import Grid, GridError, load_grid
+from taskdecomp.experiments.report import build_report
+from taskdecomp.experiments.runner import plan_runs, run_grid
+from taskdecomp.train.config import TrainConfig
+from taskdecomp.train.metrics import LOG_COLUMNS
+
+TINY = {"frames": 256, "procs": 2, "frames_per_proc": 128, "batch_size": 128}
+
+
+def fake_run(
+    runs_dir: Path, config: TrainConfig, successes: list[float], finished: bool = True
+) -> None:
+    """A run folder as train writes it, without a model."""
+    run = runs_dir / config.run_name
+    run.mkdir(parents=True)
+    (run / "config.json").write_text(json.dumps(config.to_dict()))
+    with open(run / "log.csv", "w", newline="") as handle:
+        writer = csv.DictWriter(handle, LOG_COLUMNS)
+        writer.writeheader()
+        for update, success in enumerate(successes, start=1):
+            writer.writerow({"update": update, "frames": 2048 * update, "fps": 1000, "seconds": update,
+                             "episodes": 10, "return_mean": 100 * success, "return_std": 5, "return_min": 0,
+                             "return_max": 100, "length_mean": 100 - 50 * success,
+                             "success_rate": success, "subtasks_mean": 3 * success})  # fmt: skip
+    if finished:
+        evaluation = {"greedy": {"success_rate": 1.0}, "sampled": {"length_over_optimum": 1.05}}
+        (run / "summary.json").write_text(json.dumps(
+            {"run": config.run_name, "final_success_rate": successes[-1], "evaluation": evaluation}
+        ))  # fmt: skip
+
+
+@pytest.fixture
+def fixture_runs(tmp_path):
+    runs = tmp_path / "runs"
+    for seed, dense in (
+        (1, [0.2, 0.95, 1.0, 1.0]),
+        (2, [0.1, 0.5, 0.92, 1.0]),
+        (3, [0.0, 0.3, 0.6, 0.95]),
+    ):
+        fake_run(runs, TrainConfig(scene="medium", reward="dense", seed=seed), dense)
+        fake_run(
+            runs, TrainConfig(scene="medium", reward="sparse", seed=seed), [0.0, 0.1, 0.2, 0.3]
+        )
+    return runs
+
+
+def test_the_table_from_fixture_logs(fixture_runs):
+    table = {row["reward"]: row for row in summarize(collect(fixture_runs))}
+    dense, sparse = table["dense"], table["sparse"]
+    assert dense["frames_to_solve"] == [4096, 6144, 8192]
+    assert dense["median"] == 6144 and dense["range"] == (4096, 8192) and dense["solved"] == 3
+    assert sparse["solved"] == 0 and sparse["median"] == float("inf")
+    text = markdown_table(summarize(collect(fixture_runs)))
+    assert "| medium | dense | 3 | 3/3 | 6.1k (4.1k-8.2k) | 0.98 | 1.00 | 1.05 |" in text
+    assert "| medium | sparse | 3 | 0/3 | never (never-never) |" in text
+
+
+def test_the_report_is_built_from_fixture_logs(fixture_runs, tmp_path):
+    report = build_report(fixture_runs, tmp_path / "report", "fixture")
+    text = report.read_text()
+    assert "# fixture" in text and "6.1k (4.1k-8.2k)" in text
+    assert "PASS  Theorem 1" in text and "open door; 2. open fridge" in text
+    for picture in ("return.png", "success.png"):
+        assert (tmp_path / "report" / picture).stat().st_size > 5000
+
+
+def test_dry_run_lists_the_grid_and_finished_runs_are_skipped(fixture_runs, capsys):
+    assert main(["experiment", "--scenes", "medium", "hard", "--seeds", "1", "4", "--dry-run",
+                 "--runs-dir", str(fixture_runs)]) == 0  # fmt: skip
+    out = capsys.readouterr().out
+    assert "skip   " + str(fixture_runs / "medium__dense__seed1") in out
+    assert "start  " + str(fixture_runs / "medium__dense__seed4") in out
+    assert out.count("start") == 6 and out.count("skip") == 2
+
+
+def test_a_run_with_a_checkpoint_is_resumed(tmp_path):
+    config = TrainConfig(scene="medium", seed=9)
+    fake_run(tmp_path, config, [0.1], finished=False)
+    (tmp_path / config.run_name / "checkpoint.json").write_text("{}")
+    assert [action for _, _, action in plan_runs([config], tmp_path)] == ["resume"]
+
+
+def test_grid_files(tmp_path):
+    path = tmp_path / "grid.yaml"
+    path.write_text(
+        "scenes: [medium, hard]\nrewards: [dense]\nshields: [default, false]\nseeds: [1, 2]\nsettings: {frames: 4096}\n"
+    )
+    names = [c.run_name for c in load_grid(path).configs()]
+    assert names == [
+        "medium__dense__seed1", "medium__dense__seed2", "medium__dense-noshield__seed1",
+        "medium__dense-noshield__seed2", "hard__dense__seed1", "hard__dense__seed2",
+        "hard__dense-noshield__seed1", "hard__dense-noshield__seed2",
+    ]  # fmt: skip
+    path.write_text("scenes: [medium]\nseed: [1]\n")
+    with pytest.raises(GridError, match="Did you mean 'seeds'"):
+        load_grid(path)
+    path.write_text("rewards: [shaped]\n")
+    with pytest.raises(GridError, match="unknown reward 'shaped'"):
+        load_grid(path)
+
+
+def test_the_ray_backend_runs_two_tiny_runs_on_a_local_ray(tmp_path):
+    grid = Grid(("easy",), ("dense", "sparse"), (None,), (1,), TINY)
+    summaries = run_grid(grid.configs(), tmp_path, backend="ray", say=lambda _: None)
+    assert sorted(s["run"] for s in summaries) == ["easy__dense__seed1", "easy__sparse__seed1"]
+    assert all((tmp_path / s["run"] / "summary.json").is_file() for s in summaries)
+    assert run_grid(grid.configs(), tmp_path, backend="ray", say=lambda _: None) == []
+
+
+def test_the_local_pool_runs_and_an_unknown_scene_fails_first(tmp_path, capsys):
+    assert main(["experiment", "--scenes", "easy", "--rewards", "dense", "--frames", "256",
+                 "--set", "procs=2", "--set", "batch_size=128", "--runs-dir", str(tmp_path / "runs"),
+                 "--workers", "1"]) == 0  # fmt: skip
+    assert (tmp_path / "runs" / "easy__dense__seed1" / "summary.json").is_file()
+    assert (tmp_path / "runs" / "report" / "report.md").is_file()
+    assert main(["experiment", "--scenes", "attic", "--runs-dir", str(tmp_path / "other")]) == 2
+    assert "no scene 'attic'" in capsys.readouterr().err and not (tmp_path / "other").exists()

@@ -1,0 +1,146 @@
+"""Real training, small: PPO + LSTM learns easy; a killed run resumes into the same log."""
+
+from __future__ import annotations
+
+import csv
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from taskdecomp.errors import TaskdecompError
+from taskdecomp.train.config import ConfigError, TrainConfig
+from taskdecomp.train.metrics import TIMING_COLUMNS, frames_to_solve, solved_for
+from taskdecomp.train.trainer import RunError, train
+
+DATA = Path(__file__).parents[1] / "data"
+
+
+def seed_columns(path: Path) -> list[dict]:
+    """log.csv without the columns that depend on the machine's speed."""
+    with open(path, newline="") as handle:
+        return [
+            {k: v for k, v in row.items() if k not in TIMING_COLUMNS}
+            for row in csv.DictReader(handle)
+        ]
+
+
+def test_a_short_training_on_easy_with_the_dense_reward_reaches_success(tmp_path):
+    # max_steps 100 so that a random walk does not already succeed; over seeds 1-3 this
+    # config solved easy by 16k-25k frames, so 41k is the reliable budget
+    config = TrainConfig(scene="easy", reward="dense", frames=20 * 2048, max_steps=100, seed=1)
+    summary = train(config, tmp_path / "run", progress=False, evaluate_episodes=5)
+    assert summary["frames_to_solve"] is not None and summary["frames_to_solve"] <= 40_960
+    rows = seed_columns(tmp_path / "run" / "log.csv")
+    assert len(rows) == 20 and float(rows[0]["length_mean"]) > float(rows[-1]["length_mean"])
+    assert summary["evaluation"]["sampled"]["success_rate"] >= 0.6
+    assert (tmp_path / "run" / "model.zip").is_file()
+    assert any((tmp_path / "run" / "tensorboard").iterdir())
+
+
+def _train_command(runs_dir: Path, *extra: str) -> list[str]:
+    return [
+        sys.executable, "-m", "taskdecomp.cli", "train", "--scene", "easy", "--frames", str(12 * 2048),
+        "--save-interval", "5", "--no-progress", "--eval-episodes", "0", "--runs-dir", str(runs_dir), *extra,
+    ]  # fmt: skip
+
+
+def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupted_one(tmp_path):
+    subprocess.run(_train_command(tmp_path / "whole"), check=True, capture_output=True)
+    killed = subprocess.Popen(
+        _train_command(tmp_path / "killed"), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+    )
+    log = tmp_path / "killed" / "easy__dense__seed1" / "log.csv"
+    deadline = time.monotonic() + 300
+    while not (log.is_file() and len(log.read_text().splitlines()) >= 8):  # 7 updates logged
+        assert time.monotonic() < deadline and killed.poll() is None
+        time.sleep(0.1)
+    killed.send_signal(signal.SIGKILL)
+    killed.wait()
+    run = log.parent
+    assert json.loads((run / "checkpoint.json").read_text())["update"] == 5
+    assert not (run / "summary.json").exists()
+    done = subprocess.run(
+        _train_command(tmp_path / "killed", "--resume"), capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stderr
+    whole = seed_columns(tmp_path / "whole" / "easy__dense__seed1" / "log.csv")
+    resumed = seed_columns(log)
+    assert [int(r["update"]) for r in resumed] == list(range(1, 13))  # no gap, no duplicate
+    assert resumed == whole  # same seed, same log
+
+
+def test_an_existing_run_is_never_overwritten_unless_asked(tmp_path):
+    config = TrainConfig(scene="easy", frames=2048, procs=4, frames_per_proc=128, batch_size=128)
+    train(config, tmp_path / "run", progress=False, evaluate_episodes=0)
+    before = (tmp_path / "run" / "log.csv").read_text()
+    with pytest.raises(RunError, match="--resume to continue it or --force"):
+        train(config, tmp_path / "run", progress=False)
+    with pytest.raises(RunError, match="the run is finished"):
+        train(config, tmp_path / "run", resume=True, progress=False)
+    assert (tmp_path / "run" / "log.csv").read_text() == before
+    with pytest.raises(RunError, match="nothing to resume"):
+        train(config, tmp_path / "other", resume=True, progress=False)
+
+
+def test_a_task_the_planner_refuses_fails_before_any_file(tmp_path):
+    scene = tmp_path / "locked.yaml"
+    scene.write_text(
+        (DATA / "key_locked_in_kitchen.yaml").read_text()
+        + "task: {object: apple, support: table, room: living room}\n"
+    )
+    with pytest.raises(TaskdecompError, match="cannot be done"):
+        train(TrainConfig(scene=str(scene), frames=2048), tmp_path / "run", progress=False)
+    assert not (tmp_path / "run").exists()
+
+
+def test_bad_settings_are_refused():
+    with pytest.raises(ConfigError, match="choose one of: sparse, dense, potential"):
+        TrainConfig(reward="shaped").check()
+    with pytest.raises(ConfigError, match="must divide"):
+        TrainConfig(batch_size=300).check()
+    with pytest.raises(ConfigError, match="frames must be positive"):
+        TrainConfig(frames=0).check()
+    with pytest.raises(ConfigError, match="unknown setting"):
+        TrainConfig.from_dict({"frame": 10})
+
+
+def test_run_names():
+    assert TrainConfig(scene="medium", reward="dense").run_name == "medium__dense__seed1"
+    assert (
+        TrainConfig(reward="dense", shield=False, seed=2).run_name
+        == "medium__dense-noshield__seed2"
+    )
+    assert TrainConfig(reward="sparse", shield=True).reward_label == "sparse-shield"
+    assert TrainConfig(reward="sparse", shield=False).reward_label == "sparse"
+    assert TrainConfig(algorithm="ppo", observe_subtask=True).reward_label == "dense-subtask-ppo"
+
+
+def test_frames_to_solve_by_hand():
+    rows = [
+        {"frames": 2048 * i, "success_rate": s}
+        for i, s in enumerate([0.1, 0.9, 0.95, 0.8, 0.92, 1.0], 1)
+    ]
+    assert frames_to_solve(rows) == 5 * 2048
+    assert frames_to_solve(rows[:3]) == 2 * 2048
+    assert frames_to_solve(rows[:1]) is None
+    assert solved_for(rows) == 2
+
+
+def test_the_train_command_refuses_bad_flags():
+    done = subprocess.run(
+        [sys.executable, "-m", "taskdecomp.cli", "train", "--reward", "shaped"],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 2 and "choose one of: sparse, dense, potential" in done.stderr
+    done = subprocess.run(
+        [sys.executable, "-m", "taskdecomp.cli", "train", "--scene", "kitchenn"],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 2 and "not a bundled scene" in done.stderr
