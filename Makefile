@@ -16,9 +16,7 @@ $(STAMP): pyproject.toml
 install: $(STAMP)
 
 demo: install
-	$(BIN)/taskdecomp show medium --out out/medium.png
-	$(BIN)/taskdecomp plan medium --json out/medium-plan.json --plot out/medium-qlearning.png --force
-	$(BIN)/taskdecomp verify medium --json out/medium-verify.json --force
+	$(BIN)/taskdecomp demo
 
 test: install
 	$(BIN)/pytest -q
@@ -35,3 +33,4 @@ bench: install
 	$(BIN)/python bench/step_rate.py | tee bench/results/step_rate.txt
 	$(BIN)/python bench/planner.py | tee bench/results/planner.txt
 	$(BIN)/python bench/verify_reward.py | tee bench/results/verify_reward.txt
+	$(BIN)/python bench/trainer_fps.py | tee bench/results/trainer_fps.txt
