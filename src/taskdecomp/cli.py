@@ -488,7 +488,7 @@ def build_parser() -> argparse.ArgumentParser:
     report.set_defaults(run=_cmd_report)
 
     demo = commands.add_parser("demo", help="the paper's running example end to end")
-    demo.add_argument("--frames", type=int, default=204_800, help="frames at most per run")
+    demo.add_argument("--frames", type=int, default=409_600, help="frames at most per run")
     demo.add_argument("--runs-dir", default="runs/demo")
     demo.add_argument("--report", default="out/demo")
     demo.add_argument("--force", action="store_true", help="train again from scratch")

@@ -53,9 +53,8 @@ def plot_curves(records: list[RunRecord], column: str, path: Path, ylabel: str) 
             frames, mean, std = _series(runs, column)
             if not len(frames):
                 continue
-            line = axis.plot(
-                frames / 1000, mean, label=f"{label} ({len(runs)} seeds)", linewidth=1.2
-            )
+            seeds = f"{len(runs)} seed{'s' if len(runs) > 1 else ''}"
+            line = axis.plot(frames / 1000, mean, label=f"{label} ({seeds})", linewidth=1.2)
             axis.fill_between(
                 frames / 1000, mean - std, mean + std, alpha=0.2, color=line[0].get_color()
             )

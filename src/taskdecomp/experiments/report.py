@@ -104,6 +104,7 @@ def build_report(
         for scene in sorted({r.config.scene for r in records}):
             lines += _scene_section(scene)
         (tmp / "report.md").write_text("\n".join(lines) + "\n")
+        tmp.chmod(0o755)  # mkdtemp makes it private; a report is for reading
         if out_dir.exists():
             shutil.rmtree(out_dir)
         os.replace(tmp, out_dir)
