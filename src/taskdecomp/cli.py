@@ -319,12 +319,11 @@ def yaml_value(text: str):
     return yaml.safe_load(text)
 
 
-def _run_experiment(grid, runs_dir: Path, args, report_dir: Path | None, title: str) -> int:
+def _run_experiment(configs, runs_dir: Path, args, report_dir: Path | None, title: str) -> int:
     from taskdecomp.experiments.report import build_report
     from taskdecomp.experiments.runner import plan_runs, run_grid
     from taskdecomp.scene import load_scene as check_scene
 
-    configs = grid.configs()
     for scene in {c.scene for c in configs}:
         check_scene(scene)
     planned = plan_runs(configs, runs_dir)
@@ -341,7 +340,9 @@ def _run_experiment(grid, runs_dir: Path, args, report_dir: Path | None, title: 
 def _cmd_experiment(args: argparse.Namespace) -> int:
     grid = _grid_from(args)
     report = Path(args.report) if args.report else Path(args.runs_dir) / "report"
-    return _run_experiment(grid, Path(args.runs_dir), args, report, "taskdecomp experiment")
+    return _run_experiment(
+        grid.configs(), Path(args.runs_dir), args, report, "taskdecomp experiment"
+    )
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
@@ -378,19 +379,42 @@ def _cmd_demo(args: argparse.Namespace) -> int:
         "training PPO + LSTM with the dense and the sparse reward, "
         f"{args.frames:,} frames at most each"
     )
-    return _run_experiment(
-        grid, runs_dir, args, Path(args.report), "taskdecomp demo: medium, apple -> table"
-    )
+    title = "taskdecomp demo: medium, apple -> table"
+    return _run_experiment(grid.configs(), runs_dir, args, Path(args.report), title)
+
+
+PAPER_SETTINGS = {"frames": 614_400, "stop_when_solved": 50}
+
+
+def reproduction_configs(seeds: tuple[int, ...], only: str) -> list:
+    """The paper's protocol, and the shield measured apart on medium and hard."""
+    from taskdecomp.experiments.grid import Grid
+
+    grids = []
+    if only in ("all", "paper"):
+        grids.append(
+            Grid(("easy", "medium", "hard"), ("dense", "sparse"), (None,), seeds, PAPER_SETTINGS)
+        )
+    if only in ("all", "shield"):
+        grids.append(Grid(("medium", "hard"), ("dense",), (False,), seeds, PAPER_SETTINGS))
+        grids.append(Grid(("medium", "hard"), ("sparse",), (True,), seeds, PAPER_SETTINGS))
+        grids.append(Grid(("medium", "hard"), ("potential",), (None, True), seeds, PAPER_SETTINGS))
+    return [config for grid in grids for config in grid.configs()]
 
 
 def _cmd_reproduce(args: argparse.Namespace) -> int:
-    from taskdecomp.experiments.grid import Grid
+    from taskdecomp.experiments.publish import compact_copy
+    from taskdecomp.experiments.report import build_report
 
-    grid = Grid(("easy", "medium", "hard"), ("dense", "sparse"), (None,), tuple(args.seeds),
-                {"frames": 614_400, "stop_when_solved": 50})  # fmt: skip
-    return _run_experiment(
-        grid, Path(args.runs_dir), args, Path(args.report), "The paper's protocol, reproduced"
-    )
+    configs = reproduction_configs(tuple(args.seeds), args.only)
+    status = _run_experiment(configs, Path(args.runs_dir), args, None, "")
+    if status or args.dry_run:
+        return status
+    logs = Path(args.publish) / "logs"
+    print(f"copied {compact_copy(args.runs_dir, logs)} runs' logs to {logs}")
+    title = "The paper's protocol, reproduced, and the shield measured apart"
+    print(f"report: {build_report(logs, Path(args.publish) / 'report', title)}")
+    return 0
 
 
 def _add_backend_arguments(parser: argparse.ArgumentParser) -> None:
@@ -498,7 +522,9 @@ def build_parser() -> argparse.ArgumentParser:
     reproduce = commands.add_parser("reproduce", help="the paper's protocol, 614,400 frames")
     reproduce.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3])
     reproduce.add_argument("--runs-dir", default="runs/reproduce")
-    reproduce.add_argument("--report", default="out/reproduce")
+    reproduce.add_argument("--publish", default="docs/results", help="logs/ and report/ go here")
+    reproduce.add_argument("--only", choices=("all", "paper", "shield"), default="all",
+                           help="the paper's protocol, the shield study, or both")  # fmt: skip
     reproduce.add_argument("--dry-run", action="store_true", help="list the runs and stop")
     _add_backend_arguments(reproduce)
     reproduce.set_defaults(run=_cmd_reproduce)

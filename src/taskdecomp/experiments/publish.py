@@ -1,0 +1,40 @@
+"""Publishing an experiment: the compact per-run logs a report is rebuilt from.
+
+Holds:
+    compact_copy -- config.json, log.csv and summary.json of every finished run (and the
+        model of each scene's dense seed-1 run, for the GIF) into a folder that can be
+        committed; ``taskdecomp report`` rebuilds the table and plots from it.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+from taskdecomp.experiments.aggregate import collect
+
+__all__ = ["compact_copy"]
+
+FILES = ("config.json", "log.csv", "summary.json")
+
+
+def compact_copy(runs_dir: str | Path, dest: str | Path) -> int:
+    """Copy the compact logs; returns the number of runs copied."""
+    dest = Path(dest)
+    count = 0
+    for record in collect(runs_dir):
+        if record.summary is None:
+            continue
+        target = dest / record.path.name
+        target.mkdir(parents=True, exist_ok=True)
+        for name in FILES:
+            shutil.copy2(record.path / name, target / name)
+        config = record.config
+        if (
+            config.reward_label == "dense"
+            and config.seed == 1
+            and (record.path / "model.zip").is_file()
+        ):
+            shutil.copy2(record.path / "model.zip", target / "model.zip")
+        count += 1
+    return count
