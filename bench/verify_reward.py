@@ -9,8 +9,7 @@ from __future__ import annotations
 import argparse
 import time
 
-import numpy as np
-
+from step_rate import steps_per_second  # bench/step_rate.py, beside this file
 from taskdecomp.planner import make_plan
 from taskdecomp.reward import make_reward_env
 from taskdecomp.scene import load_scene, parse_scene
@@ -41,17 +40,6 @@ def search_figures(scene) -> str:
     return "   ".join(columns)
 
 
-def step_rate(env, steps: int, seed: int) -> float:
-    actions = np.random.default_rng(seed).integers(0, 6, size=steps)
-    env.reset(seed=seed)
-    started = time.perf_counter()
-    for action in actions:
-        _, _, terminated, truncated, _ = env.step(action)
-        if terminated or truncated:
-            env.reset()
-    return steps / (time.perf_counter() - started)
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rows", type=int, nargs="*", default=[2, 4, 8, 16])
@@ -76,7 +64,7 @@ def main() -> None:
     best = dict.fromkeys(envs, 0.0)
     for round_index in range(args.rounds):
         for label, env in envs.items():
-            best[label] = max(best[label], step_rate(env, args.steps, round_index))
+            best[label] = max(best[label], steps_per_second(env, args.steps, round_index))
     print(f"reward wrapper step rate on medium, random actions ({args.steps} steps x "
           f"{args.rounds} rounds, best round; goal: overhead < 10%;")  # fmt: skip
     print("  the shield skips the observation of a step it blocks, so it can beat the bare env)")

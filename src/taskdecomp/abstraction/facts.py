@@ -9,7 +9,7 @@ The agent in a doorway is in no room; its state then has no at(P, r) fact.
 
 from __future__ import annotations
 
-from taskdecomp.scene.loader import OPPOSITE
+from taskdecomp.scene.geometry import OPPOSITE
 from taskdecomp.scene.model import Scene
 from taskdecomp.simulator.state import SimState
 

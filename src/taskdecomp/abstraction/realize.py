@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.planner.subtasks import parse_command
-from taskdecomp.scene.loader import STEPS
+from taskdecomp.scene.geometry import components
 from taskdecomp.scene.model import Cell
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 from taskdecomp.simulator.navigation import path_to_face, walkable
@@ -50,16 +50,7 @@ def _drop_cell(env: SceneEnv) -> Cell | None:
     for cell in sorted(
         free - {agent}, key=lambda c: (abs(c[0] - agent[0]) + abs(c[1] - agent[1]), c)
     ):
-        rest = free - {cell}
-        seen, frontier = {agent}, [agent]
-        while frontier:
-            x, y = frontier.pop()
-            for dx, dy in STEPS.values():
-                nxt = (x + dx, y + dy)
-                if nxt in rest and nxt not in seen:
-                    seen.add(nxt)
-                    frontier.append(nxt)
-        if seen == rest:
+        if len(components(free - {cell})) == 1:
             return cell
     return None
 

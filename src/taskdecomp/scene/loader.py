@@ -23,6 +23,7 @@ from typing import Any
 import yaml
 
 from taskdecomp.errors import TaskdecompError
+from taskdecomp.scene.geometry import STEPS, components
 from taskdecomp.scene.model import (
     COLORS,
     DIRECTIONS,
@@ -60,8 +61,6 @@ DEFAULT_COLORS = {
     "door": "yellow",
 }
 WALL, FLOOR, AGENT = "#", ".", "@"
-STEPS = {"east": (1, 0), "south": (0, 1), "west": (-1, 0), "north": (0, -1)}
-OPPOSITE = {"east": "west", "west": "east", "north": "south", "south": "north"}
 
 
 class _SceneLoader(yaml.SafeLoader):
@@ -388,25 +387,10 @@ class _SceneParser:
 
     def find_components(self, rows, walls, door_cells) -> list[frozenset[Cell]]:
         """Free cells joined without crossing a wall or a door, in reading order."""
-        seen: set[Cell] = set()
-        components = []
-        for y, row in enumerate(rows):
-            for x, _ in enumerate(row):
-                start = (x, y)
-                if start in walls or start in door_cells or start in seen:
-                    continue
-                component, frontier = {start}, [start]
-                while frontier:
-                    cx, cy = frontier.pop()
-                    for dx, dy in STEPS.values():
-                        nxt = (cx + dx, cy + dy)
-                        if nxt in walls or nxt in door_cells or nxt in component:
-                            continue
-                        component.add(nxt)
-                        frontier.append(nxt)
-                seen |= component
-                components.append(frozenset(component))
-        return components
+        blocked = walls | door_cells
+        return components(
+            (x, y) for y, row in enumerate(rows) for x in range(len(row)) if (x, y) not in blocked
+        )
 
     def name_rooms(self, data, components, rows) -> tuple[Room, ...]:
         names = self.mapping(data, "rooms", (), required=True)

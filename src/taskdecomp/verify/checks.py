@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.rules import time_factor
-from taskdecomp.scene.loader import STEPS
+from taskdecomp.scene.geometry import STEPS, components
 from taskdecomp.scene.model import DIRECTIONS, Cell, Scene
 from taskdecomp.task.model import Task
 from taskdecomp.verify.dfa import SceneDFA
@@ -73,23 +73,6 @@ class VerifyReport:
         }
 
 
-def _components(cells: set[Cell]) -> list[set[Cell]]:
-    left, parts = set(cells), []
-    while left:
-        start = min(left, key=lambda c: (c[1], c[0]))
-        part, frontier = {start}, [start]
-        while frontier:
-            x, y = frontier.pop()
-            for dx, dy in STEPS.values():
-                nxt = (x + dx, y + dy)
-                if nxt in left and nxt not in part:
-                    part.add(nxt)
-                    frontier.append(nxt)
-        left -= part
-        parts.append(part)
-    return parts
-
-
 def _obstacles(scene: Scene) -> dict[Cell, str]:
     """Cells no agent stands on, whatever is moved: supports and containers."""
     return {o.cell: o.name for o in scene.objects if o.kind in ("support", "container")}
@@ -124,7 +107,7 @@ def check_a2_a3(scene: Scene) -> Check:
     """Every room's free cells (supports and containers are obstacles) are connected."""
     obstacles = _obstacles(scene)
     for room in scene.rooms:
-        parts = _components(set(room.cells) - set(obstacles))
+        parts = components(set(room.cells) - set(obstacles))
         if len(parts) > 1:
             shown = "; ".join(str(sorted(p)[:4]) + ("..." if len(p) > 4 else "") for p in parts)
             return Check(

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
-from taskdecomp.scene.loader import STEPS
+from taskdecomp.scene.geometry import STEPS
 from taskdecomp.scene.model import DIRECTIONS, Cell, Scene
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 from taskdecomp.simulator.state import ObjectState
