@@ -144,3 +144,20 @@ def test_the_train_command_refuses_bad_flags():
         text=True,
     )
     assert done.returncode == 2 and "not a bundled scene" in done.stderr
+
+
+def test_a_task_in_words_and_sub_tasks_that_block_every_solution(tmp_path, monkeypatch):
+    config = TrainConfig(scene="medium", task="put the apple in the fridge", frames=2048)
+    assert config.run_name == "medium-apple-in-fridge__dense__seed1"
+    scene, task = config.scene_and_task()
+    assert (task.support, task.relation) == ("fridge", "in")
+    # hard's sub-tasks without putting the key down (the seed code's fault): verify refuses
+    import taskdecomp.reward as reward
+    from taskdecomp.planner import SubTask
+
+    broken = (SubTask("take", "key"), SubTask("open", "door", key="key"), SubTask("open", "fridge"),
+              SubTask("take", "apple", "fridge"), SubTask("put", "apple", "table"))  # fmt: skip
+    monkeypatch.setattr(reward, "cached_subtasks", lambda scene, tasks: broken)
+    with pytest.raises(RunError, match="verify finds no solution: sub-task 4 of 5"):
+        train(TrainConfig(scene="hard", frames=2048), tmp_path / "run", progress=False)
+    assert not (tmp_path / "run").exists()

@@ -73,15 +73,11 @@ def rollout_gif(run_dir: Path, path: Path, seed: int = 10_000, max_frames: int =
     """Save one episode of the run's trained policy; returns the number of frames."""
     from PIL import Image
 
-    from taskdecomp.reward import make_reward_env
-    from taskdecomp.train.envs import PolicyObservation
+    from taskdecomp.train.envs import make_env
     from taskdecomp.train.trainer import load_model
 
     config, model = load_model(run_dir)
-    env = PolicyObservation(
-        make_reward_env(config.scene, reward=config.reward, shield=config.shield,
-                        observe_subtask=config.observe_subtask, render_mode="rgb_array")
-    )  # fmt: skip
+    env = make_env(config, render_mode="rgb_array")()
     obs, _ = env.reset(seed=seed)
     images = [env.unwrapped.get_frame(highlight=True, tile_size=24)]
     state, start = None, np.ones((1,), dtype=bool)

@@ -34,6 +34,10 @@ class TrainConfig:
     """One training run (Table A2; the rest rl-starter-files' defaults)."""
 
     scene: str = _doc("a bundled scene or a scene file", default="medium")
+    task: str | None = _doc(
+        'the task in words, e.g. "put the apple in the fridge" (default: the scene\'s)',
+        default=None,
+    )
     reward: str = _doc("sparse, dense or potential", default="dense")
     shield: bool | None = _doc(
         "block out-of-order manipulation (default: the reward's)", default=None
@@ -84,12 +88,35 @@ class TrainConfig:
         return label
 
     @property
+    def task_label(self) -> str:
+        """'' for the scene's task, else '-' and the task's words joined ('-apple-fridge')."""
+        if self.task is None:
+            return ""
+        words = [
+            w for w in self.task.lower().split() if w.isalnum() and w not in ("the", "a", "an")
+        ]
+        return "-" + "-".join(words[1:5])
+
+    def scene_and_task(self):
+        """The loaded scene and the Task of this run (the scene's default if none given)."""
+        from taskdecomp.scene import load_scene
+        from taskdecomp.task import default_task, parse_text
+
+        scene = load_scene(self.scene)
+        if self.task is None:
+            return scene, default_task(scene)
+        tasks = parse_text(scene, self.task)
+        if len(tasks) != 1:
+            raise ConfigError(f"task {self.task!r}: train one objective at a time")
+        return scene, tasks[0]
+
+    @property
     def scene_label(self) -> str:
         return Path(self.scene).stem if self.scene.endswith((".yaml", ".yml")) else self.scene
 
     @property
     def run_name(self) -> str:
-        return f"{self.scene_label}__{self.reward_label}__seed{self.seed}"
+        return f"{self.scene_label}{self.task_label}__{self.reward_label}__seed{self.seed}"
 
     def check(self) -> TrainConfig:
         """Raise ConfigError for a setting no run can use; return self."""

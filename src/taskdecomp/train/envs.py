@@ -38,16 +38,20 @@ class PolicyObservation(gym.ObservationWrapper):
         return {k: observation[k] for k in self.keys}
 
 
-def make_env(config: TrainConfig, subtasks=None) -> Callable[[], gym.Env]:
+def make_env(config: TrainConfig, subtasks=None, **env_kwargs) -> Callable[[], gym.Env]:
+    scene, task = config.scene_and_task()
+
     def thunk() -> gym.Env:
         env = make_reward_env(
-            config.scene,
+            scene,
+            task=task,
             reward=config.reward,
             shield=config.shield,
             gamma=config.discount,
             observe_subtask=config.observe_subtask,
             subtasks=subtasks,
             max_steps=config.max_steps,
+            **env_kwargs,
         )
         env = PolicyObservation(env)
         return Monitor(env, info_keywords=MONITOR_KEYS)

@@ -51,12 +51,20 @@ def _algorithm(config: TrainConfig):
 
 
 def _subtasks(config: TrainConfig):
+    """The run's sub-tasks, refused (with verify's reason) when no policy could complete
+    them: the planner fails on an impossible task, the product search on sub-tasks that
+    block every MiniGrid solution."""
     from taskdecomp.reward import cached_subtasks
-    from taskdecomp.scene import load_scene
-    from taskdecomp.task import default_task
+    from taskdecomp.verify import SceneDFA, Solution, solve
 
-    scene = load_scene(config.scene)
-    return cached_subtasks(scene, (default_task(scene),))
+    scene, task = config.scene_and_task()
+    subtasks = cached_subtasks(scene, (task,))
+    dfa = SceneDFA(scene, task)
+    for start in dfa.start_states():
+        result = solve(dfa, start, subtasks if config.shield_on else None)
+        if not isinstance(result, Solution):
+            raise RunError(f"{config.run_name}: verify finds no solution: {result.reason}")
+    return subtasks
 
 
 def _write_json(path: Path, data) -> None:
