@@ -79,9 +79,11 @@ def torch_ac_fps(updates: int) -> float:
 
 
 def ours_fps(updates: int, **settings) -> float:
-    config = TrainConfig(scene="medium", reward="dense", frames=updates * 2048, **settings)
+    config = TrainConfig(
+        scene="medium", reward="dense", frames=updates * 2048, eval_episodes=0, **settings
+    )
     with tempfile.TemporaryDirectory() as folder:
-        summary = train(config, folder + "/run", progress=False, evaluate_episodes=0)
+        summary = train(config, folder + "/run", progress=False)
     return summary["frames"] / summary["seconds"]
 
 

@@ -278,7 +278,6 @@ def _cmd_train(args: argparse.Namespace) -> int:
         resume=args.resume,
         force=args.force,
         progress=not args.no_progress,
-        evaluate_episodes=args.eval_episodes,
     )
     _print_summary(summary)
     return 0
@@ -482,7 +481,6 @@ def build_parser() -> argparse.ArgumentParser:
         "--force", action="store_true", help="delete an existing run and start again"
     )
     train.add_argument("--no-progress", action="store_true", help="no progress bar")
-    train.add_argument("--eval-episodes", type=int, default=20, help="evaluation episodes after")
     train.set_defaults(run=_cmd_train)
 
     experiment = commands.add_parser("experiment", help="run a grid of runs and report on it")

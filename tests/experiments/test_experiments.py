@@ -16,7 +16,7 @@ from taskdecomp.experiments.runner import plan_runs, run_grid
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.metrics import LOG_COLUMNS
 
-TINY = {"frames": 256, "procs": 2, "frames_per_proc": 128, "batch_size": 128}
+TINY = {"frames": 256, "procs": 2, "frames_per_proc": 128, "batch_size": 128, "eval_episodes": 2}
 
 
 def fake_run(
@@ -121,7 +121,7 @@ def test_the_ray_backend_runs_two_tiny_runs_on_a_local_ray(tmp_path):
 
 def test_the_local_pool_runs_and_an_unknown_scene_fails_first(tmp_path, capsys):
     assert main(["experiment", "--scenes", "easy", "--rewards", "dense", "--frames", "256",
-                 "--set", "procs=2", "--set", "batch_size=128", "--runs-dir", str(tmp_path / "runs"),
+                 "--set", "procs=2", "--set", "batch_size=128", "--set", "eval_episodes=2", "--runs-dir", str(tmp_path / "runs"),
                  "--workers", "1"]) == 0  # fmt: skip
     assert (tmp_path / "runs" / "easy__dense__seed1" / "summary.json").is_file()
     assert (tmp_path / "runs" / "report" / "report.md").is_file()

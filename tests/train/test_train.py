@@ -32,8 +32,10 @@ def seed_columns(path: Path) -> list[dict]:
 def test_a_short_training_on_easy_with_the_dense_reward_reaches_success(tmp_path):
     # max_steps 100 so that a random walk does not already succeed; over seeds 1-3 this
     # config solved easy by 16k-25k frames, so 41k is the reliable budget
-    config = TrainConfig(scene="easy", reward="dense", frames=20 * 2048, max_steps=100, seed=1)
-    summary = train(config, tmp_path / "run", progress=False, evaluate_episodes=5)
+    config = TrainConfig(
+        scene="easy", reward="dense", frames=20 * 2048, max_steps=100, seed=1, eval_episodes=5
+    )
+    summary = train(config, tmp_path / "run", progress=False)
     assert summary["frames_to_solve"] is not None and summary["frames_to_solve"] <= 40_960
     rows = seed_columns(tmp_path / "run" / "log.csv")
     assert len(rows) == 20 and float(rows[0]["length_mean"]) > float(rows[-1]["length_mean"])
@@ -75,8 +77,10 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
 
 
 def test_an_existing_run_is_never_overwritten_unless_asked(tmp_path):
-    config = TrainConfig(scene="easy", frames=2048, procs=4, frames_per_proc=128, batch_size=128)
-    train(config, tmp_path / "run", progress=False, evaluate_episodes=0)
+    config = TrainConfig(
+        scene="easy", frames=2048, procs=4, frames_per_proc=128, batch_size=128, eval_episodes=0
+    )
+    train(config, tmp_path / "run", progress=False)
     before = (tmp_path / "run" / "log.csv").read_text()
     with pytest.raises(RunError, match="--resume to continue it or --force"):
         train(config, tmp_path / "run", progress=False)

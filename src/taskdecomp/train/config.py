@@ -65,6 +65,9 @@ class TrainConfig:
         "stop after success >= 0.9 held this many updates (0: never)", default=0
     )
     torch_threads: int = _doc("torch CPU threads (0: torch's default)", default=1)
+    eval_episodes: int = _doc(
+        "episodes of each evaluation (greedy, sampled) after training", default=20
+    )
 
     @property
     def frames_per_update(self) -> int:

@@ -201,7 +201,7 @@ def _prepare_run_dir(config: TrainConfig, run_dir: Path, resume: bool, force: bo
             raise RunError(
                 f"{run_dir}: nothing to resume (no config.json); start it without --resume"
             )
-        if json.loads(stored.read_text()) != config.to_dict():
+        if TrainConfig.from_dict(json.loads(stored.read_text()), str(stored)) != config:
             raise RunError(
                 f"{run_dir}: its config.json differs from this run's settings; "
                 "resume with the same ones"
@@ -226,7 +226,6 @@ def train(
     resume: bool = False,
     force: bool = False,
     progress: bool = True,
-    evaluate_episodes: int = 20,
 ) -> dict:
     """Train one run and return its summary (frames to solve, final success, evaluation)."""
     config.check()
@@ -273,8 +272,8 @@ def train(
         "seconds": round(logger.elapsed, 1),
         "stopped_early": logger.stop,
     }
-    if evaluate_episodes:
-        summary["evaluation"] = evaluate(config, model, evaluate_episodes, subtasks)
+    if config.eval_episodes:
+        summary["evaluation"] = evaluate(config, model, config.eval_episodes, subtasks)
     _write_json(run_dir / "summary.json", summary)
     return summary
 
