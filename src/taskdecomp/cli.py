@@ -406,10 +406,14 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     from taskdecomp.experiments.report import build_report
 
     configs = reproduction_configs(tuple(args.seeds), args.only)
+    logs = Path(args.publish) / "logs"
+    published = [c for c in configs if (logs / c.run_name / "summary.json").is_file()]
+    if published and not args.again:
+        print(f"{len(published)} runs already published in {logs} (--again to train them anew)")
+        configs = [c for c in configs if c not in published]
     status = _run_experiment(configs, Path(args.runs_dir), args, None, "")
     if status or args.dry_run:
         return status
-    logs = Path(args.publish) / "logs"
     print(f"copied {compact_copy(args.runs_dir, logs)} runs' logs to {logs}")
     title = "The paper's protocol, reproduced, and the shield measured apart"
     print(f"report: {build_report(logs, Path(args.publish) / 'report', title)}")
@@ -521,6 +525,7 @@ def build_parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3])
     reproduce.add_argument("--runs-dir", default="runs/reproduce")
     reproduce.add_argument("--publish", default="docs/results", help="logs/ and report/ go here")
+    reproduce.add_argument("--again", action="store_true", help="train the published runs too")
     reproduce.add_argument("--only", choices=("all", "paper", "shield"), default="all",
                            help="the paper's protocol, the shield study, or both")  # fmt: skip
     reproduce.add_argument("--dry-run", action="store_true", help="list the runs and stop")
