@@ -56,7 +56,10 @@ def summarize(records: list[RunRecord]) -> list[dict]:
             record
         )
     table = []
-    for (scene, reward), runs in sorted(groups.items()):
+    order = {"easy": 0, "medium": 1, "hard": 2}  # the paper's order, then the rest by name
+    for (scene, reward), runs in sorted(
+        groups.items(), key=lambda g: (order.get(g[0][0], 3), g[0])
+    ):
         runs.sort(key=lambda r: r.config.seed)
         solved = [r.frames_to_solve for r in runs]
         values = sorted(math.inf if s is None else s for s in solved)

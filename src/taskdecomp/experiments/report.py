@@ -92,6 +92,7 @@ def build_report(
         dense = [
             r for r in records if r.config.reward == "dense" and (r.path / "model.zip").is_file()
         ]
+        dense.sort(key=lambda r: r.config.scene_label != "medium")  # the running example first
         if dense:
             rollout_gif(dense[0].path, tmp / "agent.gif")
             lines += [
