@@ -20,14 +20,12 @@ file written.
 from __future__ import annotations
 
 import argparse
-import json
-import os
 import sys
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
 from taskdecomp.errors import TaskdecompError
+from taskdecomp.files import write_atomically, write_json
 from taskdecomp.scene import Scene, bundled_scenes, load_scene
 from taskdecomp.task.model import TaskError
 
@@ -49,19 +47,6 @@ def _cmd_scenes(args: argparse.Namespace) -> int:
     for scene in scenes:
         print(_describe(scene))
     return 0
-
-
-def write_atomically(path: Path, write) -> None:
-    """Call ``write(tmp_path)`` and move the result to ``path`` only if it succeeded."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
-    os.close(handle)
-    try:
-        write(Path(tmp))
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def _cmd_show(args: argparse.Namespace) -> int:
@@ -117,10 +102,6 @@ def _refuse_existing(path: Path | None, force: bool) -> None:
         raise TaskdecompError(f"{path} exists; choose another path or pass --force to replace it")
 
 
-def _write_json(path: Path, data) -> None:
-    write_atomically(path, lambda tmp: tmp.write_text(json.dumps(data, indent=2) + "\n"))
-
-
 def _cmd_task(args: argparse.Namespace) -> int:
     scene = load_scene(args.scene)
     out = Path(args.json) if args.json else None
@@ -129,7 +110,7 @@ def _cmd_task(args: argparse.Namespace) -> int:
     for number, task in enumerate(tasks, start=1):
         print(f"objective {number}: {task.mission}")
     if out is not None:
-        _write_json(out, [vars(task) for task in tasks])
+        write_json(out, [vars(task) for task in tasks])
         print(f"wrote {out}")
     return 0
 
@@ -166,7 +147,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         f"{sum(plan.learning.won)} won), merge {seconds['merge']:.4f} s"
     )
     if out_json is not None:
-        _write_json(out_json, plan.to_dict())
+        write_json(out_json, plan.to_dict())
         print(f"wrote {out_json}")
     if out_plot is not None:
         from taskdecomp.planner.plots import plot_learning
@@ -222,7 +203,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
             f"goal alone: {goal_only}"
         )
     if out is not None:
-        _write_json(out, report.to_dict())
+        write_json(out, report.to_dict())
         print(f"wrote {out}")
     return 0 if report.passed else 1
 

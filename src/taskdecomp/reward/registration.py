@@ -11,7 +11,6 @@ The ids ``taskdecomp/<Scene>-<Reward>-v0`` (see :mod:`taskdecomp.registry`) call
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 from typing import Any
 
@@ -26,7 +25,7 @@ __all__ = ["cached_subtasks", "make_reward_env"]
 def cached_subtasks(scene: Scene, tasks: tuple[Task, ...], seed: int = 1) -> tuple[SubTask, ...]:
     """The sub-tasks of the plan, planned once per scene content, tasks and seed."""
     from taskdecomp.abstraction.game import cache_dir, content_key
-    from taskdecomp.cli import write_atomically
+    from taskdecomp.files import write_json
     from taskdecomp.planner.plan import load_plan, make_plan
 
     path = (
@@ -37,7 +36,7 @@ def cached_subtasks(scene: Scene, tasks: tuple[Task, ...], seed: int = 1) -> tup
     if path.is_file():
         return load_plan(path, scene)
     plan = make_plan(scene, tasks, seed=seed)
-    write_atomically(path, lambda tmp: tmp.write_text(json.dumps(plan.to_dict(), indent=1)))
+    write_json(path, plan.to_dict(), indent=1)
     return plan.subtasks
 
 

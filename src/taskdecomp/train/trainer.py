@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import csv
 import json
-import os
 import pickle
 import random
 import shutil
@@ -31,6 +30,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.logger import configure
 
 from taskdecomp.errors import TaskdecompError
+from taskdecomp.files import write_atomically, write_json
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.envs import make_env, make_vec_env
 from taskdecomp.train.metrics import LOG_COLUMNS, frames_to_solve, solved_for, update_row
@@ -65,12 +65,6 @@ def _subtasks(config: TrainConfig):
         if not isinstance(result, Solution):
             raise RunError(f"{config.run_name}: verify finds no solution: {result.reason}")
     return subtasks
-
-
-def _write_json(path: Path, data) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps(data, indent=2))
-    os.replace(tmp, path)
 
 
 class RunLogger(BaseCallback):
@@ -154,8 +148,7 @@ def save_checkpoint(model, logger: RunLogger, run_dir: Path) -> None:
     folder = run_dir / "checkpoints"
     folder.mkdir(exist_ok=True)
     stem = f"update{logger.update:05d}"
-    model.save(folder / f".{stem}.zip")
-    os.replace(folder / f".{stem}.zip", folder / f"{stem}.zip")
+    write_atomically(folder / f"{stem}.zip", model.save)
     state = {
         "update": logger.update,
         "elapsed": logger.elapsed,
@@ -169,11 +162,9 @@ def save_checkpoint(model, logger: RunLogger, run_dir: Path) -> None:
         "rng": (torch.get_rng_state(), np.random.get_state(), random.getstate()),
         "rows": logger.rows,
     }
-    with open(folder / f".{stem}.pkl", "wb") as handle:
-        pickle.dump(state, handle)
-    os.replace(folder / f".{stem}.pkl", folder / f"{stem}.pkl")
+    write_atomically(folder / f"{stem}.pkl", lambda tmp: tmp.write_bytes(pickle.dumps(state)))
     previous = _checkpoint(run_dir)
-    _write_json(
+    write_json(
         run_dir / "checkpoint.json",
         {"update": logger.update, "frames": model.num_timesteps, "stem": stem},
     )
@@ -216,7 +207,7 @@ def _prepare_run_dir(config: TrainConfig, run_dir: Path, resume: bool, force: bo
             )
         shutil.rmtree(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
-    _write_json(run_dir / "config.json", config.to_dict())
+    write_json(run_dir / "config.json", config.to_dict())
     return None
 
 
@@ -274,7 +265,7 @@ def train(
     }
     if config.eval_episodes:
         summary["evaluation"] = evaluate(config, model, config.eval_episodes, subtasks)
-    _write_json(run_dir / "summary.json", summary)
+    write_json(run_dir / "summary.json", summary)
     return summary
 
 
@@ -329,9 +320,7 @@ def _restore(config: TrainConfig, run_dir: Path, checkpoint: dict, algorithm):
 def _truncate_log(path: Path, updates: int) -> None:
     """Keep the header and the first ``updates`` rows: a resumed run writes the rest again."""
     lines = path.read_text().splitlines(keepends=True)
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text("".join(lines[: updates + 1]))
-    os.replace(tmp, path)
+    write_atomically(path, lambda tmp: tmp.write_text("".join(lines[: updates + 1])))
 
 
 def load_model(run_dir: str | Path):
