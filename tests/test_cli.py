@@ -118,3 +118,26 @@ def test_play_the_compiled_game_from_stdin(tmp_path):
     assert done.returncode == 0, done.stderr
     assert "admissible: " in done.stdout and "take apple" in done.stdout
     assert "won in 2 moves" in done.stdout
+
+
+def test_reproduce_lists_the_protocol_the_shield_study_and_ours(tmp_path, capsys):
+    from taskdecomp.cli import reproduction_configs
+
+    paper = reproduction_configs((1, 2, 3), "paper")
+    ours = reproduction_configs((1, 2, 3), "ours")
+    everything = reproduction_configs((1, 2, 3), "all")
+    assert len(paper) == 18 and all(c.stop_when_solved == 50 and not c.navigation for c in paper)
+    assert {c.reward_label for c in ours} == {"dense-nav", "dense-nav-subtask-ppo"}
+    assert all(c.navigation and c.stop_when_solved == 0 and c.frames == 614_400 for c in ours)
+    names = [c.run_name for c in everything]
+    assert len(names) == len(set(names)) == 18 + 24 + 12
+    # a published run is not trained again unless asked
+    published = tmp_path / "docs" / "logs" / "hard__dense-nav__seed2"
+    published.mkdir(parents=True)
+    (published / "summary.json").write_text("{}")
+    args = ["reproduce", "--only", "ours", "--seeds", "2", "--dry-run",
+            "--runs-dir", str(tmp_path / "runs"), "--publish", str(tmp_path / "docs")]  # fmt: skip
+    assert main(args) == 0
+    out = capsys.readouterr().out
+    assert "1 runs already published" in out and "hard__dense-nav__seed2" not in out
+    assert out.count("start") == 3

@@ -364,10 +364,14 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
 
 PAPER_SETTINGS = {"frames": 614_400, "stop_when_solved": 50}
+#: our variants train the whole budget: the learned episode keeps shortening after the solve
+OURS_SETTINGS = {"frames": 614_400, "stop_when_solved": 0, "navigation": True}
+OURS_PPO_SETTINGS = {**OURS_SETTINGS, "algorithm": "ppo", "observe_subtask": True}
 
 
 def reproduction_configs(seeds: tuple[int, ...], only: str) -> list:
-    """The paper's protocol, and the shield measured apart on medium and hard."""
+    """The paper's protocol, the shield measured apart on medium and hard, and our variants
+    (dense with the navigation potential; PPO + LSTM, and PPO with the sub-task index)."""
     from taskdecomp.experiments.grid import Grid
 
     grids = []
@@ -379,6 +383,9 @@ def reproduction_configs(seeds: tuple[int, ...], only: str) -> list:
         grids.append(Grid(("medium", "hard"), ("dense",), (False,), seeds, PAPER_SETTINGS))
         grids.append(Grid(("medium", "hard"), ("sparse",), (True,), seeds, PAPER_SETTINGS))
         grids.append(Grid(("medium", "hard"), ("potential",), (None, True), seeds, PAPER_SETTINGS))
+    if only in ("all", "ours"):
+        grids.append(Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_SETTINGS))
+        grids.append(Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_PPO_SETTINGS))
     return [config for grid in grids for config in grid.configs()]
 
 
@@ -396,7 +403,7 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     if status or args.dry_run:
         return status
     print(f"copied {compact_copy(args.runs_dir, logs)} runs' logs to {logs}")
-    title = "The paper's protocol, reproduced, and the shield measured apart"
+    title = "The paper's protocol, reproduced, the shield measured apart, and our variants"
     print(f"report: {build_report(logs, Path(args.publish) / 'report', title)}")
     return 0
 
@@ -507,8 +514,8 @@ def build_parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--runs-dir", default="runs/reproduce")
     reproduce.add_argument("--publish", default="docs/results", help="logs/ and report/ go here")
     reproduce.add_argument("--again", action="store_true", help="train the published runs too")
-    reproduce.add_argument("--only", choices=("all", "paper", "shield"), default="all",
-                           help="the paper's protocol, the shield study, or both")  # fmt: skip
+    reproduce.add_argument("--only", choices=("all", "paper", "shield", "ours"), default="all",
+                           help="the paper's protocol, the shield study, ours, or all")  # fmt: skip
     reproduce.add_argument("--dry-run", action="store_true", help="list the runs and stop")
     _add_backend_arguments(reproduce)
     reproduce.set_defaults(run=_cmd_reproduce)

@@ -35,7 +35,8 @@ def fake_run(
                              "return_max": 100, "length_mean": 100 - 50 * success,
                              "success_rate": success, "subtasks_mean": 3 * success})  # fmt: skip
     if finished:
-        evaluation = {"greedy": {"success_rate": 1.0}, "sampled": {"length_over_optimum": 1.05}}
+        evaluation = {"greedy": {"success_rate": 1.0, "length_over_optimum": 1.0 + config.seed / 100},
+                      "sampled": {"length_over_optimum": 1.05}}  # fmt: skip
         (run / "summary.json").write_text(json.dumps(
             {"run": config.run_name, "final_success_rate": successes[-1], "evaluation": evaluation}
         ))  # fmt: skip
@@ -63,7 +64,7 @@ def test_the_table_from_fixture_logs(fixture_runs):
     assert dense["median"] == 6144 and dense["range"] == (4096, 8192) and dense["solved"] == 3
     assert sparse["solved"] == 0 and sparse["median"] == float("inf")
     text = markdown_table(summarize(collect(fixture_runs)))
-    assert "| medium | dense | 3 | 3/3 | 6.1k (4.1k-8.2k) | 0.98 | 1.00 | 1.05 |" in text
+    assert "| medium | dense | 3 | 3/3 | 6.1k (4.1k-8.2k) | 0.98 | 1.00 | 1.02 | 1.05 |" in text
     assert "| medium | sparse | 3 | 0/3 | never (never-never) |" in text
 
 

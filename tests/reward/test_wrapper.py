@@ -10,6 +10,7 @@ from gymnasium.utils.env_checker import check_env
 import taskdecomp  # noqa: F401  (registers the ids)
 from taskdecomp.planner import SubTask
 from taskdecomp.reward import (
+    NAVIGATION_WEIGHT,
     RewardError,
     SubTaskReward,
     make_reward_env,
@@ -211,6 +212,55 @@ def test_potential_shaping_sums_to_discounted_potential_differences():
         final = 0.0 if terminated else potential(info["subtasks_done"], info["subtasks_total"])
         # sum_t gamma^t (gamma Phi(s_t+1) - Phi(s_t)) = gamma^T Phi(s_T) - Phi(s_0), Phi(s_0) = 0
         assert total == pytest.approx(discount * final)
+
+
+def test_navigation_shaping_telescopes_and_points_the_way():
+    gamma = 0.95
+    for seed in range(4):
+        env = wrapped("dense", gamma=gamma, scene="hard", navigation=True)
+        env.reset(seed=seed)
+        start = env.navigation_potential()
+        assert -NAVIGATION_WEIGHT <= start < 0  # the first target is out of reach
+        rng = np.random.default_rng(seed)
+        total, discount, terminated = 0.0, 1.0, False
+        for _ in range(400):
+            _, _, terminated, truncated, info = env.step(rng.integers(0, 6))
+            total += discount * info["shaping"]
+            discount *= gamma
+            if terminated or truncated:
+                break
+        final = 0.0 if terminated else env.navigation_potential()
+        assert total == pytest.approx(discount * final - start)
+
+
+def test_navigation_shaping_rewards_walking_toward_the_target():
+    env = wrapped("dense", scene="medium", navigation=True, gamma=1.0)
+    env.reset(seed=0)
+    face(env, SOUTH)  # from (1, 1) towards the door at (3, 3), the first sub-task's target
+    _, reward, *_ = env.step(A.forward)
+    assert reward > 0 and env.navigation_potential() > -NAVIGATION_WEIGHT
+    face(env, NORTH)
+    _, reward, *_ = env.step(A.forward)
+    assert reward < 0
+    _, reward, *_ = env.step(A.left)  # turning does not change the distance
+    assert reward == 0.0
+    plain = wrapped("dense", scene="medium")
+    plain.reset(seed=0)
+    assert "shaping" not in plain.step(A.forward)[4] and plain.navigation_potential() == 0.0
+
+
+def test_navigation_targets_follow_the_object_to_take():
+    env = wrapped("dense", scene="hard", navigation=True)
+    env.reset(seed=0)
+    scene_env = env.unwrapped
+    key = next(sub for sub in env.subtasks if sub.verb == "take")
+    assert env._target_cell(key) == tuple(scene_env.objects[key.object].cur_pos)
+    # the key moved (as a drop puts it down): the target moves with it
+    world = scene_env.objects[key.object]
+    old = tuple(world.cur_pos)
+    scene_env.grid.set(*old, None)
+    scene_env.put_obj(world, old[0], old[1] + 1)
+    assert env._target_cell(key) == (old[0], old[1] + 1)
 
 
 def test_the_optimum_replayed_through_the_wrapper_earns_its_return():

@@ -3,7 +3,8 @@
 Holds:
     RunRecord, collect -- every run under a folder (config, log, summary).
     summarize -- one row per (scene, reward variant): frames to solve per seed, median and
-        range, final success, learned episode length over verify's optimum.
+        range, final success, learned episode length (greedy and sampled) over verify's
+        optimum.
     markdown_table -- those rows as the README's table.
 """
 
@@ -64,17 +65,10 @@ def summarize(records: list[RunRecord]) -> list[dict]:
         solved = [r.frames_to_solve for r in runs]
         values = sorted(math.inf if s is None else s for s in solved)
         finished = [r for r in runs if r.summary]
-        ratios = [
-            r.summary["evaluation"]["sampled"]["length_over_optimum"]
-            for r in finished
-            if r.summary.get("evaluation")
-            and r.summary["evaluation"]["sampled"]["length_over_optimum"]
-        ]
-        greedy = [
-            r.summary["evaluation"]["greedy"]["success_rate"]
-            for r in finished
-            if r.summary.get("evaluation")
-        ]
+        evaluations = [r.summary["evaluation"] for r in finished if r.summary.get("evaluation")]
+        ratios = _present(e["sampled"].get("length_over_optimum") for e in evaluations)
+        greedy_ratios = _present(e["greedy"].get("length_over_optimum") for e in evaluations)
+        greedy = [e["greedy"]["success_rate"] for e in evaluations]
         finals = [
             r.summary["final_success_rate"]
             for r in finished
@@ -93,6 +87,9 @@ def summarize(records: list[RunRecord]) -> list[dict]:
                 "final_success": statistics.fmean(finals) if finals else None,
                 "greedy_success": statistics.fmean(greedy) if greedy else None,
                 "length_over_optimum": statistics.fmean(ratios) if ratios else None,
+                "greedy_length_over_optimum": statistics.fmean(greedy_ratios)
+                if greedy_ratios
+                else None,
                 "max_frames": max(int(r.rows[-1]["frames"]) for r in runs if r.rows)
                 if any(r.rows for r in runs)
                 else 0,
@@ -101,11 +98,15 @@ def summarize(records: list[RunRecord]) -> list[dict]:
     return table
 
 
+def _present(values) -> list[float]:
+    return [v for v in values if v]
+
+
 def markdown_table(table: list[dict]) -> str:
     lines = [
         "| scene | reward | seeds | solved | frames to solve, median (range) | final success | "
-        "greedy success | episode length / optimum |",
-        "|---|---|---|---|---|---|---|---|",
+        "greedy success | greedy length / optimum | sampled length / optimum |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for row in table:
         median = _frames(row["median"]) if row["median"] is not None else "-"
@@ -125,6 +126,8 @@ def markdown_table(table: list[dict]) -> str:
             f"| {row['scene']} | {row['reward']} | {len(row['seeds'])}{unfinished} | "
             f"{row['solved']}/{len(row['seeds'])} | {median}{spread} | "
             f"{fmt(row['final_success'], '.2f')} | "
-            f"{fmt(row['greedy_success'], '.2f')} | {fmt(row['length_over_optimum'], '.2f')} |"
+            f"{fmt(row['greedy_success'], '.2f')} | "
+            f"{fmt(row.get('greedy_length_over_optimum'), '.2f')} | "
+            f"{fmt(row['length_over_optimum'], '.2f')} |"
         )
     return "\n".join(lines)

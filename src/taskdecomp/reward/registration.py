@@ -48,6 +48,7 @@ def make_reward_env(
     shield: bool | None = None,
     gamma: float = 0.99,
     observe_subtask: bool = False,
+    navigation: bool = False,
     plan_seed: int = 1,
     **env_kwargs: Any,
 ) -> SubTaskReward:
@@ -65,4 +66,4 @@ def make_reward_env(
     if subtasks is None:
         subtasks = cached_subtasks(scene, (task,), seed=plan_seed)
     env = SceneEnv(scene=scene, task=task, **env_kwargs)
-    return SubTaskReward(env, subtasks, reward, shield, gamma, observe_subtask)
+    return SubTaskReward(env, subtasks, reward, shield, gamma, observe_subtask, navigation)

@@ -4,6 +4,7 @@ Holds:
     SubTaskReward -- the Gymnasium wrapper (Algorithm 1 and its variants, with the shield as
         a separate switch).
     REWARDS -- the reward names, and the shield each takes by default.
+    NAVIGATION_WEIGHT -- the largest value of the navigation potential.
 """
 
 from __future__ import annotations
@@ -19,12 +20,16 @@ from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.registry import DEFAULT_SHIELD
 from taskdecomp.reward.rules import ACTION_OF_VERB, completes, potential, subtask_reward
 from taskdecomp.simulator.env import HomeActions, SceneEnv
+from taskdecomp.simulator.navigation import distances_to_face
 
-__all__ = ["MANIPULATION", "REWARDS", "RewardError", "SubTaskReward"]
+__all__ = ["MANIPULATION", "NAVIGATION_WEIGHT", "REWARDS", "RewardError", "SubTaskReward"]
 
 #: reward name -> the shield it takes unless told
 REWARDS = DEFAULT_SHIELD
 MANIPULATION = frozenset({HomeActions.pickup, HomeActions.drop, HomeActions.toggle})
+#: Phi_nav spans [-NAVIGATION_WEIGHT, 0]. Chosen on medium (seeds 1, 2) from 0.4 and 4: with
+#: the paper's dense reward 0.4 solved in 33k frames, 4 in 18k; hard is the check left out
+NAVIGATION_WEIGHT = 4.0
 
 
 class RewardError(TaskdecompError):
@@ -43,6 +48,15 @@ class SubTaskReward(gym.Wrapper):
       done (0 at a terminal state), plus 100 at the goal: Ng et al. (1999) shaping, which keeps
       the optimal policy of the sparse reward.
 
+    ``navigation`` (ours, on top of any of them) adds ``gamma * Phi_nav(s') - Phi_nav(s)``
+    with ``Phi_nav = -NAVIGATION_WEIGHT * d / d_max``: d the fewest moves from the agent's
+    cell to one next to the current sub-task's target (the door or container to open, the
+    holder or cell of the object to take, the support or container to put on or into;
+    :func:`~taskdecomp.simulator.navigation.distances_to_face`), d_max the largest such
+    distance in the scene, 0 for a drop, once all are done and at a terminal state. Being
+    potential-based shaping over (state, sub-task), it leaves the optimal policy of the
+    reward under it unchanged and tells the policy which way to walk.
+
     The shield (Algorithm 1's x^c <- x^p): a pickup, drop or toggle that does not complete the
     current sub-task is undone (the step still counts); navigation always applies. Apply the
     wrapper directly over the scene env (``gym.make``'s checker wrappers are fine): a kept
@@ -50,7 +64,8 @@ class SubTaskReward(gym.Wrapper):
     reset, whether the last episode reached the goal or was cut at max_steps.
 
     ``info`` holds ``subtask_index`` (0-based, n' once all are done), ``subtask`` (its text),
-    ``subtasks_done``, ``subtasks_total``, ``success`` and, for ``potential``, ``shaping``.
+    ``subtasks_done``, ``subtasks_total``, ``success`` and, with ``potential`` or
+    ``navigation``, ``shaping``.
     With ``observe_subtask`` the observation gains ``subtask``, the index, for policies
     without memory.
 
@@ -72,6 +87,7 @@ class SubTaskReward(gym.Wrapper):
         shield: bool | None = None,
         gamma: float = 0.99,
         observe_subtask: bool = False,
+        navigation: bool = False,
     ) -> None:
         super().__init__(env)
         if not isinstance(env.unwrapped, SceneEnv):
@@ -101,6 +117,9 @@ class SubTaskReward(gym.Wrapper):
         self.shield = REWARDS[reward] if shield is None else bool(shield)
         self.gamma = gamma
         self.observe_subtask = observe_subtask
+        self.navigation = navigation
+        self._fields: dict = {}  # target cell -> (distance field, its largest distance)
+        self._nav_phi = 0.0
         self.done = 0
         n = len(subtasks)
         self._dense = [0.0] + [subtask_reward(t, n) for t in range(1, n + 1)]
@@ -135,10 +154,40 @@ class SubTaskReward(gym.Wrapper):
             "success": success,
         }
 
+    def _target_cell(self, sub: SubTask):
+        """Where the agent must go for ``sub`` now, or None (a drop, anywhere)."""
+        env = self.scene_env
+        if sub.verb in ("open", "close"):
+            return tuple(int(v) for v in env.objects[sub.object].cur_pos)
+        if sub.verb in ("put", "insert"):
+            return tuple(int(v) for v in env.objects[sub.target].cur_pos)
+        if sub.verb == "take":
+            view = env.object_view(sub.object)
+            if view.carried:
+                return None
+            world = env.objects[view.holder] if view.holder else env.objects[sub.object]
+            return tuple(int(v) for v in world.cur_pos)
+        return None
+
+    def navigation_potential(self) -> float:
+        """Phi_nav of the current state (0 unless ``navigation``); see the class docstring."""
+        if not self.navigation or self.done >= len(self.subtasks):
+            return 0.0
+        target = self._target_cell(self.subtasks[self.done])
+        if target is None:
+            return 0.0
+        if target not in self._fields:
+            field = distances_to_face(self.scene_env.scene, target)
+            self._fields[target] = (field, max(field.values(), default=0) or 1)
+        field, largest = self._fields[target]
+        distance = field.get(tuple(int(v) for v in self.scene_env.agent_pos), largest)
+        return -NAVIGATION_WEIGHT * distance / largest
+
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         self.done = 0
         obs, info = self.env.reset(seed=seed, options=options)
         self._last_obs = obs
+        self._nav_phi = self.navigation_potential()
         return self._observe(obs), self._info(info, False)
 
     def step(self, action):
@@ -179,5 +228,10 @@ class SubTaskReward(gym.Wrapper):
             after = 0.0 if terminated else self._potential[self.done]
             shaping = self.gamma * after - self._potential[done_before]
             info = {**info, "shaping": shaping}
+            reward += shaping
+        if self.navigation:
+            before, self._nav_phi = self._nav_phi, self.navigation_potential()
+            shaping = (0.0 if terminated else self.gamma * self._nav_phi) - before
+            info = {**info, "shaping": info.get("shaping", 0.0) + shaping}
             reward += shaping
         return self._observe(obs), reward, terminated, truncated, self._info(info, success)

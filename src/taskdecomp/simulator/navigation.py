@@ -3,6 +3,9 @@
 Holds:
     path_to_face -- the fewest left/right/forward actions that leave the agent facing a cell.
     walkable -- whether the agent may stand on a cell now.
+    distances_to_face -- for every cell of a scene, the fewest forward moves to a cell next
+        to a target (doors counted open, movables not in the way): the navigation shaping's
+        distance.
 """
 
 from __future__ import annotations
@@ -11,10 +14,10 @@ from collections import deque
 
 from minigrid.core.constants import DIR_TO_VEC
 
-from taskdecomp.scene.model import Cell
+from taskdecomp.scene.model import Cell, Scene
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 
-__all__ = ["path_to_face", "walkable"]
+__all__ = ["distances_to_face", "path_to_face", "walkable"]
 
 
 def walkable(env: SceneEnv, cell: Cell) -> bool:
@@ -59,3 +62,36 @@ def path_to_face(
                 parent[nxt] = (pose, action)
                 frontier.append(nxt)
     return None
+
+
+def distances_to_face(scene: Scene, target: Cell) -> dict[Cell, int]:
+    """Breadth-first from the cells next to ``target``: cell -> the fewest forward moves from
+    it to a cell from which the agent can face ``target`` (turns not counted). Walls,
+    containers and supports block; doors are crossed whatever their state and movables are
+    ignored, so the field depends on the scene alone and holds for every episode. A cell
+    that cannot reach ``target`` is absent.
+
+    >>> from taskdecomp.scene import load_scene
+    >>> scene = load_scene("medium")
+    >>> field = distances_to_face(scene, scene.object("fridge").cell)
+    >>> field[(4, 2)], field[(1, 1)]
+    (0, 6)
+    """
+    blocked = set(scene.walls) | {
+        obj.cell for obj in scene.objects if obj.kind in ("container", "support")
+    }
+    x, y = target
+    around = [(x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)]
+    field = {cell: 0 for cell in around if _inside(scene, cell) and cell not in blocked}
+    frontier = deque(field)
+    while frontier:
+        cx, cy = cell = frontier.popleft()
+        for nxt in ((cx + 1, cy), (cx - 1, cy), (cx, cy + 1), (cx, cy - 1)):
+            if nxt not in field and nxt not in blocked and _inside(scene, nxt):
+                field[nxt] = field[cell] + 1
+                frontier.append(nxt)
+    return field
+
+
+def _inside(scene: Scene, cell: Cell) -> bool:
+    return 0 <= cell[0] < scene.width and 0 <= cell[1] < scene.height

@@ -46,6 +46,9 @@ class TrainConfig:
     frames: int = _doc("frames to train (Table A2: 614,400)", default=614_400)
     algorithm: str = _doc("recurrent-ppo (PPO + LSTM) or ppo (no memory)", default="recurrent-ppo")
     observe_subtask: bool = _doc("add the sub-task index to the observation", default=False)
+    navigation: bool = _doc(
+        "add the navigation potential (distance to the sub-task's target; ours)", default=False
+    )
     procs: int = _doc("parallel environments (Table A2: 16)", default=16)
     frames_per_proc: int = _doc("frames per environment per update (Table A2: 128)", default=128)
     learning_rate: float = _doc("Adam's learning rate", default=0.001)
@@ -80,10 +83,13 @@ class TrainConfig:
     @property
     def reward_label(self) -> str:
         """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the
-        reward's default; 'dense-subtask' adds the observation option."""
+        reward's default; '-nav' adds the navigation potential, '-subtask' the observation
+        option and '-ppo' the algorithm without memory."""
         label = self.reward
         if self.shield is not None and self.shield != DEFAULT_SHIELD[self.reward]:
             label += "-shield" if self.shield else "-noshield"
+        if self.navigation:
+            label += "-nav"
         if self.observe_subtask:
             label += "-subtask"
         if self.algorithm != "recurrent-ppo":

@@ -49,6 +49,7 @@ def make_env(config: TrainConfig, subtasks=None, **env_kwargs) -> Callable[[], g
             shield=config.shield,
             gamma=config.discount,
             observe_subtask=config.observe_subtask,
+            navigation=config.navigation,
             subtasks=subtasks,
             max_steps=config.max_steps,
             **env_kwargs,
