@@ -60,6 +60,9 @@ def main() -> None:
         "dense, no shield": make_reward_env("medium", reward="dense", shield=False),
         "sparse": make_reward_env("medium", reward="sparse"),
         "potential": make_reward_env("medium", reward="potential"),
+        "dense, no shield, navigation": make_reward_env(
+            "medium", reward="dense", shield=False, navigation=True
+        ),
     }
     best = dict.fromkeys(envs, 0.0)
     for round_index in range(args.rounds):
@@ -71,7 +74,7 @@ def main() -> None:
     bare = best["bare medium env"]
     for label, rate in best.items():
         overhead = "" if label.startswith("bare") else f"  overhead {100 * (bare / rate - 1):.1f}%"
-        print(f"  {label:<17} {rate:>10,.0f} steps/s{overhead}")
+        print(f"  {label:<28} {rate:>10,.0f} steps/s{overhead}")
 
 
 if __name__ == "__main__":

@@ -222,7 +222,7 @@ def _add_config_arguments(parser: argparse.ArgumentParser, skip=()) -> None:
             parser.add_argument(flag, action=argparse.BooleanOptionalAction, default=None,
                                 help=item.metadata["help"])  # fmt: skip
         else:
-            kind = {"int": int, "float": float}.get(item.type, str)
+            kind = {"int": int, "float": float, "float | None": float}.get(item.type, str)
             parser.add_argument(
                 flag,
                 type=kind,

@@ -111,6 +111,8 @@ def test_bad_settings_are_refused():
         TrainConfig(frames=0).check()
     with pytest.raises(ConfigError, match="unknown setting"):
         TrainConfig.from_dict({"frame": 10})
+    with pytest.raises(ConfigError, match="target_kl must be positive"):
+        TrainConfig(target_kl=0.0).check()
 
 
 def test_run_names():
@@ -122,6 +124,26 @@ def test_run_names():
     assert TrainConfig(reward="sparse", shield=True).reward_label == "sparse-shield"
     assert TrainConfig(reward="sparse", shield=False).reward_label == "sparse"
     assert TrainConfig(algorithm="ppo", observe_subtask=True).reward_label == "dense-subtask-ppo"
+    assert TrainConfig(navigation=True, target_kl=0.02).reward_label == "dense-nav-kl0.02"
+
+
+def test_the_navigation_potential_and_target_kl_reach_the_trained_model(tmp_path):
+    from sb3_contrib import RecurrentPPO
+
+    config = TrainConfig(
+        scene="easy", navigation=True, target_kl=0.02, frames=2 * 2048, eval_episodes=1
+    )
+    summary = train(config, tmp_path / "run", progress=False)
+    assert summary["run"] == "easy__dense-nav-kl0.02__seed1"
+    assert json.loads((tmp_path / "run" / "config.json").read_text())["navigation"] is True
+    model = RecurrentPPO.load(tmp_path / "run" / "model.zip", device="cpu")
+    assert model.target_kl == 0.02
+    from taskdecomp.train.envs import make_env
+
+    env = make_env(config)()
+    assert env.get_wrapper_attr("navigation") is True
+    env.reset(seed=0)
+    assert "shaping" in env.step(2)[4]
 
 
 def test_frames_to_solve_by_hand():

@@ -58,6 +58,11 @@ class TrainConfig:
     value_loss_coef: float = _doc("value loss weight", default=0.5)
     max_grad_norm: float = _doc("gradient clipping", default=0.5)
     clip_eps: float = _doc("PPO's clip range", default=0.2)
+    target_kl: float | None = _doc(
+        "end an update's epochs once the KL to the old policy passes 1.5x this (SB3's; "
+        "default: none, as Table A2)",
+        default=None,
+    )
     epochs: int = _doc("PPO epochs per update", default=4)
     batch_size: int = _doc("minibatch size in frames", default=256)
     adam_eps: float = _doc("Adam's epsilon", default=1e-8)
@@ -84,7 +89,7 @@ class TrainConfig:
     def reward_label(self) -> str:
         """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the
         reward's default; '-nav' adds the navigation potential, '-subtask' the observation
-        option and '-ppo' the algorithm without memory."""
+        option, '-ppo' the algorithm without memory and '-kl0.02' a target KL."""
         label = self.reward
         if self.shield is not None and self.shield != DEFAULT_SHIELD[self.reward]:
             label += "-shield" if self.shield else "-noshield"
@@ -94,6 +99,8 @@ class TrainConfig:
             label += "-subtask"
         if self.algorithm != "recurrent-ppo":
             label += f"-{self.algorithm}"
+        if self.target_kl is not None:
+            label += f"-kl{self.target_kl:g}"
         return label
 
     @property
@@ -157,6 +164,8 @@ class TrainConfig:
             )
         if not 0 < self.discount <= 1 or not 0 <= self.gae_lambda <= 1:
             raise ConfigError("discount must be in (0, 1] and gae_lambda in [0, 1]")
+        if self.target_kl is not None and self.target_kl <= 0:
+            raise ConfigError(f"target_kl must be positive (or left out), got {self.target_kl}")
         if self.stop_when_solved < 0:
             raise ConfigError("stop_when_solved must be 0 or more")
         return self

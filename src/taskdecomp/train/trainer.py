@@ -280,6 +280,7 @@ def _hyperparameters(config: TrainConfig) -> dict:
         "gamma": config.discount,
         "gae_lambda": config.gae_lambda,
         "clip_range": config.clip_eps,
+        "target_kl": config.target_kl,
         "ent_coef": config.entropy_coef,
         "vf_coef": config.value_loss_coef,
         "max_grad_norm": config.max_grad_norm,
