@@ -125,19 +125,29 @@ def test_run_names():
     assert TrainConfig(reward="sparse", shield=False).reward_label == "sparse"
     assert TrainConfig(algorithm="ppo", observe_subtask=True).reward_label == "dense-subtask-ppo"
     assert TrainConfig(navigation=True, target_kl=0.02).reward_label == "dense-nav-kl0.02"
+    assert TrainConfig(navigation=True, anneal_lr=True).reward_label == "dense-nav-anneal"
 
 
-def test_the_navigation_potential_and_target_kl_reach_the_trained_model(tmp_path):
+def test_the_navigation_potential_annealing_and_target_kl_reach_the_trained_model(tmp_path):
     from sb3_contrib import RecurrentPPO
 
     config = TrainConfig(
-        scene="easy", navigation=True, target_kl=0.02, frames=2 * 2048, eval_episodes=1
+        scene="easy",
+        navigation=True,
+        target_kl=0.02,
+        anneal_lr=True,
+        frames=2 * 2048,
+        eval_episodes=1,
     )
     summary = train(config, tmp_path / "run", progress=False)
-    assert summary["run"] == "easy__dense-nav-kl0.02__seed1"
+    assert summary["run"] == "easy__dense-nav-anneal-kl0.02__seed1"
     assert json.loads((tmp_path / "run" / "config.json").read_text())["navigation"] is True
     model = RecurrentPPO.load(tmp_path / "run" / "model.zip", device="cpu")
     assert model.target_kl == 0.02
+    # the rate falls linearly over the run's frames: half of it halfway, and 0 at the end
+    assert model.lr_schedule(0.5) == pytest.approx(config.learning_rate / 2)
+    rates = [group["lr"] for group in model.policy.optimizer.param_groups]
+    assert rates and all(rate < config.learning_rate for rate in rates)
     from taskdecomp.train.envs import make_env
 
     env = make_env(config)()

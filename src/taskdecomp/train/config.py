@@ -52,6 +52,10 @@ class TrainConfig:
     procs: int = _doc("parallel environments (Table A2: 16)", default=16)
     frames_per_proc: int = _doc("frames per environment per update (Table A2: 128)", default=128)
     learning_rate: float = _doc("Adam's learning rate", default=0.001)
+    anneal_lr: bool = _doc(
+        "anneal the learning rate linearly to 0 over the frames (PPO's recipe; Table A2: constant)",
+        default=False,
+    )
     discount: float = _doc("gamma", default=0.99)
     gae_lambda: float = _doc("GAE's lambda", default=0.95)
     entropy_coef: float = _doc("entropy bonus", default=0.01)
@@ -89,7 +93,8 @@ class TrainConfig:
     def reward_label(self) -> str:
         """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the
         reward's default; '-nav' adds the navigation potential, '-subtask' the observation
-        option, '-ppo' the algorithm without memory and '-kl0.02' a target KL."""
+        option, '-ppo' the algorithm without memory, '-anneal' the annealed learning rate and
+        '-kl0.02' a target KL."""
         label = self.reward
         if self.shield is not None and self.shield != DEFAULT_SHIELD[self.reward]:
             label += "-shield" if self.shield else "-noshield"
@@ -99,6 +104,8 @@ class TrainConfig:
             label += "-subtask"
         if self.algorithm != "recurrent-ppo":
             label += f"-{self.algorithm}"
+        if self.anneal_lr:
+            label += "-anneal"
         if self.target_kl is not None:
             label += f"-kl{self.target_kl:g}"
         return label

@@ -270,10 +270,15 @@ def train(
 
 
 def _hyperparameters(config: TrainConfig) -> dict:
+    from stable_baselines3.common.utils import LinearSchedule
+
     from taskdecomp.train.network import policy_kwargs
 
     return {
-        "learning_rate": config.learning_rate,
+        # SB3's progress runs over config.frames across resumes (reset_num_timesteps=False)
+        "learning_rate": LinearSchedule(config.learning_rate, 0.0, 1.0)
+        if config.anneal_lr
+        else config.learning_rate,
         "n_steps": config.frames_per_proc,
         "batch_size": config.batch_size,
         "n_epochs": config.epochs,
