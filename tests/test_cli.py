@@ -120,18 +120,21 @@ def test_play_the_compiled_game_from_stdin(tmp_path):
     assert "won in 2 moves" in done.stdout
 
 
-def test_reproduce_lists_the_protocol_the_shield_study_and_ours(tmp_path, capsys):
+def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tmp_path, capsys):
     from taskdecomp.cli import reproduction_configs
 
     paper = reproduction_configs((1, 2, 3), "paper")
     ours = reproduction_configs((1, 2, 3), "ours")
-    everything = reproduction_configs((1, 2, 3), "all")
+    long = reproduction_configs((1, 2, 3), "long")
     assert len(paper) == 18 and all(c.stop_when_solved == 50 and not c.navigation for c in paper)
-    assert {c.reward_label for c in ours} == {"dense-nav", "dense-nav-subtask-ppo"}
-    assert all(c.navigation and c.stop_when_solved == 0 and c.frames == 614_400 for c in ours)
-    names = [c.run_name for c in everything]
-    assert len(names) == len(set(names)) == 18 + 24 + 12
-    # a published run is not trained again unless asked
+    assert {c.reward_label for c in ours} == {"dense-nav"}
+    assert all(c.navigation and c.stop_when_solved == 50 and c.frames == 614_400 for c in ours)
+    assert {c.reward_label for c in long} == {"dense", "dense-nav", "dense-nav-subtask-ppo"}
+    assert all(c.stop_when_solved == 0 for c in long)
+    names = [c.run_name for c in reproduction_configs((1, 2, 3), "all")]
+    # the long study repeats the names of dense and ours (its own folder), adds the PPO runs
+    assert len(names) == 18 + 24 + 6 + 18 and len(set(names)) == 18 + 24 + 6 + 6
+    # a published run is not trained again unless asked; each folder has its own
     published = tmp_path / "docs" / "logs" / "hard__dense-nav__seed2"
     published.mkdir(parents=True)
     (published / "summary.json").write_text("{}")
@@ -140,4 +143,9 @@ def test_reproduce_lists_the_protocol_the_shield_study_and_ours(tmp_path, capsys
     assert main(args) == 0
     out = capsys.readouterr().out
     assert "1 runs already published" in out and "hard__dense-nav__seed2" not in out
-    assert out.count("start") == 3
+    assert out.count("start") == 1
+    args[2] = "long"
+    assert main(args) == 0
+    out = capsys.readouterr().out
+    assert "already published" not in out and out.count("start") == 6
+    assert str(tmp_path / "runs" / "long" / "hard__dense-nav__seed2") in out

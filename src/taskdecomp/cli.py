@@ -364,47 +364,72 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 
 
 PAPER_SETTINGS = {"frames": 614_400, "stop_when_solved": 50}
-#: our variants train the whole budget: the learned episode keeps shortening after the solve
-OURS_SETTINGS = {"frames": 614_400, "stop_when_solved": 0, "navigation": True}
-OURS_PPO_SETTINGS = {**OURS_SETTINGS, "algorithm": "ppo", "observe_subtask": True}
+#: ours: the paper's dense reward and trainer with the navigation potential, same protocol
+OURS_SETTINGS = {**PAPER_SETTINGS, "navigation": True}
+#: trained the whole budget, never stopped: what the policy learns after the solve point
+LONG_SETTINGS = {"frames": 614_400, "stop_when_solved": 0}
+LONG_NAV_SETTINGS = {**LONG_SETTINGS, "navigation": True}
+LONG_PPO_SETTINGS = {**LONG_NAV_SETTINGS, "algorithm": "ppo", "observe_subtask": True}
+#: group -> the folder under --publish its logs and report go to
+REPRODUCTION_GROUPS = {"paper": ".", "shield": ".", "ours": ".", "long": "long"}
 
 
 def reproduction_configs(seeds: tuple[int, ...], only: str) -> list:
-    """The paper's protocol, the shield measured apart on medium and hard, and our variants
-    (dense with the navigation potential; PPO + LSTM, and PPO with the sub-task index)."""
+    """The runs of one group (or of all): the paper's protocol; the shield measured apart on
+    medium and hard; ours (dense + navigation potential) under the same protocol; and the
+    long study, trained the whole budget without the early stop (the paper's dense, ours,
+    and ours with PPO on the sub-task index)."""
     from taskdecomp.experiments.grid import Grid
 
-    grids = []
-    if only in ("all", "paper"):
-        grids.append(
+    groups = {
+        "paper": [
             Grid(("easy", "medium", "hard"), ("dense", "sparse"), (None,), seeds, PAPER_SETTINGS)
-        )
-    if only in ("all", "shield"):
-        grids.append(Grid(("medium", "hard"), ("dense",), (False,), seeds, PAPER_SETTINGS))
-        grids.append(Grid(("medium", "hard"), ("sparse",), (True,), seeds, PAPER_SETTINGS))
-        grids.append(Grid(("medium", "hard"), ("potential",), (None, True), seeds, PAPER_SETTINGS))
-    if only in ("all", "ours"):
-        grids.append(Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_SETTINGS))
-        grids.append(Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_PPO_SETTINGS))
-    return [config for grid in grids for config in grid.configs()]
+        ],
+        "shield": [
+            Grid(("medium", "hard"), ("dense",), (False,), seeds, PAPER_SETTINGS),
+            Grid(("medium", "hard"), ("sparse",), (True,), seeds, PAPER_SETTINGS),
+            Grid(("medium", "hard"), ("potential",), (None, True), seeds, PAPER_SETTINGS),
+        ],
+        "ours": [Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_SETTINGS)],
+        "long": [
+            Grid(("medium", "hard"), ("dense",), (None,), seeds, LONG_SETTINGS),
+            Grid(("medium", "hard"), ("dense",), (None,), seeds, LONG_NAV_SETTINGS),
+            Grid(("medium", "hard"), ("dense",), (None,), seeds, LONG_PPO_SETTINGS),
+        ],
+    }
+    names = list(groups) if only == "all" else [only]
+    return [config for name in names for grid in groups[name] for config in grid.configs()]
 
 
 def _cmd_reproduce(args: argparse.Namespace) -> int:
     from taskdecomp.experiments.publish import compact_copy
     from taskdecomp.experiments.report import build_report
 
-    configs = reproduction_configs(tuple(args.seeds), args.only)
-    logs = Path(args.publish) / "logs"
-    published = [c for c in configs if (logs / c.run_name / "summary.json").is_file()]
-    if published and not args.again:
-        print(f"{len(published)} runs already published in {logs} (--again to train them anew)")
-        configs = [c for c in configs if c not in published]
-    status = _run_experiment(configs, Path(args.runs_dir), args, None, "")
-    if status or args.dry_run:
-        return status
-    print(f"copied {compact_copy(args.runs_dir, logs)} runs' logs to {logs}")
-    title = "The paper's protocol, reproduced, the shield measured apart, and our variants"
-    print(f"report: {build_report(logs, Path(args.publish) / 'report', title)}")
+    folders: dict[str, list[str]] = {}
+    for group, folder in REPRODUCTION_GROUPS.items():
+        if args.only in ("all", group):
+            folders.setdefault(folder, []).append(group)
+    titles = {
+        ".": "The paper's protocol, reproduced, the shield measured apart, and ours",
+        "long": "Trained the whole budget: the paper's dense reward and ours, never stopped",
+    }
+    for folder, groups in folders.items():
+        configs = [c for group in groups for c in reproduction_configs(tuple(args.seeds), group)]
+        publish = Path(args.publish) / folder
+        runs_dir = Path(args.runs_dir) / folder
+        logs = publish / "logs"
+        published = [c for c in configs if (logs / c.run_name / "summary.json").is_file()]
+        if published and not args.again:
+            print(f"{len(published)} runs already published in {logs} (--again to train them anew)")
+            configs = [c for c in configs if c not in published]
+        status = _run_experiment(configs, runs_dir, args, None, "")
+        if status:
+            return status
+        if args.dry_run:
+            continue
+        names = {c.run_name for c in configs}
+        print(f"copied {compact_copy(runs_dir, logs, names)} runs' logs to {logs}")
+        print(f"report: {build_report(logs, publish / 'report', titles[folder])}")
     return 0
 
 
@@ -514,8 +539,8 @@ def build_parser() -> argparse.ArgumentParser:
     reproduce.add_argument("--runs-dir", default="runs/reproduce")
     reproduce.add_argument("--publish", default="docs/results", help="logs/ and report/ go here")
     reproduce.add_argument("--again", action="store_true", help="train the published runs too")
-    reproduce.add_argument("--only", choices=("all", "paper", "shield", "ours"), default="all",
-                           help="the paper's protocol, the shield study, ours, or all")  # fmt: skip
+    reproduce.add_argument("--only", choices=("all", *REPRODUCTION_GROUPS), default="all",
+                           help="one group of runs (default: all)")  # fmt: skip
     reproduce.add_argument("--dry-run", action="store_true", help="list the runs and stop")
     _add_backend_arguments(reproduce)
     reproduce.set_defaults(run=_cmd_reproduce)

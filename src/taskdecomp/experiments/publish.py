@@ -9,6 +9,7 @@ Holds:
 from __future__ import annotations
 
 import shutil
+from collections.abc import Collection
 from pathlib import Path
 
 from taskdecomp.experiments.aggregate import collect
@@ -18,12 +19,16 @@ __all__ = ["compact_copy"]
 FILES = ("config.json", "log.csv", "summary.json")
 
 
-def compact_copy(runs_dir: str | Path, dest: str | Path) -> int:
-    """Copy the compact logs; returns the number of runs copied."""
+def compact_copy(
+    runs_dir: str | Path, dest: str | Path, names: Collection[str] | None = None
+) -> int:
+    """Copy the compact logs (of the runs called ``names``, or all); returns how many."""
     dest = Path(dest)
     count = 0
+    if not Path(runs_dir).is_dir():
+        return 0
     for record in collect(runs_dir):
-        if record.summary is None:
+        if record.summary is None or (names is not None and record.path.name not in names):
             continue
         target = dest / record.path.name
         target.mkdir(parents=True, exist_ok=True)
@@ -31,7 +36,7 @@ def compact_copy(runs_dir: str | Path, dest: str | Path) -> int:
             shutil.copy2(record.path / name, target / name)
         config = record.config
         if (
-            config.reward_label == "dense"
+            config.reward_label in ("dense", "dense-nav")
             and config.seed == 1
             and (record.path / "model.zip").is_file()
         ):

@@ -92,7 +92,10 @@ def build_report(
         dense = [
             r for r in records if r.config.reward == "dense" and (r.path / "model.zip").is_file()
         ]
-        dense.sort(key=lambda r: r.config.scene_label != "medium")  # the running example first
+        # the running example first, the paper's dense reward before our variants
+        dense.sort(
+            key=lambda r: (r.config.scene_label != "medium", r.config.reward_label != "dense")
+        )
         if dense:
             rollout_gif(dense[0].path, tmp / "agent.gif")
             lines += [
