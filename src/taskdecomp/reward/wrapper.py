@@ -28,7 +28,7 @@ __all__ = ["MANIPULATION", "NAVIGATION_WEIGHT", "REWARDS", "RewardError", "SubTa
 REWARDS = DEFAULT_SHIELD
 MANIPULATION = frozenset({HomeActions.pickup, HomeActions.drop, HomeActions.toggle})
 #: Phi_nav spans [-NAVIGATION_WEIGHT, 0]. Chosen on medium (seeds 1, 2) from 0.4 and 4: with
-#: the paper's dense reward 0.4 solved in 33k frames, 4 in 18k; hard is the check left out
+#: the paper's dense reward 0.4 solved in 34.8k frames, 4 in 18.4k; hard is the check left out
 NAVIGATION_WEIGHT = 4.0
 
 
