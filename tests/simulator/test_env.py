@@ -218,3 +218,32 @@ def test_render_shows_the_objects():
     assert (fridge[..., 2] > 200).mean() > 0.3  # mostly blue
     assert (table.reshape(-1, 3) == (112, 39, 195)).all(axis=1).mean() > 0.05  # purple
     assert "F" in env.pprint_grid() and "T" in env.pprint_grid()
+
+
+@pytest.mark.parametrize("scene_name", ["easy", "medium", "hard"])
+def test_distances_to_face_are_shortest_walks_through_open_doors(scene_name):
+    from taskdecomp.simulator.navigation import distances_to_face, path_to_face
+
+    scene = load_scene(scene_name)
+    env = make_env(scene_name)
+    env.reset(seed=0)
+    grid = env.unwrapped
+    for obj in scene.objects:
+        if obj.holder is not None:
+            continue
+        field = distances_to_face(scene, obj.cell)
+        for (x, y), distance in field.items():
+            assert (x, y) not in scene.walls and (x, y) != obj.cell
+            around = [field.get(c) for c in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1))]
+            if distance == 0:
+                assert abs(x - obj.cell[0]) + abs(y - obj.cell[1]) == 1
+            else:  # breadth-first: one step closer from some neighbour, none two closer
+                assert min(d for d in around if d is not None) == distance - 1
+        # with every door open, MiniGrid's own shortest walk moves forward at least as often
+        for door in scene.objects_of_kind("door"):
+            grid.objects[door.name].is_open = True
+        grid.agent_pos = scene.agent_cell
+        actions = path_to_face(grid, obj.cell)
+        if actions is not None and scene.agent_cell in field:
+            forwards = sum(a == A.forward for a in actions)
+            assert forwards >= field[scene.agent_cell]

@@ -69,7 +69,7 @@ def distances_to_face(scene: Scene, target: Cell) -> dict[Cell, int]:
     it to a cell from which the agent can face ``target`` (turns not counted). Walls,
     containers and supports block; doors are crossed whatever their state and movables are
     ignored, so the field depends on the scene alone and holds for every episode. A cell
-    that cannot reach ``target`` is absent.
+    that cannot reach ``target``, and ``target`` itself, are absent.
 
     >>> from taskdecomp.scene import load_scene
     >>> scene = load_scene("medium")
@@ -77,7 +77,7 @@ def distances_to_face(scene: Scene, target: Cell) -> dict[Cell, int]:
     >>> field[(4, 2)], field[(1, 1)]
     (0, 6)
     """
-    blocked = set(scene.walls) | {
+    blocked = {tuple(target), *scene.walls} | {
         obj.cell for obj in scene.objects if obj.kind in ("container", "support")
     }
     x, y = target
