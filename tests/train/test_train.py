@@ -128,6 +128,27 @@ def test_run_names():
     assert TrainConfig(navigation=True, anneal_lr=True).reward_label == "dense-nav-anneal"
 
 
+def test_the_lstm_policy_takes_the_sub_task_index_too(tmp_path):
+    config = TrainConfig(scene="medium", observe_subtask=True, frames=2048, eval_episodes=1)
+    summary = train(config, tmp_path / "run", progress=False)
+    assert summary["run"] == "medium__dense-subtask__seed1" and summary["updates"] == 1
+
+
+def test_a_model_that_cannot_be_built_leaves_no_run_folder(tmp_path, monkeypatch):
+    import taskdecomp.train.trainer as trainer
+
+    def broken(config):
+        def build(*args, **kwargs):
+            raise TypeError("input_size should be of type int")
+
+        return build
+
+    monkeypatch.setattr(trainer, "_algorithm", broken)
+    with pytest.raises(TypeError, match="input_size"):
+        train(TrainConfig(scene="easy", frames=2048), tmp_path / "run", progress=False)
+    assert not (tmp_path / "run").exists()
+
+
 def test_the_navigation_potential_annealing_and_target_kl_reach_the_trained_model(tmp_path):
     from sb3_contrib import RecurrentPPO
 

@@ -28,7 +28,7 @@ class MiniGridCNN(BaseFeaturesExtractor):
         image = observation_space["image"]
         channels, height, width = image.shape  # SB3 gives images channels-first
         embedding = ((height - 1) // 2 - 2) * ((width - 1) // 2 - 2) * 64
-        extra = observation_space["subtask"].n if "subtask" in observation_space.spaces else 0
+        extra = int(observation_space["subtask"].n) if "subtask" in observation_space.spaces else 0
         super().__init__(observation_space, features_dim=embedding + extra)
         self.image_conv = nn.Sequential(
             nn.Conv2d(channels, 16, (2, 2)),

@@ -228,13 +228,20 @@ def train(
     algorithm = _algorithm(config)
     update, elapsed = 0, 0.0
     if checkpoint is None:
+        try:
+            model = algorithm(
+                "MultiInputLstmPolicy"
+                if config.algorithm == "recurrent-ppo"
+                else "MultiInputPolicy",
+                make_vec_env(config, subtasks),
+                **_hyperparameters(config),
+            )
+        except BaseException:
+            if not resume:  # the folder is this call's: leave nothing half-made behind
+                shutil.rmtree(run_dir, ignore_errors=True)
+            raise
         with open(run_dir / "log.csv", "w", newline="") as handle:
             csv.DictWriter(handle, LOG_COLUMNS).writeheader()
-        model = algorithm(
-            "MultiInputLstmPolicy" if config.algorithm == "recurrent-ppo" else "MultiInputPolicy",
-            make_vec_env(config, subtasks),
-            **_hyperparameters(config),
-        )
         rows: list[dict] = []
     else:
         model, state = _restore(config, run_dir, checkpoint, algorithm)
