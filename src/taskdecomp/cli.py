@@ -11,7 +11,8 @@ Commands:
     experiment [--grid FILE]      run a grid of scenes x rewards x shields x seeds, and report
     report RUNS_DIR --out DIR     rebuild the table, plots and report from run logs
     demo                          the paper's running example end to end (about ten minutes)
-    reproduce                     the paper's protocol: 3 scenes x dense, sparse x 3 seeds
+    reproduce [--only GROUP]      the paper's protocol (3 scenes x dense, sparse x 3 seeds), the
+                                  shield study, ours (+ navigation) and the never-stopped runs
 
 Every bad input ends in one line on stderr naming the place at fault, exit status 2, and no
 file written.
@@ -534,7 +535,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_backend_arguments(demo)
     demo.set_defaults(run=_cmd_demo)
 
-    reproduce = commands.add_parser("reproduce", help="the paper's protocol, 614,400 frames")
+    reproduce = commands.add_parser(
+        "reproduce", help="the paper's protocol, the shield study, ours and the long runs"
+    )
     reproduce.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3])
     reproduce.add_argument("--runs-dir", default="runs/reproduce")
     reproduce.add_argument("--publish", default="docs/results", help="logs/ and report/ go here")
