@@ -196,19 +196,26 @@ def test_observe_subtask_adds_the_index():
     assert obs["subtask"] == 1
 
 
+def discounted_shaping(env, gamma: float, seed: int, steps: int):
+    """Random actions until the episode ends or ``steps`` pass: the discounted sum of
+    ``info["shaping"]``, gamma^T, whether it terminated, and the last info."""
+    rng = np.random.default_rng(seed)
+    total, discount, terminated, info = 0.0, 1.0, False, {}
+    for _ in range(steps):
+        _, _, terminated, truncated, info = env.step(rng.integers(0, 6))
+        total += discount * info["shaping"]
+        discount *= gamma
+        if terminated or truncated:
+            break
+    return total, discount, terminated, info
+
+
 def test_potential_shaping_sums_to_discounted_potential_differences():
     gamma = 0.9
     for seed in range(5):
         env = wrapped("potential", gamma=gamma, scene="medium", shield=True)
         env.reset(seed=seed)
-        rng = np.random.default_rng(seed)
-        total, discount, terminated = 0.0, 1.0, False
-        for _ in range(600):
-            _, _, terminated, truncated, info = env.step(rng.integers(0, 6))
-            total += discount * info["shaping"]
-            discount *= gamma
-            if terminated or truncated:
-                break
+        total, discount, terminated, info = discounted_shaping(env, gamma, seed, 600)
         final = 0.0 if terminated else potential(info["subtasks_done"], info["subtasks_total"])
         # sum_t gamma^t (gamma Phi(s_t+1) - Phi(s_t)) = gamma^T Phi(s_T) - Phi(s_0), Phi(s_0) = 0
         assert total == pytest.approx(discount * final)
@@ -221,14 +228,7 @@ def test_navigation_shaping_telescopes_and_points_the_way():
         env.reset(seed=seed)
         start = env.navigation_potential()
         assert -NAVIGATION_WEIGHT <= start < 0  # the first target is out of reach
-        rng = np.random.default_rng(seed)
-        total, discount, terminated = 0.0, 1.0, False
-        for _ in range(400):
-            _, _, terminated, truncated, info = env.step(rng.integers(0, 6))
-            total += discount * info["shaping"]
-            discount *= gamma
-            if terminated or truncated:
-                break
+        total, discount, terminated, _ = discounted_shaping(env, gamma, seed, 400)
         final = 0.0 if terminated else env.navigation_potential()
         assert total == pytest.approx(discount * final - start)
 

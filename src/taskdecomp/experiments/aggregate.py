@@ -127,7 +127,7 @@ def markdown_table(table: list[dict]) -> str:
             f"{row['solved']}/{len(row['seeds'])} | {median}{spread} | "
             f"{fmt(row['final_success'], '.2f')} | "
             f"{fmt(row['greedy_success'], '.2f')} | "
-            f"{fmt(row.get('greedy_length_over_optimum'), '.2f')} | "
+            f"{fmt(row['greedy_length_over_optimum'], '.2f')} | "
             f"{fmt(row['length_over_optimum'], '.2f')} |"
         )
     return "\n".join(lines)

@@ -14,6 +14,7 @@ from collections import deque
 
 from minigrid.core.constants import DIR_TO_VEC
 
+from taskdecomp.scene.geometry import STEPS
 from taskdecomp.scene.model import Cell, Scene
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 
@@ -80,18 +81,19 @@ def distances_to_face(scene: Scene, target: Cell) -> dict[Cell, int]:
     blocked = {tuple(target), *scene.walls} | {
         obj.cell for obj in scene.objects if obj.kind in ("container", "support")
     }
-    x, y = target
-    around = [(x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)]
-    field = {cell: 0 for cell in around if _inside(scene, cell) and cell not in blocked}
+
+    def open_neighbours(cell: Cell):
+        for dx, dy in STEPS.values():
+            nxt = (cell[0] + dx, cell[1] + dy)
+            if 0 <= nxt[0] < scene.width and 0 <= nxt[1] < scene.height and nxt not in blocked:
+                yield nxt
+
+    field = dict.fromkeys(open_neighbours(target), 0)
     frontier = deque(field)
     while frontier:
-        cx, cy = cell = frontier.popleft()
-        for nxt in ((cx + 1, cy), (cx - 1, cy), (cx, cy + 1), (cx, cy - 1)):
-            if nxt not in field and nxt not in blocked and _inside(scene, nxt):
+        cell = frontier.popleft()
+        for nxt in open_neighbours(cell):
+            if nxt not in field:
                 field[nxt] = field[cell] + 1
                 frontier.append(nxt)
     return field
-
-
-def _inside(scene: Scene, cell: Cell) -> bool:
-    return 0 <= cell[0] < scene.width and 0 <= cell[1] < scene.height
