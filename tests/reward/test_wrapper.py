@@ -281,6 +281,39 @@ def test_the_optimum_replayed_through_the_wrapper_earns_its_return():
         assert total == pytest.approx(expected)
 
 
+@pytest.mark.parametrize("scene", ["medium", "hard"])
+@pytest.mark.parametrize("shield", [True, False])
+def test_idle_is_a_step_that_changes_nothing_and_costs_the_penalty(scene, shield):
+    plain = wrapped("dense", shield=shield, scene=scene, navigation=True)
+    penalised = wrapped("dense", shield=shield, scene=scene, navigation=True, idle_penalty=0.5)
+    plain.reset(seed=4)
+    penalised.reset(seed=4)
+    kinds = set()
+    for action in np.random.default_rng(4).integers(0, 6, size=600):
+        before = (plain.unwrapped.dfa_state(), int(plain.unwrapped.agent_dir))
+        _, reward, terminated, truncated, info = plain.step(action)
+        _, penalised_reward, *_ = penalised.step(action)
+        after = (plain.unwrapped.dfa_state(), int(plain.unwrapped.agent_dir))
+        assert info["idle"] == (before == after)
+        assert penalised_reward == pytest.approx(reward - 0.5 * info["idle"])
+        kinds.add((int(action), info["idle"]))
+        if terminated or truncated:
+            break
+    # walls were bumped, manipulations wasted, and both happened to take effect too
+    assert {(A.forward, True), (A.forward, False), (A.pickup, True), (A.toggle, True)} <= kinds
+
+
+def test_the_optimum_takes_no_idle_step():
+    env = make_reward_env("hard", reward="dense", idle_penalty=1.0)
+    dfa = SceneDFA(env.unwrapped.scene, env.unwrapped.task)
+    start = next(iter(dfa.start_states()))
+    solution = solve(dfa, start, env.subtasks)
+    env.reset(seed=0)
+    env.unwrapped.agent_dir = start.direction
+    idle = [env.step(action)[4]["idle"] for action in solution.actions]
+    assert not any(idle) and len(idle) == solution.length
+
+
 def test_bad_arguments_are_refused():
     with pytest.raises(RewardError, match="choose one of: sparse, dense, potential"):
         wrapped("shaped")
@@ -288,5 +321,7 @@ def test_bad_arguments_are_refused():
         SubTaskReward(make_env("easy"), [SubTask("put", "apple", "sofa")])
     with pytest.raises(RewardError, match="empty"):
         SubTaskReward(make_env("easy"), [])
+    with pytest.raises(RewardError, match="idle_penalty must be 0 or more"):
+        wrapped("dense", idle_penalty=-1)
     with pytest.raises(RewardError, match="wraps a taskdecomp SceneEnv"):
         SubTaskReward(gym.make("MiniGrid-Empty-5x5-v0"), list(EASY))

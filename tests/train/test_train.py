@@ -113,6 +113,8 @@ def test_bad_settings_are_refused():
         TrainConfig.from_dict({"frame": 10})
     with pytest.raises(ConfigError, match="target_kl must be positive"):
         TrainConfig(target_kl=0.0).check()
+    with pytest.raises(ConfigError, match="idle_penalty must be 0 or more"):
+        TrainConfig(idle_penalty=-0.1).check()
 
 
 def test_run_names():
@@ -126,6 +128,7 @@ def test_run_names():
     assert TrainConfig(algorithm="ppo", observe_subtask=True).reward_label == "dense-subtask-ppo"
     assert TrainConfig(navigation=True, target_kl=0.02).reward_label == "dense-nav-kl0.02"
     assert TrainConfig(navigation=True, anneal_lr=True).reward_label == "dense-nav-anneal"
+    assert TrainConfig(navigation=True, idle_penalty=0.1).reward_label == "dense-nav-idle0.1"
 
 
 def test_the_lstm_policy_takes_the_sub_task_index_too(tmp_path):

@@ -49,6 +49,7 @@ def make_reward_env(
     gamma: float = 0.99,
     observe_subtask: bool = False,
     navigation: bool = False,
+    idle_penalty: float = 0.0,
     plan_seed: int = 1,
     **env_kwargs: Any,
 ) -> SubTaskReward:
@@ -66,4 +67,6 @@ def make_reward_env(
     if subtasks is None:
         subtasks = cached_subtasks(scene, (task,), seed=plan_seed)
     env = SceneEnv(scene=scene, task=task, **env_kwargs)
-    return SubTaskReward(env, subtasks, reward, shield, gamma, observe_subtask, navigation)
+    return SubTaskReward(
+        env, subtasks, reward, shield, gamma, observe_subtask, navigation, idle_penalty
+    )

@@ -57,6 +57,14 @@ class SubTaskReward(gym.Wrapper):
     potential-based shaping over (state, sub-task), it leaves the optimal policy of the
     reward under it unchanged and tells the policy which way to walk.
 
+    ``idle_penalty`` (ours, on top of any of them) subtracts that much for a step that
+    changes nothing: a forward into a wall, a closed door or an object, a manipulation the
+    shield blocks or that has no effect. The environment is deterministic, so dropping an
+    idle step from an episode reaches the same states a step sooner, which every reward
+    here pays at least as well (the time factor only shrinks, the potentials telescope):
+    no optimal policy takes an idle step, and the penalty leaves the optimal policies as
+    they were while it makes the loops a greedy policy can fall into cost something.
+
     The shield (Algorithm 1's x^c <- x^p): a pickup, drop or toggle that does not complete the
     current sub-task is undone (the step still counts); navigation always applies. Apply the
     wrapper directly over the scene env (``gym.make``'s checker wrappers are fine): a kept
@@ -64,8 +72,8 @@ class SubTaskReward(gym.Wrapper):
     reset, whether the last episode reached the goal or was cut at max_steps.
 
     ``info`` holds ``subtask_index`` (0-based, n' once all are done), ``subtask`` (its text),
-    ``subtasks_done``, ``subtasks_total``, ``success`` and, with ``potential`` or
-    ``navigation``, ``shaping``.
+    ``subtasks_done``, ``subtasks_total``, ``success``, ``idle`` (the step changed nothing)
+    and, with ``potential`` or ``navigation``, ``shaping``.
     With ``observe_subtask`` the observation gains ``subtask``, the index, for policies
     without memory.
 
@@ -88,6 +96,7 @@ class SubTaskReward(gym.Wrapper):
         gamma: float = 0.99,
         observe_subtask: bool = False,
         navigation: bool = False,
+        idle_penalty: float = 0.0,
     ) -> None:
         super().__init__(env)
         if not isinstance(env.unwrapped, SceneEnv):
@@ -112,12 +121,15 @@ class SubTaskReward(gym.Wrapper):
                     )
         if not 0.0 < gamma <= 1.0:
             raise RewardError(f"gamma must be in (0, 1], got {gamma}")
+        if not idle_penalty >= 0.0:
+            raise RewardError(f"idle_penalty must be 0 or more, got {idle_penalty}")
         self.subtasks = subtasks
         self.reward_name = reward
         self.shield = REWARDS[reward] if shield is None else bool(shield)
         self.gamma = gamma
         self.observe_subtask = observe_subtask
         self.navigation = navigation
+        self.idle_penalty = float(idle_penalty)
         self._fields: dict = {}  # target cell -> (distance field, its largest distance)
         self._nav_phi = 0.0
         self.done = 0
@@ -144,9 +156,10 @@ class SubTaskReward(gym.Wrapper):
             obs = {**obs, "subtask": self.done}
         return obs
 
-    def _info(self, info: dict, success: bool) -> dict:
+    def _info(self, info: dict, success: bool, idle: bool) -> dict:
         return {
             **info,
+            "idle": idle,
             "subtask_index": self.done,
             "subtask": self._texts[self.done],
             "subtasks_done": self.done,
@@ -188,7 +201,7 @@ class SubTaskReward(gym.Wrapper):
         obs, info = self.env.reset(seed=seed, options=options)
         self._last_obs = obs
         self._nav_phi = self.navigation_potential()
-        return self._observe(obs), self._info(info, False)
+        return self._observe(obs), self._info(info, False, False)
 
     def step(self, action):
         env = self.scene_env
@@ -196,22 +209,28 @@ class SubTaskReward(gym.Wrapper):
         current = self.subtasks[self.done] if self.done < n else None
         action = int(action)
         progressed = False
-        if action not in MANIPULATION or current is None:
+        if action not in MANIPULATION:
+            pose = (int(env.agent_pos[0]), int(env.agent_pos[1]))
             obs, _, terminated, truncated, info = self.env.step(action)
+            idle = action == HomeActions.forward and pose == tuple(int(v) for v in env.agent_pos)
+        elif current is None or (action != ACTION_OF_VERB[current.verb] and not self.shield):
+            key = env.front_key()
+            obs, _, terminated, truncated, info = self.env.step(action)
+            idle = key == env.front_key()
         elif action != ACTION_OF_VERB[current.verb]:
-            # this action cannot satisfy the current rule (Lemma 3)
-            if self.shield:
-                obs, terminated, truncated, info = self._unchanged(), False, env.count_step(), {}
-            else:
-                obs, _, terminated, truncated, info = self.env.step(action)
+            # this action cannot satisfy the current rule (Lemma 3): the shield blocks it
+            obs, terminated, truncated, info = self._unchanged(), False, env.count_step(), {}
+            idle = True
         else:
             before = env.object_view(current.object)
+            key = env.front_key()
             checkpoint = env.checkpoint() if self.shield else None
             obs, _, terminated, truncated, info = self.env.step(action)
             progressed = completes(current, before, env.object_view(current.object))
             if not progressed and self.shield:
                 env.rollback(checkpoint)
                 obs, terminated = self._unchanged(), False
+            idle = not progressed and (self.shield or key == env.front_key())
         self._last_obs = obs
         done_before = self.done
         success = bool(terminated) and env.goal_reached()
@@ -229,9 +248,17 @@ class SubTaskReward(gym.Wrapper):
             shaping = self.gamma * after - self._potential[done_before]
             info = {**info, "shaping": shaping}
             reward += shaping
+        if idle:
+            reward -= self.idle_penalty
         if self.navigation:
             before, self._nav_phi = self._nav_phi, self.navigation_potential()
             shaping = (0.0 if terminated else self.gamma * self._nav_phi) - before
             info = {**info, "shaping": info.get("shaping", 0.0) + shaping}
             reward += shaping
-        return self._observe(obs), reward, terminated, truncated, self._info(info, success)
+        return (
+            self._observe(obs),
+            reward,
+            terminated,
+            truncated,
+            self._info(info, success, idle),
+        )

@@ -49,6 +49,10 @@ class TrainConfig:
     navigation: bool = _doc(
         "add the navigation potential (distance to the sub-task's target; ours)", default=False
     )
+    idle_penalty: float = _doc(
+        "subtract this for a step that changes nothing (a wall bump, a blocked manipulation; ours)",
+        default=0.0,
+    )
     procs: int = _doc("parallel environments (Table A2: 16)", default=16)
     frames_per_proc: int = _doc("frames per environment per update (Table A2: 128)", default=128)
     learning_rate: float = _doc("Adam's learning rate", default=0.001)
@@ -92,14 +96,16 @@ class TrainConfig:
     @property
     def reward_label(self) -> str:
         """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the
-        reward's default; '-nav' adds the navigation potential, '-subtask' the observation
-        option, '-ppo' the algorithm without memory, '-anneal' the annealed learning rate and
-        '-kl0.02' a target KL."""
+        reward's default; '-nav' adds the navigation potential, '-idle0.1' the idle
+        penalty, '-subtask' the observation option, '-ppo' the algorithm without memory,
+        '-anneal' the annealed learning rate and '-kl0.02' a target KL."""
         label = self.reward
         if self.shield is not None and self.shield != DEFAULT_SHIELD[self.reward]:
             label += "-shield" if self.shield else "-noshield"
         if self.navigation:
             label += "-nav"
+        if self.idle_penalty:
+            label += f"-idle{self.idle_penalty:g}"
         if self.observe_subtask:
             label += "-subtask"
         if self.algorithm != "recurrent-ppo":
@@ -173,6 +179,8 @@ class TrainConfig:
             raise ConfigError("discount must be in (0, 1] and gae_lambda in [0, 1]")
         if self.target_kl is not None and self.target_kl <= 0:
             raise ConfigError(f"target_kl must be positive (or left out), got {self.target_kl}")
+        if self.idle_penalty < 0:
+            raise ConfigError(f"idle_penalty must be 0 or more, got {self.idle_penalty}")
         if self.stop_when_solved < 0:
             raise ConfigError("stop_when_solved must be 0 or more")
         return self

@@ -50,6 +50,7 @@ def make_env(config: TrainConfig, subtasks=None, **env_kwargs) -> Callable[[], g
             gamma=config.discount,
             observe_subtask=config.observe_subtask,
             navigation=config.navigation,
+            idle_penalty=config.idle_penalty,
             subtasks=subtasks,
             max_steps=config.max_steps,
             **env_kwargs,
