@@ -52,9 +52,14 @@ def _train_command(runs_dir: Path, *extra: str) -> list[str]:
 
 
 def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupted_one(tmp_path):
+    # the killed run also checks its greedy policy every 2 updates: that must not change
+    # what it learns, and its eval.csv must come out whole after the resume
+    checked = ("--eval-interval", "2")
     subprocess.run(_train_command(tmp_path / "whole"), check=True, capture_output=True)
     killed = subprocess.Popen(
-        _train_command(tmp_path / "killed"), stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+        _train_command(tmp_path / "killed", *checked),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
     )
     log = tmp_path / "killed" / "easy__dense__seed1" / "log.csv"
     deadline = time.monotonic() + 300
@@ -67,13 +72,30 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
     assert json.loads((run / "checkpoint.json").read_text())["update"] == 5
     assert not (run / "summary.json").exists()
     done = subprocess.run(
-        _train_command(tmp_path / "killed", "--resume"), capture_output=True, text=True
+        _train_command(tmp_path / "killed", *checked, "--resume"), capture_output=True, text=True
     )
     assert done.returncode == 0, done.stderr
     whole = seed_columns(tmp_path / "whole" / "easy__dense__seed1" / "log.csv")
     resumed = seed_columns(log)
     assert [int(r["update"]) for r in resumed] == list(range(1, 13))  # no gap, no duplicate
     assert resumed == whole  # same seed, same log
+    with open(run / "eval.csv", newline="") as handle:
+        checks = list(csv.DictReader(handle))
+    assert [int(r["update"]) for r in checks] == [2, 4, 6, 8, 10, 12]
+    # the kept best is the policy its row describes, and the final row the final model's
+    from sb3_contrib import RecurrentPPO
+
+    from taskdecomp.train.trainer import GreedyCheck
+
+    config = TrainConfig.from_dict(json.loads((run / "config.json").read_text()))
+    check = GreedyCheck(config)
+    best = [r for r in checks if r["best"] == "1"][-1]
+    summary = json.loads((run / "summary.json").read_text())
+    assert summary["best"]["update"] == int(best["update"])
+    for row, model in ((best, "best_model.zip"), (checks[-1], "model.zip")):
+        result = check(RecurrentPPO.load(run / model, device="cpu"))
+        assert result["success_rate"] == float(row["success_rate"])
+        assert str(result["length_over_optimum"] or "") == row["length_over_optimum"]
 
 
 def test_an_existing_run_is_never_overwritten_unless_asked(tmp_path):
@@ -178,6 +200,23 @@ def test_the_navigation_potential_annealing_and_target_kl_reach_the_trained_mode
     assert env.get_wrapper_attr("navigation") is True
     env.reset(seed=0)
     assert "shaping" in env.step(2)[4]
+
+
+def test_the_greedy_check_prefers_success_then_shorter_episodes():
+    from taskdecomp.train.trainer import GreedyCheck
+
+    ranked = [
+        {"success_rate": 0.0, "length_over_optimum": None},
+        {"success_rate": 0.5, "length_over_optimum": 1.0},
+        {"success_rate": 1.0, "length_over_optimum": 1.3},
+        {"success_rate": 1.0, "length_over_optimum": 1.05},
+    ]
+    assert sorted(ranked, key=GreedyCheck.score) == ranked
+    check = GreedyCheck(TrainConfig(scene="hard"))
+    assert sorted(check.seeds) == sorted(check.optimum) == [0, 1, 2, 3]
+    for direction, seed in check.seeds.items():
+        check.env.reset(seed=seed)
+        assert check.env.unwrapped.agent_dir == direction
 
 
 def test_frames_to_solve_by_hand():

@@ -81,6 +81,11 @@ class TrainConfig:
         "stop after success >= 0.9 held this many updates (0: never)", default=0
     )
     torch_threads: int = _doc("torch CPU threads (0: torch's default)", default=1)
+    eval_interval: int = _doc(
+        "updates between greedy checks from every start direction during training, kept in "
+        "eval.csv; the best policy is saved as best_model.zip (0: none)",
+        default=0,
+    )
     eval_episodes: int = _doc(
         "episodes of each evaluation (greedy, sampled) after training", default=20
     )
@@ -181,6 +186,8 @@ class TrainConfig:
             raise ConfigError(f"target_kl must be positive (or left out), got {self.target_kl}")
         if self.idle_penalty < 0:
             raise ConfigError(f"idle_penalty must be 0 or more, got {self.idle_penalty}")
+        if self.eval_interval < 0:
+            raise ConfigError(f"eval_interval must be 0 or more, got {self.eval_interval}")
         if self.stop_when_solved < 0:
             raise ConfigError("stop_when_solved must be 0 or more")
         return self

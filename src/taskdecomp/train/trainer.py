@@ -3,9 +3,11 @@ plain PPO on the observation with the sub-task index.
 
 Holds:
     train -- one run in its own folder: config.json, log.csv (a row per update), TensorBoard
-        events, checkpoints every ``save_interval`` updates, the final model, eval.json and
-        summary.json. ``resume=True`` continues a killed run from its last checkpoint.
-    evaluate -- greedy rollouts of a trained model beside verify's optimum.
+        events, checkpoints every ``save_interval`` updates, the final model and summary.json;
+        with ``eval_interval``, eval.csv (a greedy check every that many updates) and
+        best_model.zip. ``resume=True`` continues a killed run from its last checkpoint.
+    evaluate -- greedy and sampled rollouts of a trained model beside verify's optimum.
+    GreedyCheck -- the greedy episode from each start direction, the check of eval.csv.
     RunError -- a run folder that exists, or has nothing to resume.
 
 A checkpoint holds the policy and optimizer (SB3's zip), the envs mid-episode (they pickle),
@@ -35,7 +37,9 @@ from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.envs import make_env, make_vec_env
 from taskdecomp.train.metrics import LOG_COLUMNS, frames_to_solve, solved_for, update_row
 
-__all__ = ["RunError", "evaluate", "load_model", "train"]
+__all__ = ["EVAL_COLUMNS", "GreedyCheck", "RunError", "evaluate", "load_model", "train"]
+
+EVAL_COLUMNS = ("update", "frames", "success_rate", "length_over_optimum", "best")
 
 
 class RunError(TaskdecompError):
@@ -72,9 +76,18 @@ class RunLogger(BaseCallback):
     stop."""
 
     def __init__(
-        self, config: TrainConfig, run_dir: Path, update: int, progress: bool, elapsed: float
+        self,
+        config: TrainConfig,
+        run_dir: Path,
+        update: int,
+        progress: bool,
+        elapsed: float,
+        check: GreedyCheck | None = None,
+        best: dict | None = None,
     ):
         super().__init__()
+        self.check, self.best = check, best
+        self.checked_update: int | None = None
         self.config, self.run_dir = config, run_dir
         self.update, self.saved_update = update, update
         self.elapsed = elapsed
@@ -106,6 +119,26 @@ class RunLogger(BaseCallback):
         ):
             save_checkpoint(self.model, self, self.run_dir)
             self.saved_update = self.update
+        if self.check and self.update and self.update % self.config.eval_interval == 0:
+            self.greedy_check()
+
+    def greedy_check(self) -> None:
+        """Check the policy of ``self.update`` (once); a better one than the best so far
+        (more successes, then shorter episodes) becomes best_model.zip."""
+        if self.update == self.checked_update:
+            return
+        self.checked_update = self.update
+        result = self.check(self.model)
+        better = self.best is None or GreedyCheck.score(result) > GreedyCheck.score(self.best)
+        row = {"update": self.update, "frames": self.num_timesteps, **result, "best": int(better)}
+        if better:
+            write_atomically(self.run_dir / "best_model.zip", self.model.save)
+            self.best = row
+        with open(self.run_dir / "eval.csv", "a", newline="") as handle:
+            csv.DictWriter(handle, EVAL_COLUMNS).writerow(row)
+        for key in ("success_rate", "length_over_optimum"):
+            if result[key] is not None:
+                self.logger.record(f"greedy/{key}", result[key])
 
     def _on_step(self) -> bool:
         for info in self.locals["infos"]:
@@ -161,6 +194,7 @@ def save_checkpoint(model, logger: RunLogger, run_dir: Path) -> None:
         "n_updates": model._n_updates,
         "rng": (torch.get_rng_state(), np.random.get_state(), random.getstate()),
         "rows": logger.rows,
+        "best": logger.best,
     }
     write_atomically(folder / f"{stem}.pkl", lambda tmp: tmp.write_bytes(pickle.dumps(state)))
     previous = _checkpoint(run_dir)
@@ -242,13 +276,22 @@ def train(
             raise
         with open(run_dir / "log.csv", "w", newline="") as handle:
             csv.DictWriter(handle, LOG_COLUMNS).writeheader()
+        if config.eval_interval:
+            with open(run_dir / "eval.csv", "w", newline="") as handle:
+                csv.DictWriter(handle, EVAL_COLUMNS).writeheader()
         rows: list[dict] = []
+        best = None
     else:
         model, state = _restore(config, run_dir, checkpoint, algorithm)
         update, elapsed, rows = state["update"], state["elapsed"], state["rows"]
+        best = state.get("best")
         _truncate_log(run_dir / "log.csv", update)
+        if config.eval_interval:
+            # the checkpoint was written before its update's check: that one runs again
+            _truncate_log(run_dir / "eval.csv", (update - 1) // config.eval_interval)
     model.set_logger(configure(str(run_dir / "tensorboard"), ["tensorboard"]))
-    logger = RunLogger(config, run_dir, update, progress, elapsed)
+    check = GreedyCheck(config, subtasks) if config.eval_interval else None
+    logger = RunLogger(config, run_dir, update, progress, elapsed, check, best)
     logger.rows = list(rows)
     remaining = config.frames - model.num_timesteps
     if remaining > 0 and not (
@@ -257,6 +300,8 @@ def train(
         model.learn(
             total_timesteps=remaining, callback=logger, reset_num_timesteps=False, log_interval=1
         )
+    if check:
+        logger.greedy_check()  # the final policy is a candidate too
     model.save(run_dir / "model.zip")
     summary = {
         "run": config.run_name,
@@ -272,6 +317,13 @@ def train(
     }
     if config.eval_episodes:
         summary["evaluation"] = evaluate(config, model, config.eval_episodes, subtasks)
+    if logger.best is not None:
+        summary["best"] = logger.best
+        if config.eval_episodes:
+            best_model = algorithm.load(run_dir / "best_model.zip", device="cpu")
+            summary["evaluation_best"] = evaluate(
+                config, best_model, config.eval_episodes, subtasks
+            )
     write_json(run_dir / "summary.json", summary)
     return summary
 
@@ -342,13 +394,11 @@ def load_model(run_dir: str | Path):
     return config, _algorithm(config).load(run_dir / "model.zip", device="cpu")
 
 
-def evaluate(config: TrainConfig, model, episodes: int, subtasks=None, seed: int = 10_000) -> dict:
-    """Rollouts of the trained policy, greedy (argmax) and sampled (as rl-starter-files'
-    evaluate does): success rate and mean length, beside verify's optimum for the same start
-    directions (with the sub-tasks when the shield is on, of the goal alone when it is off)."""
+def _optimum(config: TrainConfig, env) -> dict[int, int | None]:
+    """Verify's optimum per start direction (with the sub-tasks when the shield is on, of the
+    goal alone when it is off)."""
     from taskdecomp.verify import SceneDFA, Solution, solve
 
-    env = make_env(config, subtasks)()
     scene_env = env.unwrapped
     dfa = SceneDFA(scene_env.scene, scene_env.task)
     constrained = env.get_wrapper_attr("subtasks") if config.shield_on else None
@@ -356,6 +406,74 @@ def evaluate(config: TrainConfig, model, episodes: int, subtasks=None, seed: int
     for start in dfa.start_states():
         solution = solve(dfa, start, constrained)
         optimum[start.direction] = solution.length if isinstance(solution, Solution) else None
+    return optimum
+
+
+def _episode(model, env, seed: int, greedy: bool, recurrent: bool, limit: int | None = None):
+    """One episode from ``env.reset(seed=seed)``: (success, steps, start direction); one cut
+    at ``limit`` steps is not a success."""
+    obs, _ = env.reset(seed=seed)
+    direction = int(env.unwrapped.agent_dir)
+    state, start, done, steps, info = None, np.ones((1,), dtype=bool), False, 0, {}
+    while not done:
+        if recurrent:
+            action, state = model.predict(
+                obs, state=state, episode_start=start, deterministic=greedy
+            )
+        else:
+            action, _ = model.predict(obs, deterministic=greedy)
+        obs, _, terminated, truncated, info = env.step(int(action))
+        start = np.zeros((1,), dtype=bool)
+        steps += 1
+        done = terminated or truncated or (limit is not None and steps >= limit)
+    return bool(info.get("success")), steps, direction
+
+
+class GreedyCheck:
+    """The greedy (argmax) episode from each start direction of the task, the first seeds
+    from 10,000 that draw it: the whole start distribution, since the scene is fixed. An
+    episode past twice verify's optimum counts as failed (a greedy policy that long is
+    looping), so a check costs at most twice the optimum's steps per direction."""
+
+    def __init__(self, config: TrainConfig, subtasks=None, first_seed: int = 10_000) -> None:
+        self.env = make_env(config, subtasks)()
+        self.optimum = _optimum(config, self.env)
+        self.recurrent = config.algorithm == "recurrent-ppo"
+        self.seeds: dict[int, int] = {}
+        for seed in range(first_seed, first_seed + 1000):
+            self.env.reset(seed=seed)
+            self.seeds.setdefault(int(self.env.unwrapped.agent_dir), seed)
+            if set(self.seeds) >= set(self.optimum):
+                break
+
+    def __call__(self, model) -> dict:
+        successes, ratios = 0, []
+        for direction, optimum in sorted(self.optimum.items()):
+            limit = 2 * optimum if optimum else None
+            success, steps, _ = _episode(
+                model, self.env, self.seeds[direction], True, self.recurrent, limit
+            )
+            if success:
+                successes += 1
+                if optimum:
+                    ratios.append(steps / optimum)
+        return {
+            "success_rate": round(successes / len(self.optimum), 4),
+            "length_over_optimum": round(float(np.mean(ratios)), 4) if ratios else None,
+        }
+
+    @staticmethod
+    def score(result: dict) -> tuple:
+        ratio = result["length_over_optimum"]
+        return (result["success_rate"], -ratio if ratio is not None else -np.inf)
+
+
+def evaluate(config: TrainConfig, model, episodes: int, subtasks=None, seed: int = 10_000) -> dict:
+    """Rollouts of the trained policy, greedy (argmax) and sampled (as rl-starter-files'
+    evaluate does): success rate and mean length, beside verify's optimum for the same start
+    directions (with the sub-tasks when the shield is on, of the goal alone when it is off)."""
+    env = make_env(config, subtasks)()
+    optimum = _optimum(config, env)
     result = {"episodes": episodes, "optimum_by_direction": {str(k): v for k, v in optimum.items()}}
     for mode in ("greedy", "sampled"):
         result[mode] = _rollouts(config, model, env, optimum, episodes, seed, mode == "greedy")
@@ -368,21 +486,8 @@ def _rollouts(config, model, env, optimum, episodes: int, seed: int, greedy: boo
     successes, lengths, ratios = 0, [], []
     torch.manual_seed(seed)  # sampled actions: the same every evaluation
     for episode in range(episodes):
-        obs, _ = env.reset(seed=seed + episode)
-        direction = env.unwrapped.agent_dir
-        state, start, done, steps, info = None, np.ones((1,), dtype=bool), False, 0, {}
-        while not done:
-            if recurrent:
-                action, state = model.predict(
-                    obs, state=state, episode_start=start, deterministic=greedy
-                )
-            else:
-                action, _ = model.predict(obs, deterministic=greedy)
-            obs, _, terminated, truncated, info = env.step(int(action))
-            start = np.zeros((1,), dtype=bool)
-            steps += 1
-            done = terminated or truncated
-        if info.get("success"):
+        success, steps, direction = _episode(model, env, seed + episode, greedy, recurrent)
+        if success:
             successes += 1
             lengths.append(steps)
             if optimum.get(direction):
