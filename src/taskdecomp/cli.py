@@ -367,6 +367,9 @@ def _cmd_demo(args: argparse.Namespace) -> int:
 PAPER_SETTINGS = {"frames": 614_400, "stop_when_solved": 50}
 #: ours: the paper's dense reward and trainer with the navigation potential, same protocol
 OURS_SETTINGS = {**PAPER_SETTINGS, "navigation": True}
+#: ours, trained on past the protocol's hold until the greedy policy walks within 10% of
+#: verify's optimum from every start (checked every 5 updates), or the budget ends
+OURS_OPTIMAL_SETTINGS = {**OURS_SETTINGS, "eval_interval": 5, "stop_when_optimal": 1.1}
 #: trained the whole budget, never stopped: what the policy learns after the solve point
 LONG_SETTINGS = {"frames": 614_400, "stop_when_solved": 0}
 LONG_NAV_SETTINGS = {**LONG_SETTINGS, "navigation": True}
@@ -391,7 +394,10 @@ def reproduction_configs(seeds: tuple[int, ...], only: str) -> list:
             Grid(("medium", "hard"), ("sparse",), (True,), seeds, PAPER_SETTINGS),
             Grid(("medium", "hard"), ("potential",), (None, True), seeds, PAPER_SETTINGS),
         ],
-        "ours": [Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_SETTINGS)],
+        "ours": [
+            Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_SETTINGS),
+            Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_OPTIMAL_SETTINGS),
+        ],
         "long": [
             Grid(("medium", "hard"), ("dense",), (None,), seeds, LONG_SETTINGS),
             Grid(("medium", "hard"), ("dense",), (None,), seeds, LONG_NAV_SETTINGS),

@@ -219,6 +219,37 @@ def test_the_greedy_check_prefers_success_then_shorter_episodes():
         assert check.env.unwrapped.agent_dir == direction
 
 
+def test_a_near_optimal_greedy_check_stops_the_run_with_that_policy(tmp_path, monkeypatch):
+    import torch
+    from sb3_contrib import RecurrentPPO
+
+    from taskdecomp.train.trainer import GreedyCheck
+
+    # the check's verdicts are scripted (a real one needs a long run); training is real
+    verdicts = iter([(0.5, 1.0, 1.0), (1.0, 1.05, 1.3), (1.0, 1.02, 1.08), (1.0, 1.0, 1.0)])
+    checked = {}
+
+    def scripted(self, model):
+        success, mean, longest = next(verdicts)
+        checked[model.num_timesteps] = {k: v.clone() for k, v in model.policy.state_dict().items()}
+        return {"success_rate": success, "length_over_optimum": mean,
+                "longest_over_optimum": longest}  # fmt: skip
+
+    monkeypatch.setattr(GreedyCheck, "__call__", scripted)
+    config = TrainConfig(scene="easy", frames=20 * 2048, eval_interval=2, stop_when_optimal=1.1,
+                         eval_episodes=0)  # fmt: skip
+    summary = train(config, tmp_path / "run", progress=False)
+    # the third check is the first with every start within 1.1x: the run ends on it
+    assert summary["run"] == "easy__dense-opt1.1__seed1"
+    assert summary["stopped_early"] and summary["updates"] == 6
+    assert summary["best"]["update"] == 6 and summary["best"]["longest_over_optimum"] == 1.08
+    final = RecurrentPPO.load(tmp_path / "run" / "model.zip", device="cpu").policy.state_dict()
+    at_check = checked[max(checked)]
+    assert all(torch.equal(final[k], at_check[k]) for k in final)
+    with pytest.raises(ConfigError, match="needs a factor of 1 or more and an eval_interval"):
+        TrainConfig(stop_when_optimal=1.1).check()
+
+
 def test_frames_to_solve_by_hand():
     rows = [
         {"frames": 2048 * i, "success_rate": s}

@@ -80,6 +80,12 @@ class TrainConfig:
     stop_when_solved: int = _doc(
         "stop after success >= 0.9 held this many updates (0: never)", default=0
     )
+    stop_when_optimal: float = _doc(
+        "stop only at a greedy check that succeeds from every start within this factor of "
+        "verify's optimum (and after stop_when_solved's hold, if set); needs eval_interval "
+        "(0: no such rule)",
+        default=0.0,
+    )
     torch_threads: int = _doc("torch CPU threads (0: torch's default)", default=1)
     eval_interval: int = _doc(
         "updates between greedy checks from every start direction during training, kept in "
@@ -103,7 +109,8 @@ class TrainConfig:
         """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the
         reward's default; '-nav' adds the navigation potential, '-idle0.1' the idle
         penalty, '-subtask' the observation option, '-ppo' the algorithm without memory,
-        '-anneal' the annealed learning rate and '-kl0.02' a target KL."""
+        '-anneal' the annealed learning rate, '-kl0.02' a target KL and '-opt1.1' the stop
+        at a near-optimal greedy policy."""
         label = self.reward
         if self.shield is not None and self.shield != DEFAULT_SHIELD[self.reward]:
             label += "-shield" if self.shield else "-noshield"
@@ -119,6 +126,8 @@ class TrainConfig:
             label += "-anneal"
         if self.target_kl is not None:
             label += f"-kl{self.target_kl:g}"
+        if self.stop_when_optimal:
+            label += f"-opt{self.stop_when_optimal:g}"
         return label
 
     @property
@@ -188,6 +197,11 @@ class TrainConfig:
             raise ConfigError(f"idle_penalty must be 0 or more, got {self.idle_penalty}")
         if self.eval_interval < 0:
             raise ConfigError(f"eval_interval must be 0 or more, got {self.eval_interval}")
+        if self.stop_when_optimal and (self.stop_when_optimal < 1 or not self.eval_interval):
+            raise ConfigError(
+                f"stop_when_optimal {self.stop_when_optimal} needs a factor of 1 or more and "
+                "an eval_interval to check it at (or 0 to stop otherwise)"
+            )
         if self.stop_when_solved < 0:
             raise ConfigError("stop_when_solved must be 0 or more")
         return self

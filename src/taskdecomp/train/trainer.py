@@ -39,7 +39,14 @@ from taskdecomp.train.metrics import LOG_COLUMNS, frames_to_solve, solved_for, u
 
 __all__ = ["EVAL_COLUMNS", "GreedyCheck", "RunError", "evaluate", "load_model", "train"]
 
-EVAL_COLUMNS = ("update", "frames", "success_rate", "length_over_optimum", "best")
+EVAL_COLUMNS = (
+    "update",
+    "frames",
+    "success_rate",
+    "length_over_optimum",
+    "longest_over_optimum",
+    "best",
+)
 
 
 class RunError(TaskdecompError):
@@ -139,6 +146,13 @@ class RunLogger(BaseCallback):
         for key in ("success_rate", "length_over_optimum"):
             if result[key] is not None:
                 self.logger.record(f"greedy/{key}", result[key])
+        factor, held = self.config.stop_when_optimal, self.config.stop_when_solved
+        if (
+            factor
+            and GreedyCheck.near_optimal(result, factor)
+            and (not held or solved_for(self.rows) >= held)
+        ):
+            self.stop = True  # the final model is this checked policy
 
     def _on_step(self) -> bool:
         for info in self.locals["infos"]:
@@ -167,7 +181,7 @@ class RunLogger(BaseCallback):
                 fps=f"{fps:.0f}", ret=row["return_mean"], success=row["success_rate"]
             )
         held = self.config.stop_when_solved
-        if held and solved_for(self.rows) >= held:
+        if held and not self.config.stop_when_optimal and solved_for(self.rows) >= held:
             self.stop = True
 
     def _on_training_end(self) -> None:
@@ -295,12 +309,14 @@ def train(
     logger.rows = list(rows)
     remaining = config.frames - model.num_timesteps
     if remaining > 0 and not (
-        config.stop_when_solved and solved_for(rows) >= config.stop_when_solved
+        config.stop_when_solved
+        and not config.stop_when_optimal  # that stop is decided at a check, rerun on resume
+        and solved_for(rows) >= config.stop_when_solved
     ):
         model.learn(
             total_timesteps=remaining, callback=logger, reset_num_timesteps=False, log_interval=1
         )
-    if check:
+    if check and not logger.stop:
         logger.greedy_check()  # the final policy is a candidate too
     model.save(run_dir / "model.zip")
     summary = {
@@ -460,7 +476,14 @@ class GreedyCheck:
         return {
             "success_rate": round(successes / len(self.optimum), 4),
             "length_over_optimum": round(float(np.mean(ratios)), 4) if ratios else None,
+            "longest_over_optimum": round(max(ratios), 4) if ratios else None,
         }
+
+    @staticmethod
+    def near_optimal(result: dict, factor: float) -> bool:
+        """Every start succeeded, each within ``factor`` of its optimum."""
+        longest = result["longest_over_optimum"]
+        return result["success_rate"] == 1.0 and longest is not None and longest <= factor
 
     @staticmethod
     def score(result: dict) -> tuple:
