@@ -75,6 +75,17 @@ def test_the_report_is_built_from_fixture_logs(fixture_runs, tmp_path):
     assert "PASS  Theorem 1" in text and "open door; 2. open fridge" in text
     for picture in ("return.png", "success.png"):
         assert (tmp_path / "report" / picture).stat().st_size > 5000
+    assert "greedy.png" not in text  # no run checked its greedy policy
+    (fixture_runs / "medium__dense__seed1" / "eval.csv").write_text(
+        "update,frames,success_rate,length_over_optimum,longest_over_optimum,best\n"
+        "5,10240,0.75,1.2,1.3,1\n10,20480,1.0,1.1,1.2,1\n15,30720,1.0,1.0,1.05,1\n"
+    )
+    checks = {r.path.name: r.checks for r in collect(fixture_runs)}
+    assert [c["longest_over_optimum"] for c in checks["medium__dense__seed1"]] == [1.3, 1.2, 1.05]
+    assert checks["medium__dense__seed2"] == []
+    text = build_report(fixture_runs, tmp_path / "report", "fixture").read_text()
+    assert "![greedy checks](greedy.png)" in text
+    assert (tmp_path / "report" / "greedy.png").stat().st_size > 5000
 
 
 def test_dry_run_lists_the_grid_and_finished_runs_are_skipped(fixture_runs, capsys):
@@ -84,6 +95,29 @@ def test_dry_run_lists_the_grid_and_finished_runs_are_skipped(fixture_runs, caps
     assert "skip   " + str(fixture_runs / "medium__dense__seed1") in out
     assert "start  " + str(fixture_runs / "medium__dense__seed4") in out
     assert out.count("start") == 6 and out.count("skip") == 2
+
+
+def test_publishing_copies_the_compact_logs_of_the_finished_runs_asked_for(fixture_runs, tmp_path):
+    from taskdecomp.experiments.publish import compact_copy
+
+    fake_run(fixture_runs, TrainConfig(scene="hard", seed=1), [0.5], finished=False)
+    checked = fixture_runs / "medium__dense__seed2"
+    (checked / "eval.csv").write_text("update,frames\n5,10240\n")
+    (checked / "model.zip").write_bytes(b"not copied: only seed 1's model goes")
+    dest = tmp_path / "published"
+    names = {"medium__dense__seed2", "medium__sparse__seed1", "hard__dense__seed1"}
+    assert compact_copy(fixture_runs, dest, names) == 2  # the hard run is not finished
+    assert sorted(p.name for p in dest.iterdir()) == [
+        "medium__dense__seed2",
+        "medium__sparse__seed1",
+    ]
+    assert sorted(p.name for p in (dest / "medium__dense__seed2").iterdir()) == [
+        "config.json", "eval.csv", "log.csv", "summary.json"
+    ]  # fmt: skip
+    assert (dest / "medium__dense__seed2" / "log.csv").read_text() == (
+        checked / "log.csv"
+    ).read_text()
+    assert not (dest / "medium__sparse__seed1" / "eval.csv").exists()
 
 
 def test_a_run_with_a_checkpoint_is_resumed(tmp_path):

@@ -13,7 +13,7 @@ from __future__ import annotations
 import json
 import math
 import statistics
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from taskdecomp.train.config import TrainConfig
@@ -28,6 +28,7 @@ class RunRecord:
     config: TrainConfig
     rows: list[dict]
     summary: dict | None
+    checks: list[dict] = field(default_factory=list)  # eval.csv: the greedy checks, if any
 
     @property
     def frames_to_solve(self) -> int | None:
@@ -42,7 +43,8 @@ def collect(runs_dir: str | Path) -> list[RunRecord]:
         config = TrainConfig.from_dict(json.loads((path / "config.json").read_text()), str(path))
         summary_path = path / "summary.json"
         summary = json.loads(summary_path.read_text()) if summary_path.is_file() else None
-        records.append(RunRecord(path, config, read_log(path / "log.csv"), summary))
+        checks = read_log(path / "eval.csv") if (path / "eval.csv").is_file() else []
+        records.append(RunRecord(path, config, read_log(path / "log.csv"), summary, checks))
     return records
 
 

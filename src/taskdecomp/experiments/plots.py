@@ -3,6 +3,8 @@
 Holds:
     plot_curves -- mean over seeds of a log column against frames, a band of one standard
         deviation, one panel per scene, one line per reward variant.
+    plot_checks -- the greedy checks of each run (eval.csv): the longest greedy episode over
+        verify's optimum when every start succeeds, against frames.
     rollout_gif -- an episode of a trained policy (sampled actions), as an animated GIF.
 """
 
@@ -14,7 +16,7 @@ import numpy as np
 
 from taskdecomp.experiments.aggregate import RunRecord
 
-__all__ = ["plot_curves", "rollout_gif"]
+__all__ = ["plot_checks", "plot_curves", "rollout_gif"]
 
 
 def _series(runs: list[RunRecord], column: str):
@@ -63,6 +65,44 @@ def plot_curves(records: list[RunRecord], column: str, path: Path, ylabel: str) 
         axis.set_ylabel(ylabel)
         if axis.get_lines():
             axis.legend(fontsize=7)
+        axis.grid(alpha=0.3)
+    figure.tight_layout()
+    figure.savefig(path, format=path.suffix.lstrip(".") or "png", dpi=110)
+    plt.close(figure)
+
+
+def plot_checks(records: list[RunRecord], path: Path, factor: float | None = 1.1) -> None:
+    """One panel per scene, one line per run with greedy checks; a gap where some start
+    failed, a dashed line at ``factor``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    order = {"easy": 0, "medium": 1, "hard": 2}
+    checked = [r for r in records if r.checks]
+    scenes = sorted({r.config.scene_label for r in checked}, key=lambda s: (order.get(s, 3), s))
+    figure, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 3.6), squeeze=False)
+    for axis, scene in zip(axes[0], scenes, strict=True):
+        for record in sorted(checked, key=lambda r: (r.config.reward_label, r.config.seed)):
+            if record.config.scene_label != scene:
+                continue
+            frames = np.array([c["frames"] for c in record.checks]) / 1000
+            longest = np.array(
+                [
+                    c["longest_over_optimum"] if c["success_rate"] == 1.0 else np.nan
+                    for c in record.checks
+                ],
+                dtype=float,
+            )
+            label = f"{record.config.reward_label} seed {record.config.seed}"
+            axis.plot(frames, longest, marker=".", linewidth=1.0, label=label)
+        if factor:
+            axis.axhline(factor, linestyle="--", color="grey", linewidth=0.8)
+        axis.set_title(scene)
+        axis.set_xlabel("frames (thousands)")
+        axis.set_ylabel("longest greedy episode / optimum")
+        axis.legend(fontsize=7)
         axis.grid(alpha=0.3)
     figure.tight_layout()
     figure.savefig(path, format=path.suffix.lstrip(".") or "png", dpi=110)

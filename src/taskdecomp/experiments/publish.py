@@ -1,8 +1,9 @@
 """Publishing an experiment: the compact per-run logs a report is rebuilt from.
 
 Holds:
-    compact_copy -- config.json, log.csv and summary.json of every finished run (and the
-        model of each scene's dense seed-1 run, for the GIF) into a folder that can be
+    compact_copy -- config.json, log.csv, summary.json and, where the run checked its greedy
+        policy, eval.csv of every finished run (and the model of each scene's dense seed-1
+        run, for the GIF) into a folder that can be
         committed; ``taskdecomp report`` rebuilds the table and plots from it.
 """
 
@@ -17,6 +18,7 @@ from taskdecomp.experiments.aggregate import collect
 __all__ = ["compact_copy"]
 
 FILES = ("config.json", "log.csv", "summary.json")
+OPTIONAL_FILES = ("eval.csv",)
 
 
 def compact_copy(
@@ -34,6 +36,9 @@ def compact_copy(
         target.mkdir(parents=True, exist_ok=True)
         for name in FILES:
             shutil.copy2(record.path / name, target / name)
+        for name in OPTIONAL_FILES:
+            if (record.path / name).is_file():
+                shutil.copy2(record.path / name, target / name)
         config = record.config
         if (
             config.reward_label in ("dense", "dense-nav")

@@ -14,7 +14,7 @@ import tempfile
 from pathlib import Path
 
 from taskdecomp.experiments.aggregate import collect, markdown_table, summarize
-from taskdecomp.experiments.plots import plot_curves, rollout_gif
+from taskdecomp.experiments.plots import plot_checks, plot_curves, rollout_gif
 
 __all__ = ["build_report"]
 
@@ -89,6 +89,16 @@ def build_report(
             "![success rate](success.png)",
             "",
         ]
+        if any(r.checks for r in records):
+            plot_checks(records, tmp / "greedy.png")
+            lines += [
+                "The greedy checks (eval.csv) of the runs that made them: the longest greedy "
+                "episode from any start over verify's optimum, where every start succeeded "
+                "(a gap: some start failed or ran past twice its optimum); dashed: 1.1.",
+                "",
+                "![greedy checks](greedy.png)",
+                "",
+            ]
         dense = [
             r for r in records if r.config.reward == "dense" and (r.path / "model.zip").is_file()
         ]
