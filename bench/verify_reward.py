@@ -63,6 +63,9 @@ def main() -> None:
         "dense, no shield, navigation": make_reward_env(
             "medium", reward="dense", shield=False, navigation=True
         ),
+        "dense, no shield, idle penalty": make_reward_env(
+            "medium", reward="dense", shield=False, idle_penalty=0.1
+        ),
     }
     best = dict.fromkeys(envs, 0.0)
     for round_index in range(args.rounds):

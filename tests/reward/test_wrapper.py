@@ -286,14 +286,15 @@ def test_the_optimum_replayed_through_the_wrapper_earns_its_return():
 def test_idle_is_a_step_that_changes_nothing_and_costs_the_penalty(scene, shield):
     plain = wrapped("dense", shield=shield, scene=scene, navigation=True)
     penalised = wrapped("dense", shield=shield, scene=scene, navigation=True, idle_penalty=0.5)
-    plain.reset(seed=4)
+    assert "idle" not in plain.reset(seed=4)[1]  # looked for only when it costs
     penalised.reset(seed=4)
     kinds = set()
     for action in np.random.default_rng(4).integers(0, 6, size=600):
-        before = (plain.unwrapped.dfa_state(), int(plain.unwrapped.agent_dir))
-        _, reward, terminated, truncated, info = plain.step(action)
-        _, penalised_reward, *_ = penalised.step(action)
-        after = (plain.unwrapped.dfa_state(), int(plain.unwrapped.agent_dir))
+        before = (penalised.unwrapped.dfa_state(), int(penalised.unwrapped.agent_dir))
+        _, reward, terminated, truncated, _ = plain.step(action)
+        _, penalised_reward, *_, info = penalised.step(action)
+        after = (penalised.unwrapped.dfa_state(), int(penalised.unwrapped.agent_dir))
+        assert plain.unwrapped.dfa_state() == after[0]  # the penalty changes no dynamics
         assert info["idle"] == (before == after)
         assert penalised_reward == pytest.approx(reward - 0.5 * info["idle"])
         kinds.add((int(action), info["idle"]))

@@ -72,8 +72,8 @@ class SubTaskReward(gym.Wrapper):
     reset, whether the last episode reached the goal or was cut at max_steps.
 
     ``info`` holds ``subtask_index`` (0-based, n' once all are done), ``subtask`` (its text),
-    ``subtasks_done``, ``subtasks_total``, ``success``, ``idle`` (the step changed nothing)
-    and, with ``potential`` or ``navigation``, ``shaping``.
+    ``subtasks_done``, ``subtasks_total``, ``success``, with ``idle_penalty`` ``idle`` (the
+    step changed nothing), and with ``potential`` or ``navigation`` ``shaping``.
     With ``observe_subtask`` the observation gains ``subtask``, the index, for policies
     without memory.
 
@@ -156,10 +156,11 @@ class SubTaskReward(gym.Wrapper):
             obs = {**obs, "subtask": self.done}
         return obs
 
-    def _info(self, info: dict, success: bool, idle: bool) -> dict:
+    def _info(self, info: dict, success: bool, idle: bool | None) -> dict:
+        if idle is not None:
+            info = {**info, "idle": idle}
         return {
             **info,
-            "idle": idle,
             "subtask_index": self.done,
             "subtask": self._texts[self.done],
             "subtasks_done": self.done,
@@ -201,7 +202,7 @@ class SubTaskReward(gym.Wrapper):
         obs, info = self.env.reset(seed=seed, options=options)
         self._last_obs = obs
         self._nav_phi = self.navigation_potential()
-        return self._observe(obs), self._info(info, False, False)
+        return self._observe(obs), self._info(info, False, False if self.idle_penalty else None)
 
     def step(self, action):
         env = self.scene_env
@@ -209,28 +210,30 @@ class SubTaskReward(gym.Wrapper):
         current = self.subtasks[self.done] if self.done < n else None
         action = int(action)
         progressed = False
+        track = self.idle_penalty > 0  # idle steps are looked for only when they cost
         if action not in MANIPULATION:
-            pose = (int(env.agent_pos[0]), int(env.agent_pos[1]))
+            x, y = env.agent_pos
             obs, _, terminated, truncated, info = self.env.step(action)
-            idle = action == HomeActions.forward and pose == tuple(int(v) for v in env.agent_pos)
+            # a turn always changes the pose; a forward that did not move changed nothing
+            idle = action == HomeActions.forward and env.agent_pos[0] == x and env.agent_pos[1] == y
         elif current is None or (action != ACTION_OF_VERB[current.verb] and not self.shield):
-            key = env.front_key()
+            key = env.front_key() if track else None
             obs, _, terminated, truncated, info = self.env.step(action)
-            idle = key == env.front_key()
+            idle = track and key == env.front_key()
         elif action != ACTION_OF_VERB[current.verb]:
             # this action cannot satisfy the current rule (Lemma 3): the shield blocks it
             obs, terminated, truncated, info = self._unchanged(), False, env.count_step(), {}
             idle = True
         else:
             before = env.object_view(current.object)
-            key = env.front_key()
+            key = env.front_key() if track and not self.shield else None
             checkpoint = env.checkpoint() if self.shield else None
             obs, _, terminated, truncated, info = self.env.step(action)
             progressed = completes(current, before, env.object_view(current.object))
             if not progressed and self.shield:
                 env.rollback(checkpoint)
                 obs, terminated = self._unchanged(), False
-            idle = not progressed and (self.shield or key == env.front_key())
+            idle = not progressed and (self.shield or (track and key == env.front_key()))
         self._last_obs = obs
         done_before = self.done
         success = bool(terminated) and env.goal_reached()
@@ -248,7 +251,7 @@ class SubTaskReward(gym.Wrapper):
             shaping = self.gamma * after - self._potential[done_before]
             info = {**info, "shaping": shaping}
             reward += shaping
-        if idle:
+        if track and idle:
             reward -= self.idle_penalty
         if self.navigation:
             before, self._nav_phi = self._nav_phi, self.navigation_potential()
@@ -260,5 +263,5 @@ class SubTaskReward(gym.Wrapper):
             reward,
             terminated,
             truncated,
-            self._info(info, success, idle),
+            self._info(info, success, idle if track else None),
         )
