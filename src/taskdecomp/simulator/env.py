@@ -197,15 +197,11 @@ class SceneEnv(MiniGridEnv):
     def front_key(self) -> tuple:
         """A hashable summary of what a manipulation can change (the cell ahead, its
         object's state, what is carried): equal before and after a step in which no
-        manipulation took effect."""
-        ahead = self.grid.get(*self.front_pos)
-        if isinstance(ahead, Door):
-            inner = (ahead.is_open, ahead.is_locked)
-        elif isinstance(ahead, Holder):
-            inner = (getattr(ahead, "is_open", None), tuple(id(item) for item in ahead.items))
-        else:
-            inner = None
-        return (id(ahead), inner, id(self.carrying))
+        manipulation took effect: the checkpoint, with objects by identity."""
+        _, ahead, inner, _, carried, _ = self.checkpoint()
+        if isinstance(ahead, Holder):
+            inner = (inner[0], tuple(id(item) for item in inner[1]))
+        return (id(ahead), inner, id(carried))
 
     def rollback(self, checkpoint: tuple) -> None:
         """Undo the manipulation since ``checkpoint`` (the agent's pose is not touched)."""
