@@ -250,6 +250,18 @@ def test_a_near_optimal_greedy_check_stops_the_run_with_that_policy(tmp_path, mo
         TrainConfig(stop_when_optimal=1.1).check()
 
 
+def test_a_run_stopped_by_the_solved_hold_still_checks_its_final_policy(tmp_path):
+    # easy with the shield is solved from the first update; the hold of 2 ends it at update 2,
+    # before the first interval's check at 5
+    config = TrainConfig(scene="easy", frames=10 * 2048, stop_when_solved=2, eval_interval=5,
+                         eval_episodes=0)  # fmt: skip
+    summary = train(config, tmp_path / "run", progress=False)
+    assert summary["stopped_early"] and summary["updates"] == 2
+    with open(tmp_path / "run" / "eval.csv", newline="") as handle:
+        assert [int(row["update"]) for row in csv.DictReader(handle)] == [2]
+    assert summary["best"]["update"] == 2 and (tmp_path / "run" / "best_model.zip").is_file()
+
+
 def test_frames_to_solve_by_hand():
     rows = [
         {"frames": 2048 * i, "success_rate": s}

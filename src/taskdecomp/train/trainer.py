@@ -316,8 +316,8 @@ def train(
         model.learn(
             total_timesteps=remaining, callback=logger, reset_num_timesteps=False, log_interval=1
         )
-    if check and not logger.stop:
-        logger.greedy_check()  # the final policy is a candidate too
+    if check:
+        logger.greedy_check()  # the final policy is a candidate too (once per update)
     model.save(run_dir / "model.zip")
     summary = {
         "run": config.run_name,
