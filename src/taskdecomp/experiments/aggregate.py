@@ -19,7 +19,14 @@ from pathlib import Path
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.metrics import frames_to_solve, read_log
 
-__all__ = ["RunRecord", "collect", "markdown_table", "summarize"]
+__all__ = ["SCENE_ORDER", "RunRecord", "collect", "markdown_table", "scene_key", "summarize"]
+
+#: the paper's scenes in its order; any other scene comes after, by name
+SCENE_ORDER = {"easy": 0, "medium": 1, "hard": 2}
+
+
+def scene_key(scene: str) -> tuple:
+    return (SCENE_ORDER.get(scene, len(SCENE_ORDER)), scene)
 
 
 @dataclass
@@ -59,9 +66,8 @@ def summarize(records: list[RunRecord]) -> list[dict]:
             record
         )
     table = []
-    order = {"easy": 0, "medium": 1, "hard": 2}  # the paper's order, then the rest by name
     for (scene, reward), runs in sorted(
-        groups.items(), key=lambda g: (order.get(g[0][0], 3), g[0])
+        groups.items(), key=lambda g: (*scene_key(g[0][0]), g[0][1])
     ):
         runs.sort(key=lambda r: r.config.seed)
         solved = [r.frames_to_solve for r in runs]

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from taskdecomp.experiments.aggregate import RunRecord
+from taskdecomp.experiments.aggregate import RunRecord, scene_key
 
 __all__ = ["plot_checks", "plot_curves", "rollout_gif"]
 
@@ -43,8 +43,7 @@ def plot_curves(records: list[RunRecord], column: str, path: Path, ylabel: str) 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    order = {"easy": 0, "medium": 1, "hard": 2}
-    scenes = sorted({r.config.scene_label for r in records}, key=lambda s: (order.get(s, 3), s))
+    scenes = sorted({r.config.scene_label for r in records}, key=scene_key)
     figure, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 3.6), squeeze=False)
     for axis, scene in zip(axes[0], scenes, strict=True):
         variants: dict[str, list[RunRecord]] = {}
@@ -79,9 +78,8 @@ def plot_checks(records: list[RunRecord], path: Path, factor: float | None = 1.1
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    order = {"easy": 0, "medium": 1, "hard": 2}
     checked = [r for r in records if r.checks]
-    scenes = sorted({r.config.scene_label for r in checked}, key=lambda s: (order.get(s, 3), s))
+    scenes = sorted({r.config.scene_label for r in checked}, key=scene_key)
     figure, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 3.6), squeeze=False)
     for axis, scene in zip(axes[0], scenes, strict=True):
         for record in sorted(checked, key=lambda r: (r.config.reward_label, r.config.seed)):
