@@ -370,6 +370,8 @@ OURS_SETTINGS = {**PAPER_SETTINGS, "navigation": True}
 #: ours, trained on past the protocol's hold until the greedy policy walks within 10% of
 #: verify's optimum from every start (checked every 5 updates), or the budget ends
 OURS_OPTIMAL_SETTINGS = {**OURS_SETTINGS, "eval_interval": 5, "stop_when_optimal": 1.1}
+#: the same, stopped once the greedy episodes are within 10% on average over the starts
+OURS_MEAN_SETTINGS = {**OURS_OPTIMAL_SETTINGS, "optimal_measure": "mean"}
 #: trained the whole budget, never stopped: what the policy learns after the solve point
 LONG_SETTINGS = {"frames": 614_400, "stop_when_solved": 0}
 LONG_NAV_SETTINGS = {**LONG_SETTINGS, "navigation": True}
@@ -397,6 +399,7 @@ def reproduction_configs(seeds: tuple[int, ...], only: str) -> list:
         "ours": [
             Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_SETTINGS),
             Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_OPTIMAL_SETTINGS),
+            Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_MEAN_SETTINGS),
         ],
         "long": [
             Grid(("medium", "hard"), ("dense",), (None,), seeds, LONG_SETTINGS),

@@ -219,7 +219,14 @@ def test_the_greedy_check_prefers_success_then_shorter_episodes():
         assert check.env.unwrapped.agent_dir == direction
 
 
-def test_a_near_optimal_greedy_check_stops_the_run_with_that_policy(tmp_path, monkeypatch):
+@pytest.mark.parametrize(
+    "measure, label, stop_update, ratio",
+    [("longest", "opt1.1", 6, ("longest_over_optimum", 1.08)),
+     ("mean", "optmean1.1", 4, ("length_over_optimum", 1.05))],
+)  # fmt: skip
+def test_a_near_optimal_greedy_check_stops_the_run_with_that_policy(
+    tmp_path, monkeypatch, measure, label, stop_update, ratio
+):
     import torch
     from sb3_contrib import RecurrentPPO
 
@@ -237,17 +244,49 @@ def test_a_near_optimal_greedy_check_stops_the_run_with_that_policy(tmp_path, mo
 
     monkeypatch.setattr(GreedyCheck, "__call__", scripted)
     config = TrainConfig(scene="easy", frames=20 * 2048, eval_interval=2, stop_when_optimal=1.1,
-                         eval_episodes=0)  # fmt: skip
+                         optimal_measure=measure, eval_episodes=0)  # fmt: skip
     summary = train(config, tmp_path / "run", progress=False)
-    # the third check is the first with every start within 1.1x: the run ends on it
-    assert summary["run"] == "easy__dense-opt1.1__seed1"
-    assert summary["stopped_early"] and summary["updates"] == 6
-    assert summary["best"]["update"] == 6 and summary["best"]["longest_over_optimum"] == 1.08
+    # 'longest': the third check is the first with every start within 1.1x; 'mean': the
+    # second already has the mean within it (its longest start at 1.3x). The run ends there.
+    assert summary["run"] == f"easy__dense-{label}__seed1"
+    assert summary["stopped_early"] and summary["updates"] == stop_update
+    assert summary["best"]["update"] == stop_update and summary["best"][ratio[0]] == ratio[1]
     final = RecurrentPPO.load(tmp_path / "run" / "model.zip", device="cpu").policy.state_dict()
     at_check = checked[max(checked)]
     assert all(torch.equal(final[k], at_check[k]) for k in final)
     with pytest.raises(ConfigError, match="needs a factor of 1 or more and an eval_interval"):
         TrainConfig(stop_when_optimal=1.1).check()
+    with pytest.raises(ConfigError, match="unknown optimal_measure 'median'; choose one of"):
+        TrainConfig(stop_when_optimal=1.1, eval_interval=5, optimal_measure="median").check()
+
+
+def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(tmp_path, monkeypatch):
+    from sb3_contrib import RecurrentPPO
+
+    from taskdecomp.train.trainer import GreedyCheck
+
+    rates = []
+    original = RecurrentPPO.train
+
+    def recording(self):
+        original(self)
+        rates.append(self.policy.optimizer.param_groups[0]["lr"])
+
+    monkeypatch.setattr(RecurrentPPO, "train", recording)
+    monkeypatch.setattr(GreedyCheck, "__call__", lambda self, model: {
+        "success_rate": 0.5, "length_over_optimum": 1.0, "longest_over_optimum": 1.0})  # fmt: skip
+    # easy with the shield is solved from the first update: the hold of 3 ends at update 3
+    config = TrainConfig(scene="easy", frames=6 * 2048, stop_when_solved=3, eval_interval=2,
+                         stop_when_optimal=1.1, solved_learning_rate=1e-4, save_interval=4,
+                         eval_episodes=0)  # fmt: skip
+    summary = train(config, tmp_path / "run", progress=False)
+    assert summary["run"] == "easy__dense-slr0.0001-opt1.1__seed1"
+    assert rates == [1e-3, 1e-3, 1e-4, 1e-4, 1e-4, 1e-4]
+    # the checkpoint a resumed run starts from keeps the new rate
+    saved = RecurrentPPO.load(tmp_path / "run" / "checkpoints" / "update00004.zip", device="cpu")
+    assert saved.learning_rate == 1e-4
+    with pytest.raises(ConfigError, match="stop_when_optimal to train on past it"):
+        TrainConfig(stop_when_solved=50, solved_learning_rate=1e-4).check()
 
 
 def test_a_run_stopped_by_the_solved_hold_still_checks_its_final_policy(tmp_path):

@@ -5,6 +5,8 @@ Holds:
         line's --help); ``run_name`` gives ``scene__reward__seed``.
     ALGORITHMS -- recurrent-ppo (PPO + LSTM, the paper's) and ppo (no memory, for the
         observation with the sub-task index).
+    OPTIMAL_MEASURES -- what a near-optimal stop bounds: the longest greedy episode over the
+        starts, or their mean.
 """
 
 from __future__ import annotations
@@ -16,9 +18,11 @@ from pathlib import Path
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.registry import DEFAULT_SHIELD
 
-__all__ = ["ALGORITHMS", "ConfigError", "TrainConfig"]
+__all__ = ["ALGORITHMS", "OPTIMAL_MEASURES", "ConfigError", "TrainConfig"]
 
 ALGORITHMS = ("recurrent-ppo", "ppo")
+#: the greedy check's figure stop_when_optimal bounds
+OPTIMAL_MEASURES = ("longest", "mean")
 
 
 class ConfigError(TaskdecompError):
@@ -60,6 +64,11 @@ class TrainConfig:
         "anneal the learning rate linearly to 0 over the frames (PPO's recipe; Table A2: constant)",
         default=False,
     )
+    solved_learning_rate: float | None = _doc(
+        "Adam's learning rate once success has held for stop_when_solved's updates, for a run "
+        "trained on past the hold (stop_when_optimal; ours; default: learning_rate throughout)",
+        default=None,
+    )
     discount: float = _doc("gamma", default=0.99)
     gae_lambda: float = _doc("GAE's lambda", default=0.95)
     entropy_coef: float = _doc("entropy bonus", default=0.01)
@@ -86,6 +95,11 @@ class TrainConfig:
         "(0: no such rule)",
         default=0.0,
     )
+    optimal_measure: str = _doc(
+        "what stop_when_optimal bounds: longest (every start within the factor) or mean (the "
+        "mean over the starts, as the table's greedy length / optimum)",
+        default="longest",
+    )
     torch_threads: int = _doc("torch CPU threads (0: torch's default)", default=1)
     eval_interval: int = _doc(
         "updates between greedy checks from every start direction during training, kept in "
@@ -109,8 +123,10 @@ class TrainConfig:
         """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the
         reward's default; '-nav' adds the navigation potential, '-idle0.1' the idle
         penalty, '-subtask' the observation option, '-ppo' the algorithm without memory,
-        '-anneal' the annealed learning rate, '-kl0.02' a target KL and '-opt1.1' the stop
-        at a near-optimal greedy policy."""
+        '-anneal' the annealed learning rate, '-slr0.0001' the
+        learning rate once solved, '-kl0.02' a target KL, '-opt1.1' the stop
+        at a near-optimal greedy policy (every start within 1.1x) and '-optmean1.1' the
+        stop when the mean over the starts is."""
         label = self.reward
         if self.shield is not None and self.shield != DEFAULT_SHIELD[self.reward]:
             label += "-shield" if self.shield else "-noshield"
@@ -124,10 +140,13 @@ class TrainConfig:
             label += f"-{self.algorithm}"
         if self.anneal_lr:
             label += "-anneal"
+        if self.solved_learning_rate is not None:
+            label += f"-slr{self.solved_learning_rate:g}"
         if self.target_kl is not None:
             label += f"-kl{self.target_kl:g}"
         if self.stop_when_optimal:
-            label += f"-opt{self.stop_when_optimal:g}"
+            measure = "" if self.optimal_measure == "longest" else self.optimal_measure
+            label += f"-opt{measure}{self.stop_when_optimal:g}"
         return label
 
     @property
@@ -193,6 +212,16 @@ class TrainConfig:
             raise ConfigError("discount must be in (0, 1] and gae_lambda in [0, 1]")
         if self.target_kl is not None and self.target_kl <= 0:
             raise ConfigError(f"target_kl must be positive (or left out), got {self.target_kl}")
+        if self.solved_learning_rate is not None and (
+            self.solved_learning_rate <= 0
+            or not (self.stop_when_solved and self.stop_when_optimal)
+            or self.anneal_lr
+        ):
+            raise ConfigError(
+                f"solved_learning_rate {self.solved_learning_rate} needs to be positive, a "
+                "stop_when_solved hold to start after, stop_when_optimal to train on past it, "
+                "and a constant learning rate (no anneal_lr)"
+            )
         if self.idle_penalty < 0:
             raise ConfigError(f"idle_penalty must be 0 or more, got {self.idle_penalty}")
         if self.eval_interval < 0:
@@ -201,6 +230,11 @@ class TrainConfig:
             raise ConfigError(
                 f"stop_when_optimal {self.stop_when_optimal} needs a factor of 1 or more and "
                 "an eval_interval to check it at (or 0 to stop otherwise)"
+            )
+        if self.optimal_measure not in OPTIMAL_MEASURES:
+            raise ConfigError(
+                f"unknown optimal_measure '{self.optimal_measure}'; choose one of: "
+                f"{', '.join(OPTIMAL_MEASURES)}"
             )
         if self.stop_when_solved < 0:
             raise ConfigError("stop_when_solved must be 0 or more")

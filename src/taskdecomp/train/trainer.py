@@ -149,7 +149,7 @@ class RunLogger(BaseCallback):
         factor, held = self.config.stop_when_optimal, self.config.stop_when_solved
         if (
             factor
-            and GreedyCheck.near_optimal(result, factor)
+            and GreedyCheck.near_optimal(result, factor, self.config.optimal_measure)
             and (not held or solved_for(self.rows) >= held)
         ):
             self.stop = True  # the final model is this checked policy
@@ -181,8 +181,14 @@ class RunLogger(BaseCallback):
                 fps=f"{fps:.0f}", ret=row["return_mean"], success=row["success_rate"]
             )
         held = self.config.stop_when_solved
-        if held and not self.config.stop_when_optimal and solved_for(self.rows) >= held:
-            self.stop = True
+        if held and solved_for(self.rows) >= held:
+            if not self.config.stop_when_optimal:
+                self.stop = True
+            elif self.config.solved_learning_rate is not None:
+                # from this update's optimisation on, for good: the model saves the rate,
+                # so a resumed run keeps it
+                self.model.learning_rate = self.config.solved_learning_rate
+                self.model._setup_lr_schedule()
 
     def _on_training_end(self) -> None:
         if self.bar is not None:
@@ -480,10 +486,11 @@ class GreedyCheck:
         }
 
     @staticmethod
-    def near_optimal(result: dict, factor: float) -> bool:
-        """Every start succeeded, each within ``factor`` of its optimum."""
-        longest = result["longest_over_optimum"]
-        return result["success_rate"] == 1.0 and longest is not None and longest <= factor
+    def near_optimal(result: dict, factor: float, measure: str = "longest") -> bool:
+        """Every start succeeded, each within ``factor`` of its optimum (``measure``
+        'longest'), or their mean within it ('mean')."""
+        ratio = result[{"longest": "longest_over_optimum", "mean": "length_over_optimum"}[measure]]
+        return result["success_rate"] == 1.0 and ratio is not None and ratio <= factor
 
     @staticmethod
     def score(result: dict) -> tuple:
