@@ -3,8 +3,8 @@
 Holds:
     plot_curves -- mean over seeds of a log column against frames, a band of one standard
         deviation, one panel per scene, one line per reward variant.
-    plot_checks -- the greedy checks of each run (eval.csv): the longest greedy episode over
-        verify's optimum when every start succeeds, against frames.
+    plot_checks -- the greedy checks of each run (eval.csv): the mean and the longest greedy
+        episode over verify's optimum when every start succeeds, against frames.
     rollout_gif -- an episode of a trained policy (sampled actions), as an animated GIF.
 """
 
@@ -71,8 +71,9 @@ def plot_curves(records: list[RunRecord], column: str, path: Path, ylabel: str) 
 
 
 def plot_checks(records: list[RunRecord], path: Path, factor: float | None = 1.1) -> None:
-    """One panel per scene, one line per run with greedy checks; a gap where some start
-    failed, a dashed line at ``factor``."""
+    """One column per scene; the mean (top) and longest (bottom) greedy episode over the
+    optimum at each check, a line per run: colour by seed, line style by variant, a cross on
+    the last check; a gap where some start failed, a dashed line at ``factor``."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -80,28 +81,36 @@ def plot_checks(records: list[RunRecord], path: Path, factor: float | None = 1.1
 
     checked = [r for r in records if r.checks]
     scenes = sorted({r.config.scene_label for r in checked}, key=scene_key)
-    figure, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 3.6), squeeze=False)
-    for axis, scene in zip(axes[0], scenes, strict=True):
-        for record in sorted(checked, key=lambda r: (r.config.reward_label, r.config.seed)):
-            if record.config.scene_label != scene:
-                continue
-            frames = np.array([c["frames"] for c in record.checks]) / 1000
-            longest = np.array(
-                [
-                    c["longest_over_optimum"] if c["success_rate"] == 1.0 else np.nan
-                    for c in record.checks
-                ],
-                dtype=float,
-            )
-            label = f"{record.config.reward_label} seed {record.config.seed}"
-            axis.plot(frames, longest, marker=".", linewidth=1.0, label=label)
-        if factor:
-            axis.axhline(factor, linestyle="--", color="grey", linewidth=0.8)
-        axis.set_title(scene)
-        axis.set_xlabel("frames (thousands)")
-        axis.set_ylabel("longest greedy episode / optimum")
-        axis.legend(fontsize=7)
-        axis.grid(alpha=0.3)
+    labels = sorted({r.config.reward_label for r in checked})
+    seeds = sorted({r.config.seed for r in checked})
+    styles = ("-", "--", ":", "-.")
+    measures = (("length_over_optimum", "mean"), ("longest_over_optimum", "longest"))
+    figure, axes = plt.subplots(
+        len(measures), len(scenes), figsize=(5 * len(scenes), 6.4), squeeze=False
+    )
+    for column, scene in enumerate(scenes):
+        for row, (key, name) in enumerate(measures):
+            axis = axes[row][column]
+            for record in sorted(checked, key=lambda r: (r.config.reward_label, r.config.seed)):
+                if record.config.scene_label != scene:
+                    continue
+                frames = np.array([c["frames"] for c in record.checks]) / 1000
+                ratio = np.array(
+                    [c[key] if c["success_rate"] == 1.0 else np.nan for c in record.checks],
+                    dtype=float,
+                )
+                colour = f"C{seeds.index(record.config.seed) % 10}"
+                style = styles[labels.index(record.config.reward_label) % len(styles)]
+                label = f"{record.config.reward_label} seed {record.config.seed}"
+                axis.plot(frames, ratio, style, color=colour, marker=".", label=label)
+                axis.plot(frames[-1:], ratio[-1:], "x", color=colour, markersize=8)
+            if factor:
+                axis.axhline(factor, linestyle="--", color="grey", linewidth=0.8)
+            axis.set_title(f"{scene}: {name} over the starts")
+            axis.set_xlabel("frames (thousands)")
+            axis.set_ylabel(f"{name} greedy episode / optimum")
+            axis.grid(alpha=0.3)
+        axes[0][column].legend(fontsize=7)
     figure.tight_layout()
     figure.savefig(path, format=path.suffix.lstrip(".") or "png", dpi=110)
     plt.close(figure)
