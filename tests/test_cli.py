@@ -128,14 +128,15 @@ def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tm
     long = reproduction_configs((1, 2, 3), "long")
     assert len(paper) == 18 and all(c.stop_when_solved == 50 and not c.navigation for c in paper)
     assert {c.reward_label for c in ours} == {"dense-nav", "dense-nav-opt1.1",
-                                              "dense-nav-optmean1.1"}  # fmt: skip
+                                              "dense-nav-optmean1.1",
+                                              "dense-nav-slr0.0001-opt1.1"}  # fmt: skip
     assert all(c.navigation and c.stop_when_solved == 50 and c.frames == 614_400 for c in ours)
     assert all(c.eval_interval == 5 for c in ours if c.stop_when_optimal == 1.1)
     assert {c.reward_label for c in long} == {"dense", "dense-nav", "dense-nav-subtask-ppo"}
     assert all(c.stop_when_solved == 0 for c in long)
     names = [c.run_name for c in reproduction_configs((1, 2, 3), "all")]
     # the long study repeats the names of dense and ours (its own folder), adds the PPO runs
-    assert len(names) == 18 + 24 + 18 + 18 and len(set(names)) == 18 + 24 + 18 + 6
+    assert len(names) == 18 + 24 + 24 + 18 and len(set(names)) == 18 + 24 + 24 + 6
     # a published run is not trained again unless asked; each folder has its own
     published = tmp_path / "docs" / "logs" / "hard__dense-nav__seed2"
     published.mkdir(parents=True)
@@ -145,7 +146,7 @@ def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tm
     assert main(args) == 0
     out = capsys.readouterr().out
     assert "1 runs already published" in out and "hard__dense-nav__seed2" not in out
-    assert out.count("start") == 5  # the other ours of seed 2: medium, both -opt and -optmean
+    assert out.count("start") == 7  # the other ours of seed 2: medium, and the three stops
     args[2] = "long"
     assert main(args) == 0
     out = capsys.readouterr().out

@@ -372,6 +372,8 @@ OURS_SETTINGS = {**PAPER_SETTINGS, "navigation": True}
 OURS_OPTIMAL_SETTINGS = {**OURS_SETTINGS, "eval_interval": 5, "stop_when_optimal": 1.1}
 #: the same, stopped once the greedy episodes are within 10% on average over the starts
 OURS_MEAN_SETTINGS = {**OURS_OPTIMAL_SETTINGS, "optimal_measure": "mean"}
+#: the near-optimal stop, trained on past the hold at a tenth of the learning rate
+OURS_SLOW_SETTINGS = {**OURS_OPTIMAL_SETTINGS, "solved_learning_rate": 1e-4}
 #: trained the whole budget, never stopped: what the policy learns after the solve point
 LONG_SETTINGS = {"frames": 614_400, "stop_when_solved": 0}
 LONG_NAV_SETTINGS = {**LONG_SETTINGS, "navigation": True}
@@ -400,6 +402,7 @@ def reproduction_configs(seeds: tuple[int, ...], only: str) -> list:
             Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_SETTINGS),
             Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_OPTIMAL_SETTINGS),
             Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_MEAN_SETTINGS),
+            Grid(("medium", "hard"), ("dense",), (None,), seeds, OURS_SLOW_SETTINGS),
         ],
         "long": [
             Grid(("medium", "hard"), ("dense",), (None,), seeds, LONG_SETTINGS),
