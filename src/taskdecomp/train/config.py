@@ -123,10 +123,9 @@ class TrainConfig:
         """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the
         reward's default; '-nav' adds the navigation potential, '-idle0.1' the idle
         penalty, '-subtask' the observation option, '-ppo' the algorithm without memory,
-        '-anneal' the annealed learning rate, '-slr0.0001' the
-        learning rate once solved, '-kl0.02' a target KL, '-opt1.1' the stop
-        at a near-optimal greedy policy (every start within 1.1x) and '-optmean1.1' the
-        stop when the mean over the starts is."""
+        '-anneal' the annealed learning rate, '-slr0.0001' the learning rate once solved,
+        '-kl0.02' a target KL, '-opt1.1' the stop at a near-optimal greedy policy (every
+        start within 1.1x) and '-optmean1.1' the stop when the mean over the starts is."""
         label = self.reward
         if self.shield is not None and self.shield != DEFAULT_SHIELD[self.reward]:
             label += "-shield" if self.shield else "-noshield"
