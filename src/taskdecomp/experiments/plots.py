@@ -15,6 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from taskdecomp.experiments.aggregate import RunRecord, scene_key
+from taskdecomp.train.config import OPTIMAL_MEASURES
 
 __all__ = ["plot_checks", "plot_curves", "rollout_gif"]
 
@@ -84,13 +85,13 @@ def plot_checks(records: list[RunRecord], path: Path, factor: float | None = 1.1
     labels = sorted({r.config.reward_label for r in checked})
     seeds = sorted({r.config.seed for r in checked})
     styles = ("-", "--", ":", "-.")
-    measures = (("length_over_optimum", "mean"), ("longest_over_optimum", "longest"))
+    measures = ("mean", "longest")
     figure, axes = plt.subplots(
         len(measures), len(scenes), figsize=(5 * len(scenes), 6.4), squeeze=False
     )
     for column, scene in enumerate(scenes):
-        for row, (key, name) in enumerate(measures):
-            axis = axes[row][column]
+        for row, name in enumerate(measures):
+            axis, key = axes[row][column], OPTIMAL_MEASURES[name]
             for record in sorted(checked, key=lambda r: (r.config.reward_label, r.config.seed)):
                 if record.config.scene_label != scene:
                     continue

@@ -92,9 +92,10 @@ def build_report(
         if any(r.checks for r in records):
             plot_checks(records, tmp / "greedy.png")
             lines += [
-                "The greedy checks (eval.csv) of the runs that made them: the longest greedy "
-                "episode from any start over verify's optimum, where every start succeeded "
-                "(a gap: some start failed or ran past twice its optimum); dashed: 1.1.",
+                "The greedy checks (eval.csv) of the runs that made them: the mean (top) and "
+                "the longest (bottom) greedy episode over the starts, over verify's optimum, "
+                "where every start succeeded (a gap: some start failed or ran past twice its "
+                "optimum); a cross at each run's last check; dashed: 1.1.",
                 "",
                 "![greedy checks](greedy.png)",
                 "",

@@ -6,7 +6,7 @@ Holds:
     ALGORITHMS -- recurrent-ppo (PPO + LSTM, the paper's) and ppo (no memory, for the
         observation with the sub-task index).
     OPTIMAL_MEASURES -- what a near-optimal stop bounds: the longest greedy episode over the
-        starts, or their mean.
+        starts, or their mean, each with its column of the greedy check (eval.csv).
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ from taskdecomp.registry import DEFAULT_SHIELD
 __all__ = ["ALGORITHMS", "OPTIMAL_MEASURES", "ConfigError", "TrainConfig"]
 
 ALGORITHMS = ("recurrent-ppo", "ppo")
-#: the greedy check's figure stop_when_optimal bounds
-OPTIMAL_MEASURES = ("longest", "mean")
+#: what stop_when_optimal bounds -> the greedy check's column (eval.csv) holding it
+OPTIMAL_MEASURES = {"longest": "longest_over_optimum", "mean": "length_over_optimum"}
 
 
 class ConfigError(TaskdecompError):

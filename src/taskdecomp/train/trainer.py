@@ -33,7 +33,7 @@ from stable_baselines3.common.logger import configure
 
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.files import write_atomically, write_json
-from taskdecomp.train.config import TrainConfig
+from taskdecomp.train.config import OPTIMAL_MEASURES, TrainConfig
 from taskdecomp.train.envs import make_env, make_vec_env
 from taskdecomp.train.metrics import LOG_COLUMNS, frames_to_solve, solved_for, update_row
 
@@ -489,7 +489,7 @@ class GreedyCheck:
     def near_optimal(result: dict, factor: float, measure: str = "longest") -> bool:
         """Every start succeeded, each within ``factor`` of its optimum (``measure``
         'longest'), or their mean within it ('mean')."""
-        ratio = result[{"longest": "longest_over_optimum", "mean": "length_over_optimum"}[measure]]
+        ratio = result[OPTIMAL_MEASURES[measure]]
         return result["success_rate"] == 1.0 and ratio is not None and ratio <= factor
 
     @staticmethod
