@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from PIL import Image
 
 from taskdecomp.cli import main
@@ -105,6 +107,7 @@ def test_plan_of_an_impossible_task_fails_and_writes_nothing(tmp_path, capsys):
     assert not out.exists()
 
 
+@pytest.mark.slow
 def test_play_the_compiled_game_from_stdin(tmp_path):
     import os
 
@@ -121,7 +124,7 @@ def test_play_the_compiled_game_from_stdin(tmp_path):
 
 
 def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tmp_path, capsys):
-    from taskdecomp.cli import reproduction_configs
+    from taskdecomp.cli.experiment_commands import reproduction_configs
 
     paper = reproduction_configs((1, 2, 3), "paper")
     ours = reproduction_configs((1, 2, 3), "ours")
@@ -135,12 +138,18 @@ def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tm
     assert {c.reward_label for c in long} == {"dense", "dense-nav", "dense-nav-subtask-ppo"}
     assert all(c.stop_when_solved == 0 for c in long)
     names = [c.run_name for c in reproduction_configs((1, 2, 3), "all")]
-    # the long study repeats the names of dense and ours (its own folder), adds the PPO runs
-    assert len(names) == 18 + 24 + 24 + 18 and len(set(names)) == 18 + 24 + 24 + 6
-    # a published run is not trained again unless asked; each folder has its own
+    # every run is its own (the long study's never-stopped runs differ from the stopped ones
+    # in stop_when_solved, and goes to its own folder too)
+    assert len(names) == 18 + 24 + 24 + 18 and len(set(names)) == len(names)
+    # a published run is found by its config, whatever its folder's name; not trained again
+    from taskdecomp.train.config import TrainConfig
+
     published = tmp_path / "docs" / "logs" / "hard__dense-nav__seed2"
     published.mkdir(parents=True)
     (published / "summary.json").write_text("{}")
+    (published / "config.json").write_text(json.dumps(next(
+        c for c in ours if c.scene == "hard" and c.seed == 2 and c.reward_label == "dense-nav"
+    ).to_dict()))  # fmt: skip
     args = ["reproduce", "--only", "ours", "--seeds", "2", "--dry-run",
             "--runs-dir", str(tmp_path / "runs"), "--publish", str(tmp_path / "docs")]  # fmt: skip
     assert main(args) == 0
@@ -151,4 +160,5 @@ def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tm
     assert main(args) == 0
     out = capsys.readouterr().out
     assert "already published" not in out and out.count("start") == 6
-    assert str(tmp_path / "runs" / "long" / "hard__dense-nav__seed2") in out
+    long_nav = TrainConfig(scene="hard", seed=2, navigation=True, frames=614_400)
+    assert str(tmp_path / "runs" / "long" / long_nav.run_name) in out

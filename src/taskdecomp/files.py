@@ -3,17 +3,23 @@
 Holds:
     write_atomically -- ``write(tmp)`` into a temporary file beside ``path``, then rename.
     write_json -- the same for a JSON document.
+    source_digest -- a hash of the source files of some of taskdecomp's packages, for cache
+        keys that must change when the code that made an entry does.
+    safe_slug -- a name from a data file made safe as part of a file name.
 """
 
 from __future__ import annotations
 
+import functools
+import hashlib
 import json
 import os
+import re
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
-__all__ = ["write_atomically", "write_json"]
+__all__ = ["safe_slug", "source_digest", "write_atomically", "write_json"]
 
 
 def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
@@ -32,3 +38,28 @@ def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
 
 def write_json(path: Path, data, indent: int = 2) -> None:
     write_atomically(path, lambda tmp: tmp.write_text(json.dumps(data, indent=indent) + "\n"))
+
+
+@functools.cache
+def source_digest(*packages: str) -> str:
+    """sha256 (20 hex digits) of every file under the named subpackages of taskdecomp
+    (``"planner"``, ``"abstraction"``), by relative path and content."""
+    root = Path(__file__).parent
+    digest = hashlib.sha256()
+    for package in sorted(packages):
+        for path in sorted((root / package).rglob("*")):
+            if path.is_file() and path.suffix in (".py", ".twl"):
+                digest.update(str(path.relative_to(root)).encode())
+                digest.update(path.read_bytes())
+    return digest.hexdigest()[:20]
+
+
+def safe_slug(name: str, limit: int = 40) -> str:
+    """Letters, digits, '-' and '_' of ``name`` (others become '_'), at most ``limit``
+    characters: never a path separator, never '..'.
+
+    >>> safe_slug("../../escape/b")
+    'escape_b'
+    """
+    slug = re.sub(r"[^A-Za-z0-9_-]+", "_", name).strip("_")
+    return slug[:limit] or "scene"

@@ -5,7 +5,6 @@ Holds:
         ``taskdecomp/<Scene>-<Reward>-v0`` (with the sub-task reward) for each bundled scene;
         ``taskdecomp/Scene-v0`` and ``taskdecomp/SceneReward-v0`` take ``scene=PATH``.
     env_id, reward_env_id -- the id of a bundled scene (and reward).
-    DEFAULT_SHIELD -- the reward names, and the shield each takes unless told.
 
 This module names entry points as strings, so registering imports neither MiniGrid's env
 classes nor TextWorld.
@@ -15,16 +14,13 @@ from __future__ import annotations
 
 import gymnasium as gym
 
+from taskdecomp.reward_names import REWARDS
 from taskdecomp.scene.loader import bundled_scenes
 
-__all__ = ["DEFAULT_SHIELD", "env_id", "register_envs", "reward_env_id"]
+__all__ = ["env_id", "register_envs", "reward_env_id"]
 
 SCENE_ENTRY_POINT = "taskdecomp.simulator.env:SceneEnv"
 REWARD_ENTRY_POINT = "taskdecomp.reward.registration:make_reward_env"
-
-#: the paper's 'dense' is dense reward + shield, its 'sparse' is sparse without; potential
-#: shaping keeps Ng et al.'s guarantee only without the shield.
-DEFAULT_SHIELD = {"sparse": False, "dense": True, "potential": False}
 
 
 def env_id(scene_name: str) -> str:
@@ -46,7 +42,7 @@ def register_envs() -> None:
     """Register every id; calling it again changes nothing."""
     for name in bundled_scenes():
         _register(env_id(name), SCENE_ENTRY_POINT, scene=name)
-        for reward in DEFAULT_SHIELD:
+        for reward in REWARDS:
             _register(reward_env_id(name, reward), REWARD_ENTRY_POINT, scene=name, reward=reward)
     _register("taskdecomp/Scene-v0", SCENE_ENTRY_POINT)
     _register("taskdecomp/SceneReward-v0", REWARD_ENTRY_POINT)

@@ -21,6 +21,7 @@ def compiled(name: str):
     return compile_game(scene, [default_task(scene)])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", SCENES)
 def test_the_plan_wins_the_compiled_inform7_game(name):
     game = compiled(name)

@@ -13,6 +13,7 @@ from taskdecomp.experiments.aggregate import collect, markdown_table, summarize
 from taskdecomp.experiments.grid import Grid, GridError, load_grid
 from taskdecomp.experiments.report import build_report
 from taskdecomp.experiments.runner import plan_runs, run_grid
+from taskdecomp.experiments.runs import RunsError, identity_key
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.metrics import LOG_COLUMNS
 
@@ -20,10 +21,15 @@ TINY = {"frames": 256, "procs": 2, "frames_per_proc": 128, "batch_size": 128, "e
 
 
 def fake_run(
-    runs_dir: Path, config: TrainConfig, successes: list[float], finished: bool = True
+    runs_dir: Path,
+    config: TrainConfig,
+    successes: list[float],
+    finished: bool = True,
+    name: str | None = None,
 ) -> None:
-    """A run folder as train writes it, without a model."""
-    run = runs_dir / config.run_name
+    """A run folder as train writes it, without a model, named the old way (scene, variant,
+    seed; no hash): runs are found by their config, never by their names."""
+    run = runs_dir / (name or f"{config.label}__seed{config.seed}")
     run.mkdir(parents=True)
     (run / "config.json").write_text(json.dumps(config.to_dict()))
     with open(run / "log.csv", "w", newline="") as handle:
@@ -93,7 +99,7 @@ def test_dry_run_lists_the_grid_and_finished_runs_are_skipped(fixture_runs, caps
                  "--runs-dir", str(fixture_runs)]) == 0  # fmt: skip
     out = capsys.readouterr().out
     assert "skip   " + str(fixture_runs / "medium__dense__seed1") in out
-    assert "start  " + str(fixture_runs / "medium__dense__seed4") in out
+    assert "start  " + str(fixture_runs / TrainConfig(scene="medium", seed=4).run_name) in out
     assert out.count("start") == 6 and out.count("skip") == 2
 
 
@@ -105,8 +111,9 @@ def test_publishing_copies_the_compact_logs_of_the_finished_runs_asked_for(fixtu
     (checked / "eval.csv").write_text("update,frames\n5,10240\n")
     (checked / "model.zip").write_bytes(b"not copied: only seed 1's model goes")
     dest = tmp_path / "published"
-    names = {"medium__dense__seed2", "medium__sparse__seed1", "hard__dense__seed1"}
-    assert compact_copy(fixture_runs, dest, names) == 2  # the hard run is not finished
+    keys = {identity_key(TrainConfig(scene=s, reward=r, seed=n))
+            for s, r, n in (("medium", "dense", 2), ("medium", "sparse", 1), ("hard", "dense", 1))}  # fmt: skip
+    assert compact_copy(fixture_runs, dest, keys) == 2  # the hard run is not finished
     assert sorted(p.name for p in dest.iterdir()) == [
         "medium__dense__seed2",
         "medium__sparse__seed1",
@@ -123,7 +130,7 @@ def test_publishing_copies_the_compact_logs_of_the_finished_runs_asked_for(fixtu
 def test_a_run_with_a_checkpoint_is_resumed(tmp_path):
     config = TrainConfig(scene="medium", seed=9)
     fake_run(tmp_path, config, [0.1], finished=False)
-    (tmp_path / config.run_name / "checkpoint.json").write_text("{}")
+    (tmp_path / "medium__dense__seed9" / "checkpoint.json").write_text("{}")
     assert [action for _, _, action in plan_runs([config], tmp_path)] == ["resume"]
 
 
@@ -132,13 +139,13 @@ def test_grid_files(tmp_path):
     path.write_text(
         "scenes: [medium, hard]\nrewards: [dense]\nshields: [default, false]\nseeds: [1, 2]\nsettings: {frames: 4096}\n"
     )
-    names = [c.run_name for c in load_grid(path).configs()]
+    names = [f"{c.label}__seed{c.seed}" for c in load_grid(path).configs()]
     assert names == [
         "medium__dense__seed1", "medium__dense__seed2", "medium__dense-noshield__seed1",
         "medium__dense-noshield__seed2", "hard__dense__seed1", "hard__dense__seed2",
         "hard__dense-noshield__seed1", "hard__dense-noshield__seed2",
     ]  # fmt: skip
-    path.write_text("scenes: [medium]\nseed: [1]\n")
+    path.write_text("scenes: [medium]\nseedz: [1]\n")
     with pytest.raises(GridError, match="Did you mean 'seeds'"):
         load_grid(path)
     path.write_text("rewards: [shaped]\n")
@@ -146,19 +153,88 @@ def test_grid_files(tmp_path):
         load_grid(path)
 
 
+@pytest.mark.slow
 def test_the_ray_backend_runs_two_tiny_runs_on_a_local_ray(tmp_path):
-    grid = Grid(("easy",), ("dense", "sparse"), (None,), (1,), TINY)
+    grid = Grid.of(("easy",), ("dense", "sparse"), (None,), (1,), TINY)
     summaries = run_grid(grid.configs(), tmp_path, backend="ray", say=lambda _: None)
-    assert sorted(s["run"] for s in summaries) == ["easy__dense__seed1", "easy__sparse__seed1"]
+    assert sorted(s["run"][:-10] for s in summaries) == [
+        "easy__dense__seed1",
+        "easy__sparse__seed1",
+    ]
     assert all((tmp_path / s["run"] / "summary.json").is_file() for s in summaries)
     assert run_grid(grid.configs(), tmp_path, backend="ray", say=lambda _: None) == []
 
 
+@pytest.mark.slow
 def test_the_local_pool_runs_and_an_unknown_scene_fails_first(tmp_path, capsys):
     assert main(["experiment", "--scenes", "easy", "--rewards", "dense", "--frames", "256",
                  "--set", "procs=2", "--set", "batch_size=128", "--set", "eval_episodes=2", "--runs-dir", str(tmp_path / "runs"),
                  "--workers", "1"]) == 0  # fmt: skip
-    assert (tmp_path / "runs" / "easy__dense__seed1" / "summary.json").is_file()
+    assert len(list((tmp_path / "runs").glob("easy__dense__seed1__*/summary.json"))) == 1
     assert (tmp_path / "runs" / "report" / "report.md").is_file()
     assert main(["experiment", "--scenes", "attic", "--runs-dir", str(tmp_path / "other")]) == 2
     assert "no scene 'attic'" in capsys.readouterr().err and not (tmp_path / "other").exists()
+
+
+def test_runs_are_matched_by_their_whole_config_never_by_name(fixture_runs):
+    # the same label and seed with another learning rate is another run: never skipped
+    other = TrainConfig(scene="medium", reward="dense", seed=1, learning_rate=3e-4)
+    [(config, run_dir, action)] = plan_runs([other], fixture_runs)
+    assert action == "start" and run_dir == fixture_runs / other.run_name
+    # the shield the reward takes anyway is the same run as the default one
+    [(_, run_dir, action)] = plan_runs([TrainConfig(seed=1, shield=True)], fixture_runs)
+    assert action == "skip" and run_dir.name == "medium__dense__seed1"
+    # a folder of the new run's name holding some other run is refused, not overwritten
+    squatter = fixture_runs / other.run_name
+    squatter.mkdir()
+    (squatter / "config.json").write_text(json.dumps(TrainConfig(seed=7).to_dict()))
+    with pytest.raises(RunsError, match="holds another run"):
+        plan_runs([other], fixture_runs)
+
+
+def test_the_table_keeps_runs_that_differ_in_an_unnamed_setting_apart(fixture_runs):
+    for seed in (1, 2):
+        fake_run(
+            fixture_runs, TrainConfig(seed=seed, learning_rate=3e-4), [1.0, 1.0], name=f"lr{seed}"
+        )
+    rewards = sorted(row["reward"] for row in summarize(collect(fixture_runs)))
+    assert rewards == ["dense [learning_rate=0.0003]", "dense [learning_rate=0.001]", "sparse"]
+
+
+def test_grids_sweep_any_setting_with_variants(tmp_path):
+    path = tmp_path / "grid.yaml"
+    path.write_text(
+        "axes: {learning_rate: [0.001, 0.0003], seed: [1, 2]}\n"
+        "settings: {scene: hard, frames: 4096}\n"
+        "variants: [{}, {navigation: true}]\n"
+    )
+    configs = load_grid(path).configs()
+    assert [(c.reward_label, c.learning_rate, c.seed) for c in configs] == [
+        ("dense", 0.001, 1), ("dense", 0.001, 2), ("dense", 0.0003, 1), ("dense", 0.0003, 2),
+        ("dense-nav", 0.001, 1), ("dense-nav", 0.001, 2), ("dense-nav", 0.0003, 1),
+        ("dense-nav", 0.0003, 2),
+    ]  # fmt: skip
+    assert all(c.scene == "hard" and c.frames == 4096 for c in configs)
+    assert len({c.run_name for c in configs}) == 8
+    path.write_text("axes: {learning_rat: [0.1]}\n")
+    with pytest.raises(
+        GridError, match="axes.learning_rat: not a training setting. Did you mean 'learning_rate'"
+    ):
+        load_grid(path)
+    path.write_text("shields: ['yes']\n")
+    with pytest.raises(GridError, match="a shield is true, false or default, got 'yes'"):
+        load_grid(path)
+
+
+def test_the_report_describes_the_task_each_run_trained_on(fixture_runs, tmp_path):
+    from taskdecomp.problem import resolve
+
+    config = TrainConfig(scene="medium", task="put the apple in the fridge", seed=1)
+    fake_run(fixture_runs, config, [1.0, 1.0])
+    problem = resolve(config)
+    (fixture_runs / f"{config.label}__seed1" / "problem.json").write_text(
+        json.dumps(problem.to_dict())
+    )
+    text = build_report(fixture_runs, tmp_path / "report", "fixture").read_text()
+    assert "### medium: put the apple in the fridge in the kitchen" in text
+    assert "### medium: put the apple on the table in the living room" in text

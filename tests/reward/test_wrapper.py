@@ -10,9 +10,16 @@ from gymnasium.utils.env_checker import check_env
 import taskdecomp  # noqa: F401  (registers the ids)
 from taskdecomp.planner import SubTask
 from taskdecomp.reward import (
+    ADDONS,
     NAVIGATION_WEIGHT,
+    AddOn,
+    IdlePenalty,
+    NavigationShaping,
+    ObserveSubtask,
     RewardError,
     SubTaskReward,
+    apply_addons,
+    core_of,
     make_reward_env,
     potential,
     subtask_reward,
@@ -226,10 +233,10 @@ def test_navigation_shaping_telescopes_and_points_the_way():
     for seed in range(4):
         env = wrapped("dense", gamma=gamma, scene="hard", navigation=True)
         env.reset(seed=seed)
-        start = env.navigation_potential()
+        start = env.potential()
         assert -NAVIGATION_WEIGHT <= start < 0  # the first target is out of reach
         total, discount, terminated, _ = discounted_shaping(env, gamma, seed, 400)
-        final = 0.0 if terminated else env.navigation_potential()
+        final = 0.0 if terminated else env.potential()
         assert total == pytest.approx(discount * final - start)
 
 
@@ -238,7 +245,7 @@ def test_navigation_shaping_rewards_walking_toward_the_target():
     env.reset(seed=0)
     face(env, SOUTH)  # from (1, 1) towards the door at (3, 3), the first sub-task's target
     _, reward, *_ = env.step(A.forward)
-    assert reward > 0 and env.navigation_potential() > -NAVIGATION_WEIGHT
+    assert reward > 0 and env.potential() > -NAVIGATION_WEIGHT
     face(env, NORTH)
     _, reward, *_ = env.step(A.forward)
     assert reward < 0
@@ -246,14 +253,14 @@ def test_navigation_shaping_rewards_walking_toward_the_target():
     assert reward == 0.0
     plain = wrapped("dense", scene="medium")
     plain.reset(seed=0)
-    assert "shaping" not in plain.step(A.forward)[4] and plain.navigation_potential() == 0.0
+    assert "shaping" not in plain.step(A.forward)[4] and plain is core_of(plain)
 
 
 def test_navigation_targets_follow_the_object_to_take():
     env = wrapped("dense", scene="hard", navigation=True)
     env.reset(seed=0)
     scene_env = env.unwrapped
-    key = next(sub for sub in env.subtasks if sub.verb == "take")
+    key = next(sub for sub in env.get_wrapper_attr("subtasks") if sub.verb == "take")
     assert env._target_cell(key) == tuple(scene_env.objects[key.object].cur_pos)
     # the key moved (as a drop puts it down): the target moves with it
     world = scene_env.objects[key.object]
@@ -308,7 +315,7 @@ def test_the_optimum_takes_no_idle_step():
     env = make_reward_env("hard", reward="dense", idle_penalty=1.0)
     dfa = SceneDFA(env.unwrapped.scene, env.unwrapped.task)
     start = next(iter(dfa.start_states()))
-    solution = solve(dfa, start, env.subtasks)
+    solution = solve(dfa, start, env.get_wrapper_attr("subtasks"))
     env.reset(seed=0)
     env.unwrapped.agent_dir = start.direction
     idle = [env.step(action)[4]["idle"] for action in solution.actions]
@@ -322,7 +329,44 @@ def test_bad_arguments_are_refused():
         SubTaskReward(make_env("easy"), [SubTask("put", "apple", "sofa")])
     with pytest.raises(RewardError, match="empty"):
         SubTaskReward(make_env("easy"), [])
-    with pytest.raises(RewardError, match="idle_penalty must be 0 or more"):
+    with pytest.raises(RewardError, match="idle_penalty must be a number of 0 or more"):
         wrapped("dense", idle_penalty=-1)
+    with pytest.raises(RewardError, match="navigation must be true or false, got 'no'"):
+        wrapped("dense", navigation="no")
+    with pytest.raises(RewardError, match="unknown reward add-on"):
+        apply_addons(wrapped("dense"), {"curiosity": 1})
     with pytest.raises(RewardError, match="wraps a taskdecomp SceneEnv"):
         SubTaskReward(gym.make("MiniGrid-Empty-5x5-v0"), list(EASY))
+
+
+def test_add_ons_stack_by_layer_over_one_core_and_each_can_be_asked_for_alone():
+    env = wrapped("dense", scene="medium", navigation=True, idle_penalty=0.1, observe_subtask=True)
+    stack, inner = [], env
+    while not isinstance(inner, SubTaskReward):
+        stack.append(type(inner))
+        inner = inner.env
+    assert stack == [ObserveSubtask, NavigationShaping, IdlePenalty]  # outermost first
+    assert core_of(env) is inner and list(ADDONS) == [
+        "navigation",
+        "idle_penalty",
+        "observe_subtask",
+    ]
+    assert isinstance(wrapped("dense", scene="medium", idle_penalty=0.1), IdlePenalty)
+    assert isinstance(wrapped("dense", scene="medium", navigation=False), SubTaskReward)
+
+
+def test_gym_make_records_the_add_ons_in_the_env_spec():
+    env = gym.make("taskdecomp/Medium-Dense-v0", navigation=True, idle_penalty=0.2)
+    assert env.spec.kwargs["navigation"] is True and env.spec.kwargs["idle_penalty"] == 0.2
+    assert env.get_wrapper_attr("penalty") == 0.2
+
+
+def test_a_registered_add_on_is_applied_by_name(monkeypatch):
+    class Doubled(gym.RewardWrapper):
+        def reward(self, reward):
+            return 2 * reward
+
+    addon = AddOn("doubled", False, lambda n, v: v, lambda v: "-x2", lambda e, v: Doubled(e), 99)
+    monkeypatch.setitem(ADDONS, "doubled", addon)
+    env = wrapped("dense", scene="medium", doubled=True)
+    assert isinstance(env, Doubled) and isinstance(env.env, SubTaskReward)

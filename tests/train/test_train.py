@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import csv
 import json
+import re
 import signal
 import subprocess
 import sys
@@ -29,6 +30,7 @@ def seed_columns(path: Path) -> list[dict]:
         ]
 
 
+@pytest.mark.slow
 def test_a_short_training_on_easy_with_the_dense_reward_reaches_success(tmp_path):
     # max_steps 100 so that a random walk does not already succeed; over seeds 1-3 this
     # config solved easy by 16k-25k frames, so 41k is the reliable budget
@@ -51,6 +53,7 @@ def _train_command(runs_dir: Path, *extra: str) -> list[str]:
     ]  # fmt: skip
 
 
+@pytest.mark.slow
 def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupted_one(tmp_path):
     # the killed run also checks its greedy policy every 2 updates: that must not change
     # what it learns, and its eval.csv must come out whole after the resume
@@ -61,13 +64,15 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,
     )
-    log = tmp_path / "killed" / "easy__dense__seed1" / "log.csv"
     deadline = time.monotonic() + 300
-    while not (log.is_file() and len(log.read_text().splitlines()) >= 8):  # 7 updates logged
+    logs: list[Path] = []
+    while not (logs and len(logs[0].read_text().splitlines()) >= 8):  # 7 updates logged
+        logs = list((tmp_path / "killed").glob("easy__dense__seed1__*/log.csv"))
         assert time.monotonic() < deadline and killed.poll() is None
         time.sleep(0.1)
     killed.send_signal(signal.SIGKILL)
     killed.wait()
+    log = logs[0]
     run = log.parent
     assert json.loads((run / "checkpoint.json").read_text())["update"] == 5
     assert not (run / "summary.json").exists()
@@ -75,7 +80,8 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
         _train_command(tmp_path / "killed", *checked, "--resume"), capture_output=True, text=True
     )
     assert done.returncode == 0, done.stderr
-    whole = seed_columns(tmp_path / "whole" / "easy__dense__seed1" / "log.csv")
+    (whole_log,) = (tmp_path / "whole").glob("easy__dense__seed1__*/log.csv")
+    whole = seed_columns(whole_log)
     resumed = seed_columns(log)
     assert [int(r["update"]) for r in resumed] == list(range(1, 13))  # no gap, no duplicate
     assert resumed == whole  # same seed, same log
@@ -85,10 +91,11 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
     # the kept best is the policy its row describes, and the final row the final model's
     from sb3_contrib import RecurrentPPO
 
+    from taskdecomp.problem import read_problem
     from taskdecomp.train.trainer import GreedyCheck
 
     config = TrainConfig.from_dict(json.loads((run / "config.json").read_text()))
-    check = GreedyCheck(config)
+    check = GreedyCheck(config, read_problem(run / "problem.json"))
     best = [r for r in checks if r["best"] == "1"][-1]
     summary = json.loads((run / "summary.json").read_text())
     assert summary["best"]["update"] == int(best["update"])
@@ -98,6 +105,7 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
         assert str(result["length_over_optimum"] or "") == row["length_over_optimum"]
 
 
+@pytest.mark.slow
 def test_an_existing_run_is_never_overwritten_unless_asked(tmp_path):
     config = TrainConfig(
         scene="easy", frames=2048, procs=4, frames_per_proc=128, batch_size=128, eval_episodes=0
@@ -135,16 +143,25 @@ def test_bad_settings_are_refused():
         TrainConfig.from_dict({"frame": 10})
     with pytest.raises(ConfigError, match="target_kl must be positive"):
         TrainConfig(target_kl=0.0).check()
-    with pytest.raises(ConfigError, match="idle_penalty must be 0 or more"):
+    with pytest.raises(ConfigError, match="idle_penalty must be a number of 0 or more"):
         TrainConfig(idle_penalty=-0.1).check()
 
 
-def test_run_names():
-    assert TrainConfig(scene="medium", reward="dense").run_name == "medium__dense__seed1"
-    assert (
-        TrainConfig(reward="dense", shield=False, seed=2).run_name
-        == "medium__dense-noshield__seed2"
-    )
+def test_run_names_are_readable_and_exact(tmp_path):
+    name = TrainConfig(scene="medium", reward="dense").run_name
+    assert re.fullmatch(r"medium__dense__seed1__[0-9a-f]{8}", name)
+    assert TrainConfig(reward="dense", shield=False, seed=2).label == "medium__dense-noshield"
+    # the shield the reward takes anyway is the same run; any other setting is another run
+    assert TrainConfig(shield=True).run_name == name
+    other = TrainConfig(learning_rate=3e-4)
+    assert other.label == TrainConfig().label and other.run_name != name
+    # two scene files of one stem, and one file edited, are different runs
+    for folder in ("a", "b"):
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "house.yaml").write_text((DATA / "medium_with_pear.yaml").read_text())
+    (tmp_path / "b" / "house.yaml").write_text((DATA / "medium_with_pear.yaml").read_text() + "\n")
+    a, b = (TrainConfig(scene=str(tmp_path / f / "house.yaml")) for f in "ab")
+    assert a.label == b.label == "house__dense" and a.run_name != b.run_name
     assert TrainConfig(reward="sparse", shield=True).reward_label == "sparse-shield"
     assert TrainConfig(reward="sparse", shield=False).reward_label == "sparse"
     assert TrainConfig(algorithm="ppo", observe_subtask=True).reward_label == "dense-subtask-ppo"
@@ -153,14 +170,14 @@ def test_run_names():
     assert TrainConfig(navigation=True, idle_penalty=0.1).reward_label == "dense-nav-idle0.1"
 
 
+@pytest.mark.slow
 def test_the_lstm_policy_takes_the_sub_task_index_too(tmp_path):
     config = TrainConfig(scene="medium", observe_subtask=True, frames=2048, eval_episodes=1)
     summary = train(config, tmp_path / "run", progress=False)
-    assert summary["run"] == "medium__dense-subtask__seed1" and summary["updates"] == 1
+    assert summary["run"].startswith("medium__dense-subtask__seed1__") and summary["updates"] == 1
 
 
 def test_a_model_that_cannot_be_built_leaves_no_run_folder(tmp_path, monkeypatch):
-    import taskdecomp.train.trainer as trainer
 
     def broken(config):
         def build(*args, **kwargs):
@@ -168,12 +185,20 @@ def test_a_model_that_cannot_be_built_leaves_no_run_folder(tmp_path, monkeypatch
 
         return build
 
-    monkeypatch.setattr(trainer, "_algorithm", broken)
+    from taskdecomp.train.backends import BACKENDS, Backend
+
+    class Broken(Backend):
+        @property
+        def cls(self):
+            return broken(None)
+
+    monkeypatch.setitem(BACKENDS, "recurrent-ppo", Broken("recurrent-ppo", "", "", True))
     with pytest.raises(TypeError, match="input_size"):
         train(TrainConfig(scene="easy", frames=2048), tmp_path / "run", progress=False)
     assert not (tmp_path / "run").exists()
 
 
+@pytest.mark.slow
 def test_the_navigation_potential_annealing_and_target_kl_reach_the_trained_model(tmp_path):
     from sb3_contrib import RecurrentPPO
 
@@ -186,7 +211,7 @@ def test_the_navigation_potential_annealing_and_target_kl_reach_the_trained_mode
         eval_episodes=1,
     )
     summary = train(config, tmp_path / "run", progress=False)
-    assert summary["run"] == "easy__dense-nav-anneal-kl0.02__seed1"
+    assert summary["run"].startswith("easy__dense-nav-anneal-kl0.02__seed1__")
     assert json.loads((tmp_path / "run" / "config.json").read_text())["navigation"] is True
     model = RecurrentPPO.load(tmp_path / "run" / "model.zip", device="cpu")
     assert model.target_kl == 0.02
@@ -194,10 +219,11 @@ def test_the_navigation_potential_annealing_and_target_kl_reach_the_trained_mode
     assert model.lr_schedule(0.5) == pytest.approx(config.learning_rate / 2)
     rates = [group["lr"] for group in model.policy.optimizer.param_groups]
     assert rates and all(rate < config.learning_rate for rate in rates)
+    from taskdecomp.problem import read_problem
     from taskdecomp.train.envs import make_env
 
-    env = make_env(config)()
-    assert env.get_wrapper_attr("navigation") is True
+    env = make_env(config, read_problem(tmp_path / "run" / "problem.json"))()
+    assert env.get_wrapper_attr("_phi") is not None  # the navigation add-on is on
     env.reset(seed=0)
     assert "shaping" in env.step(2)[4]
 
@@ -212,13 +238,16 @@ def test_the_greedy_check_prefers_success_then_shorter_episodes():
         {"success_rate": 1.0, "length_over_optimum": 1.05},
     ]
     assert sorted(ranked, key=GreedyCheck.score) == ranked
-    check = GreedyCheck(TrainConfig(scene="hard"))
+    from taskdecomp.problem import resolve
+
+    check = GreedyCheck(TrainConfig(scene="hard"), resolve(TrainConfig(scene="hard")))
     assert sorted(check.seeds) == sorted(check.optimum) == [0, 1, 2, 3]
     for direction, seed in check.seeds.items():
         check.env.reset(seed=seed)
         assert check.env.unwrapped.agent_dir == direction
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize(
     "measure, label, stop_update, ratio",
     [("longest", "opt1.1", 6, ("longest_over_optimum", 1.08)),
@@ -248,7 +277,7 @@ def test_a_near_optimal_greedy_check_stops_the_run_with_that_policy(
     summary = train(config, tmp_path / "run", progress=False)
     # 'longest': the third check is the first with every start within 1.1x; 'mean': the
     # second already has the mean within it (its longest start at 1.3x). The run ends there.
-    assert summary["run"] == f"easy__dense-{label}__seed1"
+    assert summary["run"].startswith(f"easy__dense-{label}__seed1__")
     assert summary["stopped_early"] and summary["updates"] == stop_update
     assert summary["best"]["update"] == stop_update and summary["best"][ratio[0]] == ratio[1]
     final = RecurrentPPO.load(tmp_path / "run" / "model.zip", device="cpu").policy.state_dict()
@@ -260,6 +289,7 @@ def test_a_near_optimal_greedy_check_stops_the_run_with_that_policy(
         TrainConfig(stop_when_optimal=1.1, eval_interval=5, optimal_measure="median").check()
 
 
+@pytest.mark.slow
 def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(tmp_path, monkeypatch):
     from sb3_contrib import RecurrentPPO
 
@@ -280,7 +310,7 @@ def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(tmp_path, mo
                          stop_when_optimal=1.1, solved_learning_rate=1e-4, save_interval=4,
                          eval_episodes=0)  # fmt: skip
     summary = train(config, tmp_path / "run", progress=False)
-    assert summary["run"] == "easy__dense-slr0.0001-opt1.1__seed1"
+    assert summary["run"].startswith("easy__dense-slr0.0001-opt1.1__seed1__")
     assert rates == [1e-3, 1e-3, 1e-4, 1e-4, 1e-4, 1e-4]
     # the checkpoint a resumed run starts from keeps the new rate
     saved = RecurrentPPO.load(tmp_path / "run" / "checkpoints" / "update00004.zip", device="cpu")
@@ -289,6 +319,7 @@ def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(tmp_path, mo
         TrainConfig(stop_when_solved=50, solved_learning_rate=1e-4).check()
 
 
+@pytest.mark.slow
 def test_a_run_stopped_by_the_solved_hold_still_checks_its_final_policy(tmp_path):
     # easy with the shield is solved from the first update; the hold of 2 ends it at update 2,
     # before the first interval's check at 5
@@ -312,6 +343,7 @@ def test_frames_to_solve_by_hand():
     assert solved_for(rows) == 2
 
 
+@pytest.mark.slow
 def test_the_train_command_refuses_bad_flags():
     done = subprocess.run(
         [sys.executable, "-m", "taskdecomp.cli", "train", "--reward", "shaped"],
@@ -329,16 +361,17 @@ def test_the_train_command_refuses_bad_flags():
 
 def test_a_task_in_words_and_sub_tasks_that_block_every_solution(tmp_path, monkeypatch):
     config = TrainConfig(scene="medium", task="put the apple in the fridge", frames=2048)
-    assert config.run_name == "medium-apple-in-fridge__dense__seed1"
+    assert config.label == "medium-apple-in-fridge__dense"
     scene, task = config.scene_and_task()
     assert (task.support, task.relation) == ("fridge", "in")
     # hard's sub-tasks without putting the key down (the seed code's fault): verify refuses
-    import taskdecomp.reward as reward
+    import taskdecomp.planner.cache as cache
     from taskdecomp.planner import SubTask
 
     broken = (SubTask("take", "key"), SubTask("open", "door", key="key"), SubTask("open", "fridge"),
               SubTask("take", "apple", "fridge"), SubTask("put", "apple", "table"))  # fmt: skip
-    monkeypatch.setattr(reward, "cached_subtasks", lambda scene, tasks: broken)
-    with pytest.raises(RunError, match="verify finds no solution: sub-task 4 of 5"):
+    plan = {"plan": [], "subtasks": [s.to_dict() for s in broken]}
+    monkeypatch.setattr(cache, "cached_plan", lambda scene, tasks: plan)
+    with pytest.raises(TaskdecompError, match="verify finds no solution: sub-task 4 of 5"):
         train(TrainConfig(scene="hard", frames=2048), tmp_path / "run", progress=False)
     assert not (tmp_path / "run").exists()

@@ -61,9 +61,14 @@ def test_the_medium_optimum_is_19_to_21_and_reproducible():
 
 
 def test_hard_shows_the_cost_of_the_decomposition():
+    # the plan puts the key on the table where dropping it on the floor would do: the
+    # sub-tasks cost 4 actions from every start (33-35 against the goal alone's 29-31)
     report = report_of("hard")
-    for ours, free in report.optimum.values():
-        assert free.length <= ours.length
+    ours = sorted(o.length for o, _ in report.optimum.values())
+    free = sorted(f.length for _, f in report.optimum.values())
+    assert (ours[0], ours[-1], free[0], free[-1]) == (33, 35, 29, 31)
+    for ours_solution, free_solution in report.optimum.values():
+        assert free_solution.length < ours_solution.length
 
 
 def test_the_returns_follow_algorithm_1():

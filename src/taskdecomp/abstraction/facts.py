@@ -25,22 +25,21 @@ def facts_of_state(scene: Scene, state: SimState) -> frozenset[NamedFact]:
         facts.add(("at", "P", state.agent_room))
     if state.carrying is None:
         facts.add(("handsfree", "I"))
-    kinds = {obj.name: obj.kind for obj in scene.objects}
+    kinds = {obj.name: obj.spec for obj in scene.objects}
     for obj in state.objects:
-        if obj.kind in ("movable", "key"):
+        if kinds[obj.name].movable:
             if obj.carried:
                 facts.add(("in", obj.name, "I"))
             elif obj.holder is not None:
-                relation = "in" if kinds[obj.holder] == "container" else "on"
-                facts.add((relation, obj.name, obj.holder))
+                facts.add((kinds[obj.holder].holds or "on", obj.name, obj.holder))
             elif obj.room is not None:
                 facts.add(("at", obj.name, obj.room))
-        elif obj.kind in ("container", "support"):
-            facts.add(("at", obj.name, obj.room))
-            if obj.kind == "container":
-                facts.add((obj.status, obj.name))
+        elif kinds[obj.name].holds:
+            facts.add(("at", obj.name, str(obj.room)))
+            if kinds[obj.name].opens:
+                facts.add((str(obj.status), obj.name))
         else:
-            facts.add((obj.status, obj.name))
+            facts.add((str(obj.status), obj.name))
     for door in scene.doors:
         (room_a, room_b), (side_a, _) = door.rooms, door.sides
         facts.add(("link", room_a, door.name, room_b))
@@ -52,7 +51,7 @@ def facts_of_state(scene: Scene, state: SimState) -> frozenset[NamedFact]:
             facts.add(("free", room_b, room_a))
         start = scene.object(door.name)
         if start.state == "locked":
-            for key in scene.objects_of_kind("key"):
+            for key in scene.keys:
                 if key.color == start.color:
                     facts.add(("match", key.name, door.name))
     return frozenset(facts)

@@ -23,16 +23,13 @@ from pathlib import Path
 from textworld import GameMaker
 from textworld.generator.game import Event, Game, GameOptions, Quest
 
-from taskdecomp import __version__
 from taskdecomp.abstraction.knowledge import knowledge_base, logic_digest
 from taskdecomp.errors import TaskdecompError
+from taskdecomp.files import safe_slug, source_digest
 from taskdecomp.scene.model import Scene
 from taskdecomp.task.model import Task
 
 __all__ = ["AbstractionError", "TextGame", "build_game", "cache_dir", "compile_game"]
-
-#: scene kind -> TextWorld type
-TEXTWORLD_TYPES = {"movable": "o", "key": "k", "container": "c", "support": "s", "door": "d"}
 
 
 class AbstractionError(TaskdecompError):
@@ -68,38 +65,34 @@ class TextGame:
 def _check_expressible(scene: Scene) -> None:
     exits: dict[tuple[str, str], str] = {}
     joined: dict[frozenset[str], str] = {}
-    for door in scene.doors:
-        for room, side in zip(door.rooms, door.sides, strict=True):
+    for link in scene.doors:
+        for room, side in zip(link.rooms, link.sides, strict=True):
             if (room, side) in exits:
                 raise AbstractionError(
                     f"{scene.label}: the {room} has two doors on its {side} side "
-                    f"('{exits[room, side]}' and '{door.name}'); TextWorld gives a room one exit "
+                    f"('{exits[room, side]}' and '{link.name}'); TextWorld gives a room one exit "
                     "per compass direction. Move one door to another wall of the room"
                 )
-            exits[room, side] = door.name
-        pair = frozenset(door.rooms)
+            exits[room, side] = link.name
+        pair = frozenset(link.rooms)
         if pair in joined:
             raise AbstractionError(
-                f"{scene.label}: the {door.rooms[0]} and the {door.rooms[1]} are joined by two "
-                f"doors ('{joined[pair]}' and '{door.name}'); TextWorld links two rooms once. "
+                f"{scene.label}: the {link.rooms[0]} and the {link.rooms[1]} are joined by two "
+                f"doors ('{joined[pair]}' and '{link.name}'); TextWorld links two rooms once. "
                 "Remove one door or put a room between them"
             )
-        joined[pair] = door.name
-    for door in scene.objects_of_kind("door"):
+        joined[pair] = link.name
+    for door in scene.door_objects:
         if door.state != "locked":
             continue
-        keys = [k.name for k in scene.objects_of_kind("key") if k.color == door.color]
+        keys = [k.name for k in scene.keys if k.color == door.color]
         if len(keys) > 1:
             raise AbstractionError(
                 f"{scene.label}: locked door '{door.name}' has {len(keys)} {door.color} keys "
                 f"({', '.join(keys)}); TextWorld matches one key to one lock. Recolour one"
             )
-    for color in {d.color for d in scene.objects_of_kind("door") if d.state == "locked"}:
-        doors = [
-            d.name
-            for d in scene.objects_of_kind("door")
-            if d.state == "locked" and d.color == color
-        ]
+    for color in {d.color for d in scene.door_objects if d.state == "locked"}:
+        doors = [d.name for d in scene.door_objects if d.state == "locked" and d.color == color]
         if len(doors) > 1:
             raise AbstractionError(
                 f"{scene.label}: the {color} key would open {len(doors)} locked doors "
@@ -127,29 +120,29 @@ def build_game(scene: Scene, tasks: tuple[Task, ...] | list[Task]) -> TextGame:
     maker = GameMaker(options)
     rooms = {room.name: maker.new_room(room.name) for room in scene.rooms}
     entities = {}
-    for door in scene.doors:
-        (room_a, room_b), (side_a, side_b) = door.rooms, door.sides
+    for link in scene.doors:
+        (room_a, room_b), (side_a, side_b) = link.rooms, link.sides
         path = maker.connect(getattr(rooms[room_a], side_a), getattr(rooms[room_b], side_b))
-        entity = maker.new_door(path, name=door.name)
-        entity.add_property(scene.object(door.name).state)
-        entities[door.name] = entity
+        entity = maker.new_door(path, name=link.name)
+        entity.add_property(scene.object(link.name).state)
+        entities[link.name] = entity
     for obj in scene.objects:
-        if obj.kind != "door":
-            entities[obj.name] = maker.new(type=TEXTWORLD_TYPES[obj.kind], name=obj.name)
-            if obj.kind == "container":
+        if not obj.spec.door:
+            entities[obj.name] = maker.new(type=obj.spec.textworld_type, name=obj.name)
+            if obj.spec.opens:
                 entities[obj.name].add_property(obj.state)
     for obj in scene.objects:
-        if obj.kind == "door":
+        if obj.spec.door:
             continue
         if obj.holder is not None:
             entities[obj.holder].add(entities[obj.name])
         else:
-            rooms[scene.room_of(obj.cell)].add(entities[obj.name])
-    for key in scene.objects_of_kind("key"):
-        for door in scene.objects_of_kind("door"):
+            rooms[scene.room_of(obj.cell) or ""].add(entities[obj.name])
+    for key in scene.keys:
+        for door in scene.door_objects:
             if door.state == "locked" and door.color == key.color:
                 maker.add_fact("match", entities[key.name], entities[door.name])
-    maker.set_player(rooms[scene.room_of(scene.agent_cell)])
+    maker.set_player(rooms[scene.room_of(scene.agent_cell) or ""])
     maker.add_fact("handsfree", maker.inventory)
     conditions = {
         maker.new_fact(task.relation, entities[task.object], entities[task.support])
@@ -178,7 +171,7 @@ def content_key(scene: Scene, tasks: tuple[Task, ...]) -> str:
         "agent": scene.agent_cell,
         "tasks": [repr(t) for t in tasks],
         "logic": logic_digest(),
-        "version": __version__,
+        "code": source_digest("abstraction"),
     }
     return hashlib.sha256(json.dumps(content, sort_keys=True).encode()).hexdigest()[:20]
 
@@ -194,11 +187,12 @@ def compile_game(
     tasks = tuple(tasks)
     text_game = build_game(scene, tasks)
     folder = Path(folder) if folder is not None else cache_dir() / "games"
-    stem = f"{scene.name.replace(' ', '_')}-{content_key(scene, tasks)}"
+    stem = f"{safe_slug(scene.name)}-{content_key(scene, tasks)}"
     json_path, z8_path = folder / f"{stem}.json", folder / f"{stem}.z8"
     if not (json_path.is_file() and z8_path.is_file()):
         folder.mkdir(parents=True, exist_ok=True)
         with tempfile.TemporaryDirectory(dir=folder, prefix=".compile-") as tmp:
+            assert text_game.maker is not None  # build_game keeps it
             tmp_z8 = text_game.maker.compile(str(Path(tmp) / f"{stem}.z8"))
             text_game.game.save(str(Path(tmp) / f"{stem}.json"))
             os.replace(Path(tmp) / f"{stem}.json", json_path)

@@ -11,9 +11,9 @@ sequence from the matching state. ``taskdecomp verify`` builds on it.
 
 from __future__ import annotations
 
+from taskdecomp.abstraction.commands import parse_command
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.planner.subtasks import parse_command
-from taskdecomp.scene.geometry import components
+from taskdecomp.scene.geometry import as_cell, components
 from taskdecomp.scene.model import Cell
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 from taskdecomp.simulator.navigation import path_to_face, walkable
@@ -44,9 +44,9 @@ def _face(env: SceneEnv, cell: Cell, command: str) -> list[HomeActions]:
 
 def _drop_cell(env: SceneEnv) -> Cell | None:
     """A free cell of the agent's room where a dropped object leaves the room connected."""
-    room = env.scene.room(env.scene.room_of(env.agent_pos))
+    room = env.scene.room(env.scene.room_of(env.agent_pos) or "")
     free = {c for c in room.cells if walkable(env, c)}
-    agent = tuple(int(v) for v in env.agent_pos)
+    agent = as_cell(env.agent_pos)
     for cell in sorted(
         free - {agent}, key=lambda c: (abs(c[0] - agent[0]) + abs(c[1] - agent[1]), c)
     ):

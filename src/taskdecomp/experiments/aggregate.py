@@ -2,9 +2,10 @@
 
 Holds:
     RunRecord, collect -- every run under a folder (config, log, summary).
-    summarize -- one row per (scene, reward variant): frames to solve per seed, median and
-        range, final success, learned episode length (greedy and sampled) over verify's
-        optimum.
+    summarize -- one row per variant (runs whose settings differ in the seed alone): frames
+        to solve per seed, median and range, final success, learned episode length (greedy
+        and sampled) over verify's optimum. Rows are named by scene and reward label; two
+        variants that share those names are told apart by the settings they differ in.
     markdown_table -- those rows as the README's table.
 """
 
@@ -16,6 +17,7 @@ import statistics
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from taskdecomp.experiments.runs import identity_key, read_config
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.metrics import frames_to_solve, read_log
 
@@ -47,7 +49,7 @@ def collect(runs_dir: str | Path) -> list[RunRecord]:
     for path in sorted(Path(runs_dir).iterdir()):
         if not (path / "config.json").is_file() or not (path / "log.csv").is_file():
             continue
-        config = TrainConfig.from_dict(json.loads((path / "config.json").read_text()), str(path))
+        config = read_config(path)
         summary_path = path / "summary.json"
         summary = json.loads(summary_path.read_text()) if summary_path.is_file() else None
         checks = read_log(path / "eval.csv") if (path / "eval.csv").is_file() else []
@@ -59,29 +61,54 @@ def _frames(value: float) -> str:
     return "never" if math.isinf(value) else f"{value / 1000:.1f}k"
 
 
+def _names(groups: dict[str, list[RunRecord]]) -> dict[str, tuple[str, str]]:
+    """variant key -> (scene, reward) as the table shows them; where two variants share
+    both, each reward name gains the settings that set it apart ('dense [frames=4096]'), and
+    two scene files of one stem their hashes."""
+    names = {
+        key: (runs[0].config.scene_label, runs[0].config.reward_label)
+        for key, runs in groups.items()
+    }
+    clashes: dict[tuple[str, str], list[str]] = {}
+    for key, name in names.items():
+        clashes.setdefault(name, []).append(key)
+    for (scene, reward), keys in clashes.items():
+        if len(keys) == 1:
+            continue
+        identities = {key: groups[key][0].config.identity() for key in keys}
+        differing = sorted(
+            {f for key in keys for f, v in identities[key].items() if f != "seed"
+             and any(identities[other].get(f) != v for other in keys)}
+        )  # fmt: skip
+        for key in keys:
+            parts = [
+                f"{f}={identities[key][f] if f != 'scene_sha256' else identities[key][f][:8]}"
+                for f in differing
+            ]
+            names[key] = (scene, f"{reward} [{', '.join(parts)}]")
+    return names
+
+
 def summarize(records: list[RunRecord]) -> list[dict]:
-    groups: dict[tuple[str, str], list[RunRecord]] = {}
+    groups: dict[str, list[RunRecord]] = {}
     for record in records:
-        groups.setdefault((record.config.scene_label, record.config.reward_label), []).append(
-            record
-        )
+        groups.setdefault(identity_key(record.config, without=("seed",)), []).append(record)
+    names = _names(groups)
     table = []
-    for (scene, reward), runs in sorted(
-        groups.items(), key=lambda g: (*scene_key(g[0][0]), g[0][1])
+    for key, runs in sorted(
+        groups.items(), key=lambda g: (*scene_key(names[g[0]][0]), names[g[0]][1])
     ):
+        scene, reward = names[key]
         runs.sort(key=lambda r: r.config.seed)
         solved = [r.frames_to_solve for r in runs]
         values = sorted(math.inf if s is None else s for s in solved)
-        finished = [r for r in runs if r.summary]
-        evaluations = [r.summary["evaluation"] for r in finished if r.summary.get("evaluation")]
+        summaries = [r.summary for r in runs if r.summary]
+        finished = summaries
+        evaluations = [s["evaluation"] for s in summaries if s.get("evaluation")]
         ratios = _present(e["sampled"].get("length_over_optimum") for e in evaluations)
         greedy_ratios = _present(e["greedy"].get("length_over_optimum") for e in evaluations)
         greedy = [e["greedy"]["success_rate"] for e in evaluations]
-        finals = [
-            r.summary["final_success_rate"]
-            for r in finished
-            if r.summary["final_success_rate"] is not None
-        ]
+        finals = [s["final_success_rate"] for s in summaries if s["final_success_rate"] is not None]
         table.append(
             {
                 "scene": scene,
@@ -121,7 +148,7 @@ def markdown_table(table: list[dict]) -> str:
         low, high = row["range"] or (None, None)
         spread = (
             f" ({_frames(low)}-{_frames(high)})"
-            if low is not None and len(row["seeds"]) > 1
+            if low is not None and high is not None and len(row["seeds"]) > 1
             else ""
         )
         unfinished = (

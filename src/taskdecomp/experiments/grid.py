@@ -1,24 +1,45 @@
-"""Experiments as data: a grid of scenes x rewards x shields x seeds -> training runs.
+"""Experiments as data: sweep axes over any training setting, variants, shared settings.
 
 Holds:
-    Grid -- the grid and the settings every run shares, from flags or a small YAML file.
+    Grid -- ``axes`` (a TrainConfig field -> the values to sweep, crossed), ``variants``
+        (setting overrides, each crossed with the axes) and ``settings`` (shared by all).
     load_grid -- a YAML grid file, checked field by field.
+    bundled_grids -- the grid files that ship with taskdecomp (``experiments/grids``): the
+        paper's protocol, the shield study, ours and the long runs.
+    GridError -- a grid file or flag that names no valid run.
+
+A grid file::
+
+    title: The paper's protocol            # optional: the report's title
+    publish: .                             # optional: reproduce's folder under --publish
+    axes: {scene: [medium, hard], reward: [dense, sparse], seed: [1, 2, 3]}
+    settings: {frames: 614400, stop_when_solved: 50}
+    variants: [{}, {navigation: true}]     # optional
+
+``scenes``, ``rewards``, ``shields`` (default, true, false) and ``seeds`` at the top level are
+the axes ``scene``, ``reward``, ``shield`` and ``seed`` written the short way.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import difflib
 import itertools
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
+from typing import Any
 
 import yaml
 
 from taskdecomp.errors import TaskdecompError
+from taskdecomp.scene.errors import did_you_mean
 from taskdecomp.train.config import TrainConfig
 
-__all__ = ["Grid", "GridError", "load_grid"]
+__all__ = ["Grid", "GridError", "bundled_grids", "load_grid"]
+
+SHORT_AXES = {"scenes": "scene", "rewards": "reward", "shields": "shield", "seeds": "seed"}
+FILE_FIELDS = ("title", "publish", "axes", "settings", "variants", *SHORT_AXES)
+SETTINGS = tuple(f.name for f in dataclasses.fields(TrainConfig))
 
 
 class GridError(TaskdecompError):
@@ -27,74 +48,113 @@ class GridError(TaskdecompError):
 
 @dataclass(frozen=True)
 class Grid:
-    """Every combination of scenes, rewards, shields and seeds; ``settings`` are TrainConfig
-    fields shared by all runs (frames, algorithm, ...). A shield of None is the reward's own."""
+    """Every combination of the axes' values, for each variant; later axes vary fastest.
+    A shield of None is the reward's own (one run with the shield it takes anyway)."""
 
-    scenes: tuple[str, ...] = ("medium",)
-    rewards: tuple[str, ...] = ("dense", "sparse")
-    shields: tuple[bool | None, ...] = (None,)
-    seeds: tuple[int, ...] = (1,)
-    settings: dict = field(default_factory=dict)
+    axes: dict[str, tuple] = field(default_factory=dict)
+    settings: dict[str, Any] = field(default_factory=dict)
+    variants: tuple[dict[str, Any], ...] = ({},)
+    title: str = "taskdecomp experiment"
+    publish: str = "."
+
+    @classmethod
+    def of(cls, scenes=("medium",), rewards=("dense", "sparse"), shields=(None,), seeds=(1,),
+           settings=None) -> Grid:  # fmt: skip
+        """The classic grid: scenes x rewards x shields x seeds."""
+        axes = {"scene": tuple(scenes), "reward": tuple(rewards), "shield": tuple(shields),
+                "seed": tuple(seeds)}  # fmt: skip
+        return cls(axes=axes, settings=dict(settings or {}))
+
+    def with_axis(self, name: str, values: tuple) -> Grid:
+        return dataclasses.replace(self, axes={**self.axes, name: tuple(values)})
 
     def configs(self) -> list[TrainConfig]:
-        configs, names = [], set()
-        for scene, reward, shield, seed in itertools.product(
-            self.scenes, self.rewards, self.shields, self.seeds
-        ):
-            config = TrainConfig(
-                scene=scene, reward=reward, shield=shield, seed=seed, **self.settings
-            ).check()
-            if config.run_name not in names:  # shield None and the default are one run
-                names.add(config.run_name)
-                configs.append(config)
+        """The runs, each once (by identity), checked."""
+        configs, seen = [], set()
+        names = list(self.axes)
+        for variant in self.variants:
+            for values in itertools.product(*(self.axes[n] for n in names)):
+                config = TrainConfig(
+                    **{**self.settings, **variant, **dict(zip(names, values, strict=True))}
+                )
+                config.check()
+                key = config.run_name
+                if key not in seen:
+                    seen.add(key)
+                    configs.append(config)
         return configs
 
 
-def load_grid(path: str | Path) -> Grid:
-    """A grid file:
+def _shield(value: Any, where: str) -> bool | None:
+    if value in ("default", None):
+        return None
+    if isinstance(value, bool):
+        return value
+    raise GridError(f"{where}: a shield is true, false or default, got {value!r}")
 
-    scenes: [medium, hard]
-    rewards: [dense, sparse]
-    shields: [default, true, false]   # default: the reward's own
-    seeds: [1, 2, 3]
-    settings: {frames: 614400}
-    """
-    path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError) as error:
-        raise GridError(f"{path}: not a readable YAML grid ({error})") from error
+
+def _check_settings(data: Any, where: str) -> dict:
     if not isinstance(data, dict):
-        raise GridError(f"{path}: a grid is a mapping of scenes, rewards, shields, seeds, settings")
-    known = [f.name for f in dataclasses.fields(Grid)]
+        raise GridError(f"{where}: must be a mapping of training settings, got {data!r}")
     for key in data:
-        if key not in known:
-            close = difflib.get_close_matches(str(key), known, n=1)
-            hint = f" Did you mean '{close[0]}'?" if close else ""
-            raise GridError(f"{path}: unknown field '{key}'.{hint} Allowed: {', '.join(known)}")
-    values = {}
-    for key in ("scenes", "rewards", "seeds", "shields"):
-        if key in data:
-            items = data[key] if isinstance(data[key], list) else [data[key]]
-            if key == "shields":
-                items = [None if item in ("default", None) else bool(item) for item in items]
-            values[key] = tuple(items)
-    settings = data.get("settings") or {}
-    fields = {f.name for f in dataclasses.fields(TrainConfig)} - {
-        "scene",
-        "reward",
-        "shield",
-        "seed",
-    }
-    for key in settings:
-        if key not in fields:
-            raise GridError(
-                f"{path}: settings.{key} is not a training setting; "
-                f"known: {', '.join(sorted(fields))}"
-            )
-    grid = Grid(settings=dict(settings), **values)
+        if key not in SETTINGS:
+            raise GridError(f"{where}.{key}: not a training setting. {did_you_mean(key, SETTINGS)}")
+    return dict(data)
+
+
+def parse_grid(data: Any, where: str) -> Grid:
+    """A grid from the mapping of a grid file (``where`` names it in messages)."""
+    if not isinstance(data, dict):
+        raise GridError(f"{where}: a grid is a mapping of {', '.join(FILE_FIELDS)}")
+    for key in data:
+        if key not in FILE_FIELDS:
+            raise GridError(f"{where}: unknown field '{key}'. {did_you_mean(key, FILE_FIELDS)}")
+    axes: dict[str, tuple] = {}
+    raw_axes = _check_settings(data.get("axes") or {}, f"{where}: axes")
+    for short, name in SHORT_AXES.items():
+        if short in data:
+            raw_axes[name] = data[short]
+    for name, values in raw_axes.items():
+        items = values if isinstance(values, list) else [values]
+        if not items:
+            raise GridError(f"{where}: axis '{name}' has no values")
+        if name == "shield":
+            items = [_shield(item, f"{where}: shields") for item in items]
+        axes[name] = tuple(items)
+    settings = _check_settings(data.get("settings") or {}, f"{where}: settings")
+    variants = data.get("variants") or [{}]
+    if not isinstance(variants, list):
+        raise GridError(f"{where}: variants is a list of settings mappings")
+    variants = tuple(
+        _check_settings(v or {}, f"{where}: variants[{i}]") for i, v in enumerate(variants)
+    )
+    grid = Grid(
+        axes=axes, settings=settings, variants=variants,
+        title=str(data.get("title", Grid.title)), publish=str(data.get("publish", ".")),
+    )  # fmt: skip
     try:
         grid.configs()
-    except TaskdecompError as error:
-        raise GridError(f"{path}: {error}") from error
+    except (TaskdecompError, TypeError, ValueError) as error:
+        raise GridError(f"{where}: {error}") from error
     return grid
+
+
+def load_grid(path: str | Path) -> Grid:
+    """A grid file (see the module's docstring)."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError) as error:
+        raise GridError(f"{path}: not a readable YAML grid ({error})") from error
+    return parse_grid(data, str(path))
+
+
+def bundled_grids() -> dict[str, Grid]:
+    """name -> the grid of each file in ``taskdecomp/experiments/grids``, sorted by name."""
+    folder = resources.files("taskdecomp.experiments") / "grids"
+    grids = {}
+    for item in sorted(folder.iterdir(), key=lambda p: p.name):
+        if item.name.endswith(".yaml"):
+            where = f"grids/{item.name}"
+            grids[item.name[: -len(".yaml")]] = parse_grid(yaml.safe_load(item.read_text()), where)
+    return grids

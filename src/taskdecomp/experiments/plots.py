@@ -11,6 +11,7 @@ Holds:
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -121,22 +122,21 @@ def rollout_gif(run_dir: Path, path: Path, seed: int = 10_000, max_frames: int =
     """Save one episode of the run's trained policy; returns the number of frames."""
     from PIL import Image
 
+    from taskdecomp.problem import problem_of_run
     from taskdecomp.train.envs import make_env
     from taskdecomp.train.trainer import load_model
 
     config, model = load_model(run_dir)
-    env = make_env(config, render_mode="rgb_array")()
+    env = make_env(config, problem_of_run(run_dir, config), render_mode="rgb_array")()
     obs, _ = env.reset(seed=seed)
-    images = [env.unwrapped.get_frame(highlight=True, tile_size=24)]
+    scene_env: Any = env.unwrapped
+    images = [scene_env.get_frame(highlight=True, tile_size=24)]
     state, start = None, np.ones((1,), dtype=bool)
     for _ in range(max_frames):
-        if config.algorithm == "recurrent-ppo":
-            action, state = model.predict(obs, state=state, episode_start=start)
-        else:
-            action, _ = model.predict(obs)
+        action, state = model.predict(obs, state=state, episode_start=start)
         start = np.zeros((1,), dtype=bool)
         obs, _, terminated, truncated, _ = env.step(int(action))
-        images.append(env.unwrapped.get_frame(highlight=True, tile_size=24))
+        images.append(scene_env.get_frame(highlight=True, tile_size=24))
         if terminated or truncated:
             break
     frames = [Image.fromarray(image) for image in images]

@@ -15,22 +15,19 @@ from pathlib import Path
 
 from taskdecomp.experiments.aggregate import collect, markdown_table, summarize
 from taskdecomp.experiments.plots import plot_checks, plot_curves, rollout_gif
+from taskdecomp.problem import Problem, problem_of_run
 
 __all__ = ["build_report"]
 
 
-def _scene_section(scene_name: str) -> list[str]:
-    from taskdecomp.planner import make_plan
-    from taskdecomp.scene import load_scene
-    from taskdecomp.task import default_task
+def _scene_section(problem: Problem) -> list[str]:
     from taskdecomp.verify import verify
 
-    scene = load_scene(scene_name)
-    task = default_task(scene)
-    plan = make_plan(scene, [task])
-    report = verify(scene, task, plan.subtasks, plan.commands)
+    scene, task = problem.scene, problem.task
+    report = verify(scene, task, problem.subtasks, problem.commands)
+    plan = problem
     lines = [f"### {scene.name}: {task.mission}", ""]
-    verdict = "optimal" if plan.optimal else "not optimal"
+    verdict = "optimal" if problem.optimal else "not optimal"
     lines.append(
         f"Plan ({len(plan.commands)} commands, Q-learning {verdict}): "
         + ", ".join(plan.commands)
@@ -46,7 +43,7 @@ def _scene_section(scene_name: str) -> list[str]:
     lengths = [ours.length for ours, _ in report.optimum.values() if ours]
     free = [f.length for _, f in report.optimum.values() if f]
     if lengths:
-        best = min(report.optimum.values(), key=lambda pair: pair[0].length if pair[0] else 1e9)[0]
+        best = min((ours for ours, _ in report.optimum.values() if ours), key=lambda s: s.length)
         returns = report.returns(best)
         lines.append(
             f"- optimum with the sub-tasks: {min(lengths)}-{max(lengths)} actions (best dense "
@@ -110,14 +107,19 @@ def build_report(
         if dense:
             rollout_gif(dense[0].path, tmp / "agent.gif")
             lines += [
-                f"A sampled episode of `{dense[0].config.run_name}`:",
+                f"A sampled episode of `{dense[0].path.name}`:",
                 "",
                 "![agent](agent.gif)",
                 "",
             ]
         lines += ["## Task, plan, sub-tasks and verify", ""]
-        for scene in sorted({r.config.scene for r in records}):
-            lines += _scene_section(scene)
+        problems: dict[tuple, Problem] = {}
+        for record in records:
+            problem = problem_of_run(record.path, record.config)
+            key = (problem.scene_ref, problem.task.mission, problem.subtasks)
+            problems.setdefault(key, problem)
+        for key in sorted(problems, key=lambda k: (k[0], k[1])):
+            lines += _scene_section(problems[key])
         (tmp / "report.md").write_text("\n".join(lines) + "\n")
         tmp.chmod(0o755)  # mkdtemp makes it private; a report is for reading
         if out_dir.exists():

@@ -2,7 +2,9 @@
 
 Holds:
     plan_runs -- each config with its folder and what will happen: skip (finished), resume
-        (a checkpoint), or start.
+        (a checkpoint), or start. A config's folder is the one whose config.json has the
+        same identity (every setting resolved), whatever its name; a new run gets
+        ``run_name``.
     run_grid -- run what is not finished; a stopped sweep resumes where it was.
 
 No scheduler of our own beyond the local pool: Ray schedules on a cluster.
@@ -14,6 +16,7 @@ import multiprocessing
 import os
 from pathlib import Path
 
+from taskdecomp.experiments.runs import RunsError, identity_key, index_runs
 from taskdecomp.train.config import TrainConfig
 
 __all__ = ["BACKENDS", "plan_runs", "run_grid", "run_one"]
@@ -23,8 +26,16 @@ BACKENDS = ("local", "ray")
 
 def plan_runs(configs: list[TrainConfig], runs_dir: Path) -> list[tuple[TrainConfig, Path, str]]:
     planned = []
+    index = index_runs(runs_dir)
     for config in configs:
-        run_dir = Path(runs_dir) / config.run_name
+        run_dir = index.get(identity_key(config))
+        if run_dir is None:
+            run_dir = Path(runs_dir) / config.run_name
+            if (run_dir / "config.json").is_file():
+                raise RunsError(
+                    f"{run_dir} holds another run (its config.json differs from this one's); "
+                    "move it away or choose another --runs-dir"
+                )
         if (run_dir / "summary.json").is_file():
             action = "skip"
         elif (run_dir / "checkpoint.json").is_file():

@@ -1,6 +1,7 @@
 """The planner: Q-learning (Table A1) and an exact search on the TextWorld game, and the merge
 of the plan into sub-tasks."""
 
+from taskdecomp.abstraction.commands import parse_command
 from taskdecomp.planner.model import TextWorldModel
 from taskdecomp.planner.plan import Plan, load_plan, make_plan
 from taskdecomp.planner.qlearning import QLearningConfig, QLearningResult, q_learning
@@ -10,7 +11,7 @@ from taskdecomp.planner.search import (
     SearchResult,
     shortest_plan,
 )
-from taskdecomp.planner.subtasks import PlanError, SubTask, merge, parse_command
+from taskdecomp.planner.subtasks import PlanError, SubTask, merge
 
 __all__ = [
     "ImpossibleTaskError",

@@ -58,7 +58,8 @@ class Plan:
 
     @property
     def optimal(self) -> bool:
-        return self.learned_plan_found and len(self.learning.plan) == len(self.shortest)
+        plan = self.learning.plan if self.learning is not None else None
+        return plan is not None and len(plan) == len(self.shortest)
 
     def to_dict(self) -> dict:
         learning = self.learning

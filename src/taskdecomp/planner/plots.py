@@ -21,6 +21,8 @@ def plot_learning(plan: Plan, path: Path) -> None:
     import matplotlib.pyplot as plt
 
     learning = plan.learning
+    if learning is None:
+        raise ValueError("the plan was made without Q-learning: nothing to plot")
     episodes = range(1, len(learning.moves) + 1)
     figure, (moves, exploration) = plt.subplots(2, 1, sharex=True, figsize=(7, 5))
     moves.plot(episodes, learning.moves, linewidth=0.8, color="tab:blue")

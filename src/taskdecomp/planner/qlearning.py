@@ -115,7 +115,8 @@ def _greedy_plan(
 ) -> tuple[str, ...] | None:
     """Follow the best command from the start (ties: alphabetically first); None if the
     policy loops, leaves the learned states or runs past max_steps."""
-    facts, plan, seen = model.start, [], {model.start}
+    facts, seen = model.start, {model.start}
+    plan: list[str] = []
     while not model.is_goal(facts):
         values = q.get(facts)
         if not values or len(plan) >= max_steps:

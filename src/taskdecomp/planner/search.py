@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import time
 from collections import deque
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 from taskdecomp.errors import TaskdecompError
@@ -80,15 +81,15 @@ def shortest_plan(model: TextWorldModel, budget: int = DEFAULT_BUDGET) -> Search
     seconds = time.perf_counter() - started
     if goal is None:
         return SearchResult(None, len(parent), seconds, _why_unreachable(model, parent))
-    plan = []
+    plan: list[str] = []
     node = goal
-    while parent[node] is not None:
-        node, command = parent[node]
+    while (step := parent[node]) is not None:
+        node, command = step
         plan.append(command)
     return SearchResult(tuple(reversed(plan)), len(parent), seconds)
 
 
-def _why_unreachable(model: TextWorldModel, reached: dict[Facts, object]) -> str:
+def _why_unreachable(model: TextWorldModel, reached: Mapping[Facts, object]) -> str:
     """Which goal facts no reachable state has, and which doors, rooms and containers stay
     out of reach."""
     ever = set().union(*reached)

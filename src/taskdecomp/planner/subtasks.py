@@ -1,9 +1,7 @@
 """Sub-tasks: the plan's commands parsed, and the merge of Section 2.7a.
 
 Holds:
-    Command -- one TextWorld command parsed against the scene's names.
     SubTask -- one manipulation of sigma' (open, close, take, put, insert, drop).
-    parse_command -- 'take apple from fridge' -> Command.
     merge -- sigma -> sigma': navigation dropped, 'unlock d with k' and the next 'open d'
         folded into one (MiniGrid's toggle unlocks and opens a door in one action).
 
@@ -13,13 +11,12 @@ side; its JSON form (``SubTask.to_dict``) is what the reward wrapper reads.
 
 from __future__ import annotations
 
-import re
 from dataclasses import asdict, dataclass
 
-from taskdecomp.errors import TaskdecompError
+from taskdecomp.abstraction.commands import CommandError, parse_command
 from taskdecomp.scene.model import Scene
 
-__all__ = ["Command", "PlanError", "SubTask", "merge", "parse_command"]
+__all__ = ["PlanError", "SubTask", "merge"]
 
 #: sub-task verbs and the rule of Section 2.7b each follows (drop is ours: faithful plans
 #: put a key down on the floor before taking the apple).
@@ -33,19 +30,8 @@ RULES = {
 }
 
 
-class PlanError(TaskdecompError):
-    """A command or sub-task that does not fit the scene."""
-
-
-@dataclass(frozen=True)
-class Command:
-    """verb in go, open, close, unlock, lock, take, put, insert, drop; object is the thing
-    acted on (or the direction for go); target is the holder (take from / put on / insert
-    into) or the key (unlock with)."""
-
-    verb: str
-    object: str
-    target: str | None = None
+class PlanError(CommandError):
+    """A plan, command or sub-task that does not fit the scene."""
 
 
 @dataclass(frozen=True)
@@ -91,32 +77,6 @@ class SubTask:
                 f"{', '.join(RULES)}; got {data!r}"
             )
         return cls(data["verb"], data["object"], data.get("target"), data.get("key"))
-
-
-def _names_pattern(names) -> str:
-    return "|".join(re.escape(n) for n in sorted(names, key=len, reverse=True))
-
-
-def parse_command(scene: Scene, command: str) -> Command:
-    """Parse a TextWorld command with the scene's names (names may hold spaces)."""
-    names = _names_pattern([o.name for o in scene.objects])
-    patterns = [
-        (r"go (north|south|east|west)", "go"),
-        (rf"unlock ({names}) with ({names})", "unlock"),
-        (rf"lock ({names}) with ({names})", "lock"),
-        (rf"take ({names}) from ({names})", "take"),
-        (rf"put ({names}) on ({names})", "put"),
-        (rf"insert ({names}) into ({names})", "insert"),
-        (rf"(open|close|take|drop) ({names})", None),
-    ]
-    for pattern, verb in patterns:
-        match = re.fullmatch(pattern, command)
-        if match:
-            groups = match.groups()
-            if verb is None:
-                return Command(groups[0], groups[1])
-            return Command(verb, groups[0], groups[1] if len(groups) > 1 else None)
-    raise PlanError(f"{scene.label}: cannot read the command '{command}'")
 
 
 def merge(scene: Scene, commands: tuple[str, ...] | list[str]) -> tuple[SubTask, ...]:

@@ -1,10 +1,12 @@
-"""The reward wrapper: any scene env plus any sub-task list -> sparse, dense or shaped reward.
+"""The core reward wrapper: any scene env plus any sub-task list -> sparse, dense or
+potential-shaped reward, with the shield.
 
 Holds:
     SubTaskReward -- the Gymnasium wrapper (Algorithm 1 and its variants, with the shield as
-        a separate switch).
-    REWARDS -- the reward names, and the shield each takes by default.
-    NAVIGATION_WEIGHT -- the largest value of the navigation potential.
+        a separate switch). Add-ons (the navigation potential, the idle penalty, the sub-task
+        observation) are wrappers of their own over it: :mod:`taskdecomp.reward.addons`.
+    RewardError -- a reward wrapper asked for something it cannot do.
+    core_of -- the SubTaskReward inside a stack of wrappers.
 """
 
 from __future__ import annotations
@@ -13,23 +15,14 @@ from collections.abc import Sequence
 from typing import Any
 
 import gymnasium as gym
-from gymnasium import spaces
 
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.planner.subtasks import SubTask
-from taskdecomp.registry import DEFAULT_SHIELD
 from taskdecomp.reward.rules import ACTION_OF_VERB, completes, potential, subtask_reward
-from taskdecomp.simulator.env import HomeActions, SceneEnv
-from taskdecomp.simulator.navigation import distances_to_face
+from taskdecomp.reward_names import REWARDS
+from taskdecomp.simulator.env import MANIPULATION, SceneEnv
 
-__all__ = ["MANIPULATION", "NAVIGATION_WEIGHT", "REWARDS", "RewardError", "SubTaskReward"]
-
-#: reward name -> the shield it takes unless told
-REWARDS = DEFAULT_SHIELD
-MANIPULATION = frozenset({HomeActions.pickup, HomeActions.drop, HomeActions.toggle})
-#: Phi_nav spans [-NAVIGATION_WEIGHT, 0]. Chosen on medium (seeds 1, 2) from 0.4 and 4: with
-#: the paper's dense reward 0.4 solved in 34.8k frames, 4 in 18.4k; hard is the check left out
-NAVIGATION_WEIGHT = 4.0
+__all__ = ["REWARDS", "RewardError", "SubTaskReward", "core_of"]
 
 
 class RewardError(TaskdecompError):
@@ -48,23 +41,6 @@ class SubTaskReward(gym.Wrapper):
       done (0 at a terminal state), plus 100 at the goal: Ng et al. (1999) shaping, which keeps
       the optimal policy of the sparse reward.
 
-    ``navigation`` (ours, on top of any of them) adds ``gamma * Phi_nav(s') - Phi_nav(s)``
-    with ``Phi_nav = -NAVIGATION_WEIGHT * d / d_max``: d the fewest moves from the agent's
-    cell to one next to the current sub-task's target (the door or container to open, the
-    holder or cell of the object to take, the support or container to put on or into;
-    :func:`~taskdecomp.simulator.navigation.distances_to_face`), d_max the largest such
-    distance in the scene, 0 for a drop, once all are done and at a terminal state. Being
-    potential-based shaping over (state, sub-task), it leaves the optimal policy of the
-    reward under it unchanged and tells the policy which way to walk.
-
-    ``idle_penalty`` (ours, on top of any of them) subtracts that much for a step that
-    changes nothing: a forward into a wall, a closed door or an object, a manipulation the
-    shield blocks or that has no effect. The environment is deterministic, so dropping an
-    idle step from an episode reaches the same states a step sooner, which every reward
-    here pays at least as well (the time factor only shrinks, the potentials telescope):
-    no optimal policy takes an idle step, and the penalty leaves the optimal policies as
-    they were while it makes the loops a greedy policy can fall into cost something.
-
     The shield (Algorithm 1's x^c <- x^p): a pickup, drop or toggle that does not complete the
     current sub-task is undone (the step still counts); navigation always applies. Apply the
     wrapper directly over the scene env (``gym.make``'s checker wrappers are fine): a kept
@@ -72,10 +48,7 @@ class SubTaskReward(gym.Wrapper):
     reset, whether the last episode reached the goal or was cut at max_steps.
 
     ``info`` holds ``subtask_index`` (0-based, n' once all are done), ``subtask`` (its text),
-    ``subtasks_done``, ``subtasks_total``, ``success``, with ``idle_penalty`` ``idle`` (the
-    step changed nothing), and with ``potential`` or ``navigation`` ``shaping``.
-    With ``observe_subtask`` the observation gains ``subtask``, the index, for policies
-    without memory.
+    ``subtasks_done``, ``subtasks_total``, ``success``, and with ``potential`` ``shaping``.
 
     Example:
         >>> from taskdecomp.planner import SubTask
@@ -94,9 +67,6 @@ class SubTaskReward(gym.Wrapper):
         reward: str = "dense",
         shield: bool | None = None,
         gamma: float = 0.99,
-        observe_subtask: bool = False,
-        navigation: bool = False,
-        idle_penalty: float = 0.0,
     ) -> None:
         super().__init__(env)
         if not isinstance(env.unwrapped, SceneEnv):
@@ -121,44 +91,28 @@ class SubTaskReward(gym.Wrapper):
                     )
         if not 0.0 < gamma <= 1.0:
             raise RewardError(f"gamma must be in (0, 1], got {gamma}")
-        if not idle_penalty >= 0.0:
-            raise RewardError(f"idle_penalty must be 0 or more, got {idle_penalty}")
         self.subtasks = subtasks
         self.reward_name = reward
         self.shield = REWARDS[reward] if shield is None else bool(shield)
         self.gamma = gamma
-        self.observe_subtask = observe_subtask
-        self.navigation = navigation
-        self.idle_penalty = float(idle_penalty)
-        self._fields: dict = {}  # target cell -> (distance field, its largest distance)
-        self._nav_phi = 0.0
         self.done = 0
         n = len(subtasks)
         self._dense = [0.0] + [subtask_reward(t, n) for t in range(1, n + 1)]
         self._potential = [potential(done, n) for done in range(n + 1)]
         self._texts = [sub.text for sub in subtasks] + [None]
-        if observe_subtask:
-            self.observation_space = spaces.Dict(
-                {**env.observation_space.spaces, "subtask": spaces.Discrete(len(subtasks) + 1)}
-            )
 
     @property
     def scene_env(self) -> SceneEnv:
-        return self.env.unwrapped
+        scene_env = self.env.unwrapped
+        assert isinstance(scene_env, SceneEnv)  # checked in __init__
+        return scene_env
 
     def _unchanged(self) -> dict:
         """The observation of a state the shield kept: the last one (a manipulation never
         moves the agent), copied so that no caller shares its array."""
         return {**self._last_obs, "image": self._last_obs["image"].copy()}
 
-    def _observe(self, obs: dict) -> dict:
-        if self.observe_subtask:
-            obs = {**obs, "subtask": self.done}
-        return obs
-
-    def _info(self, info: dict, success: bool, idle: bool | None) -> dict:
-        if idle is not None:
-            info = {**info, "idle": idle}
+    def _info(self, info: dict, success: bool) -> dict:
         return {
             **info,
             "subtask_index": self.done,
@@ -168,41 +122,11 @@ class SubTaskReward(gym.Wrapper):
             "success": success,
         }
 
-    def _target_cell(self, sub: SubTask):
-        """Where the agent must go for ``sub`` now, or None (a drop, anywhere)."""
-        env = self.scene_env
-        if sub.verb in ("open", "close"):
-            return tuple(int(v) for v in env.objects[sub.object].cur_pos)
-        if sub.verb in ("put", "insert"):
-            return tuple(int(v) for v in env.objects[sub.target].cur_pos)
-        if sub.verb == "take":
-            view = env.object_view(sub.object)
-            if view.carried:
-                return None
-            world = env.objects[view.holder] if view.holder else env.objects[sub.object]
-            return tuple(int(v) for v in world.cur_pos)
-        return None
-
-    def navigation_potential(self) -> float:
-        """Phi_nav of the current state (0 unless ``navigation``); see the class docstring."""
-        if not self.navigation or self.done >= len(self.subtasks):
-            return 0.0
-        target = self._target_cell(self.subtasks[self.done])
-        if target is None:
-            return 0.0
-        if target not in self._fields:
-            field = distances_to_face(self.scene_env.scene, target)
-            self._fields[target] = (field, max(field.values(), default=0) or 1)
-        field, largest = self._fields[target]
-        distance = field.get(tuple(int(v) for v in self.scene_env.agent_pos), largest)
-        return -NAVIGATION_WEIGHT * distance / largest
-
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         self.done = 0
         obs, info = self.env.reset(seed=seed, options=options)
         self._last_obs = obs
-        self._nav_phi = self.navigation_potential()
-        return self._observe(obs), self._info(info, False, False if self.idle_penalty else None)
+        return obs, self._info(info, False)
 
     def step(self, action):
         env = self.scene_env
@@ -210,30 +134,23 @@ class SubTaskReward(gym.Wrapper):
         current = self.subtasks[self.done] if self.done < n else None
         action = int(action)
         progressed = False
-        track = self.idle_penalty > 0  # idle steps are looked for only when they cost
-        if action not in MANIPULATION:
-            x, y = env.agent_pos
+        if (
+            action not in MANIPULATION
+            or current is None
+            or (action != ACTION_OF_VERB[current.verb] and not self.shield)
+        ):
             obs, _, terminated, truncated, info = self.env.step(action)
-            # a turn always changes the pose; a forward that did not move changed nothing
-            idle = action == HomeActions.forward and env.agent_pos[0] == x and env.agent_pos[1] == y
-        elif current is None or (action != ACTION_OF_VERB[current.verb] and not self.shield):
-            key = env.front_key() if track else None
-            obs, _, terminated, truncated, info = self.env.step(action)
-            idle = track and key == env.front_key()
         elif action != ACTION_OF_VERB[current.verb]:
             # this action cannot satisfy the current rule (Lemma 3): the shield blocks it
             obs, terminated, truncated, info = self._unchanged(), False, env.count_step(), {}
-            idle = True
         else:
             before = env.object_view(current.object)
-            key = env.front_key() if track and not self.shield else None
             checkpoint = env.checkpoint() if self.shield else None
             obs, _, terminated, truncated, info = self.env.step(action)
             progressed = completes(current, before, env.object_view(current.object))
-            if not progressed and self.shield:
+            if not progressed and checkpoint is not None:  # the shield undoes it
                 env.rollback(checkpoint)
                 obs, terminated = self._unchanged(), False
-            idle = not progressed and (self.shield or (track and key == env.front_key()))
         self._last_obs = obs
         done_before = self.done
         success = bool(terminated) and env.goal_reached()
@@ -251,17 +168,16 @@ class SubTaskReward(gym.Wrapper):
             shaping = self.gamma * after - self._potential[done_before]
             info = {**info, "shaping": shaping}
             reward += shaping
-        if track and idle:
-            reward -= self.idle_penalty
-        if self.navigation:
-            before, self._nav_phi = self._nav_phi, self.navigation_potential()
-            shaping = (0.0 if terminated else self.gamma * self._nav_phi) - before
-            info = {**info, "shaping": info.get("shaping", 0.0) + shaping}
-            reward += shaping
-        return (
-            self._observe(obs),
-            reward,
-            terminated,
-            truncated,
-            self._info(info, success, idle if track else None),
-        )
+        return obs, reward, terminated, truncated, self._info(info, success)
+
+
+def core_of(env: gym.Env) -> SubTaskReward:
+    """The SubTaskReward in ``env``'s stack of wrappers (an add-on reads its progress)."""
+    inner = env
+    while not isinstance(inner, SubTaskReward):
+        if not isinstance(inner, gym.Wrapper):
+            raise RewardError(
+                f"{type(env).__name__} holds no SubTaskReward; wrap the scene env in one first"
+            )
+        inner = inner.env
+    return inner

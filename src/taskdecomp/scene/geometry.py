@@ -4,15 +4,17 @@ Holds:
     STEPS -- compass direction -> (dx, dy), x to the right and y down.
     OPPOSITE -- each direction's opposite.
     components -- a set of cells split into its 4-connected parts, in reading order.
+    as_cell -- a position (a tuple, a numpy array: MiniGrid's agent_pos) as a Cell of ints.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable
+from typing import Any
 
 from taskdecomp.scene.model import Cell
 
-__all__ = ["OPPOSITE", "STEPS", "components"]
+__all__ = ["OPPOSITE", "STEPS", "as_cell", "components"]
 
 STEPS = {"east": (1, 0), "south": (0, 1), "west": (-1, 0), "north": (0, -1)}
 OPPOSITE = {"east": "west", "west": "east", "north": "south", "south": "north"}
@@ -40,3 +42,9 @@ def components(cells: Iterable[Cell]) -> list[frozenset[Cell]]:
         left -= part
         parts.append(frozenset(part))
     return parts
+
+
+def as_cell(position: Any) -> Cell:
+    """``(x, y)`` of a position as plain ints."""
+    x, y = position
+    return (int(x), int(y))

@@ -13,28 +13,26 @@ and the file names each room once by any one of its cells.
 
 from __future__ import annotations
 
-import difflib
 import re
-from collections.abc import Iterable
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 import yaml
 
-from taskdecomp.errors import TaskdecompError
-from taskdecomp.scene.geometry import STEPS, components
-from taskdecomp.scene.model import (
-    COLORS,
-    DIRECTIONS,
-    KINDS,
-    MOVABLE_KINDS,
-    Cell,
-    Door,
-    Room,
-    Scene,
-    SceneObject,
+from taskdecomp.scene.errors import (
+    SceneError,
+    SceneFieldError,
+    SceneMapError,
+    SceneObjectError,
+    SceneRoomError,
+    SceneSyntaxError,
 )
+from taskdecomp.scene.errors import did_you_mean as _did_you_mean
+from taskdecomp.scene.geometry import components
+from taskdecomp.scene.kinds import KINDS
+from taskdecomp.scene.model import Cell, Room, Scene
+from taskdecomp.scene.parse_objects import ObjectParsing
 
 __all__ = [
     "SceneError",
@@ -46,20 +44,10 @@ __all__ = [
     "bundled_scenes",
     "load_scene",
     "parse_scene",
+    "scene_text",
 ]
 
 TOP_FIELDS = ("name", "description", "map", "rooms", "objects", "agent", "task")
-OBJECT_FIELDS = ("name", "kind", "state", "color", "in", "on")
-AGENT_FIELDS = ("direction",)
-TASK_FIELDS = ("object", "support", "room")
-STATES = {"door": ("open", "closed", "locked"), "container": ("open", "closed")}
-DEFAULT_COLORS = {
-    "movable": "red",
-    "key": "yellow",
-    "container": "blue",
-    "support": "purple",
-    "door": "yellow",
-}
 WALL, FLOOR, AGENT = "#", ".", "@"
 
 
@@ -77,56 +65,33 @@ _SceneLoader.add_implicit_resolver(
 )
 
 
-class SceneError(TaskdecompError):
-    """A scene file that cannot be used, with the place at fault and how to fix it.
-
-    Attributes:
-        file: the scene file (or "<text>").
-        line: 1-based line in the file, when known.
-        field: the field at fault, dotted ("objects.F.kind"), when there is one.
-        problem: what is wrong.
-        fix: what would fix it.
-    """
-
-    def __init__(
-        self,
-        problem: str,
-        *,
-        file: str = "<text>",
-        line: int | None = None,
-        field: str | None = None,
-        fix: str | None = None,
-    ) -> None:
-        self.file, self.line, self.field, self.problem, self.fix = file, line, field, problem, fix
-        place = file if line is None else f"{file}:{line}"
-        text = f"{place}: {field}: {problem}" if field else f"{place}: {problem}"
-        super().__init__(f"{text}. {fix}" if fix else text)
-
-
-class SceneSyntaxError(SceneError):
-    """The file is not YAML, or not a mapping of fields."""
-
-
-class SceneFieldError(SceneError):
-    """A field is unknown, missing, duplicated or has a value of the wrong type."""
-
-
-class SceneMapError(SceneError):
-    """The ASCII map is ragged, open, has an unknown letter or a wrong agent count."""
-
-
-class SceneRoomError(SceneError):
-    """Rooms are unnamed, named twice, or named by a cell outside every room."""
-
-
-class SceneObjectError(SceneError):
-    """An object has an unknown kind or colour, a wrong state, placement or contents."""
-
-
 def bundled_scenes() -> list[str]:
     """Names of the scenes that ship with taskdecomp, sorted."""
     folder = resources.files("taskdecomp.scene") / "scenes"
     return sorted(p.name[: -len(".yaml")] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
+def _locate(source: str | Path) -> Path:
+    text_source = str(source)
+    if text_source in bundled_scenes():
+        return Path(str(resources.files("taskdecomp.scene") / "scenes" / f"{text_source}.yaml"))
+    path = Path(source)
+    if not path.is_file():
+        raise SceneError(
+            f"no scene '{source}': not a bundled scene and not a file",
+            file=text_source,
+            fix=f"Give a path to a YAML scene file or one of: {', '.join(bundled_scenes())}",
+        )
+    return path
+
+
+def scene_text(source: str | Path) -> str:
+    """The text of a bundled scene (by name) or a scene file (by path)."""
+    path = _locate(source)
+    try:
+        return path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise SceneSyntaxError(f"cannot read the file ({error})", file=str(path)) from error
 
 
 def load_scene(source: str | Path) -> Scene:
@@ -135,22 +100,7 @@ def load_scene(source: str | Path) -> Scene:
     Raises:
         SceneError: the name is neither a bundled scene nor a readable file, or the file is bad.
     """
-    text_source = str(source)
-    if text_source in bundled_scenes():
-        resource = resources.files("taskdecomp.scene") / "scenes" / f"{text_source}.yaml"
-        return parse_scene(resource.read_text(encoding="utf-8"), source=Path(str(resource)))
-    path = Path(source)
-    if not path.is_file():
-        raise SceneError(
-            f"no scene '{source}': not a bundled scene and not a file",
-            file=text_source,
-            fix=f"Give a path to a YAML scene file or one of: {', '.join(bundled_scenes())}",
-        )
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise SceneSyntaxError(f"cannot read the file ({error})", file=str(path)) from error
-    return parse_scene(text, source=path)
+    return parse_scene(scene_text(source), source=_locate(source))
 
 
 def parse_scene(text: str, source: Path | None = None) -> Scene:
@@ -158,14 +108,7 @@ def parse_scene(text: str, source: Path | None = None) -> Scene:
     return _SceneParser(text, source).parse()
 
 
-def _did_you_mean(word: str, choices: Iterable[str]) -> str:
-    choices = list(choices)
-    close = difflib.get_close_matches(str(word), choices, n=1, cutoff=0.6)
-    listing = ", ".join(choices)
-    return f"Did you mean '{close[0]}'? Allowed: {listing}" if close else f"Allowed: {listing}"
-
-
-class _SceneParser:
+class _SceneParser(ObjectParsing):
     """One pass over one file: YAML nodes for line numbers, plain values for the content."""
 
     def __init__(self, text: str, source: Path | None) -> None:
@@ -177,7 +120,9 @@ class _SceneParser:
 
     # -- errors ---------------------------------------------------------------------------
 
-    def fail(self, kind: type[SceneError], problem: str, path: tuple[Any, ...] = (), fix=None):
+    def fail(
+        self, kind: type[SceneError], problem: str, path: tuple[Any, ...] = (), fix=None
+    ) -> NoReturn:
         field = ".".join(str(p) for p in path) or None
         line = None
         for depth in range(len(path), 0, -1):
@@ -186,7 +131,7 @@ class _SceneParser:
                 break
         raise kind(problem, file=self.file, line=line, field=field, fix=fix)
 
-    def fail_at_cell(self, kind: type[SceneError], problem: str, cell: Cell, fix=None):
+    def fail_at_cell(self, kind: type[SceneError], problem: str, cell: Cell, fix=None) -> NoReturn:
         line = self.map_first_line + cell[1]
         where = f"map row {cell[1]}, column {cell[0]}"
         raise kind(f"{where}: {problem}", file=self.file, line=line, field="map", fix=fix)
@@ -273,14 +218,12 @@ class _SceneParser:
         walls = frozenset(
             (x, y) for y, row in enumerate(rows) for x, char in enumerate(row) if char == WALL
         )
-        door_cells = {
-            cell: key for key, cell in letters.items() if self.entry_kind(legend, key) == "door"
-        }
+        door_cells = {cell: key for key, cell in letters.items() if self.entry_is_door(legend, key)}
         components = self.find_components(rows, walls, set(door_cells))
         rooms = self.name_rooms(data, components, rows)
         room_of = {cell: room.name for room in rooms for cell in room.cells}
         objects = self.build_objects(legend, letters, rooms)
-        doors = tuple(self.build_door(obj, room_of) for obj in objects if obj.kind == "door")
+        doors = tuple(self.build_door(obj, room_of) for obj in objects if KINDS[obj.kind].door)
         self.check_locks(objects)
         direction = self.parse_agent(data)
         task = self.parse_task(data)
@@ -318,9 +261,10 @@ class _SceneParser:
                 )
         return rows
 
-    def entry_kind(self, legend: dict, key: str) -> str | None:
+    def entry_is_door(self, legend: dict, key: str) -> bool:
         entry = legend.get(key)
-        return entry.get("kind") if isinstance(entry, dict) else None
+        kind = KINDS.get(str(entry.get("kind"))) if isinstance(entry, dict) else None
+        return kind is not None and kind.door
 
     def place_letters(self, rows: list[str], legend: dict) -> dict[str, Cell]:
         letters: dict[str, Cell] = {}
@@ -433,215 +377,3 @@ class _SceneParser:
                     f"Add 'NAME: [{x}, {y}]' under rooms",
                 )
         return tuple(Room(owner[i], comp) for i, comp in enumerate(components))
-
-    def build_objects(self, legend, letters, rooms) -> tuple[SceneObject, ...]:
-        taken = {room.name.lower(): ("rooms", room.name) for room in rooms}
-        entries = []
-        for key, entry in legend.items():
-            path = ("objects", key)
-            if not isinstance(entry, dict):
-                self.fail(SceneObjectError, "must be a mapping like {kind: ..., color: ...}", path)
-            self.check_fields(entry, OBJECT_FIELDS, path)
-            kind = entry.get("kind")
-            if kind is None:
-                self.fail(
-                    SceneObjectError, "has no kind", path, f"Add 'kind:', one of {', '.join(KINDS)}"
-                )
-            if kind not in KINDS:
-                self.fail(
-                    SceneObjectError,
-                    f"unknown kind '{kind}'",
-                    (*path, "kind"),
-                    _did_you_mean(kind, KINDS),
-                )
-            is_letter = len(str(key)) == 1
-            if is_letter and key not in letters:
-                self.fail(
-                    SceneObjectError,
-                    f"letter '{key}' is not on the map",
-                    path,
-                    "Put the letter on the map, or give the object a name as its key",
-                )
-            if is_letter and "name" not in entry:
-                self.fail(SceneObjectError, "a map letter needs a name", path, "Add 'name: ...'")
-            name = str(entry.get("name", key))
-            if not is_letter and name != str(key):
-                self.fail(
-                    SceneObjectError,
-                    f"name '{name}' differs from its key '{key}'",
-                    (*path, "name"),
-                    "Drop 'name:' or make it equal the key",
-                )
-            if name.lower() in taken:
-                other = ".".join(str(p) for p in taken[name.lower()])
-                self.fail(
-                    SceneObjectError,
-                    f"name '{name}' is already used by {other}",
-                    (*path, "name") if is_letter else path,
-                    "Give each object and room its own name",
-                )
-            taken[name.lower()] = path
-            color = entry.get("color", DEFAULT_COLORS[kind])
-            if color not in COLORS:
-                self.fail(
-                    SceneObjectError,
-                    f"unknown color '{color}'",
-                    (*path, "color"),
-                    _did_you_mean(color, COLORS),
-                )
-            entries.append((key, entry, name, kind, color, is_letter))
-
-        kinds_by_name = {name: kind for _, _, name, kind, _, _ in entries}
-        cells_by_name = {name: letters[key] for key, _, name, _, _, letter in entries if letter}
-        objects = []
-        for key, entry, name, kind, color, is_letter in entries:
-            path = ("objects", key)
-            state = self.object_state(entry, kind, path)
-            relation, holder = self.placement(entry, kind, is_letter, kinds_by_name, path)
-            if holder is not None and holder not in cells_by_name:
-                self.fail(
-                    SceneObjectError, f"'{holder}' is itself not on the map", (*path, relation)
-                )
-            cell = letters[key] if is_letter else cells_by_name[holder]
-            objects.append(
-                SceneObject(
-                    name=name,
-                    kind=kind,
-                    color=color,
-                    state=state,
-                    cell=cell,
-                    letter=key if is_letter else None,
-                    holder=holder,
-                    relation=relation,
-                )
-            )
-        return tuple(objects)
-
-    def object_state(self, entry: dict, kind: str, path) -> str | None:
-        allowed = STATES.get(kind)
-        if "state" not in entry:
-            return "closed" if allowed else None
-        state = entry["state"]
-        if allowed is None:
-            self.fail(
-                SceneObjectError, f"a {kind} has no state", (*path, "state"), "Remove 'state:'"
-            )
-        if state not in allowed:
-            self.fail(
-                SceneObjectError,
-                f"a {kind} cannot be '{state}'",
-                (*path, "state"),
-                _did_you_mean(state, allowed),
-            )
-        return state
-
-    def placement(
-        self, entry, kind, is_letter, kinds_by_name, path
-    ) -> tuple[str | None, str | None]:
-        given = [rel for rel in ("in", "on") if rel in entry]
-        if len(given) > 1:
-            self.fail(SceneObjectError, "is both 'in' and 'on' something", path, "Keep one of them")
-        if not given:
-            if not is_letter:
-                what = (
-                    "'in: CONTAINER' or 'on: SUPPORT'" if kind in MOVABLE_KINDS else "a map letter"
-                )
-                self.fail(
-                    SceneObjectError,
-                    "is not on the map and not in or on anything",
-                    path,
-                    f"Give it {what}",
-                )
-            return None, None
-        relation = given[0]
-        holder = str(entry[relation])
-        field = (*path, relation)
-        if kind not in MOVABLE_KINDS:
-            self.fail(
-                SceneObjectError,
-                f"a {kind} cannot be {relation} something",
-                field,
-                "Only movables and keys can",
-            )
-        if is_letter:
-            self.fail(
-                SceneObjectError,
-                f"is on the map and also {relation} '{holder}'",
-                field,
-                f"Remove its letter from the map or remove '{relation}:'",
-            )
-        if holder not in kinds_by_name:
-            self.fail(
-                SceneObjectError,
-                f"no object named '{holder}'",
-                field,
-                _did_you_mean(holder, kinds_by_name),
-            )
-        wanted = "container" if relation == "in" else "support"
-        if kinds_by_name[holder] != wanted:
-            self.fail(
-                SceneObjectError,
-                f"'{holder}' is a {kinds_by_name[holder]}, not a {wanted}",
-                field,
-                "Things go 'in:' a container and 'on:' a support",
-            )
-        return relation, holder
-
-    def build_door(self, door: SceneObject, room_of: dict[Cell, str]) -> Door:
-        x, y = door.cell
-        for side_a, side_b in (("west", "east"), ("north", "south")):
-            (ax, ay), (bx, by) = STEPS[side_a], STEPS[side_b]
-            room_a, room_b = room_of.get((x + ax, y + ay)), room_of.get((x + bx, y + by))
-            across = [
-                room_of.get((x + dx, y + dy))
-                for dx, dy in (STEPS[s] for s in STEPS if s not in (side_a, side_b))
-            ]
-            if room_a and room_b and room_a != room_b and not any(across):
-                # the door lies on room_a's side_b wall and on room_b's side_a wall
-                return Door(door.name, door.cell, (room_a, room_b), (side_b, side_a))
-        self.fail_at_cell(
-            SceneObjectError,
-            f"door '{door.letter}' ({door.name}) is not between two rooms",
-            door.cell,
-            "Put a door in a wall with a different room on each side and wall on the other two",
-        )
-
-    def check_locks(self, objects: tuple[SceneObject, ...]) -> None:
-        key_colors = {obj.color for obj in objects if obj.kind == "key"}
-        for obj in objects:
-            if obj.kind == "door" and obj.state == "locked" and obj.color not in key_colors:
-                self.fail(
-                    SceneObjectError,
-                    f"locked door '{obj.name}' has no {obj.color} key anywhere",
-                    ("objects", obj.letter, "state"),
-                    f"Add a key with 'kind: key, color: {obj.color}', or make the door closed",
-                )
-
-    def parse_agent(self, data: dict) -> int | None:
-        agent = self.mapping(data, "agent", (), required=False)
-        self.check_fields(agent, AGENT_FIELDS, ("agent",))
-        direction = agent.get("direction", "random")
-        choices = ("random", *DIRECTIONS)
-        if direction not in choices:
-            self.fail(
-                SceneFieldError,
-                f"unknown direction '{direction}'",
-                ("agent", "direction"),
-                _did_you_mean(direction, choices),
-            )
-        return None if direction == "random" else DIRECTIONS.index(direction)
-
-    def parse_task(self, data: dict) -> dict[str, str] | None:
-        if "task" not in data:
-            return None
-        task = self.mapping(data, "task", (), required=True)
-        self.check_fields(task, TASK_FIELDS, ("task",))
-        for key in TASK_FIELDS:
-            if key not in task:
-                self.fail(
-                    SceneFieldError,
-                    f"missing '{key}'",
-                    ("task",),
-                    "A task is {object, support, room}",
-                )
-        return {key: str(task[key]) for key in TASK_FIELDS}

@@ -9,14 +9,17 @@ Coordinates are MiniGrid's: x to the right, y down, (0, 0) the top-left wall.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
+
+from taskdecomp.scene.kinds import KINDS, Kind
 
 __all__ = [
     "COLORS",
     "DIRECTIONS",
     "KINDS",
-    "MOVABLE_KINDS",
     "Cell",
     "Door",
     "Room",
@@ -26,9 +29,6 @@ __all__ = [
 
 Cell = tuple[int, int]
 
-#: Object kinds a scene may hold. A key is a movable that unlocks the door of its colour.
-KINDS = ("movable", "key", "container", "support", "door")
-MOVABLE_KINDS = ("movable", "key")
 #: MiniGrid's colours, the only ones its observation encodes.
 COLORS = ("red", "green", "blue", "purple", "yellow", "grey")
 #: MiniGrid's agent directions by index: 0 east (+x), 1 south (+y), 2 west, 3 north.
@@ -41,7 +41,7 @@ class SceneObject:
 
     Attributes:
         name: unique name, as the task and the text game call it ("apple").
-        kind: one of KINDS.
+        kind: a name of :data:`~taskdecomp.scene.kinds.KINDS`.
         color: one of COLORS.
         state: "open", "closed" or "locked" for doors, "open" or "closed" for containers,
             None for the others.
@@ -61,8 +61,18 @@ class SceneObject:
     relation: str | None = None
 
     @property
+    def spec(self) -> Kind:
+        """What its kind allows (:class:`~taskdecomp.scene.kinds.Kind`)."""
+        return KINDS[self.kind]
+
+    @property
     def is_movable(self) -> bool:
-        return self.kind in MOVABLE_KINDS
+        return KINDS[self.kind].movable
+
+    @property
+    def is_holder(self) -> bool:
+        """A container or a support: something movables go in or on."""
+        return KINDS[self.kind].holds is not None
 
 
 @dataclass(frozen=True)
@@ -111,9 +121,11 @@ class Scene:
                 for cell in room.cells:
                     self._room_of_cell[cell] = room.name
 
-    def room_of(self, cell: Cell) -> str | None:
-        """The room a cell belongs to; None for walls and door cells."""
-        return self._room_of_cell.get(tuple(cell))
+    def room_of(self, cell: Cell | Iterable[Any]) -> str | None:
+        """The room a cell (or a position such as MiniGrid's agent_pos) belongs to; None
+        for walls and door cells."""
+        x, y = cell
+        return self._room_of_cell.get((int(x), int(y)))
 
     def object(self, name: str) -> SceneObject:
         """The object called ``name`` (KeyError if there is none)."""
@@ -124,6 +136,19 @@ class Scene:
 
     def objects_of_kind(self, *kinds: str) -> tuple[SceneObject, ...]:
         return tuple(obj for obj in self.objects if obj.kind in kinds)
+
+    @property
+    def holders(self) -> tuple[SceneObject, ...]:
+        """The containers and supports, in file order."""
+        return tuple(obj for obj in self.objects if obj.is_holder)
+
+    @property
+    def keys(self) -> tuple[SceneObject, ...]:
+        return tuple(obj for obj in self.objects if obj.spec.unlocks)
+
+    @property
+    def door_objects(self) -> tuple[SceneObject, ...]:
+        return tuple(obj for obj in self.objects if obj.spec.door)
 
     def room(self, name: str) -> Room:
         for room in self.rooms:

@@ -15,15 +15,16 @@ from gymnasium import spaces
 from minigrid.core.actions import Actions
 from minigrid.core.grid import Grid
 from minigrid.core.mission import MissionSpace
-from minigrid.core.world_object import Door, Key, Wall, WorldObj
+from minigrid.core.world_object import Door, Wall, WorldObj
 from minigrid.minigrid_env import MiniGridEnv
 
-from taskdecomp.scene import Scene, SceneObject, load_scene
-from taskdecomp.simulator.objects import Container, Holder, Movable, Support
+from taskdecomp.scene import Scene, load_scene
+from taskdecomp.scene.geometry import as_cell
+from taskdecomp.simulator.objects import Container, Holder, build_object
 from taskdecomp.simulator.state import ObjectState, ObjectView, SimState
 from taskdecomp.task import Task, default_task
 
-__all__ = ["HomeActions", "SceneEnv"]
+__all__ = ["MANIPULATION", "NAVIGATION", "HomeActions", "SceneEnv"]
 
 
 class HomeActions(IntEnum):
@@ -41,26 +42,13 @@ class HomeActions(IntEnum):
 
 
 NAVIGATION = frozenset({HomeActions.left, HomeActions.right, HomeActions.forward})
+#: the actions that act on the cell ahead (the shield's concern; the rest only move the agent)
+MANIPULATION = frozenset({HomeActions.pickup, HomeActions.drop, HomeActions.toggle})
 AGENT_ARROWS = ">v<^"
 
 
 def _mission(text: str) -> str:
     return text
-
-
-def _build_object(obj: SceneObject) -> WorldObj:
-    if obj.kind == "door":
-        world = Door(obj.color, is_open=obj.state == "open", is_locked=obj.state == "locked")
-    elif obj.kind == "key":
-        world = Key(obj.color)
-    elif obj.kind == "container":
-        world = Container(obj.name, obj.color, is_open=obj.state == "open")
-    elif obj.kind == "support":
-        world = Support(obj.name, obj.color)
-    else:
-        world = Movable(obj.name, obj.color)
-    world.name = obj.name
-    return world
 
 
 class SceneEnv(MiniGridEnv):
@@ -129,13 +117,13 @@ class SceneEnv(MiniGridEnv):
         for x, y in self.scene.walls:
             self.grid.set(x, y, Wall())
         # objects anew each episode: they are mutable and the episode changes them
-        self.objects = {obj.name: _build_object(obj) for obj in self.scene.objects}
+        self.objects = {obj.name: build_object(obj) for obj in self.scene.objects}
         self._holders = [w for w in self.objects.values() if isinstance(w, Holder)]
         for obj in self.scene.objects:
             if obj.holder is None:
                 self.put_obj(self.objects[obj.name], *obj.cell)
             else:
-                self.objects[obj.holder].items.append(self.objects[obj.name])
+                self._holder(obj.holder).items.append(self.objects[obj.name])
         self.agent_pos = self.scene.agent_cell
         direction = self.scene.agent_direction
         self.agent_dir = self._rand_int(0, 4) if direction is None else direction
@@ -166,18 +154,25 @@ class SceneEnv(MiniGridEnv):
 
     def _use_holder(self, holder: Holder, action: HomeActions) -> None:
         if action == HomeActions.pickup and self.carrying is None and holder.gives():
-            self.carrying = holder.items.pop()
-            self.carrying.cur_pos = (-1, -1)
+            item = holder.items.pop()
+            item.cur_pos = (-1, -1)
+            self.carrying = item  # type: ignore[assignment]  # MiniGrid types it as None
         elif action == HomeActions.drop and self.carrying is not None and holder.accepts():
             holder.items.append(self.carrying)
             self.carrying.cur_pos = holder.cur_pos
             self.carrying = None
 
+    def _holder(self, name: str) -> Holder:
+        holder = self.objects[name]
+        assert isinstance(holder, Holder), f"{name} is not a container or support"
+        return holder
+
     def checkpoint(self) -> tuple:
         """What one manipulation action can change: the cell ahead, its object's state and
         what is carried. ``rollback`` puts it back (Algorithm 1's x^c <- x^p)."""
-        pos = tuple(int(v) for v in self.front_pos)
+        pos = as_cell(self.front_pos)
         ahead = self.grid.get(*pos)
+        inner: tuple | None
         if isinstance(ahead, Door):
             inner = (ahead.is_open, ahead.is_locked)
         elif isinstance(ahead, Holder):
@@ -208,14 +203,14 @@ class SceneEnv(MiniGridEnv):
         pos, ahead, inner, ahead_pos, carried, carried_pos = checkpoint
         if self.carrying is not None and self.carrying is not carried:
             self.carrying.cur_pos = pos  # picked up since: it goes back where it was
-        self.grid.set(*pos, ahead)
+        self.grid.set(pos[0], pos[1], ahead)
         if ahead is not None:
             ahead.cur_pos = ahead_pos
         if isinstance(ahead, Door):
             ahead.is_open, ahead.is_locked = inner
         elif isinstance(ahead, Holder):
             if inner[0] is not None:
-                ahead.is_open = inner[0]
+                ahead.is_open = inner[0]  # type: ignore[attr-defined]  # a Container
             ahead.items[:] = inner[1]
         self.carrying = carried
         if carried is not None:
@@ -223,7 +218,7 @@ class SceneEnv(MiniGridEnv):
 
     def goal_reached(self) -> bool:
         """Definition 8: on(object, support) and at(P, room)."""
-        support = self.objects[self.task.support]
+        support = self._holder(self.task.support)
         target = self.objects[self.task.object]
         return any(item is target for item in support.items) and (
             self.scene.room_of(self.agent_pos) == self.task.room
@@ -252,11 +247,11 @@ class SceneEnv(MiniGridEnv):
         holder = holders.get(id(world))
         carried = world is self.carrying
         if carried:
-            cell = tuple(int(v) for v in self.agent_pos)
+            cell = as_cell(self.agent_pos)
         elif holder is not None:
-            cell = tuple(int(v) for v in holder.cur_pos)
+            cell = as_cell(holder.cur_pos)
         else:
-            cell = tuple(int(v) for v in world.cur_pos)
+            cell = as_cell(world.cur_pos)
         return ObjectState(
             name=name,
             kind=self.scene.object(name).kind,
@@ -269,7 +264,7 @@ class SceneEnv(MiniGridEnv):
 
     def dfa_state(self) -> SimState:
         """The current state of the simulator's DFA (Definition 3)."""
-        agent_cell = tuple(int(v) for v in self.agent_pos)
+        agent_cell = as_cell(self.agent_pos)
         holders = {
             id(item): holder
             for holder in self.objects.values()

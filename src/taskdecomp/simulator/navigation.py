@@ -14,7 +14,7 @@ from collections import deque
 
 from minigrid.core.constants import DIR_TO_VEC
 
-from taskdecomp.scene.geometry import STEPS
+from taskdecomp.scene.geometry import STEPS, as_cell
 from taskdecomp.scene.model import Cell, Scene
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 
@@ -39,7 +39,7 @@ def path_to_face(
 ) -> list[HomeActions] | None:
     """Breadth-first over (cell, direction): actions to end facing ``target``; None if no
     walkable path exists. ``allowed`` limits the cells the agent may cross."""
-    start = (tuple(int(v) for v in env.agent_pos), int(env.agent_dir))
+    start = (as_cell(env.agent_pos), int(env.agent_dir))
     parent: dict[tuple[Cell, int], tuple[tuple[Cell, int], HomeActions] | None] = {start: None}
     frontier = deque([start])
     while frontier:
@@ -47,8 +47,8 @@ def path_to_face(
         cell, direction = pose
         if _ahead(cell, direction) == tuple(target):
             actions = []
-            while parent[pose] is not None:
-                pose, action = parent[pose]
+            while (step := parent[pose]) is not None:
+                pose, action = step
                 actions.append(action)
             return actions[::-1]
         moves = [
@@ -78,9 +78,7 @@ def distances_to_face(scene: Scene, target: Cell) -> dict[Cell, int]:
     >>> field[(4, 2)], field[(1, 1)]
     (0, 6)
     """
-    blocked = {tuple(target), *scene.walls} | {
-        obj.cell for obj in scene.objects if obj.kind in ("container", "support")
-    }
+    blocked = {tuple(target), *scene.walls} | {obj.cell for obj in scene.holders}
 
     def open_neighbours(cell: Cell):
         for dx, dy in STEPS.values():

@@ -30,13 +30,27 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from minigrid.core.constants import COLOR_TO_IDX, COLORS, IDX_TO_OBJECT, OBJECT_TO_IDX
-from minigrid.core.world_object import Ball, Key, WorldObj
+from minigrid.core.world_object import Ball, Door, Key, WorldObj
 from minigrid.utils.rendering import fill_coords, point_in_circle, point_in_rect
 
 if TYPE_CHECKING:
     from minigrid.minigrid_env import MiniGridEnv
 
-__all__ = ["CONTAINER_TYPE", "SUPPORT_TYPE", "Container", "Holder", "Key", "Movable", "Support"]
+__all__ = [
+    "CONTAINER_TYPE",
+    "SUPPORT_TYPE",
+    "Container",
+    "Holder",
+    "Key",
+    "Movable",
+    "Support",
+    "build_object",
+    "make_container",
+    "make_door",
+    "make_key",
+    "make_movable",
+    "make_support",
+]
 
 CONTAINER_TYPE, SUPPORT_TYPE = 11, 12
 for _type_name, _index in (("container", CONTAINER_TYPE), ("support", SUPPORT_TYPE)):
@@ -99,7 +113,7 @@ class Container(Holder):
         state = 2 + self._top_color() if self.items else 0
         return (CONTAINER_TYPE, COLOR_TO_IDX[self.color], state)
 
-    def render(self, img) -> None:
+    def render(self, img):
         color = COLORS[self.color]
         fill_coords(img, point_in_rect(0.15, 0.85, 0.06, 0.94), color)
         if self.is_open:
@@ -122,9 +136,50 @@ class Support(Holder):
         state = 1 + self._top_color() if self.items else 0
         return (SUPPORT_TYPE, COLOR_TO_IDX[self.color], state)
 
-    def render(self, img) -> None:
+    def render(self, img):
         color = COLORS[self.color]
         fill_coords(img, point_in_rect(0.08, 0.92, 0.45, 0.58), color)  # top
         fill_coords(img, point_in_rect(0.14, 0.22, 0.58, 0.92), color)  # legs
         fill_coords(img, point_in_rect(0.78, 0.86, 0.58, 0.92), color)
         self._render_top_item(img, 0.28)
+
+
+# -- the factories the kind table names (taskdecomp.scene.kinds), as factory(name, color, state)
+
+
+def make_movable(name: str, color: str, state: str | None) -> WorldObj:
+    return Movable(name, color)
+
+
+def make_key(name: str, color: str, state: str | None) -> WorldObj:
+    return Key(color)
+
+
+def make_container(name: str, color: str, state: str | None) -> WorldObj:
+    return Container(name, color, is_open=state == "open")
+
+
+def make_support(name: str, color: str, state: str | None) -> WorldObj:
+    return Support(name, color)
+
+
+def make_door(name: str, color: str, state: str | None) -> WorldObj:
+    return Door(color, is_open=state == "open", is_locked=state == "locked")
+
+
+_FACTORIES: dict[str, object] = {}
+
+
+def build_object(obj) -> WorldObj:
+    """The MiniGrid object of a SceneObject, built by its kind's factory, named as in the
+    scene."""
+    entry = obj.spec.minigrid
+    factory = _FACTORIES.get(entry)
+    if factory is None:
+        import importlib
+
+        module, _, name = entry.partition(":")
+        factory = _FACTORIES[entry] = getattr(importlib.import_module(module), name)
+    world = factory(obj.name, obj.color, obj.state)  # type: ignore[operator]
+    world.name = obj.name
+    return world

@@ -52,10 +52,7 @@ def ask_tasks(
     """Ask for one objective after another until the user says no more."""
     default = scene.task or {}
     movables = [(o.name, o.name) for o in scene.objects if o.is_movable]
-    holders = [
-        (o.name, f"{o.name} ({o.kind}, {scene.room_of(o.cell)})")
-        for o in scene.objects_of_kind("support", "container")
-    ]
+    holders = [(o.name, f"{o.name} ({o.kind}, {scene.room_of(o.cell)})") for o in scene.holders]
     rooms = [(r.name, r.name) for r in scene.rooms]
     if not movables or not holders:
         raise TaskError(f"{scene.label}: the scene has no movable object or no support to choose")

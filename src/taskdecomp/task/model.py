@@ -46,7 +46,7 @@ def make_task(scene: Scene, object: str, support: str, room: str) -> Task:
             room does not exist or does not hold the support. The message lists valid choices.
     """
     movables = [o.name for o in scene.objects if o.is_movable]
-    holders = [o for o in scene.objects if o.kind in ("support", "container")]
+    holders = list(scene.holders)
     rooms = [r.name for r in scene.rooms]
     if object not in movables:
         raise TaskError(
@@ -71,7 +71,7 @@ def make_task(scene: Scene, object: str, support: str, room: str) -> Task:
             f"choose room '{support_room}' or a support in the {room}: "
             + ", ".join(n for n, o in by_name.items() if scene.room_of(o.cell) == room)
         )
-    relation = "in" if by_name[support].kind == "container" else "on"
+    relation = by_name[support].spec.holds or "on"
     return Task(object, support, room, relation)
 
 

@@ -33,7 +33,7 @@ def _mentions(scene: Scene, text: str):
     """(position, kind, name) for every scene name in the text, longest names first; the
     object's colour may stand before it ("the red apple")."""
     names = [(o.name, "object" if o.is_movable else "holder") for o in scene.objects]
-    names = [(n, k) for n, k in names if k == "object" or scene.object(n).kind != "door"]
+    names = [(n, k) for n, k in names if k == "object" or not scene.object(n).spec.door]
     names += [(r.name, "room") for r in scene.rooms]
     found, taken = [], [False] * len(text)
     for name, kind in sorted(names, key=lambda nk: len(nk[0]), reverse=True):
@@ -49,7 +49,7 @@ def _mentions(scene: Scene, text: str):
 
 def _choices(scene: Scene) -> str:
     movables = ", ".join(o.name for o in scene.objects if o.is_movable)
-    holders = ", ".join(o.name for o in scene.objects_of_kind("support", "container"))
+    holders = ", ".join(o.name for o in scene.holders)
     rooms = ", ".join(r.name for r in scene.rooms)
     return f"objects: {movables}; supports and containers: {holders}; rooms: {rooms}"
 
@@ -95,6 +95,6 @@ def parse_text(scene: Scene, command: str) -> list[Task]:
                 f"{scene.label}: {command!r} does not say where the {objective['object']} goes; "
                 f"name a support or container ({_choices(scene)})"
             )
-        room = objective.get("room") or scene.room_of(scene.object(objective["support"]).cell)
+        room = objective.get("room") or scene.room_of(scene.object(objective["support"]).cell) or ""
         tasks.append(make_task(scene, objective["object"], objective["support"], room))
     return tasks

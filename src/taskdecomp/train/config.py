@@ -2,7 +2,9 @@
 
 Holds:
     TrainConfig -- every setting of one run, each with a one-line description (the command
-        line's --help); ``run_name`` gives ``scene__reward__seed``.
+        line's --help). A run is identified by ``identity()``, every setting resolved (the
+        shield the reward takes, a digest of the scene file's content); ``run_name`` is
+        ``scene__label__seedN__<hash of the identity>``, readable and exact.
     ALGORITHMS -- recurrent-ppo (PPO + LSTM, the paper's) and ppo (no memory, for the
         observation with the sub-task index).
     OPTIMAL_MEASURES -- what a near-optimal stop bounds: the longest greedy episode over the
@@ -12,15 +14,19 @@ Holds:
 from __future__ import annotations
 
 import dataclasses
+import hashlib
+import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.registry import DEFAULT_SHIELD
+from taskdecomp.files import safe_slug
+from taskdecomp.reward_names import REWARDS
+from taskdecomp.train.backends import BACKENDS
 
 __all__ = ["ALGORITHMS", "OPTIMAL_MEASURES", "ConfigError", "TrainConfig"]
 
-ALGORITHMS = ("recurrent-ppo", "ppo")
+ALGORITHMS = tuple(BACKENDS)
 #: what stop_when_optimal bounds -> the greedy check's column (eval.csv) holding it
 OPTIMAL_MEASURES = {"longest": "longest_over_optimum", "mean": "length_over_optimum"}
 
@@ -116,7 +122,7 @@ class TrainConfig:
 
     @property
     def shield_on(self) -> bool:
-        return DEFAULT_SHIELD[self.reward] if self.shield is None else self.shield
+        return REWARDS[self.reward] if self.shield is None else self.shield
 
     @property
     def reward_label(self) -> str:
@@ -127,14 +133,11 @@ class TrainConfig:
         '-kl0.02' a target KL, '-opt1.1' the stop at a near-optimal greedy policy (every
         start within 1.1x) and '-optmean1.1' the stop when the mean over the starts is."""
         label = self.reward
-        if self.shield is not None and self.shield != DEFAULT_SHIELD[self.reward]:
+        if self.shield is not None and self.shield != REWARDS[self.reward]:
             label += "-shield" if self.shield else "-noshield"
-        if self.navigation:
-            label += "-nav"
-        if self.idle_penalty:
-            label += f"-idle{self.idle_penalty:g}"
-        if self.observe_subtask:
-            label += "-subtask"
+        from taskdecomp.reward.addons import addon_label
+
+        label += addon_label(self.addon_values())
         if self.algorithm != "recurrent-ppo":
             label += f"-{self.algorithm}"
         if self.anneal_lr:
@@ -175,15 +178,44 @@ class TrainConfig:
     def scene_label(self) -> str:
         return Path(self.scene).stem if self.scene.endswith((".yaml", ".yml")) else self.scene
 
+    def addon_values(self) -> dict:
+        """The reward add-ons' settings (:data:`taskdecomp.reward.addons.ADDONS`) of this run."""
+        from taskdecomp.reward.addons import ADDONS
+
+        return {name: getattr(self, name) for name in ADDONS}
+
+    def identity(self) -> dict:
+        """Every setting, resolved: the shield the reward takes, and the sha256 of the scene
+        file's text beside its name, so two files of one stem, or one file edited, are
+        different runs. Two configs are the same run exactly when their identities are
+        equal."""
+        from taskdecomp.scene.loader import scene_text
+
+        data = self.to_dict()
+        data["shield"] = self.shield_on
+        data["scene_sha256"] = hashlib.sha256(scene_text(self.scene).encode()).hexdigest()
+        return data
+
+    @property
+    def run_id(self) -> str:
+        """8 hex digits of the identity's hash."""
+        text = json.dumps(self.identity(), sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()[:8]
+
+    @property
+    def label(self) -> str:
+        """scene, task and variant, readable (not unique: ``run_name`` adds the hash)."""
+        return f"{safe_slug(self.scene_label)}{self.task_label}__{self.reward_label}"
+
     @property
     def run_name(self) -> str:
-        return f"{self.scene_label}{self.task_label}__{self.reward_label}__seed{self.seed}"
+        return f"{self.label}__seed{self.seed}__{self.run_id}"
 
     def check(self) -> TrainConfig:
         """Raise ConfigError for a setting no run can use; return self."""
-        if self.reward not in DEFAULT_SHIELD:
+        if self.reward not in REWARDS:
             raise ConfigError(
-                f"unknown reward '{self.reward}'; choose one of: {', '.join(DEFAULT_SHIELD)}"
+                f"unknown reward '{self.reward}'; choose one of: {', '.join(REWARDS)}"
             )
         if self.algorithm not in ALGORITHMS:
             raise ConfigError(
@@ -221,8 +253,14 @@ class TrainConfig:
                 "stop_when_solved hold to start after, stop_when_optimal to train on past it, "
                 "and a constant learning rate (no anneal_lr)"
             )
-        if self.idle_penalty < 0:
-            raise ConfigError(f"idle_penalty must be 0 or more, got {self.idle_penalty}")
+        from taskdecomp.reward.addons import ADDONS
+        from taskdecomp.reward.wrapper import RewardError
+
+        for name, value in self.addon_values().items():
+            try:
+                ADDONS[name].check(name, value)
+            except RewardError as error:
+                raise ConfigError(str(error)) from error
         if self.eval_interval < 0:
             raise ConfigError(f"eval_interval must be 0 or more, got {self.eval_interval}")
         if self.stop_when_optimal and (self.stop_when_optimal < 1 or not self.eval_interval):

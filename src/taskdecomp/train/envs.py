@@ -1,9 +1,10 @@
-"""The training envs: the reward env of a config, with the wrapper stack written out.
+"""The training envs: the reward env of a run's Problem, with the wrapper stack written out.
 
 Holds:
     PolicyObservation -- keeps the image (and the sub-task index) of the observation; SB3
         takes no text space, and rl-starter-files' network reads the image alone.
-    make_env -- a thunk for a vector env: reward env -> PolicyObservation -> Monitor.
+    make_env -- a thunk for a vector env: reward env (+ add-ons) -> PolicyObservation ->
+        Monitor.
     make_vec_env -- ``procs`` envs in one process (two cores gain nothing from subprocesses
         for an env this cheap), seeded ``seed, seed + 1, ...``.
 """
@@ -30,29 +31,28 @@ class PolicyObservation(gym.ObservationWrapper):
 
     def __init__(self, env: gym.Env) -> None:
         super().__init__(env)
-        keys = [k for k in ("image", "subtask") if k in env.observation_space.spaces]
-        self.keys = keys
-        self.observation_space = spaces.Dict({k: env.observation_space[k] for k in keys})
+        space = env.observation_space
+        assert isinstance(space, spaces.Dict)  # a scene env's observation
+        self.keys = [k for k in ("image", "subtask") if k in space.spaces]
+        self.observation_space = spaces.Dict({k: space[k] for k in self.keys})
 
     def observation(self, observation: dict) -> dict:
         return {k: observation[k] for k in self.keys}
 
 
-def make_env(config: TrainConfig, subtasks=None, **env_kwargs) -> Callable[[], gym.Env]:
-    scene, task = config.scene_and_task()
+def make_env(config: TrainConfig, problem, **env_kwargs) -> Callable[[], gym.Env]:
+    """A thunk making one training env of ``problem`` (:class:`taskdecomp.problem.Problem`)."""
 
     def thunk() -> gym.Env:
         env = make_reward_env(
-            scene,
-            task=task,
+            problem.scene,
+            task=problem.task,
             reward=config.reward,
             shield=config.shield,
             gamma=config.discount,
-            observe_subtask=config.observe_subtask,
-            navigation=config.navigation,
-            idle_penalty=config.idle_penalty,
-            subtasks=subtasks,
+            subtasks=problem.subtasks,
             max_steps=config.max_steps,
+            **config.addon_values(),
             **env_kwargs,
         )
         env = PolicyObservation(env)
@@ -61,7 +61,7 @@ def make_env(config: TrainConfig, subtasks=None, **env_kwargs) -> Callable[[], g
     return thunk
 
 
-def make_vec_env(config: TrainConfig, subtasks=None) -> DummyVecEnv:
-    vec_env = DummyVecEnv([make_env(config, subtasks) for _ in range(config.procs)])
+def make_vec_env(config: TrainConfig, problem) -> DummyVecEnv:
+    vec_env = DummyVecEnv([make_env(config, problem) for _ in range(config.procs)])
     vec_env.seed(config.seed)
     return vec_env

@@ -52,7 +52,7 @@ def update_row(update: int, frames: int, fps: float, seconds: float, episodes: l
             subtasks_mean=round(sum(e["subtasks_done"] for e in episodes) / len(episodes), 3),
         )
     else:
-        row.update(dict.fromkeys(LOG_COLUMNS[5:], None))
+        row.update(dict.fromkeys(LOG_COLUMNS[5:], None))  # type: ignore[arg-type]
     return row
 
 

@@ -26,9 +26,11 @@ class MiniGridCNN(BaseFeaturesExtractor):
 
     def __init__(self, observation_space: spaces.Dict) -> None:
         image = observation_space["image"]
+        assert image.shape is not None
         channels, height, width = image.shape  # SB3 gives images channels-first
         embedding = ((height - 1) // 2 - 2) * ((width - 1) // 2 - 2) * 64
-        extra = int(observation_space["subtask"].n) if "subtask" in observation_space.spaces else 0
+        subtask = observation_space.spaces.get("subtask")
+        extra = int(subtask.n) if isinstance(subtask, spaces.Discrete) else 0
         super().__init__(observation_space, features_dim=embedding + extra)
         self.image_conv = nn.Sequential(
             nn.Conv2d(channels, 16, (2, 2)),

@@ -75,7 +75,7 @@ class VerifyReport:
 
 def _obstacles(scene: Scene) -> dict[Cell, str]:
     """Cells no agent stands on, whatever is moved: supports and containers."""
-    return {o.cell: o.name for o in scene.objects if o.kind in ("support", "container")}
+    return {o.cell: o.name for o in scene.holders}
 
 
 def check_a1(scene: Scene, task: Task, subtasks: tuple[SubTask, ...]) -> Check:
@@ -154,7 +154,7 @@ def check_theorem(report: VerifyReport, dfa: SceneDFA, budget: int) -> Check:
             failures.append(f"facing {direction}: {ours.reason}")
     if failures:
         return Check("Theorem 1 sub-tasks leave a solution", False, "; ".join(failures))
-    lengths = [ours.length for ours, _ in report.optimum.values()]
+    lengths = [ours.length for ours, _ in report.optimum.values() if ours is not None]
     return Check(
         "Theorem 1 sub-tasks leave a solution",
         True,

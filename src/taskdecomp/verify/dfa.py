@@ -41,19 +41,15 @@ class SceneDFA:
     def __init__(self, scene: Scene, task: Task) -> None:
         self.scene, self.task = scene, task
         self.movables = [o for o in scene.objects if o.is_movable]
-        self.holders = [o for o in scene.objects if o.kind in ("container", "support")]
-        self.switches = [o for o in scene.objects if o.kind in ("door", "container")]
+        self.holders = list(scene.holders)
+        self.switches = [o for o in scene.objects if o.spec.opens]
         self.movable_index = {o.name: i for i, o in enumerate(self.movables)}
         self.holder_index = {o.name: i for i, o in enumerate(self.holders)}
         self.switch_index = {o.name: i for i, o in enumerate(self.switches)}
         self.holder_at = {o.cell: i for i, o in enumerate(self.holders)}
-        self.door_at = {
-            o.cell: self.switch_index[o.name] for o in scene.objects if o.kind == "door"
-        }
+        self.door_at = {o.cell: self.switch_index[o.name] for o in scene.door_objects}
         self.container_switch = {
-            i: self.switch_index[o.name]
-            for i, o in enumerate(self.holders)
-            if o.kind == "container"
+            i: self.switch_index[o.name] for i, o in enumerate(self.holders) if o.spec.opens
         }
         self.goal_support = self.holder_index[task.support]
         self.goal_object = self.movable_index[task.object]
@@ -67,7 +63,7 @@ class SceneDFA:
             tuple(self.movable_index[m.name] for m in self.movables if m.holder == h.name)
             for h in self.holders
         )
-        status = tuple(o.state for o in self.switches)
+        status = tuple(str(o.state) for o in self.switches)
         directions = (
             range(4) if self.scene.agent_direction is None else [self.scene.agent_direction]
         )
@@ -81,10 +77,10 @@ class SceneDFA:
             for m in self.movables
         )
         held = tuple(
-            tuple(self.movable_index[item.name] for item in env.objects[h.name].items)
+            tuple(self.movable_index[item.name] for item in env._holder(h.name).items)  # type: ignore[attr-defined]
             for h in self.holders
         )
-        status = tuple(state.object(o.name).status for o in self.switches)
+        status = tuple(str(state.object(o.name).status) for o in self.switches)
         carrying = self.movable_index[state.carrying] if state.carrying else -1
         return DFAState(state.agent_cell, state.agent_direction, carrying, floor, held, status)
 
@@ -96,8 +92,8 @@ class SceneDFA:
             index = self.movable_index[name]
             if state.carrying == index:
                 carried, cell = True, state.agent
-            elif state.floor[index] is not None:
-                cell = state.floor[index]
+            elif (floor := state.floor[index]) is not None:
+                cell = floor
             else:
                 h = next(i for i, items in enumerate(state.held) if index in items)
                 holder, cell = self.holders[h].name, self.holders[h].cell
@@ -181,7 +177,7 @@ class SceneDFA:
         current = state.status[switch]
         if current == "locked":
             key = self.movables[state.carrying] if state.carrying != -1 else None
-            if key is None or key.kind != "key" or key.color != self.switches[switch].color:
+            if key is None or not key.spec.unlocks or key.color != self.switches[switch].color:
                 return state
             new = "open"
         else:

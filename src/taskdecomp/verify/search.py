@@ -16,8 +16,7 @@ from dataclasses import dataclass
 
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.rules import completes, subtask_reward, time_factor
-from taskdecomp.reward.wrapper import MANIPULATION
-from taskdecomp.simulator.env import HomeActions
+from taskdecomp.simulator.env import MANIPULATION, HomeActions
 from taskdecomp.verify.dfa import DFAState, SceneDFA
 
 __all__ = ["DEFAULT_STATE_BUDGET", "SearchFailure", "Solution", "returns_of", "solve"]

@@ -1,0 +1,5 @@
+import sys
+
+from taskdecomp.cli import main
+
+sys.exit(main())

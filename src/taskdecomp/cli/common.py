@@ -1,0 +1,106 @@
+"""What the command families share: the task arguments, output paths, config flags.
+
+Holds:
+    add_task_arguments, tasks_from -- SCENE [TEXT] or --object/--support/--room -> tasks.
+    refuse_existing -- an output path that exists, without --force.
+    add_config_arguments, config_from -- one flag per TrainConfig field, and back.
+    add_backend_arguments -- where a grid's runs go (local workers or Ray).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+from pathlib import Path
+
+from taskdecomp.errors import TaskdecompError
+from taskdecomp.scene import Scene
+from taskdecomp.task.model import TaskError
+
+__all__ = [
+    "add_backend_arguments",
+    "add_config_arguments",
+    "add_task_arguments",
+    "config_from",
+    "refuse_existing",
+    "tasks_from",
+]
+
+
+def add_task_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("scene", metavar="SCENE_OR_PATH", help="a bundled scene or a YAML file")
+    parser.add_argument(
+        "text", nargs="?", help='the task in words, e.g. "put the apple on the table"'
+    )
+    parser.add_argument("--object", help="the movable object to place")
+    parser.add_argument("--support", help="the support (or container) it goes on (in)")
+    parser.add_argument("--room", help="the room of the support (default: where it stands)")
+
+
+def tasks_from(args: argparse.Namespace, scene: Scene, menu: bool = False):
+    """The tasks the arguments ask for: text, flags, the menu, or the scene's default."""
+    from taskdecomp.task import ask_tasks, default_task, make_task, parse_text
+
+    flags = [args.object, args.support, args.room]
+    if args.text and any(flags):
+        raise TaskError("give the task as text or as --object/--support/--room, not both")
+    if args.text:
+        return parse_text(scene, args.text)
+    if any(flags):
+        if not (args.object and args.support):
+            raise TaskError("--object and --support go together (--room is optional)")
+        room = args.room
+        if room is None and args.support in {o.name for o in scene.objects}:
+            room = scene.room_of(scene.object(args.support).cell)
+        return [make_task(scene, args.object, args.support, room or "")]
+    if menu:
+        return ask_tasks(scene)
+    return [default_task(scene)]
+
+
+def refuse_existing(path: Path | None, force: bool) -> None:
+    if path is not None and path.exists() and not force:
+        raise TaskdecompError(f"{path} exists; choose another path or pass --force to replace it")
+
+
+def add_config_arguments(parser: argparse.ArgumentParser, skip=()) -> None:
+    """One flag per TrainConfig field, its help from the field's description."""
+    from taskdecomp.train.config import TrainConfig
+
+    for item in dataclasses.fields(TrainConfig):
+        if item.name in skip:
+            continue
+        flag = "--" + item.name.replace("_", "-")
+        if item.type in ("bool", "bool | None"):
+            parser.add_argument(flag, action=argparse.BooleanOptionalAction, default=None,
+                                help=item.metadata["help"])  # fmt: skip
+        else:
+            kind = {"int": int, "float": float, "float | None": float}.get(str(item.type), str)
+            parser.add_argument(
+                flag,
+                type=kind,
+                default=None,
+                help=f"{item.metadata['help']} (default {item.default})",
+            )
+
+
+def config_from(args: argparse.Namespace, **fixed):
+    from taskdecomp.train.config import TrainConfig
+
+    values = {
+        f.name: getattr(args, f.name)
+        for f in dataclasses.fields(TrainConfig)
+        if getattr(args, f.name, None) is not None
+    }
+    values.update(fixed)
+    return TrainConfig(**values).check()
+
+
+def add_backend_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--backend", choices=("local", "ray"), default="local", help="where runs go"
+    )
+    parser.add_argument("--address", help="an existing Ray cluster (ray backend)")
+    parser.add_argument(
+        "--workers", type=int, help="local worker processes (default: one per core)"
+    )

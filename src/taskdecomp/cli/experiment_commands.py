@@ -1,0 +1,191 @@
+"""The experiment commands: ``experiment`` (a grid), ``report``, ``demo`` and ``reproduce``
+(the bundled grid files: the paper's protocol, the shield study, ours, the long runs)."""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+from pathlib import Path
+
+import yaml
+
+from taskdecomp.cli.common import add_backend_arguments
+
+__all__ = ["add_commands", "reproduction_configs"]
+
+
+def _grid_from(args: argparse.Namespace):
+    from taskdecomp.experiments.grid import Grid, GridError, load_grid
+
+    if args.grid:
+        return load_grid(args.grid)
+    settings = {}
+    for item in args.set or []:
+        key, sign, value = item.partition("=")
+        if not sign or not key:
+            raise GridError(f"--set {item!r}: write KEY=VALUE, e.g. --set learning_rate=0.0003")
+        settings[key] = yaml.safe_load(value)
+    if args.frames is not None:
+        settings["frames"] = args.frames
+    shields = tuple({"default": None, "on": True, "off": False}[s] for s in args.shields)
+    from taskdecomp.experiments.grid import parse_grid
+
+    grid = Grid.of(args.scenes, args.rewards, shields, args.seeds, settings)
+    return parse_grid(
+        {"axes": {k: list(v) for k, v in grid.axes.items()}, "settings": settings}, "--set"
+    )
+
+
+def _run_experiment(configs, runs_dir: Path, args, report_dir: Path | None, title: str) -> int:
+    from taskdecomp.experiments.report import build_report
+    from taskdecomp.experiments.runner import plan_runs, run_grid
+    from taskdecomp.scene import load_scene
+
+    for scene in {c.scene for c in configs}:
+        load_scene(scene)
+    planned = plan_runs(configs, runs_dir)
+    for _, run_dir, action in planned:
+        print(f"  {action:<6} {run_dir}")
+    if getattr(args, "dry_run", False):
+        return 0
+    run_grid(configs, runs_dir, backend=args.backend, workers=args.workers, address=args.address)
+    if report_dir is not None:
+        print(f"report: {build_report(runs_dir, report_dir, title)}")
+    return 0
+
+
+def _cmd_experiment(args: argparse.Namespace) -> int:
+    grid = _grid_from(args)
+    report = Path(args.report) if args.report else Path(args.runs_dir) / "report"
+    return _run_experiment(grid.configs(), Path(args.runs_dir), args, report, grid.title)
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from taskdecomp.experiments.report import build_report
+
+    print(f"report: {build_report(args.runs_dir, args.out, args.title)}")
+    return 0
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
+    from taskdecomp.experiments.grid import Grid
+    from taskdecomp.planner import make_plan
+    from taskdecomp.scene import load_scene
+    from taskdecomp.task import default_task
+    from taskdecomp.verify import verify
+
+    scene = load_scene("medium")
+    task = default_task(scene)
+    print(f"task: {task.mission}")
+    plan = make_plan(scene, [task])
+    print("plan: " + ", ".join(plan.commands))
+    print("sub-tasks: " + "; ".join(s.text for s in plan.subtasks))
+    report = verify(scene, task, plan.subtasks, plan.commands)
+    for check in report.checks:
+        print(check.line())
+    runs_dir = Path(args.runs_dir)
+    if args.force and runs_dir.exists():
+        shutil.rmtree(runs_dir)
+    grid = Grid.of(("medium",), ("dense", "sparse"), (None,), (1,),
+                   {"frames": args.frames, "stop_when_solved": 10})  # fmt: skip
+    print(
+        "training PPO + LSTM with the dense and the sparse reward, "
+        f"{args.frames:,} frames at most each"
+    )
+    title = "taskdecomp demo: medium, apple -> table"
+    return _run_experiment(grid.configs(), runs_dir, args, Path(args.report), title)
+
+
+def reproduction_configs(seeds: tuple[int, ...], only: str) -> list:
+    """The runs of one bundled grid (or of all), with the seeds given."""
+    from taskdecomp.experiments.grid import bundled_grids
+
+    grids = bundled_grids()
+    names = list(grids) if only == "all" else [only]
+    return [c for name in names for c in grids[name].with_axis("seed", seeds).configs()]
+
+
+def _cmd_reproduce(args: argparse.Namespace) -> int:
+    from taskdecomp.experiments.grid import bundled_grids
+    from taskdecomp.experiments.publish import compact_copy
+    from taskdecomp.experiments.report import build_report
+    from taskdecomp.experiments.runs import identity_key, index_runs
+
+    folders: dict[str, list[str]] = {}
+    grids = bundled_grids()
+    for name, grid in grids.items():
+        if args.only in ("all", name):
+            folders.setdefault(grid.publish, []).append(name)
+    for folder, names in folders.items():
+        configs = [c for name in names for c in reproduction_configs(tuple(args.seeds), name)]
+        publish = Path(args.publish) / folder
+        runs_dir = Path(args.runs_dir) / folder
+        logs = publish / "logs"
+        index = index_runs(logs)
+        published = [
+            c
+            for c in configs
+            if identity_key(c) in index and (index[identity_key(c)] / "summary.json").is_file()
+        ]
+        if published and not args.again:
+            print(f"{len(published)} runs already published in {logs} (--again to train them anew)")
+            configs = [c for c in configs if c not in published]
+        status = _run_experiment(configs, runs_dir, args, None, "")
+        if status:
+            return status
+        if args.dry_run:
+            continue
+        keys = {identity_key(c) for c in configs}
+        print(f"copied {compact_copy(runs_dir, logs, keys)} runs' logs to {logs}")
+        print(f"report: {build_report(logs, publish / 'report', grids[names[0]].title)}")
+    return 0
+
+
+def add_commands(commands) -> None:
+    from taskdecomp.experiments.grid import bundled_grids
+
+    experiment = commands.add_parser("experiment", help="run a grid of runs and report on it")
+    experiment.add_argument(
+        "--grid", help="a YAML grid file (axes over any setting, variants, settings)"
+    )
+    experiment.add_argument("--scenes", nargs="+", default=["medium"])
+    experiment.add_argument("--rewards", nargs="+", default=["dense", "sparse"])
+    experiment.add_argument(
+        "--shields", nargs="+", default=["default"], choices=("default", "on", "off")
+    )
+    experiment.add_argument("--seeds", nargs="+", type=int, default=[1])
+    experiment.add_argument("--frames", type=int, help="frames per run (default 614,400)")
+    experiment.add_argument(
+        "--set", action="append", metavar="KEY=VALUE", help="any other training setting"
+    )
+    experiment.add_argument("--runs-dir", default="runs/experiment")
+    experiment.add_argument("--report", help="report folder (default RUNS_DIR/report)")
+    experiment.add_argument("--dry-run", action="store_true", help="list the runs and stop")
+    add_backend_arguments(experiment)
+    experiment.set_defaults(run=_cmd_experiment)
+
+    report = commands.add_parser("report", help="rebuild table, plots and report from run logs")
+    report.add_argument("runs_dir", metavar="RUNS_DIR")
+    report.add_argument("--out", required=True, help="the report folder (replaced when whole)")
+    report.add_argument("--title", default="taskdecomp experiment")
+    report.set_defaults(run=_cmd_report)
+
+    demo = commands.add_parser("demo", help="the paper's running example end to end")
+    demo.add_argument("--frames", type=int, default=409_600, help="frames at most per run")
+    demo.add_argument("--runs-dir", default="runs/demo")
+    demo.add_argument("--report", default="out/demo")
+    demo.add_argument("--force", action="store_true", help="train again from scratch")
+    add_backend_arguments(demo)
+    demo.set_defaults(run=_cmd_demo)
+
+    groups = tuple(bundled_grids())
+    reproduce = commands.add_parser("reproduce", help="the bundled grids: " + ", ".join(groups))
+    reproduce.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3])
+    reproduce.add_argument("--runs-dir", default="runs/reproduce")
+    reproduce.add_argument("--publish", default="docs/results", help="logs/ and report/ go here")
+    reproduce.add_argument("--again", action="store_true", help="train the published runs too")
+    reproduce.add_argument("--only", choices=("all", *groups), default="all",
+                           help="one grid of experiments/grids (default: all)")  # fmt: skip
+    reproduce.add_argument("--dry-run", action="store_true", help="list the runs and stop")
+    add_backend_arguments(reproduce)
+    reproduce.set_defaults(run=_cmd_reproduce)

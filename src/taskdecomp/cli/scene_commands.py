@@ -1,0 +1,58 @@
+"""The scene commands: ``scenes`` (list and check) and ``show`` (render to a PNG)."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from taskdecomp.files import write_atomically
+from taskdecomp.scene import Scene, bundled_scenes, load_scene
+
+__all__ = ["add_commands"]
+
+
+def _describe(scene: Scene) -> str:
+    rooms = ", ".join(room.name for room in scene.rooms)
+    things = ", ".join(f"{obj.name} ({obj.kind})" for obj in scene.objects)
+    return (
+        f"{scene.name:<10} {scene.width}x{scene.height}  rooms: {rooms}\n"
+        f"{'':<10} objects: {things}\n"
+        f"{'':<10} {scene.description}"
+    )
+
+
+def _cmd_scenes(args: argparse.Namespace) -> int:
+    scenes = [load_scene(name) for name in bundled_scenes()] + [load_scene(p) for p in args.paths]
+    for scene in scenes:
+        print(_describe(scene))
+    return 0
+
+
+def _cmd_show(args: argparse.Namespace) -> int:
+    from PIL import Image
+
+    from taskdecomp.simulator import make_env
+
+    scene = load_scene(args.scene)
+    env = make_env(scene, render_mode="rgb_array")
+    env.reset(seed=args.seed)
+    frame = env.get_full_render(highlight=False, tile_size=args.tile_size)
+    env.close()
+    out = Path(args.out)
+    write_atomically(out, lambda tmp: Image.fromarray(frame).save(tmp, format="PNG"))
+    print(f"{scene.name}: wrote {out} ({frame.shape[1]}x{frame.shape[0]} pixels)")
+    print(env.pprint_grid())
+    return 0
+
+
+def add_commands(commands) -> None:
+    scenes = commands.add_parser("scenes", help="list the bundled scenes and any files given")
+    scenes.add_argument("paths", nargs="*", metavar="PATH", help="scene files to check and list")
+    scenes.set_defaults(run=_cmd_scenes)
+
+    show = commands.add_parser("show", help="render a scene to a PNG")
+    show.add_argument("scene", metavar="SCENE_OR_PATH", help="a bundled scene or a YAML file")
+    show.add_argument("--out", required=True, help="the PNG to write")
+    show.add_argument("--seed", type=int, default=1, help="seed of the start direction")
+    show.add_argument("--tile-size", type=int, default=64, help="pixels per cell")
+    show.set_defaults(run=_cmd_show)

@@ -1,0 +1,59 @@
+"""The ``train`` command: one run, its flags one per TrainConfig field."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from taskdecomp.cli.common import add_config_arguments, config_from
+
+__all__ = ["add_commands", "print_summary"]
+
+
+def _cmd_train(args: argparse.Namespace) -> int:
+    from taskdecomp.scene import load_scene as check_scene
+    from taskdecomp.train.trainer import train
+
+    config = config_from(args)
+    check_scene(config.scene)
+    run_dir = Path(args.runs_dir) / config.run_name
+    print(f"run {config.run_name} in {run_dir}")
+    summary = train(
+        config,
+        run_dir,
+        resume=args.resume,
+        force=args.force,
+        progress=not args.no_progress,
+    )
+    print_summary(summary)
+    return 0
+
+
+def print_summary(summary: dict) -> None:
+    solved = summary["frames_to_solve"]
+    print(f"{summary['run']}: frames to solve {solved if solved is not None else 'never'} "
+          f"({summary['frames']} frames, {summary['seconds']} s)")  # fmt: skip
+    evaluation = summary.get("evaluation")
+    if evaluation:
+        for mode in ("greedy", "sampled"):
+            e = evaluation[mode]
+            print(
+                f"  {mode} evaluation: success {e['success_rate']:.2f}, mean length "
+                f"{e['mean_length']}, length / optimum {e['length_over_optimum']}"
+            )
+
+
+def add_commands(commands) -> None:
+    train = commands.add_parser("train", help="train PPO + LSTM on a reward env (Table A2)")
+    add_config_arguments(train)
+    train.add_argument(
+        "--runs-dir", default="runs", help="runs go in RUNS_DIR/scene__variant__seedN__hash"
+    )
+    train.add_argument(
+        "--resume", action="store_true", help="continue a killed run from its checkpoint"
+    )
+    train.add_argument(
+        "--force", action="store_true", help="delete an existing run and start again"
+    )
+    train.add_argument("--no-progress", action="store_true", help="no progress bar")
+    train.set_defaults(run=_cmd_train)

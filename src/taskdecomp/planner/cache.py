@@ -1,0 +1,46 @@
+"""Plans kept on disk, keyed by what made them.
+
+Holds:
+    cached_plan -- the plan JSON of a scene and tasks, read from the cache or planned now and
+        written there; the key covers the scene's and tasks' content, the Q-learning seed and
+        the source of the planner and the abstraction, so changed code plans again.
+    cached_subtasks -- the sub-tasks of that plan.
+"""
+
+from __future__ import annotations
+
+import json
+
+from taskdecomp.abstraction.game import cache_dir, content_key
+from taskdecomp.files import safe_slug, source_digest, write_json
+from taskdecomp.planner.plan import PLAN_FORMAT, make_plan
+from taskdecomp.planner.subtasks import SubTask
+from taskdecomp.scene.model import Scene
+from taskdecomp.task.model import Task
+
+__all__ = ["cached_plan", "cached_subtasks"]
+
+
+def cached_plan(scene: Scene, tasks: tuple[Task, ...], seed: int = 1) -> dict:
+    """The plan JSON (``taskdecomp-plan/1``) of the tasks, planned once per key."""
+    key = f"{content_key(scene, tasks)}-{source_digest('planner', 'abstraction')[:12]}"
+    path = cache_dir() / "plans" / f"{safe_slug(scene.name)}-{key}-seed{seed}.json"
+    if path.is_file():
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, json.JSONDecodeError):
+            data = None  # a damaged entry is planned again and replaced
+        if isinstance(data, dict) and data.get("format") == PLAN_FORMAT:
+            return data
+    data = make_plan(scene, tasks, seed=seed).to_dict()
+    write_json(path, data, indent=1)
+    return data
+
+
+def cached_subtasks(scene: Scene, tasks: tuple[Task, ...], seed: int = 1) -> tuple[SubTask, ...]:
+    """The sub-tasks of :func:`cached_plan`'s plan."""
+    data = cached_plan(scene, tasks, seed)
+    return tuple(
+        SubTask.from_dict(item, f"cached plan: subtasks[{i}]")
+        for i, item in enumerate(data["subtasks"])
+    )

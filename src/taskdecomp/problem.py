@@ -1,0 +1,172 @@
+"""The resolved problem of a run: what it trains on, built once and read by every consumer.
+
+Holds:
+    Problem -- the scene, the task, the plan's commands and sub-tasks, the shield, and
+        verify's optimum per start direction (with the sub-tasks when the shield is on, of
+        the goal alone when it is off); its JSON is a run folder's ``problem.json``.
+    resolve -- a TrainConfig -> its Problem: the scene loaded once, the plan from the plan
+        cache, one search per start direction, refused with verify's reason when no policy
+        could succeed.
+    read_problem -- a run folder's ``problem.json`` back, checked against its scene.
+    problem_of_run -- a run folder's problem: its problem.json, or its config resolved now
+        (a run from before runs recorded one).
+    ProblemError -- a problem with no solution, or a problem.json that does not read.
+
+The trainer, the greedy checks, the evaluation and the report all take a Problem, so one run
+loads its scene, plans and searches once.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+from taskdecomp.errors import TaskdecompError
+from taskdecomp.planner.subtasks import SubTask
+from taskdecomp.scene import Scene, load_scene
+from taskdecomp.scene.loader import scene_text
+from taskdecomp.task import Task
+
+__all__ = [
+    "PROBLEM_FORMAT",
+    "Problem",
+    "ProblemError",
+    "problem_of_run",
+    "read_problem",
+    "resolve",
+]
+
+PROBLEM_FORMAT = "taskdecomp-problem/1"
+
+
+class ProblemError(TaskdecompError):
+    """A run's task that no policy can complete, or a problem.json that does not read."""
+
+
+@dataclass(frozen=True)
+class Problem:
+    """One run's task, resolved.
+
+    Attributes:
+        scene: the loaded scene.
+        scene_ref: the scene as the config names it (a bundled name or a path).
+        scene_sha256: the hash of the scene file's text.
+        task: the objective.
+        commands: the plan sigma (TextWorld commands).
+        subtasks: sigma', the sub-tasks the reward follows.
+        shield: whether the shield is on.
+        optimal: whether Q-learning's plan was as short as the exact search's.
+        optimum: start direction -> verify's shortest solution in actions (None: none).
+    """
+
+    scene: Scene
+    scene_ref: str
+    scene_sha256: str
+    task: Task
+    commands: tuple[str, ...]
+    subtasks: tuple[SubTask, ...]
+    shield: bool
+    optimum: dict[int, int | None]
+    optimal: bool = True
+
+    def to_dict(self) -> dict:
+        return {
+            "format": PROBLEM_FORMAT,
+            "scene": self.scene_ref,
+            "scene_name": self.scene.name,
+            "scene_sha256": self.scene_sha256,
+            "task": {
+                "object": self.task.object,
+                "support": self.task.support,
+                "room": self.task.room,
+                "relation": self.task.relation,
+                "mission": self.task.mission,
+            },
+            "plan": list(self.commands),
+            "subtasks": [sub.to_dict() for sub in self.subtasks],
+            "shield": self.shield,
+            "plan_optimal": self.optimal,
+            "optimum_by_direction": {str(k): v for k, v in sorted(self.optimum.items())},
+        }
+
+
+def _sha256(scene_ref: str) -> str:
+    return hashlib.sha256(scene_text(scene_ref).encode()).hexdigest()
+
+
+def resolve(config) -> Problem:
+    """The Problem of a TrainConfig (sub-tasks planned with Q-learning seed 1, cached).
+
+    Raises:
+        ProblemError: verify's search finds no solution from some start direction (with the
+            sub-tasks when the shield is on, of the goal alone when it is off).
+    """
+    from taskdecomp.planner.cache import cached_plan
+    from taskdecomp.verify import SceneDFA, Solution, solve
+
+    scene, task = config.scene_and_task()
+    plan = cached_plan(scene, (task,))
+    subtasks = tuple(SubTask.from_dict(item) for item in plan["subtasks"])
+    dfa = SceneDFA(scene, task)
+    optimum: dict[int, int | None] = {}
+    for start in dfa.start_states():
+        result = solve(dfa, start, subtasks if config.shield_on else None)
+        if not isinstance(result, Solution):
+            raise ProblemError(f"{config.label}: verify finds no solution: {result.reason}")
+        optimum[start.direction] = result.length
+    return Problem(
+        scene=scene,
+        scene_ref=config.scene,
+        scene_sha256=_sha256(config.scene),
+        task=task,
+        commands=tuple(plan["plan"]),
+        subtasks=subtasks,
+        shield=config.shield_on,
+        optimum=optimum,
+        optimal=bool(plan["optimal"]),
+    )
+
+
+def read_problem(path: str | Path) -> Problem:
+    """A ``problem.json`` written by a run, its scene loaded and its names checked.
+
+    Raises:
+        ProblemError: the file is not a problem, or its scene changed since the run.
+    """
+    from taskdecomp.task import make_task
+
+    path = Path(path)
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, json.JSONDecodeError) as error:
+        raise ProblemError(f"{path}: not a readable problem JSON ({error})") from error
+    if not isinstance(data, dict) or data.get("format") != PROBLEM_FORMAT:
+        raise ProblemError(f"{path}: field 'format' must be '{PROBLEM_FORMAT}'")
+    try:
+        scene_ref = str(data["scene"])
+        if _sha256(scene_ref) != data["scene_sha256"]:
+            raise ProblemError(
+                f"{path}: the scene '{scene_ref}' changed since this run; its problem.json "
+                "describes the old one"
+            )
+        scene = load_scene(scene_ref)
+        t = data["task"]
+        task = make_task(scene, t["object"], t["support"], t["room"])
+        subtasks = tuple(
+            SubTask.from_dict(item, f"{path}: subtasks[{i}]")
+            for i, item in enumerate(data["subtasks"])
+        )
+        optimum = {int(k): v for k, v in data["optimum_by_direction"].items()}
+        return Problem(
+            scene, scene_ref, data["scene_sha256"], task, tuple(data["plan"]), subtasks,
+            bool(data["shield"]), optimum, bool(data.get("plan_optimal", True)),
+        )  # fmt: skip
+    except (KeyError, TypeError, ValueError, AttributeError) as error:
+        raise ProblemError(f"{path}: missing or malformed field ({error})") from error
+
+
+def problem_of_run(run_dir: str | Path, config) -> Problem:
+    path = Path(run_dir) / "problem.json"
+    return read_problem(path) if path.is_file() else resolve(config)

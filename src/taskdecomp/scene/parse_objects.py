@@ -1,0 +1,246 @@
+"""The objects, agent and task of a scene file: kinds, colours, states, placement, doors,
+locks, the start direction and the default task.
+
+Holds:
+    ObjectParsing -- the scene parser's part that builds SceneObjects and Doors from the
+        ``objects:`` mapping and the map letters, asking the kind table
+        (:mod:`taskdecomp.scene.kinds`) what each kind allows, and reads ``agent:`` and
+        ``task:``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any, NoReturn
+
+from taskdecomp.scene.errors import SceneFieldError, SceneObjectError
+from taskdecomp.scene.errors import did_you_mean as _did_you_mean
+from taskdecomp.scene.geometry import STEPS
+from taskdecomp.scene.kinds import KINDS
+from taskdecomp.scene.model import COLORS, DIRECTIONS, Cell, Door, SceneObject
+
+__all__ = ["OBJECT_FIELDS", "ObjectParsing"]
+
+OBJECT_FIELDS = ("name", "kind", "state", "color", "in", "on")
+AGENT_FIELDS = ("direction",)
+TASK_FIELDS = ("object", "support", "room")
+
+
+class ObjectParsing:
+    """Mixed into the scene parser, which gives ``fail``, ``fail_at_cell`` and
+    ``check_fields``."""
+
+    fail: Callable[..., NoReturn]
+    fail_at_cell: Callable[..., NoReturn]
+    check_fields: Any
+    mapping: Any
+
+    def build_objects(self, legend, letters, rooms) -> tuple[SceneObject, ...]:
+        taken = {room.name.lower(): ("rooms", room.name) for room in rooms}
+        entries = []
+        for key, entry in legend.items():
+            path = ("objects", key)
+            if not isinstance(entry, dict):
+                self.fail(SceneObjectError, "must be a mapping like {kind: ..., color: ...}", path)
+            self.check_fields(entry, OBJECT_FIELDS, path)
+            kind = entry.get("kind")
+            if kind is None:
+                self.fail(
+                    SceneObjectError, "has no kind", path, f"Add 'kind:', one of {', '.join(KINDS)}"
+                )
+            if kind not in KINDS:
+                self.fail(
+                    SceneObjectError,
+                    f"unknown kind '{kind}'",
+                    (*path, "kind"),
+                    _did_you_mean(kind, KINDS),
+                )
+            is_letter = len(str(key)) == 1
+            if is_letter and key not in letters:
+                self.fail(
+                    SceneObjectError,
+                    f"letter '{key}' is not on the map",
+                    path,
+                    "Put the letter on the map, or give the object a name as its key",
+                )
+            if is_letter and "name" not in entry:
+                self.fail(SceneObjectError, "a map letter needs a name", path, "Add 'name: ...'")
+            name = str(entry.get("name", key))
+            if not is_letter and name != str(key):
+                self.fail(
+                    SceneObjectError,
+                    f"name '{name}' differs from its key '{key}'",
+                    (*path, "name"),
+                    "Drop 'name:' or make it equal the key",
+                )
+            if name.lower() in taken:
+                other = ".".join(str(p) for p in taken[name.lower()])
+                self.fail(
+                    SceneObjectError,
+                    f"name '{name}' is already used by {other}",
+                    (*path, "name") if is_letter else path,
+                    "Give each object and room its own name",
+                )
+            taken[name.lower()] = path
+            color = entry.get("color", KINDS[kind].color)
+            if color not in COLORS:
+                self.fail(
+                    SceneObjectError,
+                    f"unknown color '{color}'",
+                    (*path, "color"),
+                    _did_you_mean(color, COLORS),
+                )
+            entries.append((key, entry, name, kind, color, is_letter))
+
+        kinds_by_name = {name: kind for _, _, name, kind, _, _ in entries}
+        cells_by_name = {name: letters[key] for key, _, name, _, _, letter in entries if letter}
+        objects = []
+        for key, entry, name, kind, color, is_letter in entries:
+            path = ("objects", key)
+            state = self.object_state(entry, kind, path)
+            relation, holder = self.placement(entry, kind, is_letter, kinds_by_name, path)
+            if holder is not None and holder not in cells_by_name:
+                self.fail(
+                    SceneObjectError, f"'{holder}' is itself not on the map", (*path, relation)
+                )
+            cell = letters[key] if is_letter or holder is None else cells_by_name[holder]
+            objects.append(
+                SceneObject(
+                    name=name,
+                    kind=kind,
+                    color=color,
+                    state=state,
+                    cell=cell,
+                    letter=key if is_letter else None,
+                    holder=holder,
+                    relation=relation,
+                )
+            )
+        return tuple(objects)
+
+    def object_state(self, entry: dict, kind: str, path) -> str | None:
+        allowed = KINDS[kind].states
+        if "state" not in entry:
+            return KINDS[kind].default_state
+        state = entry["state"]
+        if not allowed:
+            self.fail(
+                SceneObjectError, f"a {kind} has no state", (*path, "state"), "Remove 'state:'"
+            )
+        if state not in allowed:
+            self.fail(
+                SceneObjectError,
+                f"a {kind} cannot be '{state}'",
+                (*path, "state"),
+                _did_you_mean(state, allowed),
+            )
+        return state
+
+    def placement(
+        self, entry, kind, is_letter, kinds_by_name, path
+    ) -> tuple[str | None, str | None]:
+        given = [rel for rel in ("in", "on") if rel in entry]
+        if len(given) > 1:
+            self.fail(SceneObjectError, "is both 'in' and 'on' something", path, "Keep one of them")
+        if not given:
+            if not is_letter:
+                what = "'in: CONTAINER' or 'on: SUPPORT'" if KINDS[kind].movable else "a map letter"
+                self.fail(
+                    SceneObjectError,
+                    "is not on the map and not in or on anything",
+                    path,
+                    f"Give it {what}",
+                )
+            return None, None
+        relation = given[0]
+        holder = str(entry[relation])
+        field = (*path, relation)
+        if not KINDS[kind].movable:
+            self.fail(
+                SceneObjectError,
+                f"a {kind} cannot be {relation} something",
+                field,
+                "Only movables and keys can",
+            )
+        if is_letter:
+            self.fail(
+                SceneObjectError,
+                f"is on the map and also {relation} '{holder}'",
+                field,
+                f"Remove its letter from the map or remove '{relation}:'",
+            )
+        if holder not in kinds_by_name:
+            self.fail(
+                SceneObjectError,
+                f"no object named '{holder}'",
+                field,
+                _did_you_mean(holder, kinds_by_name),
+            )
+        wanted = "container" if relation == "in" else "support"
+        if KINDS[kinds_by_name[holder]].holds != relation:
+            self.fail(
+                SceneObjectError,
+                f"'{holder}' is a {kinds_by_name[holder]}, not a {wanted}",
+                field,
+                "Things go 'in:' a container and 'on:' a support",
+            )
+        return relation, holder
+
+    def build_door(self, door: SceneObject, room_of: dict[Cell, str]) -> Door:
+        x, y = door.cell
+        for side_a, side_b in (("west", "east"), ("north", "south")):
+            (ax, ay), (bx, by) = STEPS[side_a], STEPS[side_b]
+            room_a, room_b = room_of.get((x + ax, y + ay)), room_of.get((x + bx, y + by))
+            across = [
+                room_of.get((x + dx, y + dy))
+                for dx, dy in (STEPS[s] for s in STEPS if s not in (side_a, side_b))
+            ]
+            if room_a and room_b and room_a != room_b and not any(across):
+                # the door lies on room_a's side_b wall and on room_b's side_a wall
+                return Door(door.name, door.cell, (room_a, room_b), (side_b, side_a))
+        self.fail_at_cell(
+            SceneObjectError,
+            f"door '{door.letter}' ({door.name}) is not between two rooms",
+            door.cell,
+            "Put a door in a wall with a different room on each side and wall on the other two",
+        )
+
+    def check_locks(self, objects: tuple[SceneObject, ...]) -> None:
+        key_colors = {obj.color for obj in objects if KINDS[obj.kind].unlocks}
+        for obj in objects:
+            if KINDS[obj.kind].door and obj.state == "locked" and obj.color not in key_colors:
+                self.fail(
+                    SceneObjectError,
+                    f"locked door '{obj.name}' has no {obj.color} key anywhere",
+                    ("objects", obj.letter, "state"),
+                    f"Add a key with 'kind: key, color: {obj.color}', or make the door closed",
+                )
+
+    def parse_agent(self, data: dict) -> int | None:
+        agent = self.mapping(data, "agent", (), required=False)
+        self.check_fields(agent, AGENT_FIELDS, ("agent",))
+        direction = agent.get("direction", "random")
+        choices = ("random", *DIRECTIONS)
+        if direction not in choices:
+            self.fail(
+                SceneFieldError,
+                f"unknown direction '{direction}'",
+                ("agent", "direction"),
+                _did_you_mean(direction, choices),
+            )
+        return None if direction == "random" else DIRECTIONS.index(direction)
+
+    def parse_task(self, data: dict) -> dict[str, str] | None:
+        if "task" not in data:
+            return None
+        task = self.mapping(data, "task", (), required=True)
+        self.check_fields(task, TASK_FIELDS, ("task",))
+        for key in TASK_FIELDS:
+            if key not in task:
+                self.fail(
+                    SceneFieldError,
+                    f"missing '{key}'",
+                    ("task",),
+                    "A task is {object, support, room}",
+                )
+        return {key: str(task[key]) for key in TASK_FIELDS}

@@ -1,0 +1,196 @@
+"""The trainer's jobs during ``learn``, one SB3 callback each, sharing one RunState.
+
+Holds:
+    RunState -- what the callbacks share: the update count, the log rows, the best greedy
+        check, elapsed seconds, whether to stop.
+    UpdateLog -- per update (a rollout and its optimisation): a log.csv row and TensorBoard
+        scalars; ends ``learn`` once any job asks to stop.
+    ProgressBar -- tqdm, with frames per second, return and success.
+    Checkpoints -- a checkpoint every ``save_interval`` updates.
+    GreedyChecks -- a greedy check every ``eval_interval`` updates (eval.csv, best_model.zip),
+        and the stop at a near-optimal policy.
+    SolvedHold -- the stop once success has held, or the learning-rate switch there.
+    callbacks_for -- the list a run's config asks for, in the order they must run.
+
+SB3's own CheckpointCallback, EvalCallback and StopTrainingOn* act per step or per episode
+reward; these act per update, on the success rate and on verify's optimum.
+"""
+
+from __future__ import annotations
+
+import csv
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from stable_baselines3.common.callbacks import BaseCallback, CallbackList
+
+from taskdecomp.files import write_atomically
+from taskdecomp.train.checkpoint import save_checkpoint, set_learning_rate
+from taskdecomp.train.config import TrainConfig
+from taskdecomp.train.evaluation import GreedyCheck
+from taskdecomp.train.metrics import LOG_COLUMNS, solved_for, update_row
+
+__all__ = ["EVAL_COLUMNS", "RunState", "callbacks_for"]
+
+EVAL_COLUMNS = (
+    "update",
+    "frames",
+    "success_rate",
+    "length_over_optimum",
+    "longest_over_optimum",
+    "best",
+)
+
+
+@dataclass
+class RunState:
+    config: TrainConfig
+    run_dir: Path
+    update: int = 0
+    elapsed: float = 0.0
+    rows: list[dict] = field(default_factory=list)
+    best: dict | None = None
+    stop: bool = False
+
+
+class _Job(BaseCallback):
+    def __init__(self, run: RunState) -> None:
+        super().__init__()
+        self.run = run
+
+    def _on_step(self) -> bool:
+        return True
+
+
+class UpdateLog(_Job):
+    def __init__(self, run: RunState) -> None:
+        super().__init__(run)
+        self.episodes: list[dict] = []
+
+    def _on_training_start(self) -> None:
+        self.last_time = time.perf_counter()
+        self.last_frames = self.num_timesteps
+
+    def _on_step(self) -> bool:
+        for info in self.locals["infos"]:
+            if "episode" in info:
+                self.episodes.append(info["episode"])
+        return not self.run.stop
+
+    def _on_rollout_end(self) -> None:
+        run = self.run
+        now = time.perf_counter()
+        run.update += 1
+        seconds = now - self.last_time
+        run.elapsed += seconds
+        self.fps = (self.num_timesteps - self.last_frames) / max(seconds, 1e-9)
+        self.last_time, self.last_frames = now, self.num_timesteps
+        row = update_row(run.update, self.num_timesteps, self.fps, run.elapsed, self.episodes)
+        self.episodes = []
+        run.rows.append(row)
+        with open(run.run_dir / "log.csv", "a", newline="") as handle:
+            csv.DictWriter(handle, LOG_COLUMNS).writerow(row)
+        for key in ("fps", "return_mean", "length_mean", "success_rate", "subtasks_mean"):
+            if row[key] is not None:
+                self.logger.record(f"taskdecomp/{key}", row[key])
+
+
+class ProgressBar(_Job):
+    def _on_training_start(self) -> None:
+        from tqdm import tqdm
+
+        self.bar = tqdm(
+            total=self.run.config.frames,
+            initial=self.num_timesteps,
+            unit="frames",
+            desc=self.run.config.label,
+        )
+
+    def _on_rollout_end(self) -> None:
+        row = self.run.rows[-1]
+        self.bar.update(self.num_timesteps - self.bar.n)
+        self.bar.set_postfix(
+            fps=f"{row['fps']:.0f}", ret=row["return_mean"], success=row["success_rate"]
+        )
+
+    def _on_training_end(self) -> None:
+        self.bar.close()
+
+
+class Checkpoints(_Job):
+    def __init__(self, run: RunState) -> None:
+        super().__init__(run)
+        self.saved_update = run.update
+
+    def _on_rollout_start(self) -> None:
+        # after the previous update's optimisation: what a resumed run must start from
+        update = self.run.update
+        if update and update % self.run.config.save_interval == 0 and update != self.saved_update:
+            save_checkpoint(self.model, self.run, self.run.run_dir)
+            self.saved_update = update
+
+
+class GreedyChecks(_Job):
+    def __init__(self, run: RunState, check: GreedyCheck) -> None:
+        super().__init__(run)
+        self.check = check
+        self.checked_update: int | None = None
+
+    def _on_rollout_start(self) -> None:
+        if self.run.update and self.run.update % self.run.config.eval_interval == 0:
+            self.run_check()
+
+    def run_check(self) -> None:
+        """Check the policy of the current update (once); a better one than the best so far
+        (more successes, then shorter episodes) becomes best_model.zip."""
+        run, config = self.run, self.run.config
+        if run.update == self.checked_update:
+            return
+        self.checked_update = run.update
+        result = self.check(self.model)
+        better = run.best is None or GreedyCheck.score(result) > GreedyCheck.score(run.best)
+        row = {"update": run.update, "frames": self.num_timesteps, **result, "best": int(better)}
+        if better:
+            write_atomically(run.run_dir / "best_model.zip", self.model.save)
+            run.best = row
+        with open(run.run_dir / "eval.csv", "a", newline="") as handle:
+            csv.DictWriter(handle, EVAL_COLUMNS).writerow(row)
+        for key in ("success_rate", "length_over_optimum"):
+            if result[key] is not None:
+                self.logger.record(f"greedy/{key}", result[key])
+        factor, held = config.stop_when_optimal, config.stop_when_solved
+        if (
+            factor
+            and GreedyCheck.near_optimal(result, factor, config.optimal_measure)
+            and (not held or solved_for(run.rows) >= held)
+        ):
+            run.stop = True  # the final model is this checked policy
+
+
+class SolvedHold(_Job):
+    def _on_rollout_end(self) -> None:
+        config = self.run.config
+        held = config.stop_when_solved
+        if held and solved_for(self.run.rows) >= held:
+            if not config.stop_when_optimal:
+                self.run.stop = True
+            elif config.solved_learning_rate is not None:
+                set_learning_rate(self.model, config.solved_learning_rate)
+
+
+def callbacks_for(
+    run: RunState, progress: bool, check: GreedyCheck | None
+) -> tuple[CallbackList, GreedyChecks | None]:
+    """The jobs of a run in the order they run: at an update's end the row is logged before
+    the stops read it; at the next update's start the checkpoint is written before the check
+    (a resumed run checks that update again)."""
+    jobs: list[BaseCallback] = [UpdateLog(run)]
+    if progress:
+        jobs.append(ProgressBar(run))
+    jobs.append(Checkpoints(run))
+    checks = GreedyChecks(run, check) if check is not None else None
+    if checks is not None:
+        jobs.append(checks)
+    jobs.append(SolvedHold(run))
+    return CallbackList(jobs), checks

@@ -1,0 +1,53 @@
+"""The package's shape: small files, and imports that only go down the layers."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+SRC = Path(__file__).parents[1] / "src" / "taskdecomp"
+#: lowest first; a module may import its own layer and the ones below it
+LAYERS = [
+    {"errors", "files", "reward_names"},
+    {"scene"},
+    {"task", "registry"},
+    {"simulator"},
+    {"abstraction"},
+    {"planner"},
+    {"reward"},
+    {"verify"},
+    {"problem"},
+    {"train"},
+    {"experiments"},
+    {"cli"},
+]
+LEVEL = {name: level for level, names in enumerate(LAYERS) for name in names}
+MODULES = sorted(p for p in SRC.rglob("*.py") if p.name != "__init__.py" or p.parent != SRC)
+
+
+def _top(path: Path) -> str:
+    return path.relative_to(SRC).parts[0].removesuffix(".py")
+
+
+@pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(SRC)))
+def test_no_module_imports_a_layer_above_its_own(path):
+    own = LEVEL[_top(path)]
+    for node in ast.walk(ast.parse(path.read_text())):
+        if (
+            isinstance(node, ast.ImportFrom)
+            and node.module
+            and node.module.startswith("taskdecomp.")
+        ):
+            target = node.module.split(".")[1]
+            assert LEVEL[target] <= own, (
+                f"{path.relative_to(SRC)} imports {node.module} (line {node.lineno})"
+            )
+
+
+def test_no_source_file_is_over_400_lines():
+    long = {
+        str(p.relative_to(SRC)): n for p in MODULES if (n := len(p.read_text().splitlines())) > 400
+    }
+    assert long == {}
