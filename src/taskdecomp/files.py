@@ -6,6 +6,9 @@ Holds:
     source_digest -- a hash of the source files of some of taskdecomp's packages, for cache
         keys that must change when the code that made an entry does.
     safe_slug -- a name from a data file made safe as part of a file name.
+    yaml_anchor_line -- the line of a YAML text's first anchor or alias, if any: scene and
+        grid files refuse them, so that no file can expand past its own size.
+    size_limit -- a byte limit with its environment variable.
 """
 
 from __future__ import annotations
@@ -19,7 +22,14 @@ import tempfile
 from collections.abc import Callable
 from pathlib import Path
 
-__all__ = ["safe_slug", "source_digest", "write_atomically", "write_json"]
+__all__ = [
+    "safe_slug",
+    "size_limit",
+    "source_digest",
+    "write_atomically",
+    "write_json",
+    "yaml_anchor_line",
+]
 
 
 def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
@@ -30,6 +40,7 @@ def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
     os.close(handle)
     try:
         write(Path(tmp))
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes it private; results are for reading
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -63,3 +74,26 @@ def safe_slug(name: str, limit: int = 40) -> str:
     """
     slug = re.sub(r"[^A-Za-z0-9_-]+", "_", name).strip("_")
     return slug[:limit] or "scene"
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def yaml_anchor_line(text: str) -> int | None:
+    """The 1-based line of the first anchor (``&a``) or alias (``*a``) in a YAML text, or
+    None; a malformed text raises yaml.YAMLError. Linear in the text's length."""
+    import yaml
+
+    for event in yaml.parse(text, Loader=yaml.SafeLoader):
+        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None):
+            return event.start_mark.line + 1
+    return None
+
+
+def size_limit(variable: str, default: int) -> int:
+    """``$variable`` as a positive whole number, else ``default``."""
+    value = os.environ.get(variable, "")
+    return int(value) if value.isdigit() and int(value) > 0 else default

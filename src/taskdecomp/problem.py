@@ -104,9 +104,11 @@ def resolve(config) -> Problem:
             sub-tasks when the shield is on, of the goal alone when it is off).
     """
     from taskdecomp.planner.cache import cached_plan
+    from taskdecomp.scene.structure import require_structure
     from taskdecomp.verify import SceneDFA, Solution, solve
 
     scene, task = config.scene_and_task()
+    require_structure(scene)
     plan = cached_plan(scene, (task,))
     subtasks = tuple(SubTask.from_dict(item) for item in plan["subtasks"])
     dfa = SceneDFA(scene, task)

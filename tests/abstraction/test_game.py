@@ -7,10 +7,11 @@ import os
 import pytest
 import textworld
 
-from taskdecomp.abstraction.game import AbstractionError, build_game, compile_game
+from taskdecomp.abstraction.game import build_game, compile_game
 from taskdecomp.planner import TextWorldModel, make_plan
 from taskdecomp.scene import load_scene, parse_scene
-from taskdecomp.task import default_task, make_task
+from taskdecomp.scene.errors import SceneObjectError
+from taskdecomp.task import default_task
 
 SCENES = ["easy", "medium", "hard"]
 INFOS = textworld.EnvInfos(admissible_commands=True, facts=True, won=True)
@@ -167,19 +168,13 @@ objects:
 """
 
 
-def test_two_exits_on_one_side_are_refused_with_the_rooms_and_doors():
-    scene = parse_scene(TWO_DOORS_ONE_SIDE)
-    with pytest.raises(AbstractionError, match="hall has two doors on its east side") as caught:
-        build_game(scene, [make_task(scene, "apple", "table", "hall")])
-    assert "'door a' and 'door b'" in str(caught.value)
+def test_two_exits_on_one_side_are_refused_by_the_loader_with_the_rooms_and_doors():
+    with pytest.raises(SceneObjectError, match="hall has two doors on its east side") as caught:
+        parse_scene(TWO_DOORS_ONE_SIDE)
+    assert "'door a' and 'door b'" in str(caught.value) and ":13: objects.b:" in str(caught.value)
 
 
-def test_two_doors_between_the_same_rooms_are_refused():
-    scene = parse_scene(TWO_DOORS_SAME_ROOMS)
-    assert {(d.rooms, d.sides) for d in scene.doors} == {
-        (("hall", "kitchen"), ("east", "west")),
-        (("kitchen", "hall"), ("south", "north")),
-    }
-    with pytest.raises(AbstractionError, match="joined by two doors") as caught:
-        build_game(scene, [make_task(scene, "apple", "table", "hall")])
+def test_two_doors_between_the_same_rooms_are_refused_by_the_loader():
+    with pytest.raises(SceneObjectError, match="joined by two doors") as caught:
+        parse_scene(TWO_DOORS_SAME_ROOMS)
     assert "'door a' and 'door b'" in str(caught.value)

@@ -325,7 +325,7 @@ def test_the_optimum_takes_no_idle_step():
 def test_bad_arguments_are_refused():
     with pytest.raises(RewardError, match="choose one of: sparse, dense, potential"):
         wrapped("shaped")
-    with pytest.raises(RewardError, match="names 'sofa'"):
+    with pytest.raises(RewardError, match="'sofa' is not an object of"):
         SubTaskReward(make_env("easy"), [SubTask("put", "apple", "sofa")])
     with pytest.raises(RewardError, match="empty"):
         SubTaskReward(make_env("easy"), [])

@@ -137,13 +137,17 @@ def test_bad_settings_are_refused():
         TrainConfig(reward="shaped").check()
     with pytest.raises(ConfigError, match="must divide"):
         TrainConfig(batch_size=300).check()
-    with pytest.raises(ConfigError, match="frames must be positive"):
+    with pytest.raises(
+        ConfigError, match=r"frames \(--frames\) must be in \[1, 10000000000\], got 0"
+    ):
         TrainConfig(frames=0).check()
     with pytest.raises(ConfigError, match="unknown setting"):
         TrainConfig.from_dict({"frame": 10})
-    with pytest.raises(ConfigError, match="target_kl must be positive"):
+    with pytest.raises(
+        ConfigError, match=r"target_kl \(--target-kl\) must be more than 0, got 0.0"
+    ):
         TrainConfig(target_kl=0.0).check()
-    with pytest.raises(ConfigError, match="idle_penalty must be a number of 0 or more"):
+    with pytest.raises(ConfigError, match=r"idle_penalty \(--idle-penalty\) must be at least 0"):
         TrainConfig(idle_penalty=-0.1).check()
 
 
@@ -375,3 +379,100 @@ def test_a_task_in_words_and_sub_tasks_that_block_every_solution(tmp_path, monke
     with pytest.raises(TaskdecompError, match="verify finds no solution: sub-task 4 of 5"):
         train(TrainConfig(scene="hard", frames=2048), tmp_path / "run", progress=False)
     assert not (tmp_path / "run").exists()
+
+
+def _small_command(runs_dir: Path, algorithm: str, *extra: str) -> list[str]:
+    return [
+        sys.executable, "-m", "taskdecomp.cli", "train", "--scene", "medium", "--seed", "5",
+        "--algorithm", algorithm, "--procs", "4", "--frames-per-proc", "64", "--batch-size", "64",
+        "--frames", str(12 * 256), "--max-steps", "150", "--save-interval", "2", "--no-progress",
+        "--eval-episodes", "0", "--runs-dir", str(runs_dir), *extra,
+    ]  # fmt: skip
+
+
+def _kill_after(command: list[str], runs_dir: Path, rows: int) -> Path:
+    """Start ``command``, SIGKILL it once its log has ``rows`` rows; the run's folder."""
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.monotonic() + 300
+    while True:
+        logs = list(runs_dir.glob("*/log.csv"))
+        if logs and len(logs[0].read_bytes().splitlines()) > rows:
+            break
+        assert time.monotonic() < deadline and process.poll() is None
+        time.sleep(0.02)
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    return logs[0].parent
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("algorithm", ["recurrent-ppo", "ppo"])
+def test_a_run_killed_at_any_update_resumes_into_the_uninterrupted_log(tmp_path, algorithm):
+    # medium with short episodes: episodes end inside rollouts, and the first step after a
+    # resume is where an exact copy of the last observation matters (its memory layout too)
+    subprocess.run(_small_command(tmp_path / "whole", algorithm), check=True, capture_output=True)
+    (whole_log,) = (tmp_path / "whole").glob("*/log.csv")
+    whole = seed_columns(whole_log)
+    for rows in (3, 6, 9):
+        runs = tmp_path / f"killed{rows}"
+        run = _kill_after(_small_command(runs, algorithm), runs, rows)
+        assert not (run / "summary.json").exists()
+        done = subprocess.run(
+            _small_command(runs, algorithm, "--resume"), capture_output=True, text=True
+        )
+        assert done.returncode == 0, done.stderr
+        assert seed_columns(run / "log.csv") == whole, f"killed after {rows} updates"
+        assert b"\r\n" in (raw := (run / "log.csv").read_bytes()) and raw.count(b"\n") == raw.count(
+            b"\r\n"
+        )
+
+
+@pytest.mark.slow
+def test_a_damaged_checkpoint_or_log_is_refused_and_nothing_is_touched(tmp_path):
+    runs = tmp_path / "runs"
+    run = _kill_after(_small_command(runs, "ppo"), runs, 5)
+    before = {p: p.read_bytes() for p in run.rglob("*") if p.is_file()}
+    pointer = json.loads((run / "checkpoint.json").read_text())
+    pickle = run / "checkpoints" / f"{pointer['stem']}.pkl"
+    pickle.write_bytes(pickle.read_bytes()[:100])  # torn, as a kill mid-write would not leave it
+    done = subprocess.run(_small_command(runs, "ppo", "--resume"), capture_output=True, text=True)
+    assert (
+        done.returncode == 2
+        and "the checkpoint is damaged" in done.stderr
+        and "--force" in done.stderr
+    )
+    assert "Traceback" not in done.stderr
+    pickle.write_bytes(before[pickle])
+    (run / "log.csv").write_text("update,frames\n")  # fewer rows than the checkpoint's update
+    done = subprocess.run(_small_command(runs, "ppo", "--resume"), capture_output=True, text=True)
+    assert done.returncode == 2 and "the log is damaged" in done.stderr
+    (run / "checkpoint.json").write_text("{not json")
+    done = subprocess.run(_small_command(runs, "ppo", "--resume"), capture_output=True, text=True)
+    assert done.returncode == 2 and "checkpoint.json is damaged" in done.stderr
+    assert sorted(p for p in run.rglob("*") if p.is_file()) == sorted(before)
+
+
+@pytest.mark.slow
+def test_a_run_killed_while_writing_a_checkpoint_resumes_from_the_one_before(tmp_path, monkeypatch):
+    import taskdecomp.train.checkpoint as checkpoint
+
+    config = TrainConfig(scene="medium", seed=5, procs=4, frames_per_proc=64, batch_size=64,
+                         frames=8 * 256, max_steps=150, save_interval=2, eval_episodes=0)  # fmt: skip
+    train(config, tmp_path / "whole", progress=False)
+    real = checkpoint.write_atomically
+
+    def dying(path, write):
+        if path.name == "update00004.pkl":  # the process dies half-way through this file
+            (path.parent / ".update00004.pkl.torn").write_bytes(b"half a pickle")
+            raise KeyboardInterrupt
+        return real(path, write)
+
+    monkeypatch.setattr(checkpoint, "write_atomically", dying)
+    with pytest.raises(KeyboardInterrupt):
+        train(config, tmp_path / "killed", progress=False)
+    monkeypatch.setattr(checkpoint, "write_atomically", real)
+    assert json.loads((tmp_path / "killed" / "checkpoint.json").read_text())["update"] == 2
+    train(config, tmp_path / "killed", resume=True, progress=False)
+    assert seed_columns(tmp_path / "killed" / "log.csv") == seed_columns(
+        tmp_path / "whole" / "log.csv"
+    )

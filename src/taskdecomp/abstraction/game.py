@@ -33,8 +33,9 @@ __all__ = ["AbstractionError", "TextGame", "build_game", "cache_dir", "compile_g
 
 
 class AbstractionError(TaskdecompError):
-    """A scene that TextWorld cannot express (two exits on one side, two doors between the
-    same rooms, two keys for one lock, ...)."""
+    """A game that cannot be built (no task). What TextWorld cannot express (two exits on one
+    side of a room, two doors between the same rooms, two keys for one lock) the scene loader
+    refuses first."""
 
 
 @dataclass
@@ -62,44 +63,6 @@ class TextGame:
         return self.game.infos[entity_id].name
 
 
-def _check_expressible(scene: Scene) -> None:
-    exits: dict[tuple[str, str], str] = {}
-    joined: dict[frozenset[str], str] = {}
-    for link in scene.doors:
-        for room, side in zip(link.rooms, link.sides, strict=True):
-            if (room, side) in exits:
-                raise AbstractionError(
-                    f"{scene.label}: the {room} has two doors on its {side} side "
-                    f"('{exits[room, side]}' and '{link.name}'); TextWorld gives a room one exit "
-                    "per compass direction. Move one door to another wall of the room"
-                )
-            exits[room, side] = link.name
-        pair = frozenset(link.rooms)
-        if pair in joined:
-            raise AbstractionError(
-                f"{scene.label}: the {link.rooms[0]} and the {link.rooms[1]} are joined by two "
-                f"doors ('{joined[pair]}' and '{link.name}'); TextWorld links two rooms once. "
-                "Remove one door or put a room between them"
-            )
-        joined[pair] = link.name
-    for door in scene.door_objects:
-        if door.state != "locked":
-            continue
-        keys = [k.name for k in scene.keys if k.color == door.color]
-        if len(keys) > 1:
-            raise AbstractionError(
-                f"{scene.label}: locked door '{door.name}' has {len(keys)} {door.color} keys "
-                f"({', '.join(keys)}); TextWorld matches one key to one lock. Recolour one"
-            )
-    for color in {d.color for d in scene.door_objects if d.state == "locked"}:
-        doors = [d.name for d in scene.door_objects if d.state == "locked" and d.color == color]
-        if len(doors) > 1:
-            raise AbstractionError(
-                f"{scene.label}: the {color} key would open {len(doors)} locked doors "
-                f"({', '.join(doors)}); TextWorld matches one key to one lock. Recolour one"
-            )
-
-
 def goal_room(tasks: tuple[Task, ...]) -> str:
     """Where the player must end: the room of the last objective (Definition 8)."""
     return tasks[-1].room
@@ -114,7 +77,6 @@ def build_game(scene: Scene, tasks: tuple[Task, ...] | list[Task]) -> TextGame:
     tasks = tuple(tasks)
     if not tasks:
         raise AbstractionError(f"{scene.label}: a game needs at least one task")
-    _check_expressible(scene)
     options = GameOptions()
     options.kb = knowledge_base()
     maker = GameMaker(options)

@@ -5,12 +5,15 @@ Holds:
     refuse_existing -- an output path that exists, without --force.
     add_config_arguments, config_from -- one flag per TrainConfig field, and back.
     add_backend_arguments -- where a grid's runs go (local workers or Ray).
+    bounded_int, SEED -- argparse types for whole numbers in a range.
+    output_file, output_folder -- output paths checked before any work starts.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import os
 from pathlib import Path
 
 from taskdecomp.errors import TaskdecompError
@@ -18,7 +21,11 @@ from taskdecomp.scene import Scene
 from taskdecomp.task.model import TaskError
 
 __all__ = [
+    "SEED",
     "add_backend_arguments",
+    "bounded_int",
+    "output_file",
+    "output_folder",
     "add_config_arguments",
     "add_task_arguments",
     "config_from",
@@ -102,5 +109,68 @@ def add_backend_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--address", help="an existing Ray cluster (ray backend)")
     parser.add_argument(
-        "--workers", type=int, help="local worker processes (default: one per core)"
+        "--workers",
+        type=bounded_int(1, 256),
+        help="local worker processes (default: one per core)",
     )
+
+
+def bounded_int(low: int, high: int):
+    """An argparse type: a whole number from ``low`` to ``high``."""
+
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+        if not low <= value <= high:
+            raise argparse.ArgumentTypeError(f"must be from {low} to {high}, got {value}")
+        return value
+
+    return parse
+
+
+#: seeds NumPy takes
+SEED = bounded_int(0, 2**32 - 1)
+
+
+def _nearest_existing(path: Path) -> Path:
+    path = path.absolute()
+    while not path.exists():
+        path = path.parent
+    return path
+
+
+def _check_writable_parent(path: Path, what: str) -> None:
+    base = _nearest_existing(path.parent)
+    if not base.is_dir():
+        raise TaskdecompError(f"{what} {path}: {base} is a file, not a folder; choose another path")
+    if not os.access(base, os.W_OK):
+        raise TaskdecompError(f"{what} {path}: cannot write in {base}; choose another path")
+
+
+def output_file(text: str | None, force: bool, what: str = "output") -> Path | None:
+    """An output file path checked before any work: not a folder, not an existing file unless
+    ``force``, in a folder that can be written."""
+    if text is None:
+        return None
+    path = Path(text)
+    if path.is_dir():
+        raise TaskdecompError(f"{what} {path} is a folder; give the path of a file")
+    refuse_existing(path, force)
+    _check_writable_parent(path, what)
+    return path
+
+
+def output_folder(text: str, what: str = "output folder") -> Path:
+    """A folder to write into, checked before any work: a folder if it exists, else one that
+    can be made."""
+    path = Path(text)
+    if path.exists() and not path.is_dir():
+        raise TaskdecompError(f"{what} {path} is a file, not a folder; choose another path")
+    if path.exists():
+        if not os.access(path, os.W_OK):
+            raise TaskdecompError(f"{what} {path}: cannot write in it; choose another path")
+    else:
+        _check_writable_parent(path, what)
+    return path

@@ -9,7 +9,8 @@ from pathlib import Path
 
 import yaml
 
-from taskdecomp.cli.common import add_backend_arguments
+from taskdecomp.cli.common import SEED, add_backend_arguments, bounded_int, output_folder
+from taskdecomp.errors import TaskdecompError
 
 __all__ = ["add_commands", "reproduction_configs"]
 
@@ -56,14 +57,19 @@ def _run_experiment(configs, runs_dir: Path, args, report_dir: Path | None, titl
 
 def _cmd_experiment(args: argparse.Namespace) -> int:
     grid = _grid_from(args)
-    report = Path(args.report) if args.report else Path(args.runs_dir) / "report"
-    return _run_experiment(grid.configs(), Path(args.runs_dir), args, report, grid.title)
+    runs_dir = output_folder(args.runs_dir, "--runs-dir")
+    report = output_folder(args.report, "--report") if args.report else runs_dir / "report"
+    return _run_experiment(grid.configs(), runs_dir, args, report, grid.title)
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
     from taskdecomp.experiments.report import build_report
 
-    print(f"report: {build_report(args.runs_dir, args.out, args.title)}")
+    runs_dir = Path(args.runs_dir)
+    if not runs_dir.is_dir():
+        raise TaskdecompError(f"{runs_dir}: not a folder of runs; give the --runs-dir of a run")
+    out = output_folder(args.out, "--out")
+    print(f"report: {build_report(runs_dir, out, args.title)}")
     return 0
 
 
@@ -83,7 +89,8 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     report = verify(scene, task, plan.subtasks, plan.commands)
     for check in report.checks:
         print(check.line())
-    runs_dir = Path(args.runs_dir)
+    runs_dir = output_folder(args.runs_dir, "--runs-dir")
+    report_dir = output_folder(args.report, "--report")
     if args.force and runs_dir.exists():
         shutil.rmtree(runs_dir)
     grid = Grid.of(("medium",), ("dense", "sparse"), (None,), (1,),
@@ -93,7 +100,7 @@ def _cmd_demo(args: argparse.Namespace) -> int:
         f"{args.frames:,} frames at most each"
     )
     title = "taskdecomp demo: medium, apple -> table"
-    return _run_experiment(grid.configs(), runs_dir, args, Path(args.report), title)
+    return _run_experiment(grid.configs(), runs_dir, args, report_dir, title)
 
 
 def reproduction_configs(seeds: tuple[int, ...], only: str) -> list:
@@ -116,6 +123,8 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     for name, grid in grids.items():
         if args.only in ("all", name):
             folders.setdefault(grid.publish, []).append(name)
+    output_folder(args.runs_dir, "--runs-dir")
+    output_folder(args.publish, "--publish")
     for folder, names in folders.items():
         configs = [c for name in names for c in reproduction_configs(tuple(args.seeds), name)]
         publish = Path(args.publish) / folder
@@ -153,8 +162,9 @@ def add_commands(commands) -> None:
     experiment.add_argument(
         "--shields", nargs="+", default=["default"], choices=("default", "on", "off")
     )
-    experiment.add_argument("--seeds", nargs="+", type=int, default=[1])
-    experiment.add_argument("--frames", type=int, help="frames per run (default 614,400)")
+    experiment.add_argument("--seeds", nargs="+", type=SEED, default=[1])
+    experiment.add_argument("--frames", type=bounded_int(1, 10**10),
+                            help="frames per run (default 614,400)")  # fmt: skip
     experiment.add_argument(
         "--set", action="append", metavar="KEY=VALUE", help="any other training setting"
     )
@@ -171,7 +181,8 @@ def add_commands(commands) -> None:
     report.set_defaults(run=_cmd_report)
 
     demo = commands.add_parser("demo", help="the paper's running example end to end")
-    demo.add_argument("--frames", type=int, default=409_600, help="frames at most per run")
+    demo.add_argument("--frames", type=bounded_int(2048, 10**10), default=409_600,
+                      help="frames at most per run (default 409,600)")  # fmt: skip
     demo.add_argument("--runs-dir", default="runs/demo")
     demo.add_argument("--report", default="out/demo")
     demo.add_argument("--force", action="store_true", help="train again from scratch")
@@ -180,7 +191,7 @@ def add_commands(commands) -> None:
 
     groups = tuple(bundled_grids())
     reproduce = commands.add_parser("reproduce", help="the bundled grids: " + ", ".join(groups))
-    reproduce.add_argument("--seeds", nargs="+", type=int, default=[1, 2, 3])
+    reproduce.add_argument("--seeds", nargs="+", type=SEED, default=[1, 2, 3])
     reproduce.add_argument("--runs-dir", default="runs/reproduce")
     reproduce.add_argument("--publish", default="docs/results", help="logs/ and report/ go here")
     reproduce.add_argument("--again", action="store_true", help="train the published runs too")

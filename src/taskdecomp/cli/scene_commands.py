@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
+from taskdecomp.cli.common import SEED, bounded_int, output_file
 from taskdecomp.files import write_atomically
 from taskdecomp.scene import Scene, bundled_scenes, load_scene
 
@@ -33,12 +33,13 @@ def _cmd_show(args: argparse.Namespace) -> int:
 
     from taskdecomp.simulator import make_env
 
+    out = output_file(args.out, args.force, "--out")
+    assert out is not None
     scene = load_scene(args.scene)
     env = make_env(scene, render_mode="rgb_array")
     env.reset(seed=args.seed)
     frame = env.get_full_render(highlight=False, tile_size=args.tile_size)
     env.close()
-    out = Path(args.out)
     write_atomically(out, lambda tmp: Image.fromarray(frame).save(tmp, format="PNG"))
     print(f"{scene.name}: wrote {out} ({frame.shape[1]}x{frame.shape[0]} pixels)")
     print(env.pprint_grid())
@@ -53,6 +54,8 @@ def add_commands(commands) -> None:
     show = commands.add_parser("show", help="render a scene to a PNG")
     show.add_argument("scene", metavar="SCENE_OR_PATH", help="a bundled scene or a YAML file")
     show.add_argument("--out", required=True, help="the PNG to write")
-    show.add_argument("--seed", type=int, default=1, help="seed of the start direction")
-    show.add_argument("--tile-size", type=int, default=64, help="pixels per cell")
+    show.add_argument("--seed", type=SEED, default=1, help="seed of the start direction")
+    show.add_argument("--tile-size", type=bounded_int(4, 128), default=64,
+                      help="pixels per cell, 4 to 128 (default 64)")  # fmt: skip
+    show.add_argument("--force", action="store_true", help="replace an existing --out file")
     show.set_defaults(run=_cmd_show)

@@ -4,20 +4,25 @@ game as text) and ``verify`` (A1-A4, Theorem 1, the abstraction, the optimum).""
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from taskdecomp.cli.common import add_task_arguments, refuse_existing, tasks_from
+from taskdecomp.cli.common import (
+    SEED,
+    add_task_arguments,
+    bounded_int,
+    output_file,
+    tasks_from,
+)
 from taskdecomp.files import write_atomically, write_json
 from taskdecomp.scene import load_scene
+from taskdecomp.scene.structure import require_structure
 from taskdecomp.task.model import TaskError
 
 __all__ = ["add_commands"]
 
 
 def _cmd_task(args: argparse.Namespace) -> int:
+    out = output_file(args.json, args.force, "--json")
     scene = load_scene(args.scene)
-    out = Path(args.json) if args.json else None
-    refuse_existing(out, args.force)
     tasks = tasks_from(args, scene, menu=True)
     for number, task in enumerate(tasks, start=1):
         print(f"objective {number}: {task.mission}")
@@ -30,12 +35,11 @@ def _cmd_task(args: argparse.Namespace) -> int:
 def _cmd_plan(args: argparse.Namespace) -> int:
     from taskdecomp.planner import QLearningConfig, make_plan
 
+    out_json = output_file(args.json, args.force, "--json")
+    out_plot = output_file(args.plot, args.force, "--plot")
     scene = load_scene(args.scene)
-    out_json = Path(args.json) if args.json else None
-    out_plot = Path(args.plot) if args.plot else None
-    refuse_existing(out_json, args.force)
-    refuse_existing(out_plot, args.force)
     tasks = tasks_from(args, scene)
+    require_structure(scene)
     plan = make_plan(scene, tasks, seed=args.seed, config=QLearningConfig(), budget=args.budget)
     print(f"scene: {scene.name} ({scene.label})")
     for task in tasks:
@@ -83,9 +87,8 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     from taskdecomp.planner.search import ImpossibleTaskError
     from taskdecomp.verify import verify
 
+    out = output_file(args.json, args.force, "--json")
     scene = load_scene(args.scene)
-    out = Path(args.json) if args.json else None
-    refuse_existing(out, args.force)
     tasks = tasks_from(args, scene)
     if len(tasks) != 1:
         raise TaskError("verify checks one objective at a time; give one task")
@@ -131,10 +134,11 @@ def add_commands(commands) -> None:
 
     plan = commands.add_parser("plan", help="plan a task on the TextWorld game of the scene")
     add_task_arguments(plan)
-    plan.add_argument("--seed", type=int, default=1, help="seed of Q-learning (default 1)")
+    plan.add_argument("--seed", type=SEED, default=1, help="seed of Q-learning (default 1)")
     plan.add_argument("--json", metavar="PATH", help="write the plan and sub-tasks as JSON")
     plan.add_argument("--plot", metavar="PNG", help="save Q-learning's moves and exploration")
-    plan.add_argument("--budget", type=int, default=1_000_000, help="exact search's states")
+    plan.add_argument("--budget", type=bounded_int(1, 10**9), default=1_000_000,
+                      help="exact search's states (default 1,000,000)")  # fmt: skip
     plan.add_argument("--force", action="store_true", help="replace existing output files")
     plan.set_defaults(run=_cmd_plan)
 
@@ -146,6 +150,7 @@ def add_commands(commands) -> None:
     add_task_arguments(verify)
     verify.add_argument("--plan", metavar="JSON", help="check these sub-tasks (plan --json)")
     verify.add_argument("--json", metavar="PATH", help="write the report as JSON")
-    verify.add_argument("--budget", type=int, default=2_000_000, help="states per search")
+    verify.add_argument("--budget", type=bounded_int(1, 10**9), default=2_000_000,
+                        help="states per search (default 2,000,000)")  # fmt: skip
     verify.add_argument("--force", action="store_true", help="replace an existing --json file")
     verify.set_defaults(run=_cmd_verify)

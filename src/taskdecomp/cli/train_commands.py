@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from taskdecomp.cli.common import add_config_arguments, config_from
+from taskdecomp.cli.common import add_config_arguments, config_from, output_folder
 
 __all__ = ["add_commands", "print_summary"]
 
@@ -16,7 +15,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
 
     config = config_from(args)
     check_scene(config.scene)
-    run_dir = Path(args.runs_dir) / config.run_name
+    run_dir = output_folder(args.runs_dir, "--runs-dir") / config.run_name
     print(f"run {config.run_name} in {run_dir}")
     summary = train(
         config,
@@ -37,9 +36,11 @@ def print_summary(summary: dict) -> None:
     if evaluation:
         for mode in ("greedy", "sampled"):
             e = evaluation[mode]
+            length, ratio = e["mean_length"], e["length_over_optimum"]
             print(
                 f"  {mode} evaluation: success {e['success_rate']:.2f}, mean length "
-                f"{e['mean_length']}, length / optimum {e['length_over_optimum']}"
+                f"{'-' if length is None else f'{length:.1f}'}, length / optimum "
+                f"{'-' if ratio is None else f'{ratio:.2f}'}"
             )
 
 

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import dataclasses
 import itertools
+import math
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -32,6 +33,7 @@ from typing import Any
 import yaml
 
 from taskdecomp.errors import TaskdecompError
+from taskdecomp.files import yaml_anchor_line
 from taskdecomp.scene.errors import did_you_mean
 from taskdecomp.train.config import TrainConfig
 
@@ -40,6 +42,9 @@ __all__ = ["Grid", "GridError", "bundled_grids", "load_grid"]
 SHORT_AXES = {"scenes": "scene", "rewards": "reward", "shields": "shield", "seeds": "seed"}
 FILE_FIELDS = ("title", "publish", "axes", "settings", "variants", *SHORT_AXES)
 SETTINGS = tuple(f.name for f in dataclasses.fields(TrainConfig))
+MAX_GRID_BYTES = 100_000
+#: the most runs one grid may ask for (a typo in an axis should not start a million runs)
+MAX_RUNS = 10_000
 
 
 class GridError(TaskdecompError):
@@ -72,6 +77,9 @@ class Grid:
         """The runs, each once (by identity), checked."""
         configs, seen = [], set()
         names = list(self.axes)
+        count = len(self.variants) * math.prod(len(self.axes[n]) for n in names)
+        if count > MAX_RUNS:
+            raise GridError(f"the grid asks for {count:,} runs, more than {MAX_RUNS:,}")
         for variant in self.variants:
             for values in itertools.product(*(self.axes[n] for n in names)):
                 config = TrainConfig(
@@ -143,7 +151,21 @@ def load_grid(path: str | Path) -> Grid:
     """A grid file (see the module's docstring)."""
     path = Path(path)
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        if path.is_dir():
+            raise GridError(f"{path}: a folder, not a grid file")
+        if path.stat().st_size > MAX_GRID_BYTES:
+            raise GridError(
+                f"{path}: {path.stat().st_size:,} bytes, more than the {MAX_GRID_BYTES:,} a grid "
+                "file may have; a grid lists axes and settings, not runs"
+            )
+        text = path.read_text(encoding="utf-8")
+        anchor = yaml_anchor_line(text)
+        if anchor is not None:
+            raise GridError(
+                f"{path}:{anchor}: YAML anchors and aliases (&name, *name) are not allowed in a "
+                "grid file; write the value out where it is used"
+            )
+        data = yaml.safe_load(text)
     except (OSError, UnicodeDecodeError, yaml.YAMLError) as error:
         raise GridError(f"{path}: not a readable YAML grid ({error})") from error
     return parse_grid(data, str(path))

@@ -14,7 +14,7 @@ import json
 from pathlib import Path
 
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.train.config import TrainConfig
+from taskdecomp.train.config import ConfigError, TrainConfig, read_run_config
 
 __all__ = ["RunsError", "identity_key", "index_runs", "read_config"]
 
@@ -29,14 +29,10 @@ def identity_key(config: TrainConfig, without: tuple[str, ...] = ()) -> str:
 
 
 def read_config(run_dir: Path) -> TrainConfig:
-    path = run_dir / "config.json"
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
-        raise RunsError(f"{path}: not a readable run config ({error})") from error
-    if not isinstance(data, dict):
-        raise RunsError(f"{path}: a run config is a mapping of settings")
-    return TrainConfig.from_dict(data, str(path))
+        return read_run_config(run_dir)
+    except ConfigError as error:
+        raise RunsError(str(error)) from error
 
 
 def index_runs(runs_dir: str | Path) -> dict[str, Path]:

@@ -20,7 +20,7 @@ from taskdecomp.abstraction.game import build_game
 from taskdecomp.planner.model import TextWorldModel
 from taskdecomp.planner.qlearning import QLearningConfig, QLearningResult, q_learning
 from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult, require_plan, shortest_plan
-from taskdecomp.planner.subtasks import PlanError, SubTask, merge
+from taskdecomp.planner.subtasks import PlanError, SubTask, check_subtasks, merge
 from taskdecomp.scene.model import Scene
 from taskdecomp.task.model import Task
 
@@ -148,12 +148,8 @@ def load_plan(path: str | Path, scene: Scene | None = None) -> tuple[SubTask, ..
         SubTask.from_dict(item, f"{path}: subtasks[{i}]")
         for i, item in enumerate(data.get("subtasks", []))
     )
+    if not subtasks:
+        raise PlanError(f"{path}: the plan has no sub-tasks; write it with `plan --json`")
     if scene is not None:
-        names = {o.name for o in scene.objects}
-        for i, sub in enumerate(subtasks):
-            for name in (sub.object, sub.target, sub.key):
-                if name is not None and name not in names:
-                    raise PlanError(
-                        f"{path}: subtasks[{i}]: '{name}' is not an object of {scene.label}"
-                    )
+        check_subtasks(scene, subtasks, f"{path}: sub-task")
     return subtasks

@@ -16,7 +16,7 @@ from dataclasses import asdict, dataclass
 from taskdecomp.abstraction.commands import CommandError, parse_command
 from taskdecomp.scene.model import Scene
 
-__all__ = ["PlanError", "SubTask", "merge"]
+__all__ = ["PlanError", "SubTask", "check_subtasks", "merge"]
 
 #: sub-task verbs and the rule of Section 2.7b each follows (drop is ours: faithful plans
 #: put a key down on the floor before taking the apple).
@@ -77,6 +77,51 @@ class SubTask:
                 f"{', '.join(RULES)}; got {data!r}"
             )
         return cls(data["verb"], data["object"], data.get("target"), data.get("key"))
+
+
+def check_subtasks(scene: Scene, subtasks, where: str = "sub-task") -> None:
+    """Raise PlanError unless each sub-task acts on what it can act on in ``scene``: open
+    and close an opening thing (with a key of its colour to open a locked door), take,
+    put, insert and drop a movable, put on a support, insert into a container."""
+    by_name = {obj.name: obj for obj in scene.objects}
+    for number, sub in enumerate(subtasks, start=1):
+        place = f"{where} {number}"
+        if not isinstance(sub, SubTask):
+            raise PlanError(f"{place} is a {type(sub).__name__}, not a SubTask")
+        for name in (sub.object, sub.target, sub.key):
+            if name is not None and name not in by_name:
+                raise PlanError(
+                    f"{place} '{sub.text}': '{name}' is not an object of {scene.label}; it has: "
+                    f"{', '.join(sorted(by_name))}"
+                )
+        thing = by_name[sub.object].spec
+        target = by_name[sub.target].spec if sub.target is not None else None
+        wrong = None
+        if sub.verb in ("open", "close"):
+            if not thing.opens:
+                wrong = f"a {thing.name} does not open or close"
+            elif sub.target is not None:
+                wrong = f"'{sub.verb}' takes no target"
+            elif sub.key is not None:
+                key = by_name[sub.key]
+                start = by_name[sub.object]
+                if sub.verb == "close" or not key.spec.unlocks or key.color != start.color:
+                    wrong = f"'{sub.key}' cannot unlock the {start.color} {sub.object}"
+        elif not thing.movable:
+            wrong = f"a {thing.name} cannot be carried"
+        elif sub.key is not None:
+            wrong = f"'{sub.verb}' takes no key"
+        elif sub.verb == "take" and target is not None and not target.holds:
+            wrong = f"nothing is taken from a {target.name}"
+        elif sub.verb in ("put", "insert") and (
+            target is None or target.holds != ("on" if sub.verb == "put" else "in")
+        ):
+            wanted = "a support" if sub.verb == "put" else "a container"
+            wrong = f"'{sub.verb}' needs {wanted} as its target, got {sub.target}"
+        elif sub.verb == "drop" and sub.target is not None:
+            wrong = "'drop' takes no target (it drops on the floor)"
+        if wrong:
+            raise PlanError(f"{place} '{sub.text}': {wrong}")
 
 
 def merge(scene: Scene, commands: tuple[str, ...] | list[str]) -> tuple[SubTask, ...]:

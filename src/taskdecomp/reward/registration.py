@@ -21,6 +21,7 @@ from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.addons import apply_addons, split_addons
 from taskdecomp.reward.wrapper import SubTaskReward
 from taskdecomp.scene import Scene, load_scene
+from taskdecomp.scene.structure import require_structure
 from taskdecomp.task import Task, default_task
 
 __all__ = ["make_reward_env"]
@@ -52,6 +53,7 @@ def make_reward_env(
     addons, env_kwargs = split_addons(kwargs)
     scene = scene if isinstance(scene, Scene) else load_scene(scene)
     task = task if task is not None else default_task(scene)
+    require_structure(scene)
     if subtasks is None:
         subtasks = cached_subtasks(scene, (task,), seed=plan_seed)
     env = SceneEnv(scene=scene, task=task, **env_kwargs)

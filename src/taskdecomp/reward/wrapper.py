@@ -17,7 +17,7 @@ from typing import Any
 import gymnasium as gym
 
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.planner.subtasks import SubTask
+from taskdecomp.planner.subtasks import PlanError, SubTask, check_subtasks
 from taskdecomp.reward.rules import ACTION_OF_VERB, completes, potential, subtask_reward
 from taskdecomp.reward_names import REWARDS
 from taskdecomp.simulator.env import MANIPULATION, SceneEnv
@@ -79,17 +79,13 @@ class SubTaskReward(gym.Wrapper):
         subtasks = tuple(subtasks)
         if not subtasks:
             raise RewardError("the sub-task list is empty; plan the task first (taskdecomp plan)")
-        names = {obj.name for obj in env.unwrapped.scene.objects}
-        for number, sub in enumerate(subtasks, start=1):
-            if not isinstance(sub, SubTask):
-                raise RewardError(f"sub-task {number} is a {type(sub).__name__}, not a SubTask")
-            for name in (sub.object, sub.target, sub.key):
-                if name is not None and name not in names:
-                    raise RewardError(
-                        f"sub-task {number} '{sub.text}' names '{name}', which the scene "
-                        f"{env.unwrapped.scene.name} lacks; it has: {', '.join(sorted(names))}"
-                    )
-        if not 0.0 < gamma <= 1.0:
+        try:
+            check_subtasks(env.unwrapped.scene, subtasks)
+        except PlanError as error:
+            raise RewardError(str(error)) from None
+        if shield is not None and not isinstance(shield, bool):
+            raise RewardError(f"shield must be true, false or None (the reward's), got {shield!r}")
+        if isinstance(gamma, bool) or not isinstance(gamma, int | float) or not 0.0 < gamma <= 1.0:
             raise RewardError(f"gamma must be in (0, 1], got {gamma}")
         self.subtasks = subtasks
         self.reward_name = reward

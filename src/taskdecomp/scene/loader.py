@@ -13,13 +13,13 @@ and the file names each room once by any one of its cells.
 
 from __future__ import annotations
 
-import re
 from importlib import resources
 from pathlib import Path
 from typing import Any, NoReturn
 
 import yaml
 
+from taskdecomp.files import size_limit, yaml_anchor_line
 from taskdecomp.scene.errors import (
     SceneError,
     SceneFieldError,
@@ -31,6 +31,12 @@ from taskdecomp.scene.errors import (
 from taskdecomp.scene.errors import did_you_mean as _did_you_mean
 from taskdecomp.scene.geometry import components
 from taskdecomp.scene.kinds import KINDS
+from taskdecomp.scene.limits import (
+    MAX_CELLS,
+    MAX_CELLS_VARIABLE,
+    SceneLoader,
+    check_size,
+)
 from taskdecomp.scene.model import Cell, Room, Scene
 from taskdecomp.scene.parse_objects import ObjectParsing
 
@@ -49,20 +55,6 @@ __all__ = [
 
 TOP_FIELDS = ("name", "description", "map", "rooms", "objects", "agent", "task")
 WALL, FLOOR, AGENT = "#", ".", "@"
-
-
-class _SceneLoader(yaml.SafeLoader):
-    """YAML 1.2 booleans: only true/false. PyYAML's YAML 1.1 reads the key 'on' (as in
-    'on: table') and the words yes/no/off as booleans."""
-
-
-_SceneLoader.yaml_implicit_resolvers = {
-    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
-    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
-}
-_SceneLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF")
-)
 
 
 def bundled_scenes() -> list[str]:
@@ -89,6 +81,7 @@ def scene_text(source: str | Path) -> str:
     """The text of a bundled scene (by name) or a scene file (by path)."""
     path = _locate(source)
     try:
+        check_size(path.stat().st_size, str(path))
         return path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as error:
         raise SceneSyntaxError(f"cannot read the file ({error})", file=str(path)) from error
@@ -139,20 +132,30 @@ class _SceneParser(ObjectParsing):
     # -- YAML -----------------------------------------------------------------------------
 
     def read_yaml(self) -> dict[str, Any]:
+        check_size(len(self.text.encode("utf-8", "replace")), self.file)
         try:
-            root = yaml.compose(self.text, Loader=_SceneLoader)
-            data = yaml.load(self.text, Loader=_SceneLoader)
+            anchor = yaml_anchor_line(self.text)
+            if anchor is not None:
+                raise SceneSyntaxError(
+                    "YAML anchors and aliases (&name, *name) are not allowed in a scene file",
+                    file=self.file,
+                    line=anchor,
+                    fix="Write the value out where it is used",
+                )
+            root = yaml.compose(self.text, Loader=SceneLoader)
+            data = yaml.load(self.text, Loader=SceneLoader)
         except yaml.MarkedYAMLError as error:
             mark = error.problem_mark or error.context_mark
             line = mark.line + 1 if mark else None
             raise SceneSyntaxError(
-                f"not valid YAML: {error.problem or error}",
+                f"not valid YAML: {' '.join(str(error.problem or error).split())}",
                 file=self.file,
                 line=line,
                 fix="Check the indentation and quoting on that line",
             ) from error
         except yaml.YAMLError as error:
-            raise SceneSyntaxError(f"not valid YAML: {error}", file=self.file) from error
+            text = " ".join(str(error).split())  # one line
+            raise SceneSyntaxError(f"not valid YAML: {text}", file=self.file) from error
         if not isinstance(data, dict) or not isinstance(root, yaml.MappingNode):
             raise SceneSyntaxError(
                 "a scene file is a YAML mapping of fields",
@@ -225,8 +228,11 @@ class _SceneParser(ObjectParsing):
         objects = self.build_objects(legend, letters, rooms)
         doors = tuple(self.build_door(obj, room_of) for obj in objects if KINDS[obj.kind].door)
         self.check_locks(objects)
+        self.check_doors(objects, doors)
+        self.check_reachable(rooms, doors, room_of.get(agent_cell))
         direction = self.parse_agent(data)
         task = self.parse_task(data)
+        self.check_task(task, objects, rooms, room_of)
         name = data.get("name", self.source.stem if self.source else "scene")
         return Scene(
             name=str(name),
@@ -259,6 +265,15 @@ class _SceneParser(ObjectParsing):
                     (0, y),
                     "Make every row the same length",
                 )
+        limit = size_limit(MAX_CELLS_VARIABLE, MAX_CELLS)
+        if width * len(rows) > limit:
+            self.fail(
+                SceneMapError,
+                f"the map has {width} x {len(rows)} = {width * len(rows):,} cells, more than "
+                f"the {limit:,} allowed",
+                ("map",),
+                f"Draw the home smaller, or set {MAX_CELLS_VARIABLE} to raise the limit",
+            )
         return rows
 
     def entry_is_door(self, legend: dict, key: str) -> bool:

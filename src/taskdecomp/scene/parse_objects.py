@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any, NoReturn
 
-from taskdecomp.scene.errors import SceneFieldError, SceneObjectError
+from taskdecomp.scene.errors import SceneFieldError, SceneObjectError, SceneRoomError
 from taskdecomp.scene.errors import did_you_mean as _did_you_mean
 from taskdecomp.scene.geometry import STEPS
 from taskdecomp.scene.kinds import KINDS
@@ -48,7 +48,7 @@ class ObjectParsing:
                 self.fail(
                     SceneObjectError, "has no kind", path, f"Add 'kind:', one of {', '.join(KINDS)}"
                 )
-            if kind not in KINDS:
+            if not isinstance(kind, str) or kind not in KINDS:
                 self.fail(
                     SceneObjectError,
                     f"unknown kind '{kind}'",
@@ -215,6 +215,97 @@ class ObjectParsing:
                     ("objects", obj.letter, "state"),
                     f"Add a key with 'kind: key, color: {obj.color}', or make the door closed",
                 )
+
+    def check_doors(self, objects: tuple[SceneObject, ...], doors: tuple[Door, ...]) -> None:
+        """What the text game cannot express: a room has one exit per compass side, two
+        rooms are linked once, and a key matches one lock."""
+        letters = {obj.name: obj.letter for obj in objects}
+        exits: dict[tuple[str, str], str] = {}
+        joined: dict[frozenset[str], str] = {}
+        for door in doors:
+            where = ("objects", letters[door.name])
+            for room, side in zip(door.rooms, door.sides, strict=True):
+                if (room, side) in exits:
+                    self.fail(
+                        SceneObjectError,
+                        f"the {room} has two doors on its {side} side ('{exits[room, side]}' "
+                        f"and '{door.name}'); a room has one exit per compass side",
+                        where,
+                        "Move one door to another wall of the room",
+                    )
+                exits[room, side] = door.name
+            pair = frozenset(door.rooms)
+            if pair in joined:
+                self.fail(
+                    SceneObjectError,
+                    f"the {door.rooms[0]} and the {door.rooms[1]} are joined by two doors "
+                    f"('{joined[pair]}' and '{door.name}'); two rooms are linked once",
+                    where,
+                    "Remove one door or put a room between them",
+                )
+            joined[pair] = door.name
+        locked = [o for o in objects if KINDS[o.kind].door and o.state == "locked"]
+        keys = [o for o in objects if KINDS[o.kind].unlocks]
+        for lock in locked:
+            mine = [k.name for k in keys if k.color == lock.color]
+            same = [d.name for d in locked if d.color == lock.color]
+            if len(mine) > 1 or len(same) > 1:
+                self.fail(
+                    SceneObjectError,
+                    f"locked door '{lock.name}' shares its colour {lock.color} with "
+                    + (f"{len(mine)} keys ({', '.join(mine)})" if len(mine) > 1
+                       else f"{len(same)} locked doors ({', '.join(same)})")
+                    + "; a key matches one lock",
+                    ("objects", lock.letter, "color"),
+                    "Give each locked door and its one key a colour of their own",
+                )  # fmt: skip
+
+    def check_reachable(self, rooms, doors: tuple[Door, ...], agent_room: str | None) -> None:
+        """Every room can be reached from the agent's through doors (locked ones too: their
+        keys are checked apart), else nothing in it could ever be used."""
+        reached, frontier = {agent_room}, [agent_room]
+        while frontier:
+            room = frontier.pop()
+            for door in doors:
+                if room in door.rooms:
+                    other = door.rooms[1] if door.rooms[0] == room else door.rooms[0]
+                    if other not in reached:
+                        reached.add(other)
+                        frontier.append(other)
+        for room in rooms:
+            if room.name not in reached:
+                self.fail(
+                    SceneRoomError,
+                    f"the {room.name} cannot be reached from the {agent_room}, where the agent "
+                    "starts: no chain of doors leads there",
+                    ("rooms", room.name),
+                    "Put a door in a wall between it and a room the agent can reach",
+                )
+
+    def check_task(self, task: dict[str, str] | None, objects, rooms, room_of) -> None:
+        """The default task names a movable, a container or support, and the room it is in."""
+        if task is None:
+            return
+        by_name = {obj.name: obj for obj in objects}
+        movables = [o.name for o in objects if KINDS[o.kind].movable]
+        holders = [o.name for o in objects if KINDS[o.kind].holds]
+        if task["object"] not in movables:
+            self.fail(SceneFieldError, f"'{task['object']}' is not a movable object of the scene",
+                      ("task", "object"), _did_you_mean(task["object"], movables))  # fmt: skip
+        if task["support"] not in holders:
+            self.fail(SceneFieldError,
+                      f"'{task['support']}' is not a support or container of the scene",
+                      ("task", "support"), _did_you_mean(task["support"], holders))  # fmt: skip
+        names = [r.name for r in rooms]
+        if task["room"] not in names:
+            self.fail(SceneFieldError, f"'{task['room']}' is not a room of the scene",
+                      ("task", "room"), _did_you_mean(task["room"], names))  # fmt: skip
+        where = room_of.get(by_name[task["support"]].cell)
+        if where != task["room"]:
+            fix = f"Write 'room: {where}' or choose a support there"
+            self.fail(SceneFieldError,
+                      f"the {task['support']} is in the {where}, not in the {task['room']}",
+                      ("task", "room"), fix)  # fmt: skip
 
     def parse_agent(self, data: dict) -> int | None:
         agent = self.mapping(data, "agent", (), required=False)

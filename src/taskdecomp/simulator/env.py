@@ -18,13 +18,18 @@ from minigrid.core.mission import MissionSpace
 from minigrid.core.world_object import Door, Wall, WorldObj
 from minigrid.minigrid_env import MiniGridEnv
 
+from taskdecomp.errors import TaskdecompError
 from taskdecomp.scene import Scene, load_scene
 from taskdecomp.scene.geometry import as_cell
 from taskdecomp.simulator.objects import Container, Holder, build_object
 from taskdecomp.simulator.state import ObjectState, ObjectView, SimState
 from taskdecomp.task import Task, default_task
 
-__all__ = ["MANIPULATION", "NAVIGATION", "HomeActions", "SceneEnv"]
+__all__ = ["MANIPULATION", "NAVIGATION", "HomeActions", "SceneEnv", "SceneEnvError"]
+
+
+class SceneEnvError(TaskdecompError):
+    """A scene env asked for with a setting it cannot take."""
 
 
 class HomeActions(IntEnum):
@@ -98,6 +103,12 @@ class SceneEnv(MiniGridEnv):
         max_steps: int = 1000,
         **kwargs: Any,
     ) -> None:
+        if isinstance(max_steps, bool) or not isinstance(max_steps, int) or max_steps < 1:
+            raise SceneEnvError(f"max_steps must be a whole number of 1 or more, got {max_steps!r}")
+        if kwargs.get("render_mode") not in (None, "human", "rgb_array"):
+            raise SceneEnvError(
+                f"render_mode must be None, 'human' or 'rgb_array', got {kwargs['render_mode']!r}"
+            )
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
         self.task = task if task is not None else default_task(self.scene)
         self.objects: dict[str, WorldObj] = {}

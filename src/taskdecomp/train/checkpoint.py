@@ -23,9 +23,21 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from taskdecomp.errors import TaskdecompError
 from taskdecomp.files import write_atomically, write_json
 
-__all__ = ["read_pointer", "restore", "save_checkpoint", "set_learning_rate", "truncate_log"]
+__all__ = [
+    "CheckpointError",
+    "read_pointer",
+    "restore",
+    "save_checkpoint",
+    "set_learning_rate",
+    "truncate_log",
+]
+
+
+class CheckpointError(TaskdecompError):
+    """A checkpoint or log that is missing or damaged: never trained over silently."""
 
 
 def save_checkpoint(model, run, run_dir: Path) -> None:
@@ -40,6 +52,9 @@ def save_checkpoint(model, run, run_dir: Path) -> None:
         "elapsed": run.elapsed,
         "envs": model.get_env().unwrapped.envs if hasattr(model.get_env(), "unwrapped") else None,
         "last_obs": model._last_obs,
+        # SB3 hands the policy the image as a transposed view; an unpickled array is
+        # contiguous, and a conv over another memory layout rounds differently
+        "last_obs_strides": {k: v.strides for k, v in model._last_obs.items()},
         "last_episode_starts": model._last_episode_starts,
         "last_lstm_states": getattr(model, "_last_lstm_states", None),
         "ep_info_buffer": model.ep_info_buffer,
@@ -61,8 +76,25 @@ def save_checkpoint(model, run, run_dir: Path) -> None:
 
 
 def read_pointer(run_dir: Path) -> dict | None:
+    """checkpoint.json, checked: it names an update and a checkpoint whose files are there."""
     path = run_dir / "checkpoint.json"
-    return json.loads(path.read_text()) if path.is_file() else None
+    if not path.is_file():
+        return None
+    try:
+        pointer = json.loads(path.read_text())
+        stem, update = pointer["stem"], pointer["update"]
+    except (OSError, ValueError, KeyError, TypeError) as error:
+        raise CheckpointError(
+            f"{path} is damaged ({error}); start the run again with --force"
+        ) from error
+    folder = run_dir / "checkpoints"
+    missing = [f"{stem}{s}" for s in (".zip", ".pkl") if not (folder / f"{stem}{s}").is_file()]
+    if not isinstance(update, int) or missing:
+        raise CheckpointError(
+            f"{path} points at checkpoint files that are not there ({', '.join(missing)}); "
+            "start the run again with --force"
+        )
+    return pointer
 
 
 def restore(run_dir: Path, pointer: dict, algorithm):
@@ -70,12 +102,21 @@ def restore(run_dir: Path, pointer: dict, algorithm):
     from stable_baselines3.common.vec_env import DummyVecEnv
 
     folder = run_dir / "checkpoints"
-    with open(folder / f"{pointer['stem']}.pkl", "rb") as handle:
-        state = pickle.load(handle)
-    envs = state["envs"]
-    vec_env = DummyVecEnv([(lambda env=env: env) for env in envs])  # type: ignore[misc]
-    model = algorithm.load(folder / f"{pointer['stem']}.zip", env=vec_env, device="cpu")
-    model._last_obs = state["last_obs"]
+    try:
+        with open(folder / f"{pointer['stem']}.pkl", "rb") as handle:
+            state = pickle.load(handle)
+        envs = state["envs"]
+        vec_env = DummyVecEnv([(lambda env=env: env) for env in envs])  # type: ignore[misc]
+        model = algorithm.load(folder / f"{pointer['stem']}.zip", env=vec_env, device="cpu")
+    except Exception as error:  # a torn or foreign file: any unpickling or unzipping error
+        raise CheckpointError(
+            f"{folder / pointer['stem']}: the checkpoint is damaged ({type(error).__name__}: "
+            f"{error}); start the run again with --force"
+        ) from error
+    strides = state.get("last_obs_strides", {})
+    model._last_obs = {
+        k: _with_strides(v, strides[k]) if k in strides else v for k, v in state["last_obs"].items()
+    }
     model._last_episode_starts = state["last_episode_starts"]
     if state["last_lstm_states"] is not None:
         model._last_lstm_states = state["last_lstm_states"]
@@ -92,10 +133,30 @@ def restore(run_dir: Path, pointer: dict, algorithm):
     return model, state
 
 
+def _with_strides(array: np.ndarray, strides: tuple[int, ...]) -> np.ndarray:
+    """``array``'s values laid out in memory as an array of ``strides`` was: axes ordered by
+    stride, copied contiguously in that order, viewed back in the original order."""
+    order = sorted(range(array.ndim), key=lambda axis: -strides[axis])
+    laid_out = np.ascontiguousarray(array.transpose(order)).transpose(np.argsort(order))
+    return laid_out if laid_out.strides == tuple(strides) else array
+
+
 def truncate_log(path: Path, rows: int) -> None:
-    """Keep the header and the first ``rows`` rows of a CSV."""
-    lines = path.read_text().splitlines(keepends=True)
-    write_atomically(path, lambda tmp: tmp.write_text("".join(lines[: rows + 1])))
+    """Keep the header and the first ``rows`` rows of a CSV, its line endings as written (the
+    csv module's \r\n), so that the rows a resumed run appends match them."""
+    with open(path, newline="") as handle:
+        lines = handle.read().splitlines(keepends=True)
+    if len(lines) < rows + 1:
+        raise CheckpointError(
+            f"{path} has {max(len(lines) - 1, 0)} rows but the checkpoint is of update {rows}: "
+            "the log is damaged; start the run again with --force"
+        )
+
+    def write(tmp: Path) -> None:
+        with open(tmp, "w", newline="") as handle:
+            handle.write("".join(lines[: rows + 1]))
+
+    write_atomically(path, write)
 
 
 def set_learning_rate(model, rate: float) -> None:

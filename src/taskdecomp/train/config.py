@@ -16,6 +16,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -24,7 +25,7 @@ from taskdecomp.files import safe_slug
 from taskdecomp.reward_names import REWARDS
 from taskdecomp.train.backends import BACKENDS
 
-__all__ = ["ALGORITHMS", "OPTIMAL_MEASURES", "ConfigError", "TrainConfig"]
+__all__ = ["ALGORITHMS", "OPTIMAL_MEASURES", "ConfigError", "TrainConfig", "read_run_config"]
 
 ALGORITHMS = tuple(BACKENDS)
 #: what stop_when_optimal bounds -> the greedy check's column (eval.csv) holding it
@@ -35,8 +36,63 @@ class ConfigError(TaskdecompError):
     """A training setting out of range or unknown."""
 
 
-def _doc(text: str, **kwargs):
-    return field(metadata={"help": text}, **kwargs)
+@dataclass(frozen=True)
+class Range:
+    """The values a number may take: from ``low`` to ``high`` (None: no bound), each end
+    closed unless said open."""
+
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False
+    high_open: bool = False
+
+    def admits(self, value: float) -> bool:
+        if self.low is not None and (value <= self.low if self.low_open else value < self.low):
+            return False
+        return self.high is None or (value < self.high if self.high_open else value <= self.high)
+
+    def __str__(self) -> str:
+        def number(value) -> str:
+            return str(int(value)) if float(value).is_integer() else f"{value:g}"
+
+        if self.high is None:
+            return f"{'more than' if self.low_open else 'at least'} {number(self.low)}"
+        left, right = "(" if self.low_open else "[", ")" if self.high_open else "]"
+        return f"in {left}{number(self.low)}, {number(self.high)}{right}"
+
+
+#: the seeds NumPy's and SB3's generators take: 0 to 2**32 - 1 (each env adds its index)
+SEEDS = Range(0, 2**32 - 1)
+POSITIVE = Range(1, None)
+NONNEGATIVE = Range(0, None)
+
+
+def _doc(text: str, rule: Range | None = None, **kwargs):
+    return field(metadata={"help": text, "range": rule}, **kwargs)
+
+
+def check_value(name: str, kind: str, value, rule: Range | None, where: str = "") -> None:
+    """Raise ConfigError unless ``value`` is of ``kind`` (a field's type: 'int', 'float |
+    None', ...) and within ``rule``; the message names the field and its flag."""
+    flag = "--" + name.replace("_", "-")
+    label = f"{where}{name} ({flag})"
+    base, optional = kind.split(" | ")[0], kind.endswith("| None")
+    if value is None:
+        if optional:
+            return
+        raise ConfigError(f"{label} must be given")
+    if base == "bool" and not isinstance(value, bool):
+        raise ConfigError(f"{label} must be true or false, got {value!r}")
+    if base == "str" and (not isinstance(value, str) or not value.strip()):
+        raise ConfigError(f"{label} must be a non-empty text, got {value!r}")
+    if base == "int" and (isinstance(value, bool) or not isinstance(value, int)):
+        raise ConfigError(f"{label} must be a whole number, got {value!r}")
+    if base == "float" and (
+        isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value)
+    ):
+        raise ConfigError(f"{label} must be a finite number, got {value!r}")
+    if rule is not None and base in ("int", "float") and not rule.admits(value):
+        raise ConfigError(f"{label} must be {rule}, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -52,8 +108,10 @@ class TrainConfig:
     shield: bool | None = _doc(
         "block out-of-order manipulation (default: the reward's)", default=None
     )
-    seed: int = _doc("seed of the policy and the envs (sub-tasks: planned with seed 1)", default=1)
-    frames: int = _doc("frames to train (Table A2: 614,400)", default=614_400)
+    seed: int = _doc(
+        "seed of the policy and the envs (sub-tasks: planned with seed 1)", SEEDS, default=1
+    )
+    frames: int = _doc("frames to train (Table A2: 614,400)", Range(1, 10**10), default=614_400)
     algorithm: str = _doc("recurrent-ppo (PPO + LSTM) or ppo (no memory)", default="recurrent-ppo")
     observe_subtask: bool = _doc("add the sub-task index to the observation", default=False)
     navigation: bool = _doc(
@@ -61,11 +119,14 @@ class TrainConfig:
     )
     idle_penalty: float = _doc(
         "subtract this for a step that changes nothing (a wall bump, a blocked manipulation; ours)",
+        NONNEGATIVE,
         default=0.0,
     )
-    procs: int = _doc("parallel environments (Table A2: 16)", default=16)
-    frames_per_proc: int = _doc("frames per environment per update (Table A2: 128)", default=128)
-    learning_rate: float = _doc("Adam's learning rate", default=0.001)
+    procs: int = _doc("parallel environments (Table A2: 16)", Range(1, 1024), default=16)
+    frames_per_proc: int = _doc(
+        "frames per environment per update (Table A2: 128)", Range(1, 10**6), default=128
+    )
+    learning_rate: float = _doc("Adam's learning rate", Range(0, 1, low_open=True), default=0.001)
     anneal_lr: bool = _doc(
         "anneal the learning rate linearly to 0 over the frames (PPO's recipe; Table A2: constant)",
         default=False,
@@ -73,32 +134,37 @@ class TrainConfig:
     solved_learning_rate: float | None = _doc(
         "Adam's learning rate once success has held for stop_when_solved's updates, for a run "
         "trained on past the hold (stop_when_optimal; ours; default: learning_rate throughout)",
+        Range(0, 1, low_open=True),
         default=None,
     )
-    discount: float = _doc("gamma", default=0.99)
-    gae_lambda: float = _doc("GAE's lambda", default=0.95)
-    entropy_coef: float = _doc("entropy bonus", default=0.01)
-    value_loss_coef: float = _doc("value loss weight", default=0.5)
-    max_grad_norm: float = _doc("gradient clipping", default=0.5)
-    clip_eps: float = _doc("PPO's clip range", default=0.2)
+    discount: float = _doc("gamma", Range(0, 1, low_open=True), default=0.99)
+    gae_lambda: float = _doc("GAE's lambda", Range(0, 1), default=0.95)
+    entropy_coef: float = _doc("entropy bonus", Range(0, 10), default=0.01)
+    value_loss_coef: float = _doc("value loss weight", Range(0, 100), default=0.5)
+    max_grad_norm: float = _doc("gradient clipping", Range(0, None, low_open=True), default=0.5)
+    clip_eps: float = _doc("PPO's clip range", Range(0, 1, True, True), default=0.2)
     target_kl: float | None = _doc(
         "end an update's epochs once the KL to the old policy passes 1.5x this (SB3's; "
         "default: none, as Table A2)",
+        Range(0, None, low_open=True),
         default=None,
     )
-    epochs: int = _doc("PPO epochs per update", default=4)
-    batch_size: int = _doc("minibatch size in frames", default=256)
-    adam_eps: float = _doc("Adam's epsilon", default=1e-8)
-    memory_size: int = _doc("LSTM hidden units (rl-starter-files: 64)", default=64)
-    max_steps: int = _doc("episode limit in steps (the seed code's 1000)", default=1000)
-    save_interval: int = _doc("updates between checkpoints (Table A2: 10)", default=10)
+    epochs: int = _doc("PPO epochs per update", Range(1, 1000), default=4)
+    batch_size: int = _doc("minibatch size in frames (2 or more)", Range(2, None), default=256)
+    adam_eps: float = _doc("Adam's epsilon", Range(0, 1, True), default=1e-8)
+    memory_size: int = _doc("LSTM hidden units (rl-starter-files: 64)", Range(1, 4096), default=64)
+    max_steps: int = _doc(
+        "episode limit in steps (the seed code's 1000)", Range(1, 10**7), default=1000
+    )
+    save_interval: int = _doc("updates between checkpoints (Table A2: 10)", POSITIVE, default=10)
     stop_when_solved: int = _doc(
-        "stop after success >= 0.9 held this many updates (0: never)", default=0
+        "stop after success >= 0.9 held this many updates (0: never)", NONNEGATIVE, default=0
     )
     stop_when_optimal: float = _doc(
         "stop only at a greedy check that succeeds from every start within this factor of "
         "verify's optimum (and after stop_when_solved's hold, if set); needs eval_interval "
         "(0: no such rule)",
+        NONNEGATIVE,
         default=0.0,
     )
     optimal_measure: str = _doc(
@@ -106,14 +172,15 @@ class TrainConfig:
         "mean over the starts, as the table's greedy length / optimum)",
         default="longest",
     )
-    torch_threads: int = _doc("torch CPU threads (0: torch's default)", default=1)
+    torch_threads: int = _doc("torch CPU threads (0: torch's default)", Range(0, 256), default=1)
     eval_interval: int = _doc(
         "updates between greedy checks from every start direction during training, kept in "
         "eval.csv; the best policy is saved as best_model.zip (0: none)",
+        NONNEGATIVE,
         default=0,
     )
     eval_episodes: int = _doc(
-        "episodes of each evaluation (greedy, sampled) after training", default=20
+        "episodes of each evaluation (greedy, sampled) after training", Range(0, 10**5), default=20
     )
 
     @property
@@ -213,6 +280,13 @@ class TrainConfig:
 
     def check(self) -> TrainConfig:
         """Raise ConfigError for a setting no run can use; return self."""
+        for item in dataclasses.fields(self):
+            check_value(item.name, str(item.type), getattr(self, item.name), item.metadata["range"])
+        if self.seed + self.procs - 1 > 2**32 - 1:
+            raise ConfigError(
+                f"seed (--seed) {self.seed} + procs {self.procs} - 1 passes 2**32 - 1, "
+                "the largest seed NumPy takes; choose a smaller seed"
+            )
         if self.reward not in REWARDS:
             raise ConfigError(
                 f"unknown reward '{self.reward}'; choose one of: {', '.join(REWARDS)}"
@@ -221,28 +295,16 @@ class TrainConfig:
             raise ConfigError(
                 f"unknown algorithm '{self.algorithm}'; choose one of: {', '.join(ALGORITHMS)}"
             )
-        positive = (
-            "frames",
-            "procs",
-            "frames_per_proc",
-            "epochs",
-            "batch_size",
-            "memory_size",
-            "max_steps",
-            "save_interval",
-        )
-        for name in positive:
-            if getattr(self, name) <= 0:
-                raise ConfigError(f"{name} must be positive, got {getattr(self, name)}")
+        if self.frames_per_update < 2:
+            raise ConfigError(
+                f"an update of procs x frames_per_proc = {self.frames_per_update} frame is "
+                "too few for PPO; use at least 2"
+            )
         if self.frames_per_update % self.batch_size:
             raise ConfigError(
                 f"batch_size {self.batch_size} must divide the {self.frames_per_update} "
                 "frames of an update"
             )
-        if not 0 < self.discount <= 1 or not 0 <= self.gae_lambda <= 1:
-            raise ConfigError("discount must be in (0, 1] and gae_lambda in [0, 1]")
-        if self.target_kl is not None and self.target_kl <= 0:
-            raise ConfigError(f"target_kl must be positive (or left out), got {self.target_kl}")
         if self.solved_learning_rate is not None and (
             self.solved_learning_rate <= 0
             or not (self.stop_when_solved and self.stop_when_optimal)
@@ -261,8 +323,6 @@ class TrainConfig:
                 ADDONS[name].check(name, value)
             except RewardError as error:
                 raise ConfigError(str(error)) from error
-        if self.eval_interval < 0:
-            raise ConfigError(f"eval_interval must be 0 or more, got {self.eval_interval}")
         if self.stop_when_optimal and (self.stop_when_optimal < 1 or not self.eval_interval):
             raise ConfigError(
                 f"stop_when_optimal {self.stop_when_optimal} needs a factor of 1 or more and "
@@ -273,8 +333,6 @@ class TrainConfig:
                 f"unknown optimal_measure '{self.optimal_measure}'; choose one of: "
                 f"{', '.join(OPTIMAL_MEASURES)}"
             )
-        if self.stop_when_solved < 0:
-            raise ConfigError("stop_when_solved must be 0 or more")
         return self
 
     def to_dict(self) -> dict:
@@ -290,3 +348,18 @@ class TrainConfig:
                 f"known: {', '.join(sorted(names))}"
             )
         return cls(**data)
+
+
+def read_run_config(run_dir: str | Path) -> TrainConfig:
+    """A run folder's config.json, or a ConfigError naming it."""
+    path = Path(run_dir) / "config.json"
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise ConfigError(f"{path}: not a readable run config ({error})") from error
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: a run config is a mapping of settings")
+    try:
+        return TrainConfig.from_dict(data, str(path))
+    except TypeError as error:
+        raise ConfigError(f"{path}: {error}") from error

@@ -18,7 +18,6 @@ algorithms :mod:`taskdecomp.train.backends`.
 from __future__ import annotations
 
 import csv
-import json
 import shutil
 from pathlib import Path
 
@@ -30,7 +29,7 @@ from taskdecomp.files import write_json
 from taskdecomp.train.backends import backend_of
 from taskdecomp.train.callbacks import EVAL_COLUMNS, RunState, callbacks_for
 from taskdecomp.train.checkpoint import read_pointer, restore, truncate_log
-from taskdecomp.train.config import TrainConfig
+from taskdecomp.train.config import TrainConfig, read_run_config
 from taskdecomp.train.envs import make_vec_env
 from taskdecomp.train.evaluation import GreedyCheck, evaluate
 from taskdecomp.train.metrics import LOG_COLUMNS, frames_to_solve, solved_for
@@ -42,31 +41,40 @@ class RunError(TaskdecompError):
     """A run folder in the way, or a resume with nothing to resume."""
 
 
-def _prepare_run_dir(config: TrainConfig, run_dir: Path, resume: bool, force: bool) -> dict | None:
+def _check_run_dir(config: TrainConfig, run_dir: Path, resume: bool, force: bool) -> dict | None:
+    """The checkpoint to resume from (None for a new run); raises before anything is
+    written or removed."""
     if resume:
         stored = run_dir / "config.json"
         if not stored.is_file():
             raise RunError(
                 f"{run_dir}: nothing to resume (no config.json); start it without --resume"
             )
-        old = TrainConfig.from_dict(json.loads(stored.read_text()), str(stored))
+        old = read_run_config(run_dir)
         if old.identity() != config.identity():
             raise RunError(
-                f"{run_dir}: its config.json differs from this run's settings; "
-                "resume with the same ones"
+                f"{run_dir}: its config.json (or its scene file) differs from this run's "
+                "settings; resume with the same ones"
             )
         if (run_dir / "summary.json").is_file():
             raise RunError(f"{run_dir}: the run is finished; nothing to resume")
+        # no checkpoint yet: the run starts over in its folder, which gives the same log
         return read_pointer(run_dir)
-    if run_dir.exists() and any(run_dir.iterdir()):
-        if not force:
-            raise RunError(
-                f"{run_dir} exists; pass --resume to continue it or --force to start it again"
-            )
+    if run_dir.exists() and not run_dir.is_dir():
+        raise RunError(f"{run_dir} is a file, not a run folder; choose another --runs-dir")
+    if run_dir.exists() and any(run_dir.iterdir()) and not force:
+        raise RunError(
+            f"{run_dir} exists; pass --resume to continue it or --force to start it again"
+        )
+    return None
+
+
+def _start_run_dir(config: TrainConfig, run_dir: Path) -> None:
+    """A new run's folder, any old one removed: only once the new run can start."""
+    if run_dir.exists():
         shutil.rmtree(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
     write_json(run_dir / "config.json", config.to_dict())
-    return None
 
 
 def _hyperparameters(config: TrainConfig) -> dict:
@@ -97,22 +105,17 @@ def _hyperparameters(config: TrainConfig) -> dict:
     }
 
 
-def _new_model(config: TrainConfig, problem, run_dir: Path, resume: bool):
+def _new_model(config: TrainConfig, problem):
     backend = backend_of(config)
-    try:
-        model = backend.cls(
-            backend.policy, make_vec_env(config, problem), **_hyperparameters(config)
-        )
-    except BaseException:
-        if not resume:  # the folder is this call's: leave nothing half-made behind
-            shutil.rmtree(run_dir, ignore_errors=True)
-        raise
+    return backend.cls(backend.policy, make_vec_env(config, problem), **_hyperparameters(config))
+
+
+def _write_headers(config: TrainConfig, run_dir: Path) -> None:
     with open(run_dir / "log.csv", "w", newline="") as handle:
         csv.DictWriter(handle, LOG_COLUMNS).writeheader()
     if config.eval_interval:
         with open(run_dir / "eval.csv", "w", newline="") as handle:
             csv.DictWriter(handle, EVAL_COLUMNS).writeheader()
-    return model
 
 
 def train(
@@ -133,14 +136,15 @@ def train(
     config.check()
     run_dir = Path(run_dir)
     problem = problem if problem is not None else resolve(config)
-    pointer = _prepare_run_dir(config, run_dir, resume, force)
-    write_json(run_dir / "problem.json", problem.to_dict())
+    pointer = _check_run_dir(config, run_dir, resume, force)
     if config.torch_threads:
         torch.set_num_threads(config.torch_threads)
     backend = backend_of(config)
     run = RunState(config, run_dir)
     if pointer is None:
-        model = _new_model(config, problem, run_dir, resume)
+        model = _new_model(config, problem)  # a model that cannot be built touches no file
+        _start_run_dir(config, run_dir)
+        _write_headers(config, run_dir)
     else:
         model, state = restore(run_dir, pointer, backend.cls)
         run.update, run.elapsed = state["update"], state["elapsed"]
@@ -149,6 +153,7 @@ def train(
         if config.eval_interval:
             # the checkpoint was written before its update's check: that one runs again
             truncate_log(run_dir / "eval.csv", (run.update - 1) // config.eval_interval)
+    write_json(run_dir / "problem.json", problem.to_dict())
     model.set_logger(configure(str(run_dir / "tensorboard"), ["tensorboard"]))
     check = GreedyCheck(config, problem) if config.eval_interval else None
     callbacks, checks = callbacks_for(run, progress, check)
@@ -189,5 +194,5 @@ def train(
 
 def load_model(run_dir: str | Path):
     run_dir = Path(run_dir)
-    config = TrainConfig.from_dict(json.loads((run_dir / "config.json").read_text()))
+    config = read_run_config(run_dir)
     return config, backend_of(config).cls.load(run_dir / "model.zip", device="cpu")

@@ -13,8 +13,8 @@ from dataclasses import dataclass, field
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.rules import time_factor
-from taskdecomp.scene.geometry import STEPS, components
-from taskdecomp.scene.model import DIRECTIONS, Cell, Scene
+from taskdecomp.scene.model import DIRECTIONS, Scene
+from taskdecomp.scene.structure import door_blocked, rooms_disconnected
 from taskdecomp.task.model import Task
 from taskdecomp.verify.dfa import SceneDFA
 from taskdecomp.verify.search import DEFAULT_STATE_BUDGET, Solution, returns_of, solve
@@ -73,11 +73,6 @@ class VerifyReport:
         }
 
 
-def _obstacles(scene: Scene) -> dict[Cell, str]:
-    """Cells no agent stands on, whatever is moved: supports and containers."""
-    return {o.cell: o.name for o in scene.holders}
-
-
 def check_a1(scene: Scene, task: Task, subtasks: tuple[SubTask, ...]) -> Check:
     """Every object of the task and the plan exists and is identified in both worlds."""
     from taskdecomp.abstraction.game import build_game
@@ -105,39 +100,16 @@ def check_a1(scene: Scene, task: Task, subtasks: tuple[SubTask, ...]) -> Check:
 
 def check_a2_a3(scene: Scene) -> Check:
     """Every room's free cells (supports and containers are obstacles) are connected."""
-    obstacles = _obstacles(scene)
-    for room in scene.rooms:
-        parts = components(set(room.cells) - set(obstacles))
-        if len(parts) > 1:
-            shown = "; ".join(str(sorted(p)[:4]) + ("..." if len(p) > 4 else "") for p in parts)
-            return Check(
-                "A2/A3 rooms connected",
-                False,
-                f"the {room.name}'s free cells fall apart into {len(parts)} parts: {shown}",
-            )
-    return Check(
-        "A2/A3 rooms connected", True, f"all {len(scene.rooms)} rooms' free cells connected"
-    )
+    problem = rooms_disconnected(scene)
+    detail = problem or f"all {len(scene.rooms)} rooms' free cells connected"
+    return Check("A2/A3 rooms connected", problem is None, detail)
 
 
 def check_a4(scene: Scene) -> Check:
     """Each door, open, joins its two rooms: the cell on each side is free."""
-    obstacles = _obstacles(scene)
-    for door in scene.doors:
-        for room, side in zip(door.rooms, door.sides, strict=True):
-            # the door is on `side` of `room`, so the room's cell is the other way
-            dx, dy = STEPS[DIRECTIONS[(DIRECTIONS.index(side) + 2) % 4]]
-            cell = (door.cell[0] + dx, door.cell[1] + dy)
-            if cell in obstacles:
-                return Check(
-                    "A4 doors join rooms",
-                    False,
-                    f"door '{door.name}' at {door.cell}: the {room}'s cell {cell} in front of it "
-                    f"holds the {obstacles[cell]}",
-                )
-    return Check(
-        "A4 doors join rooms", True, f"all {len(scene.doors)} doors pass between free cells"
-    )
+    problem = door_blocked(scene)
+    detail = problem or f"all {len(scene.doors)} doors pass between free cells"
+    return Check("A4 doors join rooms", problem is None, detail)
 
 
 def check_theorem(report: VerifyReport, dfa: SceneDFA, budget: int) -> Check:

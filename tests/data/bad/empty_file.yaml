@@ -1,0 +1,1 @@
+# expect: a scene file is a YAML mapping

@@ -1,0 +1,2 @@
+scenes: &s [medium]
+rewards: *s

@@ -1,0 +1,2 @@
+scenes: [medium]
+seeds: [-1]

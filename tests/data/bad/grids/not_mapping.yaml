@@ -1,0 +1,2 @@
+- medium
+- hard

@@ -1,0 +1,2 @@
+scenes: [medium]
+seedz: [1]

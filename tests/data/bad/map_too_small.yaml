@@ -1,0 +1,5 @@
+# expect: a map needs at least 3 rows
+map: |
+  ##
+  ##
+rooms: {}

@@ -1,0 +1,4 @@
+# expect: not valid YAML
+map: |
+  ###
+ objects: [

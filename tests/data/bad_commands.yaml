@@ -1,0 +1,135 @@
+# Bad command lines: each must end in one line naming the fault, this exit status, and no
+# file left behind. {tmp} is a fresh folder holding file.txt, existing.png, an empty folder
+# empty/, a run folder with a damaged config.json under broken/, and blocked.yaml (medium with
+# the table in front of the door); {bad} is tests/data/bad. Run by tests/test_bad_inputs.py and
+# counted by bench/bad_inputs.py.
+- {args: [train, --seed, "-1"], exit: 2, says: "seed (--seed) must be in [0, 4294967295], got -1"}
+- {args: [train, --seed, "4294967296"], exit: 2, says: "seed (--seed) must be in"}
+- {args: [train, --seed, "4294967290"], exit: 2, says: "the largest seed NumPy takes"}
+- {args: [train, --learning-rate, "-1"], exit: 2, says: "learning_rate (--learning-rate) must be in (0, 1]"}
+- {args: [train, --learning-rate, nan], exit: 2, says: "learning_rate (--learning-rate) must be a finite number"}
+- {args: [train, --learning-rate, inf], exit: 2, says: "must be a finite number"}
+- {args: [train, --learning-rate, "0"], exit: 2, says: "learning_rate (--learning-rate) must be in (0, 1], got 0"}
+- {args: [train, --entropy-coef, "-0.5"], exit: 2, says: "entropy_coef (--entropy-coef) must be in [0, 10]"}
+- {args: [train, --clip-eps, "0"], exit: 2, says: "clip_eps (--clip-eps) must be in (0, 1)"}
+- {args: [train, --clip-eps, "1.5"], exit: 2, says: "clip_eps (--clip-eps) must be in (0, 1)"}
+- {args: [train, --eval-episodes, "-3"], exit: 2, says: "eval_episodes (--eval-episodes) must be in [0, 100000]"}
+- {args: [train, --torch-threads, "-1"], exit: 2, says: "torch_threads (--torch-threads) must be in [0, 256]"}
+- {args: [train, --frames, "0"], exit: 2, says: "frames (--frames) must be in [1, 10000000000]"}
+- {args: [train, --frames, abc], exit: 2, says: "argument --frames: invalid int value: 'abc'"}
+- {args: [train, --procs, "0"], exit: 2, says: "procs (--procs) must be in [1, 1024]"}
+- {args: [train, --batch-size, "300"], exit: 2, says: "batch_size 300 must divide the 2048 frames of an update"}
+- {args: [train, --batch-size, "1"], exit: 2, says: "batch_size (--batch-size) must be at least 2"}
+- {args: [train, --discount, "0"], exit: 2, says: "discount (--discount) must be in (0, 1]"}
+- {args: [train, --discount, "1.5"], exit: 2, says: "discount (--discount) must be in (0, 1]"}
+- {args: [train, --gae-lambda, "-0.1"], exit: 2, says: "gae_lambda (--gae-lambda) must be in [0, 1]"}
+- {args: [train, --max-steps, "0"], exit: 2, says: "max_steps (--max-steps) must be in [1, 10000000]"}
+- {args: [train, --memory-size, "0"], exit: 2, says: "memory_size (--memory-size) must be in [1, 4096]"}
+- {args: [train, --epochs, "0"], exit: 2, says: "epochs (--epochs) must be in [1, 1000]"}
+- {args: [train, --save-interval, "0"], exit: 2, says: "save_interval (--save-interval) must be at least 1"}
+- {args: [train, --max-grad-norm, "0"], exit: 2, says: "max_grad_norm (--max-grad-norm) must be more than 0"}
+- {args: [train, --adam-eps, "0"], exit: 2, says: "adam_eps (--adam-eps) must be in (0, 1]"}
+- {args: [train, --value-loss-coef, "-1"], exit: 2, says: "value_loss_coef (--value-loss-coef) must be in [0, 100]"}
+- {args: [train, --target-kl, "0"], exit: 2, says: "target_kl (--target-kl) must be more than 0"}
+- {args: [train, --idle-penalty, "-1"], exit: 2, says: "idle_penalty (--idle-penalty) must be at least 0"}
+- {args: [train, --stop-when-optimal, "0.5", --eval-interval, "5"], exit: 2, says: "needs a factor of 1 or more"}
+- {args: [train, --stop-when-optimal, "1.1"], exit: 2, says: "an eval_interval to check it at"}
+- {args: [train, --stop-when-optimal, "1.1", --eval-interval, "5", --optimal-measure, median], exit: 2, says: "unknown optimal_measure 'median'"}
+- {args: [train, --solved-learning-rate, "0.0001"], exit: 2, says: "a stop_when_solved hold to start after"}
+- {args: [train, --solved-learning-rate, "-1"], exit: 2, says: "solved_learning_rate (--solved-learning-rate) must be in (0, 1]"}
+- {args: [train, --reward, shaped], exit: 2, says: "unknown reward 'shaped'; choose one of: sparse, dense, potential"}
+- {args: [train, --algorithm, a3c], exit: 2, says: "unknown algorithm 'a3c'"}
+- {args: [train, --scene, kitchenn], exit: 2, says: "no scene 'kitchenn': not a bundled scene and not a file"}
+- {args: [train, --scene, "{tmp}/file.txt"], exit: 2, says: "a scene file is a YAML mapping"}
+- {args: [train, --scene, "{tmp}/empty"], exit: 2, says: "not a bundled scene and not a file"}
+- {args: [train, --scene, "{bad}/task_unknown_object.yaml"], exit: 2, says: "'banana' is not a movable object"}
+- {args: [train, --scene, "{tmp}/blocked.yaml"], exit: 2, says: "no agent could get past it"}
+- {args: [train, --runs-dir, "{tmp}/file.txt"], exit: 2, says: "is a file, not a folder"}
+- {args: [train, --runs-dir, "{tmp}/file.txt/runs"], exit: 2, says: "is a file, not a folder"}
+- {args: [train, --resume, --runs-dir, "{tmp}/runs"], exit: 2, says: "nothing to resume"}
+- {args: [train, --task, "wash the apple"], exit: 2, says: "wash"}
+- {args: [train, --bogus-flag], exit: 2, says: "unrecognized arguments: --bogus-flag"}
+- {args: [show, medium, --out, "{tmp}/file.txt/x.png"], exit: 2, says: "is a file, not a folder"}
+- {args: [show, medium, --out, "{tmp}/empty"], exit: 2, says: "is a folder; give the path of a file"}
+- {args: [show, medium, --out, "{tmp}/existing.png"], exit: 2, says: "exists; choose another path or pass --force"}
+- {args: [show, medium, --out, "{tmp}/x.png", --tile-size, "0"], exit: 2, says: "argument --tile-size: must be from 4 to 128, got 0"}
+- {args: [show, medium, --out, "{tmp}/x.png", --tile-size, "-5"], exit: 2, says: "must be from 4 to 128, got -5"}
+- {args: [show, medium, --out, "{tmp}/x.png", --tile-size, "100000"], exit: 2, says: "must be from 4 to 128"}
+- {args: [show, medium, --out, "{tmp}/x.png", --seed, "-1"], exit: 2, says: "argument --seed: must be from 0 to 4294967295"}
+- {args: [show, attic, --out, "{tmp}/x.png"], exit: 2, says: "no scene 'attic'"}
+- {args: [show, "{bad}/alias_bomb.yaml", --out, "{tmp}/x.png"], exit: 2, says: "anchors and aliases"}
+- {args: [plan, medium, "wash the apple"], exit: 2, says: "wash"}
+- {args: [plan, medium, --object, banana, --support, table], exit: 2, says: "task object 'banana' is not a movable object"}
+- {args: [plan, medium, --object, apple], exit: 2, says: "--object and --support go together"}
+- {args: [plan, medium, "put the apple on the table", --object, apple], exit: 2, says: "not both"}
+- {args: [plan, medium, --budget, "0"], exit: 2, says: "argument --budget: must be from 1 to"}
+- {args: [plan, medium, --seed, "-1"], exit: 2, says: "argument --seed: must be from 0"}
+- {args: [plan, medium, --json, "{tmp}/existing.png"], exit: 2, says: "exists; choose another path or pass --force"}
+- {args: [plan, medium, --plot, "{tmp}/file.txt/q.png"], exit: 2, says: "is a file, not a folder"}
+- {args: [plan, "{tmp}/blocked.yaml"], exit: 2, says: "in front of it holds the table"}
+- {args: [plan, "{bad}/unknown_kind.yaml"], exit: 2, says: "Did you mean 'container'"}
+- {args: [verify, medium, --plan, "{bad}/plans/not_json.json"], exit: 2, says: "not a readable plan JSON"}
+- {args: [verify, medium, --plan, "{bad}/plans/wrong_format.json"], exit: 2, says: "field 'format' must be 'taskdecomp-plan/1'"}
+- {args: [verify, medium, --plan, "{bad}/plans/empty.json"], exit: 2, says: "the plan has no sub-tasks"}
+- {args: [verify, medium, --plan, "{bad}/plans/put_on_none.json"], exit: 2, says: "'put' needs a support as its target, got None"}
+- {args: [verify, medium, --plan, "{bad}/plans/open_table.json"], exit: 2, says: "a support does not open or close"}
+- {args: [verify, medium, --plan, "{bad}/plans/take_door_from_apple.json"], exit: 2, says: "a door cannot be carried"}
+- {args: [verify, medium, --plan, "{bad}/plans/unknown_object.json"], exit: 2, says: "'banana' is not an object of"}
+- {args: [verify, medium, --plan, "{bad}/plans/unknown_verb.json"], exit: 2, says: "with verb one of open, close, take, put, insert, drop"}
+- {args: [verify, medium, --plan, "{bad}/plans/insert_into_support.json"], exit: 2, says: "'insert' needs a container"}
+- {args: [verify, medium, --plan, "{bad}/plans/open_with_apple.json"], exit: 2, says: "'apple' cannot unlock"}
+- {args: [verify, medium, --plan, "{bad}/plans/a_list.json"], exit: 2, says: "field 'format' must be"}
+- {args: [verify, medium, --plan, "{bad}/plans/subtasks_text.json"], exit: 2, says: "a sub-task is {verb, object"}
+- {args: [verify, medium, --plan, "{tmp}/missing.json"], exit: 2, says: "not a readable plan JSON"}
+- {args: [verify, medium, --budget, "-1"], exit: 2, says: "argument --budget: must be from 1"}
+- {args: [verify, medium, --json, "{tmp}/empty"], exit: 2, says: "is a folder"}
+- {args: [experiment, --workers, "0"], exit: 2, says: "argument --workers: must be from 1 to 256, got 0"}
+- {args: [experiment, --workers, "-2"], exit: 2, says: "argument --workers: must be from 1 to 256, got -2"}
+- {args: [experiment, --set, frames=abc, --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "frames (--frames) must be a whole number, got 'abc'"}
+- {args: [experiment, --set, bogus=1, --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "bogus: not a training setting"}
+- {args: [experiment, --set, frames, --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "write KEY=VALUE"}
+- {args: [experiment, --set, "=3", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "write KEY=VALUE"}
+- {args: [experiment, --set, "frames=[1, 2]", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "must be a whole number"}
+- {args: [experiment, --scenes, attic, --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "no scene 'attic'"}
+- {args: [experiment, --seeds, "-1", --dry-run], exit: 2, says: "argument --seeds: must be from 0"}
+- {args: [experiment, --frames, "0", --dry-run], exit: 2, says: "argument --frames: must be from 1"}
+- {args: [experiment, --rewards, shaped, --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "unknown reward 'shaped'"}
+- {args: [experiment, --runs-dir, "{tmp}/file.txt", --dry-run], exit: 2, says: "is a file, not a folder"}
+- {args: [experiment, --grid, "{bad}/grids/settings_list.yaml", --dry-run], exit: 2, says: "settings: must be a mapping of training settings"}
+- {args: [experiment, --grid, "{bad}/grids/string_number.yaml", --dry-run], exit: 2, says: "frames (--frames) must be a whole number, got 'many'"}
+- {args: [experiment, --grid, "{bad}/grids/not_utf8.yaml", --dry-run], exit: 2, says: "not a readable YAML grid"}
+- {args: [experiment, --grid, "{bad}/grids/seed_word.yaml", --dry-run], exit: 2, says: "seed (--seed) must be a whole number, got 'one'"}
+- {args: [experiment, --grid, "{bad}/grids/negative_seed.yaml", --dry-run], exit: 2, says: "seed (--seed) must be in [0, 4294967295], got -1"}
+- {args: [experiment, --grid, "{bad}/grids/shields_yes.yaml", --dry-run], exit: 2, says: "a shield is true, false or default, got 'yes'"}
+- {args: [experiment, --grid, "{bad}/grids/alias.yaml", --dry-run], exit: 2, says: "anchors and aliases"}
+- {args: [experiment, --grid, "{bad}/grids/unknown_field.yaml", --dry-run], exit: 2, says: "unknown field 'seedz'"}
+- {args: [experiment, --grid, "{bad}/grids/not_mapping.yaml", --dry-run], exit: 2, says: "a grid is a mapping of"}
+- {args: [experiment, --grid, "{bad}/grids/empty_axis.yaml", --dry-run], exit: 2, says: "axis 'seed' has no values"}
+- {args: [experiment, --grid, "{bad}/grids/huge.yaml", --dry-run], exit: 2, says: "runs, more than 10,000"}
+- {args: [experiment, --grid, "{bad}/grids/variants_not_list.yaml", --dry-run], exit: 2, says: "variants is a list"}
+- {args: [experiment, --grid, "{bad}/grids/unknown_axis.yaml", --dry-run], exit: 2, says: "sede: not a training setting. Did you mean 'seed'"}
+- {args: [experiment, --grid, "{bad}/grids/unknown_scene.yaml", --dry-run], exit: 2, says: "no scene 'attic'"}
+- {args: [experiment, --grid, "{bad}/grids/bad_learning_rate.yaml", --dry-run], exit: 2, says: "learning_rate (--learning-rate) must be in (0, 1]"}
+- {args: [experiment, --grid, "{bad}/grids/bool_for_int.yaml", --dry-run], exit: 2, says: "procs (--procs) must be a whole number, got True"}
+- {args: [experiment, --grid, "{bad}/grids/unknown_reward.yaml", --dry-run], exit: 2, says: "unknown reward 'shaped'"}
+- {args: [experiment, --grid, "{bad}/grids/broken_yaml.yaml", --dry-run], exit: 2, says: "not a readable YAML grid"}
+- {args: [experiment, --grid, "{tmp}/missing.yaml", --dry-run], exit: 2, says: "not a readable YAML grid"}
+- {args: [experiment, --grid, "{tmp}/empty", --dry-run], exit: 2, says: "a folder, not a grid file"}
+- {args: [report, "{tmp}/nothing", --out, "{tmp}/r"], exit: 2, says: "not a folder of runs"}
+- {args: [report, "{tmp}/file.txt", --out, "{tmp}/r"], exit: 2, says: "not a folder of runs"}
+- {args: [report, "{tmp}/empty", --out, "{tmp}/r"], exit: 2, says: "no runs (folders with config.json and log.csv)"}
+- {args: [report, "{tmp}/empty", --out, "{tmp}/file.txt"], exit: 2, says: "is a file, not a folder"}
+- {args: [report, "{tmp}/broken", --out, "{tmp}/r"], exit: 2, says: "not a readable run config"}
+- {args: [report, "{tmp}/empty"], exit: 2, says: "the following arguments are required: --out"}
+- {args: [task, medium, "put the apple on the sofa"], exit: 2, says: "sofa"}
+- {args: [task, medium, --object, apple, --support, table, --json, "{tmp}/file.txt/x.json"], exit: 2, says: "is a file, not a folder"}
+- {args: [scenes, attic], exit: 2, says: "no scene 'attic'"}
+- {args: [scenes, "{bad}/two_doors_one_side.yaml"], exit: 2, says: "has two doors on its east side"}
+- {args: [play, attic], exit: 2, says: "no scene 'attic'"}
+- {args: [reproduce, --only, bogus], exit: 2, says: "argument --only: invalid choice: 'bogus'"}
+- {args: [reproduce, --seeds, "-1"], exit: 2, says: "argument --seeds: must be from 0"}
+- {args: [reproduce, --runs-dir, "{tmp}/file.txt", --dry-run], exit: 2, says: "is a file, not a folder"}
+- {args: [demo, --frames, "0"], exit: 2, says: "argument --frames: must be from 2048"}
+- {args: [demo, --runs-dir, "{tmp}/file.txt"], exit: 2, says: "is a file, not a folder"}
+- {args: [], exit: 2, says: "the following arguments are required: COMMAND"}
+- {args: [bogus], exit: 2, says: "invalid choice: 'bogus'"}
