@@ -82,9 +82,11 @@ def test_plan_prints_writes_json_and_plot_and_refuses_to_overwrite(capsys, tmp_p
     from taskdecomp.scene import load_scene
 
     out, plot = tmp_path / "plan.json", tmp_path / "q.png"
-    assert main(["plan", "medium", "--json", str(out), "--plot", str(plot)]) == 0
+    assert main(["plan", "medium", "--json", str(out), "--plot", str(plot), "--compare"]) == 0
     printed = capsys.readouterr().out
-    assert "exact search 6: optimal" in printed and "4. put apple on table  [R2.2]" in printed
+    assert "plan from optimal search: 6 commands (shortest: 6" in printed
+    assert "Q-learning (Table A1, seed 1): a plan of 6 commands (optimal)" in printed
+    assert "4. put apple on table  [R2.2]" in printed
     data = json.loads(out.read_text())
     assert data["lengths"] == {"q_learning": 6, "shortest": 6, "subtasks": 4}
     assert len(data["q_learning"]["moves"]) == 750
@@ -160,5 +162,7 @@ def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tm
     assert main(args) == 0
     out = capsys.readouterr().out
     assert "already published" not in out and out.count("start") == 6
-    long_nav = TrainConfig(scene="hard", seed=2, navigation=True, frames=614_400)
+    long_nav = TrainConfig(
+        scene="hard", seed=2, navigation=True, frames=614_400, planner="q-learning"
+    )
     assert str(tmp_path / "runs" / "long" / long_nav.run_name) in out

@@ -25,8 +25,10 @@ def test_a_problem_round_trips_through_its_json(tmp_path):
 def test_the_shield_decides_which_optimum_is_kept():
     # with the shield the sub-tasks' order binds; without it the goal alone counts (hard: the
     # plan puts the key on the table where dropping it would do, 33-35 against 29-31)
-    shielded = resolve(TrainConfig(scene="hard", reward="dense")).optimum
-    free = resolve(TrainConfig(scene="hard", reward="dense", shield=False)).optimum
+    shielded = resolve(TrainConfig(scene="hard", reward="dense", planner="q-learning")).optimum
+    free = resolve(
+        TrainConfig(scene="hard", reward="dense", shield=False, planner="q-learning")
+    ).optimum
     assert all(free[d] < shielded[d] for d in shielded)
 
 

@@ -57,7 +57,8 @@ class Problem:
         commands: the plan sigma (TextWorld commands).
         subtasks: sigma', the sub-tasks the reward follows.
         shield: whether the shield is on.
-        optimal: whether Q-learning's plan was as short as the exact search's.
+        optimal: whether the plan is as short as A*'s (a Q-learning plan may not be).
+        planner: 'optimal' (A*) or 'q-learning' (Table A1's), what made the plan.
         optimum: start direction -> verify's shortest solution in actions (None: none).
     """
 
@@ -70,6 +71,7 @@ class Problem:
     shield: bool
     optimum: dict[int, int | None]
     optimal: bool = True
+    planner: str = "optimal"
 
     def to_dict(self) -> dict:
         return {
@@ -87,6 +89,7 @@ class Problem:
             "plan": list(self.commands),
             "subtasks": [sub.to_dict() for sub in self.subtasks],
             "shield": self.shield,
+            "planner": self.planner,
             "plan_optimal": self.optimal,
             "optimum_by_direction": {str(k): v for k, v in sorted(self.optimum.items())},
         }
@@ -97,7 +100,7 @@ def _sha256(scene_ref: str) -> str:
 
 
 def resolve(config) -> Problem:
-    """The Problem of a TrainConfig (sub-tasks planned with Q-learning seed 1, cached).
+    """The Problem of a TrainConfig (sub-tasks by its planner, Q-learning with seed 1; cached).
 
     Raises:
         ProblemError: verify's search finds no solution from some start direction (with the
@@ -109,7 +112,7 @@ def resolve(config) -> Problem:
 
     scene, task = config.scene_and_task()
     require_structure(scene)
-    plan = cached_plan(scene, (task,))
+    plan = cached_plan(scene, (task,), planner=config.planner)
     subtasks = tuple(SubTask.from_dict(item) for item in plan["subtasks"])
     dfa = SceneDFA(scene, task)
     optimum: dict[int, int | None] = {}
@@ -128,6 +131,7 @@ def resolve(config) -> Problem:
         shield=config.shield_on,
         optimum=optimum,
         optimal=bool(plan["optimal"]),
+        planner=config.planner,
     )
 
 
@@ -164,6 +168,7 @@ def read_problem(path: str | Path) -> Problem:
         return Problem(
             scene, scene_ref, data["scene_sha256"], task, tuple(data["plan"]), subtasks,
             bool(data["shield"]), optimum, bool(data.get("plan_optimal", True)),
+            str(data.get("planner", "q-learning")),
         )  # fmt: skip
     except (KeyError, TypeError, ValueError, AttributeError) as error:
         raise ProblemError(f"{path}: missing or malformed field ({error})") from error

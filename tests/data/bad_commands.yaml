@@ -133,3 +133,15 @@
 - {args: [demo, --runs-dir, "{tmp}/file.txt"], exit: 2, says: "is a file, not a folder"}
 - {args: [], exit: 2, says: "the following arguments are required: COMMAND"}
 - {args: [bogus], exit: 2, says: "invalid choice: 'bogus'"}
+- {args: [generate, --rooms, "0", --out, "{tmp}/h.yaml"], exit: 2, says: "argument --rooms: must be from 1 to 64, got 0"}
+- {args: [generate, --rooms, "9", --locked, "7", --out, "{tmp}/h.yaml"], exit: 2, says: "argument --locked: must be from 0 to 6, got 7"}
+- {args: [generate, --rooms, "3", --locked, "3", --out, "{tmp}/h.yaml"], exit: 2, says: "locked must be 0 to 2 for 3 room(s)"}
+- {args: [generate, --rooms, "1", --movables, "5", --locked, "0", --out, "{tmp}/h.yaml"], exit: 2, says: "no room left for the"}
+- {args: [generate, --rooms, "2", --movables, "1", --objectives, "2", --out, "{tmp}/h.yaml"], exit: 2, says: "objectives must be 1 to 1"}
+- {args: [generate, --out, "{tmp}/existing.png"], exit: 2, says: "exists; choose another path or pass --force"}
+- {args: [generate, --out, "{tmp}/file.txt/h.yaml"], exit: 2, says: "is a file, not a folder"}
+- {args: [generate], exit: 2, says: "the following arguments are required: --out"}
+- {args: [plan, medium, --planner, bogus], exit: 2, says: "argument --planner: invalid choice: 'bogus'"}
+- {args: [plan, medium, --pddl, "{tmp}/file.txt"], exit: 2, says: "is a file, not a folder"}
+- {args: [plan, medium, --plot, "{tmp}/q.png"], exit: 2, says: "--plot draws Q-learning's episodes"}
+- {args: [train, --planner, bogus], exit: 2, says: "unknown planner 'bogus'; choose one of: optimal, q-learning"}

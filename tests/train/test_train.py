@@ -375,7 +375,7 @@ def test_a_task_in_words_and_sub_tasks_that_block_every_solution(tmp_path, monke
     broken = (SubTask("take", "key"), SubTask("open", "door", key="key"), SubTask("open", "fridge"),
               SubTask("take", "apple", "fridge"), SubTask("put", "apple", "table"))  # fmt: skip
     plan = {"plan": [], "subtasks": [s.to_dict() for s in broken]}
-    monkeypatch.setattr(cache, "cached_plan", lambda scene, tasks: plan)
+    monkeypatch.setattr(cache, "cached_plan", lambda scene, tasks, **kwargs: plan)
     with pytest.raises(TaskdecompError, match="verify finds no solution: sub-task 4 of 5"):
         train(TrainConfig(scene="hard", frames=2048), tmp_path / "run", progress=False)
     assert not (tmp_path / "run").exists()

@@ -61,14 +61,19 @@ def test_the_medium_optimum_is_19_to_21_and_reproducible():
 
 
 def test_hard_shows_the_cost_of_the_decomposition():
-    # the plan puts the key on the table where dropping it on the floor would do: the
-    # sub-tasks cost 4 actions from every start (33-35 against the goal alone's 29-31)
-    report = report_of("hard")
+    # Q-learning's plan (Table A1, the paper's) puts the key on the table where dropping it
+    # on the floor would do: its sub-tasks cost 4 actions from every start (33-35 against
+    # the goal alone's 29-31); the optimal planner drops the key and costs nothing
+    scene = load_scene("hard")
+    plan = make_plan(scene, [default_task(scene)], planner="q-learning")
+    report = verify(scene, default_task(scene), plan.subtasks, plan.commands)
     ours = sorted(o.length for o, _ in report.optimum.values())
     free = sorted(f.length for _, f in report.optimum.values())
     assert (ours[0], ours[-1], free[0], free[-1]) == (33, 35, 29, 31)
     for ours_solution, free_solution in report.optimum.values():
         assert free_solution.length < ours_solution.length
+    optimal = report_of("hard")
+    assert all(o.length == f.length for o, f in optimal.optimum.values())
 
 
 def test_the_returns_follow_algorithm_1():
@@ -134,7 +139,7 @@ def test_the_search_budget_says_when_it_runs_out():
     dfa = SceneDFA(scene, default_task(scene))
     result = solve(dfa, dfa.start_states()[0], None, budget=50)
     assert not isinstance(result, Solution) and result.exhausted_budget
-    assert "stopped after 50 states" in result.reason
+    assert result.reason == "not proven within 50 states (raise the budget, --budget)"
 
 
 def test_verify_command_exit_status_and_json(tmp_path, capsys):
@@ -165,8 +170,11 @@ def test_the_exact_search_plan_of_hard_is_realisable_too():
     """The search's plan puts the key down between unlocking and opening: its merged
     sub-tasks must still leave a MiniGrid solution (they did not, before the merge kept the
     unlock's place)."""
+    from taskdecomp.abstraction.game import build_game
+    from taskdecomp.planner import TextWorldModel, merge, shortest_plan
+
     scene = load_scene("hard")
-    plan = make_plan(scene, [default_task(scene)], learn=False)
-    assert plan.commands.index("drop key") < plan.commands.index("open door")
-    report = verify(scene, default_task(scene), plan.subtasks, plan.commands)
+    commands = shortest_plan(TextWorldModel(build_game(scene, [default_task(scene)]))).plan
+    assert commands.index("drop key") < commands.index("open door")
+    report = verify(scene, default_task(scene), merge(scene, commands), commands)
     assert report.passed, [c.line() for c in report.checks if not c.passed]

@@ -44,9 +44,10 @@ def add_task_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--room", help="the room of the support (default: where it stands)")
 
 
-def tasks_from(args: argparse.Namespace, scene: Scene, menu: bool = False):
-    """The tasks the arguments ask for: text, flags, the menu, or the scene's default."""
-    from taskdecomp.task import ask_tasks, default_task, make_task, parse_text
+def tasks_from(args: argparse.Namespace, scene: Scene, menu: bool = False, every: bool = False):
+    """The tasks the arguments ask for: text, flags, the menu, or the scene's default (with
+    ``every``, all its objectives)."""
+    from taskdecomp.task import ask_tasks, default_task, default_tasks, make_task, parse_text
 
     flags = [args.object, args.support, args.room]
     if args.text and any(flags):
@@ -62,7 +63,7 @@ def tasks_from(args: argparse.Namespace, scene: Scene, menu: bool = False):
         return [make_task(scene, args.object, args.support, room or "")]
     if menu:
         return ask_tasks(scene)
-    return [default_task(scene)]
+    return default_tasks(scene) if every else [default_task(scene)]
 
 
 def refuse_existing(path: Path | None, force: bool) -> None:

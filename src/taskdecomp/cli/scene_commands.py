@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from taskdecomp.cli.common import SEED, bounded_int, output_file
+from taskdecomp.errors import TaskdecompError
 from taskdecomp.files import write_atomically
 from taskdecomp.scene import Scene, bundled_scenes, load_scene
 
@@ -46,7 +47,39 @@ def _cmd_show(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_generate(args: argparse.Namespace) -> int:
+    from taskdecomp.scene import parse_scene
+    from taskdecomp.scene.generate import GenerateError, generate_house
+    from taskdecomp.scene.structure import require_structure
+
+    out = output_file(args.out, args.force, "--out")
+    assert out is not None
+    try:
+        text = generate_house(args.rooms, args.movables, args.locked, args.seed, args.objectives)
+    except GenerateError as error:
+        raise TaskdecompError(f"generate: {error}") from None
+    scene = parse_scene(text)  # the loader's checks, as for any file
+    require_structure(scene)
+    write_atomically(out, lambda tmp: tmp.write_text(text))
+    print(_describe(scene))
+    print(f"wrote {out}")
+    return 0
+
+
 def add_commands(commands) -> None:
+    generate = commands.add_parser("generate", help="write a generated house as a scene file")
+    generate.add_argument("--rooms", type=bounded_int(1, 64), default=4, help="rooms (1-64)")
+    generate.add_argument("--movables", type=bounded_int(1, 16), default=3,
+                          help="things to move; the first ones make the task (1-16)")  # fmt: skip
+    generate.add_argument("--locked", type=bounded_int(0, 6), default=1,
+                          help="locked doors, each with its key (0-6)")  # fmt: skip
+    generate.add_argument("--objectives", type=bounded_int(1, 3), default=1,
+                          help="objectives of the task (1-3)")  # fmt: skip
+    generate.add_argument("--seed", type=SEED, default=1, help="same seed, same house")
+    generate.add_argument("--out", required=True, help="the scene file to write")
+    generate.add_argument("--force", action="store_true", help="replace an existing --out file")
+    generate.set_defaults(run=_cmd_generate)
+
     scenes = commands.add_parser("scenes", help="list the bundled scenes and any files given")
     scenes.add_argument("paths", nargs="*", metavar="PATH", help="scene files to check and list")
     scenes.set_defaults(run=_cmd_scenes)

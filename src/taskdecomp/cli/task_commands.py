@@ -10,6 +10,7 @@ from taskdecomp.cli.common import (
     add_task_arguments,
     bounded_int,
     output_file,
+    output_folder,
     tasks_from,
 )
 from taskdecomp.files import write_atomically, write_json
@@ -37,20 +38,21 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
     out_json = output_file(args.json, args.force, "--json")
     out_plot = output_file(args.plot, args.force, "--plot")
+    pddl = output_folder(args.pddl, "--pddl") if args.pddl else None
+    planner = "compare" if args.compare else args.planner
+    if out_plot is not None and planner == "optimal":
+        raise TaskError("--plot draws Q-learning's episodes: add --planner q-learning or --compare")
     scene = load_scene(args.scene)
-    tasks = tasks_from(args, scene)
+    tasks = tasks_from(args, scene, every=True)
     require_structure(scene)
-    plan = make_plan(scene, tasks, seed=args.seed, config=QLearningConfig(), budget=args.budget)
+    plan = make_plan(scene, tasks, seed=args.seed, config=QLearningConfig(), budget=args.budget,
+                     planner=planner, q_seconds=args.q_seconds)  # fmt: skip
     print(f"scene: {scene.name} ({scene.label})")
     for task in tasks:
         print(f"task: {task.mission}")
-    verdict = "optimal" if plan.optimal else "NOT optimal"
-    learning = plan.learning
-    assert learning is not None  # plan runs Q-learning
-    learned = learning.length if learning.plan is not None else "no plan"
     print(
-        f"plan from {plan.source}: {len(plan.commands)} commands "
-        f"(Q-learning {learned}, exact search {len(plan.shortest)}: {verdict})"
+        f"plan from {plan.source}: {len(plan.commands)} commands (shortest: "
+        f"{len(plan.shortest)}, A* over {plan.search.states_explored:,} states)"
     )
     for number, command in enumerate(plan.commands, start=1):
         print(f"  {number}. {command}")
@@ -58,12 +60,29 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     for number, sub in enumerate(plan.subtasks, start=1):
         print(f"  {number}. {sub.text}  [{sub.rule}]")
     seconds = plan.seconds
-    print(
-        f"time: abstraction {seconds['abstraction']:.3f} s, exact search "
-        f"{seconds['search']:.3f} s ({plan.search.states_explored} states), Q-learning "
-        f"{seconds['q_learning']:.3f} s ({len(learning.moves)} episodes, "
-        f"{sum(learning.won)} won), merge {seconds['merge']:.4f} s"
+    learning = plan.learning
+    timing = (
+        f"time: abstraction {seconds['abstraction']:.3f} s, A* {seconds['search']:.4f} s, "
+        f"merge {seconds['merge']:.4f} s"
     )
+    print(timing)
+    if learning is not None:
+        verdict = "optimal" if learning.length == len(plan.shortest) else "NOT optimal"
+        found = (
+            f"a plan of {learning.length} commands ({verdict})"
+            if learning.plan is not None
+            else "no plan"
+        )
+        stopped = " (stopped at the time budget)" if learning.out_of_time else ""
+        print(
+            f"Q-learning (Table A1, seed {args.seed}): {found} in {seconds['q_learning']:.2f} s, "
+            f"{len(learning.moves)} episodes{stopped}, {sum(learning.won)} won"
+        )
+    if pddl is not None:
+        from taskdecomp.planner.pddl import write_pddl
+
+        domain, problem = write_pddl(scene, tasks, pddl)
+        print(f"wrote {domain} and {problem}")
     if out_json is not None:
         write_json(out_json, plan.to_dict())
         print(f"wrote {out_json}")
@@ -113,7 +132,9 @@ def _cmd_verify(args: argparse.Namespace) -> int:
         if ours is None:
             continue
         returns = report.returns(ours)
-        goal_only = f"{free.length} actions" if free else "none"
+        goal_only = (
+            f"{free.length} actions" if free else report.goal_alone_notes.get(direction, "none")
+        )
         print(
             f"  facing {direction:<5}: {ours.length} actions with the sub-tasks "
             f"(dense return {returns['dense']:.2f}, sparse {returns['sparse']:.2f}); "
@@ -137,6 +158,19 @@ def add_commands(commands) -> None:
     plan.add_argument("--seed", type=SEED, default=1, help="seed of Q-learning (default 1)")
     plan.add_argument("--json", metavar="PATH", help="write the plan and sub-tasks as JSON")
     plan.add_argument("--plot", metavar="PNG", help="save Q-learning's moves and exploration")
+    plan.add_argument("--planner", choices=("optimal", "q-learning"), default="optimal",
+                      help="optimal: A*, proven shortest (default); q-learning: Table A1's, "
+                      "its plan when it reaches the goal")  # fmt: skip
+    plan.add_argument(
+        "--compare",
+        action="store_true",
+        help="run Q-learning beside A* and report both (A*'s plan is used)",
+    )
+    plan.add_argument("--q-seconds", type=float, default=120.0,
+                      help="Q-learning's wall-clock budget in seconds (default 120)")  # fmt: skip
+    plan.add_argument(
+        "--pddl", metavar="DIR", help="also write the game as PDDL (domain.pddl, problem.pddl)"
+    )
     plan.add_argument("--budget", type=bounded_int(1, 10**9), default=1_000_000,
                       help="exact search's states (default 1,000,000)")  # fmt: skip
     plan.add_argument("--force", action="store_true", help="replace existing output files")

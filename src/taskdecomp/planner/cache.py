@@ -21,10 +21,14 @@ from taskdecomp.task.model import Task
 __all__ = ["cached_plan", "cached_subtasks"]
 
 
-def cached_plan(scene: Scene, tasks: tuple[Task, ...], seed: int = 1) -> dict:
-    """The plan JSON (``taskdecomp-plan/1``) of the tasks, planned once per key."""
+def cached_plan(
+    scene: Scene, tasks: tuple[Task, ...], seed: int = 1, planner: str = "optimal"
+) -> dict:
+    """The plan JSON (``taskdecomp-plan/1``) of the tasks, planned once per key (the
+    Q-learning seed matters only to the planner 'q-learning')."""
     key = f"{content_key(scene, tasks)}-{source_digest('planner', 'abstraction')[:12]}"
-    path = cache_dir() / "plans" / f"{safe_slug(scene.name)}-{key}-seed{seed}.json"
+    which = f"q-learning-seed{seed}" if planner == "q-learning" else planner
+    path = cache_dir() / "plans" / f"{safe_slug(scene.name)}-{key}-{which}.json"
     if path.is_file():
         try:
             data = json.loads(path.read_text(encoding="utf-8"))
@@ -32,14 +36,16 @@ def cached_plan(scene: Scene, tasks: tuple[Task, ...], seed: int = 1) -> dict:
             data = None  # a damaged entry is planned again and replaced
         if isinstance(data, dict) and data.get("format") == PLAN_FORMAT:
             return data
-    data = make_plan(scene, tasks, seed=seed).to_dict()
+    data = make_plan(scene, tasks, seed=seed, planner=planner).to_dict()
     write_json(path, data, indent=1)
     return data
 
 
-def cached_subtasks(scene: Scene, tasks: tuple[Task, ...], seed: int = 1) -> tuple[SubTask, ...]:
+def cached_subtasks(
+    scene: Scene, tasks: tuple[Task, ...], seed: int = 1, planner: str = "optimal"
+) -> tuple[SubTask, ...]:
     """The sub-tasks of :func:`cached_plan`'s plan."""
-    data = cached_plan(scene, tasks, seed)
+    data = cached_plan(scene, tasks, seed, planner)
     return tuple(
         SubTask.from_dict(item, f"cached plan: subtasks[{i}]")
         for i, item in enumerate(data["subtasks"])

@@ -19,12 +19,12 @@ from taskdecomp import __version__
 from taskdecomp.abstraction.game import build_game
 from taskdecomp.planner.model import TextWorldModel
 from taskdecomp.planner.qlearning import QLearningConfig, QLearningResult, q_learning
-from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult, require_plan, shortest_plan
+from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult, require_plan
 from taskdecomp.planner.subtasks import PlanError, SubTask, check_subtasks, merge
 from taskdecomp.scene.model import Scene
 from taskdecomp.task.model import Task
 
-__all__ = ["PLAN_FORMAT", "Plan", "load_plan", "make_plan"]
+__all__ = ["PLANNERS", "PLAN_FORMAT", "Plan", "load_plan", "make_plan"]
 
 PLAN_FORMAT = "taskdecomp-plan/1"
 
@@ -33,8 +33,9 @@ PLAN_FORMAT = "taskdecomp-plan/1"
 class Plan:
     """sigma (the commands) and sigma' (the sub-tasks) of one scene and task list.
 
-    ``commands`` is Q-learning's greedy plan when it reaches the goal, else the exact
-    search's; ``optimal`` says whether Q-learning's plan was as short as the search's.
+    ``commands`` is A*'s proven-shortest plan, or with the planner 'q-learning' Q-learning's
+    greedy plan when it reaches the goal; ``optimal`` says whether the plan used is as short
+    as A*'s (a Q-learning plan may not be).
     """
 
     scene: Scene
@@ -47,10 +48,13 @@ class Plan:
     config: QLearningConfig
     seed: int
     seconds: dict[str, float] = field(default_factory=dict)
+    planner: str = "optimal"
 
     @property
     def source(self) -> str:
-        return "q-learning" if self.learned_plan_found else "exact search"
+        if self.planner == "q-learning" and self.learned_plan_found:
+            return "q-learning"
+        return "optimal search"
 
     @property
     def learned_plan_found(self) -> bool:
@@ -58,8 +62,7 @@ class Plan:
 
     @property
     def optimal(self) -> bool:
-        plan = self.learning.plan if self.learning is not None else None
-        return plan is not None and len(plan) == len(self.shortest)
+        return len(self.commands) == len(self.shortest)
 
     def to_dict(self) -> dict:
         learning = self.learning
@@ -74,6 +77,7 @@ class Plan:
             ],
             "plan": list(self.commands),
             "plan_source": self.source,
+            "planner": self.planner,
             "subtasks": [s.to_dict() for s in self.subtasks],
             "shortest_plan": list(self.shortest),
             "lengths": {
@@ -87,6 +91,7 @@ class Plan:
                 "seed": self.seed,
                 "config": self.config.as_dict(),
                 "episodes_won": sum(learning.won) if learning else 0,
+                "out_of_time": learning.out_of_time if learning else False,
                 "states_visited": learning.states_visited if learning else 0,
                 "moves": learning.moves if learning else [],
                 "exploration": [round(e, 6) for e in learning.exploration] if learning else [],
@@ -95,38 +100,60 @@ class Plan:
         }
 
 
+#: the planners ``make_plan`` knows: A* on the grounded game (proven shortest; the default),
+#: Table A1's Q-learning (its plan when it reaches the goal, else A*'s), and both compared
+PLANNERS = ("optimal", "q-learning", "compare")
+#: Q-learning's wall-clock budget unless told (Table A1's episodes take 0.2-0.3 s on the
+#: bundled scenes and minutes on a large house)
+Q_LEARNING_SECONDS = 120.0
+
+
 def make_plan(
     scene: Scene,
     tasks: tuple[Task, ...] | list[Task],
     seed: int = 1,
     config: QLearningConfig | None = None,
     budget: int = DEFAULT_BUDGET,
-    learn: bool = True,
+    learn: bool | None = None,
+    planner: str = "optimal",
+    q_seconds: float | None = Q_LEARNING_SECONDS,
 ) -> Plan:
-    """Plan the tasks together.
+    """Plan the tasks together: A* on the grounded game always (the optimum), and
+    Q-learning too with ``planner`` 'q-learning' (whose plan is used when it reaches the
+    goal) or 'compare' (A*'s plan is used, Q-learning's reported beside it).
 
     Raises:
         ImpossibleTaskError: no command sequence reaches the goal (before any Q-learning).
-        SearchBudgetError: the exact search ran past ``budget`` states.
-        AbstractionError: the scene has what TextWorld cannot express.
+        SearchBudgetError: the search ran past ``budget`` states.
+        PlanError: an unknown planner.
     """
+    from taskdecomp.planner.grounded import GroundedGame, optimal_plan
+
+    if planner not in PLANNERS:
+        raise PlanError(f"unknown planner '{planner}'; choose one of: {', '.join(PLANNERS)}")
+    if learn is not None:  # the older switch: learn=False is the optimal planner alone
+        planner = "q-learning" if learn else "optimal"
     tasks = tuple(tasks)
     config = config or QLearningConfig()
     seconds = {}
     started = time.perf_counter()
-    model = TextWorldModel(build_game(scene, tasks))
+    text_game = build_game(scene, tasks)
+    grounded = GroundedGame(text_game)
     seconds["abstraction"] = time.perf_counter() - started
-    search = shortest_plan(model, budget)
+    search = optimal_plan(grounded, budget)
     seconds["search"] = search.seconds
     shortest = require_plan(search, scene.label)
-    learning = q_learning(model, config, seed) if learn else None
-    if learning is not None:
+    learning = None
+    if planner != "optimal":
+        learning = q_learning(TextWorldModel(text_game), config, seed, q_seconds)
         seconds["q_learning"] = learning.seconds
-    commands = learning.plan if learning and learning.plan is not None else shortest
+    use_learned = planner == "q-learning" and learning is not None and learning.plan is not None
+    commands = learning.plan if use_learned and learning is not None and learning.plan else shortest
     started = time.perf_counter()
     subtasks = merge(scene, commands)
     seconds["merge"] = time.perf_counter() - started
-    return Plan(scene, tasks, commands, subtasks, shortest, search, learning, config, seed, seconds)
+    return Plan(scene, tasks, commands, subtasks, shortest, search, learning, config, seed,
+                seconds, planner)  # fmt: skip
 
 
 def load_plan(path: str | Path, scene: Scene | None = None) -> tuple[SubTask, ...]:

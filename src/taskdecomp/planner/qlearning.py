@@ -61,6 +61,8 @@ class QLearningResult:
     won: list[bool] = field(default_factory=list)
     seconds: float = 0.0
     states_visited: int = 0
+    #: the wall-clock budget ran out before Table A1's episodes were done
+    out_of_time: bool = False
 
     @property
     def length(self) -> int | None:
@@ -68,15 +70,23 @@ class QLearningResult:
 
 
 def q_learning(
-    model: TextWorldModel, config: QLearningConfig | None = None, seed: int = 1
+    model: TextWorldModel,
+    config: QLearningConfig | None = None,
+    seed: int = 1,
+    seconds: float | None = None,
 ) -> QLearningResult:
-    """Train a Q-table on the game and return the greedy plan; same seed, same result."""
+    """Train a Q-table on the game and return the greedy plan; same seed, same result.
+    ``seconds`` bounds the wall-clock time: the episodes stop there (``out_of_time``), and
+    the greedy plan is read off the table as it is."""
     config = config or QLearningConfig()
     rng = random.Random(seed)
     q: dict[Facts, dict[str, float]] = {}
     result = QLearningResult(plan=None)
     started = time.perf_counter()
     for episode in range(config.max_epochs * config.max_episodes):
+        if seconds is not None and time.perf_counter() - started > seconds:
+            result.out_of_time = True
+            break
         epsilon = config.exploration(episode)
         facts, won, steps = model.start, False, 0
         for steps in range(1, config.max_steps + 1):  # noqa: B007 (steps is read after the loop)

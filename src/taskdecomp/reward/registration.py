@@ -35,9 +35,11 @@ def make_reward_env(
     shield: bool | None = None,
     gamma: float = 0.99,
     plan_seed: int = 1,
+    planner: str = "optimal",
     **kwargs: Any,
 ) -> gym.Env:
-    """A scene env with the sub-task reward; the sub-tasks are planned unless given.
+    """A scene env with the sub-task reward; the sub-tasks are planned unless given, by the
+    optimal planner (``planner='q-learning'``: Table A1's Q-learning, seed ``plan_seed``).
 
     Keywords named by a reward add-on (:data:`~taskdecomp.reward.addons.ADDONS`:
     ``navigation``, ``idle_penalty``, ``observe_subtask``) turn it on; the rest go to the
@@ -55,6 +57,6 @@ def make_reward_env(
     task = task if task is not None else default_task(scene)
     require_structure(scene)
     if subtasks is None:
-        subtasks = cached_subtasks(scene, (task,), seed=plan_seed)
+        subtasks = cached_subtasks(scene, (task,), seed=plan_seed, planner=planner)
     env = SceneEnv(scene=scene, task=task, **env_kwargs)
     return apply_addons(SubTaskReward(env, subtasks, reward, shield, gamma), addons)

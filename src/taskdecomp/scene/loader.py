@@ -231,8 +231,10 @@ class _SceneParser(ObjectParsing):
         self.check_doors(objects, doors)
         self.check_reachable(rooms, doors, room_of.get(agent_cell))
         direction = self.parse_agent(data)
-        task = self.parse_task(data)
-        self.check_task(task, objects, rooms, room_of)
+        objectives = self.parse_task(data)
+        for i, objective in enumerate(objectives):
+            where = ("task",) if not isinstance(data.get("task"), list) else ("task", i)
+            self.check_task(objective, objects, rooms, room_of, where)
         name = data.get("name", self.source.stem if self.source else "scene")
         return Scene(
             name=str(name),
@@ -246,7 +248,8 @@ class _SceneParser(ObjectParsing):
             objects=objects,
             agent_cell=agent_cell,
             agent_direction=direction,
-            task=task,
+            task=objectives[0] if objectives else None,
+            objectives=tuple(objectives),
             source=self.source,
         )
 

@@ -112,6 +112,9 @@ class Scene:
     agent_direction: int | None
     #: the default task as the file wrote it: {"object": .., "support": .., "room": ..}.
     task: dict[str, str] | None = None
+    #: every objective of the default task (``task:`` may list up to three), the first is
+    #: ``task``; planned together by ``taskdecomp plan``.
+    objectives: tuple[dict[str, str], ...] = ()
     source: Path | None = None
     _room_of_cell: dict[Cell, str] = field(default_factory=dict, repr=False, compare=False)
 

@@ -282,30 +282,28 @@ class ObjectParsing:
                     "Put a door in a wall between it and a room the agent can reach",
                 )
 
-    def check_task(self, task: dict[str, str] | None, objects, rooms, room_of) -> None:
+    def check_task(self, task: dict[str, str], objects, rooms, room_of, path=("task",)) -> None:
         """The default task names a movable, a container or support, and the room it is in."""
-        if task is None:
-            return
         by_name = {obj.name: obj for obj in objects}
         movables = [o.name for o in objects if KINDS[o.kind].movable]
         holders = [o.name for o in objects if KINDS[o.kind].holds]
         if task["object"] not in movables:
             self.fail(SceneFieldError, f"'{task['object']}' is not a movable object of the scene",
-                      ("task", "object"), _did_you_mean(task["object"], movables))  # fmt: skip
+                      (*path, "object"), _did_you_mean(task["object"], movables))  # fmt: skip
         if task["support"] not in holders:
             self.fail(SceneFieldError,
                       f"'{task['support']}' is not a support or container of the scene",
-                      ("task", "support"), _did_you_mean(task["support"], holders))  # fmt: skip
+                      (*path, "support"), _did_you_mean(task["support"], holders))  # fmt: skip
         names = [r.name for r in rooms]
         if task["room"] not in names:
             self.fail(SceneFieldError, f"'{task['room']}' is not a room of the scene",
-                      ("task", "room"), _did_you_mean(task["room"], names))  # fmt: skip
+                      (*path, "room"), _did_you_mean(task["room"], names))  # fmt: skip
         where = room_of.get(by_name[task["support"]].cell)
         if where != task["room"]:
             fix = f"Write 'room: {where}' or choose a support there"
             self.fail(SceneFieldError,
                       f"the {task['support']} is in the {where}, not in the {task['room']}",
-                      ("task", "room"), fix)  # fmt: skip
+                      (*path, "room"), fix)  # fmt: skip
 
     def parse_agent(self, data: dict) -> int | None:
         agent = self.mapping(data, "agent", (), required=False)
@@ -321,17 +319,28 @@ class ObjectParsing:
             )
         return None if direction == "random" else DIRECTIONS.index(direction)
 
-    def parse_task(self, data: dict) -> dict[str, str] | None:
+    def parse_task(self, data: dict) -> list[dict[str, str]]:
+        """``task:`` as one objective {object, support, room} or a list of them (planned
+        together); [] when there is none."""
         if "task" not in data:
-            return None
-        task = self.mapping(data, "task", (), required=True)
-        self.check_fields(task, TASK_FIELDS, ("task",))
-        for key in TASK_FIELDS:
-            if key not in task:
-                self.fail(
-                    SceneFieldError,
-                    f"missing '{key}'",
-                    ("task",),
-                    "A task is {object, support, room}",
-                )
-        return {key: str(task[key]) for key in TASK_FIELDS}
+            return []
+        entries = data["task"] if isinstance(data["task"], list) else [None]
+        if not entries or len(entries) > 3:
+            self.fail(SceneFieldError, "a task list has 1 to 3 objectives", ("task",))
+        objectives = []
+        for i, entry in enumerate(entries):
+            path: tuple[Any, ...] = ("task",) if entry is None else ("task", i)
+            task = self.mapping(data, "task", (), required=True) if entry is None else entry
+            if not isinstance(task, dict):
+                self.fail(SceneFieldError, "must be a mapping {object, support, room}", path)
+            self.check_fields(task, TASK_FIELDS, path)
+            for key in TASK_FIELDS:
+                if key not in task:
+                    self.fail(
+                        SceneFieldError,
+                        f"missing '{key}'",
+                        path,
+                        "A task is {object, support, room}",
+                    )
+            objectives.append({key: str(task[key]) for key in TASK_FIELDS})
+        return objectives

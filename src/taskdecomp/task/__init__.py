@@ -1,7 +1,15 @@
 """Tasks: what the user asks for, as (object, support, room), from a menu, flags or text."""
 
 from taskdecomp.task.menu import ask_tasks
-from taskdecomp.task.model import Task, TaskError, default_task, make_task
+from taskdecomp.task.model import Task, TaskError, default_task, default_tasks, make_task
 from taskdecomp.task.text import parse_text
 
-__all__ = ["Task", "TaskError", "ask_tasks", "default_task", "make_task", "parse_text"]
+__all__ = [
+    "Task",
+    "TaskError",
+    "ask_tasks",
+    "default_task",
+    "default_tasks",
+    "make_task",
+    "parse_text",
+]

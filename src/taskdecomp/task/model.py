@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.scene.model import Scene
 
-__all__ = ["Task", "TaskError", "default_task", "make_task"]
+__all__ = ["Task", "TaskError", "default_task", "default_tasks", "make_task"]
 
 
 class TaskError(TaskdecompError):
@@ -86,4 +86,18 @@ def default_task(scene: Scene) -> Task:
             f"{scene.label}: the scene has no default 'task:'; give one "
             "(object, support, room) or add 'task: {object: ..., support: ..., room: ...}'"
         )
+    if len(scene.objectives) > 1:
+        listed = "; ".join(f"{o['object']} -> {o['support']}" for o in scene.objectives)
+        raise TaskError(
+            f"{scene.label}: the scene's task has {len(scene.objectives)} objectives ({listed}); "
+            "verify, train and the reward envs take one: give it in words or with "
+            "--object/--support (taskdecomp plan plans them all together)"
+        )
     return make_task(scene, **scene.task)
+
+
+def default_tasks(scene: Scene) -> list[Task]:
+    """Every objective of the scene's ``task:``, checked (the plan's default)."""
+    if len(scene.objectives) <= 1:
+        return [default_task(scene)]
+    return [make_task(scene, **objective) for objective in scene.objectives]

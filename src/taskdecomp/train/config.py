@@ -111,6 +111,10 @@ class TrainConfig:
     seed: int = _doc(
         "seed of the policy and the envs (sub-tasks: planned with seed 1)", SEEDS, default=1
     )
+    planner: str = _doc(
+        "optimal (A*, proven shortest) or q-learning (Table A1's, the paper's) for the sub-tasks",
+        default="optimal",
+    )
     frames: int = _doc("frames to train (Table A2: 614,400)", Range(1, 10**10), default=614_400)
     algorithm: str = _doc("recurrent-ppo (PPO + LSTM) or ppo (no memory)", default="recurrent-ppo")
     observe_subtask: bool = _doc("add the sub-task index to the observation", default=False)
@@ -290,6 +294,10 @@ class TrainConfig:
         if self.reward not in REWARDS:
             raise ConfigError(
                 f"unknown reward '{self.reward}'; choose one of: {', '.join(REWARDS)}"
+            )
+        if self.planner not in ("optimal", "q-learning"):
+            raise ConfigError(
+                f"unknown planner '{self.planner}'; choose one of: optimal, q-learning"
             )
         if self.algorithm not in ALGORITHMS:
             raise ConfigError(

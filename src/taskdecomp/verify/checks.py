@@ -41,6 +41,8 @@ class VerifyReport:
     checks: list[Check] = field(default_factory=list)
     #: start direction -> (with sub-tasks and shield, goal only)
     optimum: dict[str, tuple[Solution | None, Solution | None]] = field(default_factory=dict)
+    #: direction -> why the goal alone has no optimum there ('not proven within N states')
+    goal_alone_notes: dict[str, str] = field(default_factory=dict)
 
     @property
     def passed(self) -> bool:
@@ -122,6 +124,8 @@ def check_theorem(report: VerifyReport, dfa: SceneDFA, budget: int) -> Check:
             ours if isinstance(ours, Solution) else None,
             free if isinstance(free, Solution) else None,
         )
+        if not isinstance(free, Solution):
+            report.goal_alone_notes[direction] = free.reason
         if not isinstance(ours, Solution):
             failures.append(f"facing {direction}: {ours.reason}")
     if failures:

@@ -11,12 +11,15 @@ Holds:
 
 from __future__ import annotations
 
+import heapq
+import itertools
 from collections import deque
 from dataclasses import dataclass
 
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.rules import completes, subtask_reward, time_factor
 from taskdecomp.simulator.env import MANIPULATION, HomeActions
+from taskdecomp.simulator.navigation import distances_to_face
 from taskdecomp.verify.dfa import DFAState, SceneDFA
 
 __all__ = ["DEFAULT_STATE_BUDGET", "SearchFailure", "Solution", "returns_of", "solve"]
@@ -57,56 +60,184 @@ def returns_of(completions: tuple[int, ...], n: int, steps: int, max_steps: int)
     return {"dense": dense + goal, "sparse": goal}
 
 
+class _Bound:
+    """An admissible and consistent estimate of the actions left to the goal.
+
+    With sub-tasks: one manipulation for each sub-task left, plus the forward moves from the
+    agent to a cell facing the current sub-task's target (the door or container, the holder
+    or cell of the object to take, the support or container to put into;
+    :func:`~taskdecomp.simulator.navigation.distances_to_face`, with doors crossable and
+    movables ignored, so never more than the real walk). A move changes the walk by at most
+    one, and a manipulation that completes a sub-task is made facing its target (walk 0), so
+    the estimate falls by at most one per action.
+
+    The goal alone: 0 once the object is on its support (only a walk to the room can be
+    left); else the object needs a put, and a take unless held,
+    the walk to face it, and from there the walk to face the support (less the one cell
+    between facing the object and standing on it); a held object needs the walk to face the
+    support and the put. Dropping a held object in front keeps the estimate within one of
+    what it was, since the object then lies next to the agent.
+    """
+
+    def __init__(self, dfa: SceneDFA, subtasks: tuple[SubTask, ...] | None) -> None:
+        self.dfa, self.subtasks = dfa, subtasks
+        self.fields: dict = {}
+        self.memo: dict = {}
+        self.support = dfa.scene.object(dfa.task.support).cell
+
+    def field(self, cell):
+        if cell not in self.fields:
+            self.fields[cell] = distances_to_face(self.dfa.scene, cell)
+        return self.fields[cell]
+
+    def walk(self, agent, target) -> int:
+        return self.field(target).get(agent, 0)
+
+    def _where(self, state: DFAState, name: str):
+        """The cell of a movable (its holder's when held), None when carried."""
+        m = self.dfa.movable_index[name]
+        if state.carrying == m:
+            return None
+        floor = state.floor[m]
+        if floor is not None:
+            return floor
+        return next(self.dfa.holders[h].cell for h, items in enumerate(state.held) if m in items)
+
+    def __call__(self, state: DFAState, done: int) -> int:
+        key = (state, done)
+        known = self.memo.get(key)
+        if known is None:
+            known = self.memo[key] = self._estimate(state, done)
+        return known
+
+    def _estimate(self, state: DFAState, done: int) -> int:
+        if self.subtasks:
+            n = len(self.subtasks)
+            if done >= n:
+                return 0
+            sub = self.subtasks[done]
+            if sub.verb in ("open", "close"):
+                target = self.dfa.scene.object(sub.object).cell
+            elif sub.verb in ("put", "insert") and sub.target:
+                target = self.dfa.scene.object(sub.target).cell
+            elif sub.verb == "take":
+                target = self._where(state, sub.object)
+            else:
+                target = None
+            return (n - done) + (self.walk(state.agent, target) if target is not None else 0)
+        dfa = self.dfa
+        if dfa.goal_object in state.held[dfa.goal_support]:
+            return 0  # in place already: what is left is a walk, bounded below by nothing
+        where = self._where(state, self.dfa.task.object)
+        if where is None:
+            return self.walk(state.agent, self.support) + 1
+        onward = max(0, self.field(self.support).get(where, 1) - 1)
+        return self.walk(state.agent, where) + 1 + onward + 1
+
+
+def _successors(dfa, subtasks, n, node):
+    state, done = node
+    for action in ACTIONS:
+        after = dfa.step(state, action)
+        if after == state:
+            continue
+        progress = done
+        if not subtasks and action == HomeActions.toggle and _closes(state, after):
+            continue  # closing only makes re-opening possible: no shortest path closes
+        if subtasks and action in MANIPULATION:
+            current = subtasks[done] if done < n else None
+            if current is None or not completes(
+                current,
+                dfa.object_state(state, current.object),
+                dfa.object_state(after, current.object),
+            ):
+                continue  # the shield undoes it
+            progress = done + 1
+        yield action, (after, progress)
+
+
+def _shortest_length(dfa, start, subtasks, budget: int, bound: _Bound):
+    """A*'s optimum length from ``start``, or None (no solution), or -1 (the budget ran
+    out)."""
+    n = len(subtasks) if subtasks else 0
+    root = (start, 0)
+    best = {root: 0}
+    counter = itertools.count()
+    frontier = [(bound(start, 0), next(counter), 0, root)]
+    while frontier:
+        _, _, cost, node = heapq.heappop(frontier)
+        if cost > best[node]:
+            continue
+        if node[1] == n and dfa.is_goal(node[0]):
+            return cost
+        if len(best) > budget:
+            return -1
+        for _, child in _successors(dfa, subtasks, n, node):
+            if cost + 1 < best.get(child, cost + 2):
+                best[child] = cost + 1
+                heapq.heappush(frontier, (cost + 1 + bound(*child), next(counter), cost + 1, child))
+    return None
+
+
 def solve(
     dfa: SceneDFA,
     start: DFAState,
     subtasks: tuple[SubTask, ...] | None,
     budget: int = DEFAULT_STATE_BUDGET,
 ) -> Solution | SearchFailure:
-    """BFS from ``start``. With ``subtasks``: the product with the sub-task counter, the
-    shield on (a manipulation that does not complete the current sub-task changes nothing),
-    the goal reached with every sub-task done. With None: the goal alone, no shield; toggles
-    that close a door or container are left out, since a goal of Definition 8 needs nothing
-    closed and closing only makes re-opening possible (the length is the same, and the
-    state space grows with the doors rather than their subsets)."""
+    """The shortest solution from ``start``. With ``subtasks``: the product with the
+    sub-task counter, the shield on (a manipulation that does not complete the current
+    sub-task changes nothing), the goal reached with every sub-task done. With None: the goal
+    alone, no shield; toggles that close a door or container are left out, since a goal of
+    Definition 8 needs nothing closed and closing only makes re-opening possible (the length
+    is the same, and the state space grows with the doors rather than their subsets).
+
+    A* with :class:`_Bound` finds the optimum length L; then a breadth-first search that
+    drops every node whose depth plus bound passes L returns the solution the plain
+    breadth-first search returns (the first in the order of the actions): every node of a
+    shortest path, and of the first shortest path to any such node, has depth plus bound at
+    most L, so the pruning removes none of them. When L is not found within the budget, the
+    plain search runs, for its reason."""
+    bound = _Bound(dfa, subtasks)
+    length = _shortest_length(dfa, start, subtasks, budget, bound)
+    if length == -1:
+        return SearchFailure(
+            f"not proven within {budget:,} states (raise the budget, --budget)", budget, True
+        )
+    return _breadth_first(
+        dfa, start, subtasks, budget, bound if length is not None else None, length
+    )
+
+
+def _breadth_first(dfa, start, subtasks, budget, bound, limit) -> Solution | SearchFailure:
     n = len(subtasks) if subtasks else 0
     root = (start, 0)
     parent: dict[tuple[DFAState, int], tuple[tuple[DFAState, int], HomeActions] | None] = {
         root: None
     }
+    depth = {root: 0}
     frontier = deque([root])
     furthest = 0
+    if root[1] == n and dfa.is_goal(start):
+        return _unwind(parent, root, 1)
     while frontier:
         node = frontier.popleft()
-        state, done = node
-        for action in ACTIONS:
-            after = dfa.step(state, action)
-            if after == state:
-                continue
-            progress = done
-            if not subtasks and action == HomeActions.toggle and _closes(state, after):
-                continue  # closing only makes re-opening possible: no shortest path closes
-            if subtasks and action in MANIPULATION:
-                current = subtasks[done] if done < n else None
-                if current is None or not completes(
-                    current,
-                    dfa.object_state(state, current.object),
-                    dfa.object_state(after, current.object),
-                ):
-                    continue  # the shield undoes it
-                progress = done + 1
-            child = (after, progress)
+        for action, child in _successors(dfa, subtasks, n, node):
             if child in parent:
                 continue
+            if bound is not None and depth[node] + 1 + bound(*child) > limit:
+                continue
             parent[child] = (node, action)
-            furthest = max(furthest, progress)
-            if dfa.is_goal(after) and progress == n:
+            depth[child] = depth[node] + 1
+            furthest = max(furthest, child[1])
+            if dfa.is_goal(child[0]) and child[1] == n:
                 return _unwind(parent, child, len(parent))
             frontier.append(child)
         if len(parent) > budget:
             return SearchFailure(
-                f"the search stopped after {budget:,} states", len(parent), True, furthest
-            )
+                f"not proven within {budget:,} states (raise the budget, --budget)",
+                len(parent), True, furthest,
+            )  # fmt: skip
     if subtasks:
         reason = (
             f"sub-task {furthest + 1} of {n}, '{subtasks[min(furthest, n - 1)].text}', is "

@@ -1,0 +1,142 @@
+"""Planning and verifying generated houses as they grow: rooms, movables, objectives.
+
+For each house (``taskdecomp.scene.generate.generate_house``, seed 1): the time to build the
+TextWorld game and ground its rules (the first run; the Inform7 compile is not needed to
+plan and is cached by content when it runs), the optimal planner's A* on the grounded game
+(the cached case), TextWorld's breadth-first search and Table A1's Q-learning beside it where
+they finish within their budgets, and for one objective verify's searches from every start
+direction. A search past its budget is printed as '>budget'. Writes the plot to
+docs/results/scaling/scaling.png.
+
+    python bench/scaling.py [--quick]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from taskdecomp.abstraction.game import build_game
+from taskdecomp.planner import QLearningConfig, TextWorldModel, q_learning, shortest_plan
+from taskdecomp.planner.grounded import GroundedGame, optimal_plan
+from taskdecomp.planner.subtasks import merge
+from taskdecomp.scene import parse_scene
+from taskdecomp.scene.generate import GenerateError, generate_house
+from taskdecomp.task import make_task
+from taskdecomp.verify import SceneDFA, Solution, solve
+
+PLOT = Path(__file__).parents[1] / "docs" / "results" / "scaling" / "scaling.png"
+
+
+def house(rooms: int, movables: int, objectives: int):
+    locked = min(rooms - 1, 1 if rooms <= 4 else 2)
+    scene = parse_scene(generate_house(rooms, movables, locked, 1, objectives))
+    tasks = [make_task(scene, **o) for o in scene.objectives]
+    return scene, tasks, locked
+
+
+def measure(rooms, movables, objectives, args) -> dict:
+    scene, tasks, locked = house(rooms, movables, objectives)
+    row = {"rooms": rooms, "movables": movables, "objectives": objectives, "locked": locked}
+    started = time.perf_counter()
+    game = build_game(scene, tasks)
+    grounded = GroundedGame(game)
+    row["build"] = time.perf_counter() - started
+    result = optimal_plan(grounded, args.budget)
+    row["astar"] = result.seconds if result.plan else None
+    row["states"] = result.states_explored
+    row["length"] = len(result.plan) if result.plan else None
+    if rooms <= args.bfs_rooms:
+        bfs = shortest_plan(TextWorldModel(game), args.bfs_budget)
+        row["bfs"] = bfs.seconds if bfs.plan else None
+        assert bfs.plan is None or result.plan is None or len(bfs.plan) == len(result.plan)
+    if rooms <= args.q_rooms:
+        learned = q_learning(TextWorldModel(game), QLearningConfig(), 1, args.q_seconds)
+        row["qlearning"] = learned.seconds if learned.plan else None
+        row["q_found"] = learned.plan is not None
+    if objectives == 1 and result.plan and rooms <= args.verify_rooms:
+        subtasks = merge(scene, result.plan)
+        dfa = SceneDFA(scene, tasks[0])
+        for name, constraint in (("theorem1", subtasks), ("goal_alone", None)):
+            started = time.perf_counter()
+            found = [solve(dfa, s, constraint, args.verify_budget) for s in dfa.start_states()]
+            ok = all(isinstance(f, Solution) for f in found)
+            row[name] = time.perf_counter() - started if ok else None
+    return row
+
+
+def fmt(value) -> str:
+    if value is None:
+        return ">budget"
+    return f"{value * 1000:.0f} ms" if value < 1 else f"{value:.1f} s"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="2-8 rooms only")
+    parser.add_argument("--budget", type=int, default=300_000, help="A* states")
+    parser.add_argument("--bfs-budget", type=int, default=100_000)
+    parser.add_argument("--bfs-rooms", type=int, default=8)
+    parser.add_argument("--q-rooms", type=int, default=4)
+    parser.add_argument("--q-seconds", type=float, default=20.0)
+    parser.add_argument("--verify-rooms", type=int, default=8)
+    parser.add_argument("--verify-budget", type=int, default=300_000)
+    args = parser.parse_args()
+    sizes = (2, 4, 8) if args.quick else (2, 4, 8, 16, 32)
+    rows = []
+    print("generated houses (seed 1; locked doors: 1 up to 4 rooms, then 2); times on this machine")
+    print(f"{'rooms':>5} {'mov':>3} {'obj':>3} {'lock':>4} {'build':>8} {'A*':>8} {'states':>8} "
+          f"{'length':>6} {'BFS':>8} {'Q-learn':>8} {'Thm 1':>8} {'alone':>8}")  # fmt: skip
+    for rooms in sizes:
+        for movables in (1, 3, 6):
+            for objectives in (1, 2, 3):
+                if objectives > movables:
+                    continue
+                try:
+                    row = measure(rooms, movables, objectives, args)
+                except GenerateError:  # too many things for the rooms' places
+                    print(f"{rooms:>5} {movables:>3} {objectives:>3}  (no such house)")
+                    continue
+                rows.append(row)
+                q = row.get("qlearning", "-") if "qlearning" in row else "-"
+                print(f"{rooms:>5} {movables:>3} {objectives:>3} {row['locked']:>4} "
+                      f"{fmt(row['build']):>8} {fmt(row['astar']):>8} {row['states']:>8,} "
+                      f"{row['length'] if row['length'] else '-':>6} "
+                      f"{fmt(row['bfs']) if 'bfs' in row else '-':>8} "
+                      f"{fmt(q) if q != '-' else '-':>8} "
+                      f"{fmt(row['theorem1']) if 'theorem1' in row else '-':>8} "
+                      f"{fmt(row['goal_alone']) if 'goal_alone' in row else '-':>8}",
+                      flush=True)  # fmt: skip
+    plot(rows)
+    print(f"plot: {PLOT.relative_to(Path(__file__).parents[1])}")
+
+
+def plot(rows) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
+    for axis, objectives in zip(axes, (1, 2, 3), strict=True):
+        for movables, style in ((1, "o-"), (3, "s-"), (6, "^-")):
+            points = [(r["rooms"], r["astar"]) for r in rows
+                      if r["objectives"] == objectives and r["movables"] == movables]  # fmt: skip
+            solved = [(x, y) for x, y in points if y is not None]
+            if solved:
+                axis.plot(*zip(*solved, strict=True), style, label=f"{movables} movables")
+        axis.set_xscale("log", base=2)
+        axis.set_yscale("log")
+        axis.set_title(f"A*, {objectives} objective(s)")
+        axis.set_xlabel("rooms")
+        axis.grid(alpha=0.3)
+    axes[0].set_ylabel("plan time, grounded game (s)")
+    axes[0].legend()
+    figure.tight_layout()
+    PLOT.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(PLOT, dpi=100)
+
+
+if __name__ == "__main__":
+    main()

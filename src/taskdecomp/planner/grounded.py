@@ -1,0 +1,311 @@
+"""The TextWorld game with its rules grounded once, and A* on it: the optimal planner.
+
+Holds:
+    GroundedGame -- every action of the game's knowledge base that can ever apply (found by
+        delete-relaxed reachability on TextWorld's own matcher), each as bit masks of the
+        facts it needs, removes and adds, with its Inform7 command; states are ints.
+    optimal_plan -- A* from the start to the quest's goal with an admissible heuristic: the
+        shortest plan, or why there is none, as a SearchResult.
+
+Why it is exact. The grounding keeps every instance of every rule whose preconditions all
+hold in the relaxed state (every fact reachable when nothing is ever deleted), which
+contains each state the game can reach, so no applicable action is missed; an action is
+then applied as TextWorld applies it (the preconditions not marked ``$`` removed, the
+postconditions added). The search leaves out 'close' (see :mod:`taskdecomp.planner.search`
+for why no shortest plan uses one) and the verbs the planner never takes.
+
+The heuristic is admissible: each unmet goal fact ``in/on(o, h)`` needs its own put or
+insert; each object of an unmet goal that is not in hand needs its own take; and the
+player must still reach every room where such an object or holder stands and the goal
+room, at least the door-graph distance to the farthest of them in 'go' commands. The three
+counts are of disjoint kinds of command, so their sum never overestimates the remaining
+plan, and A* with it returns a shortest plan (ties broken by the order of the commands).
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import time
+from collections import deque
+from dataclasses import dataclass
+from typing import Any
+
+from textworld.generator.inform7 import Inform7Game
+from textworld.logic import Proposition, State
+
+from taskdecomp.abstraction.game import TextGame
+from taskdecomp.planner.model import EXCLUDED_VERBS
+from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult
+
+__all__ = ["SKIPPED_VERBS", "GroundedAction", "GroundedGame", "optimal_plan"]
+
+
+@dataclass(frozen=True)
+class GroundedAction:
+    command: str
+    pre: int
+    delete: int
+    add: int
+    room: int  # the fact id of at(P, r) it needs, -1 if none
+
+
+class GroundedGame:
+    """A TextGame's reachable actions as bit masks over its facts."""
+
+    def __init__(self, text_game: TextGame) -> None:
+        game = text_game.game
+        self.text_game = text_game
+        rules = [r for r in game.kb.rules.values() if r.name.split("/")[0] not in SKIPPED_VERBS]
+        constants = game.kb.types.constants_mapping
+        start = list(game.world.state.facts)
+        relaxed = State(game.kb.logic, start)
+        actions: dict[str, Any] = {}
+        while True:
+            new = [
+                a for a in relaxed.all_applicable_actions(rules, constants) if str(a) not in actions
+            ]
+            if not new:
+                break
+            for action in new:
+                actions[str(action)] = action
+                relaxed.add_facts(action.postconditions)
+        self.facts: list[Proposition] = []
+        self.index: dict[Proposition, int] = {}
+        for fact in sorted(relaxed.facts, key=str):
+            self.index[fact] = len(self.facts)
+            self.facts.append(fact)
+        ordered = sorted(actions.values(), key=str)
+        commands = Inform7Game(game).gen_commands_from_actions(ordered)
+        self.actions: list[GroundedAction] = []
+        # one command text can name several actions ('go east' from each room): keep them all
+        for command, action in sorted(zip(commands, ordered, strict=True), key=lambda p: p[0]):
+            pre, post = set(action.preconditions), set(action.postconditions)
+            rooms = [f for f in pre if f.name == "at" and f.arguments[0].name == "P"]
+            self.actions.append(
+                GroundedAction(
+                    command,
+                    self.mask(pre),
+                    self.mask(pre - post),
+                    self.mask(post - pre),
+                    self.index[rooms[0]] if rooms else -1,
+                )
+            )
+        self.start = self.mask(start)
+        goal = game.quests[0].win_events[0].condition.preconditions
+        # a goal fact no action can ever make true: a bit no state has, so the search
+        # explores what it can reach and says why the goal is not there
+        self.goal = sum(1 << self.index.get(f, len(self.facts)) for f in set(goal))
+        self.by_room: dict[int, list[GroundedAction]] = {}
+        for grounded in self.actions:
+            self.by_room.setdefault(grounded.room, []).append(grounded)
+        self._prepare_heuristic()
+
+    def mask(self, facts) -> int:
+        value = 0
+        for fact in facts:
+            value |= 1 << self.index[fact]
+        return value
+
+    def successors(self, state: int) -> list[GroundedAction]:
+        """The actions applicable in ``state``, in the order of their commands."""
+        room = self.player_room(state)
+        candidates = self.by_room.get(self._room_fact[room], []) if room is not None else []
+        found = [a for a in candidates if state & a.pre == a.pre]
+        found += [a for a in self.by_room.get(-1, []) if state & a.pre == a.pre]
+        return sorted(found, key=lambda a: a.command) if self.by_room.get(-1) else found
+
+    @staticmethod
+    def apply(state: int, action: GroundedAction) -> int:
+        return (state & ~action.delete) | action.add
+
+    # -- the heuristic ----------------------------------------------------------------------
+
+    def _prepare_heuristic(self) -> None:
+        facts = self.facts
+        name = lambda v: v.name  # noqa: E731
+        self._room_fact: dict[str, int] = {}
+        links: dict[str, set[str]] = {}
+        static_room: dict[str, str] = {}
+        self._doors: list[tuple[str, str, str]] = []  # (room, door, room) both ways
+        status: dict[tuple[str, str], int] = {}  # (open|closed|locked, door) -> fact bit
+        keys: dict[str, str] = {}  # door -> its key
+        for i, f in enumerate(facts):
+            args = [name(a) for a in f.arguments]
+            if f.name == "at" and args[0] == "P":
+                self._room_fact[args[1]] = i
+            elif f.name == "link":
+                links.setdefault(args[0], set()).add(args[2])
+                self._doors.append((args[0], args[1], args[2]))
+            elif f.name == "at" and args[0][0] in "cs":
+                static_room[args[0]] = args[1]
+            elif f.name in ("open", "closed", "locked") and args[0][0] == "d":
+                status[f.name, args[0]] = i
+            elif f.name == "match":
+                keys[args[1]] = args[0]
+        self._status = status
+        self._key_held = {
+            door: self.index.get(
+                next(
+                    (
+                        g
+                        for g in facts
+                        if g.name == "in" and [name(a) for a in g.arguments] == [key, "I"]
+                    ),
+                    None,
+                ),
+                -1,
+            )  # fmt: skip
+            for door, key in keys.items()
+        }
+        self._rooms = sorted(self._room_fact)
+        self._distance = {room: _distances(room, links) for room in self._rooms}
+        goal_facts = [facts[i] for i in range(len(facts)) if self.goal >> i & 1]
+        self._goal_known = goal_facts
+        self._goal_room = next((name(f.arguments[1]) for f in goal_facts if f.name == "at"), None)
+        self._goals = []  # (goal fact bit, object, holder's room, held bit, {fact bit: room})
+        for f in goal_facts:
+            if f.name not in ("in", "on"):
+                continue
+            obj, holder = name(f.arguments[0]), name(f.arguments[1])
+            in_hand = [
+                g for g in facts if g.name == "in" and [name(a) for a in g.arguments] == [obj, "I"]
+            ]
+            held = self.index[in_hand[0]] if in_hand else -1
+            places = {}
+            for i, g in enumerate(facts):
+                args = [name(a) for a in g.arguments]
+                if args[:1] == [obj] and g.name in ("at", "in", "on") and args[1] != "I":
+                    places[i] = args[1] if g.name == "at" else static_room.get(args[1])
+            self._goals.append((self.index[f], obj, static_room.get(holder), held, places))
+
+    def player_room(self, state: int) -> str | None:
+        for room in self._rooms:
+            if state >> self._room_fact[room] & 1:
+                return room
+        return None
+
+    def heuristic(self, state: int) -> int:
+        room = self.player_room(state)
+        if room is None:
+            return 0
+        must_visit = {self._goal_room} if self._goal_room else set()
+        distance = self._distance[room]
+        puts = takes = legs = 0
+        approach: int | None = None  # the walk to the first goal object not in hand
+        holding_one = False
+        for bit, _obj, holder_room, held, places in self._goals:
+            if state >> bit & 1:
+                continue
+            puts += 1
+            must_visit.add(holder_room)
+            if held >= 0 and state >> held & 1:
+                holding_one = True
+                legs += distance.get(holder_room, 0) if holder_room else 0
+                continue
+            takes += 1
+            where = next((r for i, r in places.items() if state >> i & 1), None)
+            must_visit.add(where)
+            if where is not None and holder_room is not None:
+                legs += self._distance[where].get(holder_room, 0)
+                near = distance.get(where, 0)
+                approach = near if approach is None else min(approach, near)
+        costs = self._door_costs(state, room)
+        walk = max((costs.get(r, 0) for r in must_visit if r), default=0)
+        # one hand: each goal object is carried on its own from its room to its holder's
+        carried = legs + (0 if holding_one or approach is None else approach)
+        return puts + takes + max(walk, carried)
+
+    def _door_costs(self, state: int, start: str) -> dict[str, int]:
+        """Room -> the fewest commands to get there from ``start``: a 'go' per door, an
+        'open' per closed one, and for a locked one its 'unlock' and, unless its key is in
+        hand, the key's 'take' (Dijkstra; distinct kinds of command from the puts and takes
+        of the goal objects, so the sum stays a lower bound)."""
+        status = self._status
+        best = {start: 0}
+        frontier = [(0, start)]
+        while frontier:
+            cost, room = heapq.heappop(frontier)
+            if cost > best[room]:
+                continue
+            for here, door, there in self._doors:
+                if here != room:
+                    continue
+                step = 1
+                if (
+                    state >> status.get(("open", door), -1) & 1
+                    if ("open", door) in status
+                    else False
+                ):
+                    pass
+                elif ("locked", door) in status and state >> status["locked", door] & 1:
+                    held = self._key_held.get(door, -1)
+                    step += 2 + (0 if held >= 0 and state >> held & 1 else 1)
+                else:
+                    step += 1
+                if cost + step < best.get(there, 1 << 30):
+                    best[there] = cost + step
+                    heapq.heappush(frontier, (cost + step, there))
+        return best
+
+    def named(self, state: int) -> list[str]:
+        return [str(self.facts[i]) for i in range(len(self.facts)) if state >> i & 1]
+
+
+#: the verbs whose rules are never grounded (see the module docstring)
+SKIPPED_VERBS = {"close", "lock", "look", "inventory", "examine", "eat"} | set(EXCLUDED_VERBS)
+
+
+def _distances(start: str, links: dict[str, set[str]]) -> dict[str, int]:
+    seen, frontier = {start: 0}, deque([start])
+    while frontier:
+        room = frontier.popleft()
+        for other in sorted(links.get(room, ())):
+            if other not in seen:
+                seen[other] = seen[room] + 1
+                frontier.append(other)
+    return seen
+
+
+def optimal_plan(grounded: GroundedGame, budget: int = DEFAULT_BUDGET) -> SearchResult:
+    """A shortest plan by A* (see the module's docstring), or why there is none."""
+    started = time.perf_counter()
+    start = grounded.start
+    goal = grounded.goal
+    best = {start: 0}
+    parent: dict[int, tuple[int, str] | None] = {start: None}
+    counter = itertools.count()
+    frontier = [(grounded.heuristic(start), next(counter), 0, start)]
+    expanded = 0
+    while frontier:
+        _, _, cost, state = heapq.heappop(frontier)
+        if cost > best[state]:
+            continue
+        if state & goal == goal:
+            plan = []
+            while (step := parent[state]) is not None:
+                state, command = step
+                plan.append(command)
+            return SearchResult(tuple(reversed(plan)), len(best), time.perf_counter() - started)
+        expanded += 1
+        if len(best) > budget:
+            return SearchResult(
+                None, len(best), time.perf_counter() - started,
+                f"the search stopped after {budget:,} states without reaching the goal",
+                exhausted_budget=True,
+            )  # fmt: skip
+        for action in grounded.successors(state):
+            after = grounded.apply(state, action)
+            if cost + 1 < best.get(after, 1 << 60):
+                best[after] = cost + 1
+                parent[after] = (state, action.command)
+                heapq.heappush(
+                    frontier, (cost + 1 + grounded.heuristic(after), next(counter), cost + 1, after)
+                )
+    from taskdecomp.planner.model import TextWorldModel
+    from taskdecomp.planner.search import _why_unreachable
+
+    reached = {frozenset(grounded.facts[i] for i in range(len(grounded.facts)) if s >> i & 1)
+               for s in best}  # fmt: skip
+    reason = _why_unreachable(TextWorldModel(grounded.text_game), dict.fromkeys(reached))
+    return SearchResult(None, len(best), time.perf_counter() - started, reason)
