@@ -69,12 +69,15 @@ def measure(rooms, movables, objectives, args) -> dict:
 def fmt(value) -> str:
     if value is None:
         return ">budget"
+    if value < 0.01:
+        return f"{value * 1000:.1f} ms"
     return f"{value * 1000:.0f} ms" if value < 1 else f"{value:.1f} s"
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="2-8 rooms only")
+    parser.add_argument("--replot", metavar="TXT", help="redraw the plot from printed output")
     parser.add_argument("--budget", type=int, default=300_000, help="A* states")
     parser.add_argument("--bfs-budget", type=int, default=20_000)
     parser.add_argument("--bfs-rooms", type=int, default=4)
@@ -83,6 +86,9 @@ def main() -> None:
     parser.add_argument("--verify-rooms", type=int, default=4)
     parser.add_argument("--verify-budget", type=int, default=100_000)
     args = parser.parse_args()
+    if args.replot:
+        plot(read_rows(Path(args.replot)))
+        return
     sizes = (2, 4, 8) if args.quick else (2, 4, 8, 16, 32)
     rows = []
     print("generated houses (seed 1; locked doors: 1 up to 4 rooms, then 2); times on this machine")
@@ -112,6 +118,24 @@ def main() -> None:
     print(f"plot: {PLOT.relative_to(Path(__file__).parents[1])}")
 
 
+def read_rows(path: Path) -> list[dict]:
+    """The rows of this script's printed table (for --replot)."""
+    rows = []
+    for line in path.read_text().splitlines():
+        parts = line.split()
+        if len(parts) > 6 and parts[0].isdigit() and parts[3].isdigit():
+            a_star = (
+                None
+                if parts[6] == ">budget"
+                else float(parts[6]) / (1000 if parts[7] == "ms" else 1)
+            )
+            if a_star == 0:  # printed as '0 ms': under half a millisecond
+                a_star = 0.0005
+            rows.append({"rooms": int(parts[0]), "movables": int(parts[1]),
+                         "objectives": int(parts[2]), "astar": a_star})  # fmt: skip
+    return rows
+
+
 def plot(rows) -> None:
     import matplotlib
 
@@ -120,19 +144,24 @@ def plot(rows) -> None:
 
     figure, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
     for axis, objectives in zip(axes, (1, 2, 3), strict=True):
-        for movables, style in ((1, "o-"), (3, "s-"), (6, "^-")):
+        for movables, style, color in ((1, "o-", "tab:blue"), (3, "s-", "tab:orange"),
+                                       (6, "^-", "tab:green")):  # fmt: skip
             points = [(r["rooms"], r["astar"]) for r in rows
                       if r["objectives"] == objectives and r["movables"] == movables]  # fmt: skip
             solved = [(x, y) for x, y in points if y is not None]
             if solved:
-                axis.plot(*zip(*solved, strict=True), style, label=f"{movables} movables")
+                axis.plot(*zip(*solved, strict=True), style, color=color,
+                          label=f"{movables} movables")  # fmt: skip
+            for x, y in points:
+                if y is None:  # past the budget: marked at the top
+                    axis.plot([x], [10], "x", color=color)
         axis.set_xscale("log", base=2)
         axis.set_yscale("log")
-        axis.set_title(f"A*, {objectives} objective(s)")
+        axis.set_title(f"A*, {objectives} objective(s); x: past the budget")
+        axis.legend(fontsize=8)
         axis.set_xlabel("rooms")
         axis.grid(alpha=0.3)
     axes[0].set_ylabel("plan time, grounded game (s)")
-    axes[0].legend()
     figure.tight_layout()
     PLOT.parent.mkdir(parents=True, exist_ok=True)
     figure.savefig(PLOT, dpi=100)
