@@ -62,3 +62,14 @@ def test_the_plan_cache_is_keyed_by_the_planners_source(monkeypatch, tmp_path):
     monkeypatch.setattr(cache, "source_digest", lambda *packages: "changed-code")
     cache.cached_plan(scene, (task,))
     assert len(calls) == 2  # changed planner or abstraction code plans again
+
+
+def test_a_problem_verify_cannot_prove_in_budget_trains_anyway_unless_strict():
+    config = TrainConfig(scene="medium", reward="sparse", verify_budget=10)
+    problem = resolve(config)
+    assert set(problem.optimum.values()) == {None} and len(problem.notes) == 4
+    assert (
+        "not proven within 10 states" in problem.notes[0] and "--strict-verify" in problem.notes[0]
+    )
+    with pytest.raises(ProblemError, match="not proven within 10 states"):
+        resolve(TrainConfig(scene="medium", reward="sparse", verify_budget=10, strict_verify=True))

@@ -25,7 +25,7 @@ from pathlib import Path
 
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.planner.subtasks import SubTask
-from taskdecomp.scene import Scene, load_scene
+from taskdecomp.scene import DIRECTIONS, Scene, load_scene
 from taskdecomp.scene.loader import scene_text
 from taskdecomp.task import Task
 
@@ -72,6 +72,8 @@ class Problem:
     optimum: dict[int, int | None]
     optimal: bool = True
     planner: str = "optimal"
+    #: what the resolving could not prove (a search past its budget), for the user to read
+    notes: tuple[str, ...] = ()
 
     def to_dict(self) -> dict:
         return {
@@ -116,11 +118,16 @@ def resolve(config) -> Problem:
     subtasks = tuple(SubTask.from_dict(item) for item in plan["subtasks"])
     dfa = SceneDFA(scene, task)
     optimum: dict[int, int | None] = {}
+    notes = []
     for start in dfa.start_states():
-        result = solve(dfa, start, subtasks if config.shield_on else None)
-        if not isinstance(result, Solution):
+        result = solve(dfa, start, subtasks if config.shield_on else None, config.verify_budget)
+        if isinstance(result, Solution):
+            optimum[start.direction] = result.length
+        elif result.exhausted_budget and not config.strict_verify:
+            optimum[start.direction] = None  # trained anyway; checks skip the ratio there
+            notes.append(f"facing {DIRECTIONS[start.direction]}: {result.reason}")
+        else:
             raise ProblemError(f"{config.label}: verify finds no solution: {result.reason}")
-        optimum[start.direction] = result.length
     return Problem(
         scene=scene,
         scene_ref=config.scene,
@@ -132,6 +139,11 @@ def resolve(config) -> Problem:
         optimum=optimum,
         optimal=bool(plan["optimal"]),
         planner=config.planner,
+        notes=tuple(
+            f"verify: {note}; training anyway, without the optimum there "
+            "(--strict-verify refuses, --verify-budget searches further)"
+            for note in notes
+        ),
     )
 
 

@@ -15,14 +15,20 @@ def _cmd_train(args: argparse.Namespace) -> int:
 
     config = config_from(args)
     check_scene(config.scene)
+    from taskdecomp.problem import resolve
+
     run_dir = output_folder(args.runs_dir, "--runs-dir") / config.run_name
     print(f"run {config.run_name} in {run_dir}")
+    problem = resolve(config)
+    for note in problem.notes:
+        print(note)
     summary = train(
         config,
         run_dir,
         resume=args.resume,
         force=args.force,
         progress=not args.no_progress,
+        problem=problem,
     )
     print_summary(summary)
     return 0

@@ -176,6 +176,16 @@ class TrainConfig:
         "mean over the starts, as the table's greedy length / optimum)",
         default="longest",
     )
+    verify_budget: int = _doc(
+        "states per start direction verify's search may take before training (past it the "
+        "run trains anyway, saying so, unless strict_verify)",
+        Range(1, 10**8),
+        default=200_000,
+    )
+    strict_verify: bool = _doc(
+        "refuse to train when verify cannot prove a solution within verify_budget",
+        default=False,
+    )
     torch_threads: int = _doc("torch CPU threads (0: torch's default)", Range(0, 256), default=1)
     eval_interval: int = _doc(
         "updates between greedy checks from every start direction during training, kept in "
