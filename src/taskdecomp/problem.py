@@ -125,7 +125,8 @@ def resolve(config) -> Problem:
             optimum[start.direction] = result.length
         elif result.exhausted_budget and not config.strict_verify:
             optimum[start.direction] = None  # trained anyway; checks skip the ratio there
-            notes.append(f"facing {DIRECTIONS[start.direction]}: {result.reason}")
+            reason = result.reason.split(" (raise")[0]  # train's flag is --verify-budget
+            notes.append(f"facing {DIRECTIONS[start.direction]}: {reason}")
         else:
             raise ProblemError(f"{config.label}: verify finds no solution: {result.reason}")
     return Problem(

@@ -72,7 +72,9 @@ class _Bound:
     the estimate falls by at most one per action.
 
     The goal alone: 0 once the object is on its support (only a walk to the room can be
-    left); else the object needs a put, and a take unless held,
+    left); else the object needs a put, a toggle for each door not open on the fewest-such
+    way to the object's room and to the support's (the larger of the two), and a take
+    unless held,
     the walk to face it, and from there the walk to face the support (less the one cell
     between facing the object and standing on it); a held object needs the walk to face the
     support and the put. Dropping a held object in front keeps the estimate within one of
@@ -129,10 +131,35 @@ class _Bound:
         if dfa.goal_object in state.held[dfa.goal_support]:
             return 0  # in place already: what is left is a walk, bounded below by nothing
         where = self._where(state, self.dfa.task.object)
+        here = dfa.scene.room_of(state.agent)
+        toggles = self._toggles(state, here)
+        support_room = dfa.scene.room_of(self.support)
         if where is None:
-            return self.walk(state.agent, self.support) + 1
+            return self.walk(state.agent, self.support) + 1 + toggles.get(support_room, 0)
         onward = max(0, self.field(self.support).get(where, 1) - 1)
-        return self.walk(state.agent, where) + 1 + onward + 1
+        doors = max(toggles.get(dfa.scene.room_of(where), 0), toggles.get(support_room, 0))
+        return self.walk(state.agent, where) + 1 + onward + 1 + doors
+
+    def _toggles(self, state: DFAState, start) -> dict:
+        """Room -> the fewest doors not open on a way from ``start`` (each needs a toggle, a
+        manipulation apart from the moves, the take and the put counted beside it)."""
+        if start is None:
+            return {}
+        best = {start: 0}
+        frontier = [(0, start)]
+        while frontier:
+            cost, room = heapq.heappop(frontier)
+            if cost > best[room]:
+                continue
+            for door in self.dfa.scene.doors:
+                if room not in door.rooms:
+                    continue
+                other = door.rooms[1] if door.rooms[0] == room else door.rooms[0]
+                shut = state.status[self.dfa.switch_index[door.name]] != "open"
+                if cost + shut < best.get(other, 1 << 30):
+                    best[other] = cost + shut
+                    heapq.heappush(frontier, (cost + shut, other))
+        return best
 
 
 def _successors(dfa, subtasks, n, node):
