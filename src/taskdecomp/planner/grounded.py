@@ -15,11 +15,15 @@ postconditions added). The search leaves out 'close' (see :mod:`taskdecomp.plann
 for why no shortest plan uses one) and the verbs the planner never takes.
 
 The heuristic is admissible: each unmet goal fact ``in/on(o, h)`` needs its own put or
-insert; each object of an unmet goal that is not in hand needs its own take; and the
-player must still reach every room where such an object or holder stands and the goal
-room, at least the door-graph distance to the farthest of them in 'go' commands. The three
-counts are of disjoint kinds of command, so their sum never overestimates the remaining
-plan, and A* with it returns a shortest plan (ties broken by the order of the commands).
+insert; each object of an unmet goal that is not in hand needs its own take; the player
+must still reach every room where such an object or holder stands and the goal room, so it
+needs at least as many 'go' commands as the door-graph distance to the farthest of them,
+and as the carrying legs (one hand: each goal object is carried from its room to its
+holder's on its own, after a walk to the first); and the door commands on the cheapest way
+to the farthest of them (an 'open' per closed door; an 'unlock', an 'open' and, unless in
+hand, the key's 'take' per locked one, unless the task moves that key itself). These are
+disjoint kinds of command, so the sum never overestimates the remaining plan, and A*
+(which reopens a state reached more cheaply) returns a shortest plan.
 """
 
 from __future__ import annotations
@@ -178,6 +182,9 @@ class GroundedGame:
                 if args[:1] == [obj] and g.name in ("at", "in", "on") and args[1] != "I":
                     places[i] = args[1] if g.name == "at" else static_room.get(args[1])
             self._goals.append((self.index[f], obj, static_room.get(holder), held, places))
+        # a key the task itself moves: its take is counted with the goal objects' already
+        goal_objects = {g[1] for g in self._goals}
+        self._goal_key_doors = {door for door, key in keys.items() if key in goal_objects}
 
     def player_room(self, state: int) -> str | None:
         for room in self._rooms:
@@ -210,17 +217,18 @@ class GroundedGame:
                 legs += self._distance[where].get(holder_room, 0)
                 near = distance.get(where, 0)
                 approach = near if approach is None else min(approach, near)
-        costs = self._door_costs(state, room)
-        walk = max((costs.get(r, 0) for r in must_visit if r), default=0)
+        rooms = [r for r in must_visit if r]
+        walk = max((distance.get(r, 0) for r in rooms), default=0)
         # one hand: each goal object is carried on its own from its room to its holder's
         carried = legs + (0 if holding_one or approach is None else approach)
-        return puts + takes + max(walk, carried)
+        costs = self._door_costs(state, room)
+        doors = max((costs.get(r, 0) for r in rooms), default=0)
+        return puts + takes + max(walk, carried) + doors
 
     def _door_costs(self, state: int, start: str) -> dict[str, int]:
-        """Room -> the fewest commands to get there from ``start``: a 'go' per door, an
-        'open' per closed one, and for a locked one its 'unlock' and, unless its key is in
-        hand, the key's 'take' (Dijkstra; distinct kinds of command from the puts and takes
-        of the goal objects, so the sum stays a lower bound)."""
+        """Room -> the fewest door commands on a way there from ``start``: an 'open' per
+        closed door, and for a locked one its 'unlock', its 'open' and, unless its key is in
+        hand, the key's 'take' (Dijkstra; not a 'go', nor a put or take of a goal object)."""
         status = self._status
         best = {start: 0}
         frontier = [(0, start)]
@@ -231,18 +239,13 @@ class GroundedGame:
             for here, door, there in self._doors:
                 if here != room:
                     continue
-                step = 1
-                if (
-                    state >> status.get(("open", door), -1) & 1
-                    if ("open", door) in status
-                    else False
-                ):
-                    pass
-                elif ("locked", door) in status and state >> status["locked", door] & 1:
+                step = 0
+                if ("locked", door) in status and state >> status["locked", door] & 1:
                     held = self._key_held.get(door, -1)
-                    step += 2 + (0 if held >= 0 and state >> held & 1 else 1)
-                else:
-                    step += 1
+                    in_hand = held >= 0 and state >> held & 1
+                    step = 2 + (0 if in_hand or door in self._goal_key_doors else 1)
+                elif not (("open", door) in status and state >> status["open", door] & 1):
+                    step = 1
                 if cost + step < best.get(there, 1 << 30):
                     best[there] = cost + step
                     heapq.heappush(frontier, (cost + step, there))
