@@ -9,6 +9,7 @@ Holds:
     yaml_anchor_line -- the line of a YAML text's first anchor or alias, if any: scene and
         grid files refuse them, so that no file can expand past its own size.
     size_limit -- a byte limit with its environment variable.
+    read_document -- a JSON file of one of our formats, or the caller's error naming it.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 __all__ = [
+    "read_document",
     "safe_slug",
     "size_limit",
     "source_digest",
@@ -97,3 +99,15 @@ def size_limit(variable: str, default: int) -> int:
     """``$variable`` as a positive whole number, else ``default``."""
     value = os.environ.get(variable, "")
     return int(value) if value.isdigit() and int(value) > 0 else default
+
+
+def read_document(path: Path, fmt: str, error: type[Exception], what: str, fix: str = "") -> dict:
+    """The JSON mapping in ``path`` whose field 'format' is ``fmt``; else ``error`` saying
+    the file is not a readable ``what`` JSON, or has another format (and ``fix``)."""
+    try:
+        data = json.loads(Path(path).read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as reason:
+        raise error(f"{path}: not a readable {what} JSON ({reason})") from reason
+    if not isinstance(data, dict) or data.get("format") != fmt:
+        raise error(f"{path}: field 'format' must be '{fmt}'" + (f"; {fix}" if fix else ""))
+    return data

@@ -19,11 +19,11 @@ loads its scene, plans and searches once.
 from __future__ import annotations
 
 import hashlib
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
 from taskdecomp.errors import TaskdecompError
+from taskdecomp.files import read_document
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.scene import DIRECTIONS, Scene, load_scene
 from taskdecomp.scene.loader import scene_text
@@ -157,12 +157,7 @@ def read_problem(path: str | Path) -> Problem:
     from taskdecomp.task import make_task
 
     path = Path(path)
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError) as error:
-        raise ProblemError(f"{path}: not a readable problem JSON ({error})") from error
-    if not isinstance(data, dict) or data.get("format") != PROBLEM_FORMAT:
-        raise ProblemError(f"{path}: field 'format' must be '{PROBLEM_FORMAT}'")
+    data = read_document(path, PROBLEM_FORMAT, ProblemError, "problem")
     try:
         scene_ref = str(data["scene"])
         if _sha256(scene_ref) != data["scene_sha256"]:

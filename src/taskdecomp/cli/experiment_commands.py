@@ -16,7 +16,7 @@ __all__ = ["add_commands", "reproduction_configs"]
 
 
 def _grid_from(args: argparse.Namespace):
-    from taskdecomp.experiments.grid import Grid, GridError, load_grid
+    from taskdecomp.experiments.grid import GridError, load_grid, parse_grid
 
     if args.grid:
         return load_grid(args.grid)
@@ -28,13 +28,10 @@ def _grid_from(args: argparse.Namespace):
         settings[key] = yaml.safe_load(value)
     if args.frames is not None:
         settings["frames"] = args.frames
-    shields = tuple({"default": None, "on": True, "off": False}[s] for s in args.shields)
-    from taskdecomp.experiments.grid import parse_grid
-
-    grid = Grid.of(args.scenes, args.rewards, shields, args.seeds, settings)
-    return parse_grid(
-        {"axes": {k: list(v) for k, v in grid.axes.items()}, "settings": settings}, "--set"
-    )
+    shields = [{"default": None, "on": True, "off": False}[s] for s in args.shields]
+    flags = {"scenes": args.scenes, "rewards": args.rewards, "shields": shields,
+             "seeds": args.seeds, "settings": settings}  # fmt: skip
+    return parse_grid(flags, "--set")  # checked as a grid file is
 
 
 def _run_experiment(configs, runs_dir: Path, args, report_dir: Path | None, title: str) -> int:

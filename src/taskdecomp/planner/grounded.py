@@ -31,7 +31,6 @@ from __future__ import annotations
 import heapq
 import itertools
 import time
-from collections import deque
 from dataclasses import dataclass
 from typing import Any
 
@@ -41,6 +40,7 @@ from textworld.logic import Proposition, State
 from taskdecomp.abstraction.game import TextGame
 from taskdecomp.planner.model import EXCLUDED_VERBS
 from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult
+from taskdecomp.scene.geometry import cheapest
 
 __all__ = ["SKIPPED_VERBS", "GroundedAction", "GroundedGame", "optimal_plan"]
 
@@ -134,9 +134,12 @@ class GroundedGame:
         self._doors: list[tuple[str, str, str]] = []  # (room, door, room) both ways
         status: dict[tuple[str, str], int] = {}  # (open|closed|locked, door) -> fact bit
         keys: dict[str, str] = {}  # door -> its key
+        in_hand: dict[str, int] = {}  # object -> the bit of in(object, I)
         for i, f in enumerate(facts):
             args = [name(a) for a in f.arguments]
-            if f.name == "at" and args[0] == "P":
+            if f.name == "in" and args[1:] == ["I"]:
+                in_hand[args[0]] = i
+            elif f.name == "at" and args[0] == "P":
                 self._room_fact[args[1]] = i
             elif f.name == "link":
                 links.setdefault(args[0], set()).add(args[2])
@@ -148,34 +151,17 @@ class GroundedGame:
             elif f.name == "match":
                 keys[args[1]] = args[0]
         self._status = status
-        self._key_held = {
-            door: self.index.get(
-                next(
-                    (
-                        g
-                        for g in facts
-                        if g.name == "in" and [name(a) for a in g.arguments] == [key, "I"]
-                    ),
-                    None,
-                ),
-                -1,
-            )  # fmt: skip
-            for door, key in keys.items()
-        }
+        self._key_held = {door: in_hand.get(key, -1) for door, key in keys.items()}
         self._rooms = sorted(self._room_fact)
         self._distance = {room: _distances(room, links) for room in self._rooms}
         goal_facts = [facts[i] for i in range(len(facts)) if self.goal >> i & 1]
-        self._goal_known = goal_facts
         self._goal_room = next((name(f.arguments[1]) for f in goal_facts if f.name == "at"), None)
         self._goals = []  # (goal fact bit, object, holder's room, held bit, {fact bit: room})
         for f in goal_facts:
             if f.name not in ("in", "on"):
                 continue
             obj, holder = name(f.arguments[0]), name(f.arguments[1])
-            in_hand = [
-                g for g in facts if g.name == "in" and [name(a) for a in g.arguments] == [obj, "I"]
-            ]
-            held = self.index[in_hand[0]] if in_hand else -1
+            held = in_hand.get(obj, -1)
             places = {}
             for i, g in enumerate(facts):
                 args = [name(a) for a in g.arguments]
@@ -230,12 +216,8 @@ class GroundedGame:
         closed door, and for a locked one its 'unlock', its 'open' and, unless its key is in
         hand, the key's 'take' (Dijkstra; not a 'go', nor a put or take of a goal object)."""
         status = self._status
-        best = {start: 0}
-        frontier = [(0, start)]
-        while frontier:
-            cost, room = heapq.heappop(frontier)
-            if cost > best[room]:
-                continue
+
+        def edges(room: str):
             for here, door, there in self._doors:
                 if here != room:
                     continue
@@ -246,10 +228,9 @@ class GroundedGame:
                     step = 2 + (0 if in_hand or door in self._goal_key_doors else 1)
                 elif not (("open", door) in status and state >> status["open", door] & 1):
                     step = 1
-                if cost + step < best.get(there, 1 << 30):
-                    best[there] = cost + step
-                    heapq.heappush(frontier, (cost + step, there))
-        return best
+                yield there, step
+
+        return cheapest(start, edges)
 
     def named(self, state: int) -> list[str]:
         return [str(self.facts[i]) for i in range(len(self.facts)) if state >> i & 1]
@@ -260,14 +241,8 @@ SKIPPED_VERBS = {"close", "lock", "look", "inventory", "examine", "eat"} | set(E
 
 
 def _distances(start: str, links: dict[str, set[str]]) -> dict[str, int]:
-    seen, frontier = {start: 0}, deque([start])
-    while frontier:
-        room = frontier.popleft()
-        for other in sorted(links.get(room, ())):
-            if other not in seen:
-                seen[other] = seen[room] + 1
-                frontier.append(other)
-    return seen
+    """Room -> the fewest 'go' commands from ``start``."""
+    return cheapest(start, lambda room: ((other, 1) for other in sorted(links.get(room, ()))))
 
 
 def optimal_plan(grounded: GroundedGame, budget: int = DEFAULT_BUDGET) -> SearchResult:
@@ -279,7 +254,6 @@ def optimal_plan(grounded: GroundedGame, budget: int = DEFAULT_BUDGET) -> Search
     parent: dict[int, tuple[int, str] | None] = {start: None}
     counter = itertools.count()
     frontier = [(grounded.heuristic(start), next(counter), 0, start)]
-    expanded = 0
     while frontier:
         _, _, cost, state = heapq.heappop(frontier)
         if cost > best[state]:
@@ -290,7 +264,6 @@ def optimal_plan(grounded: GroundedGame, budget: int = DEFAULT_BUDGET) -> Search
                 state, command = step
                 plan.append(command)
             return SearchResult(tuple(reversed(plan)), len(best), time.perf_counter() - started)
-        expanded += 1
         if len(best) > budget:
             return SearchResult(
                 None, len(best), time.perf_counter() - started,

@@ -10,13 +10,13 @@ Holds:
 
 from __future__ import annotations
 
-import json
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from taskdecomp import __version__
 from taskdecomp.abstraction.game import build_game
+from taskdecomp.files import read_document
 from taskdecomp.planner.model import TextWorldModel
 from taskdecomp.planner.qlearning import QLearningConfig, QLearningResult, q_learning
 from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult, require_plan
@@ -147,8 +147,8 @@ def make_plan(
     if planner != "optimal":
         learning = q_learning(TextWorldModel(text_game), config, seed, q_seconds)
         seconds["q_learning"] = learning.seconds
-    use_learned = planner == "q-learning" and learning is not None and learning.plan is not None
-    commands = learning.plan if use_learned and learning is not None and learning.plan else shortest
+    learned = learning.plan if planner == "q-learning" and learning is not None else None
+    commands = learned if learned is not None else shortest
     started = time.perf_counter()
     subtasks = merge(scene, commands)
     seconds["merge"] = time.perf_counter() - started
@@ -163,14 +163,7 @@ def load_plan(path: str | Path, scene: Scene | None = None) -> tuple[SubTask, ..
         PlanError: the file is not a plan, or names objects the scene lacks.
     """
     path = Path(path)
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError) as error:
-        raise PlanError(f"{path}: not a readable plan JSON ({error})") from error
-    if not isinstance(data, dict) or data.get("format") != PLAN_FORMAT:
-        raise PlanError(
-            f"{path}: field 'format' must be '{PLAN_FORMAT}'; write it with `plan --json`"
-        )
+    data = read_document(path, PLAN_FORMAT, PlanError, "plan", "write it with `plan --json`")
     subtasks = tuple(
         SubTask.from_dict(item, f"{path}: subtasks[{i}]")
         for i, item in enumerate(data.get("subtasks", []))

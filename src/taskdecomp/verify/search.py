@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.rules import completes, subtask_reward, time_factor
+from taskdecomp.scene.geometry import cheapest
 from taskdecomp.simulator.env import MANIPULATION, HomeActions
 from taskdecomp.simulator.navigation import distances_to_face
 from taskdecomp.verify.dfa import DFAState, SceneDFA
@@ -145,21 +146,15 @@ class _Bound:
         manipulation apart from the moves, the take and the put counted beside it)."""
         if start is None:
             return {}
-        best = {start: 0}
-        frontier = [(0, start)]
-        while frontier:
-            cost, room = heapq.heappop(frontier)
-            if cost > best[room]:
-                continue
-            for door in self.dfa.scene.doors:
-                if room not in door.rooms:
-                    continue
-                other = door.rooms[1] if door.rooms[0] == room else door.rooms[0]
-                shut = state.status[self.dfa.switch_index[door.name]] != "open"
-                if cost + shut < best.get(other, 1 << 30):
-                    best[other] = cost + shut
-                    heapq.heappush(frontier, (cost + shut, other))
-        return best
+        dfa = self.dfa
+
+        def edges(room):
+            for door in dfa.scene.doors:
+                if room in door.rooms:
+                    other = door.rooms[1] if door.rooms[0] == room else door.rooms[0]
+                    yield other, int(state.status[dfa.switch_index[door.name]] != "open")
+
+        return cheapest(start, edges)
 
 
 def _successors(dfa, subtasks, n, node):
