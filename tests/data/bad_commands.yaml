@@ -145,3 +145,4 @@
 - {args: [plan, medium, --pddl, "{tmp}/file.txt"], exit: 2, says: "is a file, not a folder"}
 - {args: [plan, medium, --plot, "{tmp}/q.png"], exit: 2, says: "--plot draws Q-learning's episodes"}
 - {args: [train, --planner, bogus], exit: 2, says: "unknown planner 'bogus'; choose one of: optimal, q-learning"}
+- {args: [verify, medium, --plan, "{bad}/plans/not_utf8.json"], exit: 2, says: "not a readable plan JSON"}
