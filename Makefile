@@ -38,5 +38,6 @@ bench: install
 	$(BIN)/python bench/planner.py | tee bench/results/planner.txt
 	$(BIN)/python bench/verify_reward.py | tee bench/results/verify_reward.txt
 	$(BIN)/python bench/trainer_fps.py | tee bench/results/trainer_fps.txt
+	$(BIN)/python bench/language.py | tee bench/results/language.txt
 	$(BIN)/python bench/bad_inputs.py | tee bench/results/bad_inputs.txt
 	$(BIN)/python bench/scaling.py | tee bench/results/scaling.txt

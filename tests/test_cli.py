@@ -98,6 +98,32 @@ def test_plan_prints_writes_json_and_plot_and_refuses_to_overwrite(capsys, tmp_p
     assert "pass --force" in capsys.readouterr().err and out.read_text() == before
 
 
+def test_plan_in_words_says_what_it_understood_and_stores_it(capsys, tmp_path):
+    import json
+
+    out = tmp_path / "plan.json"
+    said = "could you take the apple out of the fridg and put it on the tabel"
+    assert main(["plan", "medium", said, "--json", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "did you mean 'fridge'?" in err and "--yes" in err and not out.exists()
+    assert main(["plan", "medium", said, "--yes", "--json", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "understood: put the apple on the table in the living room" in printed
+    assert "note: 'fridg' read as 'fridge'" in printed
+    command = json.loads(out.read_text())["command"]
+    assert command["corrections"] == {"fridg": "fridge", "tabel": "table"}
+    assert command["roles"] == [{"object": "apple", "source": ["fridge"],
+                                 "destination": "table", "room": "living room"}]  # fmt: skip
+
+
+def test_a_near_miss_is_asked_on_a_terminal(monkeypatch, capsys):
+    answers = iter(["y", "n"])
+    monkeypatch.setattr("sys.stdin.isatty", lambda: True)
+    monkeypatch.setattr("builtins.input", lambda prompt: next(answers))
+    assert main(["task", "medium", "put the aple on the tabel"]) == 2
+    assert "unknown word 'tabel' (did you mean 'table'?)" in capsys.readouterr().err
+
+
 def test_plan_of_an_impossible_task_fails_and_writes_nothing(tmp_path, capsys):
     scene = Path(__file__).parent / "data" / "key_locked_in_kitchen.yaml"
     out = tmp_path / "plan.json"

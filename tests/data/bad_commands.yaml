@@ -146,3 +146,9 @@
 - {args: [plan, medium, --plot, "{tmp}/q.png"], exit: 2, says: "--plot draws Q-learning's episodes"}
 - {args: [train, --planner, bogus], exit: 2, says: "unknown planner 'bogus'; choose one of: optimal, q-learning"}
 - {args: [verify, medium, --plan, "{bad}/plans/not_utf8.json"], exit: 2, says: "not a readable plan JSON"}
+- {args: [plan, medium, "put the aple on the table"], exit: 2, says: "unknown word 'aple' (did you mean 'apple'?)"}
+- {args: [train, --task, "put the apple on the tabel", --frames, "2048"], exit: 2, says: "did you mean 'table'?"}
+- {args: [task, medium, ""], exit: 2, says: "says nothing to do"}
+- {args: [plan, medium, "put the apple in the fridge"], exit: 2, says: "already in the fridge at the start"}
+- {args: [verify, medium, "take the apple out of the fridge"], exit: 2, says: "does not say where the apple goes"}
+- {args: [plan, medium, "put the apple on the table if the door is open"], exit: 2, says: "conditions and timing"}

@@ -229,12 +229,12 @@ def test_grids_sweep_any_setting_with_variants(tmp_path):
 def test_the_report_describes_the_task_each_run_trained_on(fixture_runs, tmp_path):
     from taskdecomp.problem import resolve
 
-    config = TrainConfig(scene="medium", task="put the apple in the fridge", seed=1)
+    config = TrainConfig(scene="hard", task="put the key in the fridge", seed=1)
     fake_run(fixture_runs, config, [1.0, 1.0])
     problem = resolve(config)
     (fixture_runs / f"{config.label}__seed1" / "problem.json").write_text(
         json.dumps(problem.to_dict())
     )
     text = build_report(fixture_runs, tmp_path / "report", "fixture").read_text()
-    assert "### medium: put the apple in the fridge in the kitchen" in text
+    assert "### hard: put the key in the fridge in the kitchen" in text
     assert "### medium: put the apple on the table in the living room" in text

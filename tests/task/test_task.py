@@ -31,10 +31,14 @@ def test_free_text_synonyms(medium, text):
     assert parse_text(medium, text) == [APPLE_ON_TABLE]
 
 
-def test_free_text_into_a_container(medium):
-    assert parse_text(medium, "put the apple into the fridge") == [
-        Task("apple", "fridge", "kitchen", "in")
+def test_free_text_into_a_container_and_a_task_already_true(medium):
+    assert parse_text(load_scene("hard"), "put the key into the fridge") == [
+        Task("key", "fridge", "kitchen", "in")
     ]
+    with pytest.raises(TaskError, match="the apple is already in the fridge at the start"):
+        parse_text(medium, "put the apple into the fridge")
+    with pytest.raises(TaskError, match="already in the fridge"):
+        make_task(medium, "apple", "fridge", "kitchen")
 
 
 def test_free_text_several_objectives():
@@ -88,14 +92,26 @@ def test_menu_defaults_are_the_scenes_task(medium):
 
 def test_menu_numbers_bad_answers_and_another_objective(medium):
     lines = []
-    # object 1; support: '9' is out of range, then 1 = fridge; room: 2 = kitchen;
-    # another objective: y; then apple, table (2), a wrong room (kitchen), then living room
-    ask, _ = scripted(["1", "9", "1", "2", "y", "1", "2", "2", "1", "n"])
+    # object 1; support: '9' is out of range, 'fridg' a near miss, then 1 = fridge; room:
+    # 2 = kitchen, where the apple already is: the support again, the table by name, a wrong
+    # room (kitchen), the table again and the living room; another objective: n
+    answers = ["1", "9", "fridg", "1", "2", "table", "2", "2", "1", "n"]
+    ask, _ = scripted(answers)
     tasks = ask_tasks(medium, ask=ask, say=lines.append)
-    assert tasks == [Task("apple", "fridge", "kitchen", "in"), APPLE_ON_TABLE]
-    assert any("please answer a number from 1 to 2" in line for line in lines)
+    assert tasks == [APPLE_ON_TABLE]
+    assert any("please answer a number from 1 to 2 or a name" in line for line in lines)
+    assert any("did you mean 'fridge'?" in line for line in lines)
+    assert any("the apple is already in the fridge at the start" in line for line in lines)
     assert any("the table is in the living room, not in the kitchen" in line for line in lines)
     assert any("1) apple  [default]" in line for line in lines)
+
+
+def test_menu_takes_a_scene_alias():
+    flat = load_scene(Path(__file__).parents[1] / "data" / "language" / "flat.yaml")
+    ask, _ = scripted(["milk carton", "dining", "", "n"])
+    assert ask_tasks(flat, ask=ask, say=lambda _: None) == [
+        Task("milk", "dining table", "kitchen", "on")
+    ]
 
 
 def test_menu_without_answers_stops_with_an_error(medium):

@@ -364,10 +364,10 @@ def test_the_train_command_refuses_bad_flags():
 
 
 def test_a_task_in_words_and_sub_tasks_that_block_every_solution(tmp_path, monkeypatch):
-    config = TrainConfig(scene="medium", task="put the apple in the fridge", frames=2048)
-    assert config.label == "medium-apple-in-fridge__dense"
+    config = TrainConfig(scene="hard", task="put the key in the fridge", frames=2048)
+    assert config.label == "hard-key-in-fridge__dense"
     scene, task = config.scene_and_task()
-    assert (task.support, task.relation) == ("fridge", "in")
+    assert (task.object, task.support, task.relation) == ("key", "fridge", "in")
     # hard's sub-tasks without putting the key down (the seed code's fault): verify refuses
     import taskdecomp.planner.cache as cache
     from taskdecomp.planner import SubTask

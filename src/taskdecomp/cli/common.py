@@ -2,6 +2,7 @@
 
 Holds:
     add_task_arguments, tasks_from -- SCENE [TEXT] or --object/--support/--room -> tasks.
+    read_command -- a command in words -> its Reading, printed, near misses confirmed.
     refuse_existing -- an output path that exists, without --force.
     add_config_arguments, config_from -- one flag per TrainConfig field, and back.
     add_backend_arguments -- where a grid's runs go (local workers or Ray).
@@ -14,6 +15,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import os
+import sys
 from pathlib import Path
 
 from taskdecomp.errors import TaskdecompError
@@ -28,6 +30,8 @@ __all__ = [
     "output_folder",
     "add_config_arguments",
     "add_task_arguments",
+    "add_yes_argument",
+    "read_command",
     "config_from",
     "refuse_existing",
     "tasks_from",
@@ -42,18 +46,48 @@ def add_task_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--object", help="the movable object to place")
     parser.add_argument("--support", help="the support (or container) it goes on (in)")
     parser.add_argument("--room", help="the room of the support (default: where it stands)")
+    add_yes_argument(parser)
+
+
+def add_yes_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--yes",
+        action="store_true",
+        help="accept the suggested words for near misses in the task's words (else asked on "
+        "a terminal, refused otherwise)",
+    )
+
+
+def read_command(scene: Scene, text: str, yes: bool):
+    """The Reading of a command in words, printed: near misses accepted with ``yes``, asked
+    on a terminal, refused otherwise."""
+    from taskdecomp.task import parse_command
+
+    def ask(written: str, meant: str) -> bool:
+        answer = input(f"did you mean '{meant}' for '{written}'? [Y/n] ").strip().lower()
+        return answer in ("", "y", "yes")
+
+    confirm = (lambda written, meant: True) if yes else ask if sys.stdin.isatty() else None
+    reading = parse_command(scene, text, confirm)
+    print(f"understood: {reading.understood}")
+    for note in reading.notes:
+        print(f"  note: {note}")
+    return reading
 
 
 def tasks_from(args: argparse.Namespace, scene: Scene, menu: bool = False, every: bool = False):
     """The tasks the arguments ask for: text, flags, the menu, or the scene's default (with
-    ``every``, all its objectives)."""
-    from taskdecomp.task import ask_tasks, default_task, default_tasks, make_task, parse_text
+    ``every``, all its objectives). A command in words leaves its Reading in
+    ``args.reading`` (None otherwise)."""
+    from taskdecomp.task import ask_tasks, default_task, default_tasks, make_task
 
     flags = [args.object, args.support, args.room]
-    if args.text and any(flags):
+    args.reading = None
+    if args.text is not None and any(flags):
         raise TaskError("give the task as text or as --object/--support/--room, not both")
-    if args.text:
-        return parse_text(scene, args.text)
+    if args.text is not None:
+        args.reading = read_command(scene, args.text, args.yes)
+        return list(args.reading.tasks)
     if any(flags):
         if not (args.object and args.support):
             raise TaskError("--object and --support go together (--room is optional)")

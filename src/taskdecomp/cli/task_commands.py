@@ -28,7 +28,8 @@ def _cmd_task(args: argparse.Namespace) -> int:
     for number, task in enumerate(tasks, start=1):
         print(f"objective {number}: {task.mission}")
     if out is not None:
-        write_json(out, [vars(task) for task in tasks])
+        command = args.reading.to_dict() if args.reading is not None else None
+        write_json(out, {"tasks": [vars(task) for task in tasks], "command": command})
         print(f"wrote {out}")
     return 0
 
@@ -84,7 +85,10 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         domain, problem = write_pddl(scene, tasks, pddl)
         print(f"wrote {domain} and {problem}")
     if out_json is not None:
-        write_json(out_json, plan.to_dict())
+        data = plan.to_dict()
+        if args.reading is not None:
+            data["command"] = args.reading.to_dict()
+        write_json(out_json, data)
         print(f"wrote {out_json}")
     if out_plot is not None:
         from taskdecomp.planner.plots import plot_learning

@@ -3,8 +3,15 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 
-from taskdecomp.cli.common import add_config_arguments, config_from, output_folder
+from taskdecomp.cli.common import (
+    add_config_arguments,
+    add_yes_argument,
+    config_from,
+    output_folder,
+    read_command,
+)
 
 __all__ = ["add_commands", "print_summary"]
 
@@ -14,7 +21,11 @@ def _cmd_train(args: argparse.Namespace) -> int:
     from taskdecomp.train.trainer import train
 
     config = config_from(args)
-    check_scene(config.scene)
+    scene = check_scene(config.scene)
+    if config.task is not None:
+        reading = read_command(scene, config.task, args.yes)
+        if reading.corrections:
+            config = dataclasses.replace(config, task=reading.corrected).check()
     from taskdecomp.problem import resolve
 
     run_dir = output_folder(args.runs_dir, "--runs-dir") / config.run_name
@@ -63,4 +74,5 @@ def add_commands(commands) -> None:
         "--force", action="store_true", help="delete an existing run and start again"
     )
     train.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_yes_argument(train)
     train.set_defaults(run=_cmd_train)

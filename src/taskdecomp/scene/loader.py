@@ -37,8 +37,9 @@ from taskdecomp.scene.limits import (
     SceneLoader,
     check_size,
 )
-from taskdecomp.scene.model import Cell, Room, Scene
+from taskdecomp.scene.model import Cell, Scene
 from taskdecomp.scene.parse_objects import ObjectParsing
+from taskdecomp.scene.parse_rooms import RoomParsing
 
 __all__ = [
     "SceneError",
@@ -101,7 +102,7 @@ def parse_scene(text: str, source: Path | None = None) -> Scene:
     return _SceneParser(text, source).parse()
 
 
-class _SceneParser(ObjectParsing):
+class _SceneParser(ObjectParsing, RoomParsing):
     """One pass over one file: YAML nodes for line numbers, plain values for the content."""
 
     def __init__(self, text: str, source: Path | None) -> None:
@@ -353,45 +354,3 @@ class _SceneParser(ObjectParsing):
         return components(
             (x, y) for y, row in enumerate(rows) for x in range(len(row)) if (x, y) not in blocked
         )
-
-    def name_rooms(self, data, components, rows) -> tuple[Room, ...]:
-        names = self.mapping(data, "rooms", (), required=True)
-        owner: dict[int, str] = {}
-        for name, cell in names.items():
-            path = ("rooms", name)
-            if (
-                not isinstance(cell, list)
-                or len(cell) != 2
-                or not all(isinstance(c, int) and not isinstance(c, bool) for c in cell)
-            ):
-                self.fail(SceneRoomError, "a room is named by one of its cells, [x, y]", path)
-            x, y = cell
-            if not (0 <= y < len(rows) and 0 <= x < len(rows[0])):
-                self.fail(SceneRoomError, f"cell [{x}, {y}] is outside the map", path)
-            index = next((i for i, comp in enumerate(components) if (x, y) in comp), None)
-            if index is None:
-                what = "a wall" if rows[y][x] == WALL else "a door"
-                self.fail(
-                    SceneRoomError,
-                    f"cell [{x}, {y}] is {what}, not inside a room",
-                    path,
-                    "Name the room by one of its free cells",
-                )
-            if index in owner:
-                self.fail(
-                    SceneRoomError,
-                    f"this room is already named '{owner[index]}' (cell [{x}, {y}] is in it)",
-                    path,
-                    "Name each room once; a wall or a door between them makes two rooms",
-                )
-            owner[index] = str(name)
-        for i, component in enumerate(components):
-            if i not in owner:
-                x, y = min(component, key=lambda c: (c[1], c[0]))
-                self.fail(
-                    SceneRoomError,
-                    f"the room holding cell [{x}, {y}] has no name",
-                    ("rooms",),
-                    f"Add 'NAME: [{x}, {y}]' under rooms",
-                )
-        return tuple(Room(owner[i], comp) for i, comp in enumerate(components))

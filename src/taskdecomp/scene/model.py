@@ -49,6 +49,7 @@ class SceneObject:
         letter: its map letter, None for an object placed with ``in:`` or ``on:``.
         holder: the container or support it starts in or on, if any.
         relation: "in" or "on" when it has a holder, else None.
+        aliases: other names commands may use ("refrigerator" for the fridge).
     """
 
     name: str
@@ -59,6 +60,7 @@ class SceneObject:
     letter: str | None = None
     holder: str | None = None
     relation: str | None = None
+    aliases: tuple[str, ...] = ()
 
     @property
     def spec(self) -> Kind:
@@ -77,10 +79,12 @@ class SceneObject:
 
 @dataclass(frozen=True)
 class Room:
-    """A room: a connected set of free cells bounded by walls and doors."""
+    """A room: a connected set of free cells bounded by walls and doors; ``aliases`` are
+    other names commands may use ("lounge")."""
 
     name: str
     cells: frozenset[Cell]
+    aliases: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

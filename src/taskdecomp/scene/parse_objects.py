@@ -21,22 +21,27 @@ from taskdecomp.scene.model import COLORS, DIRECTIONS, Cell, Door, SceneObject
 
 __all__ = ["OBJECT_FIELDS", "ObjectParsing"]
 
-OBJECT_FIELDS = ("name", "kind", "state", "color", "in", "on")
+OBJECT_FIELDS = ("name", "kind", "state", "color", "in", "on", "aliases")
 AGENT_FIELDS = ("direction",)
 TASK_FIELDS = ("object", "support", "room")
 
 
 class ObjectParsing:
-    """Mixed into the scene parser, which gives ``fail``, ``fail_at_cell`` and
-    ``check_fields``."""
+    """Mixed into the scene parser, which gives ``fail``, ``fail_at_cell``,
+    ``check_fields`` and (from RoomParsing) ``read_aliases`` and ``claim_name``."""
 
     fail: Callable[..., NoReturn]
     fail_at_cell: Callable[..., NoReturn]
     check_fields: Any
     mapping: Any
+    read_aliases: Any
+    claim_name: Any
 
     def build_objects(self, legend, letters, rooms) -> tuple[SceneObject, ...]:
         taken = {room.name.lower(): ("rooms", room.name) for room in rooms}
+        for room in rooms:
+            for alias in room.aliases:
+                self.claim_name(taken, alias, ("rooms", room.name, "aliases"), "alias")
         entries = []
         for key, entry in legend.items():
             path = ("objects", key)
@@ -82,6 +87,9 @@ class ObjectParsing:
                     "Give each object and room its own name",
                 )
             taken[name.lower()] = path
+            aliases = self.read_aliases(entry.get("aliases"), path)
+            for alias in aliases:
+                self.claim_name(taken, alias, (*path, "aliases"), "alias")
             color = entry.get("color", KINDS[kind].color)
             if color not in COLORS:
                 self.fail(
@@ -90,12 +98,12 @@ class ObjectParsing:
                     (*path, "color"),
                     _did_you_mean(color, COLORS),
                 )
-            entries.append((key, entry, name, kind, color, is_letter))
+            entries.append((key, entry, name, kind, color, is_letter, aliases))
 
-        kinds_by_name = {name: kind for _, _, name, kind, _, _ in entries}
-        cells_by_name = {name: letters[key] for key, _, name, _, _, letter in entries if letter}
+        kinds_by_name = {name: kind for _, _, name, kind, _, _, _ in entries}
+        cells_by_name = {name: letters[key] for key, _, name, _, _, letter, _ in entries if letter}
         objects = []
-        for key, entry, name, kind, color, is_letter in entries:
+        for key, entry, name, kind, color, is_letter, aliases in entries:
             path = ("objects", key)
             state = self.object_state(entry, kind, path)
             relation, holder = self.placement(entry, kind, is_letter, kinds_by_name, path)
@@ -114,6 +122,7 @@ class ObjectParsing:
                     letter=key if is_letter else None,
                     holder=holder,
                     relation=relation,
+                    aliases=aliases,
                 )
             )
         return tuple(objects)

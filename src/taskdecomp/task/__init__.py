@@ -2,14 +2,18 @@
 
 from taskdecomp.task.menu import ask_tasks
 from taskdecomp.task.model import Task, TaskError, default_task, default_tasks, make_task
-from taskdecomp.task.text import parse_text
+from taskdecomp.task.text import Reading, parse_command, parse_text
+from taskdecomp.task.words import CommandError
 
 __all__ = [
+    "CommandError",
+    "Reading",
     "Task",
     "TaskError",
     "ask_tasks",
     "default_task",
     "default_tasks",
     "make_task",
+    "parse_command",
     "parse_text",
 ]

@@ -2,7 +2,8 @@
 
 Holds:
     ask_tasks -- numbered choices of object, support and room built from the scene (the
-        scene's ``task:`` as the default), looping on "another objective?".
+        scene's ``task:`` as the default), looping on "another objective?". An answer may
+        also be a name or alias ("refrigerator"); a near miss gets a suggestion.
 
 Input and output are functions, so tests drive the menu with scripted answers.
 """
@@ -13,6 +14,7 @@ from collections.abc import Callable
 
 from taskdecomp.scene.model import Scene
 from taskdecomp.task.model import Task, TaskError, make_task
+from taskdecomp.task.words import Vocabulary
 
 __all__ = ["ask_tasks"]
 
@@ -23,8 +25,10 @@ def _choose(
     default: str | None,
     ask: Callable[[str], str],
     say: Callable[[str], None],
+    names: Callable[[str, list[str]], tuple[str | None, str | None]],
 ) -> str:
-    """Show numbered options (value, label); Enter takes the default."""
+    """Show numbered options (value, label); Enter takes the default; a name or alias of
+    an option (``names``: the scene's vocabulary) takes that option."""
     say(title)
     for number, (value, label) in enumerate(options, start=1):
         say(f"  {number}) {label}{'  [default]' if value == default else ''}")
@@ -39,9 +43,11 @@ def _choose(
             return values[default_number - 1]
         if answer.isdigit() and 1 <= int(answer) <= len(values):
             return values[int(answer) - 1]
-        if answer in values:
-            return answer
-        say(f"  please answer a number from 1 to {len(values)}")
+        named, near = names(answer, values)
+        if named is not None:
+            return named
+        hint = f" (did you mean '{near}'?)" if near else ""
+        say(f"  please answer a number from 1 to {len(values)} or a name{hint}")
 
 
 def ask_tasks(
@@ -54,26 +60,26 @@ def ask_tasks(
     movables = [(o.name, o.name) for o in scene.objects if o.is_movable]
     holders = [(o.name, f"{o.name} ({o.kind}, {scene.room_of(o.cell)})") for o in scene.holders]
     rooms = [(r.name, r.name) for r in scene.rooms]
+    names = Vocabulary(scene).name_of
     if not movables or not holders:
         raise TaskError(f"{scene.label}: the scene has no movable object or no support to choose")
     tasks: list[Task] = []
     while True:
         say(f"Objective {len(tasks) + 1} in {scene.name}")
         first = not tasks
-        obj = _choose(
-            "What should be moved?", movables, default.get("object") if first else None, ask, say
-        )
-        support = _choose(
-            "Where should it go?", holders, default.get("support") if first else None, ask, say
-        )
-        room_default = scene.room_of(scene.object(support).cell)
+        obj = _choose("What should be moved?", movables,
+                      default.get("object") if first else None, ask, say, names)  # fmt: skip
+        support = _choose("Where should it go?", holders,
+                          default.get("support") if first else None, ask, say, names)  # fmt: skip
         while True:
-            room = _choose("In which room?", rooms, room_default, ask, say)
+            room_default = scene.room_of(scene.object(support).cell)
+            room = _choose("In which room?", rooms, room_default, ask, say, names)
             try:
                 tasks.append(make_task(scene, obj, support, room))
                 break
             except TaskError as error:
                 say(f"  {error}")
+                support = _choose("Where should it go?", holders, None, ask, say, names)
         try:
             again = ask("another objective? [y/N]: ").strip().lower()
         except EOFError:

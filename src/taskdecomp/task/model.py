@@ -43,7 +43,8 @@ def make_task(scene: Scene, object: str, support: str, room: str) -> Task:
 
     Raises:
         TaskError: the object is not movable, the support is not a support or container, the
-            room does not exist or does not hold the support. The message lists valid choices.
+            room does not exist or does not hold the support, or the object starts there.
+            The message lists valid choices.
     """
     movables = [o.name for o in scene.objects if o.is_movable]
     holders = list(scene.holders)
@@ -72,6 +73,11 @@ def make_task(scene: Scene, object: str, support: str, room: str) -> Task:
             + ", ".join(n for n, o in by_name.items() if scene.room_of(o.cell) == room)
         )
     relation = by_name[support].spec.holds or "on"
+    if scene.object(object).holder == support:
+        raise TaskError(
+            f"{scene.label}: the {object} is already {relation} the {support} at the start: "
+            "nothing to do; choose another support or container"
+        )
     return Task(object, support, room, relation)
 
 

@@ -1,100 +1,110 @@
-"""Free-text commands -> tasks.
+"""Commands in a person's words -> tasks: the parser's entry point.
 
 Holds:
-    parse_text -- "place the red apple onto the table in the living room" -> [Task].
+    Reading -- the tasks a command asks for, the roles of each (thing, source, destination,
+        room), the notes on how words were mapped, and the corrections applied.
+    parse_command -- (scene, "take the apple out of the fridge and put it on the table") ->
+        Reading: the tasks, the roles found, notes and corrections.
+    parse_text -- the tasks alone.
 
-A command names a movable object, then a support (or container), then optionally a room;
-"it" stands for the last object named. Several objectives follow one another ("put the apple
-on the table and the key in the box"). The words a person uses for the verbs (grab, take, pick
-up, put, place, set, ...) and prepositions (on, onto, in, into, ...) are understood; any other
-word is refused with the list of what the scene holds.
+Three stages: the scene's Vocabulary classes the words (:mod:`taskdecomp.task.words`: names
+and aliases, the grammar's phrases, near misses), lark parses the classes into clauses
+(:mod:`taskdecomp.task.grammar`), and the clauses are read against the scene into checked
+tasks (:mod:`taskdecomp.task.reading`). Nothing is guessed silently: a near miss is applied
+only when ``confirm`` accepts it, and every mapping that is not word for word is a note.
 """
 
 from __future__ import annotations
 
 import re
+from collections import OrderedDict
+from collections.abc import Callable
+from dataclasses import dataclass, field
 
-from taskdecomp.scene.model import COLORS, Scene
-from taskdecomp.task.model import Task, TaskError, make_task
+from taskdecomp.scene.model import Scene
+from taskdecomp.task.grammar import parse_clauses
+from taskdecomp.task.model import Task
+from taskdecomp.task.reading import read_clauses
+from taskdecomp.task.words import Vocabulary
 
-__all__ = ["FILLER_WORDS", "parse_text"]
-
-VERBS = {
-    "put", "place", "set", "lay", "leave", "move", "bring", "carry", "take", "grab", "get",
-    "fetch", "pick", "up", "insert", "store", "drop", "stick", "go", "and", "then",
-}  # fmt: skip
-FILLER_WORDS = VERBS | {
-    "the", "a", "an", "it", "on", "onto", "upon", "in", "into", "inside", "to", "from", "of",
-    "at", "top", "please", "robot", "can", "you", "out", "back", "over", "there", "room",
-}  # fmt: skip
+__all__ = ["Reading", "parse_command", "parse_text"]
 
 
-def _mentions(scene: Scene, text: str):
-    """(position, kind, name) for every scene name in the text, longest names first; the
-    object's colour may stand before it ("the red apple")."""
-    names = [(o.name, "object" if o.is_movable else "holder") for o in scene.objects]
-    names = [(n, k) for n, k in names if k == "object" or not scene.object(n).spec.door]
-    names += [(r.name, "room") for r in scene.rooms]
-    found, taken = [], [False] * len(text)
-    for name, kind in sorted(names, key=lambda nk: len(nk[0]), reverse=True):
-        colors = "|".join(COLORS)
-        for match in re.finditer(rf"\b(?:(?:{colors})\s+)?{re.escape(name.lower())}\b", text):
-            if any(taken[match.start() : match.end()]):
-                continue
-            taken[match.start() : match.end()] = [True] * (match.end() - match.start())
-            found.append((match.start(), kind, name))
-    leftover = "".join(" " if t else ch for ch, t in zip(text, taken, strict=True))
-    return sorted(found), leftover
+@dataclass(frozen=True)
+class Reading:
+    """A command as understood: ``tasks`` to plan, with ``roles`` (one dict per task:
+    object, source, destination, room), ``notes`` on each mapping that was not word for word,
+    and ``corrections`` ({written: meant}) accepted for near misses."""
+
+    text: str
+    tasks: tuple[Task, ...]
+    roles: tuple[dict, ...]
+    notes: tuple[str, ...] = ()
+    corrections: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def understood(self) -> str:
+        """'put the apple on the table in the living room', objectives joined by ';'."""
+        return "; ".join(task.mission for task in self.tasks)
+
+    @property
+    def corrected(self) -> str:
+        """The command with the accepted corrections written in."""
+        text = self.text
+        for written, meant in self.corrections.items():
+            text = re.sub(rf"(?i)(?<![^\W_]){re.escape(written)}(?![^\W_])", meant, text)
+        return text
+
+    def to_dict(self) -> dict:
+        return {
+            "text": self.text,
+            "corrected": self.corrected,
+            "understood": self.understood,
+            "roles": list(self.roles),
+            "notes": list(self.notes),
+            "corrections": dict(self.corrections),
+        }
 
 
-def _choices(scene: Scene) -> str:
-    movables = ", ".join(o.name for o in scene.objects if o.is_movable)
-    holders = ", ".join(o.name for o in scene.holders)
-    rooms = ", ".join(r.name for r in scene.rooms)
-    return f"objects: {movables}; supports and containers: {holders}; rooms: {rooms}"
+#: how many scenes' vocabularies stay built (scenes are not hashable: kept by identity)
+_VOCABULARIES = 16
+_built: OrderedDict[int, tuple[Scene, Vocabulary]] = OrderedDict()
 
 
-def parse_text(scene: Scene, command: str) -> list[Task]:
-    """The objectives of a free-text command, each checked against the scene.
+def _vocabulary(scene: Scene) -> Vocabulary:
+    kept = _built.get(id(scene))
+    if kept is not None and kept[0] is scene:
+        _built.move_to_end(id(scene))
+        return kept[1]
+    vocabulary = Vocabulary(scene)
+    _built[id(scene)] = (scene, vocabulary)
+    while len(_built) > _VOCABULARIES:
+        _built.popitem(last=False)
+    return vocabulary
+
+
+def parse_command(
+    scene: Scene, text: str, confirm: Callable[[str, str], bool] | None = None
+) -> Reading:
+    """What a command asks for in the scene.
+
+    Args:
+        confirm: asked (written word, near match) for each word the scene and the grammar do
+            not know but nearly do; True applies the match. Without it, near misses are
+            refused with the suggestion in the message.
 
     Raises:
-        TaskError: an unknown word, an object without a support, or a choice the scene lacks.
+        CommandError: a word or phrase that cannot be read (with the reason, and the
+            suggestions for near misses), or a reading that does not fit the scene.
     """
-    text = command.lower().strip().rstrip(".!")
-    found, leftover = _mentions(scene, text)
-    unknown = [w for w in re.findall(r"[a-z0-9']+", leftover) if w not in FILLER_WORDS]
-    if unknown:
-        raise TaskError(
-            f"{scene.label}: unknown word{'s' if len(unknown) > 1 else ''} "
-            f"{', '.join(repr(w) for w in unknown)} in {command!r}; the scene has {_choices(scene)}"
-        )
-    objectives: list[dict[str, str]] = []
-    for _, kind, name in found:
-        if kind == "object":
-            objectives.append({"object": name})
-        elif not objectives:
-            raise TaskError(
-                f"{scene.label}: {command!r} names the {name} before any object to move; "
-                f"say what goes there ({_choices(scene)})"
-            )
-        elif kind == "holder" and "support" not in objectives[-1]:
-            objectives[-1]["support"] = name
-        elif kind == "holder":
-            # "put it on the table and the key in the box": a new holder with no new object
-            objectives.append({"object": objectives[-1]["object"], "support": name})
-        else:
-            objectives[-1]["room"] = name
-    if not objectives:
-        raise TaskError(
-            f"{scene.label}: {command!r} names no object; the scene has {_choices(scene)}"
-        )
-    tasks = []
-    for objective in objectives:
-        if "support" not in objective:
-            raise TaskError(
-                f"{scene.label}: {command!r} does not say where the {objective['object']} goes; "
-                f"name a support or container ({_choices(scene)})"
-            )
-        room = objective.get("room") or scene.room_of(scene.object(objective["support"]).cell) or ""
-        tasks.append(make_task(scene, objective["object"], objective["support"], room))
-    return tasks
+    vocabulary = _vocabulary(scene)
+    words, corrections = vocabulary.lex(text, confirm)
+    clauses = parse_clauses(words, text, scene.label)
+    tasks, roles, notes = read_clauses(vocabulary, text, clauses)
+    notes[:0] = [f"'{w}' read as '{m}'" for w, m in corrections.items()]
+    return Reading(text, tuple(tasks), tuple(roles), tuple(notes), corrections)
+
+
+def parse_text(scene: Scene, text: str) -> list[Task]:
+    """The tasks of a command (:func:`parse_command` without near misses)."""
+    return list(parse_command(scene, text).tasks)

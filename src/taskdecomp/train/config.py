@@ -101,7 +101,7 @@ class TrainConfig:
 
     scene: str = _doc("a bundled scene or a scene file", default="medium")
     task: str | None = _doc(
-        'the task in words, e.g. "put the apple in the fridge" (default: the scene\'s)',
+        'the task in words, e.g. "put the apple on the table" (default: the scene\'s)',
         default=None,
     )
     reward: str = _doc("sparse, dense or potential", default="dense")

@@ -1,0 +1,370 @@
+"""What a command means in a scene: clauses -> objectives with roles -> checked Tasks.
+
+Holds:
+    read_clauses -- [Clause] + Vocabulary -> the tasks, the roles of each (thing, source,
+        destination, room) and the notes on how words were mapped.
+
+Roles. In a clause, a place after "from", "out of" or "off" is where the thing is (its
+source), checked against the scene and never made a goal. A place after "into", "onto", "to"
+or "at" is where it goes. "In" and "on" name where it goes after a verb that moves things
+("put", "bring"), and where it is after a verb that picks things up ("take the apple in the
+fridge") or when another place follows ("put the apple in the fridge on the table": the last
+support named is the destination). A room after the destination is that destination's room; a
+room alone is the destination when it holds a single support or container.
+
+Objectives across clauses: a clause with a thing and no destination ("take the apple out of
+the fridge") is completed by a later clause about the same thing ("... and put it on the
+table"); "and the pear" after "put the apple" joins the pear to the apple's destination; "and
+the pear" after a complete clause takes that clause's destination. "It" and "them" are the
+things of the last clause; "the other one" is the thing of the same name not yet named.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from taskdecomp.scene.model import Scene
+from taskdecomp.task.grammar import Clause, NounPhrase, Phrase
+from taskdecomp.task.lexicon import TAKE_VERBS
+from taskdecomp.task.model import Task, make_task
+from taskdecomp.task.words import CommandError, Entity, Vocabulary, choices
+
+__all__ = ["read_clauses"]
+
+_ON_WORDS = {"on", "onto", "on to", "on top of", "upon", "atop", "back on", "back onto", "down on"}
+_IN_WORDS = {"in", "into", "in to", "inside", "inside of", "within", "back in", "back into",
+             "down in"}  # fmt: skip
+
+
+@dataclass
+class _Objective:
+    things: list[Entity]
+    verb: str | None = None
+    sources: list[tuple[Phrase, Entity]] = field(default_factory=list)
+    destination: tuple[Phrase, Entity] | None = None
+    room: Entity | None = None
+
+
+class _Reader:
+    def __init__(self, vocabulary: Vocabulary, command: str) -> None:
+        self.vocabulary = vocabulary
+        self.scene: Scene = vocabulary.scene
+        self.command = command
+        self.mentioned: list[Entity] = []
+        self.last: list[Entity] = []
+        self.notes: list[str] = []
+
+    def fail(self, problem: str) -> CommandError:
+        return CommandError(f"{self.scene.label}: {self.command!r}: {problem}")
+
+    # -- naming things ----------------------------------------------------------------------
+
+    def resolve(self, np: NounPhrase, roles: tuple[str, ...], many: bool = False) -> list[Entity]:
+        """The entities a noun phrase names, of one of ``roles``; exactly one unless the
+        phrase is "them" (or, with ``many``, all that fit, for the caller to choose)."""
+        if np.pronoun is not None:
+            if roles != ("movable",):
+                raise self.fail(f"'{np.pronoun}' as a place: name the place")
+            if not self.last:
+                raise self.fail(f"'{np.pronoun}' names nothing said before it")
+            if np.pronoun in ("it", "this one") and len(self.last) > 1:
+                both = " or ".join(f"the {e.name}" for e in self.last)
+                raise self.fail(f"'it' could be {both}; name the thing")
+            return list(self.last)
+        other = any(w in ("other", "another") for w in np.words)
+        words = [w for w in np.words if w not in ("other", "another")]
+        if not words or words[-1] == "one":
+            pool = self._one(words[:-1] if words else [], roles, other)
+        else:
+            pool = [e for e in self.vocabulary.entities if e.matches(words)]
+            if other:
+                pool = [e for e in pool if e not in self.mentioned]
+        said = " ".join(np.words)
+        if not pool:
+            raise self.fail(self._nothing(words, said, other))
+        fitting = [e for e in pool if e.role in roles]
+        if not fitting:
+            raise self.fail(self._wrong_role(pool[0], roles))
+        if len(fitting) > 1 and many:
+            return fitting
+        if len(fitting) > 1:
+            names = ", ".join(f"the {e.name}" for e in fitting[:-1]) + f" or the {fitting[-1].name}"
+            raise self.fail(f"'the {said}' could be {names}; say which")
+        self.mentioned.extend(e for e in fitting if e not in self.mentioned)
+        return fitting
+
+    def _one(self, adjectives: list[str], roles: tuple[str, ...], other: bool) -> list[Entity]:
+        """'the red one', 'the other one': the entities of the role (not yet named, for
+        "other"), of the colour or words said; with none said, those sharing a name's head
+        with the last one named, if any do."""
+        pool = [e for e in self.vocabulary.entities if e.role in roles]
+        if other:
+            pool = [e for e in pool if e not in self.mentioned]
+        last = next((e for e in reversed(self.mentioned) if e.role in roles), None)
+        if last is not None and not adjectives:
+            pool = [e for e in pool if e.heads & last.heads] or pool
+        return [
+            e
+            for e in pool
+            if all(a == e.color or any(a in p for p in e.phrases) for a in adjectives)
+        ]
+
+    def _nothing(self, words: list[str], said: str, other: bool) -> str:
+        same_head = [e for e in self.vocabulary.entities if words and words[-1] in e.heads]
+        if other and same_head:
+            return f"'the {said}': every {words[-1]} was named already"
+        if same_head:
+            listed = ", ".join(f"the {e.name} ({e.color})" if e.color else e.name
+                               for e in same_head)  # fmt: skip
+            return f"there is no {said} in the scene; it has {listed}"
+        return f"'{said}' names nothing in the scene; it has {choices(self.scene)}"
+
+    def _wrong_role(self, entity: Entity, roles: tuple[str, ...]) -> str:
+        if "movable" in roles:
+            movables = ", ".join(o.name for o in self.scene.objects if o.is_movable)
+            return f"the {entity.name} cannot be moved; the things to move are: {movables}"
+        holders = ", ".join(o.name for o in self.scene.holders)
+        what = "a room" if entity.role == "room" else "a support or container"
+        return f"the {entity.name} is not {what}; supports and containers: {holders}"
+
+    # -- clauses ----------------------------------------------------------------------------
+
+    def read(self, clauses: list[Clause]) -> list[_Objective]:
+        done: list[_Objective] = []
+        pending: list[_Objective] = []
+        previous: _Objective | None = None
+        for clause in clauses:
+            if clause.kind == "step":
+                self.step(clause)
+                continue
+            if clause.np is not None:
+                things = self.resolve(clause.np, ("movable",), many=True)
+                if len(things) > 1 and clause.np.pronoun is None:
+                    things = self.pick_by_place(clause, things)
+            elif pending and clause.phrases:
+                things = [e for o in pending for e in o.things]
+            elif self.last and clause.phrases and clause.verb is None:
+                things = list(self.last)  # "... and then in the fridge"
+            else:
+                raise self.fail(f"'{clause.verb}' with no thing to move: name it")
+            objective = _Objective(things, verb=clause.verb)
+            bare = clause.verb is None and not clause.be
+            open_before = previous is not None and previous in pending
+            if bare and not clause.phrases and previous is not None and open_before:
+                # "take the apple and the pear": one group, still without a place
+                for thing in things:
+                    for phrase, source in previous.sources:
+                        self.check_source(thing, phrase, source)
+                previous.things.extend(things)
+                self.last = previous.things
+                continue
+            if bare and previous is not None and open_before and not previous.sources:
+                # "put the apple and the pear on the table": the group takes the places
+                # (and the verb) of the whole
+                pending.remove(previous)
+                objective = _Objective([*previous.things, *things], verb=previous.verb)
+            self.last = objective.things
+            if bare and not clause.phrases and previous is not None:
+                objective.destination, objective.room = previous.destination, previous.room
+                names = " and ".join(e.name for e in things)
+                self.notes.append(f"the {names}: where the {previous.things[0].name} goes")
+            else:
+                self.places(clause.phrases, objective)
+            if clause.me and objective.destination is None and objective.room is None:
+                raise self.fail(
+                    "the robot cannot hand things to a person; say where the "
+                    f"{things[0].name} goes (a support or container)"
+                )
+            if objective.destination is None and objective.room is None:
+                pending.append(objective)
+            else:
+                self.complete(objective, pending)
+                done.append(objective)
+            previous = objective
+        if pending:
+            names = " and ".join(f"the {e.name}" for o in pending for e in o.things)
+            raise self.fail(
+                f"does not say where {names} {'go' if ' and ' in names else 'goes'}; "
+                f"name a support or container ({choices(self.scene)})"
+            )
+        if not done:
+            raise self.fail(
+                "names no objective: a task puts a movable object on a support or in a container"
+            )
+        return done
+
+    def pick_by_place(self, clause: Clause, candidates: list[Entity]) -> list[Entity]:
+        """'the ball in the box' when two balls fit 'the ball': the one where the clause says
+        it is. Still several (or none): refused, naming them."""
+        trial = _Objective(candidates, verb=clause.verb)
+        self.places(clause.phrases, trial, check=False)
+        fits = [c for c in candidates if all(self.is_at(c, s) for _, s in trial.sources)]
+        said = clause.np.text if clause.np else ""
+        if not fits and trial.sources:
+            where = " and ".join(f"{self.relation_to(e)} the {e.name}" for _, e in trial.sources)
+            now = "; ".join(f"the {c.name} is {self.where(c)}" for c in candidates)
+            raise self.fail(f"no {said} is {where}: {now}")
+        if len(fits) != 1 or not trial.sources:
+            names = ", ".join(f"the {e.name}" for e in candidates[:-1])
+            raise self.fail(
+                f"'the {said}' could be {names} or the {candidates[-1].name}; say which"
+            )
+        where = " and ".join(f"{self.relation_to(e)} the {e.name}" for _, e in trial.sources)
+        self.notes.append(f"'the {said}' read as the {fits[0].name}: the one {where}")
+        self.mentioned.append(fits[0])
+        return fits
+
+    def where(self, thing: Entity) -> str:
+        """'in the fridge in the kitchen', 'on the floor in the hall'."""
+        obj = self.scene.object(thing.name)
+        held = f"{obj.relation} the {obj.holder}" if obj.holder else "on the floor"
+        return f"{held} in the {self.scene.room_of(obj.cell)}"
+
+    def relation_to(self, place: Entity) -> str:
+        """'in' a room or container, 'on' a support."""
+        if place.role in ("room", "floor"):
+            return "in" if place.role == "room" else "on"
+        return self.scene.object(place.name).spec.holds or "on"
+
+    def is_at(self, thing: Entity, place: Entity) -> bool:
+        obj = self.scene.object(thing.name)
+        if place.role == "floor":
+            return obj.holder is None
+        if place.role == "room":
+            return self.scene.room_of(obj.cell) == place.name
+        return obj.holder == place.name
+
+    def step(self, clause: Clause) -> None:
+        any_role = ("movable", "holder", "room", "fixed")
+        if clause.np is not None:
+            self.resolve(clause.np, any_role)
+        for phrase in clause.phrases:
+            self.resolve(phrase.np, any_role)
+        self.notes.append(f"'{clause.verb} ...' is a step the plan takes where needed, "
+                          "not an objective")  # fmt: skip
+
+    def places(self, phrases: list[Phrase], objective: _Objective, check: bool = True) -> None:
+        """Sort a clause's phrases into sources, the destination and its room (and with
+        ``check``, check the sources)."""
+        resolved = [(p, self.resolve(p.np, ("holder", "room", "floor"))[0]) for p in phrases]
+        takes = objective.verb in TAKE_VERBS and not any(p.cls == "PREP_DEST" for p, _ in resolved)
+        rest = []
+        for phrase, entity in resolved:
+            if phrase.cls == "PREP_SRC" or (takes and phrase.cls == "PREP_LOC"):
+                objective.sources.append((phrase, entity))
+            else:
+                rest.append((phrase, entity))
+        for _, entity in rest:
+            if entity.role == "floor":
+                raise self.fail(
+                    "the floor is not a destination: a task puts a thing on a support or in a "
+                    f"container ({choices(self.scene)})"
+                )
+        holders = [i for i, (_, e) in enumerate(rest) if e.role == "holder"]
+        last_holder = holders[-1] if holders else None
+        for i, (phrase, entity) in enumerate(rest):
+            if entity.role == "holder" and i != last_holder:
+                if phrase.cls == "PREP_DEST":
+                    other = rest[last_holder][1].name  # type: ignore[index]
+                    raise self.fail(f"two destinations, the {entity.name} and the {other}")
+                objective.sources.append((phrase, entity))
+            elif entity.role == "holder":
+                objective.destination = (phrase, entity)
+            elif last_holder is not None and i < last_holder and phrase.cls == "PREP_LOC":
+                objective.sources.append((phrase, entity))
+            elif objective.room is not None:
+                raise self.fail(f"two rooms, the {objective.room.name} and the {entity.name}")
+            else:
+                objective.room = entity
+        for thing in objective.things if check else ():
+            for phrase, source in objective.sources:
+                self.check_source(thing, phrase, source)
+
+    def check_source(self, thing: Entity, phrase: Phrase, source: Entity) -> None:
+        if self.is_at(thing, source):
+            return
+        fix = ""
+        if phrase.cls == "PREP_LOC":
+            fix = f"; to put it there, say 'put the {thing.name} {phrase.prep} the {source.name}'"
+        raise self.fail(
+            f"the {thing.name} is {self.where(thing)}, not {self.relation_to(source)} the "
+            f"{source.name}{fix}"
+        )
+
+    def complete(self, objective: _Objective, pending: list[_Objective]) -> None:
+        """Give the objective the sources said for its things in earlier clauses."""
+        for earlier in list(pending):
+            shared = [e for e in earlier.things if e in objective.things]
+            if shared:
+                objective.sources.extend(earlier.sources)
+                earlier.things[:] = [e for e in earlier.things if e not in shared]
+                if not earlier.things:
+                    pending.remove(earlier)
+
+    # -- tasks ------------------------------------------------------------------------------
+
+    def tasks(self, objectives: list[_Objective]) -> tuple[list[Task], list[dict]]:
+        """Checked tasks, one per thing: repeats merged (with a note), two ends for one thing
+        refused, before each is checked against the scene."""
+        chosen: dict[str, tuple[Entity, _Objective, Entity, str | None]] = {}
+        for objective in objectives:
+            support, said = self.support_of(objective)
+            for thing in objective.things:
+                if thing.name in chosen and chosen[thing.name][2] != support:
+                    first = self.scene.object(chosen[thing.name][2].name).spec.holds
+                    then = self.scene.object(support.name).spec.holds
+                    raise self.fail(
+                        f"the {thing.name} cannot end both {first} the "
+                        f"{chosen[thing.name][2].name} and {then} the {support.name}"
+                    )
+                if thing.name in chosen:
+                    self.notes.append(f"the {thing.name} to the {support.name} was said more "
+                                      "than once: one objective")  # fmt: skip
+                    continue
+                chosen[thing.name] = (thing, objective, support, said)
+        tasks: list[Task] = []
+        roles: list[dict] = []
+        for thing, objective, support, said in chosen.values():
+            room = objective.room.name if objective.room else None
+            task = make_task(self.scene, thing.name, support.name,
+                             room or self.scene.room_of(self.scene.object(support.name).cell)
+                             or "")  # fmt: skip
+            self.note_relation(said, task)
+            tasks.append(task)
+            sources = sorted({e.name for _, e in objective.sources})
+            roles.append({"object": task.object, "source": sources or None,
+                          "destination": task.support, "room": task.room})  # fmt: skip
+        return tasks, roles
+
+    def support_of(self, objective: _Objective) -> tuple[Entity, str | None]:
+        if objective.destination is not None:
+            phrase, entity = objective.destination
+            return entity, phrase.prep
+        room = objective.room
+        assert room is not None
+        holders = [o for o in self.scene.holders if self.scene.room_of(o.cell) == room.name]
+        thing = objective.things[0].name
+        if not holders:
+            raise self.fail(f"the {room.name} has no support or container for the {thing}")
+        if len(holders) > 1:
+            listed = " or ".join(f"the {o.name}" for o in holders)
+            raise self.fail(f"where in the {room.name} does the {thing} go? Say {listed}")
+        (only,) = holders
+        self.notes.append(f"the {room.name} has one support or container: the {only.name}")
+        return next(e for e in self.vocabulary.entities if e.name == only.name), None
+
+    def note_relation(self, said: str | None, task: Task) -> None:
+        if said in _ON_WORDS and task.relation == "in":
+            self.notes.append(f"'{said} the {task.support}' read as 'in the {task.support}': "
+                              f"the {task.support} is a container")  # fmt: skip
+        elif said in _IN_WORDS and task.relation == "on":
+            self.notes.append(f"'{said} the {task.support}' read as 'on the {task.support}': "
+                              f"the {task.support} is a support")  # fmt: skip
+
+
+def read_clauses(vocabulary: Vocabulary, command: str, clauses: list[Clause]):
+    """(tasks, roles, notes) of parsed clauses (see the module's docstring for the rules)."""
+    reader = _Reader(vocabulary, command)
+    objectives = reader.read(clauses)
+    tasks, roles = reader.tasks(objectives)
+    return tasks, roles, reader.notes

@@ -1,0 +1,213 @@
+"""A command's words, classed: the lexer of the command grammar.
+
+Holds:
+    Entity -- a thing or room of the scene as the words may name it (name, aliases, colour).
+    Word -- one classed token: its class, its canonical text, the words the person wrote.
+    CommandError -- a command the parser refuses; carries the suggestions for near misses.
+    Vocabulary -- a scene's entities and words; ``lex`` turns text into Words.
+
+The lexer matches, at each position, the longest of: a scene name or alias (every word of it
+an ENT), a phrase of :data:`~taskdecomp.task.lexicon.PHRASES`, one word of a scene name, a
+colour, "one" or "other". A word it cannot place is matched against every word it knows with
+rapidfuzz; a near match is a suggestion, applied only when ``confirm`` says so.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from rapidfuzz import fuzz, process
+
+from taskdecomp.scene.model import COLORS, Scene
+from taskdecomp.task.lexicon import COLOR_WORDS, PHRASES, REFUSED
+from taskdecomp.task.model import TaskError
+
+__all__ = ["CommandError", "Entity", "Vocabulary", "Word", "choices"]
+
+#: the least rapidfuzz ratio (0-100) of a near miss ("aple" -> "apple" is 89, "tabel" 80)
+NEAR = 80
+#: words of the grammar a scene name may not be: the lexer would read them as the name
+_RESERVED = {p[0] for p, (cls, _) in PHRASES.items() if len(p) == 1 and cls != "WRAP"}
+
+
+class CommandError(TaskError):
+    """A command refused; ``suggestions`` maps each unknown word to its near match."""
+
+    def __init__(self, message: str, suggestions: dict[str, str] | None = None) -> None:
+        super().__init__(message)
+        self.suggestions = suggestions or {}
+
+
+@dataclass(frozen=True)
+class Entity:
+    """A scene object or room as words name it.
+
+    ``role`` is "movable", "holder", "room", "fixed" (doors and other things that are
+    neither moved nor held in) or "floor" (where a thing held by nothing lies).
+    """
+
+    name: str
+    role: str
+    phrases: tuple[tuple[str, ...], ...]
+    color: str | None
+
+    @property
+    def heads(self) -> set[str]:
+        return {phrase[-1] for phrase in self.phrases}
+
+    def matches(self, words: list[str]) -> bool:
+        """Do these words (a noun phrase without its article) name it? The last word is the
+        head of its name or an alias; each other word is a word of that name, or its colour."""
+        for phrase in self.phrases:
+            if words == list(phrase):
+                return True
+            if words[-1] == phrase[-1] and all(
+                w in phrase[:-1] or w == self.color for w in words[:-1]
+            ):
+                return True
+        return False
+
+
+@dataclass(frozen=True)
+class Word:
+    cls: str
+    text: str
+    said: str
+
+
+def _split(command: str) -> list[str]:
+    text = command.lower().replace("\u2019", "'").replace("-", " ")
+    # a full stop or question mark inside the command separates objectives like a comma
+    text = re.sub(r"[.!?:]+(?=\s*[^\s.!?:])", ",", text)
+    return re.findall(r"[^\W_]+(?:'[^\W_]+)*|[,;]", text)
+
+
+def choices(scene: Scene) -> str:
+    """What the scene has, for error messages."""
+    movables = ", ".join(o.name for o in scene.objects if o.is_movable)
+    holders = ", ".join(o.name for o in scene.holders)
+    rooms = ", ".join(r.name for r in scene.rooms)
+    return f"objects: {movables}; supports and containers: {holders}; rooms: {rooms}"
+
+
+class Vocabulary:
+    """The words of one scene: its entities, and everything the lexer knows."""
+
+    def __init__(self, scene: Scene) -> None:
+        self.scene = scene
+        entities = []
+        for obj in scene.objects:
+            role = "movable" if obj.is_movable else "holder" if obj.is_holder else "fixed"
+            names = (obj.name, *obj.aliases)
+            entities.append(Entity(obj.name, role, self._phrases(names), obj.color))
+        for room in scene.rooms:
+            entities.append(
+                Entity(room.name, "room", self._phrases((room.name, *room.aliases)), None)
+            )
+        if not any("floor" in e.heads for e in entities):
+            # where a thing lies that is in or on nothing: a source, never a destination
+            entities.append(Entity("floor", "floor", (("floor",),), None))
+        self.entities = tuple(entities)
+        self.full = {phrase: e for e in entities for phrase in e.phrases}
+        self.name_words = {w for e in entities for p in e.phrases for w in p}
+        self.longest = max(len(p) for p in [*self.full, *PHRASES])
+        grammar_words = {w for phrase in PHRASES for w in phrase if w.isalpha()}
+        known = self.name_words | set(COLORS) | grammar_words | {"one", "other"}
+        self.known = sorted(w for w in known if len(w) >= 3)
+
+    def _phrases(self, names) -> tuple[tuple[str, ...], ...]:
+        phrases = tuple(tuple(_split(name)) for name in names)
+        for name, phrase in zip(names, phrases, strict=True):
+            if len(phrase) == 1 and phrase[0] in _RESERVED:
+                raise TaskError(
+                    f"{self.scene.label}: the name or alias '{name}' is a word of the command "
+                    f"grammar; commands could not name it: choose another (e.g. '{name} 1')"
+                )
+        return phrases
+
+    def name_of(self, answer: str, values: list[str]) -> tuple[str | None, str | None]:
+        """(the one of ``values`` the answer names, by words of its name or an alias; a near
+        name when it names none)."""
+        words = _split(answer)
+        named = [
+            e.name
+            for e in self.entities
+            if e.name in values and words and any(set(words) <= set(p) for p in e.phrases)
+        ]
+        if len(named) == 1:
+            return named[0], None
+        near = process.extractOne(answer.lower(), values, scorer=fuzz.ratio, score_cutoff=NEAR)
+        return None, near[0] if near else None
+
+    def lex(self, command: str, confirm: Callable[[str, str], bool] | None = None):
+        """The command's Words and the corrections applied ({written: meant}).
+
+        Raises:
+            CommandError: a phrase the parser refuses (negation, condition, quantity, unknown
+                verb or place), or unknown words (with their near matches as suggestions).
+        """
+        words = _split(command)
+        out: list[Word] = []
+        corrections: dict[str, str] = {}
+        unknown: dict[str, str | None] = {}
+        i = 0
+        while i < len(words):
+            found = self._match(words, i)
+            if found is None:
+                word = words[i]
+                near = process.extractOne(word, self.known, scorer=fuzz.ratio, score_cutoff=NEAR)
+                suggestion = near[0] if near and len(word) >= 3 else None
+                if suggestion is not None and confirm is not None and confirm(word, suggestion):
+                    corrections[word] = suggestion
+                    words[i] = suggestion
+                    continue
+                unknown[word] = suggestion
+                i += 1
+                continue
+            cls, text, size = found
+            said = " ".join(words[i : i + size])
+            if cls in REFUSED:
+                raise CommandError(f"{self.scene.label}: {command!r}: '{said}' {self._why(cls)}")
+            if cls == "ENT" and size == 1:
+                out.append(Word("ENT", text, said))
+            elif cls == "ENT":
+                out.extend(Word("ENT", w, w) for w in words[i : i + size])
+            elif cls != "WRAP":
+                out.append(Word(cls, text, said))
+            i += size
+        if unknown:
+            self._refuse_unknown(command, unknown)
+        return out, corrections
+
+    def _match(self, words: list[str], i: int) -> tuple[str, str, int] | None:
+        for size in range(min(self.longest, len(words) - i), 0, -1):
+            phrase = tuple(words[i : i + size])
+            if phrase in self.full:
+                return "ENT", " ".join(phrase), size
+            if phrase in PHRASES:
+                return (*PHRASES[phrase], size)
+        word = words[i]
+        if word in self.name_words or word in COLORS or word in ("one", "other", "another"):
+            return "ENT", word, 1
+        if word in COLOR_WORDS:
+            return "ENT", COLOR_WORDS[word], 1
+        if word.isdigit():
+            return "QUANT", word, 1
+        return None
+
+    @staticmethod
+    def _why(cls: str) -> str:
+        reason = REFUSED[cls]
+        return reason if cls in ("BADVERB", "BADREL", "CHOICE") else f"cannot be read: {reason}"
+
+    def _refuse_unknown(self, command: str, unknown: dict[str, str | None]) -> None:
+        parts = [f"'{w}' (did you mean '{s}'?)" if s else f"'{w}'" for w, s in unknown.items()]
+        suggestions = {w: s for w, s in unknown.items() if s}
+        fix = " Pass --yes to accept the suggestions." if suggestions else ""
+        raise CommandError(
+            f"{self.scene.label}: unknown word{'s' if len(parts) > 1 else ''} "
+            f"{', '.join(parts)} in {command!r}; the scene has {choices(self.scene)}.{fix}",
+            suggestions,
+        )

@@ -1,0 +1,235 @@
+# The command corpus: phrasings over the bundled scenes and two test scenes with several
+# objects of one name (tests/data/language/), each with the tasks it must be read as
+# ("object -> support", the room being the support's) or the kind of refusal it must get.
+# `accept: true` accepts the suggestions for near misses; `note` is a part of a note expected.
+# Read by tests/task/test_commands.py and bench/language.py.
+scenes:
+  easy: easy
+  medium: medium
+  hard: hard
+  pear: tests/data/medium_with_pear.yaml
+  flat: tests/data/language/flat.yaml
+  cottage: tests/data/language/cottage.yaml
+commands:
+  # -- one objective, many ways of saying it --------------------------------------------
+  - {scene: medium, say: "put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "Put the apple on the table.", tasks: [apple -> table]}
+  - {scene: medium, say: "place the red apple onto the table in the living room", tasks: [apple -> table]}
+  - {scene: medium, say: "grab the apple and set it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "Pick up the apple and put it on top of the table.", tasks: [apple -> table]}
+  - {scene: medium, say: "take the apple and place it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "move apple from the fridge to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "take the apple out of the fridge and put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "can you put the apple on the table please", tasks: [apple -> table]}
+  - {scene: medium, say: "could you put the apple on the table please", tasks: [apple -> table]}
+  - {scene: medium, say: "would you please put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "kindly place the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "robot, put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "Robot: bring the apple to the table, thanks!", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple on the table for me", tasks: [apple -> table]}
+  - {scene: medium, say: "hey robot, could you move the apple onto the table for me?", tasks: [apple -> table]}
+  - {scene: medium, say: "I want you to put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "I'd like you to bring the apple over to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "i need the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "make sure the apple is on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "make sure that the apple ends up on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "the apple goes on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "the apple should be on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "apple on table", tasks: [apple -> table]}
+  - {scene: medium, say: "apple to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "get the apple from the fridge and bring it to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "fetch the apple out of the fridge, then put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "go to the kitchen, get the apple from the fridge, and bring it to the table", tasks: [apple -> table], note: "a step the plan takes"}
+  - {scene: medium, say: "open the fridge, take the apple and put it on the table", tasks: [apple -> table], note: "a step the plan takes"}
+  - {scene: medium, say: "take the apple that is in the fridge and put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple in the fridge on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "move the apple in the kitchen to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "bring the apple from the kitchen to the living room", tasks: [apple -> table], note: "one support or container"}
+  - {scene: medium, say: "bring the apple to the living room", tasks: [apple -> table], note: "one support or container"}
+  - {scene: medium, say: "carry the apple to the table in the living room", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple down on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "set the apple down on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "remove the apple from the fridge and place it onto the table", tasks: [apple -> table]}
+  - {scene: medium, say: "first take the apple out of the fridge, then put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "pick the apple up and leave it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "please put the apple on the table and then put the apple on the table", tasks: [apple -> table], note: "said more than once"}
+  - {scene: medium, say: "put the apple on the table, put the apple on the table, put the apple on the table", tasks: [apple -> table], note: "said more than once"}
+  - {scene: medium, say: "put the apple in the table", tasks: [apple -> table], note: "the table is a support"}
+  - {scene: medium, say: "PUT THE APPLE ON THE TABLE", tasks: [apple -> table]}
+  - {scene: medium, say: "  put   the apple   on the table  ", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple on the table if you can", tasks: [apple -> table]}
+  - {scene: medium, say: "when you have time, put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple on the table now please", tasks: [apple -> table]}
+  - {scene: medium, say: "would you mind bringing the apple to the table", refused: unknown-word}
+  # -- near misses ------------------------------------------------------------------------
+  - {scene: medium, say: "put the aple on the table", refused: near-miss}
+  - {scene: medium, say: "put the apple on the tabel", refused: near-miss}
+  - {scene: medium, say: "put the aple on the table", accept: true, tasks: [apple -> table], note: "'aple' read as 'apple'"}
+  - {scene: medium, say: "put the apple on the tabel", accept: true, tasks: [apple -> table]}
+  - {scene: medium, say: "pleese put the apple on the tabel", accept: true, tasks: [apple -> table]}
+  - {scene: medium, say: "take the apple out of the fridg", accept: true, refused: no-destination}
+  - {scene: medium, say: "put the apple on the sofa", refused: unknown-word}
+  - {scene: medium, say: "put the banana on the table", refused: unknown-word}
+  # -- refused, with the reason ----------------------------------------------------------
+  - {scene: medium, say: "take the apple out of the fridge", refused: no-destination}
+  - {scene: medium, say: "grab the apple", refused: no-destination}
+  - {scene: medium, say: "pick up the apple", refused: no-destination}
+  - {scene: medium, say: "get me the apple", refused: to-a-person}
+  - {scene: medium, say: "bring me the apple", refused: to-a-person}
+  - {scene: medium, say: "put the apple on the fridge", refused: already-true}
+  - {scene: medium, say: "put the apple in the fridge", refused: already-true}
+  - {scene: medium, say: "keep the apple in the fridge", refused: already-true}
+  - {scene: medium, say: "put the apple in the kitchen", refused: already-true}
+  - {scene: medium, say: "put the blue apple on the table", refused: no-such-thing}
+  - {scene: medium, say: "put the green apple on the table", refused: no-such-thing}
+  - {scene: medium, say: "don't open the fridge", refused: negation}
+  - {scene: medium, say: "put the apple on the table without opening the fridge", refused: negation}
+  - {scene: medium, say: "never put the apple on the table", refused: negation}
+  - {scene: medium, say: "put the apple on the table but do not close the door", refused: negation}
+  - {scene: medium, say: "if the fridge is open, put the apple on the table", refused: condition}
+  - {scene: medium, say: "put the apple on the table before you open the door", refused: condition}
+  - {scene: medium, say: "put the apple on the table until noon", refused: condition}
+  - {scene: medium, say: "put all the apples on the table", refused: quantity}
+  - {scene: medium, say: "put two apples on the table", refused: quantity}
+  - {scene: medium, say: "put every apple on the table", refused: quantity}
+  - {scene: medium, say: "put 3 apples on the table", refused: quantity}
+  - {scene: medium, say: "wash the apple", refused: verb}
+  - {scene: medium, say: "eat the apple", refused: verb}
+  - {scene: medium, say: "close the fridge", refused: verb}
+  - {scene: medium, say: "give the apple to the table", refused: verb}
+  - {scene: medium, say: "open the fridge", refused: no-objective}
+  - {scene: medium, say: "go to the kitchen", refused: no-objective}
+  - {scene: medium, say: "put the apple on the table or in the fridge", refused: choice}
+  - {scene: medium, say: "put the apple under the table", refused: relation}
+  - {scene: medium, say: "put the apple next to the table", refused: relation}
+  - {scene: medium, say: "put the apple behind the fridge", refused: relation}
+  - {scene: medium, say: "put the apple near the table", refused: relation}
+  - {scene: medium, say: "put the apple away", refused: relation}
+  - {scene: medium, say: "put it on the table", refused: no-antecedent}
+  - {scene: medium, say: "put the fridge on the table", refused: not-movable}
+  - {scene: medium, say: "move the table to the kitchen", refused: not-movable}
+  - {scene: medium, say: "put the apple on the door", refused: not-a-holder}
+  - {scene: medium, say: "put the apple on the table in the kitchen", refused: wrong-room}
+  - {scene: medium, say: "move the apple from the table to the fridge", refused: source}
+  - {scene: medium, say: "take the apple off the table and put it in the fridge", refused: source}
+  - {scene: medium, say: "put the apple on the table and in the fridge", refused: contradictory}
+  - {scene: medium, say: "put the apple on the table and the apple in the fridge", refused: contradictory}
+  - {scene: hard, say: "put the key on the table and then in the fridge", refused: contradictory}
+  - {scene: medium, say: "put the apple to the fridge onto the table", refused: two-destinations}
+  - {scene: medium, say: "put the apple the table", refused: grammar}
+  - {scene: medium, say: "put the apple on", refused: grammar}
+  - {scene: medium, say: "put on the table", refused: no-thing}
+  - {scene: medium, say: "apple", refused: no-destination}
+  - {scene: medium, say: "the", refused: grammar}
+  - {scene: medium, say: "please", refused: nothing}
+  - {scene: medium, say: "", refused: nothing}
+  - {scene: medium, say: "...", refused: nothing}
+  - {scene: medium, say: "put the apple on the table in the living room in the kitchen", refused: two-rooms}
+  # -- the easy and hard scenes -----------------------------------------------------------
+  - {scene: easy, say: "put the apple on the table", tasks: [apple -> table]}
+  - {scene: easy, say: "pick the apple up off the floor and put it on the table", tasks: [apple -> table]}
+  - {scene: easy, say: "put the apple on the floor", refused: floor}
+  - {scene: medium, say: "take the apple off the floor and put it on the table", refused: source}
+  - {scene: easy, say: "move the red apple to the purple table", tasks: [apple -> table]}
+  - {scene: easy, say: "put the purple apple on the table", refused: no-such-thing}
+  - {scene: easy, say: "apple on the table please", tasks: [apple -> table]}
+  - {scene: easy, say: "put the apple in the fridge", refused: unknown-word}
+  - {scene: hard, say: "put the apple on the table", tasks: [apple -> table]}
+  - {scene: hard, say: "put the key on the table", tasks: [key -> table]}
+  - {scene: hard, say: "put the key in the fridge", tasks: [key -> fridge]}
+  - {scene: hard, say: "put the key on the fridge", tasks: [key -> fridge], note: "the fridge is a container"}
+  - {scene: hard, say: "put the apple on the table and the key in the fridge", tasks: [apple -> table, key -> fridge]}
+  - {scene: hard, say: "put the key in the fridge and then the apple on the table", tasks: [key -> fridge, apple -> table]}
+  - {scene: hard, say: "put the key and the apple on the table", tasks: [key -> table, apple -> table]}
+  - {scene: hard, say: "take the key and the apple and put them on the table", tasks: [key -> table, apple -> table]}
+  - {scene: hard, say: "put the yellow key on the table", tasks: [key -> table]}
+  - {scene: hard, say: "unlock the door and put the apple on the table", tasks: [apple -> table], note: "a step the plan takes"}
+  - {scene: hard, say: "put the key on the table, then the apple too", tasks: [key -> table, apple -> table], note: "where the key goes"}
+  - {scene: hard, say: "put the apple on the table and put the key on the table", tasks: [apple -> table, key -> table]}
+  - {scene: hard, say: "put the apple on the table, and after that put the key in the fridge", tasks: [apple -> table, key -> fridge]}
+  - {scene: hard, say: "put the key in the kitchen", tasks: [key -> fridge], note: "one support or container"}
+  - {scene: hard, say: "take the key from the fridge and put it on the table", refused: source}
+  - {scene: hard, say: "put the key in the door", refused: not-a-holder}
+  - {scene: hard, say: "put them on the table", refused: no-antecedent}
+  # -- several objectives ------------------------------------------------------------------
+  - {scene: pear, say: "put the apple on the table and the pear in the fridge", tasks: [apple -> table, pear -> fridge]}
+  - {scene: pear, say: "swap them: put the apple on the table and the pear in the fridge", refused: unknown-word}
+  - {scene: pear, say: "put the pear in the fridge, then put the apple on the table", tasks: [pear -> fridge, apple -> table]}
+  - {scene: pear, say: "move the pear from the table to the fridge and the apple from the fridge to the table", tasks: [pear -> fridge, apple -> table]}
+  - {scene: pear, say: "take the pear off the table and put it in the fridge", tasks: [pear -> fridge]}
+  - {scene: pear, say: "take the apple out of the fridge and put it on the table, then put the pear in the fridge", tasks: [apple -> table, pear -> fridge]}
+  - {scene: pear, say: "put the green pear into the fridge; put the red apple onto the table", tasks: [pear -> fridge, apple -> table]}
+  - {scene: pear, say: "put the pear on the table", refused: already-true}
+  - {scene: pear, say: "put the apple and the pear in the fridge", refused: already-true}
+  - {scene: pear, say: "put the pear in the fridge and the apple", refused: already-true}
+  - {scene: pear, say: "the pear goes in the fridge and the apple goes on the table", tasks: [pear -> fridge, apple -> table]}
+  - {scene: pear, say: "put the pear in the fridge. Put the apple on the table.", tasks: [pear -> fridge, apple -> table]}
+  - {scene: pear, say: "put the red one on the table", tasks: [apple -> table]}
+  - {scene: pear, say: "put the pear in the fridge and the other one on the table", tasks: [pear -> fridge, apple -> table]}
+  - {scene: pear, say: "take the apple from the table", refused: source}
+  # -- several objects of one name (the flat) --------------------------------------------
+  - {scene: flat, say: "put the ball on the dining table", refused: ambiguous}
+  - {scene: flat, say: "put the red ball on the dining table", tasks: [red ball -> dining table]}
+  - {scene: flat, say: "put the red ball in the box and the other one on the dining table", tasks: [red ball -> box, blue ball -> dining table]}
+  - {scene: flat, say: "put the red ball in the box and the other ball on the dining table", tasks: [red ball -> box, blue ball -> dining table]}
+  - {scene: flat, say: "put the blue one on the coffee table", tasks: [blue ball -> coffee table]}
+  - {scene: flat, say: "put the ball from the box in the fridge", tasks: [blue ball -> fridge], note: "read as the blue ball"}
+  - {scene: flat, say: "put the ball in the box on the dining table", tasks: [blue ball -> dining table]}
+  - {scene: flat, say: "take the ball off the coffee table and put it in the fridge", tasks: [red ball -> fridge]}
+  - {scene: flat, say: "take the ball in the living room and put it in the fridge", refused: ambiguous}
+  - {scene: flat, say: "put the milk in the refrigerator", refused: already-true}
+  - {scene: flat, say: "take the milk carton out of the refrigerator and put it on the dining table", tasks: [milk -> dining table]}
+  - {scene: flat, say: "put the milk on the table", refused: ambiguous}
+  - {scene: flat, say: "put the milk on the coffee table in the lounge", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "bring the milk to the lounge", refused: which-support}
+  - {scene: flat, say: "put the red ball in the kitchen", refused: which-support}
+  - {scene: flat, say: "put the red ball and the blue ball on the dining table", tasks: [red ball -> dining table, blue ball -> dining table]}
+  - {scene: flat, say: "take the red ball and the blue ball and put them on the dining table", tasks: [red ball -> dining table, blue ball -> dining table]}
+  - {scene: flat, say: "put the red ball on the dining table and the blue ball too", tasks: [red ball -> dining table, blue ball -> dining table]}
+  - {scene: flat, say: "pick up the red ball and the milk on the dining table", refused: source}
+  - {scene: flat, say: "put the red ball in the box, then the milk on the dining table", tasks: [red ball -> box, milk -> dining table]}
+  - {scene: flat, say: "put the green ball in the box", refused: no-such-thing}
+  - {scene: flat, say: "move the red ball from the box to the fridge", refused: source}
+  - {scene: flat, say: "put the milk on the dining table and the milk in the box", refused: contradictory}
+  - {scene: flat, say: "put the blue ball on the red ball", refused: not-a-holder}
+  - {scene: flat, say: "could you please put the red ball in the fridge for me, thanks", tasks: [red ball -> fridge]}
+  - {scene: flat, say: "put the grey milk on the grey table", tasks: [milk -> dining table]}
+  - {scene: flat, say: "put the milk on the gray dining table", tasks: [milk -> dining table]}
+  - {scene: flat, say: "put the red ball in the fridge and it in the box", refused: contradictory}
+  - {scene: flat, say: "put the milk into the box in the lounge", tasks: [milk -> box]}
+  - {scene: flat, say: "put the milk on the coffe table", refused: near-miss}
+  - {scene: flat, say: "put the milk on the coffe table", accept: true, tasks: [milk -> coffee table]}
+  - {scene: flat, say: "put the milk in the refridgerator", refused: near-miss}
+  - {scene: flat, say: "put the red ball in the fridge and the blue one in the fridge too", tasks: [red ball -> fridge, blue ball -> fridge]}
+  - {scene: flat, say: "put the other ball in the box", refused: ambiguous}
+  - {scene: flat, say: "put both balls in the fridge", refused: quantity}
+  - {scene: flat, say: "put the balls in the fridge", refused: near-miss}
+  - {scene: flat, say: "put it in the fridge", refused: no-antecedent}
+  # -- the cottage: a locked study, a key in a drawer, two mugs ---------------------------
+  - {scene: cottage, say: "put the book on the desk", tasks: [book -> desk]}
+  - {scene: cottage, say: "take the book off the shelf and put it on the desk in the hall", tasks: [book -> desk]}
+  - {scene: cottage, say: "bring the book from the bedroom to the hall", tasks: [book -> desk], note: "one support or container"}
+  - {scene: cottage, say: "put the book in the office", tasks: [book -> bookcase], note: "one support or container"}
+  - {scene: cottage, say: "put the book on the bookcase in the study", tasks: [book -> bookcase]}
+  - {scene: cottage, say: "put the mug on the shelf", refused: ambiguous}
+  - {scene: cottage, say: "put the green mug on the shelf and the yellow mug in the dresser", tasks: [green mug -> shelf, yellow mug -> drawer]}
+  - {scene: cottage, say: "put the mug in the study on the desk", tasks: [yellow mug -> desk], note: "read as the yellow mug"}
+  - {scene: cottage, say: "move the mug from the hall to the bookcase", tasks: [green mug -> bookcase]}
+  - {scene: cottage, say: "put the yellow one in the drawer", tasks: [yellow mug -> drawer]}
+  - {scene: cottage, say: "put the green mug on the desk", tasks: [green mug -> desk]}
+  - {scene: cottage, say: "take the key out of the drawer and put it on the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "get the key from the dresser, open the study door and put the book on the bookcase", refused: no-destination}
+  - {scene: cottage, say: "put the key on the desk and the book on the shelf", refused: already-true}
+  - {scene: cottage, say: "put the key on the desk, the book on the bookcase and the green mug in the drawer", tasks: [key -> desk, book -> bookcase, green mug -> drawer]}
+  - {scene: cottage, say: "put the red key in the study", tasks: [key -> bookcase]}
+  - {scene: cottage, say: "put the blue key on the desk", refused: no-such-thing}
+  - {scene: cottage, say: "put the book on the door", refused: not-a-holder}
+  - {scene: cottage, say: "put the book on the study door", refused: not-a-holder}
+  - {scene: cottage, say: "put the book in the drawer in the office", refused: wrong-room}
+  - {scene: cottage, say: "put the book in the bedroom", refused: which-support}
+  - {scene: cottage, say: "put the book on the dsk", accept: true, tasks: [book -> desk]}
+  - {scene: cottage, say: "place the book onto the desk in the hall, then set the yellow mug on the shelf", tasks: [book -> desk, yellow mug -> shelf]}
+  - {scene: cottage, say: "the yellow mug belongs on the shelf", tasks: [yellow mug -> shelf]}
+  - {scene: cottage, say: "carry the green mug into the office", tasks: [green mug -> bookcase]}
+  - {scene: cottage, say: "put the mugs in the drawer", refused: near-miss}
+  - {scene: cottage, say: "move the mug from the bedroom to the desk", refused: source}
