@@ -61,6 +61,11 @@ commands:
   - {scene: medium, say: "when you have time, put the apple on the table", tasks: [apple -> table]}
   - {scene: medium, say: "put the apple on the table now please", tasks: [apple -> table]}
   - {scene: medium, say: "would you mind bringing the apple to the table", refused: unknown-word}
+  - {scene: medium, say: "Put the apple in the living room on the table.", tasks: [apple -> table]}
+  - {scene: medium, say: "I want the apple moved to the table.", tasks: [apple -> table]}
+  - {scene: medium, say: "Go to the kitchen and get the apple, then go back to the living room and put it on the table.", tasks: [apple -> table], note: "'go back to the living room' is a step"}
+  - {scene: medium, say: "Put the apple on the table, then go to the kitchen.", refused: step-after}
+  - {scene: medium, say: "put the apple on the table and open the fridge", refused: step-after}
   # -- near misses ------------------------------------------------------------------------
   - {scene: medium, say: "put the aple on the table", refused: near-miss}
   - {scene: medium, say: "put the apple on the tabel", refused: near-miss}
@@ -230,6 +235,13 @@ commands:
   - {scene: cottage, say: "put the book on the dsk", accept: true, tasks: [book -> desk]}
   - {scene: cottage, say: "place the book onto the desk in the hall, then set the yellow mug on the shelf", tasks: [book -> desk, yellow mug -> shelf]}
   - {scene: cottage, say: "the yellow mug belongs on the shelf", tasks: [yellow mug -> shelf]}
+  - {scene: cottage, say: "unlock the study door with the key and put the book on the bookcase", tasks: [book -> bookcase], note: "is a step"}
+  - {scene: cottage, say: "put the book on the desk with the key", refused: with}
+  - {scene: cottage, say: "put the mug from the study on the shelf", tasks: [yellow mug -> shelf]}
+  - {scene: cottage, say: "put the mug on the desk on the shelf", refused: source}
+  - {scene: cottage, say: "put the green mug in the office and the book in the hall", tasks: [green mug -> bookcase, book -> desk]}
+  - {scene: cottage, say: "Could you take the book from the shelf in the bedroom and put it on the desk in the hall?", tasks: [book -> desk]}
+  - {scene: cottage, say: "put the yellow mug on the desk and the green one in the drawer", tasks: [yellow mug -> desk, green mug -> drawer]}
   - {scene: cottage, say: "carry the green mug into the office", tasks: [green mug -> bookcase]}
   - {scene: cottage, say: "put the mugs in the drawer", refused: near-miss}
   - {scene: cottage, say: "move the mug from the bedroom to the desk", refused: source}

@@ -247,3 +247,14 @@ def test_distances_to_face_are_shortest_walks_through_open_doors(scene_name):
         if actions is not None and scene.agent_cell in field:
             forwards = sum(a == A.forward for a in actions)
             assert forwards >= field[scene.agent_cell]
+
+
+def test_the_task_may_be_given_in_words():
+    from taskdecomp.task import Task, TaskError
+
+    env = gym.make("taskdecomp/Hard-v0", task="please put the key into the fridge")
+    assert env.unwrapped.task == Task("key", "fridge", "kitchen", "in")
+    obs, _ = env.reset(seed=0)
+    assert obs["mission"] == "put the key in the fridge in the kitchen"
+    with pytest.raises(TaskError, match="has 2 objectives; this takes one at a time"):
+        gym.make("taskdecomp/Hard-v0", task="put the key in the fridge and the apple on the table")

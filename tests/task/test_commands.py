@@ -44,6 +44,8 @@ REFUSALS = {
     "ambiguous": r"could be the .* say which",
     "which-support": r"where in the .* does the .* go\? Say",
     "floor": r"the floor is not a destination",
+    "step-after": r"comes after the last objective",
+    "with": r"leave the tools to the plan",
 }
 
 

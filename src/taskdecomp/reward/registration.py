@@ -22,7 +22,7 @@ from taskdecomp.reward.addons import apply_addons, split_addons
 from taskdecomp.reward.wrapper import SubTaskReward
 from taskdecomp.scene import Scene, load_scene
 from taskdecomp.scene.structure import require_structure
-from taskdecomp.task import Task, default_task
+from taskdecomp.task import Task, task_of
 
 __all__ = ["make_reward_env"]
 
@@ -30,7 +30,7 @@ __all__ = ["make_reward_env"]
 def make_reward_env(
     scene: Scene | str | Path = "medium",
     reward: str = "dense",
-    task: Task | None = None,
+    task: Task | str | None = None,
     subtasks: tuple[SubTask, ...] | None = None,
     shield: bool | None = None,
     gamma: float = 0.99,
@@ -38,8 +38,9 @@ def make_reward_env(
     planner: str = "optimal",
     **kwargs: Any,
 ) -> gym.Env:
-    """A scene env with the sub-task reward; the sub-tasks are planned unless given, by the
-    optimal planner (``planner='q-learning'``: Table A1's Q-learning, seed ``plan_seed``).
+    """A scene env with the sub-task reward for ``task`` (a Task, a command in words, or the
+    scene's default); the sub-tasks are planned unless given, by the optimal planner
+    (``planner='q-learning'``: Table A1's Q-learning, seed ``plan_seed``).
 
     Keywords named by a reward add-on (:data:`~taskdecomp.reward.addons.ADDONS`:
     ``navigation``, ``idle_penalty``, ``observe_subtask``) turn it on; the rest go to the
@@ -54,7 +55,7 @@ def make_reward_env(
 
     addons, env_kwargs = split_addons(kwargs)
     scene = scene if isinstance(scene, Scene) else load_scene(scene)
-    task = task if task is not None else default_task(scene)
+    task = task_of(scene, task)
     require_structure(scene)
     if subtasks is None:
         subtasks = cached_subtasks(scene, (task,), seed=plan_seed, planner=planner)

@@ -23,7 +23,7 @@ from taskdecomp.scene import Scene, load_scene
 from taskdecomp.scene.geometry import as_cell
 from taskdecomp.simulator.objects import Container, Holder, build_object
 from taskdecomp.simulator.state import ObjectState, ObjectView, SimState
-from taskdecomp.task import Task, default_task
+from taskdecomp.task import Task, task_of
 
 __all__ = ["MANIPULATION", "NAVIGATION", "HomeActions", "SceneEnv", "SceneEnvError"]
 
@@ -99,7 +99,7 @@ class SceneEnv(MiniGridEnv):
     def __init__(
         self,
         scene: Scene | str | Path = "medium",
-        task: Task | None = None,
+        task: Task | str | None = None,
         max_steps: int = 1000,
         **kwargs: Any,
     ) -> None:
@@ -110,7 +110,7 @@ class SceneEnv(MiniGridEnv):
                 f"render_mode must be None, 'human' or 'rgb_array', got {kwargs['render_mode']!r}"
             )
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
-        self.task = task if task is not None else default_task(self.scene)
+        self.task = task_of(self.scene, task)
         self.objects: dict[str, WorldObj] = {}
         # the whole mission as MiniGrid's one placeholder: a module function pickles, a lambda not
         mission_space = MissionSpace(_mission, ordered_placeholders=[[self.task.mission]])

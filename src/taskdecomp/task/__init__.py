@@ -2,7 +2,7 @@
 
 from taskdecomp.task.menu import ask_tasks
 from taskdecomp.task.model import Task, TaskError, default_task, default_tasks, make_task
-from taskdecomp.task.text import Reading, parse_command, parse_text
+from taskdecomp.task.text import Reading, parse_command, parse_text, task_of
 from taskdecomp.task.words import CommandError
 
 __all__ = [
@@ -16,4 +16,5 @@ __all__ = [
     "make_task",
     "parse_command",
     "parse_text",
+    "task_of",
 ]

@@ -37,9 +37,9 @@ clause: VERB ME? PART? np? PART? pp*     -> act
       | np BE? pp*                       -> state
       | pp+                              -> state
 pp: prep np
-prep: PREP_SRC | PREP_LOC | PREP_DEST
+prep: PREP_SRC | PREP_LOC | PREP_DEST | WITH
 np: DET? ENT+ | PRON
-%declare VERB STEP PART PREP_SRC PREP_LOC PREP_DEST DET PRON ME BE SEP ENT
+%declare VERB STEP PART PREP_SRC PREP_LOC PREP_DEST WITH DET PRON ME BE SEP ENT
 """
 
 
@@ -77,6 +77,13 @@ class Clause:
     be: bool = False
     np: NounPhrase | None = None
     phrases: list[Phrase] = field(default_factory=list)
+
+    @property
+    def said(self) -> str:
+        """The clause's words, without the ones that carry no role."""
+        words = [self.verb or "", *self.particles, self.np.text if self.np else ""]
+        words += [f"{p.prep} the {p.np.text}" for p in self.phrases]
+        return " ".join(w for w in words if w)
 
 
 class _WordLexer(Lexer):

@@ -9,10 +9,11 @@ Holds:
 Classes read by the grammar (:mod:`taskdecomp.task.grammar`): VERB (move something), STEP (a
 step of any plan: go, open, unlock), PART (a verb's particle: up, out, back), PREP_SRC (where
 the thing comes from: from, out of, off), PREP_LOC (in, on, inside: where the thing is, or
-where it goes, by the verb and what follows), PREP_DEST (where it goes: into, onto, to, at), DET,
-PRON (it, them), ME, BE (the state forms: "the apple goes on the table"), SEP (between
-objectives: and, then, after that, commas). WRAP phrases carry no role and are dropped ("could
-you", "please", "for me", "robot"); the scene's names and colours are ENT, added per scene.
+where it goes, by the verb and what follows), PREP_DEST (where it goes: into, onto, to, at),
+WITH ("unlock the door with the key": steps only), DET, PRON (it, them), ME, BE (the state
+forms: "the apple goes on the table"), SEP (between objectives: and, then, after that,
+commas). WRAP phrases carry no role and are dropped ("could you", "please", "for me",
+"robot"); the scene's names and colours are ENT, added per scene.
 """
 
 from __future__ import annotations
@@ -59,12 +60,14 @@ PHRASES: dict[tuple[str, ...], tuple[str, str]] = {
     **_words("PREP_LOC", "in|on|inside|inside of|within|on top of|atop|upon"),
     **_words("PREP_DEST", "into|onto|on to|in to|to|at|over to|back to|back into|back onto"
                           "|towards|toward|up to|down on|down in|back on|back in"),  # fmt: skip
+    **_words("WITH", "with|using"),
     **_words("DET", "the|a|an|my|your|our|his|her|their|this|that|that one"),
     **_words("PRON", "it|them|they|both of them|this one"),
     **_words("ME", "me|us"),
     **_words("BE", "is|are|goes|should be|must be|needs to be|has to be|ought to be|to be"
                    "|should go|must go|needs to go|has to go|belongs|belong|ends up|end up"
-                   "|should end up|be|stays|stay|should stay|sits|sit|lies|to go"),  # fmt: skip
+                   "|should end up|be|stays|stay|should stay|sits|sit|lies|to go|moved|placed"
+                   "|brought|carried|taken|returned"),  # fmt: skip
     **_words("SEP", ",|;|and|then|and then|, then|after that|and after that|afterwards|"
                     "and afterwards|next|and next|finally|and finally|lastly|also|and also|"
                     "as well as|plus|and then also|after which|once done|when done|"
@@ -132,6 +135,7 @@ CLASS_NAMES = {
     "PREP_SRC": "'from'",
     "PREP_LOC": "'on' or 'in'",
     "PREP_DEST": "'to', 'onto' or 'into'",
+    "WITH": "'with'",
     "DET": "'the'",
     "PRON": "'it'",
     "ME": "'me'",

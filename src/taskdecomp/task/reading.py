@@ -133,7 +133,14 @@ class _Reader:
         done: list[_Objective] = []
         pending: list[_Objective] = []
         previous: _Objective | None = None
-        for clause in clauses:
+        last_objective = max((i for i, c in enumerate(clauses) if c.kind != "step"), default=-1)
+        for number, clause in enumerate(clauses):
+            if clause.kind == "step" and number > last_objective >= 0:
+                raise self.fail(
+                    f"'{clause.said}' comes after the last objective: a task ends with the "
+                    "robot where it put the last thing, and opened things as the plan left "
+                    "them; say the steps before the objectives, or leave them to the plan"
+                )
             if clause.kind == "step":
                 self.step(clause)
                 continue
@@ -240,12 +247,17 @@ class _Reader:
             self.resolve(clause.np, any_role)
         for phrase in clause.phrases:
             self.resolve(phrase.np, any_role)
-        self.notes.append(f"'{clause.verb} ...' is a step the plan takes where needed, "
-                          "not an objective")  # fmt: skip
+        note = f"'{clause.said}' is a step the plan takes where needed, not an objective"
+        if note not in self.notes:
+            self.notes.append(note)
 
     def places(self, phrases: list[Phrase], objective: _Objective, check: bool = True) -> None:
         """Sort a clause's phrases into sources, the destination and its room (and with
         ``check``, check the sources)."""
+        for phrase in phrases:
+            if phrase.cls == "WITH":
+                raise self.fail(f"'with the {phrase.np.text}': say where the thing goes, and "
+                                "leave the tools to the plan")  # fmt: skip
         resolved = [(p, self.resolve(p.np, ("holder", "room", "floor"))[0]) for p in phrases]
         takes = objective.verb in TAKE_VERBS and not any(p.cls == "PREP_DEST" for p, _ in resolved)
         rest = []
@@ -271,7 +283,14 @@ class _Reader:
             elif entity.role == "holder":
                 objective.destination = (phrase, entity)
             elif last_holder is not None and i < last_holder and phrase.cls == "PREP_LOC":
-                objective.sources.append((phrase, entity))
+                # "put the apple in the living room on the table": where the apple is, or
+                # else where the table is
+                holder = self.scene.object(rest[last_holder][1].name)
+                here = all(self.is_at(t, entity) for t in objective.things)
+                if not here and self.scene.room_of(holder.cell) == entity.name:
+                    objective.room = entity
+                else:
+                    objective.sources.append((phrase, entity))
             elif objective.room is not None:
                 raise self.fail(f"two rooms, the {objective.room.name} and the {entity.name}")
             else:

@@ -6,6 +6,7 @@ Holds:
     parse_command -- (scene, "take the apple out of the fridge and put it on the table") ->
         Reading: the tasks, the roles found, notes and corrections.
     parse_text -- the tasks alone.
+    task_of -- a Task, a command of one objective, or None (the scene's default) -> Task.
 
 Three stages: the scene's Vocabulary classes the words (:mod:`taskdecomp.task.words`: names
 and aliases, the grammar's phrases, near misses), lark parses the classes into clauses
@@ -23,11 +24,11 @@ from dataclasses import dataclass, field
 
 from taskdecomp.scene.model import Scene
 from taskdecomp.task.grammar import parse_clauses
-from taskdecomp.task.model import Task
+from taskdecomp.task.model import Task, TaskError, default_task
 from taskdecomp.task.reading import read_clauses
 from taskdecomp.task.words import Vocabulary
 
-__all__ = ["Reading", "parse_command", "parse_text"]
+__all__ = ["Reading", "parse_command", "parse_text", "task_of"]
 
 
 @dataclass(frozen=True)
@@ -108,3 +109,21 @@ def parse_command(
 def parse_text(scene: Scene, text: str) -> list[Task]:
     """The tasks of a command (:func:`parse_command` without near misses)."""
     return list(parse_command(scene, text).tasks)
+
+
+def task_of(scene: Scene, task: Task | str | None) -> Task:
+    """One objective: the Task given, a command in words, or the scene's default.
+
+    Raises:
+        TaskError: the words do not read as exactly one objective of the scene.
+    """
+    if task is None:
+        return default_task(scene)
+    if isinstance(task, Task):
+        return task
+    tasks = parse_command(scene, task).tasks
+    if len(tasks) != 1:
+        raise TaskError(
+            f"{scene.label}: {task!r} has {len(tasks)} objectives; this takes one at a time"
+        )
+    return tasks[0]

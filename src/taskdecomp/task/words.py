@@ -158,7 +158,7 @@ class Vocabulary:
             if found is None:
                 word = words[i]
                 near = process.extractOne(word, self.known, scorer=fuzz.ratio, score_cutoff=NEAR)
-                suggestion = near[0] if near and len(word) >= 3 else None
+                suggestion = near[0] if near and len(word) >= 3 and near[0] != word else None
                 if suggestion is not None and confirm is not None and confirm(word, suggestion):
                     corrections[word] = suggestion
                     words[i] = suggestion

@@ -245,15 +245,10 @@ class TrainConfig:
     def scene_and_task(self):
         """The loaded scene and the Task of this run (the scene's default if none given)."""
         from taskdecomp.scene import load_scene
-        from taskdecomp.task import default_task, parse_text
+        from taskdecomp.task import task_of
 
         scene = load_scene(self.scene)
-        if self.task is None:
-            return scene, default_task(scene)
-        tasks = parse_text(scene, self.task)
-        if len(tasks) != 1:
-            raise ConfigError(f"task {self.task!r}: train one objective at a time")
-        return scene, tasks[0]
+        return scene, task_of(scene, self.task)
 
     @property
     def scene_label(self) -> str:
