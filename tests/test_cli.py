@@ -158,12 +158,13 @@ def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tm
     ours = reproduction_configs((1, 2, 3), "ours")
     long = reproduction_configs((1, 2, 3), "long")
     assert len(paper) == 18 and all(c.stop_when_solved == 50 and not c.navigation for c in paper)
-    assert {c.reward_label for c in ours} == {"dense-nav", "dense-nav-opt1.1",
-                                              "dense-nav-optmean1.1",
-                                              "dense-nav-slr0.0001-opt1.1"}  # fmt: skip
+    assert {c.reward_label for c in ours} == {"dense-nav-segment", "dense-nav-segment-opt1.1",
+                                              "dense-nav-segment-optmean1.1",
+                                              "dense-nav-segment-slr0.0001-opt1.1"}  # fmt: skip
     assert all(c.navigation and c.stop_when_solved == 50 and c.frames == 614_400 for c in ours)
     assert all(c.eval_interval == 5 for c in ours if c.stop_when_optimal == 1.1)
-    assert {c.reward_label for c in long} == {"dense", "dense-nav", "dense-nav-subtask-ppo"}
+    assert {c.reward_label for c in long} == {"dense-segment", "dense-nav-segment",
+                                              "dense-nav-subtask-ppo"}  # fmt: skip
     assert all(c.stop_when_solved == 0 for c in long)
     names = [c.run_name for c in reproduction_configs((1, 2, 3), "all")]
     # every run is its own (the long study's never-stopped runs differ from the stopped ones
@@ -176,7 +177,7 @@ def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tm
     published.mkdir(parents=True)
     (published / "summary.json").write_text("{}")
     (published / "config.json").write_text(json.dumps(next(
-        c for c in ours if c.scene == "hard" and c.seed == 2 and c.reward_label == "dense-nav"
+        c for c in ours if c.scene == "hard" and c.seed == 2 and c.reward_label == "dense-nav-segment"
     ).to_dict()))  # fmt: skip
     args = ["reproduce", "--only", "ours", "--seeds", "2", "--dry-run",
             "--runs-dir", str(tmp_path / "runs"), "--publish", str(tmp_path / "docs")]  # fmt: skip
@@ -188,7 +189,6 @@ def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tm
     assert main(args) == 0
     out = capsys.readouterr().out
     assert "already published" not in out and out.count("start") == 6
-    long_nav = TrainConfig(
-        scene="hard", seed=2, navigation=True, frames=614_400, planner="q-learning"
-    )
+    long_nav = TrainConfig(scene="hard", seed=2, navigation=True, frames=614_400,
+                           planner="q-learning", algorithm="recurrent-ppo-segment")  # fmt: skip
     assert str(tmp_path / "runs" / "long" / long_nav.run_name) in out

@@ -5,8 +5,7 @@ Holds:
         line's --help). A run is identified by ``identity()``, every setting resolved (the
         shield the reward takes, a digest of the scene file's content); ``run_name`` is
         ``scene__label__seedN__<hash of the identity>``, readable and exact.
-    ALGORITHMS -- recurrent-ppo (PPO + LSTM, the paper's) and ppo (no memory, for the
-        observation with the sub-task index).
+    ALGORITHMS -- the backends' names (:mod:`taskdecomp.train.backends`).
     OPTIMAL_MEASURES -- what a near-optimal stop bounds: the longest greedy episode over the
         starts, or their mean, each with its column of the greedy check (eval.csv).
 """
@@ -16,83 +15,35 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import json
-import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
-from taskdecomp.errors import TaskdecompError
 from taskdecomp.files import safe_slug
 from taskdecomp.reward_names import REWARDS
 from taskdecomp.train.backends import BACKENDS
+from taskdecomp.train.settings import (
+    NONNEGATIVE,
+    POSITIVE,
+    SEEDS,
+    ConfigError,
+    Range,
+    _doc,
+    check_value,
+)
 
-__all__ = ["ALGORITHMS", "OPTIMAL_MEASURES", "ConfigError", "TrainConfig", "read_run_config"]
+__all__ = [
+    "ALGORITHMS",
+    "OPTIMAL_MEASURES",
+    "ConfigError",
+    "Range",
+    "TrainConfig",
+    "check_value",
+    "read_run_config",
+]
 
 ALGORITHMS = tuple(BACKENDS)
 #: what stop_when_optimal bounds -> the greedy check's column (eval.csv) holding it
 OPTIMAL_MEASURES = {"longest": "longest_over_optimum", "mean": "length_over_optimum"}
-
-
-class ConfigError(TaskdecompError):
-    """A training setting out of range or unknown."""
-
-
-@dataclass(frozen=True)
-class Range:
-    """The values a number may take: from ``low`` to ``high`` (None: no bound), each end
-    closed unless said open."""
-
-    low: float | None = None
-    high: float | None = None
-    low_open: bool = False
-    high_open: bool = False
-
-    def admits(self, value: float) -> bool:
-        if self.low is not None and (value <= self.low if self.low_open else value < self.low):
-            return False
-        return self.high is None or (value < self.high if self.high_open else value <= self.high)
-
-    def __str__(self) -> str:
-        def number(value) -> str:
-            return str(int(value)) if float(value).is_integer() else f"{value:g}"
-
-        if self.high is None:
-            return f"{'more than' if self.low_open else 'at least'} {number(self.low)}"
-        left, right = "(" if self.low_open else "[", ")" if self.high_open else "]"
-        return f"in {left}{number(self.low)}, {number(self.high)}{right}"
-
-
-#: the seeds NumPy's and SB3's generators take: 0 to 2**32 - 1 (each env adds its index)
-SEEDS = Range(0, 2**32 - 1)
-POSITIVE = Range(1, None)
-NONNEGATIVE = Range(0, None)
-
-
-def _doc(text: str, rule: Range | None = None, **kwargs):
-    return field(metadata={"help": text, "range": rule}, **kwargs)
-
-
-def check_value(name: str, kind: str, value, rule: Range | None, where: str = "") -> None:
-    """Raise ConfigError unless ``value`` is of ``kind`` (a field's type: 'int', 'float |
-    None', ...) and within ``rule``; the message names the field and its flag."""
-    flag = "--" + name.replace("_", "-")
-    label = f"{where}{name} ({flag})"
-    base, optional = kind.split(" | ")[0], kind.endswith("| None")
-    if value is None:
-        if optional:
-            return
-        raise ConfigError(f"{label} must be given")
-    if base == "bool" and not isinstance(value, bool):
-        raise ConfigError(f"{label} must be true or false, got {value!r}")
-    if base == "str" and (not isinstance(value, str) or not value.strip()):
-        raise ConfigError(f"{label} must be a non-empty text, got {value!r}")
-    if base == "int" and (isinstance(value, bool) or not isinstance(value, int)):
-        raise ConfigError(f"{label} must be a whole number, got {value!r}")
-    if base == "float" and (
-        isinstance(value, bool) or not isinstance(value, int | float) or not math.isfinite(value)
-    ):
-        raise ConfigError(f"{label} must be a finite number, got {value!r}")
-    if rule is not None and base in ("int", "float") and not rule.admits(value):
-        raise ConfigError(f"{label} must be {rule}, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -116,7 +67,18 @@ class TrainConfig:
         default="optimal",
     )
     frames: int = _doc("frames to train (Table A2: 614,400)", Range(1, 10**10), default=614_400)
-    algorithm: str = _doc("recurrent-ppo (PPO + LSTM) or ppo (no memory)", default="recurrent-ppo")
+    algorithm: str = _doc(
+        "recurrent-ppo (PPO + LSTM, truncated BPTT over recurrence steps, as torch-ac), "
+        "recurrent-ppo-segment (sb3-contrib's RecurrentPPO: whole rollout segments; the "
+        "published studies') or ppo (no memory)",
+        default="recurrent-ppo",
+    )
+    recurrence: int = _doc(
+        "steps of backpropagation through time of recurrent-ppo (torch-ac's, the paper's: 8); "
+        "divides frames_per_proc and batch_size",
+        Range(1, 10**6),
+        default=8,
+    )
     observe_subtask: bool = _doc("add the sub-task index to the observation", default=False)
     navigation: bool = _doc(
         "add the navigation potential (distance to the sub-task's target; ours)", default=False
@@ -210,6 +172,7 @@ class TrainConfig:
         """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the
         reward's default; '-nav' adds the navigation potential, '-idle0.1' the idle
         penalty, '-subtask' the observation option, '-ppo' the algorithm without memory,
+        '-segment' sb3-contrib's whole-segment RecurrentPPO, '-rec4' another recurrence,
         '-anneal' the annealed learning rate, '-slr0.0001' the learning rate once solved,
         '-kl0.02' a target KL, '-opt1.1' the stop at a near-optimal greedy policy (every
         start within 1.1x) and '-optmean1.1' the stop when the mean over the starts is."""
@@ -220,7 +183,11 @@ class TrainConfig:
 
         label += addon_label(self.addon_values())
         if self.algorithm != "recurrent-ppo":
-            label += f"-{self.algorithm}"
+            label += (
+                "-segment" if self.algorithm == "recurrent-ppo-segment" else f"-{self.algorithm}"
+            )
+        elif self.recurrence != 8:
+            label += f"-rec{self.recurrence}"
         if self.anneal_lr:
             label += "-anneal"
         if self.solved_learning_rate is not None:
@@ -269,6 +236,8 @@ class TrainConfig:
 
         data = self.to_dict()
         data["shield"] = self.shield_on
+        if self.algorithm != "recurrent-ppo":
+            data["recurrence"] = None  # the others take no chunk length
         data["scene_sha256"] = hashlib.sha256(scene_text(self.scene).encode()).hexdigest()
         return data
 
@@ -317,6 +286,14 @@ class TrainConfig:
             raise ConfigError(
                 f"batch_size {self.batch_size} must divide the {self.frames_per_update} "
                 "frames of an update"
+            )
+        if self.algorithm == "recurrent-ppo" and (
+            self.frames_per_proc % self.recurrence or self.batch_size % self.recurrence
+        ):
+            raise ConfigError(
+                f"recurrence {self.recurrence} must divide frames_per_proc "
+                f"({self.frames_per_proc}) and batch_size ({self.batch_size}): "
+                "recurrent-ppo trains on chunks of that many steps"
             )
         if self.solved_learning_rate is not None and (
             self.solved_learning_rate <= 0

@@ -1,5 +1,6 @@
-"""Training a policy on a reward env: PPO + LSTM (sb3-contrib's RecurrentPPO) at Table A2, or
-plain PPO on the observation with the sub-task index.
+"""Training a policy on a reward env: PPO + LSTM at Table A2 (truncated BPTT, or
+sb3-contrib's whole-segment RecurrentPPO), or plain PPO on the observation with the sub-task
+index.
 
 Holds:
     train -- one run in its own folder: config.json, problem.json (what it trained on),
@@ -107,7 +108,10 @@ def _hyperparameters(config: TrainConfig) -> dict:
 
 def _new_model(config: TrainConfig, problem):
     backend = backend_of(config)
-    return backend.cls(backend.policy, make_vec_env(config, problem), **_hyperparameters(config))
+    hyperparameters = _hyperparameters(config)
+    if backend.chunked:
+        hyperparameters["recurrence"] = config.recurrence
+    return backend.cls(backend.policy, make_vec_env(config, problem), **hyperparameters)
 
 
 def _write_headers(config: TrainConfig, run_dir: Path) -> None:

@@ -5,7 +5,7 @@ publish: long
 axes:
   scene: [medium, hard]
   seed: [1, 2, 3]
-settings: {planner: q-learning, reward: dense, frames: 614400, stop_when_solved: 0}
+settings: {planner: q-learning, algorithm: recurrent-ppo-segment, reward: dense, frames: 614400, stop_when_solved: 0}
 variants:
   - {}
   - {navigation: true}

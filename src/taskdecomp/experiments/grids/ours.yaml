@@ -7,7 +7,7 @@ publish: .
 axes:
   scene: [medium, hard]
   seed: [1, 2, 3]
-settings: {planner: q-learning, reward: dense, frames: 614400, stop_when_solved: 50, navigation: true}
+settings: {planner: q-learning, algorithm: recurrent-ppo-segment, reward: dense, frames: 614400, stop_when_solved: 50, navigation: true}
 variants:
   - {}
   - {eval_interval: 5, stop_when_optimal: 1.1}

@@ -7,4 +7,4 @@ axes:
   scene: [easy, medium, hard]
   reward: [dense, sparse]
   seed: [1, 2, 3]
-settings: {planner: q-learning, frames: 614400, stop_when_solved: 50}
+settings: {planner: q-learning, algorithm: recurrent-ppo-segment, frames: 614400, stop_when_solved: 50}

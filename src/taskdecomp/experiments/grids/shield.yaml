@@ -5,7 +5,7 @@ publish: .
 axes:
   scene: [medium, hard]
   seed: [1, 2, 3]
-settings: {planner: q-learning, frames: 614400, stop_when_solved: 50}
+settings: {planner: q-learning, algorithm: recurrent-ppo-segment, frames: 614400, stop_when_solved: 50}
 variants:
   - {reward: dense, shield: false}
   - {reward: sparse, shield: true}

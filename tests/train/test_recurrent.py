@@ -1,0 +1,78 @@
+"""Truncated BPTT: the chunked LSTM pass equals sb3-contrib's step-by-step one, and the
+buffer hands out every step once per epoch, each chunk with the state it was collected from."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from sb3_contrib.common.recurrent.policies import RecurrentActorCriticPolicy
+from torch import nn
+
+from taskdecomp.train.recurrent import lstm_over_chunks
+
+STEP_BY_STEP = RecurrentActorCriticPolicy._process_sequence
+
+
+@pytest.mark.parametrize("chunks, k, reset", [(32, 8, 0.1), (5, 8, 0.5), (16, 1, 0.3),
+                                              (8, 8, 0.0), (4, 16, 1.0)])  # fmt: skip
+def test_the_chunked_pass_equals_the_step_by_step_one(chunks, k, reset):
+    torch.manual_seed(chunks * k)
+    lstm = nn.LSTM(12, 10)
+    x = torch.randn(chunks * k, 12)
+    state = (torch.randn(1, chunks, 10), torch.randn(1, chunks, 10))
+    starts = (torch.rand(chunks * k) < reset).float()
+    x1, x2 = x.clone().requires_grad_(), x.clone().requires_grad_()
+    out1, (h1, c1) = lstm_over_chunks(x1, state, starts, lstm)
+    out2, (h2, c2) = STEP_BY_STEP(x2, state, starts, lstm)
+    for a, b in ((out1, out2), (h1, h2), (c1, c2)):
+        assert torch.allclose(a, b, atol=1e-6)
+    (out1**2).sum().backward()
+    (out2**2).sum().backward()
+    assert torch.allclose(x1.grad, x2.grad, atol=1e-5)
+
+
+def test_an_episode_start_inside_a_chunk_cuts_the_memory():
+    torch.manual_seed(0)
+    lstm = nn.LSTM(4, 3)
+    x = torch.randn(8, 4)
+    state = (torch.randn(1, 1, 3), torch.randn(1, 1, 3))
+    starts = torch.zeros(8)
+    starts[5] = 1.0
+    out, _ = lstm_over_chunks(x, state, starts, lstm)
+    fresh, _ = lstm(x[5:].unsqueeze(1), (torch.zeros(1, 1, 3), torch.zeros(1, 1, 3)))
+    assert torch.allclose(out[5:], fresh.squeeze(1), atol=1e-6)
+    # the steps before are unchanged by what follows the cut
+    other = x.clone()
+    other[6:] += 1.0
+    assert torch.allclose(lstm_over_chunks(other, state, starts, lstm)[0][:5], out[:5])
+
+
+def test_the_buffer_hands_out_every_step_once_with_its_chunk_state():
+    from gymnasium import spaces
+
+    from taskdecomp.train.recurrent import ChunkedRolloutBuffer
+
+    n_steps, n_envs, k = 16, 3, 4
+    space = spaces.Dict({"image": spaces.Box(0, 255, (2,), np.uint8)})
+    buffer = ChunkedRolloutBuffer(n_steps, space, spaces.Discrete(5), (n_steps, 1, n_envs, 2),
+                                  "cpu", n_envs=n_envs)  # fmt: skip
+    buffer.recurrence = k
+    for step in range(n_steps):
+        tag = np.array([[step, env] for env in range(n_envs)], dtype=np.uint8)
+        buffer.hidden_states_pi[step] = np.array([[[step, env] for env in range(n_envs)]])
+        buffer.observations["image"][step] = tag
+        buffer.actions[step] = np.arange(n_envs)[:, None]
+        buffer.pos += 1
+    buffer.full = True
+    np.random.seed(0)
+    seen = []
+    for sample in buffer.get(batch_size=8):
+        image = sample.observations["image"].numpy().reshape(-1, k, 2)
+        h = sample.lstm_states.pi[0].numpy()[0]  # (chunks, hidden)
+        for chunk, state in zip(image, h, strict=True):
+            steps, envs = chunk[:, 0], chunk[:, 1]
+            assert list(steps) == list(range(steps[0], steps[0] + k)) and len(set(envs)) == 1
+            assert steps[0] % k == 0 and list(state) == [steps[0], envs[0]]
+            seen += [(int(s), int(e)) for s, e in chunk]
+    assert sorted(seen) == [(s, e) for s in range(n_steps) for e in range(n_envs)]
