@@ -82,6 +82,9 @@ def test_the_report_is_built_from_fixture_logs(fixture_runs, tmp_path):
     for picture in ("return.png", "success.png"):
         assert (tmp_path / "report" / picture).stat().st_size > 5000
     assert "greedy.png" not in text  # no run checked its greedy policy
+    assert "## Aggregates with their uncertainty" in text and "IQM [95% CI]" in text
+    aggregate = (tmp_path / "report" / "aggregate.md").read_text()
+    assert aggregate in text and (tmp_path / "report" / "profile.png").stat().st_size > 5000
     (fixture_runs / "medium__dense__seed1" / "eval.csv").write_text(
         "update,frames,success_rate,length_over_optimum,longest_over_optimum,best\n"
         "5,10240,0.75,1.2,1.3,1\n10,20480,1.0,1.1,1.2,1\n15,30720,1.0,1.0,1.05,1\n"

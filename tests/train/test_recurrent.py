@@ -76,3 +76,27 @@ def test_the_buffer_hands_out_every_step_once_with_its_chunk_state():
             assert steps[0] % k == 0 and list(state) == [steps[0], envs[0]]
             seen += [(int(s), int(e)) for s, e in chunk]
     assert sorted(seen) == [(s, e) for s in range(n_steps) for e in range(n_envs)]
+
+
+@pytest.mark.slow
+def test_rollout_workers_give_the_same_log_twice_and_train_alike(tmp_path):
+    import csv
+
+    from taskdecomp.train.config import TrainConfig
+    from taskdecomp.train.trainer import train
+
+    def log(name, **settings):
+        config = TrainConfig(scene="medium", seed=3, procs=4, frames_per_proc=64, batch_size=64,
+                             frames=8 * 256, max_steps=150, eval_episodes=0, **settings)  # fmt: skip
+        train(config, tmp_path / name, progress=False)
+        with open(tmp_path / name / "log.csv") as handle:
+            rows = list(csv.DictReader(handle))
+        return [{k: v for k, v in r.items() if k not in ("fps", "seconds")} for r in rows]
+
+    two = log("a", rollout_workers=2)
+    assert log("b", rollout_workers=2) == two
+    one = log("c")
+    assert len(one) == len(two) == 8
+    # the same envs and the same policy, only the sampling's random streams differ
+    assert [r["frames"] for r in one] == [r["frames"] for r in two]
+    assert one != two

@@ -406,19 +406,24 @@ def _kill_after(command: list[str], runs_dir: Path, rows: int) -> Path:
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("algorithm", ["recurrent-ppo", "ppo"])
-def test_a_run_killed_at_any_update_resumes_into_the_uninterrupted_log(tmp_path, algorithm):
+@pytest.mark.parametrize(
+    "algorithm, extra",
+    [("recurrent-ppo", ()), ("ppo", ()), ("recurrent-ppo", ("--rollout-workers", "2"))],
+    ids=["recurrent-ppo", "ppo", "recurrent-ppo-2-workers"],
+)
+def test_a_run_killed_at_any_update_resumes_into_the_uninterrupted_log(tmp_path, algorithm, extra):
     # medium with short episodes: episodes end inside rollouts, and the first step after a
     # resume is where an exact copy of the last observation matters (its memory layout too)
-    subprocess.run(_small_command(tmp_path / "whole", algorithm), check=True, capture_output=True)
+    whole_command = _small_command(tmp_path / "whole", algorithm, *extra)
+    subprocess.run(whole_command, check=True, capture_output=True)
     (whole_log,) = (tmp_path / "whole").glob("*/log.csv")
     whole = seed_columns(whole_log)
     for rows in (3, 6, 9):
         runs = tmp_path / f"killed{rows}"
-        run = _kill_after(_small_command(runs, algorithm), runs, rows)
+        run = _kill_after(_small_command(runs, algorithm, *extra), runs, rows)
         assert not (run / "summary.json").exists()
         done = subprocess.run(
-            _small_command(runs, algorithm, "--resume"), capture_output=True, text=True
+            _small_command(runs, algorithm, *extra, "--resume"), capture_output=True, text=True
         )
         assert done.returncode == 0, done.stderr
         assert seed_columns(run / "log.csv") == whole, f"killed after {rows} updates"

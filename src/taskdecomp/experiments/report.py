@@ -14,6 +14,13 @@ import tempfile
 from pathlib import Path
 
 from taskdecomp.experiments.aggregate import collect, markdown_table, summarize
+from taskdecomp.experiments.intervals import (
+    PAIR_REPS,
+    REPS,
+    aggregate_markdown,
+    plot_profiles,
+    score_table,
+)
 from taskdecomp.experiments.plots import plot_checks, plot_curves, rollout_gif
 from taskdecomp.problem import Problem, problem_of_run
 
@@ -86,6 +93,23 @@ def build_report(
             "![success rate](success.png)",
             "",
         ]
+        aggregates = aggregate_markdown(table)
+        if aggregates:
+            (tmp / "aggregate.md").write_text(aggregates + "\n")
+            plot_profiles(score_table(table), tmp / "profile.png")
+            lines += [
+                "## Aggregates with their uncertainty", "",
+                "Each run's score is its solve speed, 1 - frames to solve / frames budget (0: "
+                "never solved); over the runs of a variant on its scenes, rliable's "
+                "interquartile mean with a 95% stratified-bootstrap confidence interval "
+                f"({REPS:,} resamples, seeded), and the probability that a run of each variant "
+                f"beats one of the first ({PAIR_REPS} resamples). Variants that ran on other "
+                "scenes are not comparable by these numbers.", "",
+                aggregates, "",
+                "Performance profiles: the fraction of a variant's runs whose score passes "
+                "each threshold (band: 95% bootstrap interval).", "",
+                "![performance profiles](profile.png)", "",
+            ]  # fmt: skip
         if any(r.checks for r in records):
             plot_checks(records, tmp / "greedy.png")
             lines += [

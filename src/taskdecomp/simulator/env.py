@@ -22,6 +22,7 @@ from taskdecomp.errors import TaskdecompError
 from taskdecomp.scene import Scene, load_scene
 from taskdecomp.scene.geometry import as_cell
 from taskdecomp.simulator.objects import Container, Holder, build_object
+from taskdecomp.simulator.observation import view_image
 from taskdecomp.simulator.state import ObjectState, ObjectView, SimState
 from taskdecomp.task import Task, task_of
 
@@ -153,6 +154,11 @@ class SceneEnv(MiniGridEnv):
         if self.goal_reached():
             reward, terminated = self._reward(), True
         return obs, reward, terminated, truncated, info
+
+    def gen_obs(self) -> dict:
+        """MiniGrid's observation, its image computed from the grid directly
+        (:func:`taskdecomp.simulator.observation.view_image`, equal cell for cell)."""
+        return {"image": view_image(self), "direction": self.agent_dir, "mission": self.mission}
 
     def count_step(self) -> bool:
         """Count a step in which nothing changes, as MiniGrid's no-op does, without computing

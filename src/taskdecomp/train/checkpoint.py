@@ -97,16 +97,17 @@ def read_pointer(run_dir: Path) -> dict | None:
     return pointer
 
 
-def restore(run_dir: Path, pointer: dict, algorithm):
-    """(model, state) of the checkpoint ``pointer`` names, the random states set."""
-    from stable_baselines3.common.vec_env import DummyVecEnv
+def restore(run_dir: Path, pointer: dict, algorithm, workers: int = 1):
+    """(model, state) of the checkpoint ``pointer`` names, the random states set, its envs
+    stepped by ``workers`` processes."""
+    from taskdecomp.train.envs import vec_env_of
 
     folder = run_dir / "checkpoints"
     try:
         with open(folder / f"{pointer['stem']}.pkl", "rb") as handle:
             state = pickle.load(handle)
         envs = state["envs"]
-        vec_env = DummyVecEnv([(lambda env=env: env) for env in envs])  # type: ignore[misc]
+        vec_env = vec_env_of([(lambda env=env: env) for env in envs], workers)
         model = algorithm.load(folder / f"{pointer['stem']}.zip", env=vec_env, device="cpu")
     except Exception as error:  # a torn or foreign file: any unpickling or unzipping error
         raise CheckpointError(

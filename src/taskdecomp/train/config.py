@@ -73,6 +73,12 @@ class TrainConfig:
         "published studies') or ppo (no memory)",
         default="recurrent-ppo",
     )
+    rollout_workers: int = _doc(
+        "processes collecting the rollouts of recurrent-ppo, each stepping a group of the envs "
+        "with a copy of the policy (1: all in this one; a run's log depends on the number)",
+        Range(1, 64),
+        default=1,
+    )
     recurrence: int = _doc(
         "steps of backpropagation through time of recurrent-ppo (torch-ac's, the paper's: 8); "
         "divides frames_per_proc and batch_size",
@@ -188,6 +194,8 @@ class TrainConfig:
             )
         elif self.recurrence != 8:
             label += f"-rec{self.recurrence}"
+        if self.rollout_workers != 1:
+            label += f"-w{self.rollout_workers}"
         if self.anneal_lr:
             label += "-anneal"
         if self.solved_learning_rate is not None:
@@ -276,6 +284,11 @@ class TrainConfig:
         if self.algorithm not in ALGORITHMS:
             raise ConfigError(
                 f"unknown algorithm '{self.algorithm}'; choose one of: {', '.join(ALGORITHMS)}"
+            )
+        if self.rollout_workers > 1 and self.algorithm != "recurrent-ppo":
+            raise ConfigError(
+                f"rollout_workers {self.rollout_workers} is for recurrent-ppo; "
+                f"{self.algorithm} collects its rollouts in one process (rollout_workers 1)"
             )
         if self.frames_per_update < 2:
             raise ConfigError(

@@ -5,8 +5,9 @@ Holds:
         takes no text space, and rl-starter-files' network reads the image alone.
     make_env -- a thunk for a vector env: reward env (+ add-ons) -> PolicyObservation ->
         Monitor.
-    make_vec_env -- ``procs`` envs in one process (two cores gain nothing from subprocesses
-        for an env this cheap), seeded ``seed, seed + 1, ...``.
+    make_vec_env -- ``procs`` envs seeded ``seed, seed + 1, ...``, in one process or in
+        rollout worker processes (:mod:`taskdecomp.train.workers`).
+    vec_env_of -- env thunks -> DummyVecEnv, or RolloutVecEnv for more than one worker.
 """
 
 from __future__ import annotations
@@ -16,12 +17,12 @@ from collections.abc import Callable
 import gymnasium as gym
 from gymnasium import spaces
 from stable_baselines3.common.monitor import Monitor
-from stable_baselines3.common.vec_env import DummyVecEnv
+from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 
 from taskdecomp.reward import make_reward_env
 from taskdecomp.train.config import TrainConfig
 
-__all__ = ["PolicyObservation", "make_env", "make_vec_env"]
+__all__ = ["PolicyObservation", "make_env", "make_vec_env", "vec_env_of"]
 
 MONITOR_KEYS = ("success", "subtasks_done")
 
@@ -61,7 +62,18 @@ def make_env(config: TrainConfig, problem, **env_kwargs) -> Callable[[], gym.Env
     return thunk
 
 
-def make_vec_env(config: TrainConfig, problem) -> DummyVecEnv:
-    vec_env = DummyVecEnv([make_env(config, problem) for _ in range(config.procs)])
+def make_vec_env(config: TrainConfig, problem) -> VecEnv:
+    """``config.procs`` envs seeded ``seed, seed + 1, ...``, in this process or in
+    ``config.rollout_workers`` worker processes."""
+    fns = [make_env(config, problem) for _ in range(config.procs)]
+    vec_env = vec_env_of(fns, config.rollout_workers)
     vec_env.seed(config.seed)
     return vec_env
+
+
+def vec_env_of(env_fns: list, workers: int = 1) -> VecEnv:
+    if workers > 1:
+        from taskdecomp.train.workers import RolloutVecEnv
+
+        return RolloutVecEnv(env_fns, workers)
+    return DummyVecEnv(env_fns)

@@ -33,6 +33,8 @@ from sb3_contrib.common.recurrent.type_aliases import (
 from torch import nn
 from torch.nn.utils.rnn import pack_padded_sequence, pad_packed_sequence
 
+from taskdecomp.train.workers import RolloutVecEnv
+
 __all__ = [
     "ChunkedLstmPolicy",
     "ChunkedRolloutBuffer",
@@ -175,7 +177,9 @@ class ChunkedRolloutBuffer(RecurrentDictRolloutBuffer):
 
 
 class TruncatedRecurrentPPO(RecurrentPPO):
-    """RecurrentPPO trained on chunks of ``recurrence`` steps (truncated BPTT)."""
+    """RecurrentPPO trained on chunks of ``recurrence`` steps (truncated BPTT); with a
+    :class:`~taskdecomp.train.workers.RolloutVecEnv`, its rollouts are collected by the
+    worker processes."""
 
     policy_aliases = {"MultiInputLstmPolicy": ChunkedLstmPolicy}
 
@@ -203,3 +207,52 @@ class TruncatedRecurrentPPO(RecurrentPPO):
             n_envs=self.n_envs,
         )
         self.rollout_buffer.recurrence = self.recurrence
+        workers = self.env.unwrapped if self.env is not None else None
+        if isinstance(workers, RolloutVecEnv) and not workers.remotes:
+            workers.start(self.policy)
+
+    def collect_rollouts(self, env, callback, rollout_buffer, n_rollout_steps: int) -> bool:
+        workers = env.unwrapped
+        if not isinstance(workers, RolloutVecEnv):
+            return super().collect_rollouts(env, callback, rollout_buffer, n_rollout_steps)
+        self.policy.set_training_mode(False)
+        rollout_buffer.reset()
+        callback.on_rollout_start()
+        update = self.num_timesteps // (self.n_envs * n_rollout_steps)
+        assert self._last_lstm_states is not None
+        parts = workers.rollout(self.policy, n_rollout_steps, self.gamma, self.seed or 0, update,
+                                self._last_obs, self._last_episode_starts,
+                                self._last_lstm_states)  # fmt: skip
+        for step in range(n_rollout_steps):
+            obs = {k: np.concatenate([p["obs"][k][step] for p in parts]) for k in parts[0]["obs"]}
+
+            def joined(name: str, step: int = step) -> np.ndarray:
+                return np.concatenate([p[name][step] for p in parts])
+
+            states = [np.concatenate([p["states"][step][i] for p in parts], axis=1)
+                      for i in range(4)]  # fmt: skip
+            infos = [info for p in parts for info in p["infos"][step]]
+            dones = joined("dones")
+            self.num_timesteps += self.n_envs
+            callback.update_locals({"infos": infos, "dones": dones})
+            if not callback.on_step():
+                return False
+            self._update_info_buffer(infos, dones)
+            h_pi, c_pi, h_vf, c_vf = (torch.from_numpy(s) for s in states)
+            rollout_buffer.add(obs, joined("actions"), joined("rewards"), joined("starts"),
+                               torch.from_numpy(joined("values")),
+                               torch.from_numpy(joined("log_probs")),
+                               lstm_states=RNNStates((h_pi, c_pi), (h_vf, c_vf)))  # fmt: skip
+        last = [p["last"] for p in parts]
+        self._last_obs = {k: np.concatenate([x["obs"][k] for x in last]) for k in last[0]["obs"]}
+        self._last_episode_starts = np.concatenate([x["starts"] for x in last])
+        h_pi, c_pi, h_vf, c_vf = (torch.cat([x["states"][i] for x in last], dim=1)
+                                  for i in range(4))  # fmt: skip
+        self._last_lstm_states = RNNStates((h_pi, c_pi), (h_vf, c_vf))
+        values = torch.from_numpy(np.concatenate([x["values"] for x in last]))
+        rollout_buffer.compute_returns_and_advantage(
+            last_values=values, dones=self._last_episode_starts
+        )
+        callback.update_locals({"infos": infos, "dones": self._last_episode_starts})
+        callback.on_rollout_end()
+        return True

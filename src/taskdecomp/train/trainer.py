@@ -35,7 +35,14 @@ from taskdecomp.train.envs import make_vec_env
 from taskdecomp.train.evaluation import GreedyCheck, evaluate
 from taskdecomp.train.metrics import LOG_COLUMNS, frames_to_solve, solved_for
 
-__all__ = ["EVAL_COLUMNS", "GreedyCheck", "RunError", "evaluate", "load_model", "train"]
+__all__ = [
+    "EVAL_COLUMNS",
+    "GreedyCheck",
+    "RunError",
+    "evaluate",
+    "load_model",
+    "train",
+]
 
 
 class RunError(TaskdecompError):
@@ -150,7 +157,7 @@ def train(
         _start_run_dir(config, run_dir)
         _write_headers(config, run_dir)
     else:
-        model, state = restore(run_dir, pointer, backend.cls)
+        model, state = restore(run_dir, pointer, backend.cls, config.rollout_workers)
         run.update, run.elapsed = state["update"], state["elapsed"]
         run.rows, run.best = list(state["rows"]), state.get("best")
         truncate_log(run_dir / "log.csv", run.update)
@@ -158,18 +165,10 @@ def train(
             # the checkpoint was written before its update's check: that one runs again
             truncate_log(run_dir / "eval.csv", (run.update - 1) // config.eval_interval)
     write_json(run_dir / "problem.json", problem.to_dict())
-    model.set_logger(configure(str(run_dir / "tensorboard"), ["tensorboard"]))
-    check = GreedyCheck(config, problem) if config.eval_interval else None
-    callbacks, checks = callbacks_for(run, progress, check)
-    remaining = config.frames - model.num_timesteps
-    if remaining > 0 and not (
-        config.stop_when_solved
-        and not config.stop_when_optimal  # that stop is decided at a check, rerun on resume
-        and solved_for(run.rows) >= config.stop_when_solved
-    ):
-        model.learn(
-            total_timesteps=remaining, callback=callbacks, reset_num_timesteps=False, log_interval=1
-        )
+    try:
+        checks = _learn(config, model, run, run_dir, progress, problem)
+    finally:
+        model.get_env().close()  # the worker processes end with the run
     if checks is not None:
         checks.run_check()  # the final policy is a candidate too (once per update)
     model.save(run_dir / "model.zip")
@@ -194,6 +193,22 @@ def train(
             summary["evaluation_best"] = evaluate(config, best_model, config.eval_episodes, problem)
     write_json(run_dir / "summary.json", summary)
     return summary
+
+
+def _learn(config: TrainConfig, model, run: RunState, run_dir: Path, progress: bool, problem):
+    model.set_logger(configure(str(run_dir / "tensorboard"), ["tensorboard"]))
+    check = GreedyCheck(config, problem) if config.eval_interval else None
+    callbacks, checks = callbacks_for(run, progress, check)
+    remaining = config.frames - model.num_timesteps
+    if remaining > 0 and not (
+        config.stop_when_solved
+        and not config.stop_when_optimal  # that stop is decided at a check, rerun on resume
+        and solved_for(run.rows) >= config.stop_when_solved
+    ):
+        model.learn(
+            total_timesteps=remaining, callback=callbacks, reset_num_timesteps=False, log_interval=1
+        )
+    return checks
 
 
 def load_model(run_dir: str | Path):

@@ -1,0 +1,96 @@
+"""Pages generated at build time (mkdocs-gen-files): the scene format and the training
+options from the code's own field lists, and the benchmarks from bench/results/*.txt."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import mkdocs_gen_files
+
+from taskdecomp.scene.kinds import KINDS
+from taskdecomp.scene.loader import TOP_FIELDS
+from taskdecomp.scene.model import COLORS, DIRECTIONS
+from taskdecomp.scene.parse_objects import AGENT_FIELDS, OBJECT_FIELDS, TASK_FIELDS
+from taskdecomp.train.config import TrainConfig
+
+ROOT = Path(__file__).parents[1]
+
+OBJECT_HELP = {
+    "name": "the object's name (a map letter's entry needs one; a named entry's key is its name)",
+    "kind": "one of the kinds below",
+    "state": "a door's or container's state (the kind's states)",
+    "color": "one of MiniGrid's colours",
+    "in": "the container it starts in",
+    "on": "the support it starts on",
+    "aliases": "other names commands and the menu accept (letters, digits, spaces)",
+}
+TOP_HELP = {
+    "name": "the scene's name (default: the file's stem)",
+    "description": "one line on what the scene is",
+    "map": "the ASCII map: `#` wall, `.` floor, `@` the agent's start, a letter an object",
+    "rooms": "a name per room, by any one of its cells `[x, y]`, or `{cell: [x, y], aliases: [...]}`",
+    "objects": "a map letter or a name -> the object's fields (below)",
+    "agent": "`direction`: east, south, west, north or random",
+    "task": "the default task `{object, support, room}`, or a list of up to three",
+}
+
+
+def scene_format() -> str:
+    lines = ["# Scene format reference", "",
+             "Generated from the loader's field lists (`scene/loader.py`, `scene/parse_objects.py`)",
+             "and the kind table (`scene/kinds.py`).", "", "## Top level", "",
+             "| field | what it is |", "|---|---|"]  # fmt: skip
+    lines += [f"| `{f}` | {TOP_HELP.get(f, '')} |" for f in TOP_FIELDS]
+    lines += ["", "## An object", "", "| field | what it is |", "|---|---|"]
+    lines += [f"| `{f}` | {OBJECT_HELP.get(f, '')} |" for f in OBJECT_FIELDS]
+    lines += ["", f"`agent`: {', '.join(f'`{f}`' for f in AGENT_FIELDS)} "
+              f"({', '.join(DIRECTIONS)} or random). `task`: "
+              f"{', '.join(f'`{f}`' for f in TASK_FIELDS)}.", "",
+              f"Colours: {', '.join(COLORS)}.", "", "## Kinds", "",
+              "| kind | carried | holds | opens | door | unlocks | states | default colour |",
+              "|---|---|---|---|---|---|---|---|"]  # fmt: skip
+    for kind in KINDS.values():
+        states = ", ".join(kind.states) if kind.states else "-"
+        lines.append(
+            f"| `{kind.name}` | {'yes' if kind.movable else ''} | {kind.holds or ''} | "
+            f"{'yes' if kind.opens else ''} | {'yes' if kind.door else ''} | "
+            f"{'yes' if kind.unlocks else ''} | {states} | {kind.color} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def training_options() -> str:
+    lines = ["# Training options reference", "",
+             "Every field of `TrainConfig` (`train/config.py`), generated from its metadata; each is",
+             "a flag of `taskdecomp train` (`--frames-per-proc` for `frames_per_proc`) and a key of",
+             "grid files and `config.json`.", "",
+             "| option | default | range | what it does |", "|---|---|---|---|"]  # fmt: skip
+    for item in dataclasses.fields(TrainConfig):
+        flag = "--" + item.name.replace("_", "-")
+        rule = item.metadata["range"]
+        help_text = item.metadata["help"].replace("|", "\\|")
+        lines.append(f"| `{flag}` | `{item.default}` | {rule or ''} | {help_text} |")
+    return "\n".join(lines) + "\n"
+
+
+def benchmarks() -> str:
+    lines = ["# Benchmarks", "",
+             "`make bench` runs `bench/*.py`; each page section is the last output committed in",
+             "`bench/results/`, included as it is.", ""]  # fmt: skip
+    for result in sorted((ROOT / "bench" / "results").glob("*.txt")):
+        script = ROOT / "bench" / f"{result.stem}.py"
+        doc = script.read_text().split('"""')[1].strip().split("\n\n")[0] if script.exists() else ""
+        lines += [f"## {result.stem}", "", doc.replace("\n", " "), "",
+                  f"`python bench/{result.stem}.py`:", "", "```", result.read_text().rstrip(),
+                  "```", ""]  # fmt: skip
+    return "\n".join(lines)
+
+
+for path, text in (
+    ("reference/scene-format.md", scene_format()),
+    ("reference/training-options.md", training_options()),
+    ("benchmarks.md", benchmarks()),
+):
+    with mkdocs_gen_files.open(path, "w") as handle:
+        handle.write(text)

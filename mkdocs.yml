@@ -1,0 +1,52 @@
+site_name: taskdecomp
+site_description: User-defined tasks for a home robot -> sub-tasks (TextWorld) and dense rewards (MiniGrid)
+docs_dir: docs
+site_dir: out/site
+strict: true
+theme:
+  name: material
+  features: [navigation.sections, content.code.copy]
+markdown_extensions:
+  - tables
+  - admonition
+  - pymdownx.superfences
+  - pymdownx.snippets:
+      base_path: ["."]
+      check_paths: true
+plugins:
+  - search
+  - gen-files:
+      scripts: [docs/gen_pages.py]
+exclude_docs: |
+  gen_pages.py
+  results/**/logs/
+validation:
+  nav:
+    omitted_files: info
+    not_found: warn
+  links:
+    not_found: warn
+    anchors: warn
+    absolute_links: warn
+    unrecognized_links: warn
+nav:
+  - Home: index.md
+  - Getting started: getting-started.md
+  - Writing a scene: scenes.md
+  - Commands and tasks: commands.md
+  - The planner: planner.md
+  - Rewards and the shield: rewards.md
+  - Verify: verify.md
+  - Training: training.md
+  - Experiments and reports: experiments.md
+  - Architecture: architecture.md
+  - Extending: extending.md
+  - Reference:
+      - Scene format: reference/scene-format.md
+      - Training options: reference/training-options.md
+  - Results:
+      - results/index.md
+      - "2026-12-14: the paper's protocol, the shield, ours": results/2026-12-14-protocol.md
+      - "2026-12-14: scaling with the house": results/2026-12-14-scaling.md
+      - "2026-12-15: the default trainer": results/2026-12-15-trainer.md
+  - Benchmarks: benchmarks.md
