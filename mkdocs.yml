@@ -46,7 +46,10 @@ nav:
       - Training options: reference/training-options.md
   - Results:
       - results/index.md
-      - "2026-12-14: the paper's protocol, the shield, ours": results/2026-12-14-protocol.md
+      - "2026-12-14: the paper's protocol": results/2026-12-14-protocol.md
+      - "2026-12-14: the shield, measured apart": results/2026-12-14-shield.md
+      - "2026-12-14: ours": results/2026-12-14-ours.md
+      - "2026-12-14: trained past the solve point": results/2026-12-14-long.md
       - "2026-12-14: scaling with the house": results/2026-12-14-scaling.md
       - "2026-12-15: the default trainer": results/2026-12-15-trainer.md
   - Benchmarks: benchmarks.md
