@@ -3,6 +3,8 @@ the house generator, and the planner's flags."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from taskdecomp.abstraction.game import build_game
@@ -12,7 +14,7 @@ from taskdecomp.planner.grounded import GroundedGame, optimal_plan
 from taskdecomp.planner.search import SearchBudgetError
 from taskdecomp.scene import load_scene, parse_scene
 from taskdecomp.scene.generate import GenerateError, generate_house, row_of_rooms
-from taskdecomp.task import TaskError, default_task, default_tasks
+from taskdecomp.task import TaskError, default_task, default_tasks, make_task
 
 SCENES = [load_scene(n) for n in ("easy", "medium", "hard")]
 SCENES += [parse_scene(row_of_rooms(k)) for k in (2, 4, 6)]
@@ -119,3 +121,28 @@ def test_q_learning_has_a_time_budget_and_says_when_it_ran_out(capsys):
     assert "plan from optimal search: 9 commands" in out and "stopped at the time budget" in out
     assert main(["plan", "hard", "--planner", "q-learning"]) == 0
     assert "plan from q-learning: 9 commands" in capsys.readouterr().out
+
+
+LANGUAGE = Path(__file__).parents[1] / "data" / "language"
+
+
+@pytest.mark.parametrize(
+    "file, goals",
+    [
+        ("cottage.yaml", [("book", "desk"), ("green mug", "shelf")]),
+        ("cottage.yaml", [("yellow mug", "drawer")]),
+        ("flat.yaml", [("milk", "coffee table"), ("red ball", "dining table")]),
+        ("flat.yaml", [("blue ball", "fridge")]),
+    ],
+)
+def test_the_pruned_search_keeps_a_shortest_plan_with_distractors_and_holders(file, goals):
+    # distractors to take, containers to open and holders to park on that A* leaves out:
+    # breadth-first search over every command still finds nothing shorter
+    scene = load_scene(LANGUAGE / file)
+    tasks = [make_task(scene, o, s, scene.room_of(scene.object(s).cell)) for o, s in goals]
+    game = build_game(scene, tasks)
+    grounded = GroundedGame(game)
+    assert grounded.pruned  # the scene has something to prune
+    result = optimal_plan(grounded)
+    assert result.plan is not None
+    assert len(result.plan) == shortest_plan(TextWorldModel(game)).length

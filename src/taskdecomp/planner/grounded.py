@@ -17,13 +17,28 @@ for why no shortest plan uses one) and the verbs the planner never takes.
 The heuristic is admissible: each unmet goal fact ``in/on(o, h)`` needs its own put or
 insert; each object of an unmet goal that is not in hand needs its own take; the player
 must still reach every room where such an object or holder stands and the goal room, so it
-needs at least as many 'go' commands as the door-graph distance to the farthest of them,
-and as the carrying legs (one hand: each goal object is carried from its room to its
-holder's on its own, after a walk to the first); and the door commands on the cheapest way
-to the farthest of them (an 'open' per closed door; an 'unlock', an 'open' and, unless in
-hand, the key's 'take' per locked one, unless the task moves that key itself). These are
-disjoint kinds of command, so the sum never overestimates the remaining plan, and A*
-(which reopens a state reached more cheaply) returns a shortest plan.
+needs at least as many 'go' commands as the door-graph distance to the farthest of them
+(when the doors join the rooms as a tree: as a walk that passes every door on the ways to
+all of them, twice those doors less the longest way), and as the carrying legs (one hand:
+each goal object is carried from its room to its holder's on its own, after a walk to the
+first); and the door commands on the cheapest way to the farthest of them (on a tree: on the
+ways to all of them): an 'open' per closed door; an 'unlock', an 'open' and, unless in hand,
+the key's 'take' per locked one, unless the task moves that key itself. These are disjoint
+kinds of command, so the sum never overestimates the remaining plan, and A* (which reopens a
+state reached more cheaply) returns a shortest plan.
+
+The pruning keeps a shortest plan. A thing that is neither in a goal nor a key ("a
+distractor") is never taken: in a plan that takes one, the take and the command that later
+lets go of it (a put, an insert or a drop; none if it is held at the end) can both be cut:
+with one hand no other take comes between them, no command needs a hand that is full (the
+rules have no negative preconditions), and no other command reads where the distractor is,
+so the rest still applies and reaches the goal, two commands sooner. A container that is
+neither a goal's holder nor holds a goal's thing or a key at the start is never opened: with
+no distractor taken, it only ever receives what a plan inserts to free the hand, and a drop
+in the same room frees it as well without the open (the later take from the floor costs what
+the take from the container did). Nor is anything put on or in a holder other than its
+goal's: a drop in the same room frees the hand as well, and the later take from the floor
+costs what the take from the holder did (a drop needs only the thing in hand and the room).
 """
 
 from __future__ import annotations
@@ -100,10 +115,12 @@ class GroundedGame:
         # a goal fact no action can ever make true: a bit no state has, so the search
         # explores what it can reach and says why the goal is not there
         self.goal = sum(1 << self.index.get(f, len(self.facts)) for f in set(goal))
+        self._prepare_heuristic()
+        self.pruned = self._useless_actions()
         self.by_room: dict[int, list[GroundedAction]] = {}
         for grounded in self.actions:
-            self.by_room.setdefault(grounded.room, []).append(grounded)
-        self._prepare_heuristic()
+            if grounded not in self.pruned:
+                self.by_room.setdefault(grounded.room, []).append(grounded)
 
     def mask(self, facts) -> int:
         value = 0
@@ -151,9 +168,15 @@ class GroundedGame:
             elif f.name == "match":
                 keys[args[1]] = args[0]
         self._status = status
+        self._keys = set(keys.values())
+        # what the door costs read of a state: the doors' status and the keys in hand
+        self._door_mask = sum(1 << bit for bit in status.values())
+        self._door_mask |= sum(1 << in_hand[k] for k in keys.values() if k in in_hand)
+        self._door_cache: dict[tuple[str, int], dict[str, int]] = {}
         self._key_held = {door: in_hand.get(key, -1) for door, key in keys.items()}
         self._rooms = sorted(self._room_fact)
         self._distance = {room: _distances(room, links) for room in self._rooms}
+        self._tree_paths, self._tree_doors = _tree_paths(self._rooms, self._doors)
         goal_facts = [facts[i] for i in range(len(facts)) if self.goal >> i & 1]
         self._goal_room = next((name(f.arguments[1]) for f in goal_facts if f.name == "at"), None)
         self._goals = []  # (goal fact bit, object, holder's room, held bit, {fact bit: room})
@@ -171,6 +194,30 @@ class GroundedGame:
         # a key the task itself moves: its take is counted with the goal objects' already
         goal_objects = {g[1] for g in self._goals}
         self._goal_key_doors = {door for door, key in keys.items() if key in goal_objects}
+
+    def _useless_actions(self) -> set[GroundedAction]:
+        """The takes of things no shortest plan moves and the opens of containers no shortest
+        plan needs open (see the module docstring): a thing neither in a goal nor a key; a
+        container neither a goal's holder nor holding a goal's thing or a key at the start."""
+        name = lambda v: v.name  # noqa: E731
+        goal_objects = {g[1] for g in self._goals}
+        goal_holders = {name(self.facts[bit].arguments[1]) for bit, *_ in self._goals}
+        keys = set(self._keys)
+        relevant = goal_objects | keys
+        holding = {name(f.arguments[1]) for f in self.text_game.game.world.state.facts
+                   if f.name == "in" and name(f.arguments[0]) in relevant}  # fmt: skip
+        goals = {(name(self.facts[bit].arguments[0]), name(self.facts[bit].arguments[1]))
+                 for bit, *_ in self._goals}  # fmt: skip
+        useless_bits = 0
+        for i, f in enumerate(self.facts):
+            args = [name(a) for a in f.arguments]
+            if f.name == "in" and args[1:] == ["I"] and args[0] not in relevant:
+                useless_bits |= 1 << i  # a distractor taken
+            elif f.name == "open" and args[0][0] == "c" and args[0] not in goal_holders | holding:
+                useless_bits |= 1 << i  # a container no shortest plan needs open
+            elif f.name in ("in", "on") and args[1][0] in "cs" and tuple(args) not in goals:
+                useless_bits |= 1 << i  # a thing put where no goal wants it: drop it
+        return {action for action in self.actions if action.add & useless_bits}
 
     def player_room(self, state: int) -> str | None:
         for room in self._rooms:
@@ -204,31 +251,59 @@ class GroundedGame:
                 near = distance.get(where, 0)
                 approach = near if approach is None else min(approach, near)
         rooms = [r for r in must_visit if r]
-        walk = max((distance.get(r, 0) for r in rooms), default=0)
         # one hand: each goal object is carried on its own from its room to its holder's
         carried = legs + (0 if holding_one or approach is None else approach)
-        costs = self._door_costs(state, room)
+        if self._tree_paths is not None:
+            walk, doors = self._tree_bounds(state, room, rooms)
+            return puts + takes + max(walk, carried) + doors
+        walk = max((distance.get(r, 0) for r in rooms), default=0)
+        door_key = (room, state & self._door_mask)
+        costs = self._door_cache.get(door_key)
+        if costs is None:
+            costs = self._door_cache[door_key] = self._door_costs(state, room)
         doors = max((costs.get(r, 0) for r in rooms), default=0)
         return puts + takes + max(walk, carried) + doors
+
+    def _tree_bounds(self, state: int, room: str, rooms: list[str]) -> tuple[int, int]:
+        """When the doors join the rooms as a tree: every door on the paths from ``room`` to
+        the ``rooms`` must be passed, so the walk is at least twice their number less the
+        longest of the paths (a walk that need not come back), and each such door that is
+        shut costs its door commands (:meth:`_door_step`) once."""
+        paths = self._tree_paths[room]
+        used = 0
+        for target in rooms:
+            used |= paths[target]
+        edges = used.bit_count()
+        walk = 2 * edges - max((paths[t].bit_count() for t in rooms), default=0)
+        doors = 0
+        while used:
+            low = used & -used
+            doors += self._door_step(state, self._tree_doors[low.bit_length() - 1])
+            used ^= low
+        return walk, doors
+
+    def _door_step(self, state: int, door: str) -> int:
+        """The door commands a pass through ``door`` needs now: none if open, an 'open' if
+        closed; 'unlock', 'open' and, unless its key is in hand (or moved by the task), the
+        key's 'take' if locked."""
+        status = self._status
+        if ("locked", door) in status and state >> status["locked", door] & 1:
+            held = self._key_held.get(door, -1)
+            in_hand = held >= 0 and state >> held & 1
+            return 2 + (0 if in_hand or door in self._goal_key_doors else 1)
+        if ("open", door) in status and state >> status["open", door] & 1:
+            return 0
+        return 1
 
     def _door_costs(self, state: int, start: str) -> dict[str, int]:
         """Room -> the fewest door commands on a way there from ``start``: an 'open' per
         closed door, and for a locked one its 'unlock', its 'open' and, unless its key is in
         hand, the key's 'take' (Dijkstra; not a 'go', nor a put or take of a goal object)."""
-        status = self._status
 
         def edges(room: str):
             for here, door, there in self._doors:
-                if here != room:
-                    continue
-                step = 0
-                if ("locked", door) in status and state >> status["locked", door] & 1:
-                    held = self._key_held.get(door, -1)
-                    in_hand = held >= 0 and state >> held & 1
-                    step = 2 + (0 if in_hand or door in self._goal_key_doors else 1)
-                elif not (("open", door) in status and state >> status["open", door] & 1):
-                    step = 1
-                yield there, step
+                if here == room:
+                    yield there, self._door_step(state, door)
 
         return cheapest(start, edges)
 
@@ -238,6 +313,30 @@ class GroundedGame:
 
 #: the verbs whose rules are never grounded (see the module docstring)
 SKIPPED_VERBS = {"close", "lock", "look", "inventory", "examine", "eat"} | set(EXCLUDED_VERBS)
+
+
+def _tree_paths(rooms: list[str], doors: list[tuple[str, str, str]]):
+    """When the doors join the rooms as a tree (one way between any two): room -> room ->
+    the doors of the way between them as a bit mask over ``doors_by_bit``; (None, None)
+    otherwise."""
+    names = sorted({door for _, door, _ in doors})
+    if len(names) != len(rooms) - 1:
+        return None, None
+    bit = {door: i for i, door in enumerate(names)}
+    paths: dict[str, dict[str, int]] = {}
+    for start in rooms:
+        found = {start: 0}
+        frontier = [start]
+        while frontier:
+            here = frontier.pop()
+            for a, door, b in doors:
+                if a == here and b not in found:
+                    found[b] = found[here] | 1 << bit[door]
+                    frontier.append(b)
+        if len(found) != len(rooms):
+            return None, None
+        paths[start] = found
+    return paths, names
 
 
 def _distances(start: str, links: dict[str, set[str]]) -> dict[str, int]:
