@@ -152,3 +152,7 @@
 - {args: [plan, medium, "put the apple in the fridge"], exit: 2, says: "already in the fridge at the start"}
 - {args: [verify, medium, "take the apple out of the fridge"], exit: 2, says: "does not say where the apple goes"}
 - {args: [plan, medium, "put the apple on the table if the door is open"], exit: 2, says: "conditions and timing"}
+- {args: [train, --rollout-workers, "0"], exit: 2, says: "rollout_workers (--rollout-workers) must be in [1, 64], got 0"}
+- {args: [train, --recurrence, "3"], exit: 2, says: "recurrence 3 must divide frames_per_proc (128) and batch_size (256)"}
+- {args: [train, --algorithm, ppo, --rollout-workers, "2"], exit: 2, says: "rollout_workers 2 is for recurrent-ppo"}
+- {args: [train, --algorithm, recurrent-ppo-sgement], exit: 2, says: "unknown algorithm 'recurrent-ppo-sgement'"}
