@@ -7,7 +7,8 @@ Holds:
         Monitor.
     make_vec_env -- ``procs`` envs seeded ``seed, seed + 1, ...``, in one process or in
         rollout worker processes (:mod:`taskdecomp.train.workers`).
-    vec_env_of -- env thunks -> DummyVecEnv, or RolloutVecEnv for more than one worker.
+    InfoCopyVecEnv -- DummyVecEnv without the deep copy of the infos.
+    vec_env_of -- env thunks -> InfoCopyVecEnv, or RolloutVecEnv for more than one worker.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 import gymnasium as gym
+import numpy as np
 from gymnasium import spaces
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
@@ -22,7 +24,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 from taskdecomp.reward import make_reward_env
 from taskdecomp.train.config import TrainConfig
 
-__all__ = ["PolicyObservation", "make_env", "make_vec_env", "vec_env_of"]
+__all__ = ["InfoCopyVecEnv", "PolicyObservation", "make_env", "make_vec_env", "vec_env_of"]
 
 MONITOR_KEYS = ("success", "subtasks_done")
 
@@ -71,9 +73,29 @@ def make_vec_env(config: TrainConfig, problem) -> VecEnv:
     return vec_env
 
 
+class InfoCopyVecEnv(DummyVecEnv):
+    """SB3's DummyVecEnv, handing back a copy of each step's info dicts rather than a deep
+    copy: the wrappers build a new info dict (and a new observation) at every step, so
+    nothing inside is shared with a later step, and the deep copy was a tenth of a training
+    step's time. The steps, resets and observations are DummyVecEnv's."""
+
+    def step_wait(self):
+        for index, env in enumerate(self.envs):
+            obs, reward, terminated, truncated, info = env.step(self.actions[index])
+            self.buf_rews[index], self.buf_infos[index] = reward, info
+            self.buf_dones[index] = terminated or truncated
+            info["TimeLimit.truncated"] = truncated and not terminated
+            if self.buf_dones[index]:
+                info["terminal_observation"] = obs
+                obs, self.reset_infos[index] = env.reset()
+            self._save_obs(index, obs)
+        infos = [dict(info) for info in self.buf_infos]
+        return self._obs_from_buf(), np.copy(self.buf_rews), np.copy(self.buf_dones), infos
+
+
 def vec_env_of(env_fns: list, workers: int = 1) -> VecEnv:
     if workers > 1:
         from taskdecomp.train.workers import RolloutVecEnv
 
         return RolloutVecEnv(env_fns, workers)
-    return DummyVecEnv(env_fns)
+    return InfoCopyVecEnv(env_fns)

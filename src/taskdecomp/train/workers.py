@@ -30,7 +30,7 @@ import numpy as np
 import torch
 from sb3_contrib.common.recurrent.type_aliases import RNNStates
 from stable_baselines3.common.utils import obs_as_tensor
-from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecTransposeImage
+from stable_baselines3.common.vec_env import VecEnv, VecTransposeImage
 
 __all__ = ["RolloutVecEnv", "rollout_seed"]
 
@@ -96,7 +96,9 @@ def _collect(venv, policy, data: dict) -> dict:
 
 def _serve(remote, env_fns, policy) -> None:
     torch.set_num_threads(1)
-    envs = DummyVecEnv(env_fns)
+    from taskdecomp.train.envs import InfoCopyVecEnv
+
+    envs = InfoCopyVecEnv(env_fns)
     venv = VecTransposeImage(envs)
     while True:
         try:
