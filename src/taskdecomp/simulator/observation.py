@@ -25,60 +25,71 @@ _EMPTY = (OBJECT_TO_IDX["empty"], 0, 0)
 _UNSEEN = (0, 0, 0)
 
 
+def _offsets(size: int) -> dict[int, list[tuple[int, int, int, int]]]:
+    """Per direction: (i, j, dx, dy) for each view cell, the world cell being the agent's
+    plus (dx, dy); the agent at view cell (size // 2, size - 1), looking up the view."""
+    half = size // 2
+    table = {}
+    for direction, vector in enumerate(DIR_TO_VEC):
+        fx, fy = (int(v) for v in vector)
+        rx, ry = -fy, fx  # the agent's right
+        table[direction] = [
+            (i, j, fx * (size - 1 - j) + rx * (i - half), fy * (size - 1 - j) + ry * (i - half))
+            for j in range(size)
+            for i in range(size)
+        ]
+    return table
+
+
+_OFFSETS: dict[int, dict[int, list[tuple[int, int, int, int]]]] = {}
+
+
 def view_image(env) -> np.ndarray:
     """``env.gen_obs()["image"]`` as MiniGrid computes it (``see_through_walls`` False)."""
     size = env.agent_view_size
     half = size // 2
+    offsets = _OFFSETS.get(size)
+    if offsets is None:
+        offsets = _OFFSETS[size] = _offsets(size)
     ax, ay = env.agent_pos
-    dx, dy = (int(v) for v in DIR_TO_VEC[env.agent_dir])
-    rx, ry = -dy, dx  # the agent's right
     grid = env.grid
     width, height, cells = grid.width, grid.height, grid.grid
-    # view[i][j]: column i (left to right), row j (far to near); the agent at (half, size - 1)
+    # view[i][j]: column i (left to right), row j (far to near); opaque: cannot see behind
     view = [[_OUTSIDE] * size for _ in range(size)]
-    for j in range(size):
-        ahead = size - 1 - j
-        for i in range(size):
-            side = i - half
-            x, y = ax + dx * ahead + rx * side, ay + dy * ahead + ry * side
-            if 0 <= x < width and 0 <= y < height:
-                view[i][j] = cells[y * width + x]
-    seen = _visible(view, size, half)
+    opaque = [[True] * size for _ in range(size)]
+    for i, j, dx, dy in offsets[env.agent_dir]:
+        x, y = ax + dx, ay + dy
+        if 0 <= x < width and 0 <= y < height:
+            cell = view[i][j] = cells[y * width + x]
+            opaque[i][j] = cell is not None and not cell.see_behind()
+    seen = _visible(opaque, size, half)
     view[half][size - 1] = env.carrying
     image = [
         [
-            (cell.encode() if cell is not None else _EMPTY) if seen[i][j] else _UNSEEN
-            for j, cell in enumerate(column)
+            (cell.encode() if cell is not None else _EMPTY) if visible else _UNSEEN
+            for cell, visible in zip(column, sight, strict=True)
         ]
-        for i, column in enumerate(view)
+        for column, sight in zip(view, seen, strict=True)
     ]
     return np.array(image, dtype=np.uint8)
 
 
-def _visible(view: list, size: int, half: int) -> list:
+def _visible(opaque: list, size: int, half: int) -> list:
     """``Grid.process_vis`` on the view: light spreads from the agent row by row, stopped
     by cells that cannot be seen behind."""
     mask = [[False] * size for _ in range(size)]
     mask[half][size - 1] = True
     for j in reversed(range(size)):
         for i in range(size - 1):
-            if not mask[i][j]:
-                continue
-            cell = view[i][j]
-            if cell is not None and not cell.see_behind():
-                continue
-            mask[i + 1][j] = True
-            if j > 0:
-                mask[i + 1][j - 1] = True
-                mask[i][j - 1] = True
+            if mask[i][j] and not opaque[i][j]:
+                mask[i + 1][j] = True
+                if j > 0:
+                    mask[i + 1][j - 1] = True
+                    mask[i][j - 1] = True
         for i in reversed(range(1, size)):
-            if not mask[i][j]:
-                continue
-            cell = view[i][j]
-            if cell is not None and not cell.see_behind():
-                continue
-            mask[i - 1][j] = True
-            if j > 0:
-                mask[i - 1][j - 1] = True
-                mask[i][j - 1] = True
+            if mask[i][j] and not opaque[i][j]:
+                mask[i - 1][j] = True
+                if j > 0:
+                    mask[i - 1][j - 1] = True
+                    mask[i][j - 1] = True
     return mask
