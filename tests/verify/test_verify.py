@@ -178,3 +178,27 @@ def test_the_exact_search_plan_of_hard_is_realisable_too():
     assert commands.index("drop key") < commands.index("open door")
     report = verify(scene, default_task(scene), merge(scene, commands), commands)
     assert report.passed, [c.line() for c in report.checks if not c.passed]
+
+
+def _houses_for_the_bound():
+    from taskdecomp.scene.generate import generate_house
+
+    yield load_scene("hard")  # a locked door, its key on the floor, the apple in the fridge
+    for seed in (1, 2, 5):
+        yield parse_scene(generate_house(rooms=2, movables=2, locked=1, seed=seed))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("scene", list(_houses_for_the_bound()), ids=lambda s: s.name)
+def test_the_goal_alone_bound_keeps_the_plain_breadth_first_solution(scene):
+    # the A* bound (keys before locked doors, closed containers, the walk on from a holder)
+    # must never overestimate: the pruned search returns what the plain one does
+    from taskdecomp.verify.search import _breadth_first
+
+    dfa = SceneDFA(scene, default_task(scene))
+    for start in dfa.start_states():
+        pruned = solve(dfa, start, None, 400_000)
+        plain = _breadth_first(dfa, start, None, 400_000, None, None)
+        assert isinstance(plain, Solution), plain
+        assert pruned.actions == plain.actions
+        assert pruned.states_explored < plain.states_explored

@@ -76,17 +76,48 @@ class _Bound:
     left); else the object needs a put, a toggle for each door not open on the fewest-such
     way to the object's room and to the support's (the larger of the two), and a take
     unless held,
-    the walk to face it, and from there the walk to face the support (less the one cell
-    between facing the object and standing on it); a held object needs the walk to face the
-    support and the put. Dropping a held object in front keeps the estimate within one of
-    what it was, since the object then lies next to the agent.
+    the walk to face it, and from there the walk to face the support (from the cell next to
+    the object nearest to the support: the agent takes it facing it from one of them); a held
+    object needs the walk to face the support and the put. A take falls by at most one (its
+    own action: the agent stands next to the object), and dropping a held object in front
+    keeps the estimate within one of what it was, since the object then lies next to the
+    agent, whose neighbours are within two moves of the object's.
     """
 
     def __init__(self, dfa: SceneDFA, subtasks: tuple[SubTask, ...] | None) -> None:
         self.dfa, self.subtasks = dfa, subtasks
         self.fields: dict = {}
+        self.onwards: dict = {}
         self.memo: dict = {}
         self.support = dfa.scene.object(dfa.task.support).cell
+        self.locks = self._locks()
+
+    def _locks(self) -> list:
+        """(door object, its key's name, room -> the side of the door it is on) for each door
+        that starts locked and whose key is not the task's object; the sides only where the
+        door is the one way between them (else the rooms all get the same side)."""
+        scene = self.dfa.scene
+        keys = {k.color: k.name for k in scene.keys}
+        found = []
+        for door_object in scene.door_objects:
+            key = keys.get(door_object.color)
+            if door_object.state != "locked" or key is None or key == self.dfa.task.object:
+                continue
+            door = scene.door(door_object.name)
+            side = {door.rooms[0]: 0}
+            frontier = [door.rooms[0]]
+            while frontier:
+                room = frontier.pop()
+                for other in scene.doors:
+                    if other.name == door.name or room not in other.rooms:
+                        continue
+                    there = other.rooms[1] if other.rooms[0] == room else other.rooms[0]
+                    if there not in side:
+                        side[there] = 0
+                        frontier.append(there)
+            sides = {r.name: side.get(r.name, 1) for r in scene.rooms}
+            found.append((door_object, key, sides))
+        return found
 
     def field(self, cell):
         if cell not in self.fields:
@@ -105,6 +136,20 @@ class _Bound:
         if floor is not None:
             return floor
         return next(self.dfa.holders[h].cell for h, items in enumerate(state.held) if m in items)
+
+    def _shut(self, state: DFAState, name: str) -> int:
+        """1 when the movable ``name`` lies in a closed container (a toggle before its
+        take), else 0."""
+        m = self.dfa.movable_index[name]
+        for h, items in enumerate(state.held):
+            if m in items:
+                switch = self.dfa.container_switch.get(h)
+                return int(switch is not None and state.status[switch] == "closed")
+        return 0
+
+    def _support_shut(self, state: DFAState) -> int:
+        switch = self.dfa.container_switch.get(self.dfa.goal_support)
+        return int(switch is not None and state.status[switch] == "closed")
 
     def __call__(self, state: DFAState, done: int) -> int:
         key = (state, done)
@@ -135,11 +180,62 @@ class _Bound:
         here = dfa.scene.room_of(state.agent)
         toggles = self._toggles(state, here)
         support_room = dfa.scene.room_of(self.support)
+        shut = self._support_shut(state)  # a closed container to put into: its toggle
         if where is None:
-            return self.walk(state.agent, self.support) + 1 + toggles.get(support_room, 0)
-        onward = max(0, self.field(self.support).get(where, 1) - 1)
-        doors = max(toggles.get(dfa.scene.room_of(where), 0), toggles.get(support_room, 0))
-        return self.walk(state.agent, where) + 1 + onward + 1 + doors
+            estimate = (self.walk(state.agent, self.support) + 1 + toggles.get(support_room, 0)
+                        + shut)  # fmt: skip
+            return max(estimate, self._keys_first(state, here, support_room, 1))
+        onward = self._onward(where)
+        object_room = dfa.scene.room_of(where)
+        doors = max(toggles.get(object_room, 0), toggles.get(support_room, 0))
+        shut += self._shut(state, dfa.task.object)  # and the one it is taken from
+        estimate = self.walk(state.agent, where) + 1 + onward + 1 + doors + shut
+        # a locked door to cross on the way to the object: its take and the put come after it
+        before = self._keys_first(state, here, object_room, 2)
+        return max(estimate, before, self._keys_first(state, object_room, support_room, 1))
+
+    def _keys_first(self, state: DFAState, start, end, after: int) -> int:
+        """For each locked door every way from room ``start`` to room ``end`` crosses: the
+        walk to face its key (unless held), the pickup, the walk on to face the door, the
+        toggle, and the ``after`` manipulations the task still needs past it; the largest of
+        these (0 when no door applies). Each falls by at most one per action: the key is
+        taken or dropped next to the agent, whose neighbours are within two moves of it, and
+        the toggle leaves at least ``after`` of the other estimate."""
+        dfa = self.dfa
+        largest = 0
+        if start is None or end is None:  # in a doorway: no room to tell the side of
+            return 0
+        for door, key, sides in self.locks:
+            if state.status[dfa.switch_index[door.name]] != "locked":
+                continue
+            if sides.get(start) == sides.get(end):
+                continue
+            door_field = self.field(door.cell)
+            where = self._where(state, key)
+            if where is None:  # the key in hand
+                walk = door_field.get(state.agent, 0)
+            else:
+                x, y = where
+                near = [door_field[c] for c in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1))
+                        if c in door_field]  # fmt: skip
+                walk = self.walk(state.agent, where) + 1 + min(near, default=0)
+                walk += self._shut(state, key)
+            largest = max(largest, walk + 1 + after)
+        return largest
+
+    def _onward(self, where) -> int:
+        """The walk from where the object is taken to facing the support: the fewest from a
+        cell next to it (the agent faces the object, on the floor or in its holder, from
+        one of them)."""
+        known = self.onwards.get(where)
+        if known is None:
+            field = self.field(self.support)
+            x, y = where
+            near = [
+                field[c] for c in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)) if c in field
+            ]
+            known = self.onwards[where] = min(near, default=0)
+        return known
 
     def _toggles(self, state: DFAState, start) -> dict:
         """Room -> the fewest doors not open on a way from ``start`` (each needs a toggle, a
