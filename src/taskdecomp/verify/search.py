@@ -62,7 +62,9 @@ def returns_of(completions: tuple[int, ...], n: int, steps: int, max_steps: int)
 
 
 class _Bound:
-    """An admissible and consistent estimate of the actions left to the goal.
+    """An admissible estimate of the actions left to the goal (A* reopens a state reached
+    more cheaply, so admissible is enough for its optimum, and for the pruned breadth-first
+    search, which keeps every node of depth plus estimate within the optimum).
 
     With sub-tasks: one manipulation for each sub-task left, plus the forward moves from the
     agent to a cell facing the current sub-task's target (the door or container, the holder
@@ -184,23 +186,23 @@ class _Bound:
         if where is None:
             estimate = (self.walk(state.agent, self.support) + 1 + toggles.get(support_room, 0)
                         + shut)  # fmt: skip
-            return max(estimate, self._keys_first(state, here, support_room, 1))
+            # held: to cross a locked door it is put down, and later taken again and put
+            return max(estimate, self._keys_first(state, here, support_room, 4))
         onward = self._onward(where)
         object_room = dfa.scene.room_of(where)
         doors = max(toggles.get(object_room, 0), toggles.get(support_room, 0))
         shut += self._shut(state, dfa.task.object)  # and the one it is taken from
         estimate = self.walk(state.agent, where) + 1 + onward + 1 + doors + shut
-        # a locked door to cross on the way to the object: its take and the put come after it
-        before = self._keys_first(state, here, object_room, 2)
-        return max(estimate, before, self._keys_first(state, object_room, support_room, 1))
+        # a locked door to cross: past it, the key is put down (one hand), the object taken
+        # and put; the object cannot be in hand at the toggle, the key is
+        return max(estimate, self._keys_first(state, here, object_room, 3),
+                   self._keys_first(state, object_room, support_room, 3))  # fmt: skip
 
     def _keys_first(self, state: DFAState, start, end, after: int) -> int:
         """For each locked door every way from room ``start`` to room ``end`` crosses: the
         walk to face its key (unless held), the pickup, the walk on to face the door, the
         toggle, and the ``after`` manipulations the task still needs past it; the largest of
-        these (0 when no door applies). Each falls by at most one per action: the key is
-        taken or dropped next to the agent, whose neighbours are within two moves of it, and
-        the toggle leaves at least ``after`` of the other estimate."""
+        these (0 when no door applies): each is a part of any way to the goal."""
         dfa = self.dfa
         largest = 0
         if start is None or end is None:  # in a doorway: no room to tell the side of
