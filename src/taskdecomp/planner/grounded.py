@@ -200,14 +200,12 @@ class GroundedGame:
         plan needs open (see the module docstring): a thing neither in a goal nor a key; a
         container neither a goal's holder nor holding a goal's thing or a key at the start."""
         name = lambda v: v.name  # noqa: E731
-        goal_objects = {g[1] for g in self._goals}
-        goal_holders = {name(self.facts[bit].arguments[1]) for bit, *_ in self._goals}
-        keys = set(self._keys)
-        relevant = goal_objects | keys
-        holding = {name(f.arguments[1]) for f in self.text_game.game.world.state.facts
-                   if f.name == "in" and name(f.arguments[0]) in relevant}  # fmt: skip
         goals = {(name(self.facts[bit].arguments[0]), name(self.facts[bit].arguments[1]))
                  for bit, *_ in self._goals}  # fmt: skip
+        goal_holders = {holder for _, holder in goals}
+        relevant = {thing for thing, _ in goals} | self._keys
+        holding = {name(f.arguments[1]) for f in self.text_game.game.world.state.facts
+                   if f.name == "in" and name(f.arguments[0]) in relevant}  # fmt: skip
         useless_bits = 0
         for i, f in enumerate(self.facts):
             args = [name(a) for a in f.arguments]

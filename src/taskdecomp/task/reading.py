@@ -207,8 +207,8 @@ class _Reader:
         self.places(clause.phrases, trial, check=False)
         fits = [c for c in candidates if all(self.is_at(c, s) for _, s in trial.sources)]
         said = clause.np.text if clause.np else ""
+        where = " and ".join(f"{self.relation_to(e)} the {e.name}" for _, e in trial.sources)
         if not fits and trial.sources:
-            where = " and ".join(f"{self.relation_to(e)} the {e.name}" for _, e in trial.sources)
             now = "; ".join(f"the {c.name} is {self.where(c)}" for c in candidates)
             raise self.fail(f"no {said} is {where}: {now}")
         if len(fits) != 1 or not trial.sources:
@@ -216,7 +216,6 @@ class _Reader:
             raise self.fail(
                 f"'the {said}' could be {names} or the {candidates[-1].name}; say which"
             )
-        where = " and ".join(f"{self.relation_to(e)} the {e.name}" for _, e in trial.sources)
         self.notes.append(f"'the {said}' read as the {fits[0].name}: the one {where}")
         self.mentioned.append(fits[0])
         return fits
@@ -329,12 +328,11 @@ class _Reader:
         for objective in objectives:
             support, said = self.support_of(objective)
             for thing in objective.things:
-                if thing.name in chosen and chosen[thing.name][2] != support:
-                    first = self.scene.object(chosen[thing.name][2].name).spec.holds
-                    then = self.scene.object(support.name).spec.holds
+                earlier = chosen[thing.name][2] if thing.name in chosen else None
+                if earlier is not None and earlier != support:
                     raise self.fail(
-                        f"the {thing.name} cannot end both {first} the "
-                        f"{chosen[thing.name][2].name} and {then} the {support.name}"
+                        f"the {thing.name} cannot end both {self.relation_to(earlier)} the "
+                        f"{earlier.name} and {self.relation_to(support)} the {support.name}"
                     )
                 if thing.name in chosen:
                     self.notes.append(f"the {thing.name} to the {support.name} was said more "

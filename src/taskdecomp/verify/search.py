@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.rules import completes, subtask_reward, time_factor
-from taskdecomp.scene.geometry import cheapest
+from taskdecomp.scene.geometry import STEPS, cheapest
 from taskdecomp.simulator.env import MANIPULATION, HomeActions
 from taskdecomp.simulator.navigation import distances_to_face
 from taskdecomp.verify.dfa import DFAState, SceneDFA
@@ -139,19 +139,16 @@ class _Bound:
             return floor
         return next(self.dfa.holders[h].cell for h, items in enumerate(state.held) if m in items)
 
-    def _shut(self, state: DFAState, name: str) -> int:
-        """1 when the movable ``name`` lies in a closed container (a toggle before its
-        take), else 0."""
-        m = self.dfa.movable_index[name]
-        for h, items in enumerate(state.held):
-            if m in items:
-                switch = self.dfa.container_switch.get(h)
-                return int(switch is not None and state.status[switch] == "closed")
-        return 0
-
-    def _support_shut(self, state: DFAState) -> int:
-        switch = self.dfa.container_switch.get(self.dfa.goal_support)
+    def _closed(self, state: DFAState, holder: int) -> int:
+        """1 when holder ``holder`` is a closed container (a toggle before using it)."""
+        switch = self.dfa.container_switch.get(holder)
         return int(switch is not None and state.status[switch] == "closed")
+
+    def _shut(self, state: DFAState, name: str) -> int:
+        """1 when the movable ``name`` lies in a closed container, else 0."""
+        m = self.dfa.movable_index[name]
+        holder = next((h for h, items in enumerate(state.held) if m in items), None)
+        return 0 if holder is None else self._closed(state, holder)
 
     def __call__(self, state: DFAState, done: int) -> int:
         key = (state, done)
@@ -182,7 +179,7 @@ class _Bound:
         here = dfa.scene.room_of(state.agent)
         toggles = self._toggles(state, here)
         support_room = dfa.scene.room_of(self.support)
-        shut = self._support_shut(state)  # a closed container to put into: its toggle
+        shut = self._closed(state, dfa.goal_support)  # a closed container to put into
         if where is None:
             estimate = (self.walk(state.agent, self.support) + 1 + toggles.get(support_room, 0)
                         + shut)  # fmt: skip
@@ -217,10 +214,7 @@ class _Bound:
             if where is None:  # the key in hand
                 walk = door_field.get(state.agent, 0)
             else:
-                x, y = where
-                near = [door_field[c] for c in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1))
-                        if c in door_field]  # fmt: skip
-                walk = self.walk(state.agent, where) + 1 + min(near, default=0)
+                walk = self.walk(state.agent, where) + 1 + _least_next_to(door_field, where)
                 walk += self._shut(state, key)
             largest = max(largest, walk + 1 + after)
         return largest
@@ -231,12 +225,7 @@ class _Bound:
         one of them)."""
         known = self.onwards.get(where)
         if known is None:
-            field = self.field(self.support)
-            x, y = where
-            near = [
-                field[c] for c in ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1)) if c in field
-            ]
-            known = self.onwards[where] = min(near, default=0)
+            known = self.onwards[where] = _least_next_to(self.field(self.support), where)
         return known
 
     def _toggles(self, state: DFAState, start) -> dict:
@@ -253,6 +242,13 @@ class _Bound:
                     yield other, int(state.status[dfa.switch_index[door.name]] != "open")
 
         return cheapest(start, edges)
+
+
+def _least_next_to(field: dict, cell) -> int:
+    """The least value of a distance field over the cells next to ``cell`` (0: none)."""
+    x, y = cell
+    return min((field[c] for dx, dy in STEPS.values() if (c := (x + dx, y + dy)) in field),
+               default=0)  # fmt: skip
 
 
 def _successors(dfa, subtasks, n, node):
