@@ -12,7 +12,7 @@ SRC = Path(__file__).parents[1] / "src" / "taskdecomp"
 LAYERS = [
     {"errors", "files", "reward_names"},
     {"scene"},
-    {"task", "registry"},
+    {"task", "spec", "registry"},
     {"simulator"},
     {"abstraction"},
     {"planner"},

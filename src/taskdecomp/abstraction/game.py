@@ -69,14 +69,12 @@ def goal_room(tasks: tuple[Task, ...]) -> str:
 
 
 def build_game(scene: Scene, tasks: tuple[Task, ...] | list[Task]) -> TextGame:
-    """The TextWorld game of a scene whose quest is all ``tasks`` together.
+    """The TextWorld game of a scene whose quest is all ``tasks`` together (none: no quest).
 
     Raises:
         AbstractionError: the scene has what TextWorld cannot express.
     """
     tasks = tuple(tasks)
-    if not tasks:
-        raise AbstractionError(f"{scene.label}: a game needs at least one task")
     options = GameOptions()
     options.kb = knowledge_base()
     maker = GameMaker(options)
@@ -106,12 +104,13 @@ def build_game(scene: Scene, tasks: tuple[Task, ...] | list[Task]) -> TextGame:
                 maker.add_fact("match", entities[key.name], entities[door.name])
     maker.set_player(rooms[scene.room_of(scene.agent_cell) or ""])
     maker.add_fact("handsfree", maker.inventory)
-    conditions = {
-        maker.new_fact(task.relation, entities[task.object], entities[task.support])
-        for task in tasks
-    }
-    conditions.add(maker.new_fact("at", maker.player, rooms[goal_room(tasks)]))
-    maker.quests = [Quest(win_events=[Event(conditions=conditions)])]
+    if tasks:  # a task with time and no placement has no quest: its automaton is the goal
+        conditions = {
+            maker.new_fact(task.relation, entities[task.object], entities[task.support])
+            for task in tasks
+        }
+        conditions.add(maker.new_fact("at", maker.player, rooms[goal_room(tasks)]))
+        maker.quests = [Quest(win_events=[Event(conditions=conditions)])]
     game = maker.build()
     game.metadata["taskdecomp_scene"] = scene.name
     game.metadata["taskdecomp_tasks"] = [task.mission for task in tasks]

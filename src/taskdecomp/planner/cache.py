@@ -9,6 +9,7 @@ Holds:
 
 from __future__ import annotations
 
+import hashlib
 import json
 
 from taskdecomp.abstraction.game import cache_dir, content_key
@@ -16,17 +17,24 @@ from taskdecomp.files import safe_slug, source_digest, write_json
 from taskdecomp.planner.plan import PLAN_FORMAT, make_plan
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.scene.model import Scene
+from taskdecomp.spec.task_spec import TaskSpec
 from taskdecomp.task.model import Task
 
 __all__ = ["cached_plan", "cached_subtasks"]
 
 
 def cached_plan(
-    scene: Scene, tasks: tuple[Task, ...], seed: int = 1, planner: str = "optimal"
+    scene: Scene,
+    tasks: tuple[Task, ...],
+    seed: int = 1,
+    planner: str = "optimal",
+    spec: TaskSpec | None = None,
 ) -> dict:
-    """The plan JSON (``taskdecomp-plan/1``) of the tasks, planned once per key (the
-    Q-learning seed matters only to the planner 'q-learning')."""
-    key = f"{content_key(scene, tasks)}-{source_digest('planner', 'abstraction')[:12]}"
+    """The plan JSON (``taskdecomp-plan/1``) of the tasks (or of a task with time), planned
+    once per key (the Q-learning seed matters only to the planner 'q-learning')."""
+    key = f"{content_key(scene, tasks)}-{source_digest('planner', 'abstraction', 'spec')[:12]}"
+    if spec is not None:
+        key += "-" + hashlib.sha256(spec.text.encode()).hexdigest()[:12]
     which = f"q-learning-seed{seed}" if planner == "q-learning" else planner
     path = cache_dir() / "plans" / f"{safe_slug(scene.name)}-{key}-{which}.json"
     if path.is_file():
@@ -36,7 +44,7 @@ def cached_plan(
             data = None  # a damaged entry is planned again and replaced
         if isinstance(data, dict) and data.get("format") == PLAN_FORMAT:
             return data
-    data = make_plan(scene, tasks, seed=seed, planner=planner).to_dict()
+    data = make_plan(scene, tasks, seed=seed, planner=planner, spec=spec).to_dict()
     write_json(path, data, indent=1)
     return data
 

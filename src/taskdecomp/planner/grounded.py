@@ -72,10 +72,16 @@ class GroundedAction:
 class GroundedGame:
     """A TextGame's reachable actions as bit masks over its facts."""
 
-    def __init__(self, text_game: TextGame) -> None:
+    def __init__(
+        self, text_game: TextGame, skipped: frozenset[str] | None = None, prune: bool = True
+    ) -> None:
+        """``skipped``: the verbs not grounded (SKIPPED_VERBS unless told; a task with time
+        grounds 'close'); ``prune``: leave out the actions no shortest plan of the quest
+        uses (sound for the quest only)."""
         game = text_game.game
         self.text_game = text_game
-        rules = [r for r in game.kb.rules.values() if r.name.split("/")[0] not in SKIPPED_VERBS]
+        skipped = SKIPPED_VERBS if skipped is None else skipped
+        rules = [r for r in game.kb.rules.values() if r.name.split("/")[0] not in skipped]
         constants = game.kb.types.constants_mapping
         start = list(game.world.state.facts)
         relaxed = State(game.kb.logic, start)
@@ -111,12 +117,12 @@ class GroundedGame:
                 )
             )
         self.start = self.mask(start)
-        goal = game.quests[0].win_events[0].condition.preconditions
+        goal = game.quests[0].win_events[0].condition.preconditions if game.quests else []
         # a goal fact no action can ever make true: a bit no state has, so the search
         # explores what it can reach and says why the goal is not there
         self.goal = sum(1 << self.index.get(f, len(self.facts)) for f in set(goal))
         self._prepare_heuristic()
-        self.pruned = self._useless_actions()
+        self.pruned = self._useless_actions() if prune else set()
         self.by_room: dict[int, list[GroundedAction]] = {}
         for grounded in self.actions:
             if grounded not in self.pruned:

@@ -22,6 +22,7 @@ from taskdecomp.planner.qlearning import QLearningConfig, QLearningResult, q_lea
 from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult, require_plan
 from taskdecomp.planner.subtasks import PlanError, SubTask, check_subtasks, merge
 from taskdecomp.scene.model import Scene
+from taskdecomp.spec.task_spec import TaskSpec
 from taskdecomp.task.model import Task
 
 __all__ = ["PLANNERS", "PLAN_FORMAT", "Plan", "load_plan", "make_plan"]
@@ -49,6 +50,8 @@ class Plan:
     seed: int
     seconds: dict[str, float] = field(default_factory=dict)
     planner: str = "optimal"
+    #: the task with time it plans, when it was given as one
+    spec: TaskSpec | None = None
 
     @property
     def source(self) -> str:
@@ -75,6 +78,7 @@ class Plan:
                 {"object": t.object, "support": t.support, "room": t.room, "relation": t.relation}
                 for t in self.tasks
             ],
+            "spec": self.spec.text if self.spec is not None else None,
             "plan": list(self.commands),
             "plan_source": self.source,
             "planner": self.planner,
@@ -117,6 +121,7 @@ def make_plan(
     learn: bool | None = None,
     planner: str = "optimal",
     q_seconds: float | None = Q_LEARNING_SECONDS,
+    spec: TaskSpec | None = None,
 ) -> Plan:
     """Plan the tasks together: A* on the grounded game always (the optimum), and
     Q-learning too with ``planner`` 'q-learning' (whose plan is used when it reaches the
@@ -125,7 +130,11 @@ def make_plan(
     Raises:
         ImpossibleTaskError: no command sequence reaches the goal (before any Q-learning).
         SearchBudgetError: the search ran past ``budget`` states.
-        PlanError: an unknown planner.
+        PlanError: an unknown planner, or Q-learning asked for a task with time.
+
+    With ``spec``: a final-state spec (``F`` of placements and a room) is planned as its
+    tasks, exactly as above; any other spec by A* in the product of the game and its
+    automaton (:func:`~taskdecomp.planner.temporal.product_plan`), ``tasks`` ignored.
     """
     from taskdecomp.planner.grounded import GroundedGame, optimal_plan
 
@@ -133,14 +142,28 @@ def make_plan(
         raise PlanError(f"unknown planner '{planner}'; choose one of: {', '.join(PLANNERS)}")
     if learn is not None:  # the older switch: learn=False is the optimal planner alone
         planner = "q-learning" if learn else "optimal"
-    tasks = tuple(tasks)
+    if spec is not None and spec.reach is not None:
+        tasks = spec.reach
+    temporal = spec is not None and spec.reach is None
+    if temporal and planner != "optimal":
+        raise PlanError(
+            f"{scene.label}: Q-learning plans final-state tasks; the task with time "
+            f"'{spec.text}' is planned by the optimal planner (leave out --planner)"
+        )
+    tasks = tuple(spec.objectives) if temporal and spec is not None else tuple(tasks)
     config = config or QLearningConfig()
     seconds = {}
     started = time.perf_counter()
     text_game = build_game(scene, tasks)
-    grounded = GroundedGame(text_game)
-    seconds["abstraction"] = time.perf_counter() - started
-    search = optimal_plan(grounded, budget)
+    if temporal and spec is not None:
+        from taskdecomp.planner.temporal import product_plan
+
+        seconds["abstraction"] = time.perf_counter() - started
+        search = product_plan(text_game, spec, budget)
+    else:
+        grounded = GroundedGame(text_game)
+        seconds["abstraction"] = time.perf_counter() - started
+        search = optimal_plan(grounded, budget)
     seconds["search"] = search.seconds
     shortest = require_plan(search, scene.label)
     learning = None
@@ -153,7 +176,7 @@ def make_plan(
     subtasks = merge(scene, commands)
     seconds["merge"] = time.perf_counter() - started
     return Plan(scene, tasks, commands, subtasks, shortest, search, learning, config, seed,
-                seconds, planner)  # fmt: skip
+                seconds, planner, spec)  # fmt: skip
 
 
 def load_plan(path: str | Path, scene: Scene | None = None) -> tuple[SubTask, ...]:

@@ -42,7 +42,9 @@ class SubTaskReward(gym.Wrapper):
       the optimal policy of the sparse reward.
 
     The shield (Algorithm 1's x^c <- x^p): a pickup, drop or toggle that does not complete the
-    current sub-task is undone (the step still counts); navigation always applies. Apply the
+    current sub-task is undone (the step still counts); navigation always applies, unless the
+    env has a task spec with a constraint that the step would break: then any action is
+    undone the same way. Without the shield such a step ends the episode, a failure. Apply the
     wrapper directly over the scene env (``gym.make``'s checker wrappers are fine): a kept
     state returns the last observation. Progress starts afresh at every
     reset, whether the last episode reached the goal or was cut at max_steps.
@@ -130,6 +132,12 @@ class SubTaskReward(gym.Wrapper):
         current = self.subtasks[self.done] if self.done < n else None
         action = int(action)
         progressed = False
+        # the constraint shield: a step that would break the task spec is undone
+        snapshot = (
+            env.snapshot()
+            if self.shield and env.task_spec is not None and env.task_spec.constrained
+            else None
+        )
         if (
             action not in MANIPULATION
             or current is None
@@ -147,6 +155,10 @@ class SubTaskReward(gym.Wrapper):
             if not progressed and checkpoint is not None:  # the shield undoes it
                 env.rollback(checkpoint)
                 obs, terminated = self._unchanged(), False
+        if snapshot is not None and env.violated():
+            env.restore(snapshot)
+            obs, terminated, progressed = self._unchanged(), False, False
+            truncated = env.step_count >= env.max_steps
         self._last_obs = obs
         done_before = self.done
         success = bool(terminated) and env.goal_reached()

@@ -24,6 +24,7 @@ from taskdecomp.scene.geometry import as_cell
 from taskdecomp.simulator.objects import Container, Holder, build_object
 from taskdecomp.simulator.observation import view_image
 from taskdecomp.simulator.state import ObjectState, ObjectView, SimState
+from taskdecomp.spec.task_spec import TaskSpec, make_spec
 from taskdecomp.task import Task, task_of
 
 __all__ = ["MANIPULATION", "NAVIGATION", "HomeActions", "SceneEnv", "SceneEnvError"]
@@ -90,7 +91,10 @@ class SceneEnv(MiniGridEnv):
 
     ## Termination
     Terminated when the object is on (in) the support and the agent is in the task's room;
-    truncated after ``max_steps`` (1000 by default, the seed code's value).
+    truncated after ``max_steps`` (1000 by default, the seed code's value). With a task
+    with time (``spec=``, an LTLf formula: :mod:`taskdecomp.spec`): terminated when the
+    spec's automaton accepts the states so far (the reward as above), or when it is violated
+    (reward 0, ``violated()`` true).
 
     ## Registered ids
     ``taskdecomp/Easy-v0``, ``taskdecomp/Medium-v0``, ``taskdecomp/Hard-v0``, and
@@ -102,6 +106,7 @@ class SceneEnv(MiniGridEnv):
         scene: Scene | str | Path = "medium",
         task: Task | str | None = None,
         max_steps: int = 1000,
+        spec: TaskSpec | str | None = None,
         **kwargs: Any,
     ) -> None:
         if isinstance(max_steps, bool) or not isinstance(max_steps, int) or max_steps < 1:
@@ -111,10 +116,18 @@ class SceneEnv(MiniGridEnv):
                 f"render_mode must be None, 'human' or 'rgb_array', got {kwargs['render_mode']!r}"
             )
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
+        self.task_spec = make_spec(self.scene, spec) if isinstance(spec, str) else spec
+        if self.task_spec is not None and task is None and self.task_spec.objectives:
+            task = self.task_spec.objectives[-1]  # what the parts that name one task read
         self.task = task_of(self.scene, task)
         self.objects: dict[str, WorldObj] = {}
+        self.spec_state = 0
+        self._letter = None
+        self._mission_text = (
+            self.task_spec.text if self.task_spec is not None else self.task.mission
+        )
         # the whole mission as MiniGrid's one placeholder: a module function pickles, a lambda not
-        mission_space = MissionSpace(_mission, ordered_placeholders=[[self.task.mission]])
+        mission_space = MissionSpace(_mission, ordered_placeholders=[[self._mission_text]])
         super().__init__(
             mission_space=mission_space,
             width=self.scene.width,
@@ -139,7 +152,12 @@ class SceneEnv(MiniGridEnv):
         self.agent_pos = self.scene.agent_cell
         direction = self.scene.agent_direction
         self.agent_dir = self._rand_int(0, 4) if direction is None else direction
-        self.mission = self.task.mission
+        self.mission = self._mission_text
+        if self.task_spec is not None:
+            from taskdecomp.simulator.labels import env_labeller
+
+            self._letter = env_labeller(self, self.task_spec.automaton.atoms)
+            self.spec_state = self.task_spec.automaton.start(self._letter())
 
     def step(self, action):
         if not 0 <= int(action) < len(HomeActions):
@@ -151,6 +169,10 @@ class SceneEnv(MiniGridEnv):
             # MiniGrid's no-op still counts the step and renders the observation
             action = Actions.done
         obs, reward, terminated, truncated, info = super().step(action)
+        if self._letter is not None and self.task_spec is not None:
+            self.spec_state = self.task_spec.automaton.step(self.spec_state, self._letter())
+            if self.spec_state == self.task_spec.automaton.dead:
+                return obs, 0.0, True, truncated, info
         if self.goal_reached():
             reward, terminated = self._reward(), True
         return obs, reward, terminated, truncated, info
@@ -233,8 +255,25 @@ class SceneEnv(MiniGridEnv):
         if carried is not None:
             carried.cur_pos = carried_pos
 
+    def violated(self) -> bool:
+        """Whether the task spec's constraint is broken (never, without a spec)."""
+        return self.task_spec is not None and self.spec_state == self.task_spec.automaton.dead
+
+    def snapshot(self) -> tuple:
+        """All one step can change: the pose, the manipulation checkpoint, the spec's state
+        (the constraint shield's undo)."""
+        return (tuple(self.agent_pos), self.agent_dir, self.checkpoint(), self.spec_state)
+
+    def restore(self, snapshot: tuple) -> None:
+        pos, direction, checkpoint, spec_state = snapshot
+        self.rollback(checkpoint)
+        self.agent_pos, self.agent_dir, self.spec_state = pos, direction, spec_state
+
     def goal_reached(self) -> bool:
-        """Definition 8: on(object, support) and at(P, room)."""
+        """Definition 8: on(object, support) and at(P, room); with a spec, its automaton
+        accepts."""
+        if self.task_spec is not None:
+            return self.spec_state in self.task_spec.automaton.accepting
         support = self._holder(self.task.support)
         target = self.objects[self.task.object]
         return any(item is target for item in support.items) and (

@@ -19,6 +19,7 @@ from taskdecomp.scene.geometry import STEPS
 from taskdecomp.scene.model import DIRECTIONS, Cell, Scene
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 from taskdecomp.simulator.state import ObjectState
+from taskdecomp.spec.task_spec import TaskSpec
 from taskdecomp.task.model import Task
 
 __all__ = ["DFAState", "SceneDFA"]
@@ -33,13 +34,19 @@ class DFAState(NamedTuple):
     floor: tuple[Cell | None, ...]  # per movable: its floor cell, None if carried or held
     held: tuple[tuple[int, ...], ...]  # per holder: movable indices, the last on top
     status: tuple[str, ...]  # per door and container: open, closed or locked
+    spec: int = 0  # the task spec's automaton state (0 and unused without a spec)
 
 
 class SceneDFA:
-    """The automaton of one scene and task."""
+    """The automaton of one scene and task; with a task spec (other than one final-state
+    objective, which is the task itself), its product with the spec's automaton: a step
+    that would break the spec leaves the state as it was (the constraint shield; without the
+    shield such a step ends the episode, a failure, so no solution takes it either way)."""
 
-    def __init__(self, scene: Scene, task: Task) -> None:
+    def __init__(self, scene: Scene, task: Task, spec: TaskSpec | None = None) -> None:
         self.scene, self.task = scene, task
+        single = spec is not None and spec.reach is not None and len(spec.reach) == 1
+        self.spec = None if single else spec
         self.movables = [o for o in scene.objects if o.is_movable]
         self.holders = list(scene.holders)
         self.switches = [o for o in scene.objects if o.spec.opens]
@@ -53,6 +60,25 @@ class SceneDFA:
         }
         self.goal_support = self.holder_index[task.support]
         self.goal_object = self.movable_index[task.object]
+        self._tests = [self._test(atom) for atom in self.spec.automaton.atoms] if self.spec else []
+
+    def _test(self, atom):
+        p, args = atom.predicate, atom.args
+        if p in ("on", "in"):
+            m, h = self.movable_index[args[0]], self.holder_index[args[1]]
+            return lambda s: m in s.held[h]
+        if p in ("open", "closed"):
+            i, want = self.switch_index[args[0]], p == "open"
+            return lambda s: (s.status[i] == "open") == want
+        if p == "holding":
+            m = self.movable_index[args[0]]
+            return lambda s: s.carrying == m
+        room = args[0]
+        return lambda s: self.scene.room_of(s.agent) == room
+
+    def letter(self, state: DFAState) -> int:
+        """The spec's atoms that hold in ``state``, as a bit mask."""
+        return sum(1 << i for i, test in enumerate(self._tests) if test(state))
 
     # -- states ---------------------------------------------------------------------------
 
@@ -67,7 +93,10 @@ class SceneDFA:
         directions = (
             range(4) if self.scene.agent_direction is None else [self.scene.agent_direction]
         )
-        return [DFAState(self.scene.agent_cell, d, -1, floor, held, status) for d in directions]
+        states = [DFAState(self.scene.agent_cell, d, -1, floor, held, status) for d in directions]
+        if self.spec is not None:
+            states = [s._replace(spec=self.spec.automaton.start(self.letter(s))) for s in states]
+        return states
 
     def from_env(self, env: SceneEnv) -> DFAState:
         """The DFA state of a SceneEnv (for the agreement tests)."""
@@ -82,7 +111,8 @@ class SceneDFA:
         )
         status = tuple(str(state.object(o.name).status) for o in self.switches)
         carrying = self.movable_index[state.carrying] if state.carrying else -1
-        return DFAState(state.agent_cell, state.agent_direction, carrying, floor, held, status)
+        q = env.spec_state if self.spec is not None else 0
+        return DFAState(state.agent_cell, state.agent_direction, carrying, floor, held, status, q)
 
     def object_state(self, state: DFAState, name: str) -> ObjectState:
         """o_i of one object in ``state``, as SceneEnv.object_state gives it."""
@@ -102,7 +132,10 @@ class SceneDFA:
         return ObjectState(name, obj.kind, cell, self.scene.room_of(cell), status, carried, holder)
 
     def is_goal(self, state: DFAState) -> bool:
-        """Definition 8: the object on (in) the support and the agent in the task's room."""
+        """Definition 8: the object on (in) the support and the agent in the task's room;
+        with a spec, its automaton accepts."""
+        if self.spec is not None:
+            return state.spec in self.spec.automaton.accepting
         return self.goal_object in state.held[self.goal_support] and (
             self.scene.room_of(state.agent) == self.task.room
         )
@@ -116,7 +149,15 @@ class SceneDFA:
         return door is not None and state.status[door] != "open"
 
     def step(self, state: DFAState, action: int) -> DFAState:
-        """delta_g(x, sigma)."""
+        """delta_g(x, sigma), and the spec's automaton on the new state."""
+        after = self._move(state, action)
+        if self.spec is None or after == state:
+            return after
+        automaton = self.spec.automaton
+        q = automaton.step(state.spec, self.letter(after))
+        return state if q == automaton.dead else after._replace(spec=q)
+
+    def _move(self, state: DFAState, action: int) -> DFAState:
         agent, direction = state.agent, state.direction
         if action == HomeActions.left:
             return state._replace(direction=(direction - 1) % 4)

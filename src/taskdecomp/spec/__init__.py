@@ -1,0 +1,19 @@
+"""Task specs with time: LTLf formulas over a scene's propositions and their automata."""
+
+from taskdecomp.spec.automaton import TaskAutomaton, compile_formula, holds_on
+from taskdecomp.spec.formula import Atom, Formula, SpecError, check_formula, parse_formula
+from taskdecomp.spec.task_spec import TaskSpec, make_spec, spec_of_tasks
+
+__all__ = [
+    "Atom",
+    "Formula",
+    "SpecError",
+    "TaskAutomaton",
+    "TaskSpec",
+    "check_formula",
+    "compile_formula",
+    "holds_on",
+    "make_spec",
+    "parse_formula",
+    "spec_of_tasks",
+]

@@ -1,0 +1,337 @@
+"""Task specs with time: LTLf formulas over a scene's propositions, parsed and checked.
+
+Holds:
+    Atom -- one proposition: ``on(apple, table)``, ``in(apple, fridge)``, ``open(fridge)``,
+        ``closed(door)``, ``holding(key)``, ``at(kitchen)``.
+    Formula -- the tree of a formula (the node classes below), hashable, printed back as text.
+    parse_formula -- text -> Formula, by a lark LALR grammar; a syntax error raises SpecError
+        naming the column and what could come there.
+    check_formula -- every atom against a scene: unknown predicates, names not in the scene
+        (with the nearest ones), ``on`` where the holder is a container; SpecError names the
+        atom's column.
+    SpecError -- a spec that does not read or does not fit the scene.
+
+Syntax (finite-trace LTL, Giacomo and Vardi 2013): ``F a`` (eventually), ``G a`` (always),
+``a U b`` (until), ``a R b`` (release), ``!a``, ``a & b``, ``a | b``, ``a -> b``, ``true``,
+``false``, parentheses. ``X`` (next) is refused in a task: the plan's commands and the agent's
+moves are steps of different sizes, so "next" would mean two things; the formulas without it
+are the same over both (they do not count repeated states).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+
+from lark import Lark, Transformer
+from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+
+from taskdecomp.errors import TaskdecompError
+from taskdecomp.scene.kinds import kind_of
+from taskdecomp.scene.model import Scene
+
+__all__ = [
+    "PREDICATES",
+    "And",
+    "Atom",
+    "Const",
+    "Formula",
+    "Not",
+    "Or",
+    "SpecError",
+    "Temporal",
+    "atoms_of",
+    "check_formula",
+    "parse_formula",
+]
+
+
+class SpecError(TaskdecompError):
+    """A task spec that does not parse, or names what the scene does not have."""
+
+
+#: predicate -> (its argument kinds, what it means)
+PREDICATES = {
+    "on": (("movable", "support"), "the thing lies on the support"),
+    "in": (("movable", "container"), "the thing is in the container"),
+    "open": (("opens",), "the door or container is open"),
+    "closed": (("opens",), "the door or container is closed (or locked)"),
+    "holding": (("movable",), "the agent holds the thing"),
+    "at": (("room",), "the agent is in the room"),
+}
+
+
+@dataclass(frozen=True)
+class Atom:
+    predicate: str
+    args: tuple[str, ...]
+    column: int = 0  # where it starts in the text (1-based; 0: built, not parsed)
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, Atom) and (self.predicate, self.args) == (
+            other.predicate,
+            other.args,
+        )
+
+    def __hash__(self) -> int:
+        return hash((self.predicate, self.args))
+
+    def __str__(self) -> str:
+        return f"{self.predicate}({', '.join(self.args)})"
+
+
+@dataclass(frozen=True)
+class Const:
+    value: bool
+
+    def __str__(self) -> str:
+        return "true" if self.value else "false"
+
+
+@dataclass(frozen=True)
+class Not:
+    arg: Formula
+
+    def __str__(self) -> str:
+        return f"!{_wrapped(self.arg)}"
+
+
+@dataclass(frozen=True)
+class And:
+    left: Formula
+    right: Formula
+
+    def __str__(self) -> str:
+        return f"{_wrapped(self.left, And)} & {_wrapped(self.right, And)}"
+
+
+@dataclass(frozen=True)
+class Or:
+    left: Formula
+    right: Formula
+
+    def __str__(self) -> str:
+        return f"{_wrapped(self.left, Or)} | {_wrapped(self.right, Or)}"
+
+
+@dataclass(frozen=True)
+class Temporal:
+    """``op`` one of F, G, X (one argument), U, R (two: ``left op right``)."""
+
+    op: str
+    left: Formula | None
+    right: Formula
+
+    def __str__(self) -> str:
+        if self.left is None:
+            return f"{self.op}{_wrapped(self.right, space=True)}"
+        return f"{_wrapped(self.left)} {self.op} {_wrapped(self.right)}"
+
+
+Formula = Atom | Const | Not | And | Or | Temporal
+
+
+def _wrapped(f: Formula, same: type | None = None, space: bool = False) -> str:
+    if isinstance(f, Atom | Const) or (same is not None and isinstance(f, same)):
+        return (" " if space else "") + str(f)
+    if isinstance(f, Not) or (isinstance(f, Temporal) and f.left is None):
+        return (" " if space else "") + str(f)
+    return f"({f})"
+
+
+GRAMMAR = r"""
+?start: impl
+?impl: disj | disj "->" impl      -> implies
+?disj: conj | disj "|" conj        -> or_
+?conj: binary | conj "&" binary    -> and_
+?binary: unary | unary BINOP binary -> binary
+?unary: "!" unary                  -> not_
+      | UNOP unary                 -> unop
+      | "(" impl ")"
+      | atom
+      | TRUE                       -> true
+      | FALSE                      -> false
+atom: PRED "(" ARG ("," ARG)* ")"
+UNOP: "F" | "G" | "X"
+BINOP: "U" | "R"
+TRUE: "true"
+FALSE: "false"
+PRED.2: /[a-z_]+(?=\s*\()/
+ARG: /[A-Za-z0-9][A-Za-z0-9 _'\-]*/
+%ignore /\s+/
+"""
+
+
+class _Build(Transformer):
+    def atom(self, items):
+        pred, *args = items
+        return Atom(str(pred), tuple(" ".join(str(a).split()) for a in args), pred.column)
+
+    def true(self, _):
+        return Const(True)
+
+    def false(self, _):
+        return Const(False)
+
+    def not_(self, items):
+        return Not(items[0])
+
+    def and_(self, items):
+        return And(items[0], items[1])
+
+    def or_(self, items):
+        return Or(items[0], items[1])
+
+    def implies(self, items):
+        return Or(Not(items[0]), items[1])
+
+    def unop(self, items):
+        op, arg = items
+        if str(op) == "X":
+            raise SpecError(
+                f"column {op.column}: 'X' (next) is not allowed in a task: the plan's commands "
+                "and the agent's moves are steps of different sizes; write F, G, U or R"
+            )
+        return Temporal(str(op), None, arg)
+
+    def binary(self, items):
+        left, op, right = items
+        return Temporal(str(op), left, right)
+
+
+@cache
+def _parser() -> Lark:
+    return Lark(GRAMMAR, parser="lalr", maybe_placeholders=False)
+
+
+def _expected(error: UnexpectedInput) -> str:
+    names = {
+        "LPAR": "'('", "RPAR": "')'", "COMMA": "','", "ARG": "a name", "PRED": "a proposition",
+        "UNOP": "F or G", "BINOP": "U or R", "AMPERSAND": "'&'", "VBAR": "'|'", "BANG": "'!'",
+        "TRUE": "true", "FALSE": "false", "__ANON_0": "'->'", "$END": "the end",
+    }  # fmt: skip
+    expected = getattr(error, "expected", None) or getattr(error, "allowed", None) or set()
+    said = sorted({names.get(e, e) for e in expected})
+    return ", ".join(said) if said else "something else"
+
+
+def parse_formula(text: str) -> Formula:
+    """Parse an LTLf task spec.
+
+    Raises:
+        SpecError: a syntax error (its column, what was found, what could come there), an
+            empty spec, or ``X``.
+    """
+    if not isinstance(text, str) or not text.strip():
+        raise SpecError("the spec is empty; write a formula such as 'F(on(apple, table))'")
+    try:
+        tree = _parser().parse(text)
+    except UnexpectedEOF as error:
+        raise SpecError(f"the spec ends too soon: {text!r}; expected {_expected(error)}") from None
+    except (UnexpectedToken, UnexpectedCharacters) as error:
+        found = (
+            f"'{error.token}'" if isinstance(error, UnexpectedToken) and error.token.type != "$END"
+            else "the end" if isinstance(error, UnexpectedToken)
+            else repr(text[error.pos_in_stream])
+        )  # fmt: skip
+        if isinstance(error, UnexpectedToken) and error.token.type == "$END":
+            raise SpecError(
+                f"the spec ends too soon: {text!r}; expected {_expected(error)}"
+            ) from None
+        column = getattr(error, "column", "?")
+        raise SpecError(
+            f"column {column} of {text!r}: unexpected {found}; expected {_expected(error)}"
+        ) from None
+    try:
+        return _Build().transform(tree)
+    except Exception as error:  # lark wraps what a callback raises
+        inner = getattr(error, "orig_exc", error)
+        if isinstance(inner, SpecError):
+            raise SpecError(f"{inner} (in {text!r})") from None
+        raise
+
+
+def atoms_of(formula: Formula) -> list[Atom]:
+    """The distinct atoms in the order they first appear."""
+    found: dict[Atom, None] = {}
+
+    def walk(f: Formula) -> None:
+        if isinstance(f, Atom):
+            found.setdefault(f)
+        elif isinstance(f, Not):
+            walk(f.arg)
+        elif isinstance(f, And | Or):
+            walk(f.left)
+            walk(f.right)
+        elif isinstance(f, Temporal):
+            if f.left is not None:
+                walk(f.left)
+            walk(f.right)
+
+    walk(formula)
+    return list(found)
+
+
+def _names(scene: Scene, want: str) -> list[str]:
+    if want == "room":
+        return [r.name for r in scene.rooms]
+    if want == "movable":
+        return [o.name for o in scene.objects if o.is_movable]
+    if want == "opens":
+        return [o.name for o in scene.objects if o.spec.opens]
+    return [
+        o.name for o in scene.holders if o.spec.holds == ("in" if want == "container" else "on")
+    ]
+
+
+def check_formula(scene: Scene, formula: Formula, text: str = "") -> None:
+    """Every atom names a predicate and things of the scene of the right kinds.
+
+    Raises:
+        SpecError: naming the atom, its column, and the choices (the nearest first).
+    """
+    from rapidfuzz import process
+
+    where = f" of {text!r}" if text else ""
+    for atom in atoms_of(formula):
+        place = f"column {atom.column}{where}: '{atom}'"
+        if atom.predicate not in PREDICATES:
+            raise SpecError(
+                f"{scene.label}: {place}: unknown proposition '{atom.predicate}'; choose one "
+                "of: "
+                + ", ".join(f"{p}({', '.join(k)})" for p, (k, _) in PREDICATES.items()).replace(
+                    "opens", "door or container"
+                )
+            )
+        kinds, _ = PREDICATES[atom.predicate]
+        if len(atom.args) != len(kinds):
+            raise SpecError(
+                f"{scene.label}: {place}: '{atom.predicate}' takes {len(kinds)} argument"
+                f"{'s' if len(kinds) > 1 else ''} ({', '.join(kinds)}), got {len(atom.args)}"
+            )
+        for arg, want in zip(atom.args, kinds, strict=True):
+            choices = _names(scene, want)
+            if arg in choices:
+                continue
+            other = _misplaced(scene, atom, arg)
+            if other:
+                raise SpecError(f"{scene.label}: {place}: {other}")
+            near = [m[0] for m in process.extract(arg, choices, limit=3, score_cutoff=60)]
+            hint = f"did you mean {' or '.join(repr(n) for n in near)}? " if near else ""
+            what = "door or container" if want == "opens" else want
+            raise SpecError(
+                f"{scene.label}: {place}: '{arg}' is not a {what} of the scene; "
+                f"{hint}choose one of: {', '.join(choices) or '(none)'}"
+            )
+
+
+def _misplaced(scene: Scene, atom: Atom, arg: str) -> str | None:
+    """The one-line fix when ``arg`` is a thing of the scene but of another kind."""
+    try:
+        obj = scene.object(arg)
+    except KeyError:
+        return None
+    holds = kind_of(obj.kind).holds
+    if atom.predicate in ("on", "in") and arg == atom.args[1] and holds and holds != atom.predicate:
+        return f"the {arg} is a {obj.kind}: write {holds}({atom.args[0]}, {arg})"
+    return f"the {arg} is a {obj.kind}, which '{atom.predicate}' does not take here"

@@ -1,0 +1,217 @@
+"""The admissible estimate of the actions left, for verify's A* and its pruned breadth-first
+search (:mod:`taskdecomp.verify.search`).
+
+Holds:
+    Bound -- with sub-tasks, without them (the goal alone), and with a task spec.
+"""
+
+from __future__ import annotations
+
+from taskdecomp.planner.subtasks import SubTask
+from taskdecomp.scene.geometry import STEPS, cheapest
+from taskdecomp.simulator.navigation import distances_to_face
+from taskdecomp.verify.dfa import DFAState, SceneDFA
+
+__all__ = ["Bound"]
+
+
+class Bound:
+    """An admissible estimate of the actions left to the goal (A* reopens a state reached
+    more cheaply, so admissible is enough for its optimum, and for the pruned breadth-first
+    search, which keeps every node of depth plus estimate within the optimum).
+
+    With sub-tasks: one manipulation for each sub-task left, plus the forward moves from the
+    agent to a cell facing the current sub-task's target (the door or container, the holder
+    or cell of the object to take, the support or container to put into;
+    :func:`~taskdecomp.simulator.navigation.distances_to_face`, with doors crossable and
+    movables ignored, so never more than the real walk). A move changes the walk by at most
+    one, and a manipulation that completes a sub-task is made facing its target (walk 0), so
+    the estimate falls by at most one per action.
+
+    The goal alone: 0 once the object is on its support (only a walk to the room can be
+    left); else the object needs a put, a toggle for each door not open on the fewest-such
+    way to the object's room and to the support's (the larger of the two), and a take
+    unless held,
+    the walk to face it, and from there the walk to face the support (from the cell next to
+    the object nearest to the support: the agent takes it facing it from one of them); a held
+    object needs the walk to face the support and the put. A take falls by at most one (its
+    own action: the agent stands next to the object), and dropping a held object in front
+    keeps the estimate within one of what it was, since the object then lies next to the
+    agent, whose neighbours are within two moves of the object's.
+    """
+
+    def __init__(self, dfa: SceneDFA, subtasks: tuple[SubTask, ...] | None) -> None:
+        self.dfa, self.subtasks = dfa, subtasks
+        self.fields: dict = {}
+        self.onwards: dict = {}
+        self.memo: dict = {}
+        self.support = dfa.scene.object(dfa.task.support).cell
+        self.locks = self._locks()
+
+    def _locks(self) -> list:
+        """(door object, its key's name, room -> the side of the door it is on) for each door
+        that starts locked and whose key is not the task's object; the sides only where the
+        door is the one way between them (else the rooms all get the same side)."""
+        scene = self.dfa.scene
+        keys = {k.color: k.name for k in scene.keys}
+        found = []
+        for door_object in scene.door_objects:
+            key = keys.get(door_object.color)
+            if door_object.state != "locked" or key is None or key == self.dfa.task.object:
+                continue
+            door = scene.door(door_object.name)
+            side = {door.rooms[0]: 0}
+            frontier = [door.rooms[0]]
+            while frontier:
+                room = frontier.pop()
+                for other in scene.doors:
+                    if other.name == door.name or room not in other.rooms:
+                        continue
+                    there = other.rooms[1] if other.rooms[0] == room else other.rooms[0]
+                    if there not in side:
+                        side[there] = 0
+                        frontier.append(there)
+            sides = {r.name: side.get(r.name, 1) for r in scene.rooms}
+            found.append((door_object, key, sides))
+        return found
+
+    def field(self, cell):
+        if cell not in self.fields:
+            self.fields[cell] = distances_to_face(self.dfa.scene, cell)
+        return self.fields[cell]
+
+    def walk(self, agent, target) -> int:
+        return self.field(target).get(agent, 0)
+
+    def _where(self, state: DFAState, name: str):
+        """The cell of a movable (its holder's when held), None when carried."""
+        m = self.dfa.movable_index[name]
+        if state.carrying == m:
+            return None
+        floor = state.floor[m]
+        if floor is not None:
+            return floor
+        return next(self.dfa.holders[h].cell for h, items in enumerate(state.held) if m in items)
+
+    def _closed(self, state: DFAState, holder: int) -> int:
+        """1 when holder ``holder`` is a closed container (a toggle before using it)."""
+        switch = self.dfa.container_switch.get(holder)
+        return int(switch is not None and state.status[switch] == "closed")
+
+    def _shut(self, state: DFAState, name: str) -> int:
+        """1 when the movable ``name`` lies in a closed container, else 0."""
+        m = self.dfa.movable_index[name]
+        holder = next((h for h, items in enumerate(state.held) if m in items), None)
+        return 0 if holder is None else self._closed(state, holder)
+
+    def __call__(self, state: DFAState, done: int) -> int:
+        key = (state, done)
+        known = self.memo.get(key)
+        if known is None:
+            known = self.memo[key] = self._estimate(state, done)
+        return known
+
+    def _estimate(self, state: DFAState, done: int) -> int:
+        spec = self.dfa.spec
+        if spec is not None:  # each letter on the way to acceptance is one more state
+            left = spec.automaton.distance[state.spec] or 0
+            return max(left, self._subtasks_left(state, done)) if self.subtasks else left
+        if self.subtasks:
+            return self._subtasks_left(state, done)
+        return self._goal_alone(state)
+
+    def _subtasks_left(self, state: DFAState, done: int) -> int:
+        if self.subtasks:
+            n = len(self.subtasks)
+            if done >= n:
+                return 0
+            sub = self.subtasks[done]
+            if sub.verb in ("open", "close"):
+                target = self.dfa.scene.object(sub.object).cell
+            elif sub.verb in ("put", "insert") and sub.target:
+                target = self.dfa.scene.object(sub.target).cell
+            elif sub.verb == "take":
+                target = self._where(state, sub.object)
+            else:
+                target = None
+            return (n - done) + (self.walk(state.agent, target) if target is not None else 0)
+        return 0
+
+    def _goal_alone(self, state: DFAState) -> int:
+        dfa = self.dfa
+        if dfa.goal_object in state.held[dfa.goal_support]:
+            return 0  # in place already: what is left is a walk, bounded below by nothing
+        where = self._where(state, self.dfa.task.object)
+        here = dfa.scene.room_of(state.agent)
+        toggles = self._toggles(state, here)
+        support_room = dfa.scene.room_of(self.support)
+        shut = self._closed(state, dfa.goal_support)  # a closed container to put into
+        if where is None:
+            estimate = (self.walk(state.agent, self.support) + 1 + toggles.get(support_room, 0)
+                        + shut)  # fmt: skip
+            # held: to cross a locked door it is put down, and later taken again and put
+            return max(estimate, self._keys_first(state, here, support_room, 4))
+        onward = self._onward(where)
+        object_room = dfa.scene.room_of(where)
+        doors = max(toggles.get(object_room, 0), toggles.get(support_room, 0))
+        shut += self._shut(state, dfa.task.object)  # and the one it is taken from
+        estimate = self.walk(state.agent, where) + 1 + onward + 1 + doors + shut
+        # a locked door to cross: past it, the key is put down (one hand), the object taken
+        # and put; the object cannot be in hand at the toggle, the key is
+        return max(estimate, self._keys_first(state, here, object_room, 3),
+                   self._keys_first(state, object_room, support_room, 3))  # fmt: skip
+
+    def _keys_first(self, state: DFAState, start, end, after: int) -> int:
+        """For each locked door every way from room ``start`` to room ``end`` crosses: the
+        walk to face its key (unless held), the pickup, the walk on to face the door, the
+        toggle, and the ``after`` manipulations the task still needs past it; the largest of
+        these (0 when no door applies): each is a part of any way to the goal."""
+        dfa = self.dfa
+        largest = 0
+        if start is None or end is None:  # in a doorway: no room to tell the side of
+            return 0
+        for door, key, sides in self.locks:
+            if state.status[dfa.switch_index[door.name]] != "locked":
+                continue
+            if sides.get(start) == sides.get(end):
+                continue
+            door_field = self.field(door.cell)
+            where = self._where(state, key)
+            if where is None:  # the key in hand
+                walk = door_field.get(state.agent, 0)
+            else:
+                walk = self.walk(state.agent, where) + 1 + _least_next_to(door_field, where)
+                walk += self._shut(state, key)
+            largest = max(largest, walk + 1 + after)
+        return largest
+
+    def _onward(self, where) -> int:
+        """The walk from where the object is taken to facing the support: the fewest from a
+        cell next to it (the agent faces the object, on the floor or in its holder, from
+        one of them)."""
+        known = self.onwards.get(where)
+        if known is None:
+            known = self.onwards[where] = _least_next_to(self.field(self.support), where)
+        return known
+
+    def _toggles(self, state: DFAState, start) -> dict:
+        """Room -> the fewest doors not open on a way from ``start`` (each needs a toggle, a
+        manipulation apart from the moves, the take and the put counted beside it)."""
+        if start is None:
+            return {}
+        dfa = self.dfa
+
+        def edges(room):
+            for door in dfa.scene.doors:
+                if room in door.rooms:
+                    other = door.rooms[1] if door.rooms[0] == room else door.rooms[0]
+                    yield other, int(state.status[dfa.switch_index[door.name]] != "open")
+
+        return cheapest(start, edges)
+
+
+def _least_next_to(field: dict, cell) -> int:
+    """The least value of a distance field over the cells next to ``cell`` (0: none)."""
+    x, y = cell
+    return min((field[c] for dx, dy in STEPS.values() if (c := (x + dx, y + dy)) in field),
+               default=0)  # fmt: skip

@@ -1,0 +1,103 @@
+"""Task specs: the grammar, the checks against a scene, and the compiler against LTLf's
+semantics."""
+
+from __future__ import annotations
+
+import random
+
+import pytest
+
+from taskdecomp.scene import load_scene
+from taskdecomp.spec import SpecError, compile_formula, holds_on, make_spec, parse_formula
+from taskdecomp.spec.formula import And, Atom, Const, Not, Or, Temporal
+from taskdecomp.task import default_task
+
+ATOMS = [Atom("on", ("a", "b")), Atom("open", ("c",)), Atom("at", ("r",))]
+
+
+def _random_formula(rng: random.Random, depth: int):
+    if depth == 0 or rng.random() < 0.25:
+        return rng.choice([*ATOMS, Const(True), Const(False)])
+    op = rng.choice("!&|FGXUR")
+    if op == "!":
+        return Not(_random_formula(rng, depth - 1))
+    if op in "&|":
+        pair = (_random_formula(rng, depth - 1), _random_formula(rng, depth - 1))
+        return And(*pair) if op == "&" else Or(*pair)
+    if op in "FGX":
+        return Temporal(op, None, _random_formula(rng, depth - 1))
+    return Temporal(op, _random_formula(rng, depth - 1), _random_formula(rng, depth - 1))
+
+
+def test_the_automaton_accepts_exactly_the_traces_that_satisfy_the_formula():
+    rng = random.Random(7)
+    for _ in range(300):
+        formula = _random_formula(rng, 4)
+        automaton = compile_formula(formula)
+        for _ in range(25):
+            trace = [
+                frozenset(a for a in ATOMS if rng.random() < 0.5)
+                for _ in range(rng.randint(1, 6))
+            ]
+            letters = [automaton.letter(lambda atom, s=s: atom in s) for s in trace]
+            assert automaton.accepts(letters) == holds_on(formula, trace), (formula, trace)
+
+
+def test_the_automaton_is_minimal_and_marks_the_dead_state():
+    ordered = compile_formula(parse_formula("F(on(a, b) & F open(c))"))
+    assert ordered.states == 4 and ordered.dead is None and ordered.distance[0] == 1
+    avoid = compile_formula(parse_formula("F on(a, b) & G !open(c)"))
+    assert avoid.dead is not None and avoid.distance[avoid.dead] is None
+    # a letter with open(c) true leads to the dead state from the start
+    assert avoid.start(0b10) == avoid.dead
+
+
+def test_text_round_trips_through_the_tree():
+    for text in ["F(on(key, table) & F on(apple, table))", "!open(door) U on(key, table)",
+                 "G(!open(door) | G open(door))", "F on(apple, table) & G !at(kitchen)"]:  # fmt: skip
+        formula = parse_formula(text)
+        assert str(formula) == text
+        assert parse_formula(str(formula)) == formula
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("F(", "ends too soon"),
+        ("F(on(apple, table)) $", "column 21"),
+        ("F on(apple, table) &", "ends too soon"),
+        ("X on(apple, table)", "'X' (next) is not allowed"),
+        ("", "empty"),
+        ("F on(apple table) & ", "ends too soon"),
+    ],
+)
+def test_syntax_errors_name_the_place(text, words):
+    with pytest.raises(SpecError, match=None) as error:
+        parse_formula(text)
+    assert words in str(error.value)
+
+
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("F on(aple, table)", ["column 3", "'aple' is not a movable", "did you mean 'apple'"]),
+        ("F in(apple, table)", ["the table is a support: write on(apple, table)"]),
+        ("F fridge(apple)", ["unknown proposition 'fridge'", "holding(movable)"]),
+        ("F on(apple)", ["'on' takes 2 arguments"]),
+        ("G !at(garage)", ["'garage' is not a room", "living room, kitchen"]),
+        ("F(on(apple, table) & !on(apple, table))", ["unsatisfiable"]),
+    ],
+)
+def test_a_spec_that_does_not_fit_the_scene_is_refused_with_the_fix(text, words):
+    with pytest.raises(SpecError) as error:
+        make_spec(load_scene("medium"), text)
+    for word in words:
+        assert word in str(error.value)
+
+
+def test_a_final_state_spec_is_the_papers_task():
+    scene = load_scene("medium")
+    spec = make_spec(scene, "F(on(apple, table) & at(living room))")
+    assert spec.reach == (default_task(scene),) and not spec.constrained
+    assert make_spec(scene, "F on(apple, table) & G !closed(door)").reach is None
+    assert make_spec(scene, "F(on(apple, table) & at(kitchen))").reach is None  # another room
