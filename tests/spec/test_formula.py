@@ -36,8 +36,7 @@ def test_the_automaton_accepts_exactly_the_traces_that_satisfy_the_formula():
         automaton = compile_formula(formula)
         for _ in range(25):
             trace = [
-                frozenset(a for a in ATOMS if rng.random() < 0.5)
-                for _ in range(rng.randint(1, 6))
+                frozenset(a for a in ATOMS if rng.random() < 0.5) for _ in range(rng.randint(1, 6))
             ]
             letters = [automaton.letter(lambda atom, s=s: atom in s) for s in trace]
             assert automaton.accepts(letters) == holds_on(formula, trace), (formula, trace)

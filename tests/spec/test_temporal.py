@@ -41,8 +41,9 @@ def test_the_order_changes_the_plan():
     assert "drop key" in plain.commands
     ordered = make_plan(scene, [], spec=make_spec(scene, ORDERED))
     assert "drop key" not in ordered.commands
-    keys, apples = ordered.commands.index("put key on table"), ordered.commands.index(
-        "put apple on table"
+    keys, apples = (
+        ordered.commands.index("put key on table"),
+        ordered.commands.index("put apple on table"),
     )
     assert keys < apples and len(ordered.commands) == len(plain.commands)
 

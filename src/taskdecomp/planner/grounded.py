@@ -73,15 +73,18 @@ class GroundedGame:
     """A TextGame's reachable actions as bit masks over its facts."""
 
     def __init__(
-        self, text_game: TextGame, skipped: frozenset[str] | None = None, prune: bool = True
+        self,
+        text_game: TextGame,
+        skipped: set[str] | frozenset[str] | None = None,
+        prune: bool = True,
     ) -> None:
         """``skipped``: the verbs not grounded (SKIPPED_VERBS unless told; a task with time
         grounds 'close'); ``prune``: leave out the actions no shortest plan of the quest
         uses (sound for the quest only)."""
         game = text_game.game
         self.text_game = text_game
-        skipped = SKIPPED_VERBS if skipped is None else skipped
-        rules = [r for r in game.kb.rules.values() if r.name.split("/")[0] not in skipped]
+        leave_out = SKIPPED_VERBS if skipped is None else skipped
+        rules = [r for r in game.kb.rules.values() if r.name.split("/")[0] not in leave_out]
         constants = game.kb.types.constants_mapping
         start = list(game.world.state.facts)
         relaxed = State(game.kb.logic, start)

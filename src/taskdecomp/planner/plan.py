@@ -145,7 +145,7 @@ def make_plan(
     if spec is not None and spec.reach is not None:
         tasks = spec.reach
     temporal = spec is not None and spec.reach is None
-    if temporal and planner != "optimal":
+    if spec is not None and temporal and planner != "optimal":
         raise PlanError(
             f"{scene.label}: Q-learning plans final-state tasks; the task with time "
             f"'{spec.text}' is planned by the optimal planner (leave out --planner)"

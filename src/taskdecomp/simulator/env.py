@@ -7,6 +7,7 @@ Holds:
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from enum import IntEnum
 from pathlib import Path
 from typing import Any
@@ -122,7 +123,7 @@ class SceneEnv(MiniGridEnv):
         self.task = task_of(self.scene, task)
         self.objects: dict[str, WorldObj] = {}
         self.spec_state = 0
-        self._letter = None
+        self._letter: Callable[[], int] | None = None
         self._mission_text = (
             self.task_spec.text if self.task_spec is not None else self.task.mission
         )

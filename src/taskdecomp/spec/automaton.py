@@ -259,7 +259,7 @@ def _minimal(atoms, table, accepting) -> TaskAutomaton:
                 number[block[j]] = len(number)
                 representative[block[j]] = j
                 frontier.append(j)
-    states = sorted(number, key=number.get)
+    states = sorted(number, key=lambda b: number[b])
     delta = tuple(tuple(number[block[j]] for j in table[representative[b]]) for b in states)
     accept = frozenset(number[b] for b in states if accepting[representative[b]])
     distance = _distances(delta, accept)
@@ -282,7 +282,7 @@ def _distances(delta, accept) -> tuple[int | None, ...]:
         for r in frontier:
             for q in sorted(into.get(r, ())):
                 if distance[q] is None:
-                    distance[q] = distance[r] + 1  # type: ignore[operator]
+                    distance[q] = (distance[r] or 0) + 1
                     nxt.append(q)
         frontier = nxt
     return tuple(distance)

@@ -229,11 +229,10 @@ def parse_formula(text: str) -> Formula:
     except UnexpectedEOF as error:
         raise SpecError(f"the spec ends too soon: {text!r}; expected {_expected(error)}") from None
     except (UnexpectedToken, UnexpectedCharacters) as error:
-        found = (
-            f"'{error.token}'" if isinstance(error, UnexpectedToken) and error.token.type != "$END"
-            else "the end" if isinstance(error, UnexpectedToken)
-            else repr(text[error.pos_in_stream])
-        )  # fmt: skip
+        if isinstance(error, UnexpectedToken):
+            found = f"'{error.token}'"
+        else:
+            found = repr(text[error.pos_in_stream or 0])
         if isinstance(error, UnexpectedToken) and error.token.type == "$END":
             raise SpecError(
                 f"the spec ends too soon: {text!r}; expected {_expected(error)}"

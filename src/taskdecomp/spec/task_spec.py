@@ -125,7 +125,7 @@ def _reach(scene: Scene, formula: Formula) -> tuple[Task, ...] | None:
     if len(set(things)) != len(things):
         return None
     try:
-        tasks = [make_task(scene, *p.args, _room(scene, p.args[1])) for p in places]
+        tasks = [make_task(scene, p.args[0], p.args[1], _room(scene, p.args[1])) for p in places]
     except TaskError:  # a placement true at the start: not the paper's kind of task
         return None
     if tasks[-1].room != rooms[0]:
