@@ -27,6 +27,7 @@ from taskdecomp.files import read_document
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.scene import DIRECTIONS, Scene, load_scene
 from taskdecomp.scene.loader import scene_text
+from taskdecomp.spec import TaskSpec
 from taskdecomp.task import Task
 
 __all__ = [
@@ -74,6 +75,8 @@ class Problem:
     planner: str = "optimal"
     #: what the resolving could not prove (a search past its budget), for the user to read
     notes: tuple[str, ...] = ()
+    #: the task with time, when the run has one (``task`` is then its last placement)
+    spec: TaskSpec | None = None
 
     def to_dict(self) -> dict:
         return {
@@ -88,6 +91,7 @@ class Problem:
                 "relation": self.task.relation,
                 "mission": self.task.mission,
             },
+            **({"spec": self.spec.text} if self.spec is not None else {}),
             "plan": list(self.commands),
             "subtasks": [sub.to_dict() for sub in self.subtasks],
             "shield": self.shield,
@@ -112,11 +116,11 @@ def resolve(config) -> Problem:
     from taskdecomp.scene.structure import require_structure
     from taskdecomp.verify import SceneDFA, Solution, solve
 
-    scene, task = config.scene_and_task()
+    scene, task, spec = config.scene_task_spec()
     require_structure(scene)
-    plan = cached_plan(scene, (task,), planner=config.planner)
+    plan = cached_plan(scene, (task,), planner=config.planner, spec=spec)
     subtasks = tuple(SubTask.from_dict(item) for item in plan["subtasks"])
-    dfa = SceneDFA(scene, task)
+    dfa = SceneDFA(scene, task, spec)
     optimum: dict[int, int | None] = {}
     notes = []
     for start in dfa.start_states():
@@ -145,6 +149,7 @@ def resolve(config) -> Problem:
             "(--strict-verify refuses, --verify-budget searches further)"
             for note in notes
         ),
+        spec=spec,
     )
 
 
@@ -154,6 +159,7 @@ def read_problem(path: str | Path) -> Problem:
     Raises:
         ProblemError: the file is not a problem, or its scene changed since the run.
     """
+    from taskdecomp.spec import make_spec
     from taskdecomp.task import make_task
 
     path = Path(path)
@@ -173,10 +179,11 @@ def read_problem(path: str | Path) -> Problem:
             for i, item in enumerate(data["subtasks"])
         )
         optimum = {int(k): v for k, v in data["optimum_by_direction"].items()}
+        spec = make_spec(scene, data["spec"]) if data.get("spec") is not None else None
         return Problem(
             scene, scene_ref, data["scene_sha256"], task, tuple(data["plan"]), subtasks,
             bool(data["shield"]), optimum, bool(data.get("plan_optimal", True)),
-            str(data.get("planner", "q-learning")),
+            str(data.get("planner", "q-learning")), spec=spec,
         )  # fmt: skip
     except (KeyError, TypeError, ValueError, AttributeError) as error:
         raise ProblemError(f"{path}: missing or malformed field ({error})") from error

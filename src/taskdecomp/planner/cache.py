@@ -50,10 +50,14 @@ def cached_plan(
 
 
 def cached_subtasks(
-    scene: Scene, tasks: tuple[Task, ...], seed: int = 1, planner: str = "optimal"
+    scene: Scene,
+    tasks: tuple[Task, ...],
+    seed: int = 1,
+    planner: str = "optimal",
+    spec: TaskSpec | None = None,
 ) -> tuple[SubTask, ...]:
     """The sub-tasks of :func:`cached_plan`'s plan."""
-    data = cached_plan(scene, tasks, seed, planner)
+    data = cached_plan(scene, tasks, seed, planner, spec)
     return tuple(
         SubTask.from_dict(item, f"cached plan: subtasks[{i}]")
         for i, item in enumerate(data["subtasks"])

@@ -22,6 +22,7 @@ from taskdecomp.reward.addons import apply_addons, split_addons
 from taskdecomp.reward.wrapper import SubTaskReward
 from taskdecomp.scene import Scene, load_scene
 from taskdecomp.scene.structure import require_structure
+from taskdecomp.spec import TaskSpec, make_spec
 from taskdecomp.task import Task, task_of
 
 __all__ = ["make_reward_env"]
@@ -36,10 +37,12 @@ def make_reward_env(
     gamma: float = 0.99,
     plan_seed: int = 1,
     planner: str = "optimal",
+    spec: TaskSpec | str | None = None,
     **kwargs: Any,
 ) -> gym.Env:
     """A scene env with the sub-task reward for ``task`` (a Task, a command in words, or the
-    scene's default); the sub-tasks are planned unless given, by the optimal planner
+    scene's default), or for a task with time ``spec`` (an LTLf formula); the sub-tasks
+    are planned unless given, by the optimal planner
     (``planner='q-learning'``: Table A1's Q-learning, seed ``plan_seed``).
 
     Keywords named by a reward add-on (:data:`~taskdecomp.reward.addons.ADDONS`:
@@ -55,9 +58,13 @@ def make_reward_env(
 
     addons, env_kwargs = split_addons(kwargs)
     scene = scene if isinstance(scene, Scene) else load_scene(scene)
+    if isinstance(spec, str):
+        spec = make_spec(scene, spec)
+    if spec is not None and task is None and spec.objectives:
+        task = spec.objectives[-1]
     task = task_of(scene, task)
     require_structure(scene)
     if subtasks is None:
-        subtasks = cached_subtasks(scene, (task,), seed=plan_seed, planner=planner)
-    env = SceneEnv(scene=scene, task=task, **env_kwargs)
+        subtasks = cached_subtasks(scene, (task,), seed=plan_seed, planner=planner, spec=spec)
+    env = SceneEnv(scene=scene, task=task, spec=spec, **env_kwargs)
     return apply_addons(SubTaskReward(env, subtasks, reward, shield, gamma), addons)

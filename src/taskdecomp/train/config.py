@@ -55,6 +55,10 @@ class TrainConfig:
         'the task in words, e.g. "put the apple on the table" (default: the scene\'s)',
         default=None,
     )
+    spec: str | None = _doc(
+        'a task with time, an LTLf formula, e.g. "F(on(key, table) & F on(apple, table))"',
+        default=None,
+    )
     reward: str = _doc("sparse, dense or potential", default="dense")
     shield: bool | None = _doc(
         "block out-of-order manipulation (default: the reward's)", default=None
@@ -209,7 +213,10 @@ class TrainConfig:
 
     @property
     def task_label(self) -> str:
-        """'' for the scene's task, else '-' and the task's words joined ('-apple-fridge')."""
+        """'' for the scene's task, else '-' and the task's words joined ('-apple-fridge');
+        a spec: '-spec' and 8 hex digits of its text's hash."""
+        if self.spec is not None:
+            return "-spec" + hashlib.sha256(self.spec.encode()).hexdigest()[:8]
         if self.task is None:
             return ""
         words = [
@@ -219,11 +226,22 @@ class TrainConfig:
 
     def scene_and_task(self):
         """The loaded scene and the Task of this run (the scene's default if none given)."""
+
+        scene, task, _ = self.scene_task_spec()
+        return scene, task
+
+    def scene_task_spec(self):
+        """The loaded scene, the Task and the TaskSpec (None without ``spec``) of this run; with
+        a spec the Task is its last placement (the scene's default task if it has none)."""
         from taskdecomp.scene import load_scene
+        from taskdecomp.spec import make_spec
         from taskdecomp.task import task_of
 
         scene = load_scene(self.scene)
-        return scene, task_of(scene, self.task)
+        if self.spec is None:
+            return scene, task_of(scene, self.task), None
+        spec = make_spec(scene, self.spec)
+        return scene, task_of(scene, spec.objectives[-1] if spec.objectives else None), spec
 
     @property
     def scene_label(self) -> str:
@@ -247,6 +265,8 @@ class TrainConfig:
         if self.algorithm != "recurrent-ppo":
             data["recurrence"] = None  # the others take no chunk length
         data["scene_sha256"] = hashlib.sha256(scene_text(self.scene).encode()).hexdigest()
+        if data["spec"] is None:
+            del data["spec"]  # the runs from before specs keep their identity
         return data
 
     @property
@@ -276,6 +296,12 @@ class TrainConfig:
         if self.reward not in REWARDS:
             raise ConfigError(
                 f"unknown reward '{self.reward}'; choose one of: {', '.join(REWARDS)}"
+            )
+        if self.spec is not None and self.task is not None:
+            raise ConfigError("give the task in words (--task) or as a spec (--spec), not both")
+        if self.spec is not None and self.planner != "optimal":
+            raise ConfigError(
+                "a task with time (--spec) is planned by the optimal planner; leave out --planner"
             )
         if self.planner not in ("optimal", "q-learning"):
             raise ConfigError(

@@ -50,6 +50,7 @@ def make_env(config: TrainConfig, problem, **env_kwargs) -> Callable[[], gym.Env
         env = make_reward_env(
             problem.scene,
             task=problem.task,
+            spec=problem.spec,
             reward=config.reward,
             shield=config.shield,
             gamma=config.discount,
