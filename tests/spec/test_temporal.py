@@ -137,3 +137,14 @@ def test_the_constraint_shield_blocks_a_move_into_a_forbidden_room():
         else:
             assert tuple(inner.agent_pos) == (4, 3) and inner.violated()
             assert results[-1][2] and results[-1][1] == 0.0
+
+
+def test_an_env_with_a_spec_pickles_and_goes_on_identically():
+    import pickle
+
+    env = SceneEnv(load_scene("hard"), spec=ORDERED)
+    env.reset(seed=3)
+    copy = pickle.loads(pickle.dumps(env))
+    for action in [2, 2, 1, 2, 3, 0, 2]:
+        assert env.step(action)[1:4] == copy.step(action)[1:4]
+    assert copy.spec_state == env.spec_state and copy._letter() == env._letter()

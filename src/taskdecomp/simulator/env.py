@@ -155,9 +155,9 @@ class SceneEnv(MiniGridEnv):
         self.agent_dir = self._rand_int(0, 4) if direction is None else direction
         self.mission = self._mission_text
         if self.task_spec is not None:
-            from taskdecomp.simulator.labels import env_labeller
+            from taskdecomp.simulator.labels import EnvLabeller
 
-            self._letter = env_labeller(self, self.task_spec.automaton.atoms)
+            self._letter = EnvLabeller(self, self.task_spec.automaton.atoms)
             self.spec_state = self.task_spec.automaton.start(self._letter())
 
     def step(self, action):
