@@ -49,6 +49,28 @@ def add_task_arguments(parser: argparse.ArgumentParser) -> None:
     add_yes_argument(parser)
 
 
+def add_spec_argument(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--spec",
+        metavar="LTLF",
+        help='a task with time, e.g. "F(on(key, table) & F on(apple, table))" (instead of a '
+        "task): F eventually, G always, U until, R release, ! & | ->; on, in, open, closed, "
+        "holding, at",
+    )
+
+
+def spec_from(args: argparse.Namespace, scene: Scene):
+    """The TaskSpec of ``--spec`` (None without it); refused beside a task."""
+    text = getattr(args, "spec", None)
+    if text is None:
+        return None
+    from taskdecomp.spec import make_spec
+
+    if args.text is not None or args.object is not None:
+        raise TaskError("give a task (words or --object) or a spec (--spec), not both")
+    return make_spec(scene, text)
+
+
 def add_yes_argument(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--yes",

@@ -7,10 +7,12 @@ import argparse
 
 from taskdecomp.cli.common import (
     SEED,
+    add_spec_argument,
     add_task_arguments,
     bounded_int,
     output_file,
     output_folder,
+    spec_from,
     tasks_from,
 )
 from taskdecomp.files import write_atomically, write_json
@@ -43,14 +45,25 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     planner = "compare" if args.compare else args.planner
     if out_plot is not None and planner == "optimal":
         raise TaskError("--plot draws Q-learning's episodes: add --planner q-learning or --compare")
+    out_rm = output_file(args.reward_machine, args.force, "--reward-machine")
     scene = load_scene(args.scene)
-    tasks = tasks_from(args, scene, every=True)
+    spec = spec_from(args, scene)
+    tasks = tasks_from(args, scene, every=True) if spec is None else list(spec.objectives)
+    if spec is not None and pddl is not None and spec.reach is None:
+        raise TaskError(
+            "--pddl writes a final-state goal, and a task with time has none in PDDL; "
+            "--reward-machine writes its plan's reward machine"
+        )
     require_structure(scene)
     plan = make_plan(scene, tasks, seed=args.seed, config=QLearningConfig(), budget=args.budget,
-                     planner=planner, q_seconds=args.q_seconds)  # fmt: skip
+                     planner=planner, q_seconds=args.q_seconds, spec=spec)  # fmt: skip
     print(f"scene: {scene.name} ({scene.label})")
-    for task in tasks:
-        print(f"task: {task.mission}")
+    if spec is not None:
+        print(f"spec: {spec.text} (an automaton of {spec.automaton.states} states)")
+        tasks = list(plan.tasks)
+    else:
+        for task in tasks:
+            print(f"task: {task.mission}")
     print(
         f"plan from {plan.source}: {len(plan.commands)} commands (shortest: "
         f"{len(plan.shortest)}, A* over {plan.search.states_explored:,} states)"
@@ -84,9 +97,15 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 
         domain, problem = write_pddl(scene, tasks, pddl)
         print(f"wrote {domain} and {problem}")
+    if out_rm is not None:
+        from taskdecomp.reward.machine import RewardMachine
+
+        text = RewardMachine.of(plan.subtasks).to_text()
+        write_atomically(out_rm, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+        print(f"wrote {out_rm} (a reward machine of {len(plan.subtasks) + 3} states)")
     if out_json is not None:
         data = plan.to_dict()
-        if args.reading is not None:
+        if getattr(args, "reading", None) is not None:
             data["command"] = args.reading.to_dict()
         write_json(out_json, data)
         print(f"wrote {out_json}")
@@ -112,6 +131,9 @@ def _cmd_verify(args: argparse.Namespace) -> int:
 
     out = output_file(args.json, args.force, "--json")
     scene = load_scene(args.scene)
+    spec = spec_from(args, scene)
+    if spec is not None:
+        return _verify_spec(args, scene, spec, out)
     tasks = tasks_from(args, scene)
     if len(tasks) != 1:
         raise TaskError("verify checks one objective at a time; give one task")
@@ -128,8 +150,33 @@ def _cmd_verify(args: argparse.Namespace) -> int:
             print(f"FAIL  plan: {error}")
             return 1
         subtasks, commands = plan.subtasks, plan.commands
-    print("sub-tasks: " + "; ".join(s.text for s in subtasks))
-    report = verify(scene, task, subtasks, commands, budget=args.budget)
+    return _report(verify(scene, task, subtasks, commands, budget=args.budget), out)
+
+
+def _verify_spec(args: argparse.Namespace, scene, spec, out) -> int:
+    from taskdecomp.planner import load_plan, make_plan
+    from taskdecomp.planner.search import ImpossibleTaskError
+    from taskdecomp.task import task_of
+    from taskdecomp.verify import verify
+
+    print(f"scene: {scene.name} ({scene.label})")
+    print(f"spec: {spec.text}")
+    task = task_of(scene, spec.objectives[-1] if spec.objectives else None)
+    commands = None
+    if args.plan:
+        subtasks = load_plan(args.plan, scene)
+    else:
+        try:
+            plan = make_plan(scene, [], spec=spec, budget=min(args.budget, 10**6))
+        except ImpossibleTaskError as error:
+            print(f"FAIL  plan: {error}")
+            return 1
+        subtasks, commands = plan.subtasks, plan.commands
+    return _report(verify(scene, task, subtasks, commands, budget=args.budget, spec=spec), out)
+
+
+def _report(report, out) -> int:
+    print("sub-tasks: " + "; ".join(s.text for s in report.subtasks))
     for check in report.checks:
         print(check.line())
     for direction, (ours, free) in report.optimum.items():
@@ -159,6 +206,7 @@ def add_commands(commands) -> None:
 
     plan = commands.add_parser("plan", help="plan a task on the TextWorld game of the scene")
     add_task_arguments(plan)
+    add_spec_argument(plan)
     plan.add_argument("--seed", type=SEED, default=1, help="seed of Q-learning (default 1)")
     plan.add_argument("--json", metavar="PATH", help="write the plan and sub-tasks as JSON")
     plan.add_argument("--plot", metavar="PNG", help="save Q-learning's moves and exploration")
@@ -177,6 +225,11 @@ def add_commands(commands) -> None:
     )
     plan.add_argument("--budget", type=bounded_int(1, 10**9), default=1_000_000,
                       help="exact search's states (default 1,000,000)")  # fmt: skip
+    plan.add_argument(
+        "--reward-machine",
+        metavar="PATH",
+        help="write the plan's reward machine (Toro Icarte's text format)",
+    )
     plan.add_argument("--force", action="store_true", help="replace existing output files")
     plan.set_defaults(run=_cmd_plan)
 
@@ -186,6 +239,7 @@ def add_commands(commands) -> None:
 
     verify = commands.add_parser("verify", help="check A1-A4, Theorem 1 and the abstraction")
     add_task_arguments(verify)
+    add_spec_argument(verify)
     verify.add_argument("--plan", metavar="JSON", help="check these sub-tasks (plan --json)")
     verify.add_argument("--json", metavar="PATH", help="write the report as JSON")
     verify.add_argument("--budget", type=bounded_int(1, 10**9), default=2_000_000,

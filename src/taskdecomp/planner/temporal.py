@@ -86,6 +86,7 @@ def product_plan(text_game: TextGame, spec: TaskSpec, budget: int = DEFAULT_BUDG
     parent: dict[tuple[int, int], tuple[tuple[int, int], str] | None] = {root: None}
     counter = itertools.count()
     frontier = [(automaton.distance[first] or 0, next(counter), 0, root)]
+    seen = letter(grounded.start)  # the atoms true in some state that keeps the spec
     while frontier:
         _, _, cost, node = heapq.heappop(frontier)
         if cost > best[node]:
@@ -109,14 +110,21 @@ def product_plan(text_game: TextGame, spec: TaskSpec, budget: int = DEFAULT_BUDG
             if q_after == automaton.dead:
                 continue
             child = (after, q_after)
+            seen |= letter(after)
             if cost + 1 < best.get(child, 1 << 60):
                 best[child] = cost + 1
                 parent[child] = (node, action.command)
                 estimate = automaton.distance[q_after] or 0
                 heapq.heappush(frontier, (cost + 1 + estimate, next(counter), cost + 1, child))
+    never = [str(a) for i, a in enumerate(automaton.atoms) if not seen >> i & 1]
+    why = (
+        f"; {', '.join(never)} never hold{'s' if len(never) == 1 else ''} without breaking it"
+        if never
+        else ""
+    )
     return SearchResult(
         None, len(best), elapsed(),
         f"no sequence of commands satisfies '{spec.text}' in this scene: every one either "
-        f"breaks it or never completes it ({len(best):,} states of the game and the automaton "
-        "explored)",
+        f"breaks it or never completes it{why} ({len(best):,} states of the game and the "
+        "automaton explored)",
     )  # fmt: skip

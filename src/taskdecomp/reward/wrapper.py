@@ -159,6 +159,8 @@ class SubTaskReward(gym.Wrapper):
             env.restore(snapshot)
             obs, terminated, progressed = self._unchanged(), False, False
             truncated = env.step_count >= env.max_steps
+        elif env.violated():
+            progressed = False  # the episode ends a failure: no sub-task reward
         self._last_obs = obs
         done_before = self.done
         success = bool(terminated) and env.goal_reached()

@@ -15,6 +15,7 @@ from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.rules import time_factor
 from taskdecomp.scene.model import DIRECTIONS, Scene
 from taskdecomp.scene.structure import door_blocked, rooms_disconnected
+from taskdecomp.spec.task_spec import TaskSpec
 from taskdecomp.task.model import Task
 from taskdecomp.verify.dfa import SceneDFA
 from taskdecomp.verify.search import DEFAULT_STATE_BUDGET, Solution, returns_of, solve
@@ -43,6 +44,7 @@ class VerifyReport:
     optimum: dict[str, tuple[Solution | None, Solution | None]] = field(default_factory=dict)
     #: direction -> why the goal alone has no optimum there ('not proven within N states')
     goal_alone_notes: dict[str, str] = field(default_factory=dict)
+    spec: TaskSpec | None = None
 
     @property
     def passed(self) -> bool:
@@ -66,6 +68,7 @@ class VerifyReport:
         return {
             "scene": self.scene.name,
             "task": self.task.mission,
+            **({"spec": self.spec.text} if self.spec is not None else {}),
             "subtasks": [s.text for s in self.subtasks],
             "passed": self.passed,
             "checks": [
@@ -188,13 +191,16 @@ def verify(
     commands: tuple[str, ...] | None = None,
     max_steps: int = 1000,
     budget: int = DEFAULT_STATE_BUDGET,
+    spec: TaskSpec | None = None,
 ) -> VerifyReport:
-    """Run every check; ``commands`` (the TextWorld plan) enables the abstraction check."""
-    report = VerifyReport(scene, task, tuple(subtasks), max_steps)
+    """Run every check; ``commands`` (the TextWorld plan) enables the abstraction check. With
+    a task spec, Theorem 1 is checked in the product with its automaton: the sub-tasks and
+    the shield (the constraint shield included) leave a solution the spec accepts."""
+    report = VerifyReport(scene, task, tuple(subtasks), max_steps, spec=spec)
     report.checks.append(check_a1(scene, task, report.subtasks))
     report.checks.append(check_a2_a3(scene))
     report.checks.append(check_a4(scene))
     if commands is not None:
         report.checks.append(check_abstraction(scene, task, commands))
-    report.checks.append(check_theorem(report, SceneDFA(scene, task), budget))
+    report.checks.append(check_theorem(report, SceneDFA(scene, task, spec), budget))
     return report

@@ -1,0 +1,64 @@
+"""Tasks with time on the command line: plan (and its reward machine), verify, train's
+config; bad specs refused with the place and nothing written."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from taskdecomp.cli import main
+from taskdecomp.reward.machine import read_reward_machine
+from taskdecomp.train.config import ConfigError, TrainConfig
+
+ORDERED = "F(on(key, table) & F(on(apple, table) & at(living room)))"
+
+
+def test_plan_with_a_spec_prints_it_and_writes_the_plan_and_its_reward_machine(tmp_path, capsys):
+    out, machine = tmp_path / "plan.json", tmp_path / "rm.txt"
+    args = ["plan", "hard", "--spec", ORDERED, "--json", str(out), "--reward-machine", str(machine)]
+    assert main(args) == 0
+    printed = capsys.readouterr().out
+    assert f"spec: {ORDERED}" in printed and "3. put key on table" in printed
+    data = json.loads(out.read_text())
+    assert data["spec"] == ORDERED and data["plan"].index("put key on table") == 3
+    initial, terminal, edges = read_reward_machine(machine.read_text())
+    assert initial == 0 and terminal == [7, 8] and len(edges) == 6 * 4 + 3
+
+
+def test_verify_with_a_spec_checks_theorem_1_in_the_product(capsys):
+    spec = "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"
+    assert main(["verify", "medium", "--spec", spec]) == 0
+    printed = capsys.readouterr().out
+    assert "PASS  Theorem 1" in printed and "goal alone: 19 actions" in printed
+
+
+@pytest.mark.parametrize(
+    ("command", "words"),
+    [
+        (["plan", "medium", "--spec", "F(on(apple, tabel))"], "did you mean 'table'"),
+        (["plan", "medium", "--spec", "F(on(apple, table)"], "ends too soon"),
+        (["plan", "medium", "--spec", "F on(apple, table) & G !open(fridge)"],
+         "on(apple, table), open(fridge) never hold without breaking it"),
+        (["plan", "medium", "put the apple on the table", "--spec", "F on(apple, table)"],
+         "not both"),
+        (["plan", "hard", "--spec", ORDERED, "--pddl", "x"], "--pddl writes a final-state goal"),
+    ],
+)  # fmt: skip
+def test_bad_specs_are_refused_with_the_reason_and_nothing_written(
+    command, words, tmp_path, capsys
+):
+    out = tmp_path / "plan.json"
+    assert main([*command, "--json", str(out)]) == 2
+    assert words in capsys.readouterr().err and not out.exists()
+
+
+def test_a_run_with_a_spec_has_its_own_identity_and_the_others_keep_theirs():
+    plain = TrainConfig(scene="hard")
+    assert "spec" not in plain.identity()
+    ordered = TrainConfig(scene="hard", spec=ORDERED).check()
+    assert ordered.run_id != plain.run_id and ordered.label.startswith("hard-spec")
+    with pytest.raises(ConfigError, match="not both"):
+        TrainConfig(scene="hard", spec=ORDERED, task="put the apple on the table").check()
+    with pytest.raises(ConfigError, match="optimal planner"):
+        TrainConfig(scene="hard", spec=ORDERED, planner="q-learning").check()
