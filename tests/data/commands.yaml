@@ -87,10 +87,13 @@ commands:
   - {scene: medium, say: "put the apple in the kitchen", refused: already-true}
   - {scene: medium, say: "put the blue apple on the table", refused: no-such-thing}
   - {scene: medium, say: "put the green apple on the table", refused: no-such-thing}
-  - {scene: medium, say: "don't open the fridge", refused: negation}
-  - {scene: medium, say: "put the apple on the table without opening the fridge", refused: negation}
+  - {scene: medium, say: "don't open the fridge", refused: constraint-alone}
   - {scene: medium, say: "never put the apple on the table", refused: negation}
-  - {scene: medium, say: "put the apple on the table but do not close the door", refused: negation}
+  - {scene: medium, say: "put the apple on the table without washing the fridge", refused: negation}
+  - {scene: medium, say: "put the apple on the table without opening the apple", refused: constraint-target}
+  - {scene: medium, say: "put the apple on the table and stay out of the fridge", refused: constraint-target}
+  - {scene: hard, say: "put the apple on the table without taking the door", refused: constraint-target}
+  - {scene: medium, say: "put the apple on the table without opening the fridg", refused: near-miss}
   - {scene: medium, say: "if the fridge is open, put the apple on the table", refused: condition}
   - {scene: medium, say: "put the apple on the table before you open the door", refused: condition}
   - {scene: medium, say: "put the apple on the table until noon", refused: condition}
@@ -144,14 +147,14 @@ commands:
   - {scene: hard, say: "put the key in the fridge", tasks: [key -> fridge]}
   - {scene: hard, say: "put the key on the fridge", tasks: [key -> fridge], note: "the fridge is a container"}
   - {scene: hard, say: "put the apple on the table and the key in the fridge", tasks: [apple -> table, key -> fridge]}
-  - {scene: hard, say: "put the key in the fridge and then the apple on the table", tasks: [key -> fridge, apple -> table]}
+  - {scene: hard, say: "put the key in the fridge and then the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & F(on(apple, table) & at(living room)))"}
   - {scene: hard, say: "put the key and the apple on the table", tasks: [key -> table, apple -> table]}
   - {scene: hard, say: "take the key and the apple and put them on the table", tasks: [key -> table, apple -> table]}
   - {scene: hard, say: "put the yellow key on the table", tasks: [key -> table]}
   - {scene: hard, say: "unlock the door and put the apple on the table", tasks: [apple -> table], note: "a step the plan takes"}
-  - {scene: hard, say: "put the key on the table, then the apple too", tasks: [key -> table, apple -> table], note: "where the key goes"}
+  - {scene: hard, say: "put the key on the table, then the apple too", tasks: [key -> table, apple -> table], note: "where the key goes", spec: "F(on(key, table) & F(on(apple, table) & at(living room)))"}
   - {scene: hard, say: "put the apple on the table and put the key on the table", tasks: [apple -> table, key -> table]}
-  - {scene: hard, say: "put the apple on the table, and after that put the key in the fridge", tasks: [apple -> table, key -> fridge]}
+  - {scene: hard, say: "put the apple on the table, and after that put the key in the fridge", tasks: [apple -> table, key -> fridge], spec: "F(on(apple, table) & F(in(key, fridge) & at(kitchen)))"}
   - {scene: hard, say: "put the key in the kitchen", tasks: [key -> fridge], note: "one support or container"}
   - {scene: hard, say: "take the key from the fridge and put it on the table", refused: source}
   - {scene: hard, say: "put the key in the door", refused: not-a-holder}
@@ -159,10 +162,10 @@ commands:
   # -- several objectives ------------------------------------------------------------------
   - {scene: pear, say: "put the apple on the table and the pear in the fridge", tasks: [apple -> table, pear -> fridge]}
   - {scene: pear, say: "swap them: put the apple on the table and the pear in the fridge", refused: unknown-word}
-  - {scene: pear, say: "put the pear in the fridge, then put the apple on the table", tasks: [pear -> fridge, apple -> table]}
+  - {scene: pear, say: "put the pear in the fridge, then put the apple on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & F(on(apple, table) & at(living room)))"}
   - {scene: pear, say: "move the pear from the table to the fridge and the apple from the fridge to the table", tasks: [pear -> fridge, apple -> table]}
   - {scene: pear, say: "take the pear off the table and put it in the fridge", tasks: [pear -> fridge]}
-  - {scene: pear, say: "take the apple out of the fridge and put it on the table, then put the pear in the fridge", tasks: [apple -> table, pear -> fridge]}
+  - {scene: pear, say: "take the apple out of the fridge and put it on the table, then put the pear in the fridge", tasks: [apple -> table, pear -> fridge], spec: "F(on(apple, table) & F(in(pear, fridge) & at(kitchen)))"}
   - {scene: pear, say: "put the green pear into the fridge; put the red apple onto the table", tasks: [pear -> fridge, apple -> table]}
   - {scene: pear, say: "put the pear on the table", refused: already-true}
   - {scene: pear, say: "put the apple and the pear in the fridge", refused: already-true}
@@ -192,7 +195,7 @@ commands:
   - {scene: flat, say: "take the red ball and the blue ball and put them on the dining table", tasks: [red ball -> dining table, blue ball -> dining table]}
   - {scene: flat, say: "put the red ball on the dining table and the blue ball too", tasks: [red ball -> dining table, blue ball -> dining table]}
   - {scene: flat, say: "pick up the red ball and the milk on the dining table", refused: source}
-  - {scene: flat, say: "put the red ball in the box, then the milk on the dining table", tasks: [red ball -> box, milk -> dining table]}
+  - {scene: flat, say: "put the red ball in the box, then the milk on the dining table", tasks: [red ball -> box, milk -> dining table], spec: "F(in(red ball, box) & F(on(milk, dining table) & at(kitchen)))"}
   - {scene: flat, say: "put the green ball in the box", refused: no-such-thing}
   - {scene: flat, say: "move the red ball from the box to the fridge", refused: source}
   - {scene: flat, say: "put the milk on the dining table and the milk in the box", refused: contradictory}
@@ -233,7 +236,7 @@ commands:
   - {scene: cottage, say: "put the book in the drawer in the office", refused: wrong-room}
   - {scene: cottage, say: "put the book in the bedroom", refused: which-support}
   - {scene: cottage, say: "put the book on the dsk", accept: true, tasks: [book -> desk]}
-  - {scene: cottage, say: "place the book onto the desk in the hall, then set the yellow mug on the shelf", tasks: [book -> desk, yellow mug -> shelf]}
+  - {scene: cottage, say: "place the book onto the desk in the hall, then set the yellow mug on the shelf", tasks: [book -> desk, yellow mug -> shelf], spec: "F(on(book, desk) & F(on(yellow mug, shelf) & at(bedroom)))"}
   - {scene: cottage, say: "the yellow mug belongs on the shelf", tasks: [yellow mug -> shelf]}
   - {scene: cottage, say: "unlock the study door with the key and put the book on the bookcase", tasks: [book -> bookcase], note: "is a step"}
   - {scene: cottage, say: "put the book on the desk with the key", refused: with}
@@ -245,3 +248,25 @@ commands:
   - {scene: cottage, say: "carry the green mug into the office", tasks: [green mug -> bookcase]}
   - {scene: cottage, say: "put the mugs in the drawer", refused: near-miss}
   - {scene: cottage, say: "move the mug from the bedroom to the desk", refused: source}
+  # -- order and constraints: tasks with time ----------------------------------------------
+  - {scene: medium, say: "put the apple on the table without opening the fridge", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(fridge)"}
+  - {scene: medium, say: "put the apple on the table but do not close the door", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"}
+  - {scene: medium, say: "Please put the apple on the table, and don't close the fridge.", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(fridge) -> G open(fridge))"}
+  - {scene: medium, say: "put the apple on the table and leave the door open", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"}
+  - {scene: medium, say: "without closing the door, put the apple on the table", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"}
+  - {scene: medium, say: "put the apple on the table without closing the door or the fridge", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door)) & G(open(fridge) -> G open(fridge))"}
+  - {scene: medium, say: "keep the apple on the table", tasks: [apple -> table]}
+  - {scene: hard, say: "first put the key on the table, then the apple", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & F(on(apple, table) & at(living room)))", note: "in the order said: the key, then the apple"}
+  - {scene: hard, say: "first put the key on the table and then put the apple on the table, without closing the fridge", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & F(on(apple, table) & at(living room))) & G(open(fridge) -> G open(fridge))"}
+  - {scene: hard, say: "put the key on the table without going into the kitchen", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !at(kitchen)"}
+  - {scene: hard, say: "put the key on the table and never enter the kitchen", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !at(kitchen)"}
+  - {scene: hard, say: "avoid the kitchen and put the key on the table", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !at(kitchen)"}
+  - {scene: hard, say: "put the key on the table, keep the door closed", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !open(door)"}
+  - {scene: hard, say: "put the key and the apple on the table", tasks: [key -> table, apple -> table]}
+  - {scene: pear, say: "first put the pear in the fridge, then put the apple on the table, and don't touch the pear again", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & F(on(apple, table) & at(living room))) & G !holding(pear)"}
+  - {scene: pear, say: "put the apple on the table without taking the pear", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !holding(pear)"}
+  - {scene: flat, say: "put the red ball in the box without entering the kitchen", tasks: [red ball -> box], spec: "F(in(red ball, box) & at(living room)) & G !at(kitchen)"}
+  - {scene: cottage, say: "put the book on the desk and stay out of the office", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !at(study)"}
+  - {scene: cottage, say: "first place the book onto the desk in the hall, then set the yellow mug on the shelf, without opening the drawer", tasks: [book -> desk, yellow mug -> shelf], spec: "F(on(book, desk) & F(on(yellow mug, shelf) & at(bedroom))) & G !open(drawer)"}
+  - {scene: cottage, say: "put the book on the desk without opening the dresser", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !open(drawer)"}
+  - {scene: cottage, say: "put the book on the desk without opening the mug", refused: ambiguous}

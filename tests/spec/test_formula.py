@@ -9,7 +9,7 @@ import pytest
 
 from taskdecomp.scene import load_scene
 from taskdecomp.spec import SpecError, compile_formula, holds_on, make_spec, parse_formula
-from taskdecomp.spec.formula import And, Atom, Const, Not, Or, Temporal
+from taskdecomp.spec.formula import And, Atom, Const, Implies, Not, Or, Temporal
 from taskdecomp.task import default_task
 
 ATOMS = [Atom("on", ("a", "b")), Atom("open", ("c",)), Atom("at", ("r",))]
@@ -18,7 +18,9 @@ ATOMS = [Atom("on", ("a", "b")), Atom("open", ("c",)), Atom("at", ("r",))]
 def _random_formula(rng: random.Random, depth: int):
     if depth == 0 or rng.random() < 0.25:
         return rng.choice([*ATOMS, Const(True), Const(False)])
-    op = rng.choice("!&|FGXUR")
+    op = rng.choice("!&|>FGXUR")
+    if op == ">":
+        return Implies(_random_formula(rng, depth - 1), _random_formula(rng, depth - 1))
     if op == "!":
         return Not(_random_formula(rng, depth - 1))
     if op in "&|":
@@ -53,7 +55,8 @@ def test_the_automaton_is_minimal_and_marks_the_dead_state():
 
 def test_text_round_trips_through_the_tree():
     for text in ["F(on(key, table) & F on(apple, table))", "!open(door) U on(key, table)",
-                 "G(!open(door) | G open(door))", "F on(apple, table) & G !at(kitchen)"]:  # fmt: skip
+                 "G(!open(door) | G open(door))", "F on(apple, table) & G !at(kitchen)",
+                 "G(open(door) -> G open(door))"]:  # fmt: skip
         formula = parse_formula(text)
         assert str(formula) == text
         assert parse_formula(str(formula)) == formula

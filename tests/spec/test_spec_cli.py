@@ -62,3 +62,23 @@ def test_a_run_with_a_spec_has_its_own_identity_and_the_others_keep_theirs():
         TrainConfig(scene="hard", spec=ORDERED, task="put the apple on the table").check()
     with pytest.raises(ConfigError, match="optimal planner"):
         TrainConfig(scene="hard", spec=ORDERED, planner="q-learning").check()
+
+
+def test_words_with_order_and_constraints_plan_as_a_spec_everywhere(tmp_path, capsys):
+    out = tmp_path / "plan.json"
+    said = "first put the key on the table, then the apple, without closing the fridge"
+    assert main(["plan", "hard", said, "--json", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "note: in the order said: the key, then the apple" in printed
+    data = json.loads(out.read_text())
+    assert data["spec"].startswith("F(on(key, table) & F(on(apple, table)")
+    assert data["command"]["spec"] == data["spec"]
+    # the same words for a training run and for a reward env
+    config = TrainConfig(scene="hard", task=said).check()
+    _, task, spec = config.scene_task_spec()
+    assert spec is not None and spec.text == data["spec"] and task.object == "apple"
+    from taskdecomp.reward import make_reward_env
+
+    env = make_reward_env("hard", task=said)
+    assert env.unwrapped.task_spec.text == data["spec"]
+    assert [s.text for s in env.get_wrapper_attr("subtasks")][2] == "put key on table"

@@ -24,7 +24,9 @@ REFUSALS = {
     "to-a-person": r"cannot hand things to a person",
     "already-true": r"is already (in|on) the .* at the start",
     "no-such-thing": r"there is no .* in the scene; it has",
-    "negation": r"negations and constraints",
+    "negation": r"negation is not one the parser reads|negations and constraints",
+    "constraint-alone": r"is a constraint with no objective",
+    "constraint-target": r"does not open or close|is not a room|cannot be moved",
     "condition": r"conditions and timing",
     "quantity": r"quantities",
     "verb": r"is not a task this version can plan",
@@ -84,6 +86,8 @@ def test_command(entry):
         return
     reading = parse_command(scene(entry["scene"]), entry["say"], confirm)
     assert [(t.object, t.support, t.room) for t in reading.tasks] == _expected(entry)
+    # a task with time only where the corpus says so, and then the formula it says
+    assert reading.spec_text == entry.get("spec"), reading.spec_text
     if "note" in entry:
         assert any(entry["note"] in note for note in reading.notes), reading.notes
 

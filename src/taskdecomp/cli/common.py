@@ -60,12 +60,16 @@ def add_spec_argument(parser: argparse.ArgumentParser) -> None:
 
 
 def spec_from(args: argparse.Namespace, scene: Scene):
-    """The TaskSpec of ``--spec`` (None without it); refused beside a task."""
-    text = getattr(args, "spec", None)
-    if text is None:
-        return None
+    """The TaskSpec of ``--spec`` or of words with order or constraints (None: a plain task);
+    ``--spec`` refused beside a task."""
     from taskdecomp.spec import make_spec
 
+    text = getattr(args, "spec", None)
+    if text is None:
+        if args.text is None:
+            return None
+        args.reading = read_command(scene, args.text, args.yes)
+        return make_spec(scene, args.reading.spec_text) if args.reading.spec_text else None
     if args.text is not None or args.object is not None:
         raise TaskError("give a task (words or --object) or a spec (--spec), not both")
     return make_spec(scene, text)
@@ -104,11 +108,12 @@ def tasks_from(args: argparse.Namespace, scene: Scene, menu: bool = False, every
     from taskdecomp.task import ask_tasks, default_task, default_tasks, make_task
 
     flags = [args.object, args.support, args.room]
+    read_before = getattr(args, "reading", None)  # by spec_from, for the same words
     args.reading = None
     if args.text is not None and any(flags):
         raise TaskError("give the task as text or as --object/--support/--room, not both")
     if args.text is not None:
-        args.reading = read_command(scene, args.text, args.yes)
+        args.reading = read_before or read_command(scene, args.text, args.yes)
         return list(args.reading.tasks)
     if any(flags):
         if not (args.object and args.support):

@@ -29,6 +29,8 @@ def _cmd_task(args: argparse.Namespace) -> int:
     tasks = tasks_from(args, scene, menu=True)
     for number, task in enumerate(tasks, start=1):
         print(f"objective {number}: {task.mission}")
+    if args.reading is not None and args.reading.spec_text is not None:
+        print(f"spec: {args.reading.spec_text}")
     if out is not None:
         command = args.reading.to_dict() if args.reading is not None else None
         write_json(out, {"tasks": [vars(task) for task in tasks], "command": command})

@@ -22,8 +22,8 @@ from taskdecomp.reward.addons import apply_addons, split_addons
 from taskdecomp.reward.wrapper import SubTaskReward
 from taskdecomp.scene import Scene, load_scene
 from taskdecomp.scene.structure import require_structure
-from taskdecomp.spec import TaskSpec, make_spec
-from taskdecomp.task import Task, task_of
+from taskdecomp.spec import TaskSpec, resolve_task
+from taskdecomp.task import Task
 
 __all__ = ["make_reward_env"]
 
@@ -58,11 +58,7 @@ def make_reward_env(
 
     addons, env_kwargs = split_addons(kwargs)
     scene = scene if isinstance(scene, Scene) else load_scene(scene)
-    if isinstance(spec, str):
-        spec = make_spec(scene, spec)
-    if spec is not None and task is None and spec.objectives:
-        task = spec.objectives[-1]
-    task = task_of(scene, task)
+    task, spec = resolve_task(scene, task, spec)
     require_structure(scene)
     if subtasks is None:
         subtasks = cached_subtasks(scene, (task,), seed=plan_seed, planner=planner, spec=spec)

@@ -25,8 +25,8 @@ from taskdecomp.scene.geometry import as_cell
 from taskdecomp.simulator.objects import Container, Holder, build_object
 from taskdecomp.simulator.observation import view_image
 from taskdecomp.simulator.state import ObjectState, ObjectView, SimState
-from taskdecomp.spec.task_spec import TaskSpec, make_spec
-from taskdecomp.task import Task, task_of
+from taskdecomp.spec.task_spec import TaskSpec, resolve_task
+from taskdecomp.task import Task
 
 __all__ = ["MANIPULATION", "NAVIGATION", "HomeActions", "SceneEnv", "SceneEnvError"]
 
@@ -117,10 +117,7 @@ class SceneEnv(MiniGridEnv):
                 f"render_mode must be None, 'human' or 'rgb_array', got {kwargs['render_mode']!r}"
             )
         self.scene = scene if isinstance(scene, Scene) else load_scene(scene)
-        self.task_spec = make_spec(self.scene, spec) if isinstance(spec, str) else spec
-        if self.task_spec is not None and task is None and self.task_spec.objectives:
-            task = self.task_spec.objectives[-1]  # what the parts that name one task read
-        self.task = task_of(self.scene, task)
+        self.task, self.task_spec = resolve_task(self.scene, task, spec)
         self.objects: dict[str, WorldObj] = {}
         self.spec_state = 0
         self._letter: Callable[[], int] | None = None

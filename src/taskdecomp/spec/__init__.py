@@ -2,7 +2,7 @@
 
 from taskdecomp.spec.automaton import TaskAutomaton, compile_formula, holds_on
 from taskdecomp.spec.formula import Atom, Formula, SpecError, check_formula, parse_formula
-from taskdecomp.spec.task_spec import TaskSpec, make_spec, spec_of_tasks
+from taskdecomp.spec.task_spec import TaskSpec, make_spec, resolve_task, spec_of_tasks
 
 __all__ = [
     "Atom",
@@ -15,5 +15,6 @@ __all__ = [
     "holds_on",
     "make_spec",
     "parse_formula",
+    "resolve_task",
     "spec_of_tasks",
 ]

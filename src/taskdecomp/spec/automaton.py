@@ -30,6 +30,7 @@ from taskdecomp.spec.formula import (
     Atom,
     Const,
     Formula,
+    Implies,
     Not,
     Or,
     SpecError,
@@ -87,6 +88,8 @@ def _nnf(f: Formula, negate: bool, index: dict[Atom, int]) -> tuple:
         return ("n", index[f]) if negate else ("a", index[f])
     if isinstance(f, Not):
         return _nnf(f.arg, not negate, index)
+    if isinstance(f, Implies):
+        return _nnf(Or(Not(f.left), f.right), negate, index)
     if isinstance(f, And | Or):
         kind = "&" if isinstance(f, And) != negate else "|"
         return _join(kind, [_nnf(f.left, negate, index), _nnf(f.right, negate, index)])
@@ -303,6 +306,8 @@ def holds_on(formula: Formula, trace: list[frozenset[Atom]], i: int = 0) -> bool
         return holds_on(f.left, trace, i) and holds_on(f.right, trace, i)
     if isinstance(f, Or):
         return holds_on(f.left, trace, i) or holds_on(f.right, trace, i)
+    if isinstance(f, Implies):
+        return not holds_on(f.left, trace, i) or holds_on(f.right, trace, i)
     assert isinstance(f, Temporal)
     if f.op == "X":
         return i + 1 < n and holds_on(f.right, trace, i + 1)

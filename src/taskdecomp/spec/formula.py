@@ -36,6 +36,7 @@ __all__ = [
     "Atom",
     "Const",
     "Formula",
+    "Implies",
     "Not",
     "Or",
     "SpecError",
@@ -115,6 +116,15 @@ class Or:
 
 
 @dataclass(frozen=True)
+class Implies:
+    left: Formula
+    right: Formula
+
+    def __str__(self) -> str:
+        return f"{_wrapped(self.left)} -> {_wrapped(self.right)}"
+
+
+@dataclass(frozen=True)
 class Temporal:
     """``op`` one of F, G, X (one argument), U, R (two: ``left op right``)."""
 
@@ -128,7 +138,7 @@ class Temporal:
         return f"{_wrapped(self.left)} {self.op} {_wrapped(self.right)}"
 
 
-Formula = Atom | Const | Not | And | Or | Temporal
+Formula = Atom | Const | Not | And | Or | Implies | Temporal
 
 
 def _wrapped(f: Formula, same: type | None = None, space: bool = False) -> str:
@@ -183,7 +193,7 @@ class _Build(Transformer):
         return Or(items[0], items[1])
 
     def implies(self, items):
-        return Or(Not(items[0]), items[1])
+        return Implies(items[0], items[1])
 
     def unop(self, items):
         op, arg = items
@@ -259,7 +269,7 @@ def atoms_of(formula: Formula) -> list[Atom]:
             found.setdefault(f)
         elif isinstance(f, Not):
             walk(f.arg)
-        elif isinstance(f, And | Or):
+        elif isinstance(f, And | Or | Implies):
             walk(f.left)
             walk(f.right)
         elif isinstance(f, Temporal):

@@ -26,7 +26,7 @@ from taskdecomp.spec.formula import (
 )
 from taskdecomp.task.model import Task, TaskError, make_task
 
-__all__ = ["TaskSpec", "make_spec", "spec_of_tasks"]
+__all__ = ["TaskSpec", "make_spec", "resolve_task", "spec_of_tasks"]
 
 
 @dataclass(frozen=True)
@@ -145,3 +145,25 @@ def spec_of_tasks(scene: Scene, tasks) -> TaskSpec:
     parts = [f"{t.relation}({t.object}, {t.support})" for t in tasks]
     parts.append(f"at({tasks[-1].room})")
     return make_spec(scene, f"F({' & '.join(parts)})")
+
+
+def resolve_task(scene: Scene, task, spec) -> tuple[Task, TaskSpec | None]:
+    """(the Task, the TaskSpec or None) of a task (a Task, words, or None: the scene's) and a
+    spec (a TaskSpec, a formula, or None). Words with order or constraints ("... without
+    opening the fridge") become a spec; with a spec the Task is its last placement (the
+    parts that name one task read it).
+
+    Raises:
+        TaskError / SpecError: words or a formula that do not fit the scene.
+    """
+    from taskdecomp.task.text import parse_command, task_of
+
+    if isinstance(spec, str):
+        spec = make_spec(scene, spec)
+    if spec is None and isinstance(task, str):
+        reading = parse_command(scene, task)
+        if reading.spec_text is not None:
+            spec, task = make_spec(scene, reading.spec_text), None
+    if spec is not None and task is None and spec.objectives:
+        task = spec.objectives[-1]
+    return task_of(scene, task), spec

@@ -90,9 +90,12 @@ PHRASES: dict[tuple[str, ...], tuple[str, str]] = {
 
 #: classes refused before parsing: a phrase of one says what the parser cannot read yet
 REFUSED: dict[str, str] = {
-    "NEG": "negations and constraints ('don't', 'without', 'never') are not tasks this version "
+    "NEG": "this negation is not one the parser reads (it reads 'without opening the fridge', "
+    "'don't enter the kitchen', 'keep the door open'; --spec takes any formula): negations "
+    "and constraints ('don't', 'without', 'never') of other forms are not tasks this version "
     "can plan: a task says where things end up",
-    "COND": "conditions and timing ('if', 'when', 'before', 'until') are not tasks this version "
+    "COND": "conditions and timing ('if', 'when', 'before', 'until') are not read ('first ..., "
+    "then ...' is; --spec takes any formula): they are not tasks this version "
     "can plan: say where things end up, one objective after another",
     "QUANT": "quantities ('all', 'every', 'two', 'some') are not supported: name each object",
     "BADVERB": "is not a task this version can plan: a task puts a movable object on a support "

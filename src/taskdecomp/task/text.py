@@ -26,7 +26,9 @@ from taskdecomp.scene.model import Scene
 from taskdecomp.task.grammar import parse_clauses
 from taskdecomp.task.model import Task, TaskError, default_task
 from taskdecomp.task.reading import read_clauses
-from taskdecomp.task.words import Vocabulary
+from taskdecomp.task.temporal import Constraint, says_order, spec_text, split_constraints
+from taskdecomp.task.words import CommandError, Vocabulary
+from taskdecomp.task.words import _split as split_words
 
 __all__ = ["Reading", "parse_command", "parse_text", "task_of"]
 
@@ -42,11 +44,24 @@ class Reading:
     roles: tuple[dict, ...]
     notes: tuple[str, ...] = ()
     corrections: dict[str, str] = field(default_factory=dict)
+    #: the objectives in the order said ("first ..., then ..."), not one final state
+    ordered: bool = False
+    #: the constraints said ("without opening the fridge"), each with its formula
+    constraints: tuple[Constraint, ...] = ()
 
     @property
     def understood(self) -> str:
-        """'put the apple on the table in the living room', objectives joined by ';'."""
-        return "; ".join(task.mission for task in self.tasks)
+        """'put the apple on the table in the living room', objectives joined by ';' (by
+        '; then' in order), the constraints after."""
+        text = ("; then " if self.ordered else "; ").join(task.mission for task in self.tasks)
+        return "; ".join([text, *(c.said for c in self.constraints)])
+
+    @property
+    def spec_text(self) -> str | None:
+        """The LTLf formula of a command with order or constraints (None: a plain task)."""
+        if not (self.ordered or self.constraints):
+            return None
+        return spec_text(self.tasks, self.ordered, self.constraints)
 
     @property
     def corrected(self) -> str:
@@ -64,6 +79,7 @@ class Reading:
             "roles": list(self.roles),
             "notes": list(self.notes),
             "corrections": dict(self.corrections),
+            **({"spec": self.spec_text} if self.spec_text is not None else {}),
         }
 
 
@@ -99,11 +115,24 @@ def parse_command(
             suggestions for near misses), or a reading that does not fit the scene.
     """
     vocabulary = _vocabulary(scene)
-    words, corrections = vocabulary.lex(text, confirm)
+    kept, constraints = split_constraints(vocabulary, text, split_words(text))
+    if constraints and not [w for w in kept if w not in (",", ";")]:
+        said = "; ".join(c.said for c in constraints)
+        raise CommandError(
+            f"{scene.label}: {text!r}: '{said}' is a constraint with no objective: say what "
+            "goes where as well ('put the apple on the table without opening the fridge')"
+        )
+    main = " ".join(kept) if constraints else text
+    words, corrections = vocabulary.lex(main, confirm)
     clauses = parse_clauses(words, text, scene.label)
     tasks, roles, notes = read_clauses(vocabulary, text, clauses)
     notes[:0] = [f"'{w}' read as '{m}'" for w, m in corrections.items()]
-    return Reading(text, tuple(tasks), tuple(roles), tuple(notes), corrections)
+    ordered = len(tasks) > 1 and says_order(kept)
+    if ordered:
+        notes.append("in the order said: " + ", then ".join(f"the {t.object}" for t in tasks))
+    notes += [f"'{c.said}' read as the constraint {c.formula}" for c in constraints]
+    return Reading(text, tuple(tasks), tuple(roles), tuple(notes), corrections, ordered,
+                   tuple(constraints))  # fmt: skip
 
 
 def parse_text(scene: Scene, text: str) -> list[Task]:
@@ -121,7 +150,13 @@ def task_of(scene: Scene, task: Task | str | None) -> Task:
         return default_task(scene)
     if isinstance(task, Task):
         return task
-    tasks = parse_command(scene, task).tasks
+    reading = parse_command(scene, task)
+    if reading.spec_text is not None:
+        raise TaskError(
+            f"{scene.label}: {task!r} is a task with time ({reading.spec_text}); give it "
+            "where one is taken (spec=, --spec, or the words to plan, verify or train)"
+        )
+    tasks = reading.tasks
     if len(tasks) != 1:
         raise TaskError(
             f"{scene.label}: {task!r} has {len(tasks)} objectives; this takes one at a time"

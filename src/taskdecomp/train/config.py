@@ -231,17 +231,14 @@ class TrainConfig:
         return scene, task
 
     def scene_task_spec(self):
-        """The loaded scene, the Task and the TaskSpec (None without ``spec``) of this run; with
-        a spec the Task is its last placement (the scene's default task if it has none)."""
+        """The loaded scene, the Task and the TaskSpec of this run (None without ``spec`` or
+        words with order or constraints); with a spec the Task is its last placement."""
         from taskdecomp.scene import load_scene
-        from taskdecomp.spec import make_spec
-        from taskdecomp.task import task_of
+        from taskdecomp.spec import resolve_task
 
         scene = load_scene(self.scene)
-        if self.spec is None:
-            return scene, task_of(scene, self.task), None
-        spec = make_spec(scene, self.spec)
-        return scene, task_of(scene, spec.objectives[-1] if spec.objectives else None), spec
+        task, spec = resolve_task(scene, self.task, self.spec)
+        return scene, task, spec
 
     @property
     def scene_label(self) -> str:

@@ -1,0 +1,218 @@
+"""Order and constraints in a person's words: the parts of a command that make it a task with
+time.
+
+Holds:
+    Constraint -- one constraint said in words, with its LTLf formula.
+    split_constraints -- a command's words -> (the words left for the task grammar, the
+        constraints), or CommandError for a constraint the scene cannot hold.
+    says_order -- whether the words put the objectives in order ("first", "then", ...).
+    spec_text -- tasks, order and constraints -> the LTLf formula of the command.
+
+The forms read (a thing, door, container or room by any of its names or aliases):
+
+- "without opening / closing / entering / taking X", "without going into R";
+- "don't / do not / never open / close / enter / take X", "don't go into R";
+- "avoid R" (a room: never enter it; a door or container: never open it; a thing: never
+  take it), "stay out of R", "keep out of R";
+- "keep X closed" (never open it), "keep X open" / "leave X open" (never close it once open).
+
+Each becomes a safety constraint: ``G !open(X)``, ``G(open(X) -> G open(X))``, ``G !at(R)``,
+``G !holding(X)``. Objectives said with "first", "then", "after that", "next", "finally" are
+ordered, ``F(o1 & F(o2 & ...))``; joined by "and" alone they are one final state, as before.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from rapidfuzz import fuzz, process
+
+from taskdecomp.task.lexicon import PHRASES
+from taskdecomp.task.model import Task
+from taskdecomp.task.words import CommandError, Entity, Vocabulary
+
+__all__ = ["Constraint", "says_order", "spec_text", "split_constraints"]
+
+#: the words that start a constraint and the verb form after them
+_NEGATIONS = {("without",): "gerund", ("don't",): "verb", ("dont",): "verb",
+              ("do", "not"): "verb", ("never",): "verb", ("please", "don't"): "verb",
+              ("avoid",): "avoid", ("stay", "out", "of"): "room", ("keep", "out", "of"): "room",
+              ("keep",): "keep", ("leave",): "leave"}  # fmt: skip
+#: verb phrase -> what it does to its object
+_VERBS = {
+    "open": "open", "opening": "open", "close": "close", "closing": "close", "shut": "close",
+    "shutting": "close", "enter": "enter", "entering": "enter", "go into": "enter",
+    "going into": "enter", "go in": "enter", "going in": "enter", "walk into": "enter",
+    "walking into": "enter", "step into": "enter", "stepping into": "enter", "go to": "enter",
+    "going to": "enter", "visit": "enter", "visiting": "enter", "take": "take",
+    "taking": "take", "pick up": "take", "picking up": "take", "touch": "take",
+    "touching": "take", "move": "take", "moving": "take", "carry": "take",
+    "carrying": "take", "hold": "take", "holding": "take",
+}  # fmt: skip
+_DETERMINERS = {"the", "a", "an", "my", "your", "our", "this", "that"}
+_ENDS = {",", ";", "and", "or", "nor", "then", "but", "please", "also", "so", "while"}
+#: words that may end a constraint without naming anything ("don't touch the pear again")
+_FILLERS = {w for phrase, (cls, _) in PHRASES.items() if cls == "WRAP" for w in phrase} | {
+    "ever", "at", "all", "either", "anymore", "any", "more", "time", "times",
+}  # fmt: skip
+#: words between objectives that put them in order
+_ORDER_WORDS = {"first", "then", "afterwards", "next", "finally", "lastly", "after that"}
+
+
+@dataclass(frozen=True)
+class Constraint:
+    said: str  # the words, as said
+    formula: str
+
+
+def _formula(effect: str, name: str) -> str:
+    return {
+        "open": f"G !open({name})",
+        "close": f"G(open({name}) -> G open({name}))",
+        "enter": f"G !at({name})",
+        "take": f"G !holding({name})",
+    }[effect]
+
+
+def _verb(words: list[str], i: int) -> tuple[str, int] | None:
+    for size in (2, 1):
+        phrase = " ".join(words[i : i + size])
+        if phrase in _VERBS and len(words[i : i + size]) == size:
+            return _VERBS[phrase], size
+    return None
+
+
+def _noun(words: list[str], i: int) -> tuple[list[str], int]:
+    j = i
+    while j < len(words) and words[j] in _DETERMINERS:
+        j += 1
+    k = j
+    while k < len(words) and words[k] not in _ENDS and tuple(words[k : k + 1]) not in _NEGATIONS:
+        if words[k] in ("open", "closed", "shut") and k > j:
+            break
+        k += 1
+    return words[j:k], k
+
+
+class _Splitter:
+    def __init__(self, vocabulary: Vocabulary, command: str) -> None:
+        self.vocabulary, self.command = vocabulary, command
+        self.label = vocabulary.scene.label
+
+    def fail(self, problem: str) -> CommandError:
+        return CommandError(f"{self.label}: {self.command!r}: {problem}")
+
+    def entity(self, words: list[str], said: str) -> Entity:
+        if not words:
+            raise self.fail(f"'{said}' names nothing: say what (the fridge, the kitchen)")
+        found = [e for e in self.vocabulary.entities if e.matches(words)]
+        while not found and len(words) > 1 and words[-1] in _FILLERS:
+            words = words[:-1]  # "don't touch the pear again"
+            found = [e for e in self.vocabulary.entities if e.matches(words)]
+        if len(found) == 1:
+            return found[0]
+        named = " ".join(words)
+        if found:
+            both = " or ".join(f"the {e.name}" for e in found)
+            raise self.fail(f"'{named}' in '{said}' could be {both}; say which")
+        names = [" ".join(p) for e in self.vocabulary.entities for p in e.phrases]
+        near = process.extractOne(named, names, scorer=fuzz.ratio, score_cutoff=70)
+        hint = f" (did you mean '{near[0]}'?)" if near else ""
+        raise self.fail(f"'{named}' in '{said}' names nothing in the scene{hint}")
+
+    def effect_on(self, effect: str, entity: Entity, said: str) -> str:
+        """The constraint's formula, checked against what the entity is."""
+        scene = self.vocabulary.scene
+        opens = (
+            entity.role != "room"
+            and entity.role != "floor"
+            and scene.object(entity.name).spec.opens
+        )
+        if effect == "avoid":
+            effect = "enter" if entity.role == "room" else "open" if opens else "take"
+        if effect == "enter" and entity.role != "room":
+            raise self.fail(f"'{said}': the {entity.name} is not a room; say a room to keep out of")
+        if effect in ("open", "close") and not opens:
+            raise self.fail(f"'{said}': the {entity.name} does not open or close")
+        if effect == "take" and entity.role != "movable":
+            raise self.fail(f"'{said}': the {entity.name} cannot be moved")
+        return _formula(effect, entity.name)
+
+    def split(self, words: list[str]) -> tuple[list[str], list[Constraint]]:
+        kept: list[str] = []
+        constraints: list[Constraint] = []
+        i = 0
+        while i < len(words):
+            start = next((s for s in (3, 2, 1) if tuple(words[i : i + s]) in _NEGATIONS), None)
+            if start is None:
+                kept.append(words[i])
+                i += 1
+                continue
+            form = _NEGATIONS[tuple(words[i : i + start])]
+            j = i + start
+            if form in ("keep", "leave"):
+                noun, k = _noun(words, j)
+                state = words[k] if k < len(words) else None
+                if state not in ("open", "closed", "shut") or (form == "leave" and state != "open"):
+                    kept.append(words[i])  # "keep the apple on the table": a placement verb
+                    i += 1
+                    continue
+                said = " ".join(words[i : k + 1])
+                effect = "close" if state == "open" else "open"
+                formula = self.effect_on(effect, self.entity(noun, said), said)
+                end = k + 1
+            else:
+                if form in ("room", "avoid"):
+                    verb = _verb(words, j) if form == "avoid" else None
+                    effect, size = verb if verb else ("enter" if form == "room" else "avoid", 0)
+                else:
+                    verb = _verb(words, j)
+                    if verb is None:
+                        said = " ".join(words[i : j + 2])
+                        raise self.fail(
+                            f"'{said}': this negation is not one the parser reads; say "
+                            "'without opening the fridge', 'don't enter the kitchen', 'keep "
+                            "the door open', or give the formula with --spec"
+                        )
+                    effect, size = verb
+                noun, end = _noun(words, j + size)
+                said = " ".join(words[i:end])
+                formula = self.effect_on(effect, self.entity(noun, said), said)
+                # "without opening the fridge or the box": one constraint per thing named
+                while end < len(words) and words[end] in ("or", "nor", "and"):
+                    more, after = _noun(words, end + 1)
+                    found = [e for e in self.vocabulary.entities if more and e.matches(more)]
+                    if len(found) != 1 or (after < len(words) and words[after] not in _ENDS):
+                        break
+                    said = " ".join(words[i:after])
+                    formula += " & " + self.effect_on(effect, found[0], said)
+                    end = after
+            constraints.append(Constraint(said, formula))
+            while kept and kept[-1] in (",", ";", "and", "but", "please"):
+                kept.pop()  # the connective before the constraint
+            i = end
+        return kept, constraints
+
+
+def split_constraints(vocabulary: Vocabulary, command: str, words: list[str]):
+    """(the words without the constraints, [Constraint]) of a command's lowercased words."""
+    return _Splitter(vocabulary, command).split(words)
+
+
+def says_order(words: list[str]) -> bool:
+    joined = " ".join(words)
+    return any(w in words for w in _ORDER_WORDS) or "after that" in joined
+
+
+def spec_text(tasks: tuple[Task, ...], ordered: bool, constraints) -> str:
+    """``F(o1 & ... & at(room))``, or ordered ``F(o1 & F(o2 & ... at(room)))``, with each
+    constraint conjoined."""
+    atoms = [f"{t.relation}({t.object}, {t.support})" for t in tasks]
+    room = f"at({tasks[-1].room})"
+    if ordered and len(atoms) > 1:
+        formula = f"F({atoms[-1]} & {room})"
+        for atom in reversed(atoms[:-1]):
+            formula = f"F({atom} & {formula})"
+    else:
+        formula = f"F({' & '.join([*atoms, room])})"
+    return " & ".join([formula, *(c.formula for c in constraints)])
