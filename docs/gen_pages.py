@@ -33,6 +33,8 @@ TOP_HELP = {
     "objects": "a map letter or a name -> the object's fields (below)",
     "agent": "`direction`: east, south, west, north or random",
     "task": "the default task `{object, support, room}`, or a list of up to three",
+    "spec": "the default task with time instead, an LTLf formula "
+    '(`"F(on(key, table) & F on(apple, table))"`; see [tasks with time](../tasks-with-time.md))',
 }
 
 

@@ -103,3 +103,59 @@ def test_a_final_state_spec_is_the_papers_task():
     assert spec.reach == (default_task(scene),) and not spec.constrained
     assert make_spec(scene, "F on(apple, table) & G !closed(door)").reach is None
     assert make_spec(scene, "F(on(apple, table) & at(kitchen))").reach is None  # another room
+
+
+def _mona_dfa(formula_text: str):
+    """ltlf2dfa's DFA (MONA's) as (initial, accepting, [(source, target, guard)])."""
+    import re
+
+    from ltlf2dfa.parser.ltlf import LTLfParser
+
+    dot = LTLfParser()(formula_text).to_dfa()
+    accepting = set()
+    for line in dot.splitlines():
+        if "doublecircle" in line:
+            accepting |= {int(n) for n in re.findall(r"\b(\d+)\b", line.split("]", 1)[1])}
+    initial = int(re.search(r"init -> (\d+)", dot).group(1))
+    edges = [(int(a), int(b), guard) for a, b, guard in
+             re.findall(r"(\d+) -> (\d+) \[label=\"([^\"]*)\"\]", dot)]  # fmt: skip
+    return initial, accepting, edges
+
+
+def _guard_holds(guard: str, true: set[str]) -> bool:
+    import re
+
+    python = re.sub(r"\b(p\d+)\b", lambda m: str(m.group(1) in true), guard)
+    python = python.replace("~", " not ").replace("&", " and ").replace("|", " or ")
+    return bool(eval(python.replace("true", "True")))  # noqa: S307
+
+
+def test_the_compiler_agrees_with_ltlf2dfa_where_mona_is_installed():
+    import shutil
+
+    pytest.importorskip("ltlf2dfa")
+    if shutil.which("mona") is None:
+        pytest.skip("MONA is not installed (ltlf2dfa needs it); the semantics test above checks")
+    rng = random.Random(11)
+    names = {atom: f"p{i}" for i, atom in enumerate(ATOMS)}
+    checked = 0
+    while checked < 40:
+        formula = _random_formula(rng, 3)
+        text = str(formula)
+        if "true" in text or "false" in text:
+            continue  # the two tools spell the constants differently
+        checked += 1
+        for atom, name in names.items():
+            text = text.replace(str(atom), name)
+        initial, accepting, edges = _mona_dfa(text)
+        ours = compile_formula(formula)
+        for _ in range(20):
+            trace = [
+                frozenset(a for a in ATOMS if rng.random() < 0.5) for _ in range(rng.randint(1, 6))
+            ]
+            state = initial
+            for letter in trace:
+                true = {names[a] for a in letter}
+                state = next(b for a, b, g in edges if a == state and _guard_holds(g, true))
+            letters = [ours.letter(lambda atom, s=s: atom in s) for s in trace]
+            assert ours.accepts(letters) == (state in accepting), (formula, trace)

@@ -82,3 +82,40 @@ def test_words_with_order_and_constraints_plan_as_a_spec_everywhere(tmp_path, ca
     env = make_reward_env("hard", task=said)
     assert env.unwrapped.task_spec.text == data["spec"]
     assert [s.text for s in env.get_wrapper_attr("subtasks")][2] == "put key on table"
+
+
+def _scene_with(tmp_path, line: str):
+    from pathlib import Path
+
+    import taskdecomp
+
+    hard = Path(taskdecomp.__file__).parent / "scene" / "scenes" / "hard.yaml"
+    kept = [row for row in hard.read_text().splitlines() if not row.startswith("task:")]
+    text = "\n".join(kept)
+    path = tmp_path / "house.yaml"
+    path.write_text(text + "\n" + line + "\n")
+    return path
+
+
+def test_a_scene_file_spec_is_the_default_task_with_time(tmp_path, capsys):
+    path = _scene_with(tmp_path, f'spec: "{ORDERED}"')
+    assert main(["plan", str(path)]) == 0
+    assert f"spec: {ORDERED}" in capsys.readouterr().out
+    _, task, spec = TrainConfig(scene=str(path)).check().scene_task_spec()
+    assert spec is not None and spec.text == ORDERED and task.object == "apple"
+
+
+@pytest.mark.parametrize(
+    ("line", "words"),
+    [
+        ('spec: "F(on(key, tabel))"', ["line 23, field 'spec'", "did you mean 'table'"]),
+        ("spec: 3", ["spec", "must be an LTLf formula"]),
+        ('spec: "F on(key, table)"\ntask: {object: apple, support: table, room: living room}',
+         ["not both"]),
+    ],
+)  # fmt: skip
+def test_a_bad_scene_file_spec_names_the_line_and_the_field(tmp_path, capsys, line, words):
+    path = _scene_with(tmp_path, line)
+    assert main(["verify", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert all(w in err for w in words), err

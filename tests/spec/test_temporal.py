@@ -148,3 +148,25 @@ def test_an_env_with_a_spec_pickles_and_goes_on_identically():
     for action in [2, 2, 1, 2, 3, 0, 2]:
         assert env.step(action)[1:4] == copy.step(action)[1:4]
     assert copy.spec_state == env.spec_state and copy._letter() == env._letter()
+
+
+@pytest.mark.parametrize("name", ["easy", "medium", "hard"])
+def test_the_final_state_spec_pays_what_the_task_pays(name):
+    import numpy as np
+
+    scene = load_scene(name)
+    task = default_task(scene)
+    spec = spec_of_tasks(scene, [task])
+    subtasks = make_plan(scene, [task]).subtasks
+    rng = np.random.default_rng(1)
+    for reward in ("dense", "sparse"):
+        for episode in range(4):
+            plain = SubTaskReward(SceneEnv(scene, task, max_steps=300), subtasks, reward)
+            timed = SubTaskReward(SceneEnv(scene, spec=spec, max_steps=300), subtasks, reward)
+            plain.reset(seed=episode)
+            timed.reset(seed=episode)
+            for action in rng.integers(0, 6, size=300):
+                a, b = plain.step(action), timed.step(action)
+                assert a[1:4] == b[1:4]
+                if a[2] or a[3]:
+                    break

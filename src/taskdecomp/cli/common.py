@@ -67,6 +67,10 @@ def spec_from(args: argparse.Namespace, scene: Scene):
     text = getattr(args, "spec", None)
     if text is None:
         if args.text is None:
+            if args.object is None and args.support is None and scene.spec is not None:
+                from taskdecomp.spec import scene_spec
+
+                return scene_spec(scene)  # the scene file's default
             return None
         args.reading = read_command(scene, args.text, args.yes)
         return make_spec(scene, args.reading.spec_text) if args.reading.spec_text else None

@@ -54,7 +54,7 @@ __all__ = [
     "scene_text",
 ]
 
-TOP_FIELDS = ("name", "description", "map", "rooms", "objects", "agent", "task")
+TOP_FIELDS = ("name", "description", "map", "rooms", "objects", "agent", "task", "spec")
 WALL, FLOOR, AGENT = "#", ".", "@"
 
 
@@ -236,6 +236,14 @@ class _SceneParser(ObjectParsing, RoomParsing):
         for i, objective in enumerate(objectives):
             where = ("task",) if not isinstance(data.get("task"), list) else ("task", i)
             self.check_task(objective, objects, rooms, room_of, where)
+        spec = data.get("spec")
+        if spec is not None:
+            if not isinstance(spec, str) or not spec.strip() or len(spec) > 2000:
+                self.fail(SceneFieldError, "must be an LTLf formula as text (at most 2,000 "
+                          "characters)", ("spec",), 'e.g. spec: "F(on(apple, table))"')  # fmt: skip
+            if objectives:
+                self.fail(SceneFieldError, "give the default task as 'task:' or as 'spec:', "
+                          "not both", ("spec",), "Remove one of them")  # fmt: skip
         name = data.get("name", self.source.stem if self.source else "scene")
         return Scene(
             name=str(name),
@@ -252,6 +260,8 @@ class _SceneParser(ObjectParsing, RoomParsing):
             task=objectives[0] if objectives else None,
             objectives=tuple(objectives),
             source=self.source,
+            spec=spec,
+            spec_line=self.lines.get(("spec",)),
         )
 
     def parse_map(self, text: str) -> list[str]:

@@ -120,6 +120,10 @@ class Scene:
     #: ``task``; planned together by ``taskdecomp plan``.
     objectives: tuple[dict[str, str], ...] = ()
     source: Path | None = None
+    #: the default task with time, an LTLf formula as the file wrote it (checked where used:
+    #: :func:`taskdecomp.spec.scene_spec`), and its line in the file
+    spec: str | None = None
+    spec_line: int | None = None
     _room_of_cell: dict[Cell, str] = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self) -> None:

@@ -2,7 +2,13 @@
 
 from taskdecomp.spec.automaton import TaskAutomaton, compile_formula, holds_on
 from taskdecomp.spec.formula import Atom, Formula, SpecError, check_formula, parse_formula
-from taskdecomp.spec.task_spec import TaskSpec, make_spec, resolve_task, spec_of_tasks
+from taskdecomp.spec.task_spec import (
+    TaskSpec,
+    make_spec,
+    resolve_task,
+    scene_spec,
+    spec_of_tasks,
+)
 
 __all__ = [
     "Atom",
@@ -16,5 +22,6 @@ __all__ = [
     "make_spec",
     "parse_formula",
     "resolve_task",
+    "scene_spec",
     "spec_of_tasks",
 ]

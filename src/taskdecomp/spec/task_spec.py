@@ -26,7 +26,7 @@ from taskdecomp.spec.formula import (
 )
 from taskdecomp.task.model import Task, TaskError, make_task
 
-__all__ = ["TaskSpec", "make_spec", "resolve_task", "spec_of_tasks"]
+__all__ = ["TaskSpec", "make_spec", "resolve_task", "scene_spec", "spec_of_tasks"]
 
 
 @dataclass(frozen=True)
@@ -158,12 +158,34 @@ def resolve_task(scene: Scene, task, spec) -> tuple[Task, TaskSpec | None]:
     """
     from taskdecomp.task.text import parse_command, task_of
 
+    if spec is None and task is None and scene.spec is not None:
+        spec = scene_spec(scene)
     if isinstance(spec, str):
         spec = make_spec(scene, spec)
     if spec is None and isinstance(task, str):
         reading = parse_command(scene, task)
         if reading.spec_text is not None:
             spec, task = make_spec(scene, reading.spec_text), None
-    if spec is not None and task is None and spec.objectives:
-        task = spec.objectives[-1]
+    if spec is not None and task is None:
+        if not spec.objectives and scene.task is None:
+            raise SpecError(
+                f"{scene.label}: the spec '{spec.text}' places nothing (no on(...) or "
+                "in(...)): this version trains and verifies tasks that place at least one thing"
+            )
+        task = spec.objectives[-1] if spec.objectives else None
     return task_of(scene, task), spec
+
+
+def scene_spec(scene: Scene) -> TaskSpec | None:
+    """The scene file's ``spec:``, checked (None when it has none).
+
+    Raises:
+        SpecError: naming the file, the line and the field.
+    """
+    if scene.spec is None:
+        return None
+    try:
+        return make_spec(scene, scene.spec)
+    except SpecError as error:
+        message = str(error).removeprefix(f"{scene.label}: ")
+        raise SpecError(f"{scene.label}: line {scene.spec_line}, field 'spec': {message}") from None
