@@ -37,6 +37,7 @@ nav:
   - The planner: planner.md
   - Rewards and the shield: rewards.md
   - Verify: verify.md
+  - "Tasks with time": tasks-with-time.md
   - Training: training.md
   - Experiments and reports: experiments.md
   - Architecture: architecture.md
@@ -52,4 +53,5 @@ nav:
       - "2026-12-14: trained past the solve point": results/2026-12-14-long.md
       - "2026-12-14: scaling with the house": results/2026-12-14-scaling.md
       - "2026-12-15: the default trainer": results/2026-12-15-trainer.md
+      - "2026-12-15: tasks with time": results/2026-12-15-temporal.md
   - Benchmarks: benchmarks.md

@@ -156,3 +156,11 @@
 - {args: [train, --recurrence, "3"], exit: 2, says: "recurrence 3 must divide frames_per_proc (128) and batch_size (256)"}
 - {args: [train, --algorithm, ppo, --rollout-workers, "2"], exit: 2, says: "rollout_workers 2 is for recurrent-ppo"}
 - {args: [train, --algorithm, recurrent-ppo-sgement], exit: 2, says: "unknown algorithm 'recurrent-ppo-sgement'"}
+- {args: [plan, medium, --spec, "F(on(apple, table)"], exit: 2, says: "the spec ends too soon"}
+- {args: [plan, medium, --spec, "F on(apple, fridge)"], exit: 2, says: "the fridge is a container: write in(apple, fridge)"}
+- {args: [plan, medium, --spec, "F on(apple, table) & X at(kitchen)"], exit: 2, says: "'X' (next) is not allowed"}
+- {args: [plan, medium, --spec, "F smell(apple)"], exit: 2, says: "unknown proposition 'smell'"}
+- {args: [plan, medium, --spec, "F on(apple, table) & G !open(fridge)"], exit: 2, says: "never hold without breaking it"}
+- {args: [plan, medium, "don't open the fridge"], exit: 2, says: "is a constraint with no objective"}
+- {args: [train, --spec, "F(on(apple, table)) )"], exit: 2, says: "spec (--spec): column 21"}
+- {args: [train, --scene, hard, --spec, "F on(key, tabel)"], exit: 2, says: "did you mean 'table'"}

@@ -294,6 +294,13 @@ class TrainConfig:
             raise ConfigError(
                 f"unknown reward '{self.reward}'; choose one of: {', '.join(REWARDS)}"
             )
+        if self.spec is not None:
+            from taskdecomp.spec import SpecError, parse_formula
+
+            try:
+                parse_formula(self.spec)
+            except SpecError as error:
+                raise ConfigError(f"spec (--spec): {error}") from None
         if self.spec is not None and self.task is not None:
             raise ConfigError("give the task in words (--task) or as a spec (--spec), not both")
         if self.spec is not None and self.planner != "optimal":
