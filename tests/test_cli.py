@@ -169,9 +169,9 @@ def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tm
     names = [c.run_name for c in reproduction_configs((1, 2, 3), "all")]
     # every run is its own (the long study's never-stopped runs differ from the stopped ones
     # in stop_when_solved, and goes to its own folder too)
-    assert len(names) == 18 + 24 + 24 + 18 + 9 + 18 and len(set(names)) == len(names)
+    assert len(names) == 18 + 24 + 24 + 18 + 9 + 24 and len(set(names)) == len(names)
     temporal = reproduction_configs((1, 2, 3), "temporal")
-    assert len(temporal) == 18 and all(c.spec and c.task is None for c in temporal)
+    assert len(temporal) == 24 and all(c.spec and c.task is None for c in temporal)
     # a published run is found by its config, whatever its folder's name; not trained again
     from taskdecomp.train.config import TrainConfig
 

@@ -146,40 +146,40 @@ commands:
   - {scene: hard, say: "put the key on the table", tasks: [key -> table]}
   - {scene: hard, say: "put the key in the fridge", tasks: [key -> fridge]}
   - {scene: hard, say: "put the key on the fridge", tasks: [key -> fridge], note: "the fridge is a container"}
-  - {scene: hard, say: "put the apple on the table and the key in the fridge", tasks: [apple -> table, key -> fridge]}
+  - {scene: hard, say: "put the apple on the table and the key in the fridge", tasks: [apple -> table, key -> fridge], spec: "F(on(apple, table) & in(key, fridge) & at(kitchen))"}
   - {scene: hard, say: "put the key in the fridge and then the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & F(on(apple, table) & at(living room)))"}
-  - {scene: hard, say: "put the key and the apple on the table", tasks: [key -> table, apple -> table]}
-  - {scene: hard, say: "take the key and the apple and put them on the table", tasks: [key -> table, apple -> table]}
+  - {scene: hard, say: "put the key and the apple on the table", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "take the key and the apple and put them on the table", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
   - {scene: hard, say: "put the yellow key on the table", tasks: [key -> table]}
   - {scene: hard, say: "unlock the door and put the apple on the table", tasks: [apple -> table], note: "a step the plan takes"}
   - {scene: hard, say: "put the key on the table, then the apple too", tasks: [key -> table, apple -> table], note: "where the key goes", spec: "F(on(key, table) & F(on(apple, table) & at(living room)))"}
-  - {scene: hard, say: "put the apple on the table and put the key on the table", tasks: [apple -> table, key -> table]}
+  - {scene: hard, say: "put the apple on the table and put the key on the table", tasks: [apple -> table, key -> table], spec: "F(on(apple, table) & on(key, table) & at(living room))"}
   - {scene: hard, say: "put the apple on the table, and after that put the key in the fridge", tasks: [apple -> table, key -> fridge], spec: "F(on(apple, table) & F(in(key, fridge) & at(kitchen)))"}
   - {scene: hard, say: "put the key in the kitchen", tasks: [key -> fridge], note: "one support or container"}
   - {scene: hard, say: "take the key from the fridge and put it on the table", refused: source}
   - {scene: hard, say: "put the key in the door", refused: not-a-holder}
   - {scene: hard, say: "put them on the table", refused: no-antecedent}
   # -- several objectives ------------------------------------------------------------------
-  - {scene: pear, say: "put the apple on the table and the pear in the fridge", tasks: [apple -> table, pear -> fridge]}
+  - {scene: pear, say: "put the apple on the table and the pear in the fridge", tasks: [apple -> table, pear -> fridge], spec: "F(on(apple, table) & in(pear, fridge) & at(kitchen))"}
   - {scene: pear, say: "swap them: put the apple on the table and the pear in the fridge", refused: unknown-word}
   - {scene: pear, say: "put the pear in the fridge, then put the apple on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & F(on(apple, table) & at(living room)))"}
-  - {scene: pear, say: "move the pear from the table to the fridge and the apple from the fridge to the table", tasks: [pear -> fridge, apple -> table]}
+  - {scene: pear, say: "move the pear from the table to the fridge and the apple from the fridge to the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room))"}
   - {scene: pear, say: "take the pear off the table and put it in the fridge", tasks: [pear -> fridge]}
   - {scene: pear, say: "take the apple out of the fridge and put it on the table, then put the pear in the fridge", tasks: [apple -> table, pear -> fridge], spec: "F(on(apple, table) & F(in(pear, fridge) & at(kitchen)))"}
-  - {scene: pear, say: "put the green pear into the fridge; put the red apple onto the table", tasks: [pear -> fridge, apple -> table]}
+  - {scene: pear, say: "put the green pear into the fridge; put the red apple onto the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room))"}
   - {scene: pear, say: "put the pear on the table", refused: already-true}
   - {scene: pear, say: "put the apple and the pear in the fridge", refused: already-true}
   - {scene: pear, say: "put the pear in the fridge and the apple", refused: already-true}
-  - {scene: pear, say: "the pear goes in the fridge and the apple goes on the table", tasks: [pear -> fridge, apple -> table]}
-  - {scene: pear, say: "put the pear in the fridge. Put the apple on the table.", tasks: [pear -> fridge, apple -> table]}
+  - {scene: pear, say: "the pear goes in the fridge and the apple goes on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room))"}
+  - {scene: pear, say: "put the pear in the fridge. Put the apple on the table.", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room))"}
   - {scene: pear, say: "put the red one on the table", tasks: [apple -> table]}
-  - {scene: pear, say: "put the pear in the fridge and the other one on the table", tasks: [pear -> fridge, apple -> table]}
+  - {scene: pear, say: "put the pear in the fridge and the other one on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room))"}
   - {scene: pear, say: "take the apple from the table", refused: source}
   # -- several objects of one name (the flat) --------------------------------------------
   - {scene: flat, say: "put the ball on the dining table", refused: ambiguous}
   - {scene: flat, say: "put the red ball on the dining table", tasks: [red ball -> dining table]}
-  - {scene: flat, say: "put the red ball in the box and the other one on the dining table", tasks: [red ball -> box, blue ball -> dining table]}
-  - {scene: flat, say: "put the red ball in the box and the other ball on the dining table", tasks: [red ball -> box, blue ball -> dining table]}
+  - {scene: flat, say: "put the red ball in the box and the other one on the dining table", tasks: [red ball -> box, blue ball -> dining table], spec: "F(in(red ball, box) & on(blue ball, dining table) & at(kitchen))"}
+  - {scene: flat, say: "put the red ball in the box and the other ball on the dining table", tasks: [red ball -> box, blue ball -> dining table], spec: "F(in(red ball, box) & on(blue ball, dining table) & at(kitchen))"}
   - {scene: flat, say: "put the blue one on the coffee table", tasks: [blue ball -> coffee table]}
   - {scene: flat, say: "put the ball from the box in the fridge", tasks: [blue ball -> fridge], note: "read as the blue ball"}
   - {scene: flat, say: "put the ball in the box on the dining table", tasks: [blue ball -> dining table]}
@@ -191,9 +191,9 @@ commands:
   - {scene: flat, say: "put the milk on the coffee table in the lounge", tasks: [milk -> coffee table]}
   - {scene: flat, say: "bring the milk to the lounge", refused: which-support}
   - {scene: flat, say: "put the red ball in the kitchen", refused: which-support}
-  - {scene: flat, say: "put the red ball and the blue ball on the dining table", tasks: [red ball -> dining table, blue ball -> dining table]}
-  - {scene: flat, say: "take the red ball and the blue ball and put them on the dining table", tasks: [red ball -> dining table, blue ball -> dining table]}
-  - {scene: flat, say: "put the red ball on the dining table and the blue ball too", tasks: [red ball -> dining table, blue ball -> dining table]}
+  - {scene: flat, say: "put the red ball and the blue ball on the dining table", tasks: [red ball -> dining table, blue ball -> dining table], spec: "F(on(red ball, dining table) & on(blue ball, dining table) & at(kitchen))"}
+  - {scene: flat, say: "take the red ball and the blue ball and put them on the dining table", tasks: [red ball -> dining table, blue ball -> dining table], spec: "F(on(red ball, dining table) & on(blue ball, dining table) & at(kitchen))"}
+  - {scene: flat, say: "put the red ball on the dining table and the blue ball too", tasks: [red ball -> dining table, blue ball -> dining table], spec: "F(on(red ball, dining table) & on(blue ball, dining table) & at(kitchen))"}
   - {scene: flat, say: "pick up the red ball and the milk on the dining table", refused: source}
   - {scene: flat, say: "put the red ball in the box, then the milk on the dining table", tasks: [red ball -> box, milk -> dining table], spec: "F(in(red ball, box) & F(on(milk, dining table) & at(kitchen)))"}
   - {scene: flat, say: "put the green ball in the box", refused: no-such-thing}
@@ -208,7 +208,7 @@ commands:
   - {scene: flat, say: "put the milk on the coffe table", refused: near-miss}
   - {scene: flat, say: "put the milk on the coffe table", accept: true, tasks: [milk -> coffee table]}
   - {scene: flat, say: "put the milk in the refridgerator", refused: near-miss}
-  - {scene: flat, say: "put the red ball in the fridge and the blue one in the fridge too", tasks: [red ball -> fridge, blue ball -> fridge]}
+  - {scene: flat, say: "put the red ball in the fridge and the blue one in the fridge too", tasks: [red ball -> fridge, blue ball -> fridge], spec: "F(in(red ball, fridge) & in(blue ball, fridge) & at(kitchen))"}
   - {scene: flat, say: "put the other ball in the box", refused: ambiguous}
   - {scene: flat, say: "put both balls in the fridge", refused: quantity}
   - {scene: flat, say: "put the balls in the fridge", refused: near-miss}
@@ -220,7 +220,7 @@ commands:
   - {scene: cottage, say: "put the book in the office", tasks: [book -> bookcase], note: "one support or container"}
   - {scene: cottage, say: "put the book on the bookcase in the study", tasks: [book -> bookcase]}
   - {scene: cottage, say: "put the mug on the shelf", refused: ambiguous}
-  - {scene: cottage, say: "put the green mug on the shelf and the yellow mug in the dresser", tasks: [green mug -> shelf, yellow mug -> drawer]}
+  - {scene: cottage, say: "put the green mug on the shelf and the yellow mug in the dresser", tasks: [green mug -> shelf, yellow mug -> drawer], spec: "F(on(green mug, shelf) & in(yellow mug, drawer) & at(bedroom))"}
   - {scene: cottage, say: "put the mug in the study on the desk", tasks: [yellow mug -> desk], note: "read as the yellow mug"}
   - {scene: cottage, say: "move the mug from the hall to the bookcase", tasks: [green mug -> bookcase]}
   - {scene: cottage, say: "put the yellow one in the drawer", tasks: [yellow mug -> drawer]}
@@ -228,7 +228,7 @@ commands:
   - {scene: cottage, say: "take the key out of the drawer and put it on the desk", tasks: [key -> desk]}
   - {scene: cottage, say: "get the key from the dresser, open the study door and put the book on the bookcase", refused: no-destination}
   - {scene: cottage, say: "put the key on the desk and the book on the shelf", refused: already-true}
-  - {scene: cottage, say: "put the key on the desk, the book on the bookcase and the green mug in the drawer", tasks: [key -> desk, book -> bookcase, green mug -> drawer]}
+  - {scene: cottage, say: "put the key on the desk, the book on the bookcase and the green mug in the drawer", tasks: [key -> desk, book -> bookcase, green mug -> drawer], spec: "F(on(key, desk) & on(book, bookcase) & in(green mug, drawer) & at(bedroom))"}
   - {scene: cottage, say: "put the red key in the study", tasks: [key -> bookcase]}
   - {scene: cottage, say: "put the blue key on the desk", refused: no-such-thing}
   - {scene: cottage, say: "put the book on the door", refused: not-a-holder}
@@ -242,9 +242,9 @@ commands:
   - {scene: cottage, say: "put the book on the desk with the key", refused: with}
   - {scene: cottage, say: "put the mug from the study on the shelf", tasks: [yellow mug -> shelf]}
   - {scene: cottage, say: "put the mug on the desk on the shelf", refused: source}
-  - {scene: cottage, say: "put the green mug in the office and the book in the hall", tasks: [green mug -> bookcase, book -> desk]}
+  - {scene: cottage, say: "put the green mug in the office and the book in the hall", tasks: [green mug -> bookcase, book -> desk], spec: "F(on(green mug, bookcase) & on(book, desk) & at(hall))"}
   - {scene: cottage, say: "Could you take the book from the shelf in the bedroom and put it on the desk in the hall?", tasks: [book -> desk]}
-  - {scene: cottage, say: "put the yellow mug on the desk and the green one in the drawer", tasks: [yellow mug -> desk, green mug -> drawer]}
+  - {scene: cottage, say: "put the yellow mug on the desk and the green one in the drawer", tasks: [yellow mug -> desk, green mug -> drawer], spec: "F(on(yellow mug, desk) & in(green mug, drawer) & at(bedroom))"}
   - {scene: cottage, say: "carry the green mug into the office", tasks: [green mug -> bookcase]}
   - {scene: cottage, say: "put the mugs in the drawer", refused: near-miss}
   - {scene: cottage, say: "move the mug from the bedroom to the desk", refused: source}
@@ -262,7 +262,6 @@ commands:
   - {scene: hard, say: "put the key on the table and never enter the kitchen", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !at(kitchen)"}
   - {scene: hard, say: "avoid the kitchen and put the key on the table", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !at(kitchen)"}
   - {scene: hard, say: "put the key on the table, keep the door closed", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !open(door)"}
-  - {scene: hard, say: "put the key and the apple on the table", tasks: [key -> table, apple -> table]}
   - {scene: pear, say: "first put the pear in the fridge, then put the apple on the table, and don't touch the pear again", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & F(on(apple, table) & at(living room))) & G !holding(pear)"}
   - {scene: pear, say: "put the apple on the table without taking the pear", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !holding(pear)"}
   - {scene: flat, say: "put the red ball in the box without entering the kitchen", tasks: [red ball -> box], spec: "F(in(red ball, box) & at(living room)) & G !at(kitchen)"}

@@ -98,9 +98,7 @@ def test_an_impossible_house_says_why(kwargs, says):
     assert says in str(caught.value)
 
 
-def test_a_scene_with_several_objectives_is_planned_together_and_refused_by_verify(
-    tmp_path, capsys
-):
+def test_a_scene_with_several_objectives_is_planned_and_verified_together(tmp_path, capsys):
     path = tmp_path / "house.yaml"
     assert main(["generate", "--rooms", "3", "--movables", "2", "--objectives", "2", "--seed", "4",
                  "--out", str(path)]) == 0  # fmt: skip
@@ -111,8 +109,12 @@ def test_a_scene_with_several_objectives_is_planned_together_and_refused_by_veri
         default_task(scene)
     capsys.readouterr()
     assert main(["plan", str(path)]) == 0
-    assert capsys.readouterr().out.count("task: put the") == 2
-    assert main(["verify", str(path)]) == 2
+    # the objectives together are one final state: a spec of both placements
+    spec = capsys.readouterr().out.split("spec: ")[1].split(" (an automaton")[0]
+    assert spec.count("on(") + spec.count("in(") == 2 and spec.startswith("F(")
+    assert main(["verify", str(path), "--budget", "20000"]) == 0
+    out = capsys.readouterr().out
+    assert "PASS  Theorem 1" in out and "goal alone: not proven within 20,000 states" in out
 
 
 def test_q_learning_has_a_time_budget_and_says_when_it_ran_out(capsys):

@@ -256,5 +256,11 @@ def test_the_task_may_be_given_in_words():
     assert env.unwrapped.task == Task("key", "fridge", "kitchen", "in")
     obs, _ = env.reset(seed=0)
     assert obs["mission"] == "put the key in the fridge in the kitchen"
-    with pytest.raises(TaskError, match="has 2 objectives; this takes one at a time"):
-        gym.make("taskdecomp/Hard-v0", task="put the key in the fridge and the apple on the table")
+    both = gym.make(
+        "taskdecomp/Hard-v0", task="put the key in the fridge and the apple on the table"
+    )
+    assert (
+        both.unwrapped.task_spec.text == "F(in(key, fridge) & on(apple, table) & at(living room))"
+    )
+    with pytest.raises(TaskError, match="'tabel' \\(did you mean 'table'\\?\\)"):
+        gym.make("taskdecomp/Hard-v0", task="put the key on the tabel")

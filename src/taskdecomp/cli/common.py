@@ -67,10 +67,14 @@ def spec_from(args: argparse.Namespace, scene: Scene):
     text = getattr(args, "spec", None)
     if text is None:
         if args.text is None:
-            if args.object is None and args.support is None and scene.spec is not None:
-                from taskdecomp.spec import scene_spec
+            if args.object is None and args.support is None:
+                from taskdecomp.spec import scene_spec, spec_of_tasks
+                from taskdecomp.task import default_tasks
 
-                return scene_spec(scene)  # the scene file's default
+                if scene.spec is not None:
+                    return scene_spec(scene)  # the scene file's default
+                if len(scene.objectives) > 1:  # its objectives together, one final state
+                    return spec_of_tasks(scene, default_tasks(scene))
             return None
         args.reading = read_command(scene, args.text, args.yes)
         return make_spec(scene, args.reading.spec_text) if args.reading.spec_text else None

@@ -31,12 +31,14 @@ def _scene_section(problem: Problem) -> list[str]:
     from taskdecomp.verify import verify
 
     scene, task = problem.scene, problem.task
-    report = verify(scene, task, problem.subtasks, problem.commands)
+    report = verify(scene, task, problem.subtasks, problem.commands, spec=problem.spec)
     plan = problem
-    lines = [f"### {scene.name}: {task.mission}", ""]
+    mission = f"`{problem.spec.text}`" if problem.spec is not None else task.mission
+    lines = [f"### {scene.name}: {mission}", ""]
     verdict = "optimal" if problem.optimal else "not optimal"
+    source = "A*, proven shortest" if problem.planner == "optimal" else f"Q-learning {verdict}"
     lines.append(
-        f"Plan ({len(plan.commands)} commands, Q-learning {verdict}): "
+        f"Plan ({len(plan.commands)} commands, {source}): "
         + ", ".join(plan.commands)
         + "."
     )
@@ -140,7 +142,8 @@ def build_report(
         problems: dict[tuple, Problem] = {}
         for record in records:
             problem = problem_of_run(record.path, record.config)
-            key = (problem.scene_ref, problem.task.mission, problem.subtasks)
+            mission = problem.spec.text if problem.spec is not None else problem.task.mission
+            key = (problem.scene_ref, mission, problem.subtasks)
             problems.setdefault(key, problem)
         for key in sorted(problems, key=lambda k: (k[0], k[1])):
             lines += _scene_section(problems[key])

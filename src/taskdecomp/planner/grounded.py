@@ -55,6 +55,7 @@ from textworld.logic import Proposition, State
 from taskdecomp.abstraction.game import TextGame
 from taskdecomp.planner.model import EXCLUDED_VERBS
 from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult
+from taskdecomp.planner.stacks import Stacks
 from taskdecomp.scene.geometry import cheapest
 
 __all__ = ["SKIPPED_VERBS", "GroundedAction", "GroundedGame", "optimal_plan"]
@@ -126,6 +127,7 @@ class GroundedGame:
         self.goal = sum(1 << self.index.get(f, len(self.facts)) for f in set(goal))
         self._prepare_heuristic()
         self.pruned = self._useless_actions() if prune else set()
+        self.stacks = Stacks(text_game.scene, sorted({a.command for a in self.actions}))
         self.by_room: dict[int, list[GroundedAction]] = {}
         for grounded in self.actions:
             if grounded not in self.pruned:
@@ -354,20 +356,22 @@ def _distances(start: str, links: dict[str, set[str]]) -> dict[str, int]:
 def optimal_plan(grounded: GroundedGame, budget: int = DEFAULT_BUDGET) -> SearchResult:
     """A shortest plan by A* (see the module's docstring), or why there is none."""
     started = time.perf_counter()
-    start = grounded.start
+    stacks = grounded.stacks
+    root = (grounded.start, stacks.start)  # the game state and the holders' stacks
     goal = grounded.goal
-    best = {start: 0}
-    parent: dict[int, tuple[int, str] | None] = {start: None}
+    best = {root: 0}
+    parent: dict[tuple, tuple[tuple, str] | None] = {root: None}
     counter = itertools.count()
-    frontier = [(grounded.heuristic(start), next(counter), 0, start)]
+    frontier = [(grounded.heuristic(grounded.start), next(counter), 0, root)]
     while frontier:
-        _, _, cost, state = heapq.heappop(frontier)
-        if cost > best[state]:
+        _, _, cost, node = heapq.heappop(frontier)
+        if cost > best[node]:
             continue
+        state, order = node
         if state & goal == goal:
             plan = []
-            while (step := parent[state]) is not None:
-                state, command = step
+            while (step := parent[node]) is not None:
+                node, command = step
                 plan.append(command)
             return SearchResult(tuple(reversed(plan)), len(best), time.perf_counter() - started)
         if len(best) > budget:
@@ -377,17 +381,20 @@ def optimal_plan(grounded: GroundedGame, budget: int = DEFAULT_BUDGET) -> Search
                 exhausted_budget=True,
             )  # fmt: skip
         for action in grounded.successors(state):
+            if not stacks.allows(order, action.command):
+                continue  # MiniGrid takes from a holder's top only
             after = grounded.apply(state, action)
-            if cost + 1 < best.get(after, 1 << 60):
-                best[after] = cost + 1
-                parent[after] = (state, action.command)
+            child = (after, stacks.after(order, action.command))
+            if cost + 1 < best.get(child, 1 << 60):
+                best[child] = cost + 1
+                parent[child] = (node, action.command)
                 heapq.heappush(
-                    frontier, (cost + 1 + grounded.heuristic(after), next(counter), cost + 1, after)
+                    frontier, (cost + 1 + grounded.heuristic(after), next(counter), cost + 1, child)
                 )
     from taskdecomp.planner.model import TextWorldModel
     from taskdecomp.planner.search import _why_unreachable
 
     reached = {frozenset(grounded.facts[i] for i in range(len(grounded.facts)) if s >> i & 1)
-               for s in best}  # fmt: skip
+               for s, _ in best}  # fmt: skip
     reason = _why_unreachable(TextWorldModel(grounded.text_game), dict.fromkeys(reached))
     return SearchResult(None, len(best), time.perf_counter() - started, reason)

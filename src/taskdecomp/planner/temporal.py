@@ -81,9 +81,10 @@ def product_plan(text_game: TextGame, spec: TaskSpec, budget: int = DEFAULT_BUDG
     if first == automaton.dead:
         why = "is broken at the start: the scene's first state already violates it"
         return SearchResult(None, 1, elapsed(), f"the spec '{spec.text}' {why}")
-    root = (grounded.start, first)
+    stacks = grounded.stacks
+    root = (grounded.start, first, stacks.start)
     best = {root: 0}
-    parent: dict[tuple[int, int], tuple[tuple[int, int], str] | None] = {root: None}
+    parent: dict[tuple, tuple[tuple, str] | None] = {root: None}
     counter = itertools.count()
     frontier = [(automaton.distance[first] or 0, next(counter), 0, root)]
     seen = letter(grounded.start)  # the atoms true in some state that keeps the spec
@@ -103,13 +104,15 @@ def product_plan(text_game: TextGame, spec: TaskSpec, budget: int = DEFAULT_BUDG
                 f"the search stopped after {budget:,} states without satisfying the spec",
                 exhausted_budget=True,
             )  # fmt: skip
-        state, q = node
+        state, q, order = node
         for action in grounded.successors(state):
+            if not stacks.allows(order, action.command):
+                continue  # MiniGrid takes from a holder's top only (planner/stacks.py)
             after = grounded.apply(state, action)
             q_after = automaton.step(q, letter(after))
             if q_after == automaton.dead:
                 continue
-            child = (after, q_after)
+            child = (after, q_after, stacks.after(order, action.command))
             seen |= letter(after)
             if cost + 1 < best.get(child, 1 << 60):
                 best[child] = cost + 1

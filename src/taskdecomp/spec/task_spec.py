@@ -160,6 +160,10 @@ def resolve_task(scene: Scene, task, spec) -> tuple[Task, TaskSpec | None]:
 
     if spec is None and task is None and scene.spec is not None:
         spec = scene_spec(scene)
+    if spec is None and task is None and len(scene.objectives) > 1:
+        from taskdecomp.task.model import default_tasks
+
+        spec = spec_of_tasks(scene, default_tasks(scene))  # all of them, one final state
     if isinstance(spec, str):
         spec = make_spec(scene, spec)
     if spec is None and isinstance(task, str):

@@ -58,8 +58,9 @@ class Reading:
 
     @property
     def spec_text(self) -> str | None:
-        """The LTLf formula of a command with order or constraints (None: a plain task)."""
-        if not (self.ordered or self.constraints):
+        """The LTLf formula of a command with order, constraints or several objectives (None:
+        one objective, a plain task)."""
+        if not (self.ordered or self.constraints or len(self.tasks) > 1):
             return None
         return spec_text(self.tasks, self.ordered, self.constraints)
 

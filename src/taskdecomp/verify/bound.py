@@ -20,6 +20,11 @@ class Bound:
     more cheaply, so admissible is enough for its optimum, and for the pruned breadth-first
     search, which keeps every node of depth plus estimate within the optimum).
 
+    With a task spec: the spec automaton's distance to acceptance (each letter on the way is
+    one more state, so one more action), and for a final state of several objectives the
+    largest of the objectives' goal-alone bounds below (each must hold at the end, and each
+    bound ignores the others' things); with sub-tasks, the larger of that and theirs.
+
     With sub-tasks: one manipulation for each sub-task left, plus the forward moves from the
     agent to a cell facing the current sub-task's target (the door or container, the holder
     or cell of the object to take, the support or container to put into;
@@ -47,6 +52,16 @@ class Bound:
         self.memo: dict = {}
         self.support = dfa.scene.object(dfa.task.support).cell
         self.locks = self._locks()
+        # a final state of several objectives: each one's goal-alone bound, on the same state
+        # layout (the scene is the same), and the largest of them
+        reach = dfa.spec.reach if dfa.spec is not None else None
+        self.parts = [Bound(SceneDFA(dfa.scene, task), None) for task in reach or ()]
+        keys = {k.name for k in dfa.scene.keys}
+        # the other objectives' takes and puts are actions of their own, apart from all an
+        # objective's bound counts, unless a key is one of them (its take is counted there)
+        self.apart = not any(task.object in keys for task in reach or ())
+        self.places = [(dfa.movable_index[t.object], dfa.holder_index[t.support])
+                       for t in reach or ()]  # fmt: skip
 
     def _locks(self) -> list:
         """(door object, its key's name, room -> the side of the door it is on) for each door
@@ -115,10 +130,23 @@ class Bound:
         spec = self.dfa.spec
         if spec is not None:  # each letter on the way to acceptance is one more state
             left = spec.automaton.distance[state.spec] or 0
+            if self.parts:  # all objectives must hold at once: each one's bound is a bound
+                left = max(left, self._objectives(state))
             return max(left, self._subtasks_left(state, done)) if self.subtasks else left
         if self.subtasks:
             return self._subtasks_left(state, done)
         return self._goal_alone(state)
+
+    def _objectives(self, state: DFAState) -> int:
+        """The largest objective's goal-alone bound, plus the takes and puts the others still
+        need (one hand: each is its own action)."""
+        needs = [0 if m in state.held[h] else 1 + (state.carrying != m)
+                 for m, h in self.places]  # fmt: skip
+        total = sum(needs) if self.apart else 0
+        return max(
+            part._goal_alone(state) + total - (need if self.apart else 0)
+            for part, need in zip(self.parts, needs, strict=True)
+        )
 
     def _subtasks_left(self, state: DFAState, done: int) -> int:
         if self.subtasks:

@@ -9,8 +9,11 @@ axes:
   seed: [1, 2, 3]
 settings: {frames: 614400, stop_when_solved: 50}
 variants:
-  # first put the key on the table, then the apple
+  # first put the key on the table, then the apple (the order the paper's plan takes anyway)
   - {scene: hard, spec: "F(on(key, table) & F(on(apple, table) & at(living room)))"}
+  # first put the apple on the table, then the key in the fridge (a longer plan: the key is
+  # dropped to take the apple, and fetched again)
+  - {scene: hard, spec: "F(on(apple, table) & F(in(key, fridge) & at(kitchen)))"}
   # put the apple on the table without closing the door (once open, it stays open)
   - {scene: medium, spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"}
   # first the key on the table, then the apple, without closing the fridge
