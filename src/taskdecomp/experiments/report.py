@@ -38,9 +38,7 @@ def _scene_section(problem: Problem) -> list[str]:
     verdict = "optimal" if problem.optimal else "not optimal"
     source = "A*, proven shortest" if problem.planner == "optimal" else f"Q-learning {verdict}"
     lines.append(
-        f"Plan ({len(plan.commands)} commands, {source}): "
-        + ", ".join(plan.commands)
-        + "."
+        f"Plan ({len(plan.commands)} commands, {source}): " + ", ".join(plan.commands) + "."
     )
     lines.append("")
     lines.append(
