@@ -170,3 +170,39 @@ def test_the_final_state_spec_pays_what_the_task_pays(name):
                 assert a[1:4] == b[1:4]
                 if a[2] or a[3]:
                     break
+
+
+@pytest.mark.parametrize(
+    "text",
+    ["F(in(pear, fridge) & on(apple, table) & at(living room))",
+     "F(in(pear, fridge) & in(apple, fridge) & at(kitchen))"],
+)  # fmt: skip
+def test_the_goal_alone_of_several_objectives_is_the_breadth_first_optimum(text):
+    from pathlib import Path
+
+    from taskdecomp.verify.search import _breadth_first
+
+    scene = load_scene(Path(__file__).parents[1] / "data" / "medium_with_pear.yaml")
+    spec = make_spec(scene, text)
+    assert spec.reach is not None and len(spec.reach) == 2
+    dfa = SceneDFA(scene, spec.objectives[-1], spec)
+    for start in dfa.start_states():
+        found = solve(dfa, start, None)
+        plain = _breadth_first(dfa, start, None, 3_000_000, None, None)
+        assert isinstance(found, Solution) and isinstance(plain, Solution)
+        assert found.length == plain.length
+        assert found.states_explored < plain.states_explored  # the bound prunes
+
+
+def test_a_plan_takes_from_the_top_of_a_holder_as_minigrid_does():
+    from pathlib import Path
+
+    scene = load_scene(Path(__file__).parents[1] / "data" / "medium_with_pear.yaml")
+    spec = make_spec(scene, "F(in(pear, fridge) & on(apple, table) & at(living room))")
+    plan = make_plan(scene, [], spec=spec)
+    # the pear cannot go into the fridge before the apple comes out: it would lie on top
+    assert plan.commands.index("take apple from fridge") < plan.commands.index(
+        "insert pear into fridge"
+    )
+    dfa = SceneDFA(scene, spec.objectives[-1], spec)
+    assert isinstance(solve(dfa, dfa.start_states()[0], plan.subtasks), Solution)

@@ -138,15 +138,43 @@ class Bound:
         return self._goal_alone(state)
 
     def _objectives(self, state: DFAState) -> int:
-        """The largest objective's goal-alone bound, plus the takes and puts the others still
-        need (one hand: each is its own action)."""
+        """The larger of: the largest objective's goal-alone bound plus the takes and puts the
+        others still need (one hand: each is its own action); and the carrying legs of all
+        the objectives left, each with its take and put, plus the walk to the first (see
+        :meth:`_legs`)."""
         needs = [0 if m in state.held[h] else 1 + (state.carrying != m)
                  for m, h in self.places]  # fmt: skip
         total = sum(needs) if self.apart else 0
-        return max(
+        largest = max(
             part._goal_alone(state) + total - (need if self.apart else 0)
             for part, need in zip(self.parts, needs, strict=True)
         )
+        return max(largest, self._legs(state))
+
+    def _legs(self, state: DFAState) -> int:
+        """With one hand, each objective's thing is carried on its own: the forward moves
+        made holding it are at least the walk from the cells next to it to facing its holder
+        (a drop and a take again, two actions of their own, shift it by at most two cells),
+        and the moves before the first take at least the walk to the nearest; these moves,
+        the takes, the puts and the toggles of the closed containers they use are distinct
+        actions."""
+        dfa = self.dfa
+        total, approach, holding = 0, None, False
+        for m, h in self.places:
+            if m in state.held[h]:
+                continue
+            target = dfa.holders[h].cell
+            total += 1 + self._closed(state, h)  # the put, and opening its container
+            if state.carrying == m:
+                holding = True
+                total += self.walk(state.agent, target)
+                continue
+            where = self._where(state, dfa.movables[m].name)
+            total += 1 + _least_next_to(self.field(target), where)  # the take, the leg
+            total += self._shut(state, dfa.movables[m].name)
+            walk = self.walk(state.agent, where)
+            approach = walk if approach is None else min(approach, walk)
+        return total + (0 if holding or approach is None else approach)
 
     def _subtasks_left(self, state: DFAState, done: int) -> int:
         if self.subtasks:

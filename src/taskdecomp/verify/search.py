@@ -69,7 +69,7 @@ def _successors(dfa, subtasks, n, node):
         progress = done
         if (
             not subtasks
-            and dfa.spec is None
+            and (dfa.spec is None or dfa.spec.reach is not None)  # a final state of placements
             and action == HomeActions.toggle
             and _closes(state, after)
         ):
