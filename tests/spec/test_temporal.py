@@ -175,7 +175,7 @@ def test_the_final_state_spec_pays_what_the_task_pays(name):
 @pytest.mark.parametrize(
     "text",
     ["F(in(pear, fridge) & on(apple, table) & at(living room))",
-     "F(in(pear, fridge) & in(apple, fridge) & at(kitchen))"],
+     "F(on(apple, table) & in(pear, fridge) & at(kitchen))"],
 )  # fmt: skip
 def test_the_goal_alone_of_several_objectives_is_the_breadth_first_optimum(text):
     from pathlib import Path
