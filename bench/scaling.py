@@ -4,9 +4,9 @@ For each house (``taskdecomp.scene.generate.generate_house``, seed 1): the time 
 TextWorld game and ground its rules (the first run; the Inform7 compile is not needed to
 plan and is cached by content when it runs), the optimal planner's A* on the grounded game
 (the cached case), TextWorld's breadth-first search and Table A1's Q-learning beside it where
-they finish within their budgets, and for one objective verify's searches from every start
-direction. A search past its budget is printed as '>budget'. Writes the plot to
-docs/results/scaling/scaling.png.
+they finish within their budgets, and verify's searches from every start direction (several
+objectives: as one final state, their spec). A search past its budget is printed as
+'>budget'. Writes the plot to docs/results/scaling/scaling.png.
 
     python bench/scaling.py [--quick]
 """
@@ -23,6 +23,7 @@ from taskdecomp.planner.grounded import GroundedGame, optimal_plan
 from taskdecomp.planner.subtasks import merge
 from taskdecomp.scene import parse_scene
 from taskdecomp.scene.generate import GenerateError, generate_house
+from taskdecomp.spec import spec_of_tasks
 from taskdecomp.task import make_task
 from taskdecomp.verify import SceneDFA, Solution, solve
 
@@ -50,14 +51,18 @@ def measure(rooms, movables, objectives, args) -> dict:
     if rooms <= args.bfs_rooms:
         bfs = shortest_plan(TextWorldModel(game), args.bfs_budget)
         row["bfs"] = bfs.seconds if bfs.plan else None
-        assert bfs.plan is None or result.plan is None or len(bfs.plan) == len(result.plan)
+        # TextWorld's rules take from anywhere in a holder, MiniGrid from its top only (which
+        # A* keeps): breadth-first search on the rules may find a shorter plan, never a longer
+        assert bfs.plan is None or result.plan is None or len(bfs.plan) <= len(result.plan)
     if rooms <= args.q_rooms:
         learned = q_learning(TextWorldModel(game), QLearningConfig(), 1, args.q_seconds)
         row["qlearning"] = learned.seconds if learned.plan else None
         row["q_found"] = learned.plan is not None
-    if objectives == 1 and result.plan and rooms <= args.verify_rooms:
+    if result.plan and rooms <= args.verify_rooms:
         subtasks = merge(scene, result.plan)
-        dfa = SceneDFA(scene, tasks[0])
+        # several objectives: one final state, the spec of them all
+        spec = spec_of_tasks(scene, tasks) if objectives > 1 else None
+        dfa = SceneDFA(scene, tasks[-1], spec)
         for name, constraint in (("theorem1", subtasks), ("goal_alone", None)):
             started = time.perf_counter()
             found = [solve(dfa, s, constraint, args.verify_budget) for s in dfa.start_states()]
