@@ -160,21 +160,27 @@ class Bound:
         actions."""
         dfa = self.dfa
         total, approach, holding = 0, None, False
+        rooms = set()  # where the agent must still go: the things' rooms and their holders'
         for m, h in self.places:
             if m in state.held[h]:
                 continue
             target = dfa.holders[h].cell
+            rooms.add(dfa.scene.room_of(target))
             total += 1 + self._closed(state, h)  # the put, and opening its container
             if state.carrying == m:
                 holding = True
                 total += self.walk(state.agent, target)
                 continue
             where = self._where(state, dfa.movables[m].name)
+            rooms.add(dfa.scene.room_of(where))
             total += 1 + _least_next_to(self.field(target), where)  # the take, the leg
             total += self._shut(state, dfa.movables[m].name)
             walk = self.walk(state.agent, where)
             approach = walk if approach is None else min(approach, walk)
-        return total + (0 if holding or approach is None else approach)
+        # and a toggle for each door not open on the cheapest way to the farthest such room
+        toggles = self._toggles(state, dfa.scene.room_of(state.agent))
+        doors = max((toggles.get(room, 0) for room in rooms), default=0)
+        return total + doors + (0 if holding or approach is None else approach)
 
     def _subtasks_left(self, state: DFAState, done: int) -> int:
         if self.subtasks:
