@@ -54,4 +54,5 @@ nav:
       - "2026-12-14: scaling with the house": results/2026-12-14-scaling.md
       - "2026-12-15: the default trainer": results/2026-12-15-trainer.md
       - "2026-12-15: tasks with time": results/2026-12-15-temporal.md
+      - "2026-12-15: generated houses, a pilot": results/2026-12-15-houses.md
   - Benchmarks: benchmarks.md

@@ -24,14 +24,20 @@ from taskdecomp.experiments.intervals import (
 from taskdecomp.experiments.plots import plot_checks, plot_curves, rollout_gif
 from taskdecomp.problem import Problem, problem_of_run
 
-__all__ = ["build_report"]
+__all__ = ["REPORT_VERIFY_BUDGET", "build_report"]
+
+#: states per verify search in a report's task section
+REPORT_VERIFY_BUDGET = 100_000
 
 
 def _scene_section(problem: Problem) -> list[str]:
     from taskdecomp.verify import verify
 
     scene, task = problem.scene, problem.task
-    report = verify(scene, task, problem.subtasks, problem.commands, spec=problem.spec)
+    # the report's checks are for reading: a house whose goal-alone optimum needs millions of
+    # states says "not proven" here rather than holding the report for minutes
+    report = verify(scene, task, problem.subtasks, problem.commands, spec=problem.spec,
+                    budget=REPORT_VERIFY_BUDGET)  # fmt: skip
     plan = problem
     mission = f"`{problem.spec.text}`" if problem.spec is not None else task.mission
     lines = [f"### {scene.name}: {mission}", ""]
@@ -55,8 +61,9 @@ def _scene_section(problem: Problem) -> list[str]:
         lines.append(
             f"- optimum with the sub-tasks: {min(lengths)}-{max(lengths)} actions (best dense "
             f"return {returns['dense']:.1f}, sparse {returns['sparse']:.1f}); the goal alone: "
-            f"{min(free)}-{max(free)}"
-        )
+            + (f"{min(free)}-{max(free)}" if free else
+               f"not proven within {REPORT_VERIFY_BUDGET:,} states")
+        )  # fmt: skip
     lines.append("")
     return lines
 
