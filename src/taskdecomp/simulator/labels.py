@@ -10,12 +10,8 @@ Holds:
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
+from taskdecomp.simulator.env import SceneEnv, _status
 from taskdecomp.spec.formula import Atom
-
-if TYPE_CHECKING:
-    from taskdecomp.simulator.env import SceneEnv
 
 __all__ = ["EnvLabeller"]
 
@@ -30,10 +26,8 @@ class EnvLabeller:
         if predicate in ("on", "in"):
             thing = env.objects[args[0]]
             return any(item is thing for item in env._holder(args[1]).items)
-        if predicate == "open":
-            return env.object_view(args[0]).status == "open"
-        if predicate == "closed":
-            return env.object_view(args[0]).status != "open"
+        if predicate in ("open", "closed"):  # a door's or container's own status
+            return (_status(env.objects[args[0]]) == "open") == (predicate == "open")
         if predicate == "holding":
             return env.carrying is not None and env.carrying is env.objects[args[0]]
         return env.scene.room_of(tuple(env.agent_pos)) == args[0]  # at

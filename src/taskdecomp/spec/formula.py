@@ -260,25 +260,28 @@ def parse_formula(text: str) -> Formula:
         raise
 
 
+def signed_atoms(f: Formula, negated: bool = False):
+    """Each occurrence of an atom, in order, with whether it stands under a negation (the
+    left of an implication counts as negated)."""
+    if isinstance(f, Atom):
+        yield f, negated
+    elif isinstance(f, Not):
+        yield from signed_atoms(f.arg, not negated)
+    elif isinstance(f, Implies):
+        yield from signed_atoms(f.left, not negated)
+        yield from signed_atoms(f.right, negated)
+    elif isinstance(f, And | Or):
+        yield from signed_atoms(f.left, negated)
+        yield from signed_atoms(f.right, negated)
+    elif isinstance(f, Temporal):
+        if f.left is not None:
+            yield from signed_atoms(f.left, negated)
+        yield from signed_atoms(f.right, negated)
+
+
 def atoms_of(formula: Formula) -> list[Atom]:
     """The distinct atoms in the order they first appear."""
-    found: dict[Atom, None] = {}
-
-    def walk(f: Formula) -> None:
-        if isinstance(f, Atom):
-            found.setdefault(f)
-        elif isinstance(f, Not):
-            walk(f.arg)
-        elif isinstance(f, And | Or | Implies):
-            walk(f.left)
-            walk(f.right)
-        elif isinstance(f, Temporal):
-            if f.left is not None:
-                walk(f.left)
-            walk(f.right)
-
-    walk(formula)
-    return list(found)
+    return list(dict.fromkeys(atom for atom, _ in signed_atoms(formula)))
 
 
 def _names(scene: Scene, want: str) -> list[str]:

@@ -17,12 +17,11 @@ from taskdecomp.spec.formula import (
     And,
     Atom,
     Formula,
-    Not,
-    Or,
     SpecError,
     Temporal,
     check_formula,
     parse_formula,
+    signed_atoms,
 )
 from taskdecomp.task.model import Task, TaskError, make_task
 
@@ -78,7 +77,7 @@ def make_spec(scene: Scene, text: str) -> TaskSpec:
 
 
 def _spec(scene: Scene, formula: Formula, automaton: TaskAutomaton) -> TaskSpec:
-    positive = _positive_atoms(formula, False)
+    positive = [atom for atom, negated in signed_atoms(formula) if not negated]
     objectives = []
     for atom in positive:
         if atom.predicate in ("on", "in"):
@@ -87,19 +86,6 @@ def _spec(scene: Scene, formula: Formula, automaton: TaskAutomaton) -> TaskSpec:
             if task not in objectives:
                 objectives.append(task)
     return TaskSpec(str(formula), formula, automaton, tuple(objectives), _reach(scene, formula))
-
-
-def _positive_atoms(f: Formula, negated: bool) -> list[Atom]:
-    if isinstance(f, Atom):
-        return [] if negated else [f]
-    if isinstance(f, Not):
-        return _positive_atoms(f.arg, not negated)
-    if isinstance(f, And | Or):
-        return _positive_atoms(f.left, negated) + _positive_atoms(f.right, negated)
-    if isinstance(f, Temporal):
-        left = _positive_atoms(f.left, negated) if f.left is not None else []
-        return left + _positive_atoms(f.right, negated)
-    return []
 
 
 def _reach(scene: Scene, formula: Formula) -> tuple[Task, ...] | None:

@@ -56,6 +56,8 @@ class Bound:
         # layout (the scene is the same), and the largest of them
         reach = dfa.spec.reach if dfa.spec is not None else None
         self.parts = [Bound(SceneDFA(dfa.scene, task), None) for task in reach or ()]
+        for part in self.parts:
+            part.fields = self.fields  # one scene: one walking field per target, shared
         keys = {k.name for k in dfa.scene.keys}
         # the other objectives' takes and puts are actions of their own, apart from all an
         # objective's bound counts, unless a key is one of them (its take is counted there)
