@@ -6,7 +6,10 @@ plan and is cached by content when it runs), the optimal planner's A* on the gro
 (the cached case), TextWorld's breadth-first search and Table A1's Q-learning beside it where
 they finish within their budgets, and verify's searches from every start direction (several
 objectives: as one final state, their spec). A search past its budget is printed as
-'>budget'. Writes the plot to docs/results/scaling/scaling.png.
+'>budget'; 'optimum' is the goal alone's from the first direction, or, past the budget,
+the least it can be (A*'s frontier) and the most (the sub-tasks' solution); 'verify' is
+both searches from every direction, proven or not. Writes the plot to
+docs/results/scaling/scaling.png.
 
     python bench/scaling.py [--quick]
 """
@@ -68,6 +71,14 @@ def measure(rooms, movables, objectives, args) -> dict:
             found = [solve(dfa, s, constraint, args.verify_budget) for s in dfa.start_states()]
             ok = all(isinstance(f, Solution) for f in found)
             row[name] = time.perf_counter() - started if ok else None
+            row[name + "_seconds"] = time.perf_counter() - started
+            row[name + "_found"] = found
+        # the goal alone's optimum from the first direction, or the bounds on it
+        free, ours = row["goal_alone_found"][0], row["theorem1_found"][0]
+        if isinstance(free, Solution):
+            row["optimum"] = str(free.length)
+        elif free.lower is not None:
+            row["optimum"] = f"{free.lower}..{ours.length if isinstance(ours, Solution) else '?'}"
     return row
 
 
@@ -88,7 +99,7 @@ def main() -> None:
     parser.add_argument("--bfs-rooms", type=int, default=4)
     parser.add_argument("--q-rooms", type=int, default=4)
     parser.add_argument("--q-seconds", type=float, default=10.0)
-    parser.add_argument("--verify-rooms", type=int, default=4)
+    parser.add_argument("--verify-rooms", type=int, default=16)
     parser.add_argument("--verify-budget", type=int, default=100_000)
     args = parser.parse_args()
     if args.replot:
@@ -98,7 +109,8 @@ def main() -> None:
     rows = []
     print("generated houses (seed 1; locked doors: 1 up to 4 rooms, then 2); times on this machine")
     print(f"{'rooms':>5} {'mov':>3} {'obj':>3} {'lock':>4} {'build':>8} {'A*':>8} {'states':>8} "
-          f"{'length':>6} {'BFS':>8} {'Q-learn':>8} {'Thm 1':>8} {'alone':>8}")  # fmt: skip
+          f"{'length':>6} {'BFS':>8} {'Q-learn':>8} {'Thm 1':>8} {'alone':>8} "
+          f"{'optimum':>8} {'verify':>8}")  # fmt: skip
     for rooms in sizes:
         for movables in (1, 3, 6):
             for objectives in (1, 2, 3):
@@ -117,10 +129,18 @@ def main() -> None:
                       f"{fmt(row['bfs']) if 'bfs' in row else '-':>8} "
                       f"{fmt(q) if q != '-' else '-':>8} "
                       f"{fmt(row['theorem1']) if 'theorem1' in row else '-':>8} "
-                      f"{fmt(row['goal_alone']) if 'goal_alone' in row else '-':>8}",
+                      f"{fmt(row['goal_alone']) if 'goal_alone' in row else '-':>8} "
+                      f"{row.get('optimum', '-'):>8} {_verify_time(row):>8}",
                       flush=True)  # fmt: skip
     plot(rows)
     print(f"plot: {PLOT.relative_to(Path(__file__).parents[1])}")
+
+
+def _verify_time(row) -> str:
+    """Both searches from every direction, whether or not the goal alone was proven."""
+    if "theorem1_seconds" not in row:
+        return "-"
+    return fmt(row["theorem1_seconds"] + row["goal_alone_seconds"])
 
 
 def read_rows(path: Path) -> list[dict]:

@@ -16,6 +16,7 @@ from taskdecomp.reward import (
     IdlePenalty,
     NavigationShaping,
     ObserveSubtask,
+    ObserveTarget,
     RewardError,
     SubTaskReward,
     apply_addons,
@@ -25,6 +26,7 @@ from taskdecomp.reward import (
     subtask_reward,
     time_factor,
 )
+from taskdecomp.reward.navigation import target_cell
 from taskdecomp.simulator import HomeActions as A
 from taskdecomp.simulator import make_env
 from taskdecomp.verify import SceneDFA, Solution, returns_of, solve
@@ -203,6 +205,31 @@ def test_observe_subtask_adds_the_index():
     assert obs["subtask"] == 1
 
 
+@pytest.mark.filterwarnings("ignore:.*is different from the unwrapped version")
+def test_observe_target_points_at_the_current_target_in_the_agents_frame():
+    env = wrapped("dense", observe_target=True)
+    check_env(env, skip_render_check=True)
+    obs, _ = env.reset(seed=0)
+    scene_env = core_of(env).scene_env
+    size = max(scene_env.width, scene_env.height)
+    apple = tuple(int(v) for v in scene_env.objects["apple"].cur_pos)
+    x, y = (int(v) for v in scene_env.agent_pos)
+    face(env, EAST)  # facing east: ahead is +x, to the right +y (MiniGrid's y grows down)
+    obs, *_ = env.step(A.right)
+    obs, *_ = env.step(A.left)
+    assert np.allclose(obs["target"], [(apple[0] - x) / size, (apple[1] - y) / size, 1.0])
+    obs, *_ = env.step(A.right)  # facing south: ahead +y, right -x
+    assert np.allclose(obs["target"], [(apple[1] - y) / size, -(apple[0] - x) / size, 1.0])
+    face(env, EAST)
+    env.step(A.forward)
+    obs, *_ = env.step(A.pickup)  # the apple in hand: the next target is the table
+    table = tuple(int(v) for v in scene_env.objects["table"].cur_pos)
+    x, y = (int(v) for v in scene_env.agent_pos)
+    assert obs["target"][2] == 1.0 and np.allclose(
+        obs["target"][:2], [(table[0] - x) / size, (table[1] - y) / size]
+    )
+
+
 def discounted_shaping(env, gamma: float, seed: int, steps: int):
     """Random actions until the episode ends or ``steps`` pass: the discounted sum of
     ``info["shaping"]``, gamma^T, whether it terminated, and the last info."""
@@ -261,13 +288,13 @@ def test_navigation_targets_follow_the_object_to_take():
     env.reset(seed=0)
     scene_env = env.unwrapped
     key = next(sub for sub in env.get_wrapper_attr("subtasks") if sub.verb == "take")
-    assert env._target_cell(key) == tuple(scene_env.objects[key.object].cur_pos)
+    assert target_cell(scene_env, key) == tuple(scene_env.objects[key.object].cur_pos)
     # the key moved (as a drop puts it down): the target moves with it
     world = scene_env.objects[key.object]
     old = tuple(world.cur_pos)
     scene_env.grid.set(*old, None)
     scene_env.put_obj(world, old[0], old[1] + 1)
-    assert env._target_cell(key) == (old[0], old[1] + 1)
+    assert target_cell(scene_env, key) == (old[0], old[1] + 1)
 
 
 def test_the_optimum_replayed_through_the_wrapper_earns_its_return():
@@ -350,7 +377,9 @@ def test_add_ons_stack_by_layer_over_one_core_and_each_can_be_asked_for_alone():
         "navigation",
         "idle_penalty",
         "observe_subtask",
+        "observe_target",
     ]
+    assert isinstance(wrapped("dense", scene="medium", observe_target=True), ObserveTarget)
     assert isinstance(wrapped("dense", scene="medium", idle_penalty=0.1), IdlePenalty)
     assert isinstance(wrapped("dense", scene="medium", navigation=False), SubTaskReward)
 

@@ -188,7 +188,7 @@ def test_the_goal_alone_of_several_objectives_is_the_breadth_first_optimum(text)
     dfa = SceneDFA(scene, spec.objectives[-1], spec)
     for start in dfa.start_states():
         found = solve(dfa, start, None)
-        plain = _breadth_first(dfa, start, None, 3_000_000, None, None)
+        plain = _breadth_first(dfa, start, None, 3_000_000)
         assert isinstance(found, Solution) and isinstance(plain, Solution)
         assert found.length == plain.length
         assert found.states_explored < plain.states_explored  # the bound prunes

@@ -181,6 +181,13 @@ def test_the_lstm_policy_takes_the_sub_task_index_too(tmp_path):
     assert summary["run"].startswith("medium__dense-subtask__seed1__") and summary["updates"] == 1
 
 
+@pytest.mark.slow
+def test_the_lstm_policy_takes_the_target_too(tmp_path):
+    config = TrainConfig(scene="medium", observe_target=True, frames=2048, eval_episodes=1)
+    summary = train(config, tmp_path / "run", progress=False)
+    assert summary["run"].startswith("medium__dense-target__seed1__") and summary["updates"] == 1
+
+
 def test_a_model_that_cannot_be_built_leaves_no_run_folder(tmp_path, monkeypatch):
 
     def broken(config):

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -137,9 +138,32 @@ def test_a_table_in_front_of_a_door_fails_a4_and_the_theorem():
 def test_the_search_budget_says_when_it_runs_out():
     scene = load_scene("medium")
     dfa = SceneDFA(scene, default_task(scene))
-    result = solve(dfa, dfa.start_states()[0], None, budget=50)
+    result = solve(dfa, dfa.start_states()[0], None, budget=5)
     assert not isinstance(result, Solution) and result.exhausted_budget
-    assert result.reason == "not proven within 50 states (raise the budget, --budget)"
+    assert result.reason == "not proven within 5 states (raise the budget, --budget)"
+
+
+@pytest.mark.parametrize("budget", [5, 40, 100])
+def test_a_search_past_its_budget_bounds_the_optimum_from_below(budget):
+    scene = load_scene("hard")
+    dfa = SceneDFA(scene, default_task(scene))
+    start = dfa.start_states()[0]
+    optimum = solve(dfa, start, None).length
+    cut = solve(dfa, start, None, budget=budget)
+    assert not isinstance(cut, Solution) and cut.lower is not None
+    assert 0 < cut.lower <= optimum
+
+
+def test_verify_reports_the_bounds_of_a_goal_alone_optimum_it_could_not_prove(capsys):
+    assert main(["verify", "hard", "--budget", "130"]) == 0
+    printed = capsys.readouterr().out
+    # Theorem 1 is proven within 130 states; the goal alone is not, and is bounded by it
+    assert "goal alone: not proven within 130 states" in printed
+    found = re.search(r": (\d+) actions with the sub-tasks.*at least (\d+) actions, at most (\d+)",
+                      printed)  # fmt: skip
+    assert found is not None, printed
+    with_subtasks, lower, upper = map(int, found.groups())
+    assert lower <= upper == with_subtasks
 
 
 def test_verify_command_exit_status_and_json(tmp_path, capsys):
@@ -190,15 +214,25 @@ def _houses_for_the_bound():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("scene", list(_houses_for_the_bound()), ids=lambda s: s.name)
-def test_the_goal_alone_bound_keeps_the_plain_breadth_first_solution(scene):
+def test_the_goal_alone_search_finds_the_plain_breadth_first_optimum(scene):
     # the A* bound (keys before locked doors, closed containers, the walk on from a holder)
-    # must never overestimate: the pruned search returns what the plain one does
+    # must never overestimate, and the walks between manipulations must be the shortest:
+    # the search's length is the plain search's, and its actions reach the goal
     from taskdecomp.verify.search import _breadth_first
 
     dfa = SceneDFA(scene, default_task(scene))
     for start in dfa.start_states():
-        pruned = solve(dfa, start, None, 400_000)
-        plain = _breadth_first(dfa, start, None, 400_000, None, None)
-        assert isinstance(plain, Solution), plain
-        assert pruned.actions == plain.actions
-        assert pruned.states_explored < plain.states_explored
+        found = solve(dfa, start, None, 400_000)
+        plain = _breadth_first(dfa, start, None, 400_000)
+        assert isinstance(plain, Solution) and isinstance(found, Solution), plain
+        assert found.length == plain.length
+        assert found.states_explored < plain.states_explored
+        assert dfa.is_goal(_replay(dfa, start, found.actions))
+
+
+def _replay(dfa, state, actions):
+    for action in actions:
+        after = dfa.step(state, action)
+        assert after != state, f"{action.name} changes nothing"
+        state = after
+    return state

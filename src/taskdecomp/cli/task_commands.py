@@ -181,13 +181,11 @@ def _report(report, out) -> int:
     print("sub-tasks: " + "; ".join(s.text for s in report.subtasks))
     for check in report.checks:
         print(check.line())
-    for direction, (ours, free) in report.optimum.items():
+    for direction, (ours, _) in report.optimum.items():
         if ours is None:
             continue
         returns = report.returns(ours)
-        goal_only = (
-            f"{free.length} actions" if free else report.goal_alone_notes.get(direction, "none")
-        )
+        goal_only = report.goal_alone(direction)
         print(
             f"  facing {direction:<5}: {ours.length} actions with the sub-tasks "
             f"(dense return {returns['dense']:.2f}, sparse {returns['sparse']:.2f}); "

@@ -61,11 +61,20 @@ def _scene_section(problem: Problem) -> list[str]:
         lines.append(
             f"- optimum with the sub-tasks: {min(lengths)}-{max(lengths)} actions (best dense "
             f"return {returns['dense']:.1f}, sparse {returns['sparse']:.1f}); the goal alone: "
-            + (f"{min(free)}-{max(free)}" if free else
-               f"not proven within {REPORT_VERIFY_BUDGET:,} states")
+            + (f"{min(free)}-{max(free)}" if free else _unproven(report))
         )  # fmt: skip
     lines.append("")
     return lines
+
+
+def _unproven(report) -> str:
+    text = f"not proven within {REPORT_VERIFY_BUDGET:,} states"
+    bounds = list(report.goal_alone_bounds.values())
+    if bounds:
+        lower = min(b[0] for b in bounds)
+        uppers = [b[1] for b in bounds if b[1] is not None]
+        text += f" (at least {lower}" + (f", at most {max(uppers)})" if uppers else ")")
+    return text
 
 
 def build_report(

@@ -24,7 +24,7 @@ import gymnasium as gym
 
 from taskdecomp.reward.idle import IdlePenalty
 from taskdecomp.reward.navigation import NavigationShaping
-from taskdecomp.reward.observe import ObserveSubtask
+from taskdecomp.reward.observe import ObserveSubtask, ObserveTarget
 from taskdecomp.reward.wrapper import RewardError
 
 __all__ = ["ADDONS", "AddOn", "addon_label", "apply_addons", "register_addon", "split_addons"]
@@ -101,6 +101,16 @@ register_addon(
         label=lambda value: "-subtask",
         wrap=lambda env, value: ObserveSubtask(env),
         layer=30,
+    )
+)
+register_addon(
+    AddOn(
+        "observe_target",
+        off=False,
+        check=_flag,
+        label=lambda value: "-target",
+        wrap=lambda env, value: ObserveTarget(env),
+        layer=31,
     )
 )
 

@@ -17,11 +17,28 @@ from taskdecomp.reward.wrapper import core_of
 from taskdecomp.scene.geometry import as_cell
 from taskdecomp.simulator.navigation import distances_to_face
 
-__all__ = ["NAVIGATION_WEIGHT", "NavigationShaping"]
+__all__ = ["NAVIGATION_WEIGHT", "NavigationShaping", "target_cell"]
 
 #: Phi_nav spans [-NAVIGATION_WEIGHT, 0]. Chosen on medium (seeds 1, 2) from 0.4 and 4: with
 #: the paper's dense reward 0.4 solved in 34.8k frames, 4 in 18.4k; hard is the check left out
 NAVIGATION_WEIGHT = 4.0
+
+
+def target_cell(env, sub: SubTask):
+    """Where the agent must go for ``sub`` in the scene env ``env`` now: the door or
+    container to open, the holder or cell of the object to take, the support or container
+    to put on or into; None for a drop (anywhere) or an object already in hand."""
+    if sub.verb in ("open", "close"):
+        return as_cell(env.objects[sub.object].cur_pos)
+    if sub.verb in ("put", "insert") and sub.target is not None:
+        return as_cell(env.objects[sub.target].cur_pos)
+    if sub.verb == "take":
+        view = env.object_view(sub.object)
+        if view.carried:
+            return None
+        world = env.objects[view.holder] if view.holder else env.objects[sub.object]
+        return as_cell(world.cur_pos)
+    return None
 
 
 class NavigationShaping(gym.Wrapper):
@@ -43,27 +60,12 @@ class NavigationShaping(gym.Wrapper):
         self._fields: dict = {}  # target cell -> (distance field, its largest distance)
         self._phi = 0.0
 
-    def _target_cell(self, sub: SubTask):
-        """Where the agent must go for ``sub`` now, or None (a drop, anywhere)."""
-        env = self.core.scene_env
-        if sub.verb in ("open", "close"):
-            return as_cell(env.objects[sub.object].cur_pos)
-        if sub.verb in ("put", "insert") and sub.target is not None:
-            return as_cell(env.objects[sub.target].cur_pos)
-        if sub.verb == "take":
-            view = env.object_view(sub.object)
-            if view.carried:
-                return None
-            world = env.objects[view.holder] if view.holder else env.objects[sub.object]
-            return as_cell(world.cur_pos)
-        return None
-
     def potential(self) -> float:
         """Phi_nav of the current state."""
         core = self.core
         if core.done >= len(core.subtasks):
             return 0.0
-        target = self._target_cell(core.subtasks[core.done])
+        target = target_cell(core.scene_env, core.subtasks[core.done])
         if target is None:
             return 0.0
         if target not in self._fields:

@@ -18,7 +18,7 @@ from taskdecomp.scene.geometry import STEPS, as_cell
 from taskdecomp.scene.model import Cell, Scene
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 
-__all__ = ["distances_to_face", "path_to_face", "walkable"]
+__all__ = ["actions_to_face", "distances_to_face", "path_to_face", "walkable"]
 
 
 def walkable(env: SceneEnv, cell: Cell) -> bool:
@@ -94,4 +94,36 @@ def distances_to_face(scene: Scene, target: Cell) -> dict[Cell, int]:
             if nxt not in field:
                 field[nxt] = field[cell] + 1
                 frontier.append(nxt)
+    return field
+
+
+def actions_to_face(scene: Scene, target: Cell) -> dict[tuple[Cell, int], int]:
+    """Breadth-first back from the poses facing ``target``: (cell, direction) -> the fewest
+    moves (turns and forward moves) from that pose to one facing ``target``, with what
+    blocks and what does not as in :func:`distances_to_face`, so never more than the moves
+    in any episode. Directions are MiniGrid's (0 east, 1 south, 2 west, 3 north)."""
+    blocked = {tuple(target), *scene.walls} | {obj.cell for obj in scene.holders}
+
+    def free(cell) -> bool:
+        return 0 <= cell[0] < scene.width and 0 <= cell[1] < scene.height and cell not in blocked
+
+    field: dict[tuple[Cell, int], int] = {}
+    for direction, (dx, dy) in enumerate(DIR_TO_VEC):
+        cell = (target[0] - int(dx), target[1] - int(dy))
+        if free(cell):
+            field[(cell, direction)] = 0
+    frontier = deque(field)
+    while frontier:
+        pose = frontier.popleft()
+        (x, y), direction = pose
+        dx, dy = DIR_TO_VEC[direction]
+        behind = (x - int(dx), y - int(dy))
+        # the poses one move before: a turn either way, or a forward move from behind
+        before = [((x, y), (direction + 1) % 4), ((x, y), (direction - 1) % 4)]
+        if free(behind):
+            before.append((behind, direction))
+        for previous in before:
+            if previous not in field:
+                field[previous] = field[pose] + 1
+                frontier.append(previous)
     return field

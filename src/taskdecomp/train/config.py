@@ -90,6 +90,7 @@ class TrainConfig:
         default=8,
     )
     observe_subtask: bool = _doc("add the sub-task index to the observation", default=False)
+    observe_target: bool = _doc("add where the sub-task's target is (ours)", default=False)
     navigation: bool = _doc(
         "add the navigation potential (distance to the sub-task's target; ours)", default=False
     )
@@ -179,13 +180,13 @@ class TrainConfig:
 
     @property
     def reward_label(self) -> str:
-        """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the
-        reward's default; '-nav' adds the navigation potential, '-idle0.1' the idle
-        penalty, '-subtask' the observation option, '-ppo' the algorithm without memory,
-        '-segment' sb3-contrib's whole-segment RecurrentPPO, '-rec4' another recurrence,
-        '-anneal' the annealed learning rate, '-slr0.0001' the learning rate once solved,
-        '-kl0.02' a target KL, '-opt1.1' the stop at a near-optimal greedy policy (every
-        start within 1.1x) and '-optmean1.1' the stop when the mean over the starts is."""
+        """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the reward's
+        default; '-nav' adds the navigation potential, '-idle0.1' the idle penalty, '-subtask'
+        and '-target' the observations, '-ppo' the algorithm without memory, '-segment'
+        sb3-contrib's whole-segment RecurrentPPO, '-rec4' another recurrence, '-anneal' the
+        annealed learning rate, '-slr0.0001' the learning rate once solved, '-kl0.02' a target
+        KL, '-opt1.1' the stop at a near-optimal greedy policy (every start within 1.1x) and
+        '-optmean1.1' the stop when the mean over the starts is."""
         label = self.reward
         if self.shield is not None and self.shield != REWARDS[self.reward]:
             label += "-shield" if self.shield else "-noshield"

@@ -30,13 +30,13 @@ MONITOR_KEYS = ("success", "subtasks_done")
 
 
 class PolicyObservation(gym.ObservationWrapper):
-    """{image, direction, mission[, subtask]} -> {image[, subtask]}."""
+    """{image, direction, mission[, subtask][, target]} -> {image[, subtask][, target]}."""
 
     def __init__(self, env: gym.Env) -> None:
         super().__init__(env)
         space = env.observation_space
         assert isinstance(space, spaces.Dict)  # a scene env's observation
-        self.keys = [k for k in ("image", "subtask") if k in space.spaces]
+        self.keys = [k for k in ("image", "subtask", "target") if k in space.spaces]
         self.observation_space = spaces.Dict({k: space[k] for k in self.keys})
 
     def observation(self, observation: dict) -> dict:

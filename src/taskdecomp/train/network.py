@@ -3,7 +3,8 @@
 Holds:
     MiniGridCNN -- three small convolutions over MiniGrid's 7x7x3 view (16, 32, 64 channels,
         2x2 kernels, a 2x2 max-pool after the first), 64 features; with the sub-task index in
-        the observation, its one-hot code is appended.
+        the observation, its one-hot code is appended, and with the target, its three
+        numbers.
     policy_kwargs -- the rest of that network for SB3's policies: an LSTM of 64 units shared
         by actor and critic, and 64-unit tanh heads.
 
@@ -13,6 +14,7 @@ does.
 
 from __future__ import annotations
 
+import numpy as np
 import torch
 from gymnasium import spaces
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
@@ -22,7 +24,7 @@ __all__ = ["MiniGridCNN", "policy_kwargs"]
 
 
 class MiniGridCNN(BaseFeaturesExtractor):
-    """Image convolutions (+ the one-hot sub-task index when the observation has one)."""
+    """Image convolutions (+ the one-hot sub-task index and the target, when observed)."""
 
     def __init__(self, observation_space: spaces.Dict) -> None:
         image = observation_space["image"]
@@ -31,7 +33,9 @@ class MiniGridCNN(BaseFeaturesExtractor):
         embedding = ((height - 1) // 2 - 2) * ((width - 1) // 2 - 2) * 64
         subtask = observation_space.spaces.get("subtask")
         extra = int(subtask.n) if isinstance(subtask, spaces.Discrete) else 0
-        super().__init__(observation_space, features_dim=embedding + extra)
+        target = observation_space.spaces.get("target")
+        target_size = int(np.prod(target.shape)) if isinstance(target, spaces.Box) else 0
+        super().__init__(observation_space, features_dim=embedding + extra + target_size)
         self.image_conv = nn.Sequential(
             nn.Conv2d(channels, 16, (2, 2)),
             nn.ReLU(),
@@ -43,11 +47,14 @@ class MiniGridCNN(BaseFeaturesExtractor):
             nn.Flatten(),
         )
         self.has_subtask = extra > 0
+        self.has_target = target_size > 0
 
     def forward(self, observations: dict[str, torch.Tensor]) -> torch.Tensor:
         features = self.image_conv(observations["image"].float())
         if self.has_subtask:  # SB3 one-hot encodes a Discrete observation itself
             features = torch.cat([features, observations["subtask"].float().flatten(1)], dim=1)
+        if self.has_target:
+            features = torch.cat([features, observations["target"].float().flatten(1)], dim=1)
         return features
 
 

@@ -8,9 +8,10 @@ Holds:
 from __future__ import annotations
 
 from taskdecomp.planner.subtasks import SubTask
-from taskdecomp.scene.geometry import STEPS, cheapest
-from taskdecomp.simulator.navigation import distances_to_face
-from taskdecomp.verify.dfa import DFAState, SceneDFA
+from taskdecomp.scene.geometry import cheapest
+from taskdecomp.simulator.navigation import actions_to_face
+from taskdecomp.verify.dfa import VECTORS, DFAState, SceneDFA
+from taskdecomp.verify.objectives import objectives_bound, placing_bound
 
 __all__ = ["Bound"]
 
@@ -45,19 +46,32 @@ class Bound:
     agent, whose neighbours are within two moves of the object's.
     """
 
+    @classmethod
+    def of(cls, dfa: SceneDFA, subtasks: tuple[SubTask, ...] | None) -> Bound:
+        """The bound of ``dfa`` and ``subtasks``, built once: its fields and estimates serve
+        the searches from every start direction."""
+        key = None if subtasks is None else tuple(subtasks)
+        if key not in dfa.bounds:
+            dfa.bounds[key] = cls(dfa, subtasks)
+        return dfa.bounds[key]
+
     def __init__(self, dfa: SceneDFA, subtasks: tuple[SubTask, ...] | None) -> None:
         self.dfa, self.subtasks = dfa, subtasks
         self.fields: dict = {}
         self.onwards: dict = {}
+        self.legs: dict = {}
+        self.toggles: dict = {}
         self.memo: dict = {}
         self.support = dfa.scene.object(dfa.task.support).cell
         self.locks = self._locks()
+        self.goal_place = [(dfa.goal_object, dfa.goal_support)]
         # a final state of several objectives: each one's goal-alone bound, on the same state
         # layout (the scene is the same), and the largest of them
         reach = dfa.spec.reach if dfa.spec is not None else None
         self.parts = [Bound(SceneDFA(dfa.scene, task), None) for task in reach or ()]
         for part in self.parts:
-            part.fields = self.fields  # one scene: one walking field per target, shared
+            # one scene: its walking fields, legs and door toggles serve every part
+            part.fields, part.legs, part.toggles = self.fields, self.legs, self.toggles
         keys = {k.name for k in dfa.scene.keys}
         # the other objectives' takes and puts are actions of their own, apart from all an
         # objective's bound counts, unless a key is one of them (its take is counted there)
@@ -93,12 +107,15 @@ class Bound:
         return found
 
     def field(self, cell):
+        """(cell, direction) -> the fewest moves to face ``cell``
+        (:func:`~taskdecomp.simulator.navigation.actions_to_face`)."""
         if cell not in self.fields:
-            self.fields[cell] = distances_to_face(self.dfa.scene, cell)
+            self.fields[cell] = actions_to_face(self.dfa.scene, cell)
         return self.fields[cell]
 
-    def walk(self, agent, target) -> int:
-        return self.field(target).get(agent, 0)
+    def walk(self, state: DFAState, target) -> int:
+        """The fewest moves from the agent's pose to one facing ``target``."""
+        return self.field(target).get((state.agent, state.direction), 0)
 
     def _where(self, state: DFAState, name: str):
         """The cell of a movable (its holder's when held), None when carried."""
@@ -133,73 +150,59 @@ class Bound:
         if spec is not None:  # each letter on the way to acceptance is one more state
             left = spec.automaton.distance[state.spec] or 0
             if self.parts:  # all objectives must hold at once: each one's bound is a bound
-                left = max(left, self._objectives(state))
+                left = max(left, objectives_bound(self, state))
             return max(left, self._subtasks_left(state, done)) if self.subtasks else left
         if self.subtasks:
             return self._subtasks_left(state, done)
-        return self._goal_alone(state)
-
-    def _objectives(self, state: DFAState) -> int:
-        """The larger of: the largest objective's goal-alone bound plus the takes and puts the
-        others still need (one hand: each is its own action); and the carrying legs of all
-        the objectives left, each with its take and put, plus the walk to the first (see
-        :meth:`_legs`)."""
-        needs = [0 if m in state.held[h] else 1 + (state.carrying != m)
-                 for m, h in self.places]  # fmt: skip
-        total = sum(needs) if self.apart else 0
-        largest = max(
-            part._goal_alone(state) + total - (need if self.apart else 0)
-            for part, need in zip(self.parts, needs, strict=True)
-        )
-        return max(largest, self._legs(state))
-
-    def _legs(self, state: DFAState) -> int:
-        """With one hand, each objective's thing is carried on its own: the forward moves
-        made holding it are at least the walk from the cells next to it to facing its holder
-        (a drop and a take again, two actions of their own, shift it by at most two cells),
-        and the moves before the first take at least the walk to the nearest; these moves,
-        the takes, the puts and the toggles of the closed containers they use are distinct
-        actions."""
-        dfa = self.dfa
-        total, approach, holding = 0, None, False
-        rooms = set()  # where the agent must still go: the things' rooms and their holders'
-        for m, h in self.places:
-            if m in state.held[h]:
-                continue
-            target = dfa.holders[h].cell
-            rooms.add(dfa.scene.room_of(target))
-            total += 1 + self._closed(state, h)  # the put, and opening its container
-            if state.carrying == m:
-                holding = True
-                total += self.walk(state.agent, target)
-                continue
-            where = self._where(state, dfa.movables[m].name)
-            rooms.add(dfa.scene.room_of(where))
-            total += 1 + _least_next_to(self.field(target), where)  # the take, the leg
-            total += self._shut(state, dfa.movables[m].name)
-            walk = self.walk(state.agent, where)
-            approach = walk if approach is None else min(approach, walk)
-        # and a toggle for each door not open on the cheapest way to the farthest such room
-        toggles = self._toggles(state, dfa.scene.room_of(state.agent))
-        doors = max((toggles.get(room, 0) for room in rooms), default=0)
-        return total + doors + (0 if holding or approach is None else approach)
+        return max(self._goal_alone(state), placing_bound(self, state, self.goal_place))
 
     def _subtasks_left(self, state: DFAState, done: int) -> int:
-        if self.subtasks:
-            n = len(self.subtasks)
-            if done >= n:
-                return 0
-            sub = self.subtasks[done]
+        """One manipulation for each sub-task left, and the walks between their targets in
+        order (see :meth:`_chain`)."""
+        subtasks = self.subtasks or ()
+        if done >= len(subtasks):
+            return 0
+        return len(subtasks) - done + self._chain(state, subtasks[done:])
+
+    def _chain(self, state: DFAState, subtasks) -> int:
+        """The forward moves of any way through ``subtasks`` in order: each is completed
+        facing its target (the door or container, the holder or cell of the thing to take,
+        the support or container to put into), so the moves from completing one to facing
+        the next are at least the walk from the cells next to the first target to facing
+        the second (:func:`_least_next_to`), and the first's at least the agent's walk to
+        it. Where a thing will lie is known until a sub-task drops it on the floor; a target
+        not known is skipped, which keeps a lower bound: the walk from the cells next to
+        the target before it to the one after is no longer than the two legs through it."""
+        scene = self.dfa.scene
+        where: dict = {}
+        total, previous = 0, None
+        for sub in subtasks:
+            target = None
             if sub.verb in ("open", "close"):
-                target = self.dfa.scene.object(sub.object).cell
+                target = scene.object(sub.object).cell
             elif sub.verb in ("put", "insert") and sub.target:
-                target = self.dfa.scene.object(sub.target).cell
+                target = scene.object(sub.target).cell
             elif sub.verb == "take":
-                target = self._where(state, sub.object)
+                target = (
+                    where[sub.object] if sub.object in where else self._where(state, sub.object)
+                )
+            if sub.verb in ("put", "insert", "drop"):
+                where[sub.object] = target  # None: dropped somewhere on the floor
+            if target is None:
+                continue
+            if previous is None:
+                total += self.walk(state, target)
             else:
-                target = None
-            return (n - done) + (self.walk(state.agent, target) if target is not None else 0)
-        return 0
+                total += self._leg(previous, target)
+            previous = target
+        return total
+
+    def _leg(self, start, target) -> int:
+        key = (start, target)
+        known = self.legs.get(key)
+        if known is None:
+            known = self.legs[key] = _least_next_to(self.field(target), start)
+        return known
 
     def _goal_alone(self, state: DFAState) -> int:
         dfa = self.dfa
@@ -211,7 +214,7 @@ class Bound:
         support_room = dfa.scene.room_of(self.support)
         shut = self._closed(state, dfa.goal_support)  # a closed container to put into
         if where is None:
-            estimate = (self.walk(state.agent, self.support) + 1 + toggles.get(support_room, 0)
+            estimate = (self.walk(state, self.support) + 1 + toggles.get(support_room, 0)
                         + shut)  # fmt: skip
             # held: to cross a locked door it is put down, and later taken again and put
             return max(estimate, self._keys_first(state, here, support_room, 4))
@@ -219,7 +222,9 @@ class Bound:
         object_room = dfa.scene.room_of(where)
         doors = max(toggles.get(object_room, 0), toggles.get(support_room, 0))
         shut += self._shut(state, dfa.task.object)  # and the one it is taken from
-        estimate = self.walk(state.agent, where) + 1 + onward + 1 + doors + shut
+        # with one hand, whatever is carried is put down before the object is taken
+        busy = int(state.carrying != -1)
+        estimate = self.walk(state, where) + 1 + onward + 1 + doors + shut + busy
         # a locked door to cross: past it, the key is put down (one hand), the object taken
         # and put; the object cannot be in hand at the toggle, the key is
         return max(estimate, self._keys_first(state, here, object_room, 3),
@@ -242,9 +247,9 @@ class Bound:
             door_field = self.field(door.cell)
             where = self._where(state, key)
             if where is None:  # the key in hand
-                walk = door_field.get(state.agent, 0)
+                walk = door_field.get((state.agent, state.direction), 0)
             else:
-                walk = self.walk(state.agent, where) + 1 + _least_next_to(door_field, where)
+                walk = self.walk(state, where) + 1 + _least_next_to(door_field, where)
                 walk += self._shut(state, key)
             largest = max(largest, walk + 1 + after)
         return largest
@@ -263,6 +268,10 @@ class Bound:
         manipulation apart from the moves, the take and the put counted beside it)."""
         if start is None:
             return {}
+        key = (state.status, start)
+        known = self.toggles.get(key)
+        if known is not None:
+            return known
         dfa = self.dfa
 
         def edges(room):
@@ -271,11 +280,14 @@ class Bound:
                     other = door.rooms[1] if door.rooms[0] == room else door.rooms[0]
                     yield other, int(state.status[dfa.switch_index[door.name]] != "open")
 
-        return cheapest(start, edges)
+        known = self.toggles[key] = cheapest(start, edges)
+        return known
 
 
 def _least_next_to(field: dict, cell) -> int:
-    """The least value of a distance field over the cells next to ``cell`` (0: none)."""
+    """The least value of a pose field over the poses facing ``cell`` from a cell next to
+    it (0: none): where the agent stands after a manipulation of ``cell``."""
     x, y = cell
-    return min((field[c] for dx, dy in STEPS.values() if (c := (x + dx, y + dy)) in field),
+    return min((field[pose] for direction, (dx, dy) in enumerate(VECTORS)
+                if (pose := ((x - dx, y - dy), direction)) in field),
                default=0)  # fmt: skip

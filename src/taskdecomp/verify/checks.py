@@ -44,11 +44,24 @@ class VerifyReport:
     optimum: dict[str, tuple[Solution | None, Solution | None]] = field(default_factory=dict)
     #: direction -> why the goal alone has no optimum there ('not proven within N states')
     goal_alone_notes: dict[str, str] = field(default_factory=dict)
+    #: direction -> (no shorter, no longer) for a goal-alone optimum not proven; None: unknown
+    goal_alone_bounds: dict[str, tuple[int, int | None]] = field(default_factory=dict)
     spec: TaskSpec | None = None
 
     @property
     def passed(self) -> bool:
         return all(check.passed for check in self.checks)
+
+    def goal_alone(self, direction: str) -> str:
+        """The goal-alone optimum facing ``direction``, or why it is not known, in words."""
+        free = self.optimum[direction][1]
+        if free is not None:
+            return f"{free.length} actions"
+        note = self.goal_alone_notes.get(direction, "none")
+        if direction in self.goal_alone_bounds:
+            lower, upper = self.goal_alone_bounds[direction]
+            note += f"; at least {lower} actions" + (f", at most {upper}" if upper else "")
+        return note
 
     def returns(self, solution: Solution) -> dict:
         return returns_of(solution.completions, len(self.subtasks), solution.length, self.max_steps)
@@ -61,6 +74,11 @@ class VerifyReport:
                 "actions": [a.name for a in ours.actions] if ours else None,
                 "returns": self.returns(ours) if ours else None,
                 "goal_only_length": free.length if free else None,
+                **(
+                    {"goal_only_bounds": list(self.goal_alone_bounds[direction])}
+                    if direction in self.goal_alone_bounds
+                    else {}
+                ),  # fmt: skip
                 "goal_only_sparse_return": (
                     100.0 * time_factor(free.length, self.max_steps) if free else None
                 ),
@@ -129,6 +147,10 @@ def check_theorem(report: VerifyReport, dfa: SceneDFA, budget: int) -> Check:
         )
         if not isinstance(free, Solution):
             report.goal_alone_notes[direction] = free.reason
+            if free.lower is not None:
+                # the sub-tasks' solution reaches the goal too: no shortest one is longer
+                upper = ours.length if isinstance(ours, Solution) else None
+                report.goal_alone_bounds[direction] = (free.lower, upper)
         if not isinstance(ours, Solution):
             failures.append(f"facing {direction}: {ours.reason}")
     if failures:

@@ -60,6 +60,7 @@ class SceneDFA:
         }
         self.goal_support = self.holder_index[task.support]
         self.goal_object = self.movable_index[task.object]
+        self.bounds: dict = {}  # verify's search bounds, one per sub-task list (Bound.of)
         self._tests = [self._test(atom) for atom in self.spec.automaton.atoms] if self.spec else []
 
     def _test(self, atom):

@@ -1,4 +1,4 @@
-"""Theorem 1 for an instance: breadth-first search over the product of the simulator's DFA and
+"""Theorem 1 for an instance: the shortest solutions in the product of the simulator's DFA and
 the sub-task counter.
 
 Holds:
@@ -47,6 +47,8 @@ class SearchFailure:
     exhausted_budget: bool = False
     #: the most sub-tasks any reachable state completes
     furthest: int = 0
+    #: with the budget spent: no solution is shorter (A*'s least estimate left to search)
+    lower: int | None = None
 
 
 def returns_of(completions: tuple[int, ...], n: int, steps: int, max_steps: int) -> dict:
@@ -60,9 +62,9 @@ def returns_of(completions: tuple[int, ...], n: int, steps: int, max_steps: int)
     return {"dense": dense + goal, "sparse": goal}
 
 
-def _successors(dfa, subtasks, n, node):
+def _successors(dfa, subtasks, n, node, actions=ACTIONS):
     state, done = node
-    for action in ACTIONS:
+    for action in actions:
         after = dfa.step(state, action)
         if after == state:
             continue
@@ -86,29 +88,6 @@ def _successors(dfa, subtasks, n, node):
         yield action, (after, progress)
 
 
-def _shortest_length(dfa, start, subtasks, budget: int, bound: Bound):
-    """A*'s optimum length from ``start``, or None (no solution), or -1 (the budget ran
-    out)."""
-    n = len(subtasks) if subtasks else 0
-    root = (start, 0)
-    best = {root: 0}
-    counter = itertools.count()
-    frontier = [(bound(start, 0), next(counter), 0, root)]
-    while frontier:
-        _, _, cost, node = heapq.heappop(frontier)
-        if cost > best[node]:
-            continue
-        if node[1] == n and dfa.is_goal(node[0]):
-            return cost
-        if len(best) > budget:
-            return -1
-        for _, child in _successors(dfa, subtasks, n, node):
-            if cost + 1 < best.get(child, cost + 2):
-                best[child] = cost + 1
-                heapq.heappush(frontier, (cost + 1 + bound(*child), next(counter), cost + 1, child))
-    return None
-
-
 def solve(
     dfa: SceneDFA,
     start: DFAState,
@@ -122,30 +101,62 @@ def solve(
     Definition 8 needs nothing closed and closing only makes re-opening possible (the length
     is the same, and the state space grows with the doors rather than their subsets).
 
-    A* with :class:`Bound` finds the optimum length L; then a breadth-first search that
-    drops every node whose depth plus bound passes L returns the solution the plain
-    breadth-first search returns (the first in the order of the actions): every node of a
-    shortest path, and of the first shortest path to any such node, has depth plus bound at
-    most L, so the pruning removes none of them. When L is not found within the budget, the
-    plain search runs, for its reason."""
-    bound = Bound(dfa, subtasks)
-    length = _shortest_length(dfa, start, subtasks, budget, bound)
-    if length == -1:
-        return SearchFailure(
-            f"not proven within {budget:,} states (raise the budget, --budget)", budget, True
-        )
-    return _breadth_first(
-        dfa, start, subtasks, budget, bound if length is not None else None, length
-    )
+    A* with :class:`Bound`, which is admissible, and reopening a state reached more cheaply:
+    the first goal taken from the frontier is the optimum. Among states of equal estimate
+    the deepest goes first (fewer states on the last plateau) and then the first pushed,
+    so the solution is the same on every run. Its length is the plain breadth-first
+    search's (``tests/verify`` compares them); ``budget`` caps the states kept."""
+    bound = Bound.of(dfa, subtasks)
+    n = len(subtasks) if subtasks else 0
+    root = (start, 0)
+    best = {root: 0}
+    parent: dict = {root: None}
+    counter = itertools.count()
+    frontier = [(bound(start, 0), 0, next(counter), root)]
+    furthest = 0
+    while frontier:
+        estimate, depth, _, node = heapq.heappop(frontier)
+        cost = -depth
+        if cost > best[node]:
+            continue
+        if node[1] == n and dfa.is_goal(node[0]):
+            return _unwind(parent, node, len(best))
+        if len(best) > budget:
+            # every shortest solution has a state on the frontier whose estimate is at most
+            # its length (the bound is admissible), and this one's is the least there
+            return SearchFailure(
+                f"not proven within {budget:,} states (raise the budget, --budget)",
+                len(best), True, furthest, estimate,
+            )  # fmt: skip
+        for action, child in _successors(dfa, subtasks, n, node):
+            if cost + 1 < best.get(child, cost + 2):
+                best[child], parent[child] = cost + 1, (node, action)
+                furthest = max(furthest, child[1])
+                estimate = cost + 1 + bound(*child)
+                heapq.heappush(frontier, (estimate, -cost - 1, next(counter), child))
+    return SearchFailure(_no_solution(subtasks, furthest, len(best)), len(best), False, furthest)
 
 
-def _breadth_first(dfa, start, subtasks, budget, bound, limit) -> Solution | SearchFailure:
+def _no_solution(subtasks, furthest: int, explored: int) -> str:
+    if subtasks:
+        n = len(subtasks)
+        if furthest < n:
+            return (
+                f"sub-task {furthest + 1} of {n}, '{subtasks[min(furthest, n - 1)].text}', is "
+                f"never completed in any of the {explored:,} states reachable with the shield on"
+            )
+        return "every sub-task is done but the goal is never reached afterwards"
+    return f"no state of the {explored:,} reachable from the start reaches the goal"
+
+
+def _breadth_first(dfa, start, subtasks, budget) -> Solution | SearchFailure:
+    """The plain breadth-first search over single actions: the reference ``solve`` is
+    tested against."""
     n = len(subtasks) if subtasks else 0
     root = (start, 0)
     parent: dict[tuple[DFAState, int], tuple[tuple[DFAState, int], HomeActions] | None] = {
         root: None
     }
-    depth = {root: 0}
     frontier = deque([root])
     furthest = 0
     if root[1] == n and dfa.is_goal(start):
@@ -155,10 +166,7 @@ def _breadth_first(dfa, start, subtasks, budget, bound, limit) -> Solution | Sea
         for action, child in _successors(dfa, subtasks, n, node):
             if child in parent:
                 continue
-            if bound is not None and depth[node] + 1 + bound(*child) > limit:
-                continue
             parent[child] = (node, action)
-            depth[child] = depth[node] + 1
             furthest = max(furthest, child[1])
             if dfa.is_goal(child[0]) and child[1] == n:
                 return _unwind(parent, child, len(parent))
@@ -168,15 +176,7 @@ def _breadth_first(dfa, start, subtasks, budget, bound, limit) -> Solution | Sea
                 f"not proven within {budget:,} states (raise the budget, --budget)",
                 len(parent), True, furthest,
             )  # fmt: skip
-    if subtasks:
-        reason = (
-            f"sub-task {furthest + 1} of {n}, '{subtasks[min(furthest, n - 1)].text}', is "
-            f"never completed in any of the {len(parent):,} states reachable with the shield on"
-            if furthest < n
-            else "every sub-task is done but the goal is never reached afterwards"
-        )
-    else:
-        reason = f"no state of the {len(parent):,} reachable from the start reaches the goal"
+    reason = _no_solution(subtasks, furthest, len(parent))
     return SearchFailure(reason, len(parent), False, furthest)
 
 
