@@ -61,6 +61,7 @@ class Bound:
         self.onwards: dict = {}
         self.legs: dict = {}
         self.toggles: dict = {}
+        self.orders: dict = {}  # objectives._orders' estimates
         self.memo: dict = {}
         self.support = dfa.scene.object(dfa.task.support).cell
         self.locks = self._locks()

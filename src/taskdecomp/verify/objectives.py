@@ -122,6 +122,12 @@ def _orders(bound: Bound, state: DFAState, left) -> int:
     busy = int(carried != -1 and all(carried != m for m, *_ in jobs))
     where = [None if carried == m else bound._where(state, dfa.movables[m].name)
              for m, *_ in jobs]  # fmt: skip
+    # the estimate depends on the agent's pose, the jobs and where their things are, not on
+    # the rest of the state: states that differ only there share it
+    memo_key = (state.agent, state.direction, carried, tuple(jobs), tuple(where))
+    known = bound.orders.get(memo_key)
+    if known is not None:
+        return known
     best: list[int | None] = [None]
 
     def walk(previous, cell) -> int:
@@ -160,7 +166,8 @@ def _orders(bound: Bound, state: DFAState, left) -> int:
             search(phase[:j] + (new,) + phase[j + 1 :], point, total + step)
 
     search((0,) * len(jobs), None, busy)
-    return best[0] or 0
+    known = bound.orders[memo_key] = best[0] or 0
+    return known
 
 
 def _keys(bound: Bound, state: DFAState, left) -> list:
