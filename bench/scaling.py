@@ -4,12 +4,12 @@ For each house (``taskdecomp.scene.generate.generate_house``, seed 1): the time 
 TextWorld game and ground its rules (the first run; the Inform7 compile is not needed to
 plan and is cached by content when it runs), the optimal planner's A* on the grounded game
 (the cached case), TextWorld's breadth-first search and Table A1's Q-learning beside it where
-they finish within their budgets, and verify's searches from every start direction (several
-objectives: as one final state, their spec). A search past its budget is printed as
-'>budget'; 'optimum' is the goal alone's from the first direction, or, past the budget,
-the least it can be (A*'s frontier) and the most (the sub-tasks' solution); 'verify' is
-both searches from every direction, proven or not. Writes the plot to
-docs/results/scaling/scaling.png.
+they finish within their budgets, and verify's Theorem 1 check (several objectives: as one final
+state, their spec): 'Thm 1' is the shortest solution with the sub-tasks from the first
+direction, 'optimum' the goal alone's, or, past the budget, the least it can be (A*'s
+frontier) and the most (the sub-tasks' solution), and 'verify' the check's time, both
+searches from every direction, proven or not. A search past its budget is '>budget'.
+Writes the plot to docs/results/scaling/scaling.png.
 
     python bench/scaling.py [--quick]
 """
@@ -28,7 +28,8 @@ from taskdecomp.scene import parse_scene
 from taskdecomp.scene.generate import GenerateError, generate_house
 from taskdecomp.spec import spec_of_tasks
 from taskdecomp.task import make_task
-from taskdecomp.verify import SceneDFA, Solution, solve
+from taskdecomp.verify import SceneDFA, VerifyReport
+from taskdecomp.verify.checks import check_theorem
 
 PLOT = Path(__file__).parents[1] / "docs" / "results" / "scaling" / "scaling.png"
 
@@ -66,19 +67,26 @@ def measure(rooms, movables, objectives, args) -> dict:
         # several objectives: one final state, the spec of them all
         spec = spec_of_tasks(scene, tasks) if objectives > 1 else None
         dfa = SceneDFA(scene, tasks[-1], spec)
-        for name, constraint in (("theorem1", subtasks), ("goal_alone", None)):
-            started = time.perf_counter()
-            found = [solve(dfa, s, constraint, args.verify_budget) for s in dfa.start_states()]
-            ok = all(isinstance(f, Solution) for f in found)
-            row[name] = time.perf_counter() - started if ok else None
-            row[name + "_seconds"] = time.perf_counter() - started
-            row[name + "_found"] = found
+        report = VerifyReport(scene, tasks[-1], tuple(subtasks), 1000, spec=spec)
+        started = time.perf_counter()
+        # verify's Theorem 1 check: the sub-tasks' search, then the goal alone's, which ends
+        # once the sub-tasks' solution is proven shortest, and is not run again for the
+        # other directions once one is past the budget
+        check = check_theorem(report, dfa, args.verify_budget)
+        row["verify_seconds"] = time.perf_counter() - started
+        ours = [o for o, _ in report.optimum.values()]
+        free = [f for _, f in report.optimum.values()]
+        row["theorem1"] = row["verify_seconds"] if check.passed else None
+        row["goal_alone"] = row["verify_seconds"] if all(free) and check.passed else None
+        row["theorem1_found"] = [o if o is not None else None for o in ours]
+        bounds = list(report.goal_alone_bounds.values())
+        row["goal_alone_found"] = free
         # the goal alone's optimum from the first direction, or the bounds on it
-        free, ours = row["goal_alone_found"][0], row["theorem1_found"][0]
-        if isinstance(free, Solution):
-            row["optimum"] = str(free.length)
-        elif free.lower is not None:
-            row["optimum"] = f"{free.lower}..{ours.length if isinstance(ours, Solution) else '?'}"
+        if free[0] is not None:
+            row["optimum"] = str(free[0].length)
+        elif bounds:
+            lower, upper = bounds[0]
+            row["optimum"] = f"{lower}..{upper if upper is not None else '?'}"
     return row
 
 
@@ -109,8 +117,8 @@ def main() -> None:
     rows = []
     print("generated houses (seed 1; locked doors: 1 up to 4 rooms, then 2); times on this machine")
     print(f"{'rooms':>5} {'mov':>3} {'obj':>3} {'lock':>4} {'build':>8} {'A*':>8} {'states':>8} "
-          f"{'length':>6} {'BFS':>8} {'Q-learn':>8} {'Thm 1':>8} {'alone':>8} "
-          f"{'optimum':>8} {'verify':>8}")  # fmt: skip
+          f"{'length':>6} {'BFS':>8} {'Q-learn':>8} {'Thm 1':>8} {'optimum':>8} "
+          f"{'verify':>8}")  # fmt: skip
     for rooms in sizes:
         for movables in (1, 3, 6):
             for objectives in (1, 2, 3):
@@ -128,19 +136,23 @@ def main() -> None:
                       f"{row['length'] if row['length'] else '-':>6} "
                       f"{fmt(row['bfs']) if 'bfs' in row else '-':>8} "
                       f"{fmt(q) if q != '-' else '-':>8} "
-                      f"{fmt(row['theorem1']) if 'theorem1' in row else '-':>8} "
-                      f"{fmt(row['goal_alone']) if 'goal_alone' in row else '-':>8} "
-                      f"{row.get('optimum', '-'):>8} {_verify_time(row):>8}",
+                      f"{_theorem(row):>8} {row.get('optimum', '-'):>8} {_verify_time(row):>8}",
                       flush=True)  # fmt: skip
     plot(rows)
     print(f"plot: {PLOT.relative_to(Path(__file__).parents[1])}")
 
 
+def _theorem(row) -> str:
+    """Theorem 1's shortest solution from the first direction, or why there is none."""
+    if "theorem1_found" not in row:
+        return "-"
+    found = row["theorem1_found"][0]
+    return str(found.length) if found is not None else ">budget"
+
+
 def _verify_time(row) -> str:
     """Both searches from every direction, whether or not the goal alone was proven."""
-    if "theorem1_seconds" not in row:
-        return "-"
-    return fmt(row["theorem1_seconds"] + row["goal_alone_seconds"])
+    return fmt(row["verify_seconds"]) if "verify_seconds" in row else "-"
 
 
 def read_rows(path: Path) -> list[dict]:

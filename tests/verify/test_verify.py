@@ -143,6 +143,25 @@ def test_the_search_budget_says_when_it_runs_out():
     assert result.reason == "not proven within 5 states (raise the budget, --budget)"
 
 
+def test_a_known_solution_ends_the_search_only_when_nothing_shorter_is_left():
+    from taskdecomp.scene.generate import generate_house
+
+    for scene, optimum in ((load_scene("hard"), 29),
+                           (parse_scene(generate_house(2, 3, 1, 1, 2)), 40)):  # fmt: skip
+        from taskdecomp.spec import spec_of_tasks
+
+        tasks = [make_task(scene, **o) for o in scene.objectives]
+        spec = spec_of_tasks(scene, tasks) if len(tasks) > 1 else None
+        task = tasks[-1]
+        dfa = SceneDFA(scene, task, spec)
+        start = dfa.start_states()[0]
+        plan = make_plan(scene, [task] if spec is None else [], spec=spec)
+        ours = solve(dfa, start, plan.subtasks)
+        alone = solve(dfa, start, None, known=ours)
+        assert isinstance(alone, Solution) and alone.length == optimum <= ours.length
+        assert alone.states_explored <= solve(dfa, start, None).states_explored
+
+
 @pytest.mark.parametrize("budget", [5, 40, 100])
 def test_a_search_past_its_budget_bounds_the_optimum_from_below(budget):
     scene = load_scene("hard")
@@ -154,16 +173,22 @@ def test_a_search_past_its_budget_bounds_the_optimum_from_below(budget):
     assert 0 < cut.lower <= optimum
 
 
-def test_verify_reports_the_bounds_of_a_goal_alone_optimum_it_could_not_prove(capsys):
-    assert main(["verify", "hard", "--budget", "130"]) == 0
+def test_verify_reports_the_bounds_of_a_goal_alone_optimum_it_could_not_prove(tmp_path, capsys):
+    from taskdecomp.scene.generate import generate_house
+
+    # two objectives in two rooms: the sub-tasks' order costs 4 actions over the goal alone's
+    scene = tmp_path / "house.yaml"
+    scene.write_text(generate_house(rooms=2, movables=3, locked=1, seed=1, objectives=2))
+    assert main(["verify", str(scene), "--budget", "2000"]) == 0
     printed = capsys.readouterr().out
-    # Theorem 1 is proven within 130 states; the goal alone is not, and is bounded by it
-    assert "goal alone: not proven within 130 states" in printed
+    # Theorem 1 is proven within 2,000 states; the goal alone is not, and is bounded by it
+    assert "goal alone: not proven within 2,000 states" in printed
+    assert "goal alone: not searched: facing east was not proven" in printed
     found = re.search(r": (\d+) actions with the sub-tasks.*at least (\d+) actions, at most (\d+)",
                       printed)  # fmt: skip
     assert found is not None, printed
     with_subtasks, lower, upper = map(int, found.groups())
-    assert lower <= upper == with_subtasks
+    assert lower <= 40 < upper == with_subtasks  # 40: the optimum, with a larger budget
 
 
 def test_verify_command_exit_status_and_json(tmp_path, capsys):

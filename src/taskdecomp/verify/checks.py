@@ -18,7 +18,13 @@ from taskdecomp.scene.structure import door_blocked, rooms_disconnected
 from taskdecomp.spec.task_spec import TaskSpec
 from taskdecomp.task.model import Task
 from taskdecomp.verify.dfa import SceneDFA
-from taskdecomp.verify.search import DEFAULT_STATE_BUDGET, Solution, returns_of, solve
+from taskdecomp.verify.search import (
+    DEFAULT_STATE_BUDGET,
+    SearchFailure,
+    Solution,
+    returns_of,
+    solve,
+)
 
 __all__ = ["Check", "VerifyReport", "verify"]
 
@@ -137,10 +143,23 @@ def check_a4(scene: Scene) -> Check:
 
 def check_theorem(report: VerifyReport, dfa: SceneDFA, budget: int) -> Check:
     failures = []
+    spent = None  # (direction, least length) of a goal alone the budget did not prove
     for start in dfa.start_states():
         direction = DIRECTIONS[start.direction]
         ours = solve(dfa, start, report.subtasks, budget)
-        free = solve(dfa, start, None, budget)
+        upper = ours.length if isinstance(ours, Solution) else None
+        if spent is None:
+            # the sub-tasks' solution reaches the goal too: the search ends once nothing
+            # shorter is left
+            free = solve(dfa, start, None, budget, ours if isinstance(ours, Solution) else None)
+        else:
+            # turning to the direction not proven takes at most two actions, so a solution
+            # from here is at most two shorter than the least length there
+            free = SearchFailure(
+                f"not searched: facing {spent[0]} was not proven within {budget:,} states "
+                f"(raise the budget, --budget)",
+                0, True, 0, max(spent[1] - 2, 0),
+            )  # fmt: skip
         report.optimum[direction] = (
             ours if isinstance(ours, Solution) else None,
             free if isinstance(free, Solution) else None,
@@ -148,9 +167,8 @@ def check_theorem(report: VerifyReport, dfa: SceneDFA, budget: int) -> Check:
         if not isinstance(free, Solution):
             report.goal_alone_notes[direction] = free.reason
             if free.lower is not None:
-                # the sub-tasks' solution reaches the goal too: no shortest one is longer
-                upper = ours.length if isinstance(ours, Solution) else None
                 report.goal_alone_bounds[direction] = (free.lower, upper)
+                spent = spent or (direction, free.lower)
         if not isinstance(ours, Solution):
             failures.append(f"facing {direction}: {ours.reason}")
     if failures:

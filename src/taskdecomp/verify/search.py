@@ -93,6 +93,7 @@ def solve(
     start: DFAState,
     subtasks: tuple[SubTask, ...] | None,
     budget: int = DEFAULT_STATE_BUDGET,
+    known: Solution | None = None,
 ) -> Solution | SearchFailure:
     """The shortest solution from ``start``. With ``subtasks``: the product with the
     sub-task counter, the shield on (a manipulation that does not complete the current
@@ -105,7 +106,10 @@ def solve(
     the first goal taken from the frontier is the optimum. Among states of equal estimate
     the deepest goes first (fewer states on the last plateau) and then the first pushed,
     so the solution is the same on every run. Its length is the plain breadth-first
-    search's (``tests/verify`` compares them); ``budget`` caps the states kept."""
+    search's (``tests/verify`` compares them); ``budget`` caps the states kept.
+
+    ``known``, a solution found another way (the sub-tasks' one, for the goal alone), ends
+    the search as soon as no state left can lead to a shorter one: it is then returned."""
     bound = Bound.of(dfa, subtasks)
     n = len(subtasks) if subtasks else 0
     root = (start, 0)
@@ -119,6 +123,9 @@ def solve(
         cost = -depth
         if cost > best[node]:
             continue
+        if known is not None and estimate >= known.length:
+            return Solution(known.actions, () if subtasks is None else known.completions,
+                            len(best))  # fmt: skip
         if node[1] == n and dfa.is_goal(node[0]):
             return _unwind(parent, node, len(best))
         if len(best) > budget:
