@@ -135,6 +135,13 @@ def test_a_table_in_front_of_a_door_fails_a4_and_the_theorem():
     assert "'open door', is never completed" in failed["Theorem 1 sub-tasks leave a solution"]
 
 
+def test_the_verify_command_searches_within_the_default_budget():
+    from taskdecomp.cli import build_parser
+    from taskdecomp.verify.search import DEFAULT_STATE_BUDGET
+
+    assert build_parser().parse_args(["verify", "medium"]).budget == DEFAULT_STATE_BUDGET
+
+
 def test_the_search_budget_says_when_it_runs_out():
     scene = load_scene("medium")
     dfa = SceneDFA(scene, default_task(scene))
@@ -253,6 +260,24 @@ def test_the_goal_alone_search_finds_the_plain_breadth_first_optimum(scene):
         assert found.length == plain.length
         assert found.states_explored < plain.states_explored
         assert dfa.is_goal(_replay(dfa, start, found.actions))
+
+
+@pytest.mark.slow
+def test_the_search_of_two_objectives_behind_a_locked_door_finds_the_plain_optimum():
+    # the carrying intervals with a key to fetch first (its door between a thing and its
+    # support) must not overestimate either
+    from taskdecomp.scene.generate import generate_house
+    from taskdecomp.spec import spec_of_tasks
+    from taskdecomp.verify.search import _breadth_first
+
+    scene = parse_scene(generate_house(rooms=2, movables=2, locked=1, seed=1, objectives=2))
+    tasks = [make_task(scene, **o) for o in scene.objectives]
+    dfa = SceneDFA(scene, tasks[-1], spec_of_tasks(scene, tasks))
+    start = dfa.start_states()[0]
+    found = solve(dfa, start, None)
+    plain = _breadth_first(dfa, start, None, 2_000_000)
+    assert isinstance(plain, Solution) and isinstance(found, Solution), plain
+    assert found.length == plain.length and dfa.is_goal(_replay(dfa, start, found.actions))
 
 
 def _replay(dfa, state, actions):

@@ -122,52 +122,51 @@ def _orders(bound: Bound, state: DFAState, left) -> int:
     busy = int(carried != -1 and all(carried != m for m, *_ in jobs))
     where = [None if carried == m else bound._where(state, dfa.movables[m].name)
              for m, *_ in jobs]  # fmt: skip
-    # the estimate depends on the agent's pose, the jobs and where their things are, not on
-    # the rest of the state: states that differ only there share it
-    memo_key = (state.agent, state.direction, carried, tuple(jobs), tuple(where))
-    known = bound.orders.get(memo_key)
-    if known is not None:
-        return known
-    best: list[int | None] = [None]
+    # after the first interval the agent stands at a thing or a target, so the rest of an
+    # order depends on the jobs and where their things are alone: one table per such world
+    # serves every pose of the agent in it
+    world = (carried, tuple(jobs), tuple(where))
+    table = bound.orders.get(world)
+    if table is None:
+        table = bound.orders[world] = {}
 
-    def walk(previous, cell) -> int:
-        if previous is None:
-            return bound.walk(state, cell)
-        return bound._leg(previous, cell)
-
-    def search(phase: tuple, previous, total: int) -> None:
-        # phase per job: 0 not started, 1 errand made, 2 done; each job not done still
-        # needs two manipulations at least (a take and its put or toggle)
-        left = sum(2 for p in phase if p != 2)
-        if best[0] is not None and total + left >= best[0]:
-            return
-        if not left:
-            best[0] = total
-            return
-        first = all(p == 0 for p in phase)
-        moves = []  # (cost, job, new phase, the point the agent is at afterwards)
+    def moves(phase: tuple, previous):
+        """(cost, phase after, where the agent is then) of each next interval or errand;
+        a phase per job: 0 not started, 1 errand made, 2 done."""
+        first = previous is None
         for j, (_, target, extra, needs) in enumerate(jobs):
             if phase[j] == 2:
                 continue
             ready = all(phase[k] == 2 for k in needs)
+            done, errand = phase[:j] + (2,) + phase[j + 1 :], phase[:j] + (1,) + phase[j + 1 :]
             if where[j] is None:  # in hand: put or toggled first, or dropped and taken again
                 if ready:
                     finish = 1 if first and phase[j] == 0 else 3
-                    moves.append((walk(previous, target) + finish + extra, j, 2, target))
+                    yield walk(previous, target) + finish + extra, done, target
             elif phase[j] == 0:
                 if ready:
                     leg = walk(previous, where[j]) + bound._leg(where[j], target)
-                    moves.append((leg + 2 + extra, j, 2, target))
-                moves.append((walk(previous, where[j]) + 2, j, 1, where[j]))
+                    yield leg + 2 + extra, done, target
+                yield walk(previous, where[j]) + 2, errand, where[j]
             elif ready:
-                moves.append((walk(previous, target) + 2 + extra, j, 2, target))
-        moves.sort()  # the cheapest first: an early good order prunes the rest
-        for step, j, new, point in moves:
-            search(phase[:j] + (new,) + phase[j + 1 :], point, total + step)
+                yield walk(previous, target) + 2 + extra, done, target
 
-    search((0,) * len(jobs), None, busy)
-    known = bound.orders[memo_key] = best[0] or 0
-    return known
+    def walk(previous, cell) -> int:
+        return bound.walk(state, cell) if previous is None else bound._leg(previous, cell)
+
+    def rest(phase: tuple, previous) -> int:
+        known = table.get((phase, previous))
+        if known is None:
+            if all(p == 2 for p in phase):
+                known = 0
+            else:
+                known = min(step + rest(after, point)
+                            for step, after, point in moves(phase, previous))  # fmt: skip
+            table[(phase, previous)] = known
+        return known
+
+    start = (0,) * len(jobs)
+    return busy + min(step + rest(after, point) for step, after, point in moves(start, None))
 
 
 def _keys(bound: Bound, state: DFAState, left) -> list:
