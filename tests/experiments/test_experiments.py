@@ -241,3 +241,19 @@ def test_the_report_describes_the_task_each_run_trained_on(fixture_runs, tmp_pat
     text = build_report(fixture_runs, tmp_path / "report", "fixture").read_text()
     assert "### hard: put the key in the fridge in the kitchen" in text
     assert "### medium: put the apple on the table in the living room" in text
+
+
+@pytest.mark.parametrize("study", ["houses", "temporal", "trainer"])
+def test_a_published_run_keeps_the_identity_its_folder_is_named_by(study, monkeypatch):
+    # a new setting must not change the ids of runs made before it: the runner would train
+    # them again, and --resume would not find them. (The studies of 2026-12-14, under
+    # docs/results/logs and long/, were named by the identities of their day.)
+    from taskdecomp.train.config import read_run_config
+
+    root = Path(__file__).parents[2]
+    monkeypatch.chdir(root)  # the scenes of published runs are named from the repository
+    logs = root / "docs" / "results" / study / "logs"
+    folders = sorted(p.parent for p in logs.glob("*/config.json"))
+    assert folders
+    for folder in folders:
+        assert read_run_config(folder).run_name == folder.name, folder

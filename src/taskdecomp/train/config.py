@@ -263,9 +263,8 @@ class TrainConfig:
         if self.algorithm != "recurrent-ppo":
             data["recurrence"] = None  # the others take no chunk length
         data["scene_sha256"] = hashlib.sha256(scene_text(self.scene).encode()).hexdigest()
-        if data["spec"] is None:
-            del data["spec"]  # the runs from before specs keep their identity
-        return data
+        # the runs from before these settings keep their identity while they are off
+        return {k: v for k, v in data.items() if k not in ("spec", "observe_target") or v}
 
     @property
     def run_id(self) -> str:
