@@ -30,6 +30,7 @@ from taskdecomp.spec import spec_of_tasks
 from taskdecomp.task import make_task
 from taskdecomp.verify import SceneDFA, VerifyReport
 from taskdecomp.verify.checks import check_theorem
+from taskdecomp.verify.search import DEFAULT_STATE_BUDGET
 
 PLOT = Path(__file__).parents[1] / "docs" / "results" / "scaling" / "scaling.png"
 
@@ -108,7 +109,12 @@ def main() -> None:
     parser.add_argument("--q-rooms", type=int, default=4)
     parser.add_argument("--q-seconds", type=float, default=10.0)
     parser.add_argument("--verify-rooms", type=int, default=16)
-    parser.add_argument("--verify-budget", type=int, default=100_000)
+    parser.add_argument(
+        "--verify-budget",
+        type=int,
+        default=DEFAULT_STATE_BUDGET,
+        help="states per search (default: verify's)",
+    )
     args = parser.parse_args()
     if args.replot:
         plot(read_rows(Path(args.replot)))

@@ -178,3 +178,27 @@ def test_two_doors_between_the_same_rooms_are_refused_by_the_loader():
     with pytest.raises(SceneObjectError, match="joined by two doors") as caught:
         parse_scene(TWO_DOORS_SAME_ROOMS)
     assert "'door a' and 'door b'" in str(caught.value)
+
+
+def test_the_parsed_text_grammar_is_kept_in_the_cache_and_read_back(tmp_path, monkeypatch):
+    from textworld.generator import text_grammar
+    from textworld.textgen import TextGrammar
+
+    monkeypatch.setenv("TASKDECOMP_CACHE", str(tmp_path))
+    monkeypatch.setattr(text_grammar.Grammar, "_cache", {})
+    scene = load_scene("medium")
+    build_game(scene, [default_task(scene)])
+    (kept,) = (tmp_path / "grammar").glob("text-grammar-*.pickle")
+    # a new process: nothing parsed yet, and parsing is not needed
+    monkeypatch.setattr(text_grammar.Grammar, "_cache", {})
+
+    def no_parsing(*args, **kwargs):
+        raise AssertionError("the grammar was parsed again")
+
+    with monkeypatch.context() as inside:
+        inside.setattr(TextGrammar, "parse", no_parsing)
+        assert build_game(scene, [default_task(scene)]).game.infos
+    # a damaged entry is parsed again
+    kept.write_bytes(b"not a pickle")
+    monkeypatch.setattr(text_grammar.Grammar, "_cache", {})
+    assert build_game(scene, [default_task(scene)]).game.infos

@@ -13,19 +13,24 @@ containers, supports and movables keep their names; keys match the locked doors 
 
 from __future__ import annotations
 
+import glob
 import hashlib
 import json
 import os
+import pickle
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import textworld
 from textworld import GameMaker
+from textworld.generator.data import KnowledgeBase
 from textworld.generator.game import Event, Game, GameOptions, Quest
+from textworld.generator.text_grammar import Grammar
 
 from taskdecomp.abstraction.knowledge import knowledge_base, logic_digest
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.files import safe_slug, source_digest
+from taskdecomp.files import safe_slug, source_digest, write_atomically
 from taskdecomp.scene.model import Scene
 from taskdecomp.task.model import Task
 
@@ -111,10 +116,49 @@ def build_game(scene: Scene, tasks: tuple[Task, ...] | list[Task]) -> TextGame:
         }
         conditions.add(maker.new_fact("at", maker.player, rooms[goal_room(tasks)]))
         maker.quests = [Quest(win_events=[Event(conditions=conditions)])]
+    files = _grammar_files(options)
+    _load_grammar(files)
     game = maker.build()
+    _keep_grammar(files)
     game.metadata["taskdecomp_scene"] = scene.name
     game.metadata["taskdecomp_tasks"] = [task.mission for task in tasks]
     return TextGame(game=game, scene=scene, tasks=tasks, maker=maker)
+
+
+def _grammar_files(options: GameOptions) -> list[str]:
+    """The text-grammar files GameMaker.build parses (TextWorld's Grammar finds them so)."""
+    theme = glob.escape(options.grammar.theme) + "*.twg"
+    files = glob.glob(os.path.join(KnowledgeBase.default().text_grammars_path, theme))
+    return sorted(files + glob.glob(os.path.join(options.kb.text_grammars_path, theme)))
+
+
+def _grammar_cache(files: list[str]) -> Path:
+    digest = hashlib.sha256(textworld.__version__.encode())
+    for name in files:
+        digest.update(name.encode() + b"\0" + Path(name).read_bytes())
+    return cache_dir() / "grammar" / f"text-grammar-{digest.hexdigest()[:16]}.pickle"
+
+
+def _load_grammar(files: list[str]) -> None:
+    """TextWorld parses its text grammar (names and descriptions) once per process, about
+    two seconds: the parsed grammar is kept in the cache, by its files' content, and read
+    back here; a damaged entry is parsed again."""
+    if all(name in Grammar._cache for name in files):
+        return
+    try:
+        parsed = pickle.loads(_grammar_cache(files).read_bytes())  # our own cache's file
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError):
+        return
+    if isinstance(parsed, dict) and set(files) <= set(parsed):
+        Grammar._cache.update({name: parsed[name] for name in files})
+
+
+def _keep_grammar(files: list[str]) -> None:
+    path = _grammar_cache(files)
+    if path.exists() or not all(name in Grammar._cache for name in files):
+        return
+    parsed = pickle.dumps({name: Grammar._cache[name] for name in files})
+    write_atomically(path, lambda tmp: tmp.write_bytes(parsed))
 
 
 def cache_dir() -> Path:

@@ -243,7 +243,7 @@ def add_commands(commands) -> None:
     verify.add_argument("--plan", metavar="JSON", help="check these sub-tasks (plan --json)")
     verify.add_argument("--json", metavar="PATH", help="write the report as JSON")
     # verify.search.DEFAULT_STATE_BUDGET (not imported: the CLI imports its layers lazily)
-    verify.add_argument("--budget", type=bounded_int(1, 10**9), default=500_000,
-                        help="states per search (default 500,000)")  # fmt: skip
+    verify.add_argument("--budget", type=bounded_int(1, 10**9), default=200_000,
+                        help="states per search (default 200,000)")  # fmt: skip
     verify.add_argument("--force", action="store_true", help="replace an existing --json file")
     verify.set_defaults(run=_cmd_verify)

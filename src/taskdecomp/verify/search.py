@@ -24,7 +24,7 @@ from taskdecomp.verify.dfa import DFAState, SceneDFA
 
 __all__ = ["DEFAULT_STATE_BUDGET", "SearchFailure", "Solution", "returns_of", "solve"]
 
-DEFAULT_STATE_BUDGET = 500_000
+DEFAULT_STATE_BUDGET = 200_000
 ACTIONS = tuple(HomeActions)
 
 
