@@ -17,6 +17,7 @@ from taskdecomp.reward import (
     NavigationShaping,
     ObserveSubtask,
     ObserveTarget,
+    PlanStarts,
     RewardError,
     SubTaskReward,
     apply_addons,
@@ -378,6 +379,7 @@ def test_add_ons_stack_by_layer_over_one_core_and_each_can_be_asked_for_alone():
         "idle_penalty",
         "observe_subtask",
         "observe_target",
+        "plan_starts",
     ]
     assert isinstance(wrapped("dense", scene="medium", observe_target=True), ObserveTarget)
     assert isinstance(wrapped("dense", scene="medium", idle_penalty=0.1), IdlePenalty)
@@ -399,3 +401,44 @@ def test_a_registered_add_on_is_applied_by_name(monkeypatch):
     monkeypatch.setitem(ADDONS, "doubled", addon)
     env = wrapped("dense", scene="medium", doubled=True)
     assert isinstance(env, Doubled) and isinstance(env.env, SubTaskReward)
+
+
+@pytest.mark.parametrize("scene", ["medium", "hard"])
+def test_plan_starts_begin_an_episode_with_the_first_sub_tasks_done(scene):
+    env = wrapped("dense", scene=scene, plan_starts=1.0)
+    core = core_of(env)
+    starts = set()
+    for seed in range(12):
+        obs, info = env.reset(seed=seed)
+        k = info["plan_start"]
+        assert 1 <= k < len(core.subtasks) and core.done == k
+        assert core.scene_env.step_count == 0  # the clock starts now
+        starts.add(k)
+        *_, info = env.step(A.left)
+        assert info["plan_start"] == k
+    assert len(starts) > 1  # drawn, not fixed
+    again = wrapped("dense", scene=scene, plan_starts=1.0)
+    assert [again.reset(seed=s)[1]["plan_start"] for s in range(6)] == [
+        env.reset(seed=s)[1]["plan_start"] for s in range(6)
+    ]
+    off = wrapped("dense", scene=scene, plan_starts=0.5)
+    assert {off.reset(seed=s)[1]["plan_start"] for s in range(20)} >= {0}
+    assert not isinstance(wrapped("dense", scene=scene), PlanStarts)
+
+
+def test_an_episode_started_along_the_plan_still_ends_at_the_goal():
+    from taskdecomp.problem import resolve
+    from taskdecomp.train.config import TrainConfig
+    from taskdecomp.verify import SceneDFA, solve
+
+    env = wrapped("dense", scene="medium", plan_starts=1.0)
+    core = core_of(env)
+    _, info = env.reset(seed=3)
+    scene_env = core.scene_env
+    dfa = SceneDFA(scene_env.scene, scene_env.task)
+    rest = core.subtasks[core.done :]
+    solution = solve(dfa, dfa.from_env(scene_env), rest)
+    assert resolve(TrainConfig(scene="medium")).subtasks[core.done :] == rest
+    for action in solution.actions:
+        _, reward, terminated, *_ = env.step(action)
+    assert terminated and reward > 90  # the goal's 100, times the time factor from 0

@@ -488,3 +488,23 @@ def test_a_run_killed_while_writing_a_checkpoint_resumes_from_the_one_before(tmp
     assert seed_columns(tmp_path / "killed" / "log.csv") == seed_columns(
         tmp_path / "whole" / "log.csv"
     )
+
+
+def test_episodes_started_along_the_plan_are_trained_on_not_counted(tmp_path):
+    from taskdecomp.problem import resolve
+    from taskdecomp.train.envs import make_env
+
+    def episodes(plan_starts: float) -> list[int]:
+        # 40 steps an episode: many end within an update, by the time limit if not sooner
+        config = TrainConfig(scene="medium", plan_starts=plan_starts, frames=2048,
+                             max_steps=40, eval_episodes=0)  # fmt: skip
+        train(config, tmp_path / config.run_name, progress=False)
+        with open(tmp_path / config.run_name / "log.csv") as handle:
+            return [int(row["episodes"]) for row in csv.DictReader(handle)]
+
+    assert episodes(0.0)[0] > 16 and episodes(1.0) == [0]  # every episode a plan start
+    config = TrainConfig(scene="medium", plan_starts=1.0)
+    assert config.reward_label == "dense-starts1"
+    problem = resolve(config)
+    assert "plan_start" in make_env(config, problem)().reset(seed=0)[1]
+    assert "plan_start" not in make_env(config, problem, evaluation=True)().reset(seed=0)[1]

@@ -4,6 +4,7 @@ Holds:
     realize -- step a SceneEnv through one TextWorld command (navigation by breadth-first
         search, then the manipulation), returning the MiniGrid actions taken.
     RealizationError -- the command cannot be carried out from this state, and why.
+    drop_cell -- where a dropped object leaves the agent's room connected.
 
 This is the constructive side of Theorem 1: each abstract command has a MiniGrid action
 sequence from the matching state. ``taskdecomp verify`` builds on it.
@@ -18,7 +19,7 @@ from taskdecomp.scene.model import Cell
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 from taskdecomp.simulator.navigation import path_to_face, walkable
 
-__all__ = ["RealizationError", "realize"]
+__all__ = ["RealizationError", "drop_cell", "realize"]
 
 
 class RealizationError(TaskdecompError):
@@ -42,7 +43,7 @@ def _face(env: SceneEnv, cell: Cell, command: str) -> list[HomeActions]:
     return _do(env, path)
 
 
-def _drop_cell(env: SceneEnv) -> Cell | None:
+def drop_cell(env: SceneEnv) -> Cell | None:
     """A free cell of the agent's room where a dropped object leaves the room connected."""
     room = env.scene.room(env.scene.room_of(env.agent_pos) or "")
     free = {c for c in room.cells if walkable(env, c)}
@@ -72,7 +73,7 @@ def realize(env: SceneEnv, command: str) -> list[HomeActions]:
         raise RealizationError(f"'{command}': the {room} has no door on its {parsed.object} side")
     state = env.dfa_state()
     if parsed.verb == "drop":
-        cell = _drop_cell(env)
+        cell = drop_cell(env)
         if cell is None:
             raise RealizationError(f"'{command}': no free cell to drop it on in the room")
         return _face(env, cell, command) + _do(env, [HomeActions.drop])

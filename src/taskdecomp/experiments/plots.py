@@ -127,7 +127,7 @@ def rollout_gif(run_dir: Path, path: Path, seed: int = 10_000, max_frames: int =
     from taskdecomp.train.trainer import load_model
 
     config, model = load_model(run_dir)
-    env = make_env(config, problem_of_run(run_dir, config), render_mode="rgb_array")()
+    env = make_env(config, problem_of_run(run_dir, config), True, render_mode="rgb_array")()
     obs, _ = env.reset(seed=seed)
     scene_env: Any = env.unwrapped
     images = [scene_env.get_frame(highlight=True, tile_size=24)]

@@ -9,6 +9,7 @@ from taskdecomp.reward.navigation import NAVIGATION_WEIGHT, NavigationShaping
 from taskdecomp.reward.observe import ObserveSubtask, ObserveTarget
 from taskdecomp.reward.registration import make_reward_env
 from taskdecomp.reward.rules import completes, potential, subtask_reward, time_factor
+from taskdecomp.reward.starts import PlanStarts
 from taskdecomp.reward.wrapper import REWARDS, RewardError, SubTaskReward, core_of
 
 __all__ = [
@@ -20,6 +21,7 @@ __all__ = [
     "NavigationShaping",
     "ObserveSubtask",
     "ObserveTarget",
+    "PlanStarts",
     "RewardError",
     "SubTaskReward",
     "apply_addons",

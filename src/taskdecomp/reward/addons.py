@@ -25,6 +25,7 @@ import gymnasium as gym
 from taskdecomp.reward.idle import IdlePenalty
 from taskdecomp.reward.navigation import NavigationShaping
 from taskdecomp.reward.observe import ObserveSubtask, ObserveTarget
+from taskdecomp.reward.starts import PlanStarts
 from taskdecomp.reward.wrapper import RewardError
 
 __all__ = ["ADDONS", "AddOn", "addon_label", "apply_addons", "register_addon", "split_addons"]
@@ -111,6 +112,24 @@ register_addon(
         label=lambda value: "-target",
         wrap=lambda env, value: ObserveTarget(env),
         layer=31,
+    )
+)
+
+
+def _fraction(name: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not 0 <= value <= 1:
+        raise RewardError(f"{name} must be a number from 0 to 1, got {value!r}")
+    return float(value)
+
+
+register_addon(
+    AddOn(
+        "plan_starts",
+        off=0.0,
+        check=_fraction,
+        label=lambda value: f"-starts{value:g}",
+        wrap=lambda env, value: PlanStarts(env, value),
+        layer=40,  # outermost: its scripted steps pass through every other add-on
     )
 )
 

@@ -74,7 +74,8 @@ class UpdateLog(_Job):
 
     def _on_step(self) -> bool:
         for info in self.locals["infos"]:
-            if "episode" in info:
+            # an episode started along the plan (PlanStarts) is training, not a measurement
+            if "episode" in info and not info["episode"].get("plan_start"):
                 self.episodes.append(info["episode"])
         return not self.run.stop
 

@@ -1,13 +1,11 @@
 """A training run's settings: the paper's Table A2 with rl-starter-files' defaults.
 
 Holds:
-    TrainConfig -- every setting of one run, each with a one-line description (the command
-        line's --help). A run is identified by ``identity()``, every setting resolved (the
-        shield the reward takes, a digest of the scene file's content); ``run_name`` is
-        ``scene__label__seedN__<hash of the identity>``, readable and exact.
+    TrainConfig -- every setting of one run, each described in a line (the --help). A run is
+        identified by ``identity()``, every setting resolved (the shield, a digest of the
+        scene file), ``run_name`` is ``scene__label__seedN__<hash of the identity>``.
     ALGORITHMS -- the backends' names (:mod:`taskdecomp.train.backends`).
-    OPTIMAL_MEASURES -- what a near-optimal stop bounds: the longest greedy episode over the
-        starts, or their mean, each with its column of the greedy check (eval.csv).
+    OPTIMAL_MEASURES -- what a near-optimal stop bounds: the longest greedy episode, or the mean.
 """
 
 from __future__ import annotations
@@ -22,6 +20,7 @@ from taskdecomp.files import safe_slug
 from taskdecomp.reward_names import REWARDS
 from taskdecomp.train.backends import BACKENDS
 from taskdecomp.train.settings import (
+    ADDED,
     NONNEGATIVE,
     POSITIVE,
     SEEDS,
@@ -91,6 +90,9 @@ class TrainConfig:
     )
     observe_subtask: bool = _doc("add the sub-task index to the observation", default=False)
     observe_target: bool = _doc("add where the sub-task's target is (ours)", default=False)
+    plan_starts: float = _doc(
+        "part of the episodes started along the plan (ours)", Range(0, 1), default=0.0
+    )
     navigation: bool = _doc(
         "add the navigation potential (distance to the sub-task's target; ours)", default=False
     )
@@ -264,7 +266,7 @@ class TrainConfig:
             data["recurrence"] = None  # the others take no chunk length
         data["scene_sha256"] = hashlib.sha256(scene_text(self.scene).encode()).hexdigest()
         # the runs from before these settings keep their identity while they are off
-        return {k: v for k, v in data.items() if k not in ("spec", "observe_target") or v}
+        return {k: v for k, v in data.items() if k not in ("spec", *ADDED) or v}
 
     @property
     def run_id(self) -> str:

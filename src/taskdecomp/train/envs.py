@@ -43,8 +43,15 @@ class PolicyObservation(gym.ObservationWrapper):
         return {k: observation[k] for k in self.keys}
 
 
-def make_env(config: TrainConfig, problem, **env_kwargs) -> Callable[[], gym.Env]:
-    """A thunk making one training env of ``problem`` (:class:`taskdecomp.problem.Problem`)."""
+def make_env(
+    config: TrainConfig, problem, evaluation: bool = False, **env_kwargs
+) -> Callable[[], gym.Env]:
+    """A thunk making one training env of ``problem`` (:class:`taskdecomp.problem.Problem`);
+    for ``evaluation``, every episode from the scene's start (no plan starts)."""
+    addons = config.addon_values()
+    if evaluation:
+        addons["plan_starts"] = 0.0
+    keys = MONITOR_KEYS + (("plan_start",) if addons["plan_starts"] else ())
 
     def thunk() -> gym.Env:
         env = make_reward_env(
@@ -56,11 +63,11 @@ def make_env(config: TrainConfig, problem, **env_kwargs) -> Callable[[], gym.Env
             gamma=config.discount,
             subtasks=problem.subtasks,
             max_steps=config.max_steps,
-            **config.addon_values(),
+            **addons,
             **env_kwargs,
         )
         env = PolicyObservation(env)
-        return Monitor(env, info_keywords=MONITOR_KEYS)
+        return Monitor(env, info_keywords=keys)
 
     return thunk
 

@@ -52,6 +52,10 @@ POSITIVE = Range(1, None)
 NONNEGATIVE = Range(0, None)
 
 
+#: settings added after runs were published: left out of a run's identity while off
+ADDED = ("observe_target", "plan_starts")
+
+
 def _doc(text: str, rule: Range | None = None, **kwargs):
     return field(metadata={"help": text, "range": rule}, **kwargs)
 
