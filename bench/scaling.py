@@ -75,16 +75,12 @@ def measure(rooms, movables, objectives, args) -> dict:
         # other directions once one is past the budget
         check = check_theorem(report, dfa, args.verify_budget)
         row["verify_seconds"] = time.perf_counter() - started
-        ours = [o for o, _ in report.optimum.values()]
-        free = [f for _, f in report.optimum.values()]
-        row["theorem1"] = row["verify_seconds"] if check.passed else None
-        row["goal_alone"] = row["verify_seconds"] if all(free) and check.passed else None
-        row["theorem1_found"] = [o if o is not None else None for o in ours]
+        (ours, free), *_ = report.optimum.values()  # the first direction's
+        row["theorem1"] = ours.length if check.passed and ours is not None else None
         bounds = list(report.goal_alone_bounds.values())
-        row["goal_alone_found"] = free
         # the goal alone's optimum from the first direction, or the bounds on it
-        if free[0] is not None:
-            row["optimum"] = str(free[0].length)
+        if free is not None:
+            row["optimum"] = str(free.length)
         elif bounds:
             lower, upper = bounds[0]
             row["optimum"] = f"{lower}..{upper if upper is not None else '?'}"
@@ -150,10 +146,9 @@ def main() -> None:
 
 def _theorem(row) -> str:
     """Theorem 1's shortest solution from the first direction, or why there is none."""
-    if "theorem1_found" not in row:
+    if "theorem1" not in row:
         return "-"
-    found = row["theorem1_found"][0]
-    return str(found.length) if found is not None else ">budget"
+    return str(row["theorem1"]) if row["theorem1"] is not None else ">budget"
 
 
 def _verify_time(row) -> str:

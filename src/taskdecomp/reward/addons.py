@@ -43,6 +43,12 @@ def _nonnegative(name: str, value: Any) -> float:
     return float(value)
 
 
+def _fraction(name: str, value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float) or not 0 <= value <= 1:
+        raise RewardError(f"{name} must be a number from 0 to 1, got {value!r}")
+    return float(value)
+
+
 @dataclass(frozen=True)
 class AddOn:
     """A reward add-on.
@@ -114,12 +120,6 @@ register_addon(
         layer=31,
     )
 )
-
-
-def _fraction(name: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not 0 <= value <= 1:
-        raise RewardError(f"{name} must be a number from 0 to 1, got {value!r}")
-    return float(value)
 
 
 register_addon(

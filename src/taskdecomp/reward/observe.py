@@ -14,6 +14,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
+from minigrid.core.constants import DIR_TO_VEC
 
 from taskdecomp.reward.navigation import target_cell
 from taskdecomp.reward.wrapper import core_of
@@ -21,34 +22,46 @@ from taskdecomp.scene.geometry import as_cell
 
 __all__ = ["ObserveSubtask", "ObserveTarget"]
 
-#: MiniGrid's direction vectors: 0 east, 1 south, 2 west, 3 north
-_VECTORS = ((1, 0), (0, 1), (-1, 0), (0, -1))
 
+class _Observed(gym.Wrapper):
+    """The observation gains one entry, ``key`` in ``space``, whose value ``value()`` reads
+    from the reward core after every reset and step; reward and dynamics are untouched."""
 
-class ObserveSubtask(gym.Wrapper):
-    """The observation gains ``subtask``: the current sub-task's index (0-based, n' once all
-    are done), a Discrete(n' + 1) space; reward and dynamics are untouched."""
+    key: str
 
-    def __init__(self, env: gym.Env) -> None:
+    def __init__(self, env: gym.Env, space: spaces.Space) -> None:
         super().__init__(env)
         self.core = core_of(env)
         self.observation_space = spaces.Dict(
-            {
-                **env.observation_space.spaces,  # type: ignore[attr-defined]  # a Dict
-                "subtask": spaces.Discrete(len(self.core.subtasks) + 1),
-            }
+            {**env.observation_space.spaces, self.key: space}  # type: ignore[attr-defined]
         )
+
+    def value(self) -> Any:
+        raise NotImplementedError
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         obs, info = self.env.reset(seed=seed, options=options)
-        return {**obs, "subtask": self.core.done}, info
+        return {**obs, self.key: self.value()}, info
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
-        return {**obs, "subtask": self.core.done}, reward, terminated, truncated, info
+        return {**obs, self.key: self.value()}, reward, terminated, truncated, info
 
 
-class ObserveTarget(gym.Wrapper):
+class ObserveSubtask(_Observed):
+    """The observation gains ``subtask``: the current sub-task's index (0-based, n' once all
+    are done), a Discrete(n' + 1) space; reward and dynamics are untouched."""
+
+    key = "subtask"
+
+    def __init__(self, env: gym.Env) -> None:
+        super().__init__(env, spaces.Discrete(len(core_of(env).subtasks) + 1))
+
+    def value(self) -> int:
+        return self.core.done
+
+
+class ObserveTarget(_Observed):
     """The observation gains ``target``: three numbers in [-1, 1], the current sub-task's
     target (:func:`~taskdecomp.reward.navigation.target_cell`) ahead of the agent and to its
     right, each over the grid's larger side, and 1 when there is a target (0, with zero
@@ -56,15 +69,13 @@ class ObserveTarget(gym.Wrapper):
     view is 7x7 cells; this tells it where to go beyond it, as a point-goal compass does.
     Reward and dynamics are untouched."""
 
+    key = "target"
+
     def __init__(self, env: gym.Env) -> None:
-        super().__init__(env)
-        self.core = core_of(env)
-        self.observation_space = spaces.Dict(
-            {
-                **env.observation_space.spaces,  # type: ignore[attr-defined]  # a Dict
-                "target": spaces.Box(-1.0, 1.0, (3,), np.float32),
-            }
-        )
+        super().__init__(env, spaces.Box(-1.0, 1.0, (3,), np.float32))
+
+    def value(self) -> np.ndarray:
+        return self.target()
 
     def target(self) -> np.ndarray:
         core = self.core
@@ -76,16 +87,8 @@ class ObserveTarget(gym.Wrapper):
             return np.zeros(3, np.float32)
         x, y = as_cell(env.agent_pos)
         dx, dy = cell[0] - x, cell[1] - y
-        fx, fy = _VECTORS[env.agent_dir]
+        fx, fy = (int(v) for v in DIR_TO_VEC[env.agent_dir])
         size = max(env.width, env.height)
         # MiniGrid's right vector is (-fy, fx)
         ahead, right = dx * fx + dy * fy, -dx * fy + dy * fx
         return np.array([ahead / size, right / size, 1.0], np.float32)
-
-    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
-        obs, info = self.env.reset(seed=seed, options=options)
-        return {**obs, "target": self.target()}, info
-
-    def step(self, action):
-        obs, reward, terminated, truncated, info = self.env.step(action)
-        return {**obs, "target": self.target()}, reward, terminated, truncated, info

@@ -1,5 +1,4 @@
-"""The admissible estimate of the actions left, for verify's A* and its pruned breadth-first
-search (:mod:`taskdecomp.verify.search`).
+"""The admissible estimate of the actions left, for verify's A* (:mod:`taskdecomp.verify.search`).
 
 Holds:
     Bound -- with sub-tasks, without them (the goal alone), and with a task spec.
@@ -18,21 +17,21 @@ __all__ = ["Bound"]
 
 class Bound:
     """An admissible estimate of the actions left to the goal (A* reopens a state reached
-    more cheaply, so admissible is enough for its optimum, and for the pruned breadth-first
-    search, which keeps every node of depth plus estimate within the optimum).
+    more cheaply, so admissible is enough for its optimum).
 
     With a task spec: the spec automaton's distance to acceptance (each letter on the way is
     one more state, so one more action), and for a final state of several objectives the
     largest of the objectives' goal-alone bounds below (each must hold at the end, and each
     bound ignores the others' things); with sub-tasks, the larger of that and theirs.
 
-    With sub-tasks: one manipulation for each sub-task left, plus the forward moves from the
-    agent to a cell facing the current sub-task's target (the door or container, the holder
-    or cell of the object to take, the support or container to put into;
-    :func:`~taskdecomp.simulator.navigation.distances_to_face`, with doors crossable and
-    movables ignored, so never more than the real walk). A move changes the walk by at most
-    one, and a manipulation that completes a sub-task is made facing its target (walk 0), so
-    the estimate falls by at most one per action.
+    Walks count turns and forward moves from the agent's pose to one facing a target
+    (:func:`~taskdecomp.simulator.navigation.actions_to_face`, with doors crossable and
+    movables ignored, so never more than the real walk).
+
+    With sub-tasks: one manipulation for each sub-task left, plus the walks from the agent
+    to the current sub-task's target and on through the later ones' targets in order (the
+    door or container, the holder or cell of the object to take, the support or container
+    to put into; :meth:`_chain`).
 
     The goal alone: 0 once the object is on its support (only a walk to the room can be
     left); else the object needs a put, a toggle for each door not open on the fewest-such
@@ -58,13 +57,14 @@ class Bound:
     def __init__(self, dfa: SceneDFA, subtasks: tuple[SubTask, ...] | None) -> None:
         self.dfa, self.subtasks = dfa, subtasks
         self.fields: dict = {}
-        self.onwards: dict = {}
         self.legs: dict = {}
         self.toggles: dict = {}
         self.orders: dict = {}  # objectives._orders' estimates
         self.memo: dict = {}
         self.support = dfa.scene.object(dfa.task.support).cell
         self.locks = self._locks()
+        unlocking = [key for _, key, _ in self.locks]
+        self.shared_keys = {k for k in unlocking if unlocking.count(k) > 1}  # several doors
         self.goal_place = [(dfa.goal_object, dfa.goal_support)]
         # a final state of several objectives: each one's goal-alone bound, on the same state
         # layout (the scene is the same), and the largest of them
@@ -199,6 +199,8 @@ class Bound:
         return total
 
     def _leg(self, start, target) -> int:
+        """The fewest moves from a pose facing ``start`` (after a manipulation there) to
+        one facing ``target``."""
         key = (start, target)
         known = self.legs.get(key)
         if known is None:
@@ -219,7 +221,8 @@ class Bound:
                         + shut)  # fmt: skip
             # held: to cross a locked door it is put down, and later taken again and put
             return max(estimate, self._keys_first(state, here, support_room, 4))
-        onward = self._onward(where)
+        # from where the object is taken (facing it from a cell next to it) to the support
+        onward = self._leg(where, self.support)
         object_room = dfa.scene.room_of(where)
         doors = max(toggles.get(object_room, 0), toggles.get(support_room, 0))
         shut += self._shut(state, dfa.task.object)  # and the one it is taken from
@@ -245,24 +248,14 @@ class Bound:
                 continue
             if sides.get(start) == sides.get(end):
                 continue
-            door_field = self.field(door.cell)
             where = self._where(state, key)
             if where is None:  # the key in hand
-                walk = door_field.get((state.agent, state.direction), 0)
+                walk = self.walk(state, door.cell)
             else:
-                walk = self.walk(state, where) + 1 + _least_next_to(door_field, where)
+                walk = self.walk(state, where) + 1 + self._leg(where, door.cell)
                 walk += self._shut(state, key)
             largest = max(largest, walk + 1 + after)
         return largest
-
-    def _onward(self, where) -> int:
-        """The walk from where the object is taken to facing the support: the fewest from a
-        cell next to it (the agent faces the object, on the floor or in its holder, from
-        one of them)."""
-        known = self.onwards.get(where)
-        if known is None:
-            known = self.onwards[where] = _least_next_to(self.field(self.support), where)
-        return known
 
     def _toggles(self, state: DFAState, start) -> dict:
         """Room -> the fewest doors not open on a way from ``start`` (each needs a toggle, a

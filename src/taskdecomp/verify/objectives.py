@@ -34,22 +34,20 @@ def objectives_bound(bound: Bound, state: DFAState) -> int:
         part._goal_alone(state) + total - (need if bound.apart else 0)
         for part, need in zip(bound.parts, needs, strict=True)
     )
-    left = [(m, h) for m, h in bound.places if m not in state.held[h]]
-    if not left:
-        return largest
-    shared = _containers(bound, state, left) + _doors(bound, state, left)
-    return max(largest, _legs(bound, state, left) + shared, _orders(bound, state, left) + shared)
+    return max(largest, placing_bound(bound, state, bound.places, legs=True))
 
 
-def placing_bound(bound: Bound, state: DFAState, places) -> int:
-    """The best order of the carrying intervals (:func:`_orders`), with the toggles of the
-    closed containers and doors on the way: for one objective or several."""
+def placing_bound(bound: Bound, state: DFAState, places, legs: bool = False) -> int:
+    """The best order of the carrying intervals (:func:`_orders`), or with ``legs`` the
+    carrying legs (:func:`_legs`) where they are more, with the toggles of the closed
+    containers and doors on the way: for one objective or several."""
     left = [(m, h) for m, h in places if m not in state.held[h]]
     if not left:
         return 0
-    return (
-        _orders(bound, state, left) + _containers(bound, state, left) + _doors(bound, state, left)
-    )
+    carrying = _orders(bound, state, left)
+    if legs:
+        carrying = max(carrying, _legs(bound, state, left))
+    return carrying + _containers(bound, state, left) + _doors(bound, state, left)
 
 
 def _containers(bound: Bound, state: DFAState, left) -> int:
@@ -177,12 +175,9 @@ def _keys(bound: Bound, state: DFAState, left) -> list:
     dfa = bound.dfa
     scene = dfa.scene
     names = {dfa.movables[m].name for m, _ in left}
-    counts: dict = {}
-    for _, key, _ in bound.locks:
-        counts[key] = counts.get(key, 0) + 1
     found = []
     for door, key, sides in bound.locks:
-        if counts[key] > 1 or key in names:
+        if key in bound.shared_keys or key in names:
             continue
         if state.status[dfa.switch_index[door.name]] != "locked":
             continue

@@ -62,9 +62,9 @@ def returns_of(completions: tuple[int, ...], n: int, steps: int, max_steps: int)
     return {"dense": dense + goal, "sparse": goal}
 
 
-def _successors(dfa, subtasks, n, node, actions=ACTIONS):
+def _successors(dfa, subtasks, n, node):
     state, done = node
-    for action in actions:
+    for action in ACTIONS:
         after = dfa.step(state, action)
         if after == state:
             continue
@@ -131,17 +131,19 @@ def solve(
         if len(best) > budget:
             # every shortest solution has a state on the frontier whose estimate is at most
             # its length (the bound is admissible), and this one's is the least there
-            return SearchFailure(
-                f"not proven within {budget:,} states (raise the budget, --budget)",
-                len(best), True, furthest, estimate,
-            )  # fmt: skip
+            return SearchFailure(_not_proven(budget), len(best), True, furthest, estimate)
         for action, child in _successors(dfa, subtasks, n, node):
             if cost + 1 < best.get(child, cost + 2):
                 best[child], parent[child] = cost + 1, (node, action)
                 furthest = max(furthest, child[1])
-                estimate = cost + 1 + bound(*child)
-                heapq.heappush(frontier, (estimate, -cost - 1, next(counter), child))
+                heapq.heappush(
+                    frontier, (cost + 1 + bound(*child), -cost - 1, next(counter), child)
+                )
     return SearchFailure(_no_solution(subtasks, furthest, len(best)), len(best), False, furthest)
+
+
+def _not_proven(budget: int) -> str:
+    return f"not proven within {budget:,} states (raise the budget, --budget)"
 
 
 def _no_solution(subtasks, furthest: int, explored: int) -> str:
@@ -179,10 +181,7 @@ def _breadth_first(dfa, start, subtasks, budget) -> Solution | SearchFailure:
                 return _unwind(parent, child, len(parent))
             frontier.append(child)
         if len(parent) > budget:
-            return SearchFailure(
-                f"not proven within {budget:,} states (raise the budget, --budget)",
-                len(parent), True, furthest,
-            )  # fmt: skip
+            return SearchFailure(_not_proven(budget), len(parent), True, furthest)
     reason = _no_solution(subtasks, furthest, len(parent))
     return SearchFailure(reason, len(parent), False, furthest)
 
