@@ -36,3 +36,45 @@ def test_the_image_is_minigrids(scene):
             if terminated or truncated:
                 break
     assert steps > 500
+
+
+@pytest.mark.parametrize(
+    ("name", "text"),
+    [
+        ("hard", None),
+        ("medium", "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"),
+    ],
+)
+def test_the_image_stays_minigrids_through_the_shields_undo(name, text):
+    """The shield undoes a manipulation (Algorithm 1) or a step that breaks the spec's
+    constraint behind the env's back: the next observation still sees the undone cell."""
+    from taskdecomp.planner.cache import cached_subtasks
+    from taskdecomp.planner.plan import make_plan
+    from taskdecomp.reward.wrapper import SubTaskReward
+    from taskdecomp.spec import make_spec
+    from taskdecomp.task import default_task
+
+    scene = load_scene(name)
+    spec = make_spec(scene, text) if text else None
+    subtasks = (
+        make_plan(scene, [], spec=spec).subtasks
+        if spec
+        else cached_subtasks(scene, (default_task(scene),))
+    )
+    env = SubTaskReward(SceneEnv(scene, spec=spec, max_steps=300), subtasks, "dense", shield=True)
+    rng = np.random.default_rng(1)
+    undone = 0
+    for episode in range(8):
+        env.reset(seed=episode)
+        scene_env = env.unwrapped
+        for action in rng.choice(6, size=300, p=[0.15, 0.15, 0.3, 0.14, 0.13, 0.13]):
+            before = scene_env.front_key()
+            _, _, terminated, truncated, _ = env.step(action)
+            undone += action >= 3 and scene_env.front_key() == before
+            # the wrapper hands back its last image when it undoes; the env's next one is new
+            assert np.array_equal(
+                scene_env.gen_obs()["image"], MiniGridEnv.gen_obs(scene_env)["image"]
+            )
+            if terminated or truncated:
+                break
+    assert undone > 50

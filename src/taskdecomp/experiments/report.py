@@ -22,6 +22,12 @@ from taskdecomp.experiments.intervals import (
     score_table,
 )
 from taskdecomp.experiments.plots import plot_checks, plot_curves, rollout_gif
+from taskdecomp.experiments.scaling import (
+    plot_scaling,
+    scale_points,
+    scaling_markdown,
+    spans_sizes,
+)
 from taskdecomp.problem import Problem, problem_of_run
 
 __all__ = ["REPORT_VERIFY_BUDGET", "build_report"]
@@ -126,6 +132,25 @@ def build_report(
                 "each threshold (band: 95% bootstrap interval).", "",
                 "![performance profiles](profile.png)", "",
             ]  # fmt: skip
+        problems_of_runs = [problem_of_run(r.path, r.config) for r in records]
+        points = scale_points(records, problems_of_runs)
+        if spans_sizes(points):
+            (tmp / "scaling.md").write_text(scaling_markdown(points) + "\n")
+            plot_scaling(points, tmp / "scaling.png")
+            lines += [
+                "## Frames to solve as the task grows", "",
+                "Per scene and variant: the rooms, the plan (commands) and verify's optimum "
+                "with the sub-tasks (actions, the mean over start directions); the runs "
+                "solved, the median frames and wall-clock seconds to solve over those that "
+                "solved, the median run's seconds to its end, the greedy episodes over the "
+                "optimum. Then per variant, over its solved runs: a least-squares line of "
+                "frames to solve against the optimum (frames per action) and the growth "
+                "exponent (the slope of log frames against log optimum; 1 is linear). Runs "
+                "that never solved are left out of the fits: with them the growth is "
+                "steeper.", "",
+                scaling_markdown(points), "",
+                "![frames to solve as the task grows](scaling.png)", "",
+            ]  # fmt: skip
         if any(r.checks for r in records):
             plot_checks(records, tmp / "greedy.png")
             lines += [
@@ -154,8 +179,7 @@ def build_report(
             ]
         lines += ["## Task, plan, sub-tasks and verify", ""]
         problems: dict[tuple, Problem] = {}
-        for record in records:
-            problem = problem_of_run(record.path, record.config)
+        for problem in problems_of_runs:
             mission = problem.spec.text if problem.spec is not None else problem.task.mission
             key = (problem.scene_ref, mission, problem.subtasks)
             problems.setdefault(key, problem)

@@ -23,7 +23,7 @@ from taskdecomp.errors import TaskdecompError
 from taskdecomp.scene import Scene, load_scene
 from taskdecomp.scene.geometry import as_cell
 from taskdecomp.simulator.objects import Container, Holder, build_object
-from taskdecomp.simulator.observation import view_image
+from taskdecomp.simulator.observation import GridCodes, view_image
 from taskdecomp.simulator.state import ObjectState, ObjectView, SimState
 from taskdecomp.spec.task_spec import TaskSpec, resolve_task
 from taskdecomp.task import Task
@@ -137,6 +137,8 @@ class SceneEnv(MiniGridEnv):
 
     def _gen_grid(self, width: int, height: int) -> None:
         self.grid = Grid(width, height)
+        self._codes: GridCodes | None = None  # encoded at the first observation
+        self._changed: list[tuple[int, int]] = []
         for x, y in self.scene.walls:
             self.grid.set(x, y, Wall())
         # objects anew each episode: they are mutable and the episode changes them
@@ -161,7 +163,10 @@ class SceneEnv(MiniGridEnv):
         if not 0 <= int(action) < len(HomeActions):
             raise ValueError(f"Unknown action {action}: the actions are 0..5 {list(HomeActions)}")
         action = HomeActions(int(action))
-        ahead = self.grid.get(*self.front_pos)
+        front = self.front_pos
+        ahead = self.grid.get(*front)
+        if action in (HomeActions.pickup, HomeActions.drop, HomeActions.toggle):
+            self._changed.append((int(front[0]), int(front[1])))  # encoded again at gen_obs
         if isinstance(ahead, Holder) and action in (HomeActions.pickup, HomeActions.drop):
             self._use_holder(ahead, action)
             # MiniGrid's no-op still counts the step and renders the observation
@@ -178,7 +183,18 @@ class SceneEnv(MiniGridEnv):
     def gen_obs(self) -> dict:
         """MiniGrid's observation, its image computed from the grid directly
         (:func:`taskdecomp.simulator.observation.view_image`, equal cell for cell)."""
-        return {"image": view_image(self), "direction": self.agent_dir, "mission": self.mission}
+        codes = self._codes
+        if codes is None or codes.grid is not self.grid:
+            codes = self._codes = GridCodes(self.grid, self.agent_view_size)
+            self._changed = []
+        for cell in self._changed:
+            codes.update(*cell)
+        self._changed = []
+        return {
+            "image": view_image(self, codes),
+            "direction": self.agent_dir,
+            "mission": self.mission,
+        }
 
     def count_step(self) -> bool:
         """Count a step in which nothing changes, as MiniGrid's no-op does, without computing
@@ -241,6 +257,7 @@ class SceneEnv(MiniGridEnv):
         if self.carrying is not None and self.carrying is not carried:
             self.carrying.cur_pos = pos  # picked up since: it goes back where it was
         self.grid.set(pos[0], pos[1], ahead)
+        self._changed.append((int(pos[0]), int(pos[1])))
         if ahead is not None:
             ahead.cur_pos = ahead_pos
         if isinstance(ahead, Door):

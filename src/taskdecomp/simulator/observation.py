@@ -2,14 +2,18 @@
 cell for cell, without building, rotating and masking sub-grids of objects.
 
 Holds:
+    GridCodes -- the grid's cells encoded once (walls around it), a cell encoded again when
+        a step changes it.
     view_image -- the (view, view, 3) uint8 image MiniGrid's ``gen_obs`` gives: the cells in
         front of the agent (walls beyond the map), occluded as ``Grid.process_vis`` does,
         the carried object at the agent's cell.
 
 Why: MiniGrid slices the grid, rotates it ``direction + 1`` times and encodes it, a few
 hundred Python object moves per step; at training rates that was the largest part of a
-step. tests/simulator/test_observation.py checks the two agree on every step of random
-rollouts.
+step. Here the view is one gather from the encoded grid, and the occlusion, which depends
+on which of the view's cells cannot be seen behind, is looked up by that pattern (a house
+shows the agent a few hundred). tests/simulator/test_observation.py checks the two agree on
+every step of random rollouts, the shield's undo included.
 """
 
 from __future__ import annotations
@@ -18,60 +22,79 @@ import numpy as np
 from minigrid.core.constants import DIR_TO_VEC, OBJECT_TO_IDX
 from minigrid.core.world_object import Wall
 
-__all__ = ["view_image"]
+__all__ = ["GridCodes", "view_image"]
 
-_OUTSIDE = Wall()
+_WALL = Wall().encode()
 _EMPTY = (OBJECT_TO_IDX["empty"], 0, 0)
-_UNSEEN = (0, 0, 0)
+#: occlusion patterns kept per view size before the table starts again
+_MAX_PATTERNS = 100_000
 
 
-def _offsets(size: int) -> dict[int, list[tuple[int, int, int, int]]]:
-    """Per direction: (i, j, dx, dy) for each view cell, the world cell being the agent's
-    plus (dx, dy); the agent at view cell (size // 2, size - 1), looking up the view."""
+class GridCodes:
+    """``grid``'s cells encoded, ``codes[x + pad, y + pad]``, and whether each cannot be
+    seen behind; ``pad`` cells of wall around the map, so a view never leaves the arrays.
+    A step that changes a cell (a manipulation, an undo) calls :meth:`update` on it."""
+
+    def __init__(self, grid, pad: int) -> None:
+        self.grid, self.pad = grid, pad
+        shape = (grid.width + 2 * pad, grid.height + 2 * pad)
+        self.codes = np.empty((*shape, 3), dtype=np.uint8)
+        self.codes[...] = _WALL
+        self.opaque = np.ones(shape, dtype=bool)
+        for y in range(grid.height):
+            for x in range(grid.width):
+                self.update(x, y)
+
+    def update(self, x: int, y: int) -> None:
+        cell = self.grid.grid[y * self.grid.width + x]
+        self.codes[x + self.pad, y + self.pad] = _EMPTY if cell is None else cell.encode()
+        self.opaque[x + self.pad, y + self.pad] = cell is not None and not cell.see_behind()
+
+
+def _offsets(size: int) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Per direction: the world offsets (dx, dy) of view cell [i, j] (column i left to
+    right, row j far to near), the agent at view cell (size // 2, size - 1)."""
     half = size // 2
-    table = {}
-    for direction, vector in enumerate(DIR_TO_VEC):
+    i, j = np.meshgrid(np.arange(size), np.arange(size), indexing="ij")
+    table = []
+    for vector in DIR_TO_VEC:
         fx, fy = (int(v) for v in vector)
         rx, ry = -fy, fx  # the agent's right
-        table[direction] = [
-            (i, j, fx * (size - 1 - j) + rx * (i - half), fy * (size - 1 - j) + ry * (i - half))
-            for j in range(size)
-            for i in range(size)
-        ]
+        table.append((fx * (size - 1 - j) + rx * (i - half), fy * (size - 1 - j) + ry * (i - half)))
     return table
 
 
-_OFFSETS: dict[int, dict[int, list[tuple[int, int, int, int]]]] = {}
+_OFFSETS: dict[int, list[tuple[np.ndarray, np.ndarray]]] = {}
+_HIDDEN: dict[int, dict[bytes, np.ndarray]] = {}
 
 
-def view_image(env) -> np.ndarray:
-    """``env.gen_obs()["image"]`` as MiniGrid computes it (``see_through_walls`` False)."""
+def view_image(env, codes: GridCodes | None = None) -> np.ndarray:
+    """``env.gen_obs()["image"]`` as MiniGrid computes it (``see_through_walls`` False);
+    ``codes``: the env's grid encoded (built here when not given)."""
     size = env.agent_view_size
-    half = size // 2
     offsets = _OFFSETS.get(size)
     if offsets is None:
         offsets = _OFFSETS[size] = _offsets(size)
-    ax, ay = env.agent_pos
-    grid = env.grid
-    width, height, cells = grid.width, grid.height, grid.grid
-    # view[i][j]: column i (left to right), row j (far to near); opaque: cannot see behind
-    view = [[_OUTSIDE] * size for _ in range(size)]
-    opaque = [[True] * size for _ in range(size)]
-    for i, j, dx, dy in offsets[env.agent_dir]:
-        x, y = ax + dx, ay + dy
-        if 0 <= x < width and 0 <= y < height:
-            cell = view[i][j] = cells[y * width + x]
-            opaque[i][j] = cell is not None and not cell.see_behind()
-    seen = _visible(opaque, size, half)
-    view[half][size - 1] = env.carrying
-    image = [
-        [
-            (cell.encode() if cell is not None else _EMPTY) if visible else _UNSEEN
-            for cell, visible in zip(column, sight, strict=True)
-        ]
-        for column, sight in zip(view, seen, strict=True)
-    ]
-    return np.array(image, dtype=np.uint8)
+        _HIDDEN[size] = {}
+    if codes is None or codes.pad < size:
+        codes = GridCodes(env.grid, size)
+    dx, dy = offsets[env.agent_dir]
+    column = codes.opaque.shape[1]
+    at = (int(env.agent_pos[0]) + codes.pad) * column + int(env.agent_pos[1]) + codes.pad
+    cells = dx * column + dy + at  # flat indices into the (x, y) arrays
+    image = codes.codes.reshape(-1, 3)[cells]
+    opaque = codes.opaque.reshape(-1)[cells]
+    patterns = _HIDDEN[size]
+    key = opaque.tobytes()
+    hidden = patterns.get(key)
+    if hidden is None:
+        if len(patterns) >= _MAX_PATTERNS:
+            patterns.clear()
+        hidden = patterns[key] = ~np.array(_visible(opaque.tolist(), size, size // 2))
+    image[hidden] = 0
+    carried = env.carrying
+    image[size // 2, size - 1] = _EMPTY if carried is None else carried.encode()
+    return image
 
 
 def _visible(opaque: list, size: int, half: int) -> list:

@@ -8,8 +8,9 @@ Holds:
     ChunkedLstmPolicy -- sb3-contrib's MultiInputLstmPolicy with that sequence pass.
     ChunkedRolloutBuffer -- sb3-contrib's recurrent buffer, sampled as shuffled chunks.
     TruncatedRecurrentPPO -- RecurrentPPO with the two above: ``recurrence`` (the chunk
-        length; torch-ac's, 8, by default) is its one new hyperparameter. Saving, loading,
-        callbacks and checkpoints are SB3's.
+        length; torch-ac's, 8, by default) and ``update_threads`` (torch's threads for the
+        update alone; the rollout's forward passes over a few envs stay on one) are its new
+        hyperparameters. Saving, loading, callbacks and checkpoints are SB3's.
 
 Why: sb3-contrib's RecurrentPPO backpropagates through whole rollout segments (128 steps at
 Table A2), cut only at episode starts, and steps its LSTM one time step at a time in Python
@@ -19,7 +20,8 @@ segments. Chunks of 8 bound the sequence length, and the packing replaces the lo
 
 from __future__ import annotations
 
-from collections.abc import Generator
+from collections.abc import Generator, Iterator
+from contextlib import contextmanager
 
 import numpy as np
 import torch
@@ -176,6 +178,30 @@ class ChunkedRolloutBuffer(RecurrentDictRolloutBuffer):
         )
 
 
+@contextmanager
+def _unchecked_distributions() -> Iterator[None]:
+    """torch.distributions without their argument checks (a tenth of a rollout step's
+    forward pass): the policy's logits are finite by construction; the numbers are the same."""
+    checked = torch.distributions.Distribution._validate_args
+    torch.distributions.Distribution.set_default_validate_args(False)
+    try:
+        yield
+    finally:
+        torch.distributions.Distribution.set_default_validate_args(checked)
+
+
+@contextmanager
+def _threads(count: int) -> Iterator[None]:
+    """torch's intra-op threads set to ``count`` (0: as they are), then put back."""
+    before = torch.get_num_threads()
+    if count:
+        torch.set_num_threads(count)
+    try:
+        yield
+    finally:
+        torch.set_num_threads(before)
+
+
 class TruncatedRecurrentPPO(RecurrentPPO):
     """RecurrentPPO trained on chunks of ``recurrence`` steps (truncated BPTT); with a
     :class:`~taskdecomp.train.workers.RolloutVecEnv`, its rollouts are collected by the
@@ -183,9 +209,20 @@ class TruncatedRecurrentPPO(RecurrentPPO):
 
     policy_aliases = {"MultiInputLstmPolicy": ChunkedLstmPolicy}
 
-    def __init__(self, policy, env, recurrence: int = 8, **kwargs) -> None:
+    def __init__(self, policy, env, recurrence: int = 8, update_threads: int = 0, **kwargs) -> None:
         self.recurrence = recurrence
+        self.update_threads = update_threads
         super().__init__(policy, env, **kwargs)
+
+    def learn(self, *args, **kwargs):
+        with _unchecked_distributions():
+            return super().learn(*args, **kwargs)
+
+    def train(self) -> None:
+        # the update's batches of 256 steps are where a second core pays (results differ from
+        # one thread's in the last bits, the same run to run)
+        with _threads(self.update_threads):
+            super().train()
 
     def _setup_model(self) -> None:
         super()._setup_model()
