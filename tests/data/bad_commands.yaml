@@ -155,6 +155,7 @@
 - {args: [train, --rollout-workers, "0"], exit: 2, says: "rollout_workers (--rollout-workers) must be in [1, 64], got 0"}
 - {args: [train, --recurrence, "3"], exit: 2, says: "recurrence 3 must divide frames_per_proc (128) and batch_size (256)"}
 - {args: [train, --algorithm, ppo, --rollout-workers, "2"], exit: 2, says: "rollout_workers 2 is for recurrent-ppo"}
+- {args: [train, --algorithm, ppo, --update-threads, "2"], exit: 2, says: "update_threads 2 is for recurrent-ppo"}
 - {args: [train, --algorithm, recurrent-ppo-sgement], exit: 2, says: "unknown algorithm 'recurrent-ppo-sgement'"}
 - {args: [plan, medium, --spec, "F(on(apple, table)"], exit: 2, says: "the spec ends too soon"}
 - {args: [plan, medium, --spec, "F on(apple, fridge)"], exit: 2, says: "the fridge is a container: write in(apple, fridge)"}

@@ -100,3 +100,36 @@ def test_rollout_workers_give_the_same_log_twice_and_train_alike(tmp_path):
     # the same envs and the same policy, only the sampling's random streams differ
     assert [r["frames"] for r in one] == [r["frames"] for r in two]
     assert one != two
+
+
+def test_update_threads_serve_the_update_alone_and_repeat_a_run(tmp_path, monkeypatch):
+    import csv
+
+    from sb3_contrib import RecurrentPPO
+
+    from taskdecomp.train.config import TrainConfig
+    from taskdecomp.train.trainer import train
+
+    seen = []
+    update = RecurrentPPO.train
+
+    def counted(self):
+        seen.append(torch.get_num_threads())
+        update(self)
+
+    monkeypatch.setattr(RecurrentPPO, "train", counted)
+
+    def log(name):
+        config = TrainConfig(scene="medium", seed=5, procs=4, frames_per_proc=64, batch_size=64,
+                             frames=3 * 256, max_steps=100, eval_episodes=0,
+                             update_threads=2)  # fmt: skip
+        train(config, tmp_path / name, progress=False)
+        with open(tmp_path / name / "log.csv") as handle:
+            return [{k: v for k, v in r.items() if k not in ("fps", "seconds")}
+                    for r in csv.DictReader(handle)]  # fmt: skip
+
+    first = log("a")
+    assert log("b") == first and len(first) == 3
+    assert seen == [2] * 6 and torch.get_num_threads() == 1  # the rollouts keep one
+    assert "update_threads" in TrainConfig(update_threads=2).identity()
+    assert "update_threads" not in TrainConfig().identity()  # the published runs' identity

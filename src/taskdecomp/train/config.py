@@ -28,6 +28,7 @@ from taskdecomp.train.settings import (
     Range,
     _doc,
     check_value,
+    read_run_config,
 )
 
 __all__ = [
@@ -162,6 +163,11 @@ class TrainConfig:
         default=False,
     )
     torch_threads: int = _doc("torch CPU threads (0: torch's default)", Range(0, 256), default=1)
+    update_threads: int = _doc(
+        "torch CPU threads of recurrent-ppo's update alone (0: torch_threads)",
+        Range(0, 256),
+        default=0,
+    )
     eval_interval: int = _doc(
         "updates between greedy checks from every start direction during training, kept in "
         "eval.csv; the best policy is saved as best_model.zip (0: none)",
@@ -317,11 +323,12 @@ class TrainConfig:
             raise ConfigError(
                 f"unknown algorithm '{self.algorithm}'; choose one of: {', '.join(ALGORITHMS)}"
             )
-        if self.rollout_workers > 1 and self.algorithm != "recurrent-ppo":
-            raise ConfigError(
-                f"rollout_workers {self.rollout_workers} is for recurrent-ppo; "
-                f"{self.algorithm} collects its rollouts in one process (rollout_workers 1)"
-            )
+        for name in ("rollout_workers", "update_threads"):
+            value = getattr(self, name)
+            if value > (name == "rollout_workers") and self.algorithm != "recurrent-ppo":
+                raise ConfigError(
+                    f"{name} {value} is for recurrent-ppo; leave it out for {self.algorithm}"
+                )
         if self.frames_per_update < 2:
             raise ConfigError(
                 f"an update of procs x frames_per_proc = {self.frames_per_update} frame is "
@@ -383,18 +390,3 @@ class TrainConfig:
                 f"known: {', '.join(sorted(names))}"
             )
         return cls(**data)
-
-
-def read_run_config(run_dir: str | Path) -> TrainConfig:
-    """A run folder's config.json, or a ConfigError naming it."""
-    path = Path(run_dir) / "config.json"
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
-        raise ConfigError(f"{path}: not a readable run config ({error})") from error
-    if not isinstance(data, dict):
-        raise ConfigError(f"{path}: a run config is a mapping of settings")
-    try:
-        return TrainConfig.from_dict(data, str(path))
-    except TypeError as error:
-        raise ConfigError(f"{path}: {error}") from error

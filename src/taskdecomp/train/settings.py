@@ -5,16 +5,31 @@ Holds:
     ConfigError -- a training setting out of range or unknown.
     check_value -- a value against a field's type and range; the message names the flag.
     SEEDS, POSITIVE, NONNEGATIVE -- common ranges.
+    read_run_config -- a run folder's config.json as a TrainConfig.
 """
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 from taskdecomp.errors import TaskdecompError
 
-__all__ = ["NONNEGATIVE", "POSITIVE", "SEEDS", "ConfigError", "Range", "check_value"]
+if TYPE_CHECKING:
+    from taskdecomp.train.config import TrainConfig
+
+__all__ = [
+    "NONNEGATIVE",
+    "POSITIVE",
+    "SEEDS",
+    "ConfigError",
+    "Range",
+    "check_value",
+    "read_run_config",
+]
 
 
 class ConfigError(TaskdecompError):
@@ -53,7 +68,7 @@ NONNEGATIVE = Range(0, None)
 
 
 #: settings added after runs were published: left out of a run's identity while off
-ADDED = ("observe_target", "plan_starts")
+ADDED = ("observe_target", "plan_starts", "update_threads")
 
 
 def _doc(text: str, rule: Range | None = None, **kwargs):
@@ -82,3 +97,20 @@ def check_value(name: str, kind: str, value, rule: Range | None, where: str = ""
         raise ConfigError(f"{label} must be a finite number, got {value!r}")
     if rule is not None and base in ("int", "float") and not rule.admits(value):
         raise ConfigError(f"{label} must be {rule}, got {value!r}")
+
+
+def read_run_config(run_dir: str | Path) -> TrainConfig:
+    """A run folder's config.json, or a ConfigError naming it."""
+    path = Path(run_dir) / "config.json"
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as error:
+        raise ConfigError(f"{path}: not a readable run config ({error})") from error
+    if not isinstance(data, dict):
+        raise ConfigError(f"{path}: a run config is a mapping of settings")
+    from taskdecomp.train.config import TrainConfig  # noqa: F811  (settings come first)
+
+    try:
+        return TrainConfig.from_dict(data, str(path))
+    except TypeError as error:
+        raise ConfigError(f"{path}: {error}") from error

@@ -118,6 +118,7 @@ def _new_model(config: TrainConfig, problem):
     hyperparameters = _hyperparameters(config)
     if backend.chunked:
         hyperparameters["recurrence"] = config.recurrence
+        hyperparameters["update_threads"] = config.update_threads
     return backend.cls(backend.policy, make_vec_env(config, problem), **hyperparameters)
 
 
