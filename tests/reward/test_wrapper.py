@@ -379,6 +379,7 @@ def test_add_ons_stack_by_layer_over_one_core_and_each_can_be_asked_for_alone():
         "idle_penalty",
         "observe_subtask",
         "observe_target",
+        "keep_paths",
         "plan_starts",
     ]
     assert isinstance(wrapped("dense", scene="medium", observe_target=True), ObserveTarget)

@@ -7,6 +7,7 @@ from taskdecomp.reward.addons import ADDONS, AddOn, apply_addons, register_addon
 from taskdecomp.reward.idle import IdlePenalty
 from taskdecomp.reward.navigation import NAVIGATION_WEIGHT, NavigationShaping
 from taskdecomp.reward.observe import ObserveSubtask, ObserveTarget
+from taskdecomp.reward.paths import KeepPaths
 from taskdecomp.reward.registration import make_reward_env
 from taskdecomp.reward.rules import completes, potential, subtask_reward, time_factor
 from taskdecomp.reward.starts import PlanStarts
@@ -18,6 +19,7 @@ __all__ = [
     "REWARDS",
     "AddOn",
     "IdlePenalty",
+    "KeepPaths",
     "NavigationShaping",
     "ObserveSubtask",
     "ObserveTarget",

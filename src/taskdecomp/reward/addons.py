@@ -25,6 +25,7 @@ import gymnasium as gym
 from taskdecomp.reward.idle import IdlePenalty
 from taskdecomp.reward.navigation import NavigationShaping
 from taskdecomp.reward.observe import ObserveSubtask, ObserveTarget
+from taskdecomp.reward.paths import KeepPaths
 from taskdecomp.reward.starts import PlanStarts
 from taskdecomp.reward.wrapper import RewardError
 
@@ -122,6 +123,16 @@ register_addon(
 )
 
 
+register_addon(
+    AddOn(
+        "keep_paths",
+        off=False,
+        check=_flag,
+        label=lambda value: "-paths",
+        wrap=lambda env, value: KeepPaths(env),
+        layer=5,  # a rule of the shield: the core's own step blocks the drop
+    )
+)
 register_addon(
     AddOn(
         "plan_starts",

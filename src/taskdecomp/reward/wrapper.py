@@ -11,7 +11,7 @@ Holds:
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import gymnasium as gym
@@ -98,6 +98,9 @@ class SubTaskReward(gym.Wrapper):
         self._dense = [0.0] + [subtask_reward(t, n) for t in range(1, n + 1)]
         self._potential = [potential(done, n) for done in range(n + 1)]
         self._texts = [sub.text for sub in subtasks] + [None]
+        #: more rules of the shield's kind (add-ons): ``block(scene_env, action)`` True
+        #: blocks the action before it is taken, as the shield blocks a manipulation
+        self.blockers: list[Callable[[SceneEnv, int], bool]] = []
 
     @property
     def scene_env(self) -> SceneEnv:
@@ -138,7 +141,10 @@ class SubTaskReward(gym.Wrapper):
             if self.shield and env.task_spec is not None and env.task_spec.constrained
             else None
         )
-        if (
+        info: dict
+        if self.blockers and any(block(env, action) for block in self.blockers):
+            obs, terminated, truncated, info = self._unchanged(), False, env.count_step(), {}
+        elif (
             action not in MANIPULATION
             or current is None
             or (action != ACTION_OF_VERB[current.verb] and not self.shield)

@@ -91,6 +91,9 @@ class TrainConfig:
     )
     observe_subtask: bool = _doc("add the sub-task index to the observation", default=False)
     observe_target: bool = _doc("add where the sub-task's target is (ours)", default=False)
+    keep_paths: bool = _doc(
+        "the shield also blocks a drop that cuts the agent off from a cell (ours)", default=False
+    )
     plan_starts: float = _doc(
         "part of the episodes started along the plan (ours)", Range(0, 1), default=0.0
     )

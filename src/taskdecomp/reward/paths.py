@@ -1,0 +1,93 @@
+"""Keep the ways open (ours): the shield also blocks a drop that would cut the agent off.
+
+Holds:
+    KeepPaths -- the add-on wrapper over a SubTaskReward.
+    cuts_off -- whether dropping what the agent carries ahead of it would leave the target
+        of a sub-task still to do, which it can reach now, out of its reach.
+
+Why: with the shield on, a thing dropped in front of a door (or in a one-cell passage)
+cannot be taken again until its sub-task comes, and a sub-task behind it never does: the
+episode runs to its step limit with no way to progress. In the generated houses, where a
+key or the object is put down on the way, the long failing episodes of the dense reward end
+that way. Blocking such a drop removes those dead ends and leaves every other drop:
+what no sub-task left needs may be closed off (the optimum may do it: verify's solutions go
+through).
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Sequence
+
+import gymnasium as gym
+from minigrid.core.world_object import Door
+
+from taskdecomp.planner.subtasks import SubTask
+from taskdecomp.reward.navigation import target_cell
+from taskdecomp.reward.wrapper import core_of
+from taskdecomp.simulator.env import HomeActions, SceneEnv
+
+__all__ = ["KeepPaths", "cuts_off"]
+
+
+def _neighbours(x: int, y: int) -> tuple[tuple[int, int], ...]:
+    return ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1))
+
+
+def _reach(env: SceneEnv, blocked: tuple[int, int] | None) -> set[tuple[int, int]]:
+    """The cells the agent can walk to from where it stands: empty floor and doors of any
+    state (a closed or locked one opens on the way); ``blocked`` counts as a wall."""
+    grid = env.grid
+    width, height, cells = grid.width, grid.height, grid.grid
+    start = (int(env.agent_pos[0]), int(env.agent_pos[1]))
+    seen = {start}
+    queue = deque([start])
+    while queue:
+        for nx, ny in _neighbours(*queue.popleft()):
+            if (
+                (nx, ny) in seen
+                or (nx, ny) == blocked
+                or not (0 <= nx < width and 0 <= ny < height)
+            ):
+                continue
+            cell = cells[ny * width + nx]
+            if cell is None or isinstance(cell, Door):
+                seen.add((nx, ny))
+                queue.append((nx, ny))
+    return seen
+
+
+def cuts_off(env: SceneEnv, action: int, subtasks: Sequence[SubTask]) -> bool:
+    """Whether ``action`` drops the carried thing on the floor ahead where it leaves the
+    target of one of ``subtasks`` (the ones left: a door, a holder, a thing on the floor),
+    which the agent can reach now, out of reach. Closing off what no sub-task left needs is
+    allowed: the optimum may do it."""
+    if action != HomeActions.drop or env.carrying is None:
+        return False
+    front = (int(env.front_pos[0]), int(env.front_pos[1]))
+    if env.grid.get(*front) is not None:
+        return False  # into a holder, or no drop at all: the floor stays as it is
+    targets = {cell for sub in subtasks if (cell := target_cell(env, sub)) is not None}
+    if not targets:
+        return False
+    before, after = _reach(env, None), _reach(env, front)
+    if len(after) == len(before) - 1:
+        return False  # nothing but the cell it lands on is lost
+    for target in targets:
+        spots = {target, *_neighbours(*target)}
+        if spots & before and not spots & after:
+            return True
+    return False
+
+
+class KeepPaths(gym.Wrapper):
+    """Adds :func:`cuts_off`, over the sub-tasks not yet done, to the shield's rules of the
+    SubTaskReward inside: such a drop is blocked before it happens (the step counts, nothing
+    changes)."""
+
+    def __init__(self, env: gym.Env) -> None:
+        super().__init__(env)
+        core = core_of(env)
+        core.blockers.append(lambda scene_env, action: cuts_off(
+            scene_env, action, core.subtasks[core.done :]
+        ))  # fmt: skip
