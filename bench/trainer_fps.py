@@ -1,8 +1,9 @@
 """Training frames per second at Table A2 on the medium dense env, side by side in one run:
 torch-ac's PPOAlgo (the paper's trainer, recurrence 8) with rl-starter-files' network,
 sb3-contrib's whole-segment RecurrentPPO (recurrent-ppo-segment), ours (recurrent-ppo:
-truncated BPTT, recurrence 8) in one process and with 2 rollout workers, and PPO without
-memory on the sub-task index.
+truncated BPTT, recurrence 8) in one process, with its update on 2 threads
+(--update-threads 2) and with 2 rollout workers, and PPO without memory on the sub-task
+index.
 
 Each trainer is timed from a fresh policy (episodes run to the 1000-step limit) and from a
 part-trained one (the published medium dense policy, whose episodes end every few dozen
@@ -143,6 +144,9 @@ TRAINERS = {
         u, t, algorithm="recurrent-ppo-segment"
     ),
     "recurrent-ppo (ours, recurrence 8), 1 process": lambda u, t: time_ours(u, t),
+    "recurrent-ppo (ours, recurrence 8), update on 2 threads": lambda u, t: time_ours(
+        u, t, update_threads=2
+    ),
     "recurrent-ppo (ours, recurrence 8), 2 rollout workers": lambda u, t: time_ours(
         u, t, rollout_workers=2
     ),
@@ -181,7 +185,7 @@ def main() -> None:
     starts = {"fresh policy": None, "part-trained policy": trained_policies()}
     print(f"training frames per second, medium dense, Table A2 (16 envs x 128 frames, "
           f"{args.updates} timed updates after 1 warm-up, {args.repeats} interleaved repeats, "
-          "1 torch thread)")  # fmt: skip
+          "1 torch thread unless said)")  # fmt: skip
     for start, trained in starts.items():
         results: dict[str, list] = {label: [] for label in TRAINERS}
         for _ in range(args.repeats):

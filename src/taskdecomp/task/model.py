@@ -96,8 +96,8 @@ def default_task(scene: Scene) -> Task:
         listed = "; ".join(f"{o['object']} -> {o['support']}" for o in scene.objectives)
         raise TaskError(
             f"{scene.label}: the scene's task has {len(scene.objectives)} objectives ({listed}); "
-            "verify, train and the reward envs take one: give it in words or with "
-            "--object/--support (taskdecomp plan plans them all together)"
+            "one Task holds one: give it in words or with --object/--support, or let "
+            "plan, verify and train take them all together (taskdecomp.problem.resolve)"
         )
     return make_task(scene, **scene.task)
 

@@ -64,7 +64,9 @@ def policy_kwargs(memory_size: int, adam_eps: float, recurrent: bool) -> dict:
         "normalize_images": False,
         "net_arch": {"pi": [64], "vf": [64]},
         "activation_fn": nn.Tanh,
-        "optimizer_kwargs": {"eps": adam_eps},
+        # Adam over all parameters at once: a third of the optimizer's time on CPU, the same
+        # numbers as one parameter at a time (a training log was checked equal)
+        "optimizer_kwargs": {"eps": adam_eps, "foreach": True},
     }
     if recurrent:
         kwargs.update(lstm_hidden_size=memory_size, shared_lstm=True, enable_critic_lstm=False)
