@@ -409,7 +409,23 @@ def _kill_after(command: list[str], runs_dir: Path, rows: int) -> Path:
         time.sleep(0.02)
     process.send_signal(signal.SIGKILL)
     process.wait()
+    # its rollout workers, forked with its command line, end on their own
+    deadline = time.monotonic() + 15
+    while _processes_naming(runs_dir):
+        assert time.monotonic() < deadline, "a worker outlived the killed run"
+        time.sleep(0.2)
     return logs[0].parent
+
+
+def _processes_naming(path: Path) -> list[int]:
+    found = []
+    for cmdline in Path("/proc").glob("[0-9]*/cmdline"):
+        try:
+            if str(path).encode() in cmdline.read_bytes():
+                found.append(int(cmdline.parent.name))
+        except OSError:
+            continue
+    return found
 
 
 @pytest.mark.slow

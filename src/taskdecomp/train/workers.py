@@ -23,6 +23,7 @@ random streams), so ``rollout_workers`` is part of a run's identity.
 from __future__ import annotations
 
 import multiprocessing as mp
+import os
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -33,6 +34,9 @@ from stable_baselines3.common.utils import obs_as_tensor
 from stable_baselines3.common.vec_env import VecEnv, VecTransposeImage
 
 __all__ = ["RolloutVecEnv", "rollout_seed"]
+
+#: how often an idle worker looks whether the main process is still there
+_PARENT_CHECK_SECONDS = 2.0
 
 CPU = torch.device("cpu")
 
@@ -94,13 +98,22 @@ def _collect(venv, policy, data: dict) -> dict:
     return out
 
 
-def _serve(remote, env_fns, policy) -> None:
+def _serve(remote, env_fns, policy, inherited) -> None:
     torch.set_num_threads(1)
     from taskdecomp.train.envs import InfoCopyVecEnv
 
+    for end in inherited:  # the main process's ends of the earlier workers' pipes
+        end.close()
+    parent = os.getppid()
     envs = InfoCopyVecEnv(env_fns)
     venv = VecTransposeImage(envs)
     while True:
+        # a main process killed outright (SIGKILL, the OOM killer) sends no close: the worker
+        # sees it gone (adopted by another parent) and ends rather than wait forever
+        if not remote.poll(_PARENT_CHECK_SECONDS):
+            if os.getppid() != parent:
+                break
+            continue
         try:
             command, data = remote.recv()
         except (EOFError, KeyboardInterrupt):
@@ -145,7 +158,9 @@ class RolloutVecEnv(VecEnv):
         for group in self.groups:
             parent, child = context.Pipe()
             process = context.Process(
-                target=_serve, args=(child, [self.env_fns[i] for i in group], policy), daemon=True
+                target=_serve,
+                args=(child, [self.env_fns[i] for i in group], policy, list(self.remotes)),
+                daemon=True,
             )
             process.start()
             child.close()
