@@ -121,3 +121,23 @@ def test_the_add_on_sits_on_the_core_and_names_the_run():
     assert isinstance(env, KeepPaths) and len(core_of(env).blockers) == 1
     assert TrainConfig(keep_paths=True, navigation=True).reward_label == "dense-nav-paths"
     assert "keep_paths" not in TrainConfig().identity()
+
+
+def test_the_rule_goes_into_a_checkpoint_and_an_older_one_still_loads(tmp_path):
+    import pickle
+
+    from taskdecomp.train.config import TrainConfig
+    from taskdecomp.train.trainer import train
+
+    env = make_reward_env("medium", reward="dense", keep_paths=True)
+    env.reset(seed=0)
+    copy = pickle.loads(pickle.dumps(env))
+    (rule,) = core_of(copy).blockers
+    assert rule.core is core_of(copy)  # the copy's rule reads the copy's progress
+    older = make_reward_env("medium", reward="dense")
+    del core_of(older).__dict__["blockers"]  # as pickled before the rules existed
+    assert core_of(pickle.loads(pickle.dumps(older))).blockers == []
+    config = TrainConfig(scene="medium", keep_paths=True, procs=4, frames_per_proc=64,
+                         batch_size=64, frames=2 * 256, save_interval=1, eval_episodes=0)  # fmt: skip
+    train(config, tmp_path / "run", progress=False)
+    assert list((tmp_path / "run" / "checkpoints").glob("*.pkl"))

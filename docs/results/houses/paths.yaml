@@ -1,7 +1,8 @@
 # Keep the ways open (--keep-paths, ours): the shield also blocks a drop that leaves the target
 # of a sub-task still to do out of reach (a key put down in front of the door the agent must
-# pass), with the navigation potential and with the paper's dense reward alone; on every
-# house of the study, Table A2's budget, stopped once success >= 0.9 held for 50 updates.
+# pass), with the navigation potential, on every house of the study; Table A2's budget,
+# stopped once success >= 0.9 held for 50 updates. paths-dense.yaml: the paper's dense reward
+# with it, on the three houses whose plans put something on the floor.
 # Run from the repository's root (finished runs are skipped):
 #   taskdecomp experiment --grid docs/results/houses/paths.yaml --runs-dir runs/houses
 title: "Generated houses: keeping the ways open"
@@ -18,4 +19,3 @@ axes:
 settings: {reward: dense, frames: 614400, stop_when_solved: 50}
 variants:
   - {navigation: true, keep_paths: true}
-  - {keep_paths: true}

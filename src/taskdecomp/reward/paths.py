@@ -87,7 +87,15 @@ class KeepPaths(gym.Wrapper):
 
     def __init__(self, env: gym.Env) -> None:
         super().__init__(env)
-        core = core_of(env)
-        core.blockers.append(lambda scene_env, action: cuts_off(
-            scene_env, action, core.subtasks[core.done :]
-        ))  # fmt: skip
+        core_of(env).blockers.append(_Rule(core_of(env)))
+
+
+class _Rule:
+    """:func:`cuts_off` over the sub-tasks the core has not done yet (an object, not a
+    closure: the env is pickled with a run's checkpoint)."""
+
+    def __init__(self, core) -> None:
+        self.core = core
+
+    def __call__(self, env: SceneEnv, action: int) -> bool:
+        return cuts_off(env, action, self.core.subtasks[self.core.done :])

@@ -102,6 +102,11 @@ class SubTaskReward(gym.Wrapper):
         #: blocks the action before it is taken, as the shield blocks a manipulation
         self.blockers: list[Callable[[SceneEnv, int], bool]] = []
 
+    def __setstate__(self, state: dict) -> None:
+        # an env pickled in a checkpoint written before the blockers existed has none
+        state.setdefault("blockers", [])
+        self.__dict__.update(state)
+
     @property
     def scene_env(self) -> SceneEnv:
         scene_env = self.env.unwrapped
