@@ -78,3 +78,18 @@ def test_the_image_stays_minigrids_through_the_shields_undo(name, text):
             if terminated or truncated:
                 break
     assert undone > 50
+
+
+def test_an_env_pickled_before_the_encoded_grid_still_sees_as_minigrid():
+    """A run's checkpoint pickles its envs: one written by an older version has no encoded
+    grid and resumes all the same."""
+    import pickle
+
+    env = SceneEnv(scene=load_scene("hard"), max_steps=100)
+    env.reset(seed=2)
+    env.step(2)
+    del env.__dict__["_codes"], env.__dict__["_changed"]
+    resumed = pickle.loads(pickle.dumps(env))
+    for action in (5, 2, 1, 2, 3):
+        obs, *_ = resumed.step(action)
+        assert np.array_equal(obs["image"], MiniGridEnv.gen_obs(resumed)["image"])
