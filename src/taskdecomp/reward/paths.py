@@ -16,7 +16,6 @@ through).
 
 from __future__ import annotations
 
-from collections import deque
 from collections.abc import Sequence
 
 import gymnasium as gym
@@ -25,36 +24,32 @@ from minigrid.core.world_object import Door
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.navigation import target_cell
 from taskdecomp.reward.wrapper import core_of
+from taskdecomp.scene.geometry import STEPS, as_cell, cheapest
+from taskdecomp.scene.model import Cell
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 
 __all__ = ["KeepPaths", "cuts_off"]
 
 
-def _neighbours(x: int, y: int) -> tuple[tuple[int, int], ...]:
-    return ((x + 1, y), (x - 1, y), (x, y + 1), (x, y - 1))
+def _neighbours(cell: Cell) -> list[Cell]:
+    return [(cell[0] + dx, cell[1] + dy) for dx, dy in STEPS.values()]
 
 
-def _reach(env: SceneEnv, blocked: tuple[int, int] | None) -> set[tuple[int, int]]:
+def _reach(env: SceneEnv, blocked: Cell | None) -> set[Cell]:
     """The cells the agent can walk to from where it stands: empty floor and doors of any
     state (a closed or locked one opens on the way); ``blocked`` counts as a wall."""
     grid = env.grid
-    width, height, cells = grid.width, grid.height, grid.grid
-    start = (int(env.agent_pos[0]), int(env.agent_pos[1]))
-    seen = {start}
-    queue = deque([start])
-    while queue:
-        for nx, ny in _neighbours(*queue.popleft()):
-            if (
-                (nx, ny) in seen
-                or (nx, ny) == blocked
-                or not (0 <= nx < width and 0 <= ny < height)
-            ):
-                continue
-            cell = cells[ny * width + nx]
-            if cell is None or isinstance(cell, Door):
-                seen.add((nx, ny))
-                queue.append((nx, ny))
-    return seen
+
+    def passable(cell: Cell) -> bool:
+        x, y = cell
+        if cell == blocked or not (0 <= x < grid.width and 0 <= y < grid.height):
+            return False
+        content = grid.get(x, y)
+        return content is None or isinstance(content, Door)
+
+    return set(
+        cheapest(as_cell(env.agent_pos), lambda c: [(n, 1) for n in _neighbours(c) if passable(n)])
+    )
 
 
 def cuts_off(env: SceneEnv, action: int, subtasks: Sequence[SubTask]) -> bool:
@@ -64,7 +59,7 @@ def cuts_off(env: SceneEnv, action: int, subtasks: Sequence[SubTask]) -> bool:
     allowed: the optimum may do it."""
     if action != HomeActions.drop or env.carrying is None:
         return False
-    front = (int(env.front_pos[0]), int(env.front_pos[1]))
+    front = as_cell(env.front_pos)
     if env.grid.get(*front) is not None:
         return False  # into a holder, or no drop at all: the floor stays as it is
     targets = {cell for sub in subtasks if (cell := target_cell(env, sub)) is not None}
@@ -74,7 +69,7 @@ def cuts_off(env: SceneEnv, action: int, subtasks: Sequence[SubTask]) -> bool:
     if len(after) == len(before) - 1:
         return False  # nothing but the cell it lands on is lost
     for target in targets:
-        spots = {target, *_neighbours(*target)}
+        spots = {target, *_neighbours(target)}
         if spots & before and not spots & after:
             return True
     return False

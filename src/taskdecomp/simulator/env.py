@@ -192,7 +192,6 @@ class SceneEnv(MiniGridEnv):
         codes = self._codes
         if codes is None or codes.grid is not self.grid:
             codes = self._codes = GridCodes(self.grid, self.agent_view_size)
-            self._changed = []
         for cell in self._changed:
             codes.update(*cell)
         self._changed = []
