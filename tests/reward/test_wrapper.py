@@ -379,6 +379,8 @@ def test_add_ons_stack_by_layer_over_one_core_and_each_can_be_asked_for_alone():
         "idle_penalty",
         "observe_subtask",
         "observe_target",
+        "observe_kind",
+        "observe_route",
         "keep_paths",
         "plan_starts",
     ]

@@ -67,7 +67,9 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
     deadline = time.monotonic() + 300
     logs: list[Path] = []
     while not (logs and len(logs[0].read_text().splitlines()) >= 8):  # 7 updates logged
-        logs = list((tmp_path / "killed").glob("easy__dense__seed1__*/log.csv"))
+        logs = list(
+            (tmp_path / "killed").glob("easy__dense-nav-kind-route-paths__seed1__*/log.csv")
+        )
         assert time.monotonic() < deadline and killed.poll() is None
         time.sleep(0.1)
     killed.send_signal(signal.SIGKILL)
@@ -80,7 +82,7 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
         _train_command(tmp_path / "killed", *checked, "--resume"), capture_output=True, text=True
     )
     assert done.returncode == 0, done.stderr
-    (whole_log,) = (tmp_path / "whole").glob("easy__dense__seed1__*/log.csv")
+    (whole_log,) = (tmp_path / "whole").glob("easy__dense-nav-kind-route-paths__seed1__*/log.csv")
     whole = seed_columns(whole_log)
     resumed = seed_columns(log)
     assert [int(r["update"]) for r in resumed] == list(range(1, 13))  # no gap, no duplicate
@@ -186,6 +188,16 @@ def test_the_lstm_policy_takes_the_target_too(tmp_path):
     config = TrainConfig(scene="medium", observe_target=True, frames=2048, eval_episodes=1)
     summary = train(config, tmp_path / "run", progress=False)
     assert summary["run"].startswith("medium__dense-target__seed1__") and summary["updates"] == 1
+
+
+@pytest.mark.slow
+def test_the_lstm_policy_takes_the_kind_and_the_route(tmp_path):
+    config = TrainConfig(
+        scene="medium", observe_kind=True, observe_route=True, frames=2048, eval_episodes=1
+    )
+    summary = train(config, tmp_path / "run", progress=False)
+    assert summary["run"].startswith("medium__dense-kind-route__seed1__")
+    assert summary["updates"] == 1
 
 
 def test_a_model_that_cannot_be_built_leaves_no_run_folder(tmp_path, monkeypatch):

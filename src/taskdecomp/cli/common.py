@@ -162,7 +162,9 @@ def add_config_arguments(parser: argparse.ArgumentParser, skip=()) -> None:
 
 
 def config_from(args: argparse.Namespace, **fixed):
+    """The flags given, over the preset ``args.preset`` (the paper's settings without one)."""
     from taskdecomp.train.config import TrainConfig
+    from taskdecomp.train.presets import preset_config
 
     values = {
         f.name: getattr(args, f.name)
@@ -170,7 +172,7 @@ def config_from(args: argparse.Namespace, **fixed):
         if getattr(args, f.name, None) is not None
     }
     values.update(fixed)
-    return TrainConfig(**values).check()
+    return preset_config(getattr(args, "preset", None) or "paper", **values)
 
 
 def add_backend_arguments(parser: argparse.ArgumentParser) -> None:

@@ -63,6 +63,16 @@ def print_summary(summary: dict) -> None:
 
 def add_commands(commands) -> None:
     train = commands.add_parser("train", help="train PPO + LSTM on a reward env (Table A2)")
+    from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS
+
+    train.add_argument(
+        "--preset",
+        choices=tuple(PRESETS),
+        default=DEFAULT_PRESET,
+        help="the settings the flags go over: "
+        + "; ".join(f"{name}: {text}" for name, (_, text) in PRESETS.items())
+        + f" (default {DEFAULT_PRESET})",
+    )
     add_config_arguments(train)
     train.add_argument(
         "--runs-dir", default="runs", help="runs go in RUNS_DIR/scene__variant__seedN__hash"

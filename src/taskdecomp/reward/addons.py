@@ -24,7 +24,7 @@ import gymnasium as gym
 
 from taskdecomp.reward.idle import IdlePenalty
 from taskdecomp.reward.navigation import NavigationShaping
-from taskdecomp.reward.observe import ObserveSubtask, ObserveTarget
+from taskdecomp.reward.observe import ObserveKind, ObserveRoute, ObserveSubtask, ObserveTarget
 from taskdecomp.reward.paths import KeepPaths
 from taskdecomp.reward.starts import PlanStarts
 from taskdecomp.reward.wrapper import RewardError
@@ -119,6 +119,26 @@ register_addon(
         label=lambda value: "-target",
         wrap=lambda env, value: ObserveTarget(env),
         layer=31,
+    )
+)
+register_addon(
+    AddOn(
+        "observe_kind",
+        off=False,
+        check=_flag,
+        label=lambda value: "-kind",
+        wrap=lambda env, value: ObserveKind(env),
+        layer=32,
+    )
+)
+register_addon(
+    AddOn(
+        "observe_route",
+        off=False,
+        check=_flag,
+        label=lambda value: "-route",
+        wrap=lambda env, value: ObserveRoute(env),
+        layer=33,
     )
 )
 

@@ -1,10 +1,15 @@
-"""Observations of the sub-task automaton: the index of the current sub-task, and where its
-target is.
+"""Observations of the sub-task automaton: the index of the current sub-task, where its
+target is, what kind of sub-task it is, and the way there.
 
 Holds:
     ObserveSubtask -- the add-on wrapper giving the index (for policies without memory).
     ObserveTarget -- the add-on wrapper giving the current target's place relative to the
         agent, as a point-goal agent's compass (ours).
+    ObserveKind -- the add-on wrapper giving the current sub-task's verb and whether its
+        manipulation may be done where the agent stands (ours).
+    ObserveRoute -- the add-on wrapper giving the moves that bring the agent nearer to the
+        current target (ours).
+    KINDS -- the verbs of ObserveKind's code, in order.
 """
 
 from __future__ import annotations
@@ -17,10 +22,14 @@ from gymnasium import spaces
 from minigrid.core.constants import DIR_TO_VEC
 
 from taskdecomp.reward.navigation import target_cell
+from taskdecomp.reward.paths import cuts_off
 from taskdecomp.reward.wrapper import core_of
-from taskdecomp.scene.geometry import as_cell
+from taskdecomp.scene.geometry import STEPS, as_cell, cheapest
+from taskdecomp.scene.model import Cell
+from taskdecomp.simulator.env import HomeActions
+from taskdecomp.simulator.navigation import walkable
 
-__all__ = ["ObserveSubtask", "ObserveTarget"]
+__all__ = ["KINDS", "ObserveKind", "ObserveRoute", "ObserveSubtask", "ObserveTarget"]
 
 
 class _Observed(gym.Wrapper):
@@ -92,3 +101,130 @@ class ObserveTarget(_Observed):
         # MiniGrid's right vector is (-fy, fx)
         ahead, right = dx * fx + dy * fy, -dx * fy + dy * fx
         return np.array([ahead / size, right / size, 1.0], np.float32)
+
+
+#: the sub-task verbs in the order of ObserveKind's one-hot code
+KINDS = ("take", "drop", "put", "insert", "open", "close")
+
+
+class ObserveKind(_Observed):
+    """The observation gains ``kind``: seven numbers in {0, 1}, the current sub-task's verb
+    one-hot (take, drop, put, insert, open, close; all 0 once all are done) and 1 when its
+    manipulation may be done now: facing its target
+    (:func:`~taskdecomp.reward.navigation.target_cell`), or, for a drop, facing empty floor
+    where the thing does not cut the agent off from a target still to reach
+    (:func:`~taskdecomp.reward.paths.cuts_off`). A policy told what to do and whether it
+    stands where to do it needs no memory of the sub-tasks done, and learns one way of
+    doing a take for every take of the plan. Reward and dynamics are untouched."""
+
+    key = "kind"
+
+    def __init__(self, env: gym.Env) -> None:
+        super().__init__(env, spaces.Box(0.0, 1.0, (len(KINDS) + 1,), np.float32))
+
+    def value(self) -> np.ndarray:
+        code = np.zeros(len(KINDS) + 1, np.float32)
+        core = self.core
+        if core.done >= len(core.subtasks):
+            return code
+        sub = core.subtasks[core.done]
+        code[KINDS.index(sub.verb)] = 1.0
+        code[-1] = float(self._ready(core.scene_env, sub))
+        return code
+
+    def _ready(self, env, sub) -> bool:
+        front = as_cell(env.front_pos)
+        if sub.verb != "drop":
+            return front == target_cell(env, sub)
+        inside = 0 <= front[0] < env.width and 0 <= front[1] < env.height
+        return (
+            inside
+            and env.grid.get(*front) is None
+            and not cuts_off(env, HomeActions.drop, self.core.subtasks[self.core.done :])
+        )
+
+
+def _final_room(env) -> str | None:
+    """The room the agent must end in: the task's, or a final-state formula's ``at``."""
+    spec = env.task_spec
+    if spec is None:
+        return env.task.room
+    return spec.reach[-1].room if spec.reach else None
+
+
+class ObserveRoute(_Observed):
+    """The observation gains ``route``: five numbers in {0, 1}, which of the moves ahead, to
+    the right, behind and to the left bring the agent one step nearer to a cell next to the
+    current sub-task's target, over the cells it may walk on now (open doors, no thing in
+    the way), and 1 when it stands next to the target; once all sub-tasks are done, the
+    same toward the task's room (Definition 8's at(P, room), or the ``at`` of a final-state
+    formula), the last 1 inside it. All 0 for a drop, an object in hand, a target out of
+    reach, or a formula of another kind once its sub-tasks are done. The way a home robot's
+    map and path planner would show it: the policy learns the manipulations, not the map.
+    Reward and dynamics are untouched."""
+
+    key = "route"
+
+    def __init__(self, env: gym.Env) -> None:
+        super().__init__(env, spaces.Box(0.0, 1.0, (5,), np.float32))
+        self._fields: dict = {}  # target cell -> its distance field over the grid as it is
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        self._fields = {}
+        return super().reset(seed=seed, options=options)
+
+    def step(self, action):
+        if action in (HomeActions.pickup, HomeActions.drop, HomeActions.toggle):
+            self._fields = {}  # a door or a thing may have moved: the fields are redrawn
+        return super().step(action)
+
+    def _field(self, env, target: Cell | str) -> dict:
+        """cell -> the fewest moves to a side of ``target`` (a cell), or into it (a room)."""
+        if target in self._fields:
+            return self._fields[target]
+        if isinstance(target, str):
+            starts = [
+                cell
+                for cell in np.ndindex(env.width, env.height)
+                if env.scene.room_of(cell) == target and walkable(env, cell)
+            ]
+        else:
+            starts = [
+                side
+                for dx, dy in STEPS.values()
+                if walkable(env, side := (target[0] + dx, target[1] + dy))
+            ]
+
+        def edges(cell):
+            if cell is None:  # the start: the target's sides (or the room), at distance 0
+                return [(start, 0) for start in starts]
+            return [
+                (side, 1)
+                for dx, dy in STEPS.values()
+                if walkable(env, side := (cell[0] + dx, cell[1] + dy)) and side != target
+            ]
+
+        self._fields[target] = cheapest(None, edges)
+        return self._fields[target]
+
+    def value(self) -> np.ndarray:
+        code = np.zeros(5, np.float32)
+        core = self.core
+        env = core.scene_env
+        if core.done < len(core.subtasks):
+            target: Cell | str | None = target_cell(env, core.subtasks[core.done])
+        else:
+            target = _final_room(env)
+        if target is None:
+            return code
+        field = self._field(env, target)
+        here = as_cell(env.agent_pos)
+        distance = field.get(here)
+        if distance is None:
+            return code
+        code[4] = float(distance == 0)
+        for turn in range(4):  # 0 ahead, 1 right, 2 behind, 3 left (MiniGrid turns right +1)
+            dx, dy = (int(v) for v in DIR_TO_VEC[(env.agent_dir + turn) % 4])
+            if field.get((here[0] + dx, here[1] + dy), -2) == distance - 1:
+                code[turn] = 1.0
+        return code

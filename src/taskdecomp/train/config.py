@@ -91,6 +91,10 @@ class TrainConfig:
     )
     observe_subtask: bool = _doc("add the sub-task index to the observation", default=False)
     observe_target: bool = _doc("add where the sub-task's target is (ours)", default=False)
+    observe_kind: bool = _doc(
+        "add the sub-task's verb and whether its target is ahead (ours)", default=False
+    )
+    observe_route: bool = _doc("add the moves toward the sub-task's target (ours)", default=False)
     keep_paths: bool = _doc(
         "the shield also blocks a drop that cuts the agent off from a cell (ours)", default=False
     )

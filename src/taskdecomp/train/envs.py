@@ -23,6 +23,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 
 from taskdecomp.reward import make_reward_env
 from taskdecomp.train.config import TrainConfig
+from taskdecomp.train.network import VECTORS
 
 __all__ = ["InfoCopyVecEnv", "PolicyObservation", "make_env", "make_vec_env", "vec_env_of"]
 
@@ -30,13 +31,14 @@ MONITOR_KEYS = ("success", "subtasks_done")
 
 
 class PolicyObservation(gym.ObservationWrapper):
-    """{image, direction, mission[, subtask][, target]} -> {image[, subtask][, target]}."""
+    """{image, direction, mission[, subtask][, target][, kind][, route]} -> the same less
+    direction and mission: what the policy's network reads."""
 
     def __init__(self, env: gym.Env) -> None:
         super().__init__(env)
         space = env.observation_space
         assert isinstance(space, spaces.Dict)  # a scene env's observation
-        self.keys = [k for k in ("image", "subtask", "target") if k in space.spaces]
+        self.keys = [k for k in ("image", "subtask", *VECTORS) if k in space.spaces]
         self.observation_space = spaces.Dict({k: space[k] for k in self.keys})
 
     def observation(self, observation: dict) -> dict:

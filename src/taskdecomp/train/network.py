@@ -3,8 +3,8 @@
 Holds:
     MiniGridCNN -- three small convolutions over MiniGrid's 7x7x3 view (16, 32, 64 channels,
         2x2 kernels, a 2x2 max-pool after the first), 64 features; with the sub-task index in
-        the observation, its one-hot code is appended, and with the target, its three
-        numbers.
+        the observation, its one-hot code is appended, and the observed vectors (the
+        target, the kind, the route) after it.
     policy_kwargs -- the rest of that network for SB3's policies: an LSTM of 64 units shared
         by actor and critic, and 64-unit tanh heads.
 
@@ -14,17 +14,22 @@ does.
 
 from __future__ import annotations
 
-import numpy as np
+import math
+
 import torch
 from gymnasium import spaces
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from torch import nn
 
-__all__ = ["MiniGridCNN", "policy_kwargs"]
+__all__ = ["VECTORS", "MiniGridCNN", "policy_kwargs"]
+
+#: the observed vectors the features append, in order: the target's compass, the sub-task's
+#: kind, the route (reward/observe.py)
+VECTORS = ("target", "kind", "route")
 
 
 class MiniGridCNN(BaseFeaturesExtractor):
-    """Image convolutions (+ the one-hot sub-task index and the target, when observed)."""
+    """Image convolutions (+ the one-hot sub-task index and the vectors, when observed)."""
 
     def __init__(self, observation_space: spaces.Dict) -> None:
         image = observation_space["image"]
@@ -33,9 +38,12 @@ class MiniGridCNN(BaseFeaturesExtractor):
         embedding = ((height - 1) // 2 - 2) * ((width - 1) // 2 - 2) * 64
         subtask = observation_space.spaces.get("subtask")
         extra = int(subtask.n) if isinstance(subtask, spaces.Discrete) else 0
-        target = observation_space.spaces.get("target")
-        target_size = int(np.prod(target.shape)) if isinstance(target, spaces.Box) else 0
-        super().__init__(observation_space, features_dim=embedding + extra + target_size)
+        # the observed vectors, in this order (a run's network depends on it)
+        self.vectors = [
+            key for key in VECTORS if isinstance(observation_space.spaces.get(key), spaces.Box)
+        ]
+        sizes = sum(math.prod(observation_space[key].shape or ()) for key in self.vectors)
+        super().__init__(observation_space, features_dim=embedding + extra + sizes)
         self.image_conv = nn.Sequential(
             nn.Conv2d(channels, 16, (2, 2)),
             nn.ReLU(),
@@ -47,14 +55,13 @@ class MiniGridCNN(BaseFeaturesExtractor):
             nn.Flatten(),
         )
         self.has_subtask = extra > 0
-        self.has_target = target_size > 0
 
     def forward(self, observations: dict[str, torch.Tensor]) -> torch.Tensor:
         features = self.image_conv(observations["image"].float())
         if self.has_subtask:  # SB3 one-hot encodes a Discrete observation itself
             features = torch.cat([features, observations["subtask"].float().flatten(1)], dim=1)
-        if self.has_target:
-            features = torch.cat([features, observations["target"].float().flatten(1)], dim=1)
+        for key in self.vectors:
+            features = torch.cat([features, observations[key].float().flatten(1)], dim=1)
         return features
 
 

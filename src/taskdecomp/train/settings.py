@@ -68,7 +68,14 @@ NONNEGATIVE = Range(0, None)
 
 
 #: settings added after runs were published: left out of a run's identity while off
-ADDED = ("observe_target", "plan_starts", "update_threads", "keep_paths")
+ADDED = (
+    "observe_target",
+    "plan_starts",
+    "update_threads",
+    "keep_paths",
+    "observe_kind",
+    "observe_route",
+)
 
 
 def _doc(text: str, rule: Range | None = None, **kwargs):
