@@ -75,7 +75,8 @@ def stability_markdown(
     records: list[RunRecord], threshold: float = SOLVED, hold: int = HOLD
 ) -> str:
     """Per run, and per variant how many solved and never fell below ``threshold`` after."""
-    rows, variants = [], {}
+    rows: list[str] = []
+    variants: dict[str, tuple[int, int, int]] = {}  # label -> (kept, solved, runs)
     for record in sorted(
         records,
         key=lambda r: (scene_key(r.config.scene_label), r.config.reward_label, r.config.seed),
