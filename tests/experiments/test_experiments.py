@@ -243,7 +243,9 @@ def test_the_report_describes_the_task_each_run_trained_on(fixture_runs, tmp_pat
     assert "### medium: put the apple on the table in the living room" in text
 
 
-@pytest.mark.parametrize("study", ["houses", "temporal", "trainer"])
+@pytest.mark.parametrize(
+    "study", ["houses", "houses/stable", "houses/heldout", "temporal", "trainer"]
+)
 def test_a_published_run_keeps_the_identity_its_folder_is_named_by(study, monkeypatch):
     # a new setting must not change the ids of runs made before it: the runner would train
     # them again, and --resume would not find them. (The studies of 2026-12-14, under
