@@ -3,15 +3,12 @@ section for runs on scenes of several plan lengths."""
 
 from __future__ import annotations
 
-import csv
-import json
-
 import pytest
 
+from run_folders import write_run
 from taskdecomp.experiments.report import build_report
 from taskdecomp.experiments.scaling import ScalePoint, growth, scaling_markdown, spans_sizes
 from taskdecomp.train.config import TrainConfig
-from taskdecomp.train.metrics import LOG_COLUMNS
 
 
 def _point(optimum: float, frames: int | None, variant: str = "dense", seed: int = 1):
@@ -48,17 +45,8 @@ def test_the_table_lists_each_scene_and_variant_by_size():
 
 def _run(runs, config: TrainConfig, solved_from: int | None, updates: int = 6) -> None:
     """A run folder as train writes it (no model), successes 1.0 from ``solved_from``."""
-    run = runs / config.run_name
-    run.mkdir(parents=True)
-    (run / "config.json").write_text(json.dumps(config.to_dict()))
-    with open(run / "log.csv", "w", newline="") as handle:
-        writer = csv.DictWriter(handle, LOG_COLUMNS)
-        writer.writeheader()
-        for update in range(1, updates + 1):
-            success = 1.0 if solved_from is not None and update >= solved_from else 0.0
-            writer.writerow({"update": update, "frames": 2048 * update, "fps": 1000,
-                             "seconds": 3 * update, "episodes": 4, "return_mean": success,
-                             "success_rate": success})  # fmt: skip
+    rates = [float(solved_from is not None and u >= solved_from) for u in range(1, updates + 1)]
+    write_run(runs, config, rates, seconds_per_update=3)
 
 
 def test_the_report_of_scenes_of_several_lengths_has_the_scaling_section(tmp_path):

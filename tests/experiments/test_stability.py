@@ -3,14 +3,11 @@ and the report's section for runs trained on past their solve."""
 
 from __future__ import annotations
 
-import csv
-import json
-
+from run_folders import write_run
 from taskdecomp.experiments.aggregate import collect
 from taskdecomp.experiments.report import build_report
 from taskdecomp.experiments.stability import AfterSolve, after_solve, stability_markdown
 from taskdecomp.train.config import TrainConfig
-from taskdecomp.train.metrics import LOG_COLUMNS
 
 
 def _rows(*rates):
@@ -25,23 +22,11 @@ def test_the_solve_is_the_start_of_the_first_full_hold_and_later_falls_are_count
     assert after_solve(_rows(0.0, 0.95, 0.92), hold=2) == AfterSolve(200, 1, 0, 0.92, None)
 
 
-def _run(runs, config: TrainConfig, rates) -> None:
-    run = runs / config.run_name
-    run.mkdir(parents=True)
-    (run / "config.json").write_text(json.dumps(config.to_dict()))
-    with open(run / "log.csv", "w", newline="") as handle:
-        writer = csv.DictWriter(handle, LOG_COLUMNS)
-        writer.writeheader()
-        for update, rate in enumerate(rates, 1):
-            writer.writerow({"update": update, "frames": 2048 * update, "fps": 1000,
-                             "seconds": update, "episodes": 4, "success_rate": rate})  # fmt: skip
-
-
 def test_the_report_of_runs_trained_on_says_which_fell(tmp_path):
     runs = tmp_path / "runs"
-    _run(runs, TrainConfig(scene="medium", seed=1), [0.0] + [1.0] * 60)
-    _run(runs, TrainConfig(scene="medium", seed=2), [0.0] + [1.0] * 55 + [0.25] + [1.0] * 4)
-    _run(runs, TrainConfig(scene="medium", seed=3), [0.0] * 61)
+    write_run(runs, TrainConfig(scene="medium", seed=1), [0.0] + [1.0] * 60)
+    write_run(runs, TrainConfig(scene="medium", seed=2), [0.0] + [1.0] * 55 + [0.25] + [1.0] * 4)
+    write_run(runs, TrainConfig(scene="medium", seed=3), [0.0] * 61)
     lines = stability_markdown(collect(runs)).splitlines()
     assert lines[2] == "| medium | dense | 1 | 4.1k | 4.1k | 0 of 59 | 1.00 | - | 124.9k |"
     assert lines[3] == "| medium | dense | 2 | 4.1k | 118.8k | 1 of 59 | 0.25 | 116.7k | 124.9k |"
@@ -54,6 +39,6 @@ def test_the_report_of_runs_trained_on_says_which_fell(tmp_path):
 
 def test_runs_stopped_at_their_hold_have_no_stability_section(tmp_path):
     runs = tmp_path / "runs"
-    _run(runs, TrainConfig(scene="medium", stop_when_solved=50), [0.0] + [1.0] * 50)
+    write_run(runs, TrainConfig(scene="medium", stop_when_solved=50), [0.0] + [1.0] * 50)
     text = build_report(runs, tmp_path / "report", "stopped").read_text()
     assert "## Stable once solved" not in text

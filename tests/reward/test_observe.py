@@ -12,6 +12,7 @@ from gymnasium.utils.env_checker import check_env
 from taskdecomp.reward import make_reward_env
 from taskdecomp.reward.navigation import target_cell
 from taskdecomp.reward.observe import KINDS
+from taskdecomp.reward.rules import ACTION_OF_VERB
 from taskdecomp.reward.wrapper import core_of
 from taskdecomp.scene import parse_scene
 from taskdecomp.scene.generate import generate_house
@@ -20,15 +21,7 @@ from taskdecomp.simulator.navigation import path_to_face
 from taskdecomp.train.envs import PolicyObservation
 from taskdecomp.train.network import MiniGridCNN
 
-VERB_ACTION = {
-    "take": A.pickup,
-    "drop": A.drop,
-    "put": A.drop,
-    "insert": A.drop,
-    "open": A.toggle,
-    "close": A.toggle,
-}
-EAST, SOUTH = 0, 1
+SOUTH = 1
 
 
 def observed(scene, **kwargs):
@@ -43,7 +36,7 @@ def follower(obs, step: int) -> int:
         return A.forward if route[0] else A.right
     verb = KINDS[int(np.argmax(kind[: len(KINDS)]))]
     if kind[-1]:
-        return VERB_ACTION[verb]
+        return ACTION_OF_VERB[verb]
     if verb == "drop":
         return A.forward if step % 3 == 0 else A.right
     if route[0]:
@@ -64,7 +57,7 @@ def test_kind_is_the_current_verb_and_says_when_the_target_is_ahead():
             assert obs["kind"][-1] == 0
             obs, *_ = env.step(action)
         assert obs["kind"][-1] == 1  # facing the door, the fridge, the apple's fridge
-        obs, *_ = env.step(VERB_ACTION[sub.verb])
+        obs, *_ = env.step(ACTION_OF_VERB[sub.verb])
     assert obs["kind"][KINDS.index("put")] == 1
 
 
@@ -116,7 +109,7 @@ def test_the_route_is_drawn_again_once_a_thing_is_put_in_the_way():
     for sub in core.subtasks[:3]:
         for action in path_to_face(scene_env, target_cell(scene_env, sub)):
             obs, *_ = env.step(action)
-        obs, *_ = env.step(VERB_ACTION[sub.verb])
+        obs, *_ = env.step(ACTION_OF_VERB[sub.verb])
     assert tuple(scene_env.agent_pos) == (4, 2) and core.subtasks[core.done].verb == "put"
     while scene_env.agent_dir != SOUTH:
         obs, *_ = env.step(A.right)

@@ -153,14 +153,15 @@ def build_report(
                 "![frames to solve as the task grows](scaling.png)", "",
             ]  # fmt: skip
         if any(not r.config.stop_when_solved for r in records):
-            (tmp / "stability.md").write_text(stability_markdown(records) + "\n")
+            stability = stability_markdown(records)
+            (tmp / "stability.md").write_text(stability + "\n")
             lines += [
                 "## Stable once solved", "",
                 f"The solve: the first update from which success held 0.9 for {HOLD} updates "
                 "(the studies' stop rule); then how many of the later updates with episodes "
                 "fell below 0.9, the lowest success among them, the first fall, and the "
                 "frames the run trained (a run stopped at its hold has no later updates).", "",
-                stability_markdown(records), "",
+                stability, "",
             ]  # fmt: skip
         if any(r.checks for r in records):
             plot_checks(records, tmp / "greedy.png")
