@@ -35,7 +35,9 @@
 - {args: [train, --stop-when-optimal, "0.5", --eval-interval, "5"], exit: 2, says: "needs a factor of 1 or more"}
 - {args: [train, --stop-when-optimal, "1.1"], exit: 2, says: "an eval_interval to check it at"}
 - {args: [train, --stop-when-optimal, "1.1", --eval-interval, "5", --optimal-measure, median], exit: 2, says: "unknown optimal_measure 'median'"}
-- {args: [train, --solved-learning-rate, "0.0001"], exit: 2, says: "a stop_when_solved hold to start after"}
+- {args: [train, --solved-learning-rate, "0.0001"], exit: 2, says: "a hold to start after (solved_hold"}
+- {args: [train, --solved-hold, "50"], exit: 2, says: "give solved_learning_rate too"}
+- {args: [train, --preset, paper, --route-drops], exit: 2, says: "route_drops works on observe_route: turn observe_route on too"}
 - {args: [train, --solved-learning-rate, "-1"], exit: 2, says: "solved_learning_rate (--solved-learning-rate) must be in (0, 1]"}
 - {args: [train, --reward, shaped], exit: 2, says: "unknown reward 'shaped'; choose one of: sparse, dense, potential"}
 - {args: [train, --algorithm, a3c], exit: 2, says: "unknown algorithm 'a3c'"}

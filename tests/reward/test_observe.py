@@ -13,11 +13,12 @@ from taskdecomp.reward import make_reward_env
 from taskdecomp.reward.navigation import target_cell
 from taskdecomp.reward.observe import KINDS
 from taskdecomp.reward.rules import ACTION_OF_VERB
-from taskdecomp.reward.wrapper import core_of
+from taskdecomp.reward.wrapper import RewardError, core_of
 from taskdecomp.scene import parse_scene
 from taskdecomp.scene.generate import generate_house
 from taskdecomp.simulator import HomeActions as A
 from taskdecomp.simulator.navigation import path_to_face
+from taskdecomp.train.config import ConfigError, TrainConfig
 from taskdecomp.train.envs import PolicyObservation
 from taskdecomp.train.network import MiniGridCNN
 
@@ -128,3 +129,55 @@ def test_the_network_reads_the_kind_and_the_route():
     channels_first = {**space.spaces, "image": spaces.Box(0, 255, (image[2], image[0], image[1]))}
     cnn = MiniGridCNN(spaces.Dict(channels_first))  # SB3 gives the image channels first
     assert cnn.vectors == ["target", "kind", "route"] and cnn.features_dim == 64 + 3 + 7 + 5
+
+
+def carrier(obs, step: int) -> int:
+    """The follower, but a drop is carried along the route and done once the route's end
+    is reached (or the floor ahead allows it there)."""
+    kind, route = obs["kind"], obs["route"]
+    if kind[KINDS.index("drop")] and route.any() and not route[4]:
+        return A.forward if route[0] else A.left if route[3] and not route[1] else A.right
+    return follower(obs, step)
+
+
+def run_episode(env, agent, seed: int) -> tuple[bool, int]:
+    obs, _ = env.reset(seed=seed)
+    for step in range(400):
+        obs, _, terminated, truncated, info = env.step(agent(obs, step))
+        if terminated or truncated:
+            break
+    return info["success"], step + 1
+
+
+def test_a_routed_drop_leads_to_the_next_target_and_shortens_the_episode():
+    scene = parse_scene(generate_house(4, 3, 1, 1))
+    plain, routed = (
+        observed(scene, keep_paths=True),
+        observed(scene, keep_paths=True, route_drops=True),
+    )
+    obs, _ = routed.reset(seed=0)
+    core, scene_env = core_of(routed), core_of(routed).scene_env
+    for action in [*path_to_face(scene_env, target_cell(scene_env, core.subtasks[0])), A.pickup]:
+        obs, *_ = routed.step(action)
+    assert core.subtasks[core.done].verb == "drop" and obs["route"].any()
+    for _ in range(60):  # along the drop's route: to a side of the next take's target
+        if obs["route"][4]:
+            break
+        obs, *_ = routed.step(carrier(obs, 0))
+    after = next(s for s in core.subtasks[core.done + 1 :] if target_cell(scene_env, s))
+    goal = target_cell(scene_env, after)
+    assert (
+        obs["route"][4]
+        and sum(abs(a - b) for a, b in zip(scene_env.agent_pos, goal, strict=True)) == 1
+    )
+    for seed in range(3):
+        done_plain, steps_plain = run_episode(plain, follower, seed)
+        done_routed, steps_routed = run_episode(routed, carrier, seed)
+        assert done_plain and done_routed and steps_routed < steps_plain, seed
+
+
+def test_route_drops_needs_the_route():
+    with pytest.raises(RewardError, match="route_drops works on observe_route"):
+        make_reward_env("medium", "dense", route_drops=True)
+    with pytest.raises(ConfigError, match="route_drops works on observe_route"):
+        TrainConfig(route_drops=True).check()

@@ -381,6 +381,7 @@ def test_add_ons_stack_by_layer_over_one_core_and_each_can_be_asked_for_alone():
         "observe_target",
         "observe_kind",
         "observe_route",
+        "route_drops",
         "keep_paths",
         "plan_starts",
     ]

@@ -313,7 +313,17 @@ def test_a_near_optimal_greedy_check_stops_the_run_with_that_policy(
 
 
 @pytest.mark.slow
-def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(tmp_path, monkeypatch):
+@pytest.mark.parametrize(
+    ("settings", "label"),
+    [
+        ({"stop_when_solved": 3, "eval_interval": 2, "stop_when_optimal": 1.1}, "slr0.0001-opt1.1"),
+        ({"solved_hold": 3}, "slr0.0001-hold3"),  # its own hold, in a run trained to its frames
+    ],
+    ids=["the-stop's-hold", "its-own-hold"],
+)
+def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(
+    tmp_path, monkeypatch, settings, label
+):
     from sb3_contrib import RecurrentPPO
 
     from taskdecomp.train.trainer import GreedyCheck
@@ -329,17 +339,18 @@ def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(tmp_path, mo
     monkeypatch.setattr(GreedyCheck, "__call__", lambda self, model: {
         "success_rate": 0.5, "length_over_optimum": 1.0, "longest_over_optimum": 1.0})  # fmt: skip
     # easy with the shield is solved from the first update: the hold of 3 ends at update 3
-    config = TrainConfig(scene="easy", frames=6 * 2048, stop_when_solved=3, eval_interval=2,
-                         stop_when_optimal=1.1, solved_learning_rate=1e-4, save_interval=4,
-                         eval_episodes=0)  # fmt: skip
+    config = TrainConfig(scene="easy", frames=6 * 2048, solved_learning_rate=1e-4, save_interval=4,
+                         eval_episodes=0, **settings)  # fmt: skip
     summary = train(config, tmp_path / "run", progress=False)
-    assert summary["run"].startswith("easy__dense-slr0.0001-opt1.1__seed1__")
-    assert rates == [1e-3, 1e-3, 1e-4, 1e-4, 1e-4, 1e-4]
+    assert summary["run"].startswith(f"easy__dense-{label}__seed1__")
+    assert rates == [1e-3, 1e-3, 1e-4, 1e-4, 1e-4, 1e-4] and summary["updates"] == 6
     # the checkpoint a resumed run starts from keeps the new rate
     saved = RecurrentPPO.load(tmp_path / "run" / "checkpoints" / "update00004.zip", device="cpu")
     assert saved.learning_rate == 1e-4
     with pytest.raises(ConfigError, match="stop_when_optimal to train on past it"):
         TrainConfig(stop_when_solved=50, solved_learning_rate=1e-4).check()
+    with pytest.raises(ConfigError, match="give solved_learning_rate too"):
+        TrainConfig(solved_hold=50).check()
 
 
 @pytest.mark.slow

@@ -9,6 +9,7 @@ Holds:
         TrainConfig field; see the Extending page of the docs).
     apply_addons -- wrap a core reward env in the add-ons whose values are on.
     addon_label -- the run-label part of the add-ons that are on ('-nav-idle0.1').
+    check_addons -- the add-on values checked, each and together.
 
 The add-ons change the reward by adding to it, so the order they are stacked in fixes the
 order of a float sum: ``layer`` (lowest innermost) keeps that order the same in every run.
@@ -24,12 +25,26 @@ import gymnasium as gym
 
 from taskdecomp.reward.idle import IdlePenalty
 from taskdecomp.reward.navigation import NavigationShaping
-from taskdecomp.reward.observe import ObserveKind, ObserveRoute, ObserveSubtask, ObserveTarget
+from taskdecomp.reward.observe import (
+    ObserveKind,
+    ObserveRoute,
+    ObserveSubtask,
+    ObserveTarget,
+    RouteDrops,
+)
 from taskdecomp.reward.paths import KeepPaths
 from taskdecomp.reward.starts import PlanStarts
 from taskdecomp.reward.wrapper import RewardError
 
-__all__ = ["ADDONS", "AddOn", "addon_label", "apply_addons", "register_addon", "split_addons"]
+__all__ = [
+    "ADDONS",
+    "AddOn",
+    "addon_label",
+    "apply_addons",
+    "check_addons",
+    "register_addon",
+    "split_addons",
+]
 
 
 def _flag(name: str, value: Any) -> bool:
@@ -61,6 +76,7 @@ class AddOn:
         label: ``label(value)`` -> the part of a run's readable label ('-nav').
         wrap: ``wrap(env, value)`` -> the wrapped env (env holds a SubTaskReward).
         layer: where it sits in the stack, lowest nearest the core reward.
+        needs: the add-on it works on, which must be on with it (None: none).
     """
 
     name: str
@@ -69,6 +85,7 @@ class AddOn:
     label: Callable[[Any], str]
     wrap: Callable[[gym.Env, Any], gym.Env]
     layer: int
+    needs: str | None = None
 
 
 ADDONS: dict[str, AddOn] = {}
@@ -141,6 +158,17 @@ register_addon(
         layer=33,
     )
 )
+register_addon(
+    AddOn(
+        "route_drops",
+        off=False,
+        check=_flag,
+        label=lambda value: "-drops",
+        wrap=lambda env, value: RouteDrops(env),
+        layer=34,
+        needs="observe_route",
+    )
+)
 
 
 register_addon(
@@ -165,9 +193,20 @@ register_addon(
 )
 
 
+def check_addons(values: Mapping[str, Any]) -> dict[str, Any]:
+    """The add-on values checked, or RewardError for a bad one or one on without the add-on
+    it works on."""
+    checked = {name: ADDONS[name].check(name, value) for name, value in values.items()}
+    for name, value in checked.items():
+        needs, off = ADDONS[name].needs, ADDONS[name].off
+        if needs and value != off and checked.get(needs, ADDONS[needs].off) == ADDONS[needs].off:
+            raise RewardError(f"{name} works on {needs}: turn {needs} on too, or {name} off")
+    return checked
+
+
 def split_addons(kwargs: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
     """(add-on values, the rest) of a keyword mapping, the add-on values checked."""
-    values = {k: ADDONS[k].check(k, v) for k, v in kwargs.items() if k in ADDONS}
+    values = check_addons({k: v for k, v in kwargs.items() if k in ADDONS})
     return values, {k: v for k, v in kwargs.items() if k not in ADDONS}
 
 
@@ -178,10 +217,11 @@ def apply_addons(env: gym.Env, values: Mapping[str, Any]) -> gym.Env:
         raise RewardError(
             f"unknown reward add-on(s) {', '.join(unknown)}; known: {', '.join(ADDONS)}"
         )
+    checked = check_addons(values)
     for addon in sorted(ADDONS.values(), key=lambda a: a.layer):
-        value = values.get(addon.name, addon.off)
+        value = checked.get(addon.name, addon.off)
         if value != addon.off:
-            env = addon.wrap(env, addon.check(addon.name, value))
+            env = addon.wrap(env, value)
     return env
 
 

@@ -9,6 +9,7 @@ Holds:
         manipulation may be done where the agent stands (ours).
     ObserveRoute -- the add-on wrapper giving the moves that bring the agent nearer to the
         current target (ours).
+    RouteDrops -- the add-on wrapper that turns on ObserveRoute's route for a drop.
     KINDS -- the verbs of ObserveKind's code, in order.
 """
 
@@ -23,13 +24,20 @@ from minigrid.core.constants import DIR_TO_VEC
 
 from taskdecomp.reward.navigation import target_cell
 from taskdecomp.reward.paths import cuts_off
-from taskdecomp.reward.wrapper import core_of
+from taskdecomp.reward.wrapper import RewardError, core_of
 from taskdecomp.scene.geometry import STEPS, as_cell, cheapest
 from taskdecomp.scene.model import Cell
 from taskdecomp.simulator.env import HomeActions
 from taskdecomp.simulator.navigation import walkable
 
-__all__ = ["KINDS", "ObserveKind", "ObserveRoute", "ObserveSubtask", "ObserveTarget"]
+__all__ = [
+    "KINDS",
+    "ObserveKind",
+    "ObserveRoute",
+    "ObserveSubtask",
+    "ObserveTarget",
+    "RouteDrops",
+]
 
 
 class _Observed(gym.Wrapper):
@@ -161,12 +169,16 @@ class ObserveRoute(_Observed):
     formula), the last 1 inside it. All 0 for a drop, an object in hand, a target out of
     reach, or a formula of another kind once its sub-tasks are done. The way a home robot's
     map and path planner would show it: the policy learns the manipulations, not the map.
-    Reward and dynamics are untouched."""
+    With ``drops`` (:class:`RouteDrops`), a drop is routed too: toward the target of the
+    first sub-task after it that has one (or the final room), so that the thing is carried
+    to where the plan goes on rather than put down at once and fetched back. Reward and
+    dynamics are untouched."""
 
     key = "route"
 
-    def __init__(self, env: gym.Env) -> None:
+    def __init__(self, env: gym.Env, drops: bool = False) -> None:
         super().__init__(env, spaces.Box(0.0, 1.0, (5,), np.float32))
+        self.drops = drops
         self._fields: dict = {}  # target cell -> its distance field over the grid as it is
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
@@ -207,16 +219,24 @@ class ObserveRoute(_Observed):
         self._fields[target] = cheapest(None, edges)
         return self._fields[target]
 
+    def _target(self, env) -> Cell | str | None:
+        """The cell or room the route leads to now."""
+        subtasks, done = self.core.subtasks, self.core.done
+        if done >= len(subtasks):
+            return _final_room(env)
+        if subtasks[done].verb != "drop" or not self.drops:
+            return target_cell(env, subtasks[done])
+        for later in subtasks[done + 1 :]:
+            if (cell := target_cell(env, later)) is not None:
+                return cell
+        return _final_room(env)
+
     def value(self) -> np.ndarray:
         code = np.zeros(5, np.float32)
-        core = self.core
-        env = core.scene_env
-        if core.done < len(core.subtasks):
-            target: Cell | str | None = target_cell(env, core.subtasks[core.done])
-        else:
-            target = _final_room(env)
+        target = self._target(self.core.scene_env)
         if target is None:
             return code
+        env = self.core.scene_env
         field = self._field(env, target)
         here = as_cell(env.agent_pos)
         distance = field.get(here)
@@ -228,3 +248,17 @@ class ObserveRoute(_Observed):
             if field.get((here[0] + dx, here[1] + dy), -2) == distance - 1:
                 code[turn] = 1.0
         return code
+
+
+class RouteDrops(gym.Wrapper):
+    """Turns on the drop route of the :class:`ObserveRoute` inside (``drops``); the
+    observation's space and keys stay as they are."""
+
+    def __init__(self, env: gym.Env) -> None:
+        super().__init__(env)
+        inner = env
+        while not isinstance(inner, ObserveRoute):
+            if not isinstance(inner, gym.Wrapper):
+                raise RewardError("route_drops routes the drops of observe_route: turn it on")
+            inner = inner.env
+        inner.drops = True

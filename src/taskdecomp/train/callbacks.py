@@ -172,12 +172,13 @@ class GreedyChecks(_Job):
 class SolvedHold(_Job):
     def _on_rollout_end(self) -> None:
         config = self.run.config
-        held = config.stop_when_solved
-        if held and solved_for(self.run.rows) >= held:
-            if not config.stop_when_optimal:
-                self.run.stop = True
-            elif config.solved_learning_rate is not None:
-                set_learning_rate(self.model, config.solved_learning_rate)
+        held, solved = config.stop_when_solved, solved_for(self.run.rows)
+        if held and solved >= held and not config.stop_when_optimal:
+            self.run.stop = True
+        # the lower rate's hold: its own, else the stop's in a run trained on past it
+        lower = config.solved_hold or (held if config.stop_when_optimal else 0)
+        if config.solved_learning_rate is not None and lower and solved >= lower:
+            set_learning_rate(self.model, config.solved_learning_rate)
 
 
 def callbacks_for(

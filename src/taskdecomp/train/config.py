@@ -19,6 +19,7 @@ from pathlib import Path
 from taskdecomp.files import safe_slug
 from taskdecomp.reward_names import REWARDS
 from taskdecomp.train.backends import BACKENDS
+from taskdecomp.train.labels import reward_label, task_label
 from taskdecomp.train.settings import (
     ADDED,
     NONNEGATIVE,
@@ -95,6 +96,9 @@ class TrainConfig:
         "add the sub-task's verb and whether its target is ahead (ours)", default=False
     )
     observe_route: bool = _doc("add the moves toward the sub-task's target (ours)", default=False)
+    route_drops: bool = _doc(
+        "observe_route also routes a drop, toward the next sub-task's target (ours)", default=False
+    )
     keep_paths: bool = _doc(
         "the shield also blocks a drop that cuts the agent off from a cell (ours)", default=False
     )
@@ -119,10 +123,16 @@ class TrainConfig:
         default=False,
     )
     solved_learning_rate: float | None = _doc(
-        "Adam's learning rate once success has held for stop_when_solved's updates, for a run "
-        "trained on past the hold (stop_when_optimal; ours; default: learning_rate throughout)",
+        "Adam's learning rate once success has held for solved_hold's or stop_when_solved's "
+        "updates, for a run trained on past the hold (ours; default: learning_rate throughout)",
         Range(0, 1, low_open=True),
         default=None,
+    )
+    solved_hold: int = _doc(
+        "updates success >= 0.9 holds before solved_learning_rate takes over in a run trained "
+        "to its frames (0: stop_when_solved's, with stop_when_optimal to train on past it)",
+        NONNEGATIVE,
+        default=0,
     )
     discount: float = _doc("gamma", Range(0, 1, low_open=True), default=0.99)
     gae_lambda: float = _doc("GAE's lambda", Range(0, 1), default=0.95)
@@ -195,50 +205,13 @@ class TrainConfig:
 
     @property
     def reward_label(self) -> str:
-        """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the reward's
-        default; '-nav' adds the navigation potential, '-idle0.1' the idle penalty, '-subtask'
-        and '-target' the observations, '-ppo' the algorithm without memory, '-segment'
-        sb3-contrib's whole-segment RecurrentPPO, '-rec4' another recurrence, '-anneal' the
-        annealed learning rate, '-slr0.0001' the learning rate once solved, '-kl0.02' a target
-        KL, '-opt1.1' the stop at a near-optimal greedy policy (every start within 1.1x) and
-        '-optmean1.1' the stop when the mean over the starts is."""
-        label = self.reward
-        if self.shield is not None and self.shield != REWARDS[self.reward]:
-            label += "-shield" if self.shield else "-noshield"
-        from taskdecomp.reward.addons import addon_label
-
-        label += addon_label(self.addon_values())
-        if self.algorithm != "recurrent-ppo":
-            label += (
-                "-segment" if self.algorithm == "recurrent-ppo-segment" else f"-{self.algorithm}"
-            )
-        elif self.recurrence != 8:
-            label += f"-rec{self.recurrence}"
-        if self.rollout_workers != 1:
-            label += f"-w{self.rollout_workers}"
-        if self.anneal_lr:
-            label += "-anneal"
-        if self.solved_learning_rate is not None:
-            label += f"-slr{self.solved_learning_rate:g}"
-        if self.target_kl is not None:
-            label += f"-kl{self.target_kl:g}"
-        if self.stop_when_optimal:
-            measure = "" if self.optimal_measure == "longest" else self.optimal_measure
-            label += f"-opt{measure}{self.stop_when_optimal:g}"
-        return label
+        """The variant's readable label ('dense-nav-slr0.0001'; :func:`labels.reward_label`)."""
+        return reward_label(self)
 
     @property
     def task_label(self) -> str:
-        """'' for the scene's task, else '-' and the task's words joined ('-apple-fridge');
-        a spec: '-spec' and 8 hex digits of its text's hash."""
-        if self.spec is not None:
-            return "-spec" + hashlib.sha256(self.spec.encode()).hexdigest()[:8]
-        if self.task is None:
-            return ""
-        words = [
-            w for w in self.task.lower().split() if w.isalnum() and w not in ("the", "a", "an")
-        ]
-        return "-" + "-".join(words[1:5])
+        """'' for the scene's task, else its words or a spec's hash (:func:`labels.task_label`)."""
+        return task_label(self)
 
     def scene_and_task(self):
         """The loaded scene and the Task of this run (the scene's default if none given)."""
@@ -356,22 +329,26 @@ class TrainConfig:
             )
         if self.solved_learning_rate is not None and (
             self.solved_learning_rate <= 0
-            or not (self.stop_when_solved and self.stop_when_optimal)
+            or not (self.solved_hold or (self.stop_when_solved and self.stop_when_optimal))
             or self.anneal_lr
         ):
             raise ConfigError(
-                f"solved_learning_rate {self.solved_learning_rate} needs to be positive, a "
-                "stop_when_solved hold to start after, stop_when_optimal to train on past it, "
-                "and a constant learning rate (no anneal_lr)"
+                f"solved_learning_rate {self.solved_learning_rate} needs to be positive, a hold "
+                "to start after (solved_hold, or stop_when_solved with stop_when_optimal to "
+                "train on past it) and a constant learning rate (no anneal_lr)"
             )
-        from taskdecomp.reward.addons import ADDONS
+        if self.solved_hold and self.solved_learning_rate is None:
+            raise ConfigError(
+                f"solved_hold {self.solved_hold} is the hold before solved_learning_rate: "
+                "give solved_learning_rate too, or leave solved_hold out"
+            )
+        from taskdecomp.reward.addons import check_addons
         from taskdecomp.reward.wrapper import RewardError
 
-        for name, value in self.addon_values().items():
-            try:
-                ADDONS[name].check(name, value)
-            except RewardError as error:
-                raise ConfigError(str(error)) from error
+        try:
+            check_addons(self.addon_values())
+        except RewardError as error:
+            raise ConfigError(str(error)) from error
         if self.stop_when_optimal and (self.stop_when_optimal < 1 or not self.eval_interval):
             raise ConfigError(
                 f"stop_when_optimal {self.stop_when_optimal} needs a factor of 1 or more and "

@@ -75,6 +75,8 @@ ADDED = (
     "keep_paths",
     "observe_kind",
     "observe_route",
+    "route_drops",
+    "solved_hold",
 )
 
 
