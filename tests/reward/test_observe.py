@@ -149,28 +149,24 @@ def run_episode(env, agent, seed: int) -> tuple[bool, int]:
     return info["success"], step + 1
 
 
-def test_a_routed_drop_leads_to_the_next_target_and_shortens_the_episode():
+def test_a_routed_drop_leads_into_the_next_targets_room_and_shortens_the_episode():
     scene = parse_scene(generate_house(4, 3, 1, 1))
-    plain, routed = (
-        observed(scene, keep_paths=True),
-        observed(scene, keep_paths=True, route_drops=True),
-    )
+    plain = observed(scene, keep_paths=True)
+    routed = observed(scene, keep_paths=True, route_drops=True)
     obs, _ = routed.reset(seed=0)
     core, scene_env = core_of(routed), core_of(routed).scene_env
     for action in [*path_to_face(scene_env, target_cell(scene_env, core.subtasks[0])), A.pickup]:
         obs, *_ = routed.step(action)
-    assert core.subtasks[core.done].verb == "drop" and obs["route"].any()
-    for _ in range(60):  # along the drop's route: to a side of the next take's target
+    after = next(s for s in core.subtasks[core.done + 1 :] if target_cell(scene_env, s))
+    room = scene.room_of(target_cell(scene_env, after))
+    assert core.subtasks[core.done].verb == "drop" and room != scene.room_of(scene_env.agent_pos)
+    assert obs["route"][:4].any() and not obs["route"][4]
+    for _ in range(60):  # along the drop's route, into the room of the next take's target
         if obs["route"][4]:
             break
         obs, *_ = routed.step(carrier(obs, 0))
-    after = next(s for s in core.subtasks[core.done + 1 :] if target_cell(scene_env, s))
-    goal = target_cell(scene_env, after)
-    assert (
-        obs["route"][4]
-        and sum(abs(a - b) for a, b in zip(scene_env.agent_pos, goal, strict=True)) == 1
-    )
-    for seed in range(3):
+    assert obs["route"][4] and scene.room_of(scene_env.agent_pos) == room
+    for seed in range(3):  # carried there, the thing is not fetched back from afar
         done_plain, steps_plain = run_episode(plain, follower, seed)
         done_routed, steps_routed = run_episode(routed, carrier, seed)
         assert done_plain and done_routed and steps_routed < steps_plain, seed

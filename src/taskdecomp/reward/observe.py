@@ -169,10 +169,12 @@ class ObserveRoute(_Observed):
     formula), the last 1 inside it. All 0 for a drop, an object in hand, a target out of
     reach, or a formula of another kind once its sub-tasks are done. The way a home robot's
     map and path planner would show it: the policy learns the manipulations, not the map.
-    With ``drops`` (:class:`RouteDrops`), a drop is routed too: toward the target of the
-    first sub-task after it that has one (or the final room), so that the thing is carried
-    to where the plan goes on rather than put down at once and fetched back. Reward and
-    dynamics are untouched."""
+    With ``drops`` (:class:`RouteDrops`), a drop is routed too: into the room of the target
+    of the first sub-task after it that has one (to a side of it, for a door; or the final
+    room), the last 1 inside, so that the thing is carried to the room where the plan goes
+    on rather than put down at once and fetched back, and put down anywhere there (a room,
+    not the target's side, where a drop may be cramped). Reward and dynamics are
+    untouched."""
 
     key = "route"
 
@@ -228,7 +230,7 @@ class ObserveRoute(_Observed):
             return target_cell(env, subtasks[done])
         for later in subtasks[done + 1 :]:
             if (cell := target_cell(env, later)) is not None:
-                return cell
+                return env.scene.room_of(cell) or cell  # a door's cell is in no room
         return _final_room(env)
 
     def value(self) -> np.ndarray:

@@ -97,7 +97,8 @@ class TrainConfig:
     )
     observe_route: bool = _doc("add the moves toward the sub-task's target (ours)", default=False)
     route_drops: bool = _doc(
-        "observe_route also routes a drop, toward the next sub-task's target (ours)", default=False
+        "observe_route also routes a drop, into the next sub-task's target's room (ours)",
+        default=False,
     )
     keep_paths: bool = _doc(
         "the shield also blocks a drop that cuts the agent off from a cell (ours)", default=False

@@ -1,10 +1,8 @@
 # The home preset with the drop routed (route_drops: a thing to put down is carried toward
-# the next sub-task's target) and a tenth of the learning rate once success has held 0.9 for
-# 50 updates (solved_learning_rate, solved_hold), over the whole of Table A2's budget on
-# every house of the study. Run from the repository's root (finished runs are skipped, a
-# killed one resumes):
-#   taskdecomp experiment --grid docs/results/houses/drops.yaml --runs-dir runs/houses-stable
-title: "Generated houses: the home preset, drops routed, the learning rate lowered once solved"
+# the next sub-task's target), over the whole of Table A2's budget on every house of the
+# study. Run from the repository's root (finished runs are skipped, a killed one resumes):
+#   taskdecomp experiment --grid docs/results/houses/routed.yaml --runs-dir runs/houses-stable
+title: "Generated houses: the home preset with the drops routed"
 axes:
   scene:
     - docs/results/houses/scenes/house4.yaml
@@ -23,5 +21,3 @@ settings:
   observe_kind: true
   observe_route: true
   route_drops: true
-  solved_learning_rate: 0.0001
-  solved_hold: 50
