@@ -38,7 +38,7 @@ def follower(obs, step: int) -> int:
     verb = KINDS[int(np.argmax(kind[: len(KINDS)]))]
     if kind[-1]:
         return ACTION_OF_VERB[verb]
-    if verb == "drop":
+    if verb == "drop" and not route[:4].any():  # anywhere: look for a floor
         return A.forward if step % 3 == 0 else A.right
     if route[0]:
         return A.forward
@@ -131,15 +131,6 @@ def test_the_network_reads_the_kind_and_the_route():
     assert cnn.vectors == ["target", "kind", "route"] and cnn.features_dim == 64 + 3 + 7 + 5
 
 
-def carrier(obs, step: int) -> int:
-    """The follower, but a drop is carried along the route and done once the route's end
-    is reached (or the floor ahead allows it there)."""
-    kind, route = obs["kind"], obs["route"]
-    if kind[KINDS.index("drop")] and route.any() and not route[4]:
-        return A.forward if route[0] else A.left if route[3] and not route[1] else A.right
-    return follower(obs, step)
-
-
 def run_episode(env, agent, seed: int) -> tuple[bool, int]:
     obs, _ = env.reset(seed=seed)
     for step in range(400):
@@ -164,11 +155,12 @@ def test_a_routed_drop_leads_into_the_next_targets_room_and_shortens_the_episode
     for _ in range(60):  # along the drop's route, into the room of the next take's target
         if obs["route"][4]:
             break
-        obs, *_ = routed.step(carrier(obs, 0))
+        assert not obs["kind"][-1]  # no drop on the way
+        obs, *_ = routed.step(follower(obs, 0))
     assert obs["route"][4] and scene.room_of(scene_env.agent_pos) == room
     for seed in range(3):  # carried there, the thing is not fetched back from afar
         done_plain, steps_plain = run_episode(plain, follower, seed)
-        done_routed, steps_routed = run_episode(routed, carrier, seed)
+        done_routed, steps_routed = run_episode(routed, follower, seed)
         assert done_plain and done_routed and steps_routed < steps_plain, seed
 
 

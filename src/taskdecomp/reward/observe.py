@@ -9,7 +9,8 @@ Holds:
         manipulation may be done where the agent stands (ours).
     ObserveRoute -- the add-on wrapper giving the moves that bring the agent nearer to the
         current target (ours).
-    RouteDrops -- the add-on wrapper that turns on ObserveRoute's route for a drop.
+    RouteDrops -- the add-on wrapper that turns on ObserveRoute's route for a drop (and
+        ObserveKind's drop bit only at its end).
     KINDS -- the verbs of ObserveKind's code, in order.
 """
 
@@ -253,8 +254,11 @@ class ObserveRoute(_Observed):
 
 
 class RouteDrops(gym.Wrapper):
-    """Turns on the drop route of the :class:`ObserveRoute` inside (``drops``); the
-    observation's space and keys stay as they are."""
+    """Turns on the drop route of the :class:`ObserveRoute` inside (``drops``), and, with
+    :class:`ObserveKind`, says a drop may be done (``kind``'s last 1) only at the route's
+    end, inside the room: the policy's rule stays the one of every sub-task, do it where
+    ``kind`` says it may be done and follow the route elsewhere (a target out of reach, no
+    route, leaves the bit as it is). The observation's space and keys stay as they are."""
 
     def __init__(self, env: gym.Env) -> None:
         super().__init__(env)
@@ -264,3 +268,19 @@ class RouteDrops(gym.Wrapper):
                 raise RewardError("route_drops routes the drops of observe_route: turn it on")
             inner = inner.env
         inner.drops = True
+
+    def _observe(self, obs: dict) -> dict:
+        kind, route = obs.get("kind"), obs["route"]
+        if kind is None or not kind[KINDS.index("drop")] or not route.any() or route[4]:
+            return obs
+        kind = kind.copy()
+        kind[-1] = 0.0  # not yet in the room where the plan goes on
+        return {**obs, "kind": kind}
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
+        obs, info = self.env.reset(seed=seed, options=options)
+        return self._observe(obs), info
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        return self._observe(obs), reward, terminated, truncated, info
