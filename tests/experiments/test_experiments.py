@@ -244,7 +244,16 @@ def test_the_report_describes_the_task_each_run_trained_on(fixture_runs, tmp_pat
 
 
 @pytest.mark.parametrize(
-    "study", ["houses", "houses/stable", "houses/heldout", "temporal", "trainer"]
+    "study",
+    [
+        "houses",
+        "houses/stable",
+        "houses/heldout",
+        "houses/drops",
+        "houses/heldout-routed",
+        "temporal",
+        "trainer",
+    ],
 )
 def test_a_published_run_keeps_the_identity_its_folder_is_named_by(study, monkeypatch):
     # a new setting must not change the ids of runs made before it: the runner would train
