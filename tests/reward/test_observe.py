@@ -169,3 +169,28 @@ def test_route_drops_needs_the_route():
         make_reward_env("medium", "dense", route_drops=True)
     with pytest.raises(ConfigError, match="route_drops works on observe_route"):
         TrainConfig(route_drops=True).check()
+
+
+def test_a_route_pickled_before_the_drops_were_routed_reads_as_without():
+    # a run's checkpoint pickles its envs: one of an earlier version has no ``drops``
+    import pickle
+
+    from taskdecomp.reward.observe import ObserveRoute
+
+    env = observed(parse_scene(generate_house(4, 3, 1, 1)), keep_paths=True)
+    env.reset(seed=0)
+    core = core_of(env)
+    for action in [
+        *path_to_face(core.scene_env, target_cell(core.scene_env, core.subtasks[0])),
+        A.pickup,
+    ]:
+        env.step(action)
+    assert core.subtasks[core.done].verb == "drop"  # where the drops are read
+    inner = env
+    while not isinstance(inner, ObserveRoute):
+        inner = inner.env
+    del inner.__dict__["drops"]
+    old = pickle.loads(pickle.dumps(env))
+    assert [list(old.step(A.left)[0]["route"]) for _ in range(4)] == [
+        list(env.step(A.left)[0]["route"]) for _ in range(4)
+    ]

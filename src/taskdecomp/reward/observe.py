@@ -178,6 +178,7 @@ class ObserveRoute(_Observed):
     untouched."""
 
     key = "route"
+    drops = False  # an ObserveRoute pickled before the drops were routed reads as without
 
     def __init__(self, env: gym.Env, drops: bool = False) -> None:
         super().__init__(env, spaces.Box(0.0, 1.0, (5,), np.float32))
