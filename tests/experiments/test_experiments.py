@@ -251,6 +251,7 @@ def test_the_report_describes_the_task_each_run_trained_on(fixture_runs, tmp_pat
         "houses/heldout",
         "houses/drops",
         "houses/heldout-routed",
+        "houses/stopped",
         "temporal",
         "trainer",
     ],
