@@ -25,7 +25,7 @@ from minigrid.core.constants import DIR_TO_VEC
 
 from taskdecomp.reward.navigation import target_cell
 from taskdecomp.reward.paths import cuts_off
-from taskdecomp.reward.wrapper import RewardError, core_of
+from taskdecomp.reward.wrapper import core_of, wrapper_of
 from taskdecomp.scene.geometry import STEPS, as_cell, cheapest
 from taskdecomp.scene.model import Cell
 from taskdecomp.simulator.env import HomeActions
@@ -237,10 +237,10 @@ class ObserveRoute(_Observed):
 
     def value(self) -> np.ndarray:
         code = np.zeros(5, np.float32)
-        target = self._target(self.core.scene_env)
+        env = self.core.scene_env
+        target = self._target(env)
         if target is None:
             return code
-        env = self.core.scene_env
         field = self._field(env, target)
         here = as_cell(env.agent_pos)
         distance = field.get(here)
@@ -263,12 +263,10 @@ class RouteDrops(gym.Wrapper):
 
     def __init__(self, env: gym.Env) -> None:
         super().__init__(env)
-        inner = env
-        while not isinstance(inner, ObserveRoute):
-            if not isinstance(inner, gym.Wrapper):
-                raise RewardError("route_drops routes the drops of observe_route: turn it on")
-            inner = inner.env
-        inner.drops = True
+        route = wrapper_of(
+            env, ObserveRoute, "route_drops routes the drops of observe_route: turn it on"
+        )
+        route.drops = True
 
     def _observe(self, obs: dict) -> dict:
         kind, route = obs.get("kind"), obs["route"]

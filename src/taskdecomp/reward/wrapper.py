@@ -7,12 +7,13 @@ Holds:
         observation) are wrappers of their own over it: :mod:`taskdecomp.reward.addons`.
     RewardError -- a reward wrapper asked for something it cannot do.
     core_of -- the SubTaskReward inside a stack of wrappers.
+    wrapper_of -- the first wrapper of a type inside a stack of wrappers.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import Any, TypeVar
 
 import gymnasium as gym
 
@@ -22,7 +23,9 @@ from taskdecomp.reward.rules import ACTION_OF_VERB, completes, potential, subtas
 from taskdecomp.reward_names import REWARDS
 from taskdecomp.simulator.env import MANIPULATION, SceneEnv
 
-__all__ = ["REWARDS", "RewardError", "SubTaskReward", "core_of"]
+__all__ = ["REWARDS", "RewardError", "SubTaskReward", "core_of", "wrapper_of"]
+
+W = TypeVar("W", bound=gym.Env)
 
 
 class RewardError(TaskdecompError):
@@ -192,13 +195,21 @@ class SubTaskReward(gym.Wrapper):
         return obs, reward, terminated, truncated, self._info(info, success)
 
 
-def core_of(env: gym.Env) -> SubTaskReward:
-    """The SubTaskReward in ``env``'s stack of wrappers (an add-on reads its progress)."""
+def wrapper_of(env: gym.Env, kind: type[W], missing: str) -> W:
+    """The outermost ``kind`` in ``env``'s stack of wrappers (``env`` itself included), or a
+    RewardError saying ``missing``."""
     inner = env
-    while not isinstance(inner, SubTaskReward):
+    while not isinstance(inner, kind):
         if not isinstance(inner, gym.Wrapper):
-            raise RewardError(
-                f"{type(env).__name__} holds no SubTaskReward; wrap the scene env in one first"
-            )
+            raise RewardError(missing)
         inner = inner.env
     return inner
+
+
+def core_of(env: gym.Env) -> SubTaskReward:
+    """The SubTaskReward in ``env``'s stack of wrappers (an add-on reads its progress)."""
+    return wrapper_of(
+        env,
+        SubTaskReward,
+        f"{type(env).__name__} holds no SubTaskReward; wrap the scene env in one first",
+    )
