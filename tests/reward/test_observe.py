@@ -45,6 +45,17 @@ def follower(obs, step: int) -> int:
     return A.left if route[3] and not route[1] else A.right
 
 
+def run_episode(env, agent, seed: int) -> tuple[dict, int]:
+    """One episode of ``agent(obs, step)`` from ``env.reset(seed=seed)``, at most 400
+    steps: its last info and its steps."""
+    obs, _ = env.reset(seed=seed)
+    for step in range(400):
+        obs, _, terminated, truncated, info = env.step(agent(obs, step))
+        if terminated or truncated:
+            break
+    return info, step + 1
+
+
 @pytest.mark.filterwarnings("ignore:.*is different from the unwrapped version")
 def test_kind_is_the_current_verb_and_says_when_the_target_is_ahead():
     env = observed("medium")
@@ -92,11 +103,7 @@ def houses():
 def test_an_agent_that_follows_the_route_carries_out_the_task(scene):
     env = observed(scene, keep_paths=True)
     for seed in range(3):
-        obs, _ = env.reset(seed=seed)
-        for step in range(400):
-            obs, _, terminated, truncated, info = env.step(follower(obs, step))
-            if terminated or truncated:
-                break
+        info, _ = run_episode(env, follower, seed)
         assert info["success"], (seed, info["subtasks_done"], info["subtasks_total"])
 
 
@@ -131,15 +138,6 @@ def test_the_network_reads_the_kind_and_the_route():
     assert cnn.vectors == ["target", "kind", "route"] and cnn.features_dim == 64 + 3 + 7 + 5
 
 
-def run_episode(env, agent, seed: int) -> tuple[bool, int]:
-    obs, _ = env.reset(seed=seed)
-    for step in range(400):
-        obs, _, terminated, truncated, info = env.step(agent(obs, step))
-        if terminated or truncated:
-            break
-    return info["success"], step + 1
-
-
 def test_a_routed_drop_leads_into_the_next_targets_room_and_shortens_the_episode():
     scene = parse_scene(generate_house(4, 3, 1, 1))
     plain = observed(scene, keep_paths=True)
@@ -159,9 +157,10 @@ def test_a_routed_drop_leads_into_the_next_targets_room_and_shortens_the_episode
         obs, *_ = routed.step(follower(obs, 0))
     assert obs["route"][4] and scene.room_of(scene_env.agent_pos) == room
     for seed in range(3):  # carried there, the thing is not fetched back from afar
-        done_plain, steps_plain = run_episode(plain, follower, seed)
-        done_routed, steps_routed = run_episode(routed, follower, seed)
-        assert done_plain and done_routed and steps_routed < steps_plain, seed
+        plain_info, steps_plain = run_episode(plain, follower, seed)
+        routed_info, steps_routed = run_episode(routed, follower, seed)
+        assert plain_info["success"] and routed_info["success"], seed
+        assert steps_routed < steps_plain, seed
 
 
 def test_route_drops_needs_the_route():
