@@ -133,3 +133,37 @@ def test_update_threads_serve_the_update_alone_and_repeat_a_run(tmp_path, monkey
     assert seen == [2] * 6 and torch.get_num_threads() == 1  # the rollouts keep one
     assert "update_threads" in TrainConfig(update_threads=2).identity()
     assert "update_threads" not in TrainConfig().identity()  # the published runs' identity
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("separate", [False, True], ids=["shared", "separate"])
+def test_a_separate_critic_keeps_the_value_loss_off_the_policy(tmp_path, separate):
+    from taskdecomp.train.config import TrainConfig
+    from taskdecomp.train.trainer import load_model, train
+
+    config = TrainConfig(scene="medium", seed=2, procs=4, frames_per_proc=64, batch_size=64,
+                         frames=2 * 256, max_steps=100, eval_episodes=0, observe_kind=True,
+                         observe_route=True, navigation=True,
+                         separate_critic=separate)  # fmt: skip
+    train(config, tmp_path / "run", progress=False)
+    _, model = load_model(tmp_path / "run")
+    policy = model.policy
+    space = model.observation_space
+    space.seed(0)
+    obs = {key: torch.as_tensor(np.stack([space[key].sample() for _ in range(6)]))
+           for key in space.spaces}  # fmt: skip
+    states = (torch.zeros(1, 6, 64), torch.zeros(1, 6, 64))
+    policy.zero_grad()
+    policy.predict_values(obs, states, torch.ones(6)).square().sum().backward()
+
+    def moved(module: nn.Module) -> bool:
+        return any(p.grad is not None and bool(p.grad.abs().sum() > 0) for p in module.parameters())
+
+    assert moved(policy.value_net)
+    # shared, the critic is a head on the policy's LSTM with the gradient stopped; separate,
+    # the value loss trains the critic's own convolutions and LSTM. Never the policy's.
+    assert not moved(policy.pi_features_extractor) and not moved(policy.lstm_actor)
+    assert not moved(policy.action_net) and not moved(policy.mlp_extractor.policy_net)
+    critic = [policy.vf_features_extractor, policy.lstm_critic]
+    assert [module is not None and moved(module) for module in critic] == [separate] * 2
+    assert ("separate_critic" in config.identity()) is separate  # old runs keep their names

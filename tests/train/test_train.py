@@ -454,8 +454,13 @@ def _processes_naming(path: Path) -> list[int]:
 @pytest.mark.slow
 @pytest.mark.parametrize(
     "algorithm, extra",
-    [("recurrent-ppo", ()), ("ppo", ()), ("recurrent-ppo", ("--rollout-workers", "2"))],
-    ids=["recurrent-ppo", "ppo", "recurrent-ppo-2-workers"],
+    [
+        ("recurrent-ppo", ()),
+        ("ppo", ()),
+        ("recurrent-ppo", ("--rollout-workers", "2")),
+        ("recurrent-ppo", ("--rollout-workers", "2", "--separate-critic")),
+    ],
+    ids=["recurrent-ppo", "ppo", "recurrent-ppo-2-workers", "separate-critic-2-workers"],
 )
 def test_a_run_killed_at_any_update_resumes_into_the_uninterrupted_log(tmp_path, algorithm, extra):
     # medium with short episodes: episodes end inside rollouts, and the first step after a

@@ -151,6 +151,11 @@ class TrainConfig:
     batch_size: int = _doc("minibatch size in frames (2 or more)", Range(2, None), default=256)
     adam_eps: float = _doc("Adam's epsilon", Range(0, 1, True), default=1e-8)
     memory_size: int = _doc("LSTM hidden units (rl-starter-files: 64)", Range(1, 4096), default=64)
+    separate_critic: bool = _doc(
+        "the critic its own convolutions and LSTM, trained by the value loss (ours; by "
+        "default the critic is a head on the policy's LSTM, its gradient stopped there)",
+        default=False,
+    )
     max_steps: int = _doc(
         "episode limit in steps (the seed code's 1000)", Range(1, 10**7), default=1000
     )

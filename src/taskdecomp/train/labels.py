@@ -22,11 +22,11 @@ def reward_label(config: TrainConfig) -> str:
     """'dense', or 'dense-noshield' / 'sparse-shield' when the shield is not the reward's
     default; '-nav' adds the navigation potential, '-idle0.1' the idle penalty, '-subtask'
     and '-target' the observations, '-ppo' the algorithm without memory, '-segment'
-    sb3-contrib's whole-segment RecurrentPPO, '-rec4' another recurrence, '-anneal' the
-    annealed learning rate, '-slr0.0001' the learning rate once solved ('-hold50' after a
-    hold of its own), '-kl0.02' a target KL, '-opt1.1' the stop at a near-optimal greedy
-    policy (every start within 1.1x) and '-optmean1.1' the stop when the mean over the
-    starts is."""
+    sb3-contrib's whole-segment RecurrentPPO, '-rec4' another recurrence, '-sep' the
+    critic's own network, '-anneal' the annealed learning rate, '-slr0.0001' the learning
+    rate once solved ('-hold50' after a hold of its own), '-kl0.02' a target KL, '-opt1.1'
+    the stop at a near-optimal greedy policy (every start within 1.1x) and '-optmean1.1'
+    the stop when the mean over the starts is."""
     label = config.reward
     if config.shield is not None and config.shield != REWARDS[config.reward]:
         label += "-shield" if config.shield else "-noshield"
@@ -41,6 +41,8 @@ def reward_label(config: TrainConfig) -> str:
         label += f"-rec{config.recurrence}"
     if config.rollout_workers != 1:
         label += f"-w{config.rollout_workers}"
+    if config.separate_critic:
+        label += "-sep"
     if config.anneal_lr:
         label += "-anneal"
     if config.solved_learning_rate is not None:

@@ -5,8 +5,9 @@ Holds:
         2x2 kernels, a 2x2 max-pool after the first), 64 features; with the sub-task index in
         the observation, its one-hot code is appended, and the observed vectors (the
         target, the kind, the route) after it.
-    policy_kwargs -- the rest of that network for SB3's policies: an LSTM of 64 units shared
-        by actor and critic, and 64-unit tanh heads.
+    policy_kwargs -- the rest of that network for SB3's policies: an LSTM of 64 units, the
+        critic's head reading it with the gradient stopped (or, separate, the critic's own
+        convolutions and LSTM), and 64-unit tanh heads.
 
 The image is fed as the integers MiniGrid encodes (no division by 255), as rl-starter-files
 does.
@@ -65,7 +66,12 @@ class MiniGridCNN(BaseFeaturesExtractor):
         return features
 
 
-def policy_kwargs(memory_size: int, adam_eps: float, recurrent: bool) -> dict:
+def policy_kwargs(
+    memory_size: int, adam_eps: float, recurrent: bool, separate: bool = False
+) -> dict:
+    """SB3's policy arguments. The LSTM is the actor's, and sb3-contrib stops the value
+    loss's gradient where the critic's head reads it, so the value loss trains only that
+    head; ``separate``: the critic has convolutions and an LSTM of its own, which it trains."""
     kwargs = {
         "features_extractor_class": MiniGridCNN,
         "normalize_images": False,
@@ -75,6 +81,10 @@ def policy_kwargs(memory_size: int, adam_eps: float, recurrent: bool) -> dict:
         # numbers as one parameter at a time (a training log was checked equal)
         "optimizer_kwargs": {"eps": adam_eps, "foreach": True},
     }
+    if separate:
+        kwargs["share_features_extractor"] = False
     if recurrent:
-        kwargs.update(lstm_hidden_size=memory_size, shared_lstm=True, enable_critic_lstm=False)
+        kwargs.update(
+            lstm_hidden_size=memory_size, shared_lstm=not separate, enable_critic_lstm=separate
+        )
     return kwargs

@@ -77,6 +77,7 @@ ADDED = (
     "observe_route",
     "route_drops",
     "solved_hold",
+    "separate_critic",
 )
 
 

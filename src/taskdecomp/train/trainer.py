@@ -106,7 +106,10 @@ def _hyperparameters(config: TrainConfig) -> dict:
         "vf_coef": config.value_loss_coef,
         "max_grad_norm": config.max_grad_norm,
         "policy_kwargs": policy_kwargs(
-            config.memory_size, config.adam_eps, recurrent=backend_of(config).recurrent
+            config.memory_size,
+            config.adam_eps,
+            recurrent=backend_of(config).recurrent,
+            separate=config.separate_critic,
         ),
         "seed": config.seed,
         "device": "cpu",
