@@ -349,7 +349,7 @@ def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(
     assert saved.learning_rate == 1e-4
     with pytest.raises(ConfigError, match="stop_when_optimal to train on past it"):
         TrainConfig(stop_when_solved=50, solved_learning_rate=1e-4).check()
-    with pytest.raises(ConfigError, match="give solved_learning_rate too"):
+    with pytest.raises(ConfigError, match="give one of them too"):
         TrainConfig(solved_hold=50).check()
 
 

@@ -10,6 +10,8 @@ Holds:
     GreedyChecks -- a greedy check every ``eval_interval`` updates (eval.csv, best_model.zip),
         and the stop at a near-optimal policy.
     SolvedHold -- the stop once success has held, or the learning-rate switch there.
+    SolvedGuard -- once success has held, an update whose next rollout does worse undone
+        (:mod:`taskdecomp.train.guard`).
     callbacks_for -- the list a run's config asks for, in the order they must run.
 
 SB3's own CheckpointCallback, EvalCallback and StopTrainingOn* act per step or per episode
@@ -29,6 +31,7 @@ from taskdecomp.files import write_atomically
 from taskdecomp.train.checkpoint import save_checkpoint, set_learning_rate
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.evaluation import GreedyCheck
+from taskdecomp.train.guard import Guard, judge
 from taskdecomp.train.metrics import LOG_COLUMNS, solved_for, update_row
 
 __all__ = ["EVAL_COLUMNS", "RunState", "callbacks_for"]
@@ -52,6 +55,7 @@ class RunState:
     rows: list[dict] = field(default_factory=list)
     best: dict | None = None
     stop: bool = False
+    guard: Guard = field(default_factory=Guard)
 
 
 class _Job(BaseCallback):
@@ -181,6 +185,15 @@ class SolvedHold(_Job):
             set_learning_rate(self.model, config.solved_learning_rate)
 
 
+class SolvedGuard(_Job):
+    def _on_rollout_end(self) -> None:
+        run = self.run
+        # after SolvedHold: the good policy kept is the one with the rate it trains at
+        train = judge(run.guard, run.rows, run.config, self.model.policy)
+        self.model.skip_update = not train  # type: ignore[attr-defined]  # TruncatedRecurrentPPO
+        self.logger.record("taskdecomp/undone_updates", len(run.guard.undone))
+
+
 def callbacks_for(
     run: RunState, progress: bool, check: GreedyCheck | None
 ) -> tuple[CallbackList, GreedyChecks | None]:
@@ -195,4 +208,6 @@ def callbacks_for(
     if checks is not None:
         jobs.append(checks)
     jobs.append(SolvedHold(run))
+    if run.config.solved_guard:
+        jobs.append(SolvedGuard(run))
     return CallbackList(jobs), checks

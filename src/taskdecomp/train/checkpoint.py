@@ -3,8 +3,8 @@
 Holds:
     save_checkpoint -- the policy and optimizer (SB3's zip) and a pickle of the rest: the
         envs mid-episode, the last observations and LSTM states, the episode buffers, the
-        update counter, the torch, numpy and Python random states, the log rows and the best
-        greedy check; checkpoint.json points at the newest whole one.
+        update counter, the torch, numpy and Python random states, the log rows, the best
+        greedy check and the solved guard; checkpoint.json points at the newest whole one.
     read_pointer -- checkpoint.json of a run folder, or None.
     restore -- the model and state of a checkpoint, ready to continue exactly there.
     truncate_log -- keep a CSV's header and first rows (a resumed run writes the rest again).
@@ -63,6 +63,7 @@ def save_checkpoint(model, run, run_dir: Path) -> None:
         "rng": (torch.get_rng_state(), np.random.get_state(), random.getstate()),
         "rows": run.rows,
         "best": run.best,
+        "guard": run.guard,
     }
     write_atomically(folder / f"{stem}.pkl", lambda tmp: tmp.write_bytes(pickle.dumps(state)))
     previous = read_pointer(run_dir)

@@ -130,10 +130,17 @@ class TrainConfig:
         default=None,
     )
     solved_hold: int = _doc(
-        "updates success >= 0.9 holds before solved_learning_rate takes over in a run trained "
-        "to its frames (0: stop_when_solved's, with stop_when_optimal to train on past it)",
+        "updates success >= 0.9 holds before solved_learning_rate or solved_guard takes over "
+        "in a run trained to its frames (0: stop_when_solved's, with stop_when_optimal to "
+        "train on past it)",
         NONNEGATIVE,
         default=0,
+    )
+    solved_guard: float = _doc(
+        "after solved_hold, undo an update whose next rollout's episodes are this factor "
+        "longer than during the hold, or succeed less than 0.9 (ours; 0: never)",
+        NONNEGATIVE,
+        default=0.0,
     )
     discount: float = _doc("gamma", Range(0, 1, low_open=True), default=0.99)
     gae_lambda: float = _doc("GAE's lambda", Range(0, 1), default=0.95)
@@ -333,21 +340,9 @@ class TrainConfig:
                 f"({self.frames_per_proc}) and batch_size ({self.batch_size}): "
                 "recurrent-ppo trains on chunks of that many steps"
             )
-        if self.solved_learning_rate is not None and (
-            self.solved_learning_rate <= 0
-            or not (self.solved_hold or (self.stop_when_solved and self.stop_when_optimal))
-            or self.anneal_lr
-        ):
-            raise ConfigError(
-                f"solved_learning_rate {self.solved_learning_rate} needs to be positive, a hold "
-                "to start after (solved_hold, or stop_when_solved with stop_when_optimal to "
-                "train on past it) and a constant learning rate (no anneal_lr)"
-            )
-        if self.solved_hold and self.solved_learning_rate is None:
-            raise ConfigError(
-                f"solved_hold {self.solved_hold} is the hold before solved_learning_rate: "
-                "give solved_learning_rate too, or leave solved_hold out"
-            )
+        from taskdecomp.train.guard import check_after_solve
+
+        check_after_solve(self)
         from taskdecomp.reward.addons import check_addons
         from taskdecomp.reward.wrapper import RewardError
 

@@ -208,6 +208,8 @@ class TruncatedRecurrentPPO(RecurrentPPO):
     worker processes."""
 
     policy_aliases = {"MultiInputLstmPolicy": ChunkedLstmPolicy}
+    #: set by the solved guard for a rollout not to be trained on (its policy undone)
+    skip_update = False
 
     def __init__(self, policy, env, recurrence: int = 8, update_threads: int = 0, **kwargs) -> None:
         self.recurrence = recurrence
@@ -219,6 +221,9 @@ class TruncatedRecurrentPPO(RecurrentPPO):
             return super().learn(*args, **kwargs)
 
     def train(self) -> None:
+        if self.skip_update:
+            self.skip_update = False
+            return
         # the update's batches of 256 steps are where a second core pays (results differ from
         # one thread's in the last bits, the same run to run)
         with _threads(self.update_threads):

@@ -78,6 +78,7 @@ ADDED = (
     "route_drops",
     "solved_hold",
     "separate_critic",
+    "solved_guard",
 )
 
 

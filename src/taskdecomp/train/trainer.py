@@ -164,6 +164,7 @@ def train(
         model, state = restore(run_dir, pointer, backend.cls, config.rollout_workers)
         run.update, run.elapsed = state["update"], state["elapsed"]
         run.rows, run.best = list(state["rows"]), state.get("best")
+        run.guard = state.get("guard") or run.guard
         truncate_log(run_dir / "log.csv", run.update)
         if config.eval_interval:
             # the checkpoint was written before its update's check: that one runs again
@@ -188,6 +189,8 @@ def train(
         "seconds": round(run.elapsed, 1),
         "stopped_early": run.stop,
     }
+    if config.solved_guard:
+        summary["undone_updates"] = run.guard.undone
     if config.eval_episodes:
         summary["evaluation"] = evaluate(config, model, config.eval_episodes, problem)
     if run.best is not None:
