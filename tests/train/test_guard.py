@@ -12,7 +12,7 @@ from torch import nn
 
 import taskdecomp.train.guard as guard_module
 from taskdecomp.train.config import ConfigError, TrainConfig
-from taskdecomp.train.guard import Guard, judge
+from taskdecomp.train.guard import WINDOW, Guard, judge
 
 
 def row(update: int, success: float | None, length: float | None) -> dict:
@@ -40,14 +40,14 @@ def test_the_guard_keeps_the_policy_that_passed_and_puts_it_back_after_a_worse_r
 
     # before the hold nothing is judged, not even a failing rollout
     assert after(row(1, 0.5, 300.0), row(2, 1.0, 10.0), row(3, None, None), row(4, 1.0, 12.0))
-    assert guard.length is None
-    assert after(row(5, 1.0, 11.0)) == [True] and guard.length == 11.0  # the hold's median
+    assert guard.lengths is None
+    assert after(row(5, 1.0, 11.0)) == [True] and guard.lengths == [12.0, 11.0]  # the hold's
     nudge()
     kept = nudge()
-    assert after(row(6, 1.0, 16.5)) == [True]  # within 1.5x: this policy is the good one
+    assert after(row(6, 1.0, 17.25)) == [True]  # within 1.5x the median: the good one now
     moments = {k: v.clone() for k, v in policy.optimizer.state_dict()["state"][0].items()}
     nudge()
-    assert after(row(7, 1.0, 16.6)) == [False]  # too long: back to the policy of update 6
+    assert after(row(7, 1.0, 18.1)) == [False]  # over 1.5x 12: back to the policy of update 6
     assert torch.equal(policy.weight, kept) and guard.undone == [7]
     restored = policy.optimizer.state_dict()["state"][0]
     assert all(torch.equal(restored[k], v) for k, v in moments.items())
@@ -55,9 +55,15 @@ def test_the_guard_keeps_the_policy_that_passed_and_puts_it_back_after_a_worse_r
     # success under 0.9, or no episode ended where the hold's end well inside a rollout
     assert after(row(8, 0.85, 11.0), row(9, None, None), row(10, 1.0, 9.0)) == [False, False, True]
     assert guard.undone == [7, 8, 9] and torch.equal(policy.weight, kept)
-    # episodes 1.5x the hold's as long as a rollout: none ending says nothing
-    config = dataclasses.replace(config, solved_guard=128 / 11)
-    assert after(row(11, None, None)) == [True]
+    assert guard.lengths == [12.0, 11.0, 17.25, 9.0]  # the failed rollouts are not counted
+    # the yardstick is the last WINDOW rollouts that passed: episodes that shortened since the
+    # hold make a length that passed then fail now
+    assert all(after(*(row(11 + i, 1.0, 5.0) for i in range(WINDOW))))
+    assert guard.lengths == [5.0] * WINDOW
+    assert after(row(21, 1.0, 9.0)) == [False]
+    # episodes as long as a rollout at 1.5x: none ending in one says nothing
+    config = dataclasses.replace(config, solved_guard=128 / 5)
+    assert after(row(22, None, None)) == [True]
 
 
 def test_the_guard_is_refused_where_it_could_not_act():

@@ -138,7 +138,8 @@ class TrainConfig:
     )
     solved_guard: float = _doc(
         "after solved_hold, undo an update whose next rollout's episodes are this factor "
-        "longer than during the hold, or succeed less than 0.9 (ours; 0: never)",
+        "longer than the last 10 rollouts that passed, or succeed less than 0.9 (ours; 0: "
+        "never)",
         NONNEGATIVE,
         default=0.0,
     )

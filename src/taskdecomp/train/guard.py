@@ -1,8 +1,9 @@
 """The solved guard: once a run is solved, an update whose policy then does worse is undone.
 
 Holds:
-    Guard -- the guard's state (the episode length it holds the policy to, the last policy
-        that passed with its optimizer, the updates undone), kept in the run's checkpoints.
+    Guard -- the guard's state (the episode lengths of the last rollouts that passed, the
+        last policy that passed with its optimizer, the updates undone), kept in the run's
+        checkpoints.
     guard_hold -- the updates success must hold 0.9 before the guard takes over.
     judge -- after a rollout: arm the guard, keep the policy that passed, or put the last one
         that passed back and say that this rollout is not to be trained on.
@@ -11,10 +12,13 @@ Holds:
 Why: a policy trained on past its solve is nearly deterministic, and an update that flips
 one decision can send every episode into a loop to the step limit; the runs fall below 0.9
 success some updates after such an update. The rollouts show it first as longer episodes.
-An update whose next rollout's episodes are ``solved_guard`` times longer on average than
-while success held, or succeed less than 0.9 of the time, or none of which ends (where
-they end well within a rollout), is undone: the policy and Adam's state go back to the
-last policy whose rollout passed, and the failing rollout is thrown away untrained.
+An update whose next rollout's episodes are on average ``solved_guard`` times longer than
+the median of the last rollouts that passed (:data:`WINDOW`), or succeed less than 0.9 of
+the time, or none of which ends (where they end well within a rollout), is undone: the
+policy and Adam's state go back to the last policy whose rollout passed, and the failing
+rollout is thrown away untrained. The median is of recent rollouts, not of the whole hold:
+episodes shorten a great deal while success holds, and a yardstick from the hold's start
+lets a policy twice as slow as the one before it pass.
 """
 
 from __future__ import annotations
@@ -26,13 +30,16 @@ from dataclasses import dataclass, field
 from taskdecomp.train.config import ConfigError
 from taskdecomp.train.metrics import SOLVED, solved_for
 
-__all__ = ["Guard", "check_after_solve", "guard_hold", "judge"]
+__all__ = ["WINDOW", "Guard", "check_after_solve", "guard_hold", "judge"]
+
+#: how many of the last rollouts that passed the median episode length is taken over
+WINDOW = 10
 
 
 @dataclass
 class Guard:
-    #: the median episode length over the hold's updates; None until the hold
-    length: float | None = None
+    #: the mean episode lengths of the last WINDOW rollouts that passed; None until the hold
+    lengths: list[float] | None = None
     #: the last policy whose rollout passed: {"policy": ..., "optimizer": ...} state dicts
     good: dict | None = None
     #: the updates whose rollout failed, each undoing the update before it
@@ -50,12 +57,16 @@ def judge(guard: Guard, rows: list[dict], config, policy) -> bool:
     the end of the hold, keeps ``policy`` as the good one after a rollout that passes, and
     after one that fails puts the good one back in ``policy`` (and its optimizer)."""
     hold = guard_hold(config)
-    if guard.length is None:
+    if guard.lengths is None:
         if not hold or solved_for(rows) < hold:
             return True
-        lengths = [row["length_mean"] for row in rows if row["length_mean"] is not None]
-        guard.length = statistics.median(lengths[-hold:])
-    elif not _passes(rows[-1], guard.length * config.solved_guard, config.frames_per_proc):
+        lengths = [row["length_mean"] for row in rows[-hold:] if row["length_mean"] is not None]
+        guard.lengths = lengths[-WINDOW:]
+    elif _passes(rows[-1], statistics.median(guard.lengths) * config.solved_guard,
+                 config.frames_per_proc):  # fmt: skip
+        if rows[-1]["length_mean"] is not None:
+            guard.lengths = [*guard.lengths, rows[-1]["length_mean"]][-WINDOW:]
+    else:
         assert guard.good is not None
         policy.load_state_dict(guard.good["policy"])
         policy.optimizer.load_state_dict(guard.good["optimizer"])
