@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import csv
-import dataclasses
 import json
 
 import pytest
@@ -12,17 +11,17 @@ from torch import nn
 
 import taskdecomp.train.guard as guard_module
 from taskdecomp.train.config import ConfigError, TrainConfig
-from taskdecomp.train.guard import WINDOW, Guard, judge
+from taskdecomp.train.guard import DELAY, WINDOW, Guard, judge
 
 
-def row(update: int, success: float | None, length: float | None) -> dict:
-    return {"update": update, "success_rate": success, "length_mean": length}
+def row(update: int, success: float | None, episodes: int) -> dict:
+    return {"update": update, "success_rate": success, "episodes": episodes}
 
 
-def test_the_guard_keeps_the_policy_that_passed_and_puts_it_back_after_a_worse_rollout():
+def test_the_guard_keeps_the_policies_that_passed_and_puts_an_earlier_one_back():
     policy = nn.Linear(3, 2)
     policy.optimizer = torch.optim.Adam(policy.parameters())  # type: ignore[assignment]
-    config = TrainConfig(solved_hold=3, solved_guard=1.5)
+    config = TrainConfig(solved_hold=3, solved_guard=1.5)  # 2048 frames an update
     guard, rows = Guard(), []
 
     def after(*new: dict) -> list[bool]:
@@ -32,38 +31,43 @@ def test_the_guard_keeps_the_policy_that_passed_and_puts_it_back_after_a_worse_r
             verdicts.append(judge(guard, rows, config, policy))
         return verdicts
 
-    def nudge() -> torch.Tensor:  # an update: the weights move, Adam's state with them
+    def nudge() -> None:  # an update: the weights move, Adam's state with them
         policy.zero_grad()
         policy(torch.ones(1, 3)).sum().backward()
         policy.optimizer.step()
-        return policy.weight.detach().clone()
+
+    def state() -> tuple[torch.Tensor, torch.Tensor]:
+        return policy.weight.detach().clone(), policy.optimizer.state_dict()["state"][0][
+            "exp_avg"
+        ].clone()
 
     # before the hold nothing is judged, not even a failing rollout
-    assert after(row(1, 0.5, 300.0), row(2, 1.0, 10.0), row(3, None, None), row(4, 1.0, 12.0))
-    assert guard.lengths is None
-    assert after(row(5, 1.0, 11.0)) == [True] and guard.lengths == [12.0, 11.0]  # the hold's
+    assert after(row(1, 0.5, 4), row(2, 1.0, 100), row(3, None, 0), row(4, 1.0, 128))
+    assert guard.yardstick is None
     nudge()
-    kept = nudge()
-    assert after(row(6, 1.0, 17.25)) == [True]  # within 1.5x the median: the good one now
-    moments = {k: v.clone() for k, v in policy.optimizer.state_dict()["state"][0].items()}
+    assert after(row(5, 1.0, 64)) == [True]
+    assert guard.yardstick == [16.0, 32.0]  # frames per episode over the hold's rows
+    states = {}
+    for update in range(6, 12):  # 32 frames per episode: within 1.5x the median
+        nudge()
+        states[update] = state()
+        assert after(row(update, 1.0, 64)) == [True]
     nudge()
-    assert after(row(7, 1.0, 18.1)) == [False]  # over 1.5x 12: back to the policy of update 6
-    assert torch.equal(policy.weight, kept) and guard.undone == [7]
-    restored = policy.optimizer.state_dict()["state"][0]
-    assert all(torch.equal(restored[k], v) for k, v in moments.items())
-    nudge()
-    # success under 0.9, or no episode ended where the hold's end well inside a rollout
-    assert after(row(8, 0.85, 11.0), row(9, None, None), row(10, 1.0, 9.0)) == [False, False, True]
-    assert guard.undone == [7, 8, 9] and torch.equal(policy.weight, kept)
-    assert guard.lengths == [12.0, 11.0, 17.25, 9.0]  # the failed rollouts are not counted
-    # the yardstick is the last WINDOW rollouts that passed: episodes that shortened since the
-    # hold make a length that passed then fail now
-    assert all(after(*(row(11 + i, 1.0, 5.0) for i in range(WINDOW))))
-    assert guard.lengths == [5.0] * WINDOW
-    assert after(row(21, 1.0, 9.0)) == [False]
-    # episodes as long as a rollout at 1.5x: none ending in one says nothing
-    config = dataclasses.replace(config, solved_guard=128 / 5)
-    assert after(row(22, None, None)) == [True]
+    # 51.2 frames per episode, over 1.5x 32: back to the policy of the DELAY-th last pass
+    assert after(row(12, 1.0, 40)) == [False] and guard.undone == [12]
+    back = states[12 - DELAY]
+    assert all(torch.equal(a, b) for a, b in zip(state(), back, strict=True))
+    # success under 0.9, or no episode ended: the same policy again
+    assert after(row(13, 0.85, 64), row(14, None, 0), row(15, 1.0, 64)) == [False, False, True]
+    assert guard.undone == [12, 13, 14] and all(
+        torch.equal(a, b) for a, b in zip(state(), back, strict=True)
+    )
+    assert len(guard.kept) == 2 and guard.yardstick[-1] == 32.0
+    # the yardstick is the last WINDOW rollouts that passed: episodes that shortened since
+    # make a rate that passed before fail now
+    assert all(after(*(row(16 + i, 1.0, 128) for i in range(WINDOW))))
+    assert guard.yardstick == [16.0] * WINDOW and len(guard.kept) == DELAY
+    assert after(row(26, 1.0, 64)) == [False]
 
 
 def test_the_guard_is_refused_where_it_could_not_act():
@@ -91,7 +95,7 @@ def test_an_undone_update_is_not_trained_on_and_a_resumed_run_keeps_the_guard(
 
     # rollouts 4 and 5 fail; easy with the shield is solved from the first update
     monkeypatch.setattr(
-        guard_module, "_passes", lambda r, longest, steps: r["update"] not in (4, 5)
+        guard_module, "_passes", lambda r, yardstick, config: r["update"] not in (4, 5)
     )
     weights = []
     collect = TruncatedRecurrentPPO.collect_rollouts
@@ -108,9 +112,11 @@ def test_an_undone_update_is_not_trained_on_and_a_resumed_run_keeps_the_guard(
     assert summary["undone_updates"] == [4, 5] and summary["updates"] == 8
     _, model = load_model(tmp_path / "whole")
     assert model._n_updates == config.epochs * (8 - 2)  # two rollouts thrown away untrained
-    # rollouts 5 and 6 are collected by the policy that collected rollout 3, the last that passed
-    assert torch.equal(weights[4], weights[2]) and torch.equal(weights[5], weights[2])
-    assert not torch.equal(weights[3], weights[2]) and not torch.equal(weights[6], weights[2])
+    # the guard armed at rollout 2; rollouts 5 and 6 are collected by its policy, the oldest
+    # of the two kept (DELAY's) when rollout 4 failed
+    assert torch.equal(weights[4], weights[1]) and torch.equal(weights[5], weights[1])
+    assert not torch.equal(weights[2], weights[1]) and not torch.equal(weights[3], weights[1])
+    assert not torch.equal(weights[6], weights[1])
 
     real = checkpoint.write_atomically
 

@@ -137,8 +137,8 @@ class TrainConfig:
         default=0,
     )
     solved_guard: float = _doc(
-        "after solved_hold, undo an update whose next rollout's episodes are this factor "
-        "longer than the last 10 rollouts that passed, or succeed less than 0.9 (ours; 0: "
+        "after solved_hold, undo an update whose next rollout has this factor more frames per "
+        "ended episode than the last 10 rollouts that passed, or success under 0.9 (ours; 0: "
         "never)",
         NONNEGATIVE,
         default=0.0,

@@ -1,48 +1,54 @@
 """The solved guard: once a run is solved, an update whose policy then does worse is undone.
 
 Holds:
-    Guard -- the guard's state (the episode lengths of the last rollouts that passed, the
-        last policy that passed with its optimizer, the updates undone), kept in the run's
-        checkpoints.
+    Guard -- the guard's state (the frames per episode of the last rollouts that passed,
+        the policies of the last rollouts that passed with their optimizer states, the
+        updates undone), kept in the run's checkpoints.
     guard_hold -- the updates success must hold 0.9 before the guard takes over.
-    judge -- after a rollout: arm the guard, keep the policy that passed, or put the last one
-        that passed back and say that this rollout is not to be trained on.
+    judge -- after a rollout: arm the guard, keep the policy that passed, or put an earlier
+        one back and say that this rollout is not to be trained on.
     check_after_solve -- the checks of the settings that act once a run is solved.
 
 Why: a policy trained on past its solve is nearly deterministic, and an update that flips
-one decision can send every episode into a loop to the step limit; the runs fall below 0.9
-success some updates after such an update. The rollouts show it first as longer episodes.
-An update whose next rollout's episodes are on average ``solved_guard`` times longer than
-the median of the last rollouts that passed (:data:`WINDOW`), or succeed less than 0.9 of
-the time, or none of which ends (where they end well within a rollout), is undone: the
-policy and Adam's state go back to the last policy whose rollout passed, and the failing
-rollout is thrown away untrained. The median is of recent rollouts, not of the whole hold:
-episodes shorten a great deal while success holds, and a yardstick from the hold's start
-lets a policy twice as slow as the one before it pass.
+one decision can send episodes into a loop to the step limit; the runs fall below 0.9
+success some updates later. A rollout shows it first in its frames per ended episode
+(the rollout's frames over the episodes that ended in it): a looping env plays frames and
+ends nothing, where the mean length of the episodes that ended leaves it out until its
+episode ends, up to the step limit later.
+
+A rollout fails when its frames per episode are ``solved_guard`` times the median of the
+last :data:`WINDOW` rollouts that passed, or its episodes succeed less than 0.9 of the
+time. The update before it is undone: the policy and Adam's state go back to the policy of
+the :data:`DELAY`-th last rollout that passed (a policy going wrong passes a rollout or two
+before one fails), and the failing rollout is thrown away untrained.
 """
 
 from __future__ import annotations
 
 import copy
+import math
 import statistics
 from dataclasses import dataclass, field
 
 from taskdecomp.train.config import ConfigError
 from taskdecomp.train.metrics import SOLVED, solved_for
 
-__all__ = ["WINDOW", "Guard", "check_after_solve", "guard_hold", "judge"]
+__all__ = ["DELAY", "WINDOW", "Guard", "check_after_solve", "guard_hold", "judge"]
 
-#: how many of the last rollouts that passed the median episode length is taken over
+#: how many of the last rollouts that passed the yardstick's median is taken over
 WINDOW = 10
+#: a failing rollout puts back the policy of the DELAY-th last rollout that passed
+DELAY = 5
 
 
 @dataclass
 class Guard:
-    #: the mean episode lengths of the last WINDOW rollouts that passed; None until the hold
-    lengths: list[float] | None = None
-    #: the last policy whose rollout passed: {"policy": ..., "optimizer": ...} state dicts
-    good: dict | None = None
-    #: the updates whose rollout failed, each undoing the update before it
+    #: frames per ended episode of the last WINDOW rollouts that passed; None until the hold
+    yardstick: list[float] | None = None
+    #: the policies of the last DELAY rollouts that passed, oldest first: state dicts
+    #: {"policy": ..., "optimizer": ...}
+    kept: list[dict] = field(default_factory=list)
+    #: the updates whose rollout failed, each undoing the updates since the policy put back
     undone: list[int] = field(default_factory=list)
 
 
@@ -52,37 +58,36 @@ def guard_hold(config) -> int:
     return config.solved_hold or (config.stop_when_solved if config.stop_when_optimal else 0)
 
 
+def frames_per_episode(row: dict, frames: int) -> float:
+    """An update's ``frames`` over the episodes that ended in it (inf: none ended)."""
+    return frames / row["episodes"] if row["episodes"] else math.inf
+
+
 def judge(guard: Guard, rows: list[dict], config, policy) -> bool:
     """After a rollout whose row is ``rows[-1]``: whether to train on it. Arms the guard at
-    the end of the hold, keeps ``policy`` as the good one after a rollout that passes, and
-    after one that fails puts the good one back in ``policy`` (and its optimizer)."""
-    hold = guard_hold(config)
-    if guard.lengths is None:
+    the end of the hold, keeps ``policy`` after a rollout that passes, and after one that
+    fails puts the oldest policy kept back in ``policy`` (and its optimizer)."""
+    hold, frames = guard_hold(config), config.frames_per_update
+    if guard.yardstick is None:
         if not hold or solved_for(rows) < hold:
             return True
-        lengths = [row["length_mean"] for row in rows[-hold:] if row["length_mean"] is not None]
-        guard.lengths = lengths[-WINDOW:]
-    elif _passes(rows[-1], statistics.median(guard.lengths) * config.solved_guard,
-                 config.frames_per_proc):  # fmt: skip
-        if rows[-1]["length_mean"] is not None:
-            guard.lengths = [*guard.lengths, rows[-1]["length_mean"]][-WINDOW:]
+        ended = [row for row in rows[-hold:] if row["episodes"]]
+        guard.yardstick = [frames_per_episode(row, frames) for row in ended[-WINDOW:]]
+    elif _passes(rows[-1], guard.yardstick, config):
+        guard.yardstick = [*guard.yardstick, frames_per_episode(rows[-1], frames)][-WINDOW:]
     else:
-        assert guard.good is not None
-        policy.load_state_dict(guard.good["policy"])
-        policy.optimizer.load_state_dict(guard.good["optimizer"])
+        back = guard.kept[0]
+        policy.load_state_dict(back["policy"])
+        policy.optimizer.load_state_dict(back["optimizer"])
+        guard.kept = [back]
         guard.undone.append(int(rows[-1]["update"]))
         return False
-    guard.good = {
+    snapshot = {
         "policy": copy.deepcopy(policy.state_dict()),
         "optimizer": copy.deepcopy(policy.optimizer.state_dict()),
     }
+    guard.kept = [*guard.kept, snapshot][-DELAY:]
     return True
-
-
-def _passes(row: dict, longest: float, rollout_steps: int) -> bool:
-    if row["success_rate"] is None:  # no episode ended in the rollout
-        return longest >= rollout_steps
-    return row["success_rate"] >= SOLVED and row["length_mean"] <= longest
 
 
 def check_after_solve(config) -> None:
@@ -113,3 +118,12 @@ _HOLD = (
     "a hold to start after (solved_hold, or stop_when_solved with stop_when_optimal to "
     "train on past it)"
 )
+
+
+def _passes(row: dict, yardstick: list[float], config) -> bool:
+    measure = frames_per_episode(row, config.frames_per_update)
+    return (
+        row["success_rate"] is not None
+        and row["success_rate"] >= SOLVED
+        and measure <= statistics.median(yardstick) * config.solved_guard
+    )
