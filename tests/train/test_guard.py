@@ -48,26 +48,33 @@ def test_the_guard_keeps_the_policies_that_passed_and_puts_an_earlier_one_back()
     assert after(row(5, 1.0, 64)) == [True]
     assert guard.yardstick == [16.0, 32.0]  # frames per episode over the hold's rows
     states = {}
-    for update in range(6, 12):  # 32 frames per episode: within 1.5x the median
+    for update in range(6, 12):  # within 1.5x the median; update 9's the fewest frames
         nudge()
         states[update] = state()
-        assert after(row(update, 1.0, 64)) == [True]
+        assert after(row(update, 1.0, 70 if update == 9 else 64)) == [True]
     nudge()
-    # 51.2 frames per episode, over 1.5x 32: back to the policy of the DELAY-th last pass
+    # 51.2 frames per episode, over 1.5x 32: back to the best of the last DELAY that passed
     assert after(row(12, 1.0, 40)) == [False] and guard.undone == [12]
-    back = states[12 - DELAY]
-    assert all(torch.equal(a, b) for a, b in zip(state(), back, strict=True))
+    assert len(states) - 1 == DELAY and all(
+        torch.equal(a, b) for a, b in zip(state(), states[9], strict=True)
+    )
     # success under 0.9, or no episode ended: the same policy again
     assert after(row(13, 0.85, 64), row(14, None, 0), row(15, 1.0, 64)) == [False, False, True]
-    assert guard.undone == [12, 13, 14] and all(
-        torch.equal(a, b) for a, b in zip(state(), back, strict=True)
-    )
+    assert guard.undone == [12, 13, 14]
+    assert all(torch.equal(a, b) for a, b in zip(state(), states[9], strict=True))
     assert len(guard.kept) == 2 and guard.yardstick[-1] == 32.0
     # the yardstick is the last WINDOW rollouts that passed: episodes that shortened since
     # make a rate that passed before fail now
     assert all(after(*(row(16 + i, 1.0, 128) for i in range(WINDOW))))
     assert guard.yardstick == [16.0] * WINDOW and len(guard.kept) == DELAY
     assert after(row(26, 1.0, 64)) == [False]
+    # a policy put back that fails as many rollouts as an episode spans (1000 steps, 128 a
+    # rollout) is trained on again, and the guard stands aside until a rollout passes
+    assert not any(after(*(row(27 + i, 1.0, 64) for i in range(7))))
+    assert guard.failing == 8 and guard.released == []
+    assert after(row(34, 1.0, 64), row(35, 0.5, 10)) == [True, True]
+    assert guard.released == [34] and guard.undone[-1] == 33 and guard.kept == []
+    assert after(row(36, 1.0, 128), row(37, 1.0, 64)) == [True, False]  # on guard again
 
 
 def test_the_guard_is_refused_where_it_could_not_act():
@@ -105,18 +112,27 @@ def test_an_undone_update_is_not_trained_on_and_a_resumed_run_keeps_the_guard(
         return collect(self, *args, **kwargs)
 
     monkeypatch.setattr(TruncatedRecurrentPPO, "collect_rollouts", recording)
+
+    def log(run: str) -> list[dict]:
+        with open(tmp_path / run / "log.csv", newline="") as handle:
+            return [{k: v for k, v in r.items() if k not in ("fps", "seconds")}
+                    for r in csv.DictReader(handle)]  # fmt: skip
+
     config = TrainConfig(scene="easy", frames=8 * 2048, solved_hold=2, solved_guard=1.5,
                          save_interval=2, eval_episodes=0)  # fmt: skip
     summary = train(config, tmp_path / "whole", progress=False)
     assert summary["run"].startswith("easy__dense-hold2-guard1.5__seed1__")
     assert summary["undone_updates"] == [4, 5] and summary["updates"] == 8
+    assert summary["guard_released"] == []
     _, model = load_model(tmp_path / "whole")
     assert model._n_updates == config.epochs * (8 - 2)  # two rollouts thrown away untrained
-    # the guard armed at rollout 2; rollouts 5 and 6 are collected by its policy, the oldest
-    # of the two kept (DELAY's) when rollout 4 failed
-    assert torch.equal(weights[4], weights[1]) and torch.equal(weights[5], weights[1])
-    assert not torch.equal(weights[2], weights[1]) and not torch.equal(weights[3], weights[1])
-    assert not torch.equal(weights[6], weights[1])
+    # the guard armed at rollout 2; rollouts 5 and 6 are collected by the policy of rollout
+    # 2 or 3, the two kept when rollout 4 failed, whichever ended more episodes
+    episodes = [int(r["episodes"]) for r in log("whole")]
+    best = 1 if episodes[1] >= episodes[2] else 2
+    assert torch.equal(weights[4], weights[best]) and torch.equal(weights[5], weights[best])
+    assert not torch.equal(weights[1], weights[2]) and not torch.equal(weights[3], weights[best])
+    assert not torch.equal(weights[6], weights[best])
 
     real = checkpoint.write_atomically
 
@@ -132,10 +148,5 @@ def test_an_undone_update_is_not_trained_on_and_a_resumed_run_keeps_the_guard(
     assert json.loads((tmp_path / "killed" / "checkpoint.json").read_text())["update"] == 4
     resumed = train(config, tmp_path / "killed", resume=True, progress=False)
     assert resumed["undone_updates"] == [4, 5]
-
-    def log(run: str) -> list[dict]:
-        with open(tmp_path / run / "log.csv", newline="") as handle:
-            return [{k: v for k, v in r.items() if k not in ("fps", "seconds")}
-                    for r in csv.DictReader(handle)]  # fmt: skip
 
     assert log("killed") == log("whole")

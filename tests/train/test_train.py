@@ -68,7 +68,9 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
     logs: list[Path] = []
     while not (logs and len(logs[0].read_text().splitlines()) >= 8):  # 7 updates logged
         logs = list(
-            (tmp_path / "killed").glob("easy__dense-nav-kind-route-paths__seed1__*/log.csv")
+            (tmp_path / "killed").glob(
+                "easy__dense-nav-kind-route-drops-paths-hold50-guard1.5__seed1__*/log.csv"
+            )
         )
         assert time.monotonic() < deadline and killed.poll() is None
         time.sleep(0.1)
@@ -82,7 +84,9 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
         _train_command(tmp_path / "killed", *checked, "--resume"), capture_output=True, text=True
     )
     assert done.returncode == 0, done.stderr
-    (whole_log,) = (tmp_path / "whole").glob("easy__dense-nav-kind-route-paths__seed1__*/log.csv")
+    (whole_log,) = (tmp_path / "whole").glob(
+        "easy__dense-nav-kind-route-drops-paths-hold50-guard1.5__seed1__*/log.csv"
+    )
     whole = seed_columns(whole_log)
     resumed = seed_columns(log)
     assert [int(r["update"]) for r in resumed] == list(range(1, 13))  # no gap, no duplicate

@@ -18,9 +18,14 @@ episode ends, up to the step limit later.
 
 A rollout fails when its frames per episode are ``solved_guard`` times the median of the
 last :data:`WINDOW` rollouts that passed, or its episodes succeed less than 0.9 of the
-time. The update before it is undone: the policy and Adam's state go back to the policy of
-the :data:`DELAY`-th last rollout that passed (a policy going wrong passes a rollout or two
-before one fails), and the failing rollout is thrown away untrained.
+time. The updates since are undone: the policy and Adam's state go back to the best of
+the policies of the last :data:`DELAY` rollouts that passed (the fewest frames per
+episode; the last one is not always best, since a policy going wrong can pass a rollout
+before one fails), and the failing rollout is thrown away untrained. A policy put back
+whose own rollouts go on failing is trained on again after as many rollouts as the
+longest episode spans (the episodes it inherits from the policy undone have ended by
+then): it is then not the envs that the policy undone left behind, but the policy. The
+guard then lets every update stand until a rollout passes again.
 """
 
 from __future__ import annotations
@@ -45,11 +50,16 @@ DELAY = 5
 class Guard:
     #: frames per ended episode of the last WINDOW rollouts that passed; None until the hold
     yardstick: list[float] | None = None
-    #: the policies of the last DELAY rollouts that passed, oldest first: state dicts
-    #: {"policy": ..., "optimizer": ...}
+    #: the policies of the last DELAY rollouts that passed, oldest first: their state dicts
+    #: and their rollout's frames per episode, {"policy": ..., "optimizer": ..., "measure": ...}
     kept: list[dict] = field(default_factory=list)
     #: the updates whose rollout failed, each undoing the updates since the policy put back
     undone: list[int] = field(default_factory=list)
+    #: the rollouts failed in a row by the policy put back
+    failing: int = 0
+    #: the updates at which a policy put back that kept failing was trained on again, the
+    #: guard standing aside until a rollout passed
+    released: list[int] = field(default_factory=list)
 
 
 def guard_hold(config) -> int:
@@ -66,25 +76,36 @@ def frames_per_episode(row: dict, frames: int) -> float:
 def judge(guard: Guard, rows: list[dict], config, policy) -> bool:
     """After a rollout whose row is ``rows[-1]``: whether to train on it. Arms the guard at
     the end of the hold, keeps ``policy`` after a rollout that passes, and after one that
-    fails puts the oldest policy kept back in ``policy`` (and its optimizer)."""
+    fails puts the best policy kept back in ``policy`` (and its optimizer)."""
     hold, frames = guard_hold(config), config.frames_per_update
+    measure = frames_per_episode(rows[-1], frames)
+    update = int(rows[-1]["update"])
     if guard.yardstick is None:
         if not hold or solved_for(rows) < hold:
             return True
         ended = [row for row in rows[-hold:] if row["episodes"]]
         guard.yardstick = [frames_per_episode(row, frames) for row in ended[-WINDOW:]]
     elif _passes(rows[-1], guard.yardstick, config):
-        guard.yardstick = [*guard.yardstick, frames_per_episode(rows[-1], frames)][-WINDOW:]
+        guard.yardstick = [*guard.yardstick, measure][-WINDOW:]
+        guard.failing = 0
+    elif not guard.kept:  # released: trained on until a rollout passes again
+        return True
+    elif guard.failing >= math.ceil(config.max_steps / config.frames_per_proc):
+        guard.released.append(update)  # the policy put back fails on its own: train it
+        guard.kept, guard.failing = [], 0
+        return True
     else:
-        back = guard.kept[0]
+        back = min(guard.kept, key=lambda kept: kept["measure"])
         policy.load_state_dict(back["policy"])
         policy.optimizer.load_state_dict(back["optimizer"])
         guard.kept = [back]
-        guard.undone.append(int(rows[-1]["update"]))
+        guard.failing += 1
+        guard.undone.append(update)
         return False
     snapshot = {
         "policy": copy.deepcopy(policy.state_dict()),
         "optimizer": copy.deepcopy(policy.optimizer.state_dict()),
+        "measure": measure,
     }
     guard.kept = [*guard.kept, snapshot][-DELAY:]
     return True

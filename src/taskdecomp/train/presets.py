@@ -22,10 +22,20 @@ __all__ = ["DEFAULT_PRESET", "PRESETS", "preset_config"]
 
 PRESETS: dict[str, tuple[dict[str, Any], str]] = {
     "home": (
-        {"navigation": True, "keep_paths": True, "observe_kind": True, "observe_route": True},
+        {
+            "navigation": True,
+            "keep_paths": True,
+            "observe_kind": True,
+            "observe_route": True,
+            "route_drops": True,
+            "solved_hold": 50,
+            "solved_guard": 1.5,
+        },
         "the houses study's recommendation: the paper's dense reward with the navigation "
         "potential and the ways kept open; the policy told the sub-task's kind and the way "
-        "to its target",
+        "to its target, a drop's way leading into the room where the plan goes on; once "
+        "success has held 0.9 for 50 updates, an update after which the episodes take 1.5x "
+        "the frames is undone (recurrent-ppo)",
     ),
     "paper": ({}, "the paper's: Algorithm 1's dense reward with the shield, Table A2's PPO"),
 }
@@ -34,7 +44,24 @@ DEFAULT_PRESET = "home"
 
 def preset_config(name: str = DEFAULT_PRESET, **settings: Any) -> TrainConfig:
     """The preset ``name``'s settings, ``settings`` over them, the rest TrainConfig's
-    defaults; checked."""
+    defaults; checked.
+
+    The preset's solved guard is recurrent-ppo's: another algorithm leaves it out, and
+    so does ``solved_guard=0``, the preset's hold with it (unless given, or
+    solved_learning_rate uses it).
+    """
     if name not in PRESETS:
         raise ConfigError(f"no preset called {name!r}; the presets: {', '.join(PRESETS)}")
-    return TrainConfig(**{**PRESETS[name][0], **settings}).check()
+    merged = {**PRESETS[name][0], **settings}
+    if (
+        merged.get("algorithm", "recurrent-ppo") != "recurrent-ppo"
+        and "solved_guard" not in settings
+    ):
+        merged.pop("solved_guard", None)
+    if (
+        not merged.get("solved_guard")
+        and merged.get("solved_learning_rate") is None
+        and "solved_hold" not in settings
+    ):
+        merged.pop("solved_hold", None)
+    return TrainConfig(**merged).check()

@@ -191,6 +191,7 @@ def train(
     }
     if config.solved_guard:
         summary["undone_updates"] = run.guard.undone
+        summary["guard_released"] = run.guard.released
     if config.eval_episodes:
         summary["evaluation"] = evaluate(config, model, config.eval_episodes, problem)
     if run.best is not None:
