@@ -35,10 +35,11 @@
 - {args: [train, --stop-when-optimal, "0.5", --eval-interval, "5"], exit: 2, says: "needs a factor of 1 or more"}
 - {args: [train, --stop-when-optimal, "1.1"], exit: 2, says: "an eval_interval to check it at"}
 - {args: [train, --stop-when-optimal, "1.1", --eval-interval, "5", --optimal-measure, median], exit: 2, says: "unknown optimal_measure 'median'"}
-- {args: [train, --solved-learning-rate, "0.0001"], exit: 2, says: "a hold to start after (solved_hold"}
-- {args: [train, --solved-hold, "50"], exit: 2, says: "give one of them too"}
-- {args: [train, --solved-guard, "1.5"], exit: 2, says: "solved_guard 1.5 needs a hold to start after"}
+- {args: [train, --preset, paper, --solved-learning-rate, "0.0001"], exit: 2, says: "a hold to start after (solved_hold"}
+- {args: [train, --preset, paper, --solved-hold, "50"], exit: 2, says: "give one of them too"}
+- {args: [train, --preset, paper, --solved-guard, "1.5"], exit: 2, says: "solved_guard 1.5 needs a hold to start after"}
 - {args: [train, --solved-guard, "0.5", --solved-hold, "50"], exit: 2, says: "needs a factor of 1 or more"}
+- {args: [train, --solved-guard, "0", --solved-hold, "50"], exit: 2, says: "solved_hold 50 is the hold before solved_learning_rate or solved_guard"}
 - {args: [train, --solved-guard, "1.5", --solved-hold, "50", --algorithm, ppo], exit: 2, says: "solved_guard 1.5 needs the recurrent-ppo algorithm (not ppo)"}
 - {args: [train, --preset, paper, --route-drops], exit: 2, says: "route_drops works on observe_route: turn observe_route on too"}
 - {args: [train, --solved-learning-rate, "-1"], exit: 2, says: "solved_learning_rate (--solved-learning-rate) must be in (0, 1]"}
