@@ -58,4 +58,5 @@ nav:
       - "2026-12-15: learning at the scale of a home": results/2026-12-15-houses-study.md
       - "2026-12-15: the kind and the route": results/2026-12-15-home-preset.md
       - "2026-12-15: routing the drops, and stability": results/2026-12-15-drops-and-stability.md
+      - "2026-12-15: the solved guard": results/2026-12-15-guard.md
   - Benchmarks: benchmarks.md
