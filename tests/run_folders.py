@@ -1,4 +1,5 @@
-"""Run folders as ``train`` writes them, for the tests of what reads them (no model)."""
+"""Run folders as ``train`` writes them, for the tests of what reads them (no model); a
+log's columns that a seed fixes; a training killed while it writes a checkpoint."""
 
 from __future__ import annotations
 
@@ -6,8 +7,10 @@ import csv
 import json
 from pathlib import Path
 
+import pytest
+
 from taskdecomp.train.config import TrainConfig
-from taskdecomp.train.metrics import LOG_COLUMNS
+from taskdecomp.train.metrics import LOG_COLUMNS, TIMING_COLUMNS
 
 
 def write_run(runs: Path, config: TrainConfig, rates, seconds_per_update: int = 1) -> Path:
@@ -24,3 +27,35 @@ def write_run(runs: Path, config: TrainConfig, rates, seconds_per_update: int = 
                              "seconds": seconds_per_update * update, "episodes": 4,
                              "return_mean": rate, "success_rate": rate})  # fmt: skip
     return run
+
+
+def seed_columns(path: Path) -> list[dict]:
+    """log.csv without the columns that depend on the machine's speed."""
+    with open(path, newline="") as handle:
+        return [
+            {k: v for k, v in row.items() if k not in TIMING_COLUMNS}
+            for row in csv.DictReader(handle)
+        ]
+
+
+def train_killed_writing(
+    config: TrainConfig, run_dir: Path, stem: str, monkeypatch, torn: bool = False
+) -> None:
+    """``train(config, run_dir)`` killed (KeyboardInterrupt) as it writes checkpoint
+    ``stem``'s pickle, leaving half a file beside it when ``torn``."""
+    import taskdecomp.train.checkpoint as checkpoint
+    from taskdecomp.train.trainer import train
+
+    real = checkpoint.write_atomically
+
+    def dying(path, write):
+        if path.name == f"{stem}.pkl":
+            if torn:
+                (path.parent / f".{stem}.pkl.torn").write_bytes(b"half a pickle")
+            raise KeyboardInterrupt
+        return real(path, write)
+
+    monkeypatch.setattr(checkpoint, "write_atomically", dying)
+    with pytest.raises(KeyboardInterrupt):
+        train(config, run_dir, progress=False)
+    monkeypatch.setattr(checkpoint, "write_atomically", real)

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import csv
 import json
 
 import pytest
@@ -10,6 +9,7 @@ import torch
 from torch import nn
 
 import taskdecomp.train.guard as guard_module
+from run_folders import seed_columns, train_killed_writing
 from taskdecomp.train.config import ConfigError, TrainConfig
 from taskdecomp.train.guard import DELAY, WINDOW, Guard, judge
 
@@ -96,13 +96,12 @@ def test_the_guard_is_refused_where_it_could_not_act():
 def test_an_undone_update_is_not_trained_on_and_a_resumed_run_keeps_the_guard(
     tmp_path, monkeypatch
 ):
-    import taskdecomp.train.checkpoint as checkpoint
     from taskdecomp.train.recurrent import TruncatedRecurrentPPO
     from taskdecomp.train.trainer import load_model, train
 
     # rollouts 4 and 5 fail; easy with the shield is solved from the first update
     monkeypatch.setattr(
-        guard_module, "_passes", lambda r, yardstick, config: r["update"] not in (4, 5)
+        guard_module, "_passes", lambda r, measure, yardstick, factor: r["update"] not in (4, 5)
     )
     weights = []
     collect = TruncatedRecurrentPPO.collect_rollouts
@@ -112,11 +111,6 @@ def test_an_undone_update_is_not_trained_on_and_a_resumed_run_keeps_the_guard(
         return collect(self, *args, **kwargs)
 
     monkeypatch.setattr(TruncatedRecurrentPPO, "collect_rollouts", recording)
-
-    def log(run: str) -> list[dict]:
-        with open(tmp_path / run / "log.csv", newline="") as handle:
-            return [{k: v for k, v in r.items() if k not in ("fps", "seconds")}
-                    for r in csv.DictReader(handle)]  # fmt: skip
 
     config = TrainConfig(scene="easy", frames=8 * 2048, solved_hold=2, solved_guard=1.5,
                          save_interval=2, eval_episodes=0)  # fmt: skip
@@ -128,25 +122,17 @@ def test_an_undone_update_is_not_trained_on_and_a_resumed_run_keeps_the_guard(
     assert model._n_updates == config.epochs * (8 - 2)  # two rollouts thrown away untrained
     # the guard armed at rollout 2; rollouts 5 and 6 are collected by the policy of rollout
     # 2 or 3, the two kept when rollout 4 failed, whichever ended more episodes
-    episodes = [int(r["episodes"]) for r in log("whole")]
+    episodes = [int(r["episodes"]) for r in seed_columns(tmp_path / "whole" / "log.csv")]
     best = 1 if episodes[1] >= episodes[2] else 2
     assert torch.equal(weights[4], weights[best]) and torch.equal(weights[5], weights[best])
     assert not torch.equal(weights[1], weights[2]) and not torch.equal(weights[3], weights[best])
     assert not torch.equal(weights[6], weights[best])
 
-    real = checkpoint.write_atomically
-
-    def dying(path, write):
-        if path.name == "update00006.pkl":
-            raise KeyboardInterrupt
-        return real(path, write)
-
-    monkeypatch.setattr(checkpoint, "write_atomically", dying)
-    with pytest.raises(KeyboardInterrupt):
-        train(config, tmp_path / "killed", progress=False)
-    monkeypatch.setattr(checkpoint, "write_atomically", real)
+    train_killed_writing(config, tmp_path / "killed", "update00006", monkeypatch)
     assert json.loads((tmp_path / "killed" / "checkpoint.json").read_text())["update"] == 4
     resumed = train(config, tmp_path / "killed", resume=True, progress=False)
     assert resumed["undone_updates"] == [4, 5]
 
-    assert log("killed") == log("whole")
+    assert seed_columns(tmp_path / "killed" / "log.csv") == seed_columns(
+        tmp_path / "whole" / "log.csv"
+    )

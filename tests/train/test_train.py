@@ -13,21 +13,13 @@ from pathlib import Path
 
 import pytest
 
+from run_folders import seed_columns, train_killed_writing
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.train.config import ConfigError, TrainConfig
-from taskdecomp.train.metrics import TIMING_COLUMNS, frames_to_solve, solved_for
+from taskdecomp.train.metrics import frames_to_solve, solved_for
 from taskdecomp.train.trainer import RunError, train
 
 DATA = Path(__file__).parents[1] / "data"
-
-
-def seed_columns(path: Path) -> list[dict]:
-    """log.csv without the columns that depend on the machine's speed."""
-    with open(path, newline="") as handle:
-        return [
-            {k: v for k, v in row.items() if k not in TIMING_COLUMNS}
-            for row in csv.DictReader(handle)
-        ]
 
 
 @pytest.mark.slow
@@ -514,23 +506,11 @@ def test_a_damaged_checkpoint_or_log_is_refused_and_nothing_is_touched(tmp_path)
 
 @pytest.mark.slow
 def test_a_run_killed_while_writing_a_checkpoint_resumes_from_the_one_before(tmp_path, monkeypatch):
-    import taskdecomp.train.checkpoint as checkpoint
-
     config = TrainConfig(scene="medium", seed=5, procs=4, frames_per_proc=64, batch_size=64,
                          frames=8 * 256, max_steps=150, save_interval=2, eval_episodes=0)  # fmt: skip
     train(config, tmp_path / "whole", progress=False)
-    real = checkpoint.write_atomically
-
-    def dying(path, write):
-        if path.name == "update00004.pkl":  # the process dies half-way through this file
-            (path.parent / ".update00004.pkl.torn").write_bytes(b"half a pickle")
-            raise KeyboardInterrupt
-        return real(path, write)
-
-    monkeypatch.setattr(checkpoint, "write_atomically", dying)
-    with pytest.raises(KeyboardInterrupt):
-        train(config, tmp_path / "killed", progress=False)
-    monkeypatch.setattr(checkpoint, "write_atomically", real)
+    # the process dies half-way through this file
+    train_killed_writing(config, tmp_path / "killed", "update00004", monkeypatch, torn=True)
     assert json.loads((tmp_path / "killed" / "checkpoint.json").read_text())["update"] == 2
     train(config, tmp_path / "killed", resume=True, progress=False)
     assert seed_columns(tmp_path / "killed" / "log.csv") == seed_columns(

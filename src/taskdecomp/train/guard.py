@@ -42,7 +42,7 @@ __all__ = ["DELAY", "WINDOW", "Guard", "check_after_solve", "guard_hold", "judge
 
 #: how many of the last rollouts that passed the yardstick's median is taken over
 WINDOW = 10
-#: a failing rollout puts back the policy of the DELAY-th last rollout that passed
+#: a failing rollout puts back the best of the policies of the last DELAY rollouts that passed
 DELAY = 5
 
 
@@ -85,7 +85,7 @@ def judge(guard: Guard, rows: list[dict], config, policy) -> bool:
             return True
         ended = [row for row in rows[-hold:] if row["episodes"]]
         guard.yardstick = [frames_per_episode(row, frames) for row in ended[-WINDOW:]]
-    elif _passes(rows[-1], guard.yardstick, config):
+    elif _passes(rows[-1], measure, guard.yardstick, config.solved_guard):
         guard.yardstick = [*guard.yardstick, measure][-WINDOW:]
         guard.failing = 0
     elif not guard.kept:  # released: trained on until a rollout passes again
@@ -141,10 +141,10 @@ _HOLD = (
 )
 
 
-def _passes(row: dict, yardstick: list[float], config) -> bool:
-    measure = frames_per_episode(row, config.frames_per_update)
+def _passes(row: dict, measure: float, yardstick: list[float], factor: float) -> bool:
+    """Whether a rollout (its row, its frames per episode) passes the yardstick."""
     return (
         row["success_rate"] is not None
         and row["success_rate"] >= SOLVED
-        and measure <= statistics.median(yardstick) * config.solved_guard
+        and measure <= statistics.median(yardstick) * factor
     )
