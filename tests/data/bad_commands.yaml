@@ -33,7 +33,7 @@
 - {args: [train, --target-kl, "0"], exit: 2, says: "target_kl (--target-kl) must be more than 0"}
 - {args: [train, --idle-penalty, "-1"], exit: 2, says: "idle_penalty (--idle-penalty) must be at least 0"}
 - {args: [train, --stop-when-optimal, "0.5", --eval-interval, "5"], exit: 2, says: "needs a factor of 1 or more"}
-- {args: [train, --stop-when-optimal, "1.1"], exit: 2, says: "an eval_interval to check it at"}
+- {args: [train, --preset, paper, --stop-when-optimal, "1.1"], exit: 2, says: "an eval_interval to check it at"}
 - {args: [train, --stop-when-optimal, "1.1", --eval-interval, "5", --optimal-measure, median], exit: 2, says: "unknown optimal_measure 'median'"}
 - {args: [train, --preset, paper, --solved-learning-rate, "0.0001"], exit: 2, says: "a hold to start after (solved_hold"}
 - {args: [train, --preset, paper, --solved-hold, "50"], exit: 2, says: "give one of them too"}
@@ -41,6 +41,8 @@
 - {args: [train, --solved-guard, "0.5", --solved-hold, "50"], exit: 2, says: "needs a factor of 1 or more"}
 - {args: [train, --solved-guard, "0", --solved-hold, "50"], exit: 2, says: "solved_hold 50 is the hold before solved_learning_rate or solved_guard"}
 - {args: [train, --solved-guard, "1.5", --solved-hold, "50", --algorithm, ppo], exit: 2, says: "solved_guard 1.5 needs the recurrent-ppo algorithm (not ppo)"}
+- {args: [train, --preset, paper, --guard-forget], exit: 2, says: "guard_forget clears the memory when the solved guard puts a policy back: give solved_guard too"}
+- {args: [train, --eval-interval, "0", --keep-best], exit: 2, says: "keep_best needs an eval_interval"}
 - {args: [train, --preset, paper, --route-drops], exit: 2, says: "route_drops works on observe_route: turn observe_route on too"}
 - {args: [train, --solved-learning-rate, "-1"], exit: 2, says: "solved_learning_rate (--solved-learning-rate) must be in (0, 1]"}
 - {args: [train, --reward, shaped], exit: 2, says: "unknown reward 'shaped'; choose one of: sparse, dense, potential"}

@@ -83,6 +83,10 @@ def test_the_guard_is_refused_where_it_could_not_act():
         ({"solved_guard": 0.5, "solved_hold": 50}, "a factor of 1 or more"),
         ({"solved_guard": 1.5, "solved_hold": 50, "algorithm": "ppo"}, "recurrent-ppo"),
         ({"solved_hold": 50}, "give one of them too"),
+        (
+            {"solved_learning_rate": 1e-4, "solved_hold": 50, "guard_forget": True},
+            "give solved_guard too",
+        ),
     ]:
         with pytest.raises(ConfigError, match=message):
             TrainConfig(**settings).check()
@@ -136,3 +140,33 @@ def test_an_undone_update_is_not_trained_on_and_a_resumed_run_keeps_the_guard(
     assert seed_columns(tmp_path / "killed" / "log.csv") == seed_columns(
         tmp_path / "whole" / "log.csv"
     )
+
+
+@pytest.mark.slow
+def test_a_policy_put_back_starts_its_rollout_from_a_cleared_memory(tmp_path, monkeypatch):
+    from taskdecomp.train.recurrent import TruncatedRecurrentPPO
+    from taskdecomp.train.trainer import train
+
+    monkeypatch.setattr(
+        guard_module, "_passes", lambda r, measure, yardstick, factor: r["update"] not in (4, 5)
+    )
+    starts = []
+    collect = TruncatedRecurrentPPO.collect_rollouts
+
+    def recording(self, *args, **kwargs):
+        starts.append([s.abs().sum().item() for s in (*self._last_lstm_states.pi,
+                                                       *self._last_lstm_states.vf)])  # fmt: skip
+        return collect(self, *args, **kwargs)
+
+    monkeypatch.setattr(TruncatedRecurrentPPO, "collect_rollouts", recording)
+    for forget in (False, True):
+        starts.clear()
+        config = TrainConfig(scene="easy", frames=7 * 2048, solved_hold=2, solved_guard=1.5,
+                             guard_forget=forget, eval_episodes=0)  # fmt: skip
+        summary = train(config, tmp_path / str(forget), progress=False)
+        assert summary["undone_updates"] == [4, 5]
+        assert summary["run"].split("__")[1] == "dense-hold2-guard1.5" + "-forget" * forget
+        # rollout 1 starts from the zeros of the first reset; rollouts 5 and 6 follow the
+        # rollouts undone, and start from zeros only when the memory is cleared
+        cleared = [i + 1 for i, sums in enumerate(starts) if not any(sums)]
+        assert cleared == ([1, 5, 6] if forget else [1])

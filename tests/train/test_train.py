@@ -61,7 +61,7 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
     while not (logs and len(logs[0].read_text().splitlines()) >= 8):  # 7 updates logged
         logs = list(
             (tmp_path / "killed").glob(
-                "easy__dense-nav-kind-route-drops-paths-hold50-guard1.5__seed1__*/log.csv"
+                "easy__dense-nav-kind-route-drops-paths-hold50-guard1.5-forget-best__seed1__*/log.csv"
             )
         )
         assert time.monotonic() < deadline and killed.poll() is None
@@ -77,7 +77,7 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
     )
     assert done.returncode == 0, done.stderr
     (whole_log,) = (tmp_path / "whole").glob(
-        "easy__dense-nav-kind-route-drops-paths-hold50-guard1.5__seed1__*/log.csv"
+        "easy__dense-nav-kind-route-drops-paths-hold50-guard1.5-forget-best__seed1__*/log.csv"
     )
     whole = seed_columns(whole_log)
     resumed = seed_columns(log)
@@ -86,7 +86,7 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
     with open(run / "eval.csv", newline="") as handle:
         checks = list(csv.DictReader(handle))
     assert [int(r["update"]) for r in checks] == [2, 4, 6, 8, 10, 12]
-    # the kept best is the policy its row describes, and the final row the final model's
+    # the kept best is the policy its row describes, and the final row the last model's
     from sb3_contrib import RecurrentPPO
 
     from taskdecomp.problem import read_problem
@@ -97,7 +97,9 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
     best = [r for r in checks if r["best"] == "1"][-1]
     summary = json.loads((run / "summary.json").read_text())
     assert summary["best"]["update"] == int(best["update"])
-    for row, model in ((best, "best_model.zip"), (checks[-1], "model.zip")):
+    # the home preset keeps the best check as the run's policy, the last one beside it
+    assert (run / "model.zip").read_bytes() == (run / "best_model.zip").read_bytes()
+    for row, model in ((best, "model.zip"), (checks[-1], "last_model.zip")):
         result = check(RecurrentPPO.load(run / model, device="cpu"))
         assert result["success_rate"] == float(row["success_rate"])
         assert str(result["length_over_optimum"] or "") == row["length_over_optimum"]
@@ -347,6 +349,35 @@ def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(
         TrainConfig(stop_when_solved=50, solved_learning_rate=1e-4).check()
     with pytest.raises(ConfigError, match="give one of them too"):
         TrainConfig(solved_hold=50).check()
+
+
+@pytest.mark.slow
+def test_the_best_check_kept_is_the_runs_policy_and_its_evaluation(tmp_path):
+    from sb3_contrib import RecurrentPPO
+
+    from taskdecomp.problem import read_problem
+    from taskdecomp.train.evaluation import evaluate
+
+    settings = dict(scene="easy", frames=6 * 2048, max_steps=100, eval_interval=2, eval_episodes=6)
+    runs = {}
+    for keep in (False, True):
+        config = TrainConfig(**settings, keep_best=keep)
+        runs[keep] = (config, train(config, tmp_path / str(keep), progress=False))
+    (config, kept), (_, last) = runs[True], runs[False]
+    assert kept["run"].split("__")[1] == "dense-best" and kept["best"] == last["best"]
+    # the same training; only which policy is the run's differs
+    assert seed_columns(tmp_path / "True" / "log.csv") == seed_columns(
+        tmp_path / "False" / "log.csv"
+    )
+    assert kept["evaluation"] == last["evaluation_best"]
+    assert kept["evaluation_last"] == last["evaluation"]
+    assert "evaluation_best" not in kept and "evaluation_last" not in last
+    folder = tmp_path / "True"
+    assert (folder / "model.zip").read_bytes() == (folder / "best_model.zip").read_bytes()
+    problem = read_problem(folder / "problem.json")
+    model = RecurrentPPO.load(folder / "last_model.zip", device="cpu")
+    assert evaluate(config, model, 6, problem) == kept["evaluation_last"]
+    assert not (tmp_path / "False" / "last_model.zip").exists()
 
 
 @pytest.mark.slow

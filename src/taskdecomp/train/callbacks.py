@@ -28,7 +28,7 @@ from pathlib import Path
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 
 from taskdecomp.files import write_atomically
-from taskdecomp.train.checkpoint import save_checkpoint, set_learning_rate
+from taskdecomp.train.checkpoint import clear_memory, save_checkpoint, set_learning_rate
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.evaluation import GreedyCheck
 from taskdecomp.train.guard import Guard, judge
@@ -191,6 +191,10 @@ class SolvedGuard(_Job):
         # after SolvedHold: the good policy kept is the one with the rate it trains at
         train = judge(run.guard, run.rows, run.config, self.model.policy)
         self.model.skip_update = not train  # type: ignore[attr-defined]  # TruncatedRecurrentPPO
+        if not train and run.config.guard_forget:
+            # the memory of the episodes in progress is the undone policy's: looping episodes
+            # the policy put back would otherwise go on with it
+            clear_memory(self.model)
         self.logger.record("taskdecomp/undone_updates", len(run.guard.undone))
 
 

@@ -9,6 +9,7 @@ Holds:
     restore -- the model and state of a checkpoint, ready to continue exactly there.
     truncate_log -- keep a CSV's header and first rows (a resumed run writes the rest again).
     set_learning_rate -- Adam's rate from now on (saved with the model).
+    clear_memory -- the LSTM states the next rollout starts from set to zeros.
 
 A resumed run continues exactly where the checkpoint was: same seed, same log.
 """
@@ -28,6 +29,7 @@ from taskdecomp.files import write_atomically, write_json
 
 __all__ = [
     "CheckpointError",
+    "clear_memory",
     "read_pointer",
     "restore",
     "save_checkpoint",
@@ -166,3 +168,12 @@ def set_learning_rate(model, rate: float) -> None:
     saves the rate, so a resumed run keeps it."""
     model.learning_rate = rate
     model._setup_lr_schedule()
+
+
+def clear_memory(model) -> None:
+    """The LSTM states the next rollout starts from (the policy's and the critic's, every
+    env's) are zeros, as at an episode's start; the episodes themselves go on."""
+    states = model._last_lstm_states
+    model._last_lstm_states = type(states)(
+        tuple(torch.zeros_like(s) for s in states.pi), tuple(torch.zeros_like(s) for s in states.vf)
+    )

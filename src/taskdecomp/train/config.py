@@ -143,6 +143,11 @@ class TrainConfig:
         NONNEGATIVE,
         default=0.0,
     )
+    guard_forget: bool = _doc(
+        "when the solved guard puts a policy back, clear the LSTM's memory of the episodes "
+        "in progress, written by the policy undone (ours)",
+        default=False,
+    )
     discount: float = _doc("gamma", Range(0, 1, low_open=True), default=0.99)
     gae_lambda: float = _doc("GAE's lambda", Range(0, 1), default=0.95)
     entropy_coef: float = _doc("entropy bonus", Range(0, 10), default=0.01)
@@ -207,6 +212,11 @@ class TrainConfig:
     )
     eval_episodes: int = _doc(
         "episodes of each evaluation (greedy, sampled) after training", Range(0, 10**5), default=20
+    )
+    keep_best: bool = _doc(
+        "the run's policy (model.zip) is the best of its greedy checks, the last update's "
+        "last_model.zip (ours; needs eval_interval; default: the last update's)",
+        default=False,
     )
 
     @property
@@ -351,6 +361,8 @@ class TrainConfig:
             check_addons(self.addon_values())
         except RewardError as error:
             raise ConfigError(str(error)) from error
+        if self.keep_best and not self.eval_interval:
+            raise ConfigError("keep_best needs an eval_interval: the greedy checks it keeps from")
         if self.stop_when_optimal and (self.stop_when_optimal < 1 or not self.eval_interval):
             raise ConfigError(
                 f"stop_when_optimal {self.stop_when_optimal} needs a factor of 1 or more and "

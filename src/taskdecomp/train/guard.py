@@ -128,6 +128,11 @@ def check_after_solve(config) -> None:
             needs.append(f"the recurrent-ppo algorithm (not {config.algorithm})")
         if needs:
             raise ConfigError(f"solved_guard {guard} needs " + " and ".join(needs))
+    if config.guard_forget and not guard:
+        raise ConfigError(
+            "guard_forget clears the memory when the solved guard puts a policy back: give "
+            "solved_guard too, or leave guard_forget out"
+        )
     if config.solved_hold and rate is None and not guard:
         raise ConfigError(
             f"solved_hold {config.solved_hold} is the hold before solved_learning_rate or "

@@ -24,9 +24,11 @@ def reward_label(config: TrainConfig) -> str:
     and '-target' the observations, '-ppo' the algorithm without memory, '-segment'
     sb3-contrib's whole-segment RecurrentPPO, '-rec4' another recurrence, '-sep' the
     critic's own network, '-anneal' the annealed learning rate, '-slr0.0001' the learning
-    rate once solved ('-hold50' after a hold of its own), '-guard1.5' the solved guard,
-    '-kl0.02' a target KL, '-opt1.1' the stop at a near-optimal greedy policy (every start
-    within 1.1x) and '-optmean1.1' the stop when the mean over the starts is."""
+    rate once solved ('-hold50' after a hold of its own), '-guard1.5' the solved guard
+    ('-forget': clearing the memory a policy it undoes wrote), '-kl0.02' a target KL,
+    '-opt1.1' the stop at a near-optimal greedy policy (every start within 1.1x) and
+    '-optmean1.1' the stop when the mean over the starts is, '-best' the best greedy check
+    kept as the run's policy."""
     label = config.reward
     if config.shield is not None and config.shield != REWARDS[config.reward]:
         label += "-shield" if config.shield else "-noshield"
@@ -50,12 +52,14 @@ def reward_label(config: TrainConfig) -> str:
     if config.solved_hold:
         label += f"-hold{config.solved_hold}"
     if config.solved_guard:
-        label += f"-guard{config.solved_guard:g}"
+        label += f"-guard{config.solved_guard:g}" + ("-forget" if config.guard_forget else "")
     if config.target_kl is not None:
         label += f"-kl{config.target_kl:g}"
     if config.stop_when_optimal:
         measure = "" if config.optimal_measure == "longest" else config.optimal_measure
         label += f"-opt{measure}{config.stop_when_optimal:g}"
+    if config.keep_best:
+        label += "-best"
     return label
 
 

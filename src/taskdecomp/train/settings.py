@@ -79,6 +79,8 @@ ADDED = (
     "solved_hold",
     "separate_critic",
     "solved_guard",
+    "guard_forget",
+    "keep_best",
 )
 
 

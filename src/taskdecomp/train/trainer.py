@@ -5,9 +5,10 @@ index.
 Holds:
     train -- one run in its own folder: config.json, problem.json (what it trained on),
         log.csv (a row per update), TensorBoard events, checkpoints every ``save_interval``
-        updates, the final model and summary.json; with ``eval_interval``, eval.csv (a greedy
-        check every that many updates) and best_model.zip. ``resume=True`` continues a
-        killed run from its last checkpoint.
+        updates, the run's policy (model.zip) and summary.json; with ``eval_interval``,
+        eval.csv (a greedy check every that many updates) and best_model.zip, which
+        ``keep_best`` makes the run's policy. ``resume=True`` continues a killed run from
+        its last checkpoint.
     load_model -- a finished run's config and model.
     RunError -- a run folder that exists, or has nothing to resume.
 
@@ -26,7 +27,7 @@ import torch
 from stable_baselines3.common.logger import configure
 
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.files import write_json
+from taskdecomp.files import write_atomically, write_json
 from taskdecomp.train.backends import backend_of
 from taskdecomp.train.callbacks import EVAL_COLUMNS, RunState, callbacks_for
 from taskdecomp.train.checkpoint import read_pointer, restore, truncate_log
@@ -176,7 +177,7 @@ def train(
         model.get_env().close()  # the worker processes end with the run
     if checks is not None:
         checks.run_check()  # the final policy is a candidate too (once per update)
-    model.save(run_dir / "model.zip")
+    policy = _deliver(config, model, run, run_dir, backend)
     summary = {
         "run": config.run_name,
         "frames": model.num_timesteps,
@@ -193,14 +194,31 @@ def train(
         summary["undone_updates"] = run.guard.undone
         summary["guard_released"] = run.guard.released
     if config.eval_episodes:
-        summary["evaluation"] = evaluate(config, model, config.eval_episodes, problem)
+        summary["evaluation"] = evaluate(config, policy, config.eval_episodes, problem)
     if run.best is not None:
         summary["best"] = run.best
-        if config.eval_episodes:
-            best_model = backend.cls.load(run_dir / "best_model.zip", device="cpu")
-            summary["evaluation_best"] = evaluate(config, best_model, config.eval_episodes, problem)
+        if config.eval_episodes:  # the policy model.zip is not: the last, or the best
+            other, key = (
+                (model, "evaluation_last")
+                if policy is not model
+                else (backend.cls.load(run_dir / "best_model.zip", device="cpu"), "evaluation_best")
+            )
+            summary[key] = evaluate(config, other, config.eval_episodes, problem)
     write_json(run_dir / "summary.json", summary)
     return summary
+
+
+def _deliver(config: TrainConfig, model, run: RunState, run_dir: Path, backend):
+    """Write the run's policy, model.zip, and return it: the last update's, or with
+    keep_best the best greedy check's (the last update's then being last_model.zip)."""
+    if not (config.keep_best and run.best is not None):
+        model.save(run_dir / "model.zip")
+        return model
+    model.save(run_dir / "last_model.zip")
+    write_atomically(
+        run_dir / "model.zip", lambda path: shutil.copyfile(run_dir / "best_model.zip", path)
+    )
+    return backend.cls.load(run_dir / "model.zip", device="cpu")
 
 
 def _learn(config: TrainConfig, model, run: RunState, run_dir: Path, progress: bool, problem):
