@@ -108,8 +108,8 @@ def build_report(
         lines += [
             "Frames to solve: the frames of the first update after which the success rate of the "
             "episodes ending in every later update stays at or above 0.9 (never: not within the "
-            "run). Length / optimum: the successful episodes of the trained policy, greedy "
-            "(argmax) and sampled, over verify's optimum for the same start direction.",
+            "run). Length / optimum: the successful episodes of the run's policy (model.zip), "
+            "greedy (argmax) and sampled, over verify's optimum for the same start direction.",
             "",
             "![mean return](return.png)",
             "",

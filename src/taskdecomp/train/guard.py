@@ -25,7 +25,10 @@ before one fails), and the failing rollout is thrown away untrained. A policy pu
 whose own rollouts go on failing is trained on again after as many rollouts as the
 longest episode spans (the episodes it inherits from the policy undone have ended by
 then): it is then not the envs that the policy undone left behind, but the policy. The
-guard then lets every update stand until a rollout passes again.
+guard then lets every update stand until a rollout passes again. With ``guard_forget``
+the LSTM's memory of the episodes in progress is cleared as a policy is put back (the
+SolvedGuard callback): it was written by the policy undone, and the policy put back can
+loop on with it where the undone one looped.
 """
 
 from __future__ import annotations
