@@ -21,6 +21,7 @@ from taskdecomp.experiments.intervals import (
     plot_profiles,
     score_table,
 )
+from taskdecomp.experiments.kept import NEAR, kept_markdown
 from taskdecomp.experiments.plots import plot_checks, plot_curves, rollout_gif
 from taskdecomp.experiments.scaling import (
     plot_scaling,
@@ -174,6 +175,18 @@ def build_report(
                 "![greedy checks](greedy.png)",
                 "",
             ]
+        kept = kept_markdown(records)
+        if kept:
+            (tmp / "kept.md").write_text(kept + "\n")
+            lines += [
+                "## The policy kept: the best greedy check", "",
+                "Runs that keep their best greedy check as their policy (keep_best): the "
+                "check kept, and the greedy evaluation of the policy kept (model.zip) and of "
+                "the last update's (last_model.zip): the success rate and the mean greedy "
+                "episode over verify's optimum; then per variant, the runs whose greedy "
+                f"policy succeeds from every start with the mean within {NEAR}x.", "",
+                kept, "",
+            ]  # fmt: skip
         dense = [
             r for r in records if r.config.reward == "dense" and (r.path / "model.zip").is_file()
         ]

@@ -1,0 +1,70 @@
+"""The policy a run keeps, beside its last update's, for runs that keep their best greedy
+check (``keep_best``).
+
+Holds:
+    kept_markdown -- per run: the check kept (its update), the greedy evaluation of the kept
+        policy (model.zip) and of the last update's (last_model.zip), each as success and
+        the mean greedy episode over verify's optimum; per variant, the runs whose greedy
+        policy succeeds from every start within 1.1x of the optimum, kept and last.
+
+Why: with keep_best the report's greedy columns are the kept policy's; this says what the
+choice changed, run by run.
+"""
+
+from __future__ import annotations
+
+from taskdecomp.experiments.aggregate import RunRecord, scene_key
+
+__all__ = ["NEAR", "kept_markdown"]
+
+#: a greedy policy near-optimal: its mean episode within this factor of verify's optimum
+NEAR = 1.1
+
+
+def kept_markdown(records: list[RunRecord]) -> str | None:
+    """The tables, or None when no run kept its best check and evaluated both policies."""
+    runs = [
+        r
+        for r in records
+        if r.summary and "evaluation_last" in r.summary and "evaluation" in r.summary
+    ]
+    if not runs:
+        return None
+    runs.sort(key=lambda r: (scene_key(r.config.scene_label), r.config.reward_label, r.config.seed))
+    lines = [
+        "| scene | variant | seed | check kept (update) | kept: greedy success | kept: greedy "
+        "/ optimum | last: greedy success | last: greedy / optimum |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    near: dict[str, list[int]] = {}
+    for record in runs:
+        summary = record.summary or {}
+        kept, last = summary["evaluation"]["greedy"], summary["evaluation_last"]["greedy"]
+        lines.append(
+            f"| {record.config.scene_label} | {record.config.reward_label} | "
+            f"{record.config.seed} | {summary['best']['update']} | {_cells(kept)} | "
+            f"{_cells(last)} |"
+        )
+        counts = near.setdefault(record.config.reward_label, [0, 0, 0])
+        counts[0] += 1
+        counts[1] += _near(kept)
+        counts[2] += _near(last)
+    lines += [
+        "",
+        f"| variant | runs | kept: every start, within {NEAR}x | last: every start, within "
+        f"{NEAR}x |",
+        "|---|---|---|---|",
+    ]
+    for label, (total, kept_near, last_near) in sorted(near.items()):
+        lines.append(f"| {label} | {total} | {kept_near} | {last_near} |")
+    return "\n".join(lines)
+
+
+def _cells(greedy: dict) -> str:
+    ratio = greedy.get("length_over_optimum")
+    return f"{greedy['success_rate']:.2f} | " + (f"{ratio:.2f}" if ratio is not None else "-")
+
+
+def _near(greedy: dict) -> bool:
+    ratio = greedy.get("length_over_optimum")
+    return greedy["success_rate"] == 1.0 and ratio is not None and ratio <= NEAR

@@ -1,0 +1,51 @@
+"""The report's section on the policy a run keeps (keep_best) beside its last update's."""
+
+from __future__ import annotations
+
+import json
+
+from run_folders import write_run
+from taskdecomp.experiments.aggregate import collect
+from taskdecomp.experiments.kept import kept_markdown
+from taskdecomp.experiments.report import build_report
+from taskdecomp.train.config import TrainConfig
+
+
+def _greedy(success: float, ratio: float | None) -> dict:
+    greedy = {"success_rate": success, "length_over_optimum": ratio}
+    return {"greedy": greedy, "sampled": {"length_over_optimum": 1.2}}
+
+
+def _finish(run, kept: dict, last: dict | None, update: int = 10) -> None:
+    summary = {"final_success_rate": 1.0, "evaluation": kept, "best": {"update": update}}
+    if last is not None:
+        summary["evaluation_last"] = last
+    (run / "summary.json").write_text(json.dumps(summary))
+
+
+def test_the_kept_policy_is_shown_beside_the_last_and_counted_near_optimal(tmp_path):
+    runs = tmp_path / "runs"
+    config = TrainConfig(scene="medium", eval_interval=10, keep_best=True)
+    _finish(write_run(runs, config, [1.0] * 3), _greedy(1.0, 1.04), _greedy(0.5, 1.3), 20)
+    second = TrainConfig(scene="medium", eval_interval=10, keep_best=True, seed=2)
+    _finish(write_run(runs, second, [1.0] * 3), _greedy(1.0, 1.12), _greedy(1.0, 1.1), 30)
+    third = TrainConfig(scene="medium", eval_interval=10, keep_best=True, seed=3)
+    _finish(write_run(runs, third, [1.0] * 3), _greedy(0.0, None), _greedy(0.0, None))
+    _finish(write_run(runs, TrainConfig(scene="medium", seed=4), [1.0] * 3), _greedy(1, 1.0), None)
+    lines = kept_markdown(collect(runs)).splitlines()
+    assert lines[2] == "| medium | dense-best | 1 | 20 | 1.00 | 1.04 | 0.50 | 1.30 |"
+    assert lines[3] == "| medium | dense-best | 2 | 30 | 1.00 | 1.12 | 1.00 | 1.10 |"
+    assert lines[4] == "| medium | dense-best | 3 | 10 | 0.00 | - | 0.00 | - |"
+    assert len(lines) == 9  # the run that kept its last policy is not in the tables
+    assert lines[-1] == "| dense-best | 3 | 1 | 1 |"
+    text = build_report(runs, tmp_path / "report", "kept").read_text()
+    assert "## The policy kept: the best greedy check" in text
+    assert (tmp_path / "report" / "kept.md").read_text().strip() == "\n".join(lines)
+
+
+def test_runs_that_keep_their_last_policy_have_no_such_section(tmp_path):
+    runs = tmp_path / "runs"
+    _finish(write_run(runs, TrainConfig(scene="medium"), [1.0] * 3), _greedy(1.0, 1.0), None)
+    assert kept_markdown(collect(runs)) is None
+    text = build_report(runs, tmp_path / "report", "last").read_text()
+    assert "The policy kept" not in text and not (tmp_path / "report" / "kept.md").exists()
