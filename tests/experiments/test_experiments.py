@@ -255,6 +255,8 @@ def test_the_report_describes_the_task_each_run_trained_on(fixture_runs, tmp_pat
         "houses/guard",
         "houses/heldout-guard",
         "houses/separate",
+        "houses/forget",
+        "houses/heldout-forget",
         "temporal",
         "trainer",
     ],
