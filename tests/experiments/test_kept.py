@@ -17,7 +17,11 @@ def _greedy(success: float, ratio: float | None) -> dict:
 
 
 def _finish(run, kept: dict, last: dict | None, update: int = 10) -> None:
-    summary = {"final_success_rate": 1.0, "evaluation": kept, "best": {"update": update}}
+    # the check kept: its mean as the evaluation's, its longest 0.05 more
+    ratio = kept["greedy"]["length_over_optimum"]
+    check = {"update": update, "success_rate": kept["greedy"]["success_rate"],
+             "length_over_optimum": ratio, "longest_over_optimum": ratio and ratio + 0.05}  # fmt: skip
+    summary = {"final_success_rate": 1.0, "evaluation": kept, "best": check}
     if last is not None:
         summary["evaluation_last"] = last
     (run / "summary.json").write_text(json.dumps(summary))
@@ -29,15 +33,22 @@ def test_the_kept_policy_is_shown_beside_the_last_and_counted_near_optimal(tmp_p
     _finish(write_run(runs, config, [1.0] * 3), _greedy(1.0, 1.04), _greedy(0.5, 1.3), 20)
     second = TrainConfig(scene="medium", eval_interval=10, keep_best=True, seed=2)
     _finish(write_run(runs, second, [1.0] * 3), _greedy(1.0, 1.12), _greedy(1.0, 1.1), 30)
+    summary = json.loads((runs / second.run_name / "summary.json").read_text())
+    summary["best"]["length_over_optimum"] = 1.098  # four starts once each: within 1.1x
+    (runs / second.run_name / "summary.json").write_text(json.dumps(summary))
     third = TrainConfig(scene="medium", eval_interval=10, keep_best=True, seed=3)
     _finish(write_run(runs, third, [1.0] * 3), _greedy(0.0, None), _greedy(0.0, None))
     _finish(write_run(runs, TrainConfig(scene="medium", seed=4), [1.0] * 3), _greedy(1, 1.0), None)
     lines = kept_markdown(collect(runs)).splitlines()
-    assert lines[2] == "| medium | dense-best | 1 | 20 | 1.00 | 1.04 | 0.50 | 1.30 |"
-    assert lines[3] == "| medium | dense-best | 2 | 30 | 1.00 | 1.12 | 1.00 | 1.10 |"
-    assert lines[4] == "| medium | dense-best | 3 | 10 | 0.00 | - | 0.00 | - |"
+    assert lines[2] == (
+        "| medium | dense-best | 1 | 20 | 1.040 | 1.090 | 1.00 | 1.040 | 0.50 | 1.300 |"
+    )
+    assert lines[3] == (
+        "| medium | dense-best | 2 | 30 | 1.098 | 1.170 | 1.00 | 1.120 | 1.00 | 1.100 |"
+    )
+    assert lines[4] == "| medium | dense-best | 3 | 10 | - | - | 0.00 | - | 0.00 | - |"
     assert len(lines) == 9  # the run that kept its last policy is not in the tables
-    assert lines[-1] == "| dense-best | 3 | 1 | 1 |"
+    assert lines[-1] == "| dense-best | 3 | 1 | 2 | 1 |"
     text = build_report(runs, tmp_path / "report", "kept").read_text()
     assert "## The policy kept: the best greedy check" in text
     assert (tmp_path / "report" / "kept.md").read_text().strip() == "\n".join(lines)

@@ -2,10 +2,12 @@
 check (``keep_best``).
 
 Holds:
-    kept_markdown -- per run: the check kept (its update), the greedy evaluation of the kept
-        policy (model.zip) and of the last update's (last_model.zip), each as success and
-        the mean greedy episode over verify's optimum; per variant, the runs whose greedy
-        policy succeeds from every start within 1.1x of the optimum, kept and last.
+    kept_markdown -- per run: the check kept (its update; the mean and the longest greedy
+        episode over verify's optimum, one episode from each start direction), the greedy
+        evaluation of the kept policy (model.zip) and of the last update's
+        (last_model.zip), each as success and the mean greedy episode over the optimum; per
+        variant, the runs whose greedy policy succeeds from every start within 1.1x of the
+        optimum, kept (by the evaluation, by the check) and last.
 
 Why: with keep_best the report's greedy columns are the kept policy's; this says what the
 choice changed, run by run.
@@ -32,37 +34,42 @@ def kept_markdown(records: list[RunRecord]) -> str | None:
         return None
     runs.sort(key=lambda r: (scene_key(r.config.scene_label), r.config.reward_label, r.config.seed))
     lines = [
-        "| scene | variant | seed | check kept (update) | kept: greedy success | kept: greedy "
-        "/ optimum | last: greedy success | last: greedy / optimum |",
-        "|---|---|---|---|---|---|---|---|",
+        "| scene | variant | seed | check kept (update) | check: mean / optimum | check: "
+        "longest / optimum | kept: greedy success | kept: greedy / optimum | last: greedy "
+        "success | last: greedy / optimum |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     near: dict[str, list[int]] = {}
     for record in runs:
         summary = record.summary or {}
         kept, last = summary["evaluation"]["greedy"], summary["evaluation_last"]["greedy"]
+        check = summary["best"]
         lines.append(
             f"| {record.config.scene_label} | {record.config.reward_label} | "
-            f"{record.config.seed} | {summary['best']['update']} | {_cells(kept)} | "
-            f"{_cells(last)} |"
+            f"{record.config.seed} | {check['update']} | {_ratio(check['length_over_optimum'])} "
+            f"| {_ratio(check.get('longest_over_optimum'))} | {_cells(kept)} | {_cells(last)} |"
         )
-        counts = near.setdefault(record.config.reward_label, [0, 0, 0])
+        counts = near.setdefault(record.config.reward_label, [0, 0, 0, 0])
+        for index, greedy in enumerate((kept, check, last), 1):
+            counts[index] += _near(greedy)
         counts[0] += 1
-        counts[1] += _near(kept)
-        counts[2] += _near(last)
     lines += [
         "",
-        f"| variant | runs | kept: every start, within {NEAR}x | last: every start, within "
-        f"{NEAR}x |",
-        "|---|---|---|---|",
+        f"| variant | runs | kept: every start, within {NEAR}x | by the check | last: every "
+        f"start, within {NEAR}x |",
+        "|---|---|---|---|---|",
     ]
-    for label, (total, kept_near, last_near) in sorted(near.items()):
-        lines.append(f"| {label} | {total} | {kept_near} | {last_near} |")
+    for label, counts in sorted(near.items()):
+        lines.append(f"| {label} | " + " | ".join(map(str, counts)) + " |")
     return "\n".join(lines)
 
 
+def _ratio(ratio: float | None) -> str:
+    return f"{ratio:.3f}" if ratio is not None else "-"
+
+
 def _cells(greedy: dict) -> str:
-    ratio = greedy.get("length_over_optimum")
-    return f"{greedy['success_rate']:.2f} | " + (f"{ratio:.2f}" if ratio is not None else "-")
+    return f"{greedy['success_rate']:.2f} | {_ratio(greedy.get('length_over_optimum'))}"
 
 
 def _near(greedy: dict) -> bool:
