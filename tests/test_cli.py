@@ -194,3 +194,20 @@ def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tm
     long_nav = TrainConfig(scene="hard", seed=2, navigation=True, frames=614_400,
                            planner="q-learning", algorithm="recurrent-ppo-segment")  # fmt: skip
     assert str(tmp_path / "runs" / "long" / long_nav.run_name) in out
+
+
+def test_the_summary_says_which_policy_a_run_kept(capsys):
+    from taskdecomp.cli.train_commands import print_summary
+
+    greedy = {"success_rate": 1.0, "mean_length": 33.0, "length_over_optimum": 1.0}
+    sampled = {"success_rate": 1.0, "mean_length": 40.0, "length_over_optimum": 1.21}
+    summary = {"run": "r", "frames_to_solve": 2048, "frames": 4096, "seconds": 1.0,
+               "evaluation": {"greedy": greedy, "sampled": sampled}}  # fmt: skip
+    print_summary(summary)
+    last = capsys.readouterr().out
+    assert "greedy evaluation: success 1.00, mean length 33.0, length / optimum 1.00" in last
+    assert "model.zip" not in last
+    print_summary({**summary, "best": {"update": 120}, "evaluation_last": summary["evaluation"]})
+    kept = capsys.readouterr().out
+    assert "the run's policy (model.zip) is its best greedy check, update 120" in kept
+    assert kept.endswith(last.split("\n", 1)[1])  # the evaluation printed is model.zip's

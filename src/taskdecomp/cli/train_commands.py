@@ -50,6 +50,9 @@ def print_summary(summary: dict) -> None:
     print(f"{summary['run']}: frames to solve {solved if solved is not None else 'never'} "
           f"({summary['frames']} frames, {summary['seconds']} s)")  # fmt: skip
     evaluation = summary.get("evaluation")
+    if evaluation and "evaluation_last" in summary:
+        print(f"  the run's policy (model.zip) is its best greedy check, update "
+              f"{summary['best']['update']}; the last update's is last_model.zip")  # fmt: skip
     if evaluation:
         for mode in ("greedy", "sampled"):
             e = evaluation[mode]
