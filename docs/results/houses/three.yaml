@@ -1,0 +1,25 @@
+# A house of three objectives, left out of the study's tuning and run once after the
+# forget.yaml grid (taskdecomp generate --rooms 8 --movables 3 --locked 1 --objectives 3
+# --seed 1): a plan of 25 commands, 14 sub-tasks, verify's optimum 118-120 actions, longer
+# than any house of the study. The home preset (forget.yaml's settings, the whole budget)
+# beside the paper's dense reward (Algorithm 1 with the shield, the study's stop once
+# success >= 0.9 held for 50 updates); 3 seeds. Run from the repository's root (finished
+# runs are skipped, a killed one resumes):
+#   taskdecomp experiment --grid docs/results/houses/three.yaml --runs-dir runs/houses-stable
+title: "A house of three objectives: the home preset and the paper's dense reward"
+axes:
+  scene: [docs/results/houses/scenes/house8-three.yaml]
+  seed: [1, 2, 3]
+settings: {reward: dense, frames: 614400}
+variants:
+  - navigation: true
+    keep_paths: true
+    observe_kind: true
+    observe_route: true
+    route_drops: true
+    solved_hold: 50
+    solved_guard: 1.5
+    guard_forget: true
+    eval_interval: 10
+    keep_best: true
+  - {stop_when_solved: 50}
