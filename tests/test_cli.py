@@ -207,7 +207,9 @@ def test_the_summary_says_which_policy_a_run_kept(capsys):
     last = capsys.readouterr().out
     assert "greedy evaluation: success 1.00, mean length 33.0, length / optimum 1.00" in last
     assert "model.zip" not in last
-    print_summary({**summary, "best": {"update": 120}, "evaluation_last": summary["evaluation"]})
+    print_summary({**summary, "best": {"update": 120}, "kept": "best check"})
     kept = capsys.readouterr().out
     assert "the run's policy (model.zip) is its best greedy check, update 120" in kept
     assert kept.endswith(last.split("\n", 1)[1])  # the evaluation printed is model.zip's
+    print_summary({**summary, "best": {"update": 10}, "kept": "last update"})
+    assert "no greedy check succeeded from any start" in capsys.readouterr().out

@@ -38,6 +38,10 @@ def test_the_kept_policy_is_shown_beside_the_last_and_counted_near_optimal(tmp_p
     (runs / second.run_name / "summary.json").write_text(json.dumps(summary))
     third = TrainConfig(scene="medium", eval_interval=10, keep_best=True, seed=3)
     _finish(write_run(runs, third, [1.0] * 3), _greedy(0.0, None), _greedy(0.0, None))
+    summary = json.loads((runs / third.run_name / "summary.json").read_text())
+    (runs / third.run_name / "summary.json").write_text(
+        json.dumps({**summary, "kept": "last update"})
+    )
     _finish(write_run(runs, TrainConfig(scene="medium", seed=4), [1.0] * 3), _greedy(1, 1.0), None)
     lines = kept_markdown(collect(runs)).splitlines()
     assert lines[2] == (
@@ -46,7 +50,9 @@ def test_the_kept_policy_is_shown_beside_the_last_and_counted_near_optimal(tmp_p
     assert lines[3] == (
         "| medium | dense-best | 2 | 30 | 1.098 | 1.170 | 1.00 | 1.120 | 1.00 | 1.100 |"
     )
-    assert lines[4] == "| medium | dense-best | 3 | 10 | - | - | 0.00 | - | 0.00 | - |"
+    assert lines[4] == (
+        "| medium | dense-best | 3 | none succeeded: the last update's | - | - | 0.00 | - | 0.00 | - |"
+    )
     assert len(lines) == 9  # the run that kept its last policy is not in the tables
     assert lines[-1] == "| dense-best | 3 | 1 | 2 | 1 |"
     text = build_report(runs, tmp_path / "report", "kept").read_text()

@@ -12,6 +12,7 @@ import time
 from pathlib import Path
 
 import pytest
+import torch
 
 from run_folders import seed_columns, train_killed_writing
 from taskdecomp.errors import TaskdecompError
@@ -97,9 +98,15 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
     best = [r for r in checks if r["best"] == "1"][-1]
     summary = json.loads((run / "summary.json").read_text())
     assert summary["best"]["update"] == int(best["update"])
-    # the home preset keeps the best check as the run's policy, the last one beside it
-    assert (run / "model.zip").read_bytes() == (run / "best_model.zip").read_bytes()
-    for row, model in ((best, "model.zip"), (checks[-1], "last_model.zip")):
+    # the home preset keeps the best check as the run's policy if some start of it
+    # succeeded, else the last update's; the last one is kept beside it
+    kept = best if float(best["success_rate"]) > 0 else checks[-1]
+    assert summary["kept"] == ("best check" if kept is best else "last update")
+    for row, model in (
+        (best, "best_model.zip"),
+        (kept, "model.zip"),
+        (checks[-1], "last_model.zip"),
+    ):
         result = check(RecurrentPPO.load(run / model, device="cpu"))
         assert result["success_rate"] == float(row["success_rate"])
         assert str(result["length_over_optimum"] or "") == row["length_over_optimum"]
@@ -352,12 +359,22 @@ def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(
 
 
 @pytest.mark.slow
-def test_the_best_check_kept_is_the_runs_policy_and_its_evaluation(tmp_path):
+def test_the_best_check_kept_is_the_runs_policy_and_its_evaluation(tmp_path, monkeypatch):
     from sb3_contrib import RecurrentPPO
 
     from taskdecomp.problem import read_problem
-    from taskdecomp.train.evaluation import evaluate
+    from taskdecomp.train.evaluation import GreedyCheck, evaluate
 
+    # the checks at updates 2, 4 and 6 (and the last, 6, once): scripted so that update 4's
+    # is best; training and the evaluations are real
+    scripted = iter([(0.5, 1.3), (1.0, 1.0), (0.75, 1.2)] * 2)
+
+    def scripted_check(self, model):
+        success, ratio = next(scripted)
+        return {"success_rate": success, "length_over_optimum": ratio,
+                "longest_over_optimum": ratio}  # fmt: skip
+
+    monkeypatch.setattr(GreedyCheck, "__call__", scripted_check)
     settings = dict(scene="easy", frames=6 * 2048, max_steps=100, eval_interval=2, eval_episodes=6)
     runs = {}
     for keep in (False, True):
@@ -365,6 +382,7 @@ def test_the_best_check_kept_is_the_runs_policy_and_its_evaluation(tmp_path):
         runs[keep] = (config, train(config, tmp_path / str(keep), progress=False))
     (config, kept), (_, last) = runs[True], runs[False]
     assert kept["run"].split("__")[1] == "dense-best" and kept["best"] == last["best"]
+    assert kept["best"]["update"] == 4
     # the same training; only which policy is the run's differs
     assert seed_columns(tmp_path / "True" / "log.csv") == seed_columns(
         tmp_path / "False" / "log.csv"
@@ -378,6 +396,25 @@ def test_the_best_check_kept_is_the_runs_policy_and_its_evaluation(tmp_path):
     model = RecurrentPPO.load(folder / "last_model.zip", device="cpu")
     assert evaluate(config, model, 6, problem) == kept["evaluation_last"]
     assert not (tmp_path / "False" / "last_model.zip").exists()
+    assert kept["kept"] == "best check" and kept["best"]["success_rate"] > 0 and "kept" not in last
+
+
+@pytest.mark.slow
+def test_a_run_none_of_whose_checks_succeeded_keeps_its_last_policy(tmp_path):
+    from sb3_contrib import RecurrentPPO
+
+    # two updates on hard: the greedy policy succeeds from no start at either check
+    config = TrainConfig(scene="hard", frames=2 * 2048, eval_interval=1, keep_best=True,
+                         eval_episodes=2, max_steps=50)  # fmt: skip
+    summary = train(config, tmp_path / "run", progress=False)
+    assert summary["best"]["success_rate"] == 0 and summary["best"]["update"] == 1
+    assert summary["kept"] == "last update"
+    assert summary["evaluation_last"] == summary["evaluation"]
+    kept, last = (RecurrentPPO.load(tmp_path / "run" / name, device="cpu").policy.state_dict()
+                  for name in ("model.zip", "last_model.zip"))  # fmt: skip
+    first = RecurrentPPO.load(tmp_path / "run" / "best_model.zip", device="cpu").policy
+    assert all(torch.equal(kept[k], last[k]) for k in kept)
+    assert not all(torch.equal(kept[k], v) for k, v in first.state_dict().items())
 
 
 @pytest.mark.slow

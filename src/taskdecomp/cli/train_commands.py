@@ -50,9 +50,12 @@ def print_summary(summary: dict) -> None:
     print(f"{summary['run']}: frames to solve {solved if solved is not None else 'never'} "
           f"({summary['frames']} frames, {summary['seconds']} s)")  # fmt: skip
     evaluation = summary.get("evaluation")
-    if evaluation and "evaluation_last" in summary:
+    if summary.get("kept") == "best check":
         print(f"  the run's policy (model.zip) is its best greedy check, update "
               f"{summary['best']['update']}; the last update's is last_model.zip")  # fmt: skip
+    elif summary.get("kept") == "last update":
+        print("  no greedy check succeeded from any start: the run's policy (model.zip) is "
+              "the last update's")  # fmt: skip
     if evaluation:
         for mode in ("greedy", "sampled"):
             e = evaluation[mode]

@@ -3,7 +3,8 @@ check (``keep_best``).
 
 Holds:
     kept_markdown -- per run: the check kept (its update; the mean and the longest greedy
-        episode over verify's optimum, one episode from each start direction), the greedy
+        episode over verify's optimum, one episode from each start direction; a run none of
+        whose checks succeeded from any start keeps its last update's policy), the greedy
         evaluation of the kept policy (model.zip) and of the last update's
         (last_model.zip), each as success and the mean greedy episode over the optimum; per
         variant, the runs whose greedy policy succeeds from every start within 1.1x of the
@@ -44,9 +45,14 @@ def kept_markdown(records: list[RunRecord]) -> str | None:
         summary = record.summary or {}
         kept, last = summary["evaluation"]["greedy"], summary["evaluation_last"]["greedy"]
         check = summary["best"]
+        update = (
+            "none succeeded: the last update's"
+            if summary.get("kept") == "last update"
+            else check["update"]
+        )
         lines.append(
             f"| {record.config.scene_label} | {record.config.reward_label} | "
-            f"{record.config.seed} | {check['update']} | {_ratio(check['length_over_optimum'])} "
+            f"{record.config.seed} | {update} | {_ratio(check['length_over_optimum'])} "
             f"| {_ratio(check.get('longest_over_optimum'))} | {_cells(kept)} | {_cells(last)} |"
         )
         counts = near.setdefault(record.config.reward_label, [0, 0, 0, 0])

@@ -214,8 +214,9 @@ class TrainConfig:
         "episodes of each evaluation (greedy, sampled) after training", Range(0, 10**5), default=20
     )
     keep_best: bool = _doc(
-        "the run's policy (model.zip) is the best of its greedy checks, the last update's "
-        "last_model.zip (ours; needs eval_interval; default: the last update's)",
+        "the run's policy (model.zip) is the best of its greedy checks if one succeeded from "
+        "some start, the last update's last_model.zip (ours; needs eval_interval; default: "
+        "the last update's)",
         default=False,
     )
 

@@ -193,28 +193,34 @@ def train(
     if config.solved_guard:
         summary["undone_updates"] = run.guard.undone
         summary["guard_released"] = run.guard.released
+    if config.keep_best:
+        summary["kept"] = "last update" if policy is model else "best check"
     if config.eval_episodes:
         summary["evaluation"] = evaluate(config, policy, config.eval_episodes, problem)
     if run.best is not None:
         summary["best"] = run.best
-        if config.eval_episodes:  # the policy model.zip is not: the last, or the best
-            other, key = (
-                (model, "evaluation_last")
-                if policy is not model
-                else (backend.cls.load(run_dir / "best_model.zip", device="cpu"), "evaluation_best")
-            )
-            summary[key] = evaluate(config, other, config.eval_episodes, problem)
+    if run.best is not None and config.eval_episodes:
+        if not config.keep_best:
+            best = backend.cls.load(run_dir / "best_model.zip", device="cpu")
+            summary["evaluation_best"] = evaluate(config, best, config.eval_episodes, problem)
+        elif policy is model:
+            summary["evaluation_last"] = summary["evaluation"]
+        else:
+            summary["evaluation_last"] = evaluate(config, model, config.eval_episodes, problem)
     write_json(run_dir / "summary.json", summary)
     return summary
 
 
 def _deliver(config: TrainConfig, model, run: RunState, run_dir: Path, backend):
     """Write the run's policy, model.zip, and return it: the last update's, or with
-    keep_best the best greedy check's (the last update's then being last_model.zip)."""
-    if not (config.keep_best and run.best is not None):
+    keep_best the best greedy check's if some start of it succeeded (a check in which none
+    did tells no policy from another; the last update's is then kept), the last update's
+    being last_model.zip."""
+    if config.keep_best:
+        model.save(run_dir / "last_model.zip")
+    if not (config.keep_best and run.best is not None and run.best["success_rate"] > 0):
         model.save(run_dir / "model.zip")
         return model
-    model.save(run_dir / "last_model.zip")
     write_atomically(
         run_dir / "model.zip", lambda path: shutil.copyfile(run_dir / "best_model.zip", path)
     )
