@@ -257,6 +257,7 @@ def test_the_report_describes_the_task_each_run_trained_on(fixture_runs, tmp_pat
         "houses/separate",
         "houses/forget",
         "houses/heldout-forget",
+        "houses/three",
         "temporal",
         "trainer",
     ],
