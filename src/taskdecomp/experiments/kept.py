@@ -26,13 +26,12 @@ NEAR = 1.1
 
 def kept_markdown(records: list[RunRecord]) -> str | None:
     """The tables, or None when no run kept its best check and evaluated both policies."""
-    runs = [
-        r
-        for r in records
-        if r.summary and "evaluation_last" in r.summary and "evaluation" in r.summary
-    ]
+    runs = [r for r in records if r.summary and "evaluation_last" in r.summary]
     if not runs:
         return None
+    # the training's measure of near-optimal (its import brings torch: only when needed)
+    from taskdecomp.train.evaluation import GreedyCheck
+
     runs.sort(key=lambda r: (scene_key(r.config.scene_label), r.config.reward_label, r.config.seed))
     lines = [
         "| scene | variant | seed | check kept (update) | check: mean / optimum | check: "
@@ -56,9 +55,9 @@ def kept_markdown(records: list[RunRecord]) -> str | None:
             f"| {_ratio(check.get('longest_over_optimum'))} | {_cells(kept)} | {_cells(last)} |"
         )
         counts = near.setdefault(record.config.reward_label, [0, 0, 0, 0])
-        for index, greedy in enumerate((kept, check, last), 1):
-            counts[index] += _near(greedy)
         counts[0] += 1
+        for index, greedy in enumerate((kept, check, last), 1):
+            counts[index] += GreedyCheck.near_optimal(greedy, NEAR, "mean")
     lines += [
         "",
         f"| variant | runs | kept: every start, within {NEAR}x | by the check | last: every "
@@ -76,8 +75,3 @@ def _ratio(ratio: float | None) -> str:
 
 def _cells(greedy: dict) -> str:
     return f"{greedy['success_rate']:.2f} | {_ratio(greedy.get('length_over_optimum'))}"
-
-
-def _near(greedy: dict) -> bool:
-    ratio = greedy.get("length_over_optimum")
-    return greedy["success_rate"] == 1.0 and ratio is not None and ratio <= NEAR

@@ -199,7 +199,7 @@ def train(
         summary["evaluation"] = evaluate(config, policy, config.eval_episodes, problem)
     if run.best is not None:
         summary["best"] = run.best
-    if run.best is not None and config.eval_episodes:
+    if run.best is not None and config.eval_episodes:  # the policy model.zip is not
         if not config.keep_best:
             best = backend.cls.load(run_dir / "best_model.zip", device="cpu")
             summary["evaluation_best"] = evaluate(config, best, config.eval_episodes, problem)
