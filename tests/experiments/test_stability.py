@@ -6,7 +6,12 @@ from __future__ import annotations
 from run_folders import write_run
 from taskdecomp.experiments.aggregate import collect
 from taskdecomp.experiments.report import build_report
-from taskdecomp.experiments.stability import AfterSolve, after_solve, stability_markdown
+from taskdecomp.experiments.stability import (
+    AfterSolve,
+    after_solve,
+    stability_markdown,
+    undone_markdown,
+)
 from taskdecomp.train.config import TrainConfig
 
 
@@ -42,3 +47,24 @@ def test_runs_stopped_at_their_hold_have_no_stability_section(tmp_path):
     write_run(runs, TrainConfig(scene="medium", stop_when_solved=50), [0.0] + [1.0] * 50)
     text = build_report(runs, tmp_path / "report", "stopped").read_text()
     assert "## Stable once solved" not in text
+
+
+def test_the_report_counts_the_guards_undone_updates_and_their_longest_run(tmp_path):
+    import json
+
+    runs = tmp_path / "runs"
+    config = TrainConfig(scene="medium", solved_hold=3, solved_guard=1.5)
+    for seed, undone, released in ((1, [5, 7, 8, 9, 12], [10]), (2, [], [])):
+        run = write_run(runs, TrainConfig(**{**config.to_dict(), "seed": seed}), [1.0] * 20)
+        (run / "summary.json").write_text(json.dumps(
+            {"final_success_rate": 1.0, "undone_updates": undone, "guard_released": released}
+        ))  # fmt: skip
+    write_run(runs, TrainConfig(scene="medium", seed=3), [1.0] * 20)  # no guard: not listed
+    lines = undone_markdown(collect(runs)).splitlines()
+    assert lines[2:] == [
+        "| medium | dense-hold3-guard1.5 | 1 | 5 | 3 | 10 |",
+        "| medium | dense-hold3-guard1.5 | 2 | 0 | 0 | - |",
+    ]
+    build_report(runs, tmp_path / "report", "guard")
+    assert (tmp_path / "report" / "undone.md").read_text().strip() == "\n".join(lines)
+    assert undone_markdown(collect(runs)[2:]) is None

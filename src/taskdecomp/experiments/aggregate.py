@@ -21,7 +21,15 @@ from taskdecomp.experiments.runs import identity_key, read_config
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.metrics import frames_to_solve, read_log
 
-__all__ = ["SCENE_ORDER", "RunRecord", "collect", "markdown_table", "scene_key", "summarize"]
+__all__ = [
+    "SCENE_ORDER",
+    "RunRecord",
+    "collect",
+    "markdown_table",
+    "run_key",
+    "scene_key",
+    "summarize",
+]
 
 #: the paper's scenes in its order; any other scene comes after, by name
 SCENE_ORDER = {"easy": 0, "medium": 1, "hard": 2}
@@ -29,6 +37,11 @@ SCENE_ORDER = {"easy": 0, "medium": 1, "hard": 2}
 
 def scene_key(scene: str) -> tuple:
     return (SCENE_ORDER.get(scene, len(SCENE_ORDER)), scene)
+
+
+def run_key(record: RunRecord) -> tuple:
+    """The order of a report's per-run tables: scene, variant, seed."""
+    return (scene_key(record.config.scene_label), record.config.reward_label, record.config.seed)
 
 
 @dataclass

@@ -16,7 +16,7 @@ choice changed, run by run.
 
 from __future__ import annotations
 
-from taskdecomp.experiments.aggregate import RunRecord, scene_key
+from taskdecomp.experiments.aggregate import RunRecord, run_key
 
 __all__ = ["NEAR", "kept_markdown"]
 
@@ -32,7 +32,7 @@ def kept_markdown(records: list[RunRecord]) -> str | None:
     # the training's measure of near-optimal (its import brings torch: only when needed)
     from taskdecomp.train.evaluation import GreedyCheck
 
-    runs.sort(key=lambda r: (scene_key(r.config.scene_label), r.config.reward_label, r.config.seed))
+    runs.sort(key=run_key)
     lines = [
         "| scene | variant | seed | check kept (update) | check: mean / optimum | check: "
         "longest / optimum | kept: greedy success | kept: greedy / optimum | last: greedy "

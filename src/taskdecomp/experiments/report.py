@@ -29,7 +29,7 @@ from taskdecomp.experiments.scaling import (
     scaling_markdown,
     spans_sizes,
 )
-from taskdecomp.experiments.stability import HOLD, stability_markdown
+from taskdecomp.experiments.stability import HOLD, stability_markdown, undone_markdown
 from taskdecomp.problem import Problem, problem_of_run
 
 __all__ = ["REPORT_VERIFY_BUDGET", "build_report"]
@@ -164,6 +164,15 @@ def build_report(
                 "frames the run trained (a run stopped at its hold has no later updates).", "",
                 stability, "",
             ]  # fmt: skip
+            undone = undone_markdown(records)
+            if undone:
+                (tmp / "undone.md").write_text(undone + "\n")
+                lines += [
+                    "The solved guard's runs (`undone.md`): the updates it undid, the longest "
+                    "run of them one after another, and the updates at which a policy put "
+                    "back was trained on again (released).", "",
+                    undone, "",
+                ]  # fmt: skip
         if any(r.checks for r in records):
             plot_checks(records, tmp / "greedy.png")
             lines += [

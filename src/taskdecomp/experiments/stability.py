@@ -6,6 +6,8 @@ Holds:
         those fell below, the lowest, and the first fall.
     stability_markdown -- per run of the runs trained on past their first solve, and per
         variant, as Markdown tables.
+    undone_markdown -- per run of the runs with the solved guard: the updates it undid, the
+        longest run of them one after another, the releases.
 
 Why: frames to solve (the first update after which success stays at or above 0.9 to the
 end of the log) folds a fall after the first solve into a late solve; a run stopped soon
@@ -17,10 +19,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from taskdecomp.experiments.aggregate import RunRecord, scene_key
+from taskdecomp.experiments.aggregate import RunRecord, run_key
 from taskdecomp.train.metrics import SOLVED
 
-__all__ = ["HOLD", "AfterSolve", "after_solve", "stability_markdown"]
+__all__ = ["HOLD", "AfterSolve", "after_solve", "stability_markdown", "undone_markdown"]
 
 #: updates in a row at the threshold that make a solve (the studies' stop_when_solved)
 HOLD = 50
@@ -77,10 +79,7 @@ def stability_markdown(
     """Per run, and per variant how many solved and never fell below ``threshold`` after."""
     rows: list[str] = []
     variants: dict[str, tuple[int, int, int]] = {}  # label -> (kept, solved, runs)
-    for record in sorted(
-        records,
-        key=lambda r: (scene_key(r.config.scene_label), r.config.reward_label, r.config.seed),
-    ):
+    for record in sorted(records, key=run_key):
         after = after_solve(record.rows, threshold, hold)
         label = record.config.reward_label
         kept, reached, total = variants.get(label, (0, 0, 0))
@@ -107,4 +106,28 @@ def stability_markdown(
     ]
     for label, (kept, reached, total) in sorted(variants.items()):
         lines.append(f"| {label} | {total} | {reached} | {kept} |")
+    return "\n".join(lines)
+
+
+def undone_markdown(records: list[RunRecord]) -> str | None:
+    """The table, or None when no run has the guard's ``undone_updates`` in its summary."""
+    runs = [r for r in records if r.summary and "undone_updates" in r.summary]
+    if not runs:
+        return None
+    runs.sort(key=run_key)
+    lines = [
+        "| scene | variant | seed | updates undone | longest run in a row | released |",
+        "|---|---|---|---|---|---|",
+    ]
+    for record in runs:
+        summary = record.summary or {}
+        undone, longest, run = summary["undone_updates"], 0, 0
+        for i, update in enumerate(undone):
+            run = run + 1 if i and update == undone[i - 1] + 1 else 1
+            longest = max(longest, run)
+        released = ", ".join(map(str, summary.get("guard_released", []))) or "-"
+        lines.append(
+            f"| {record.config.scene_label} | {record.config.reward_label} | "
+            f"{record.config.seed} | {len(undone)} | {longest} | {released} |"
+        )
     return "\n".join(lines)
