@@ -17,6 +17,10 @@ the fridge") is completed by a later clause about the same thing ("... and put i
 table"); "and the pear" after "put the apple" joins the pear to the apple's destination; "and
 the pear" after a complete clause takes that clause's destination. "It" and "them" are the
 things of the last clause; "the other one" is the thing of the same name not yet named.
+
+Names: among the entities of the role wanted (and, for a thing, at the place said), a name or
+alias said word for word wins over longer names ending with it ("the table" beside a "hall
+table"); several left, none named exactly, or several of that exact name, are refused, listed.
 """
 
 from __future__ import annotations
@@ -27,7 +31,7 @@ from taskdecomp.scene.model import Scene
 from taskdecomp.task.grammar import Clause, NounPhrase, Phrase
 from taskdecomp.task.lexicon import TAKE_VERBS
 from taskdecomp.task.model import Task, make_task
-from taskdecomp.task.words import CommandError, Entity, Vocabulary, choices
+from taskdecomp.task.words import CommandError, Entity, Vocabulary, choices, either, exact_first
 
 __all__ = ["read_clauses"]
 
@@ -84,12 +88,17 @@ class _Reader:
             raise self.fail(self._nothing(words, said, other))
         fitting = [e for e in pool if e.role in roles]
         if not fitting:
-            raise self.fail(self._wrong_role(pool[0], roles))
+            raise self.fail(self._wrong_role(exact_first(pool, words)[0], roles))
         if len(fitting) > 1 and many:
             return fitting
+        fitting = exact_first(fitting, words)
         if len(fitting) > 1:
-            names = ", ".join(f"the {e.name}" for e in fitting[:-1]) + f" or the {fitting[-1].name}"
-            raise self.fail(f"'the {said}' could be {names}; say which")
+            raise self.fail(f"'the {said}' could be {either(fitting)}; say which")
+        passed = [e for e in pool if e.named_exactly(words) and e not in fitting]
+        if passed and not fitting[0].named_exactly(words):
+            why = "cannot be moved" if roles == ("movable",) else "is not a place"
+            self.notes.append(f"'the {said}' read as the {fitting[0].name}: the "
+                              f"{passed[0].name} {why}")  # fmt: skip
         self.mentioned.extend(e for e in fitting if e not in self.mentioned)
         return fitting
 
@@ -202,7 +211,8 @@ class _Reader:
 
     def pick_by_place(self, clause: Clause, candidates: list[Entity]) -> list[Entity]:
         """'the ball in the box' when two balls fit 'the ball': the one where the clause says
-        it is. Still several (or none): refused, naming them."""
+        it is, a name said word for word winning among those there. Still several (or none):
+        refused, naming them."""
         trial = _Objective(candidates, verb=clause.verb)
         self.places(clause.phrases, trial, check=False)
         fits = [c for c in candidates if all(self.is_at(c, s) for _, s in trial.sources)]
@@ -211,12 +221,14 @@ class _Reader:
         if not fits and trial.sources:
             now = "; ".join(f"the {c.name} is {self.where(c)}" for c in candidates)
             raise self.fail(f"no {said} is {where}: {now}")
-        if len(fits) != 1 or not trial.sources:
-            names = ", ".join(f"the {e.name}" for e in candidates[:-1])
-            raise self.fail(
-                f"'the {said}' could be {names} or the {candidates[-1].name}; say which"
-            )
-        self.notes.append(f"'the {said}' read as the {fits[0].name}: the one {where}")
+        words = [w for w in clause.np.words if w not in ("other", "another")] if clause.np else []
+        fits = exact_first(fits, words)
+        if len(fits) != 1:
+            same = all(e.named_exactly(words) for e in fits)
+            raise self.fail(f"'the {said}' could be {either(fits if same else candidates)}; "
+                            "say which")  # fmt: skip
+        if not fits[0].named_exactly(words):
+            self.notes.append(f"'the {said}' read as the {fits[0].name}: the one {where}")
         self.mentioned.append(fits[0])
         return fits
 

@@ -8,7 +8,8 @@ Holds:
     says_order -- whether the words put the objectives in order ("first", "then", ...).
     spec_text -- tasks, order and constraints -> the LTLf formula of the command.
 
-The forms read (a thing, door, container or room by any of its names or aliases):
+The forms read (a thing, door, container or room by any of its names or aliases; a name said
+word for word wins over longer ones ending with it, as in a task):
 
 - "without opening / closing / entering / taking X", "without going into R";
 - "don't / do not / never open / close / enter / take X", "don't go into R";
@@ -29,7 +30,7 @@ from rapidfuzz import fuzz, process
 
 from taskdecomp.task.lexicon import PHRASES
 from taskdecomp.task.model import Task
-from taskdecomp.task.words import CommandError, Entity, Vocabulary
+from taskdecomp.task.words import CommandError, Entity, Vocabulary, either, exact_first
 
 __all__ = ["Constraint", "says_order", "spec_text", "split_constraints"]
 
@@ -102,19 +103,23 @@ class _Splitter:
     def fail(self, problem: str) -> CommandError:
         return CommandError(f"{self.label}: {self.command!r}: {problem}")
 
+    def named(self, words: list[str]) -> list[Entity]:
+        """The entities the words name, those named word for word if any are."""
+        found = [e for e in self.vocabulary.entities if words and e.matches(words)]
+        return exact_first(found, words)
+
     def entity(self, words: list[str], said: str) -> Entity:
         if not words:
             raise self.fail(f"'{said}' names nothing: say what (the fridge, the kitchen)")
-        found = [e for e in self.vocabulary.entities if e.matches(words)]
+        found = self.named(words)
         while not found and len(words) > 1 and words[-1] in _FILLERS:
             words = words[:-1]  # "don't touch the pear again"
-            found = [e for e in self.vocabulary.entities if e.matches(words)]
+            found = self.named(words)
         if len(found) == 1:
             return found[0]
         named = " ".join(words)
         if found:
-            both = " or ".join(f"the {e.name}" for e in found)
-            raise self.fail(f"'{named}' in '{said}' could be {both}; say which")
+            raise self.fail(f"'{named}' in '{said}' could be {either(found)}; say which")
         names = [" ".join(p) for e in self.vocabulary.entities for p in e.phrases]
         near = process.extractOne(named, names, scorer=fuzz.ratio, score_cutoff=70)
         hint = f" (did you mean '{near[0]}'?)" if near else ""
@@ -181,7 +186,7 @@ class _Splitter:
                 # "without opening the fridge or the box": one constraint per thing named
                 while end < len(words) and words[end] in ("or", "nor", "and"):
                     more, after = _noun(words, end + 1)
-                    found = [e for e in self.vocabulary.entities if more and e.matches(more)]
+                    found = self.named(more)
                     if len(found) != 1 or (after < len(words) and words[after] not in _ENDS):
                         break
                     said = " ".join(words[i:after])

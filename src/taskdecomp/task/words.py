@@ -2,6 +2,8 @@
 
 Holds:
     Entity -- a thing or room of the scene as the words may name it (name, aliases, colour).
+    exact_first -- the entities some words name, narrowed to those they name word for word.
+    either -- "the a, the b or the c", for a refusal that lists what the words could name.
     Word -- one classed token: its class, its canonical text, the words the person wrote.
     CommandError -- a command the parser refuses; carries the suggestions for near misses.
     Vocabulary -- a scene's entities and words; ``lex`` turns text into Words.
@@ -10,6 +12,10 @@ The lexer matches, at each position, the longest of: a scene name or alias (ever
 an ENT), a phrase of :data:`~taskdecomp.task.lexicon.PHRASES`, one word of a scene name, a
 colour, "one" or "other". A word it cannot place is matched against every word it knows with
 rapidfuzz; a near match is a suggestion, applied only when ``confirm`` says so.
+
+A name said word for word wins over the longer names that end with it: "the table" is the
+table, not the hall table (:func:`exact_first`); "the book" beside a red book and a blue book
+and no book still names both.
 """
 
 from __future__ import annotations
@@ -24,7 +30,7 @@ from taskdecomp.scene.model import COLORS, Scene
 from taskdecomp.task.lexicon import COLOR_WORDS, PHRASES, REFUSED
 from taskdecomp.task.model import TaskError
 
-__all__ = ["CommandError", "Entity", "Vocabulary", "Word", "choices"]
+__all__ = ["CommandError", "Entity", "Vocabulary", "Word", "choices", "either", "exact_first"]
 
 #: the least rapidfuzz ratio (0-100) of a near miss ("aple" -> "apple" is 89, "tabel" 80)
 NEAR = 80
@@ -68,6 +74,22 @@ class Entity:
             ):
                 return True
         return False
+
+    def named_exactly(self, words) -> bool:
+        """Are these words its name or one of its aliases, word for word?"""
+        return tuple(words) in self.phrases
+
+
+def exact_first(entities: list[Entity], words) -> list[Entity]:
+    """Those of ``entities`` that ``words`` name word for word (by name or alias), where any
+    do; else all of them. Several left: the words are ambiguous, and the caller lists these."""
+    exact = [e for e in entities if e.named_exactly(words)]
+    return exact or list(entities)
+
+
+def either(entities: list[Entity]) -> str:
+    """'the a, the b or the c'."""
+    return ", ".join(f"the {e.name}" for e in entities[:-1]) + f" or the {entities[-1].name}"
 
 
 @dataclass(frozen=True)
@@ -128,16 +150,17 @@ class Vocabulary:
         return phrases
 
     def name_of(self, answer: str, values: list[str]) -> tuple[str | None, str | None]:
-        """(the one of ``values`` the answer names, by words of its name or an alias; a near
-        name when it names none)."""
+        """(the one of ``values`` the answer names, by words of its name or an alias, a name
+        said word for word winning; a near name when it names none)."""
         words = _split(answer)
         named = [
-            e.name
+            e
             for e in self.entities
             if e.name in values and words and any(set(words) <= set(p) for p in e.phrases)
         ]
+        named = exact_first(named, words)
         if len(named) == 1:
-            return named[0], None
+            return named[0].name, None
         near = process.extractOne(answer.lower(), values, scorer=fuzz.ratio, score_cutoff=NEAR)
         return None, near[0] if near else None
 
