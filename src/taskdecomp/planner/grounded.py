@@ -27,18 +27,11 @@ the key's 'take' per locked one, unless the task moves that key itself. These ar
 kinds of command, so the sum never overestimates the remaining plan, and A* (which reopens a
 state reached more cheaply) returns a shortest plan.
 
-The pruning keeps a shortest plan. A thing that is neither in a goal nor a key ("a
-distractor") is never taken: in a plan that takes one, the take and the command that later
-lets go of it (a put, an insert or a drop; none if it is held at the end) can both be cut:
-with one hand no other take comes between them, no command needs a hand that is full (the
-rules have no negative preconditions), and no other command reads where the distractor is,
-so the rest still applies and reaches the goal, two commands sooner. A container that is
-neither a goal's holder nor holds a goal's thing or a key at the start is never opened: with
-no distractor taken, it only ever receives what a plan inserts to free the hand, and a drop
-in the same room frees it as well without the open (the later take from the floor costs what
-the take from the container did). Nor is anything put on or in a holder other than its
-goal's: a drop in the same room frees the hand as well, and the later take from the floor
-costs what the take from the holder did (a drop needs only the thing in hand and the room).
+The pruning keeps a shortest plan: it leaves out the takes of things no shortest plan
+moves (a distractor is taken only when it lies in a stack above a goal's thing or a key,
+and then only off that stack), the opens of containers no shortest plan needs open, and the
+puts on holders no goal names (a drop does as well); :mod:`taskdecomp.planner.prune` lists
+them and proves that a shortest plan of the full game (with the stacks) uses none of them.
 """
 
 from __future__ import annotations
@@ -54,6 +47,7 @@ from textworld.logic import Proposition, State
 
 from taskdecomp.abstraction.game import TextGame
 from taskdecomp.planner.model import EXCLUDED_VERBS
+from taskdecomp.planner.prune import useless_actions
 from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult
 from taskdecomp.planner.stacks import Stacks
 from taskdecomp.scene.geometry import cheapest
@@ -126,8 +120,8 @@ class GroundedGame:
         # explores what it can reach and says why the goal is not there
         self.goal = sum(1 << self.index.get(f, len(self.facts)) for f in set(goal))
         self._prepare_heuristic()
-        self.pruned = self._useless_actions() if prune else set()
         self.stacks = Stacks(text_game.scene, sorted({a.command for a in self.actions}))
+        self.pruned = useless_actions(self) if prune else set()
         self.by_room: dict[int, list[GroundedAction]] = {}
         for grounded in self.actions:
             if grounded not in self.pruned:
@@ -205,28 +199,6 @@ class GroundedGame:
         # a key the task itself moves: its take is counted with the goal objects' already
         goal_objects = {g[1] for g in self._goals}
         self._goal_key_doors = {door for door, key in keys.items() if key in goal_objects}
-
-    def _useless_actions(self) -> set[GroundedAction]:
-        """The takes of things no shortest plan moves and the opens of containers no shortest
-        plan needs open (see the module docstring): a thing neither in a goal nor a key; a
-        container neither a goal's holder nor holding a goal's thing or a key at the start."""
-        name = lambda v: v.name  # noqa: E731
-        goals = {(name(self.facts[bit].arguments[0]), name(self.facts[bit].arguments[1]))
-                 for bit, *_ in self._goals}  # fmt: skip
-        goal_holders = {holder for _, holder in goals}
-        relevant = {thing for thing, _ in goals} | self._keys
-        holding = {name(f.arguments[1]) for f in self.text_game.game.world.state.facts
-                   if f.name == "in" and name(f.arguments[0]) in relevant}  # fmt: skip
-        useless_bits = 0
-        for i, f in enumerate(self.facts):
-            args = [name(a) for a in f.arguments]
-            if f.name == "in" and args[1:] == ["I"] and args[0] not in relevant:
-                useless_bits |= 1 << i  # a distractor taken
-            elif f.name == "open" and args[0][0] == "c" and args[0] not in goal_holders | holding:
-                useless_bits |= 1 << i  # a container no shortest plan needs open
-            elif f.name in ("in", "on") and args[1][0] in "cs" and tuple(args) not in goals:
-                useless_bits |= 1 << i  # a thing put where no goal wants it: drop it
-        return {action for action in self.actions if action.add & useless_bits}
 
     def player_room(self, state: int) -> str | None:
         for room in self._rooms:

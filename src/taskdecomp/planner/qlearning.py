@@ -8,7 +8,11 @@ Holds:
     q_learning -- train and read off the greedy plan.
 
 A state is the set of true facts; the actions are the admissible commands without
-look/inventory/examine (and lock, which MiniGrid lacks). The goal pays 100 + 100/n, n the
+look/inventory/examine (and lock, which MiniGrid lacks). It learns on TextWorld's rules, as the
+paper's RL-TextWorld did, which let any thing be taken from a holder; MiniGrid takes the top
+of its stack only (:mod:`taskdecomp.planner.stacks`), so the greedy plan is read off with the
+stacks: the best command they allow (a plan that took the book from under the remote would
+be one the robot cannot carry out). The goal pays 100 + 100/n, n the
 steps the episode took (Definition 8); every other step pays 0. Exploration decays per episode
 as max(min_expl, exp(-expl_decay_rate * episode)): the paper's appendix says the rate was
 chosen so that exploration reaches min_expl by the end of training, and exp(-0.004 * 749) is
@@ -21,8 +25,12 @@ import math
 import random
 import time
 from dataclasses import asdict, dataclass, field
+from typing import TYPE_CHECKING
 
-from taskdecomp.planner.model import Facts, TextWorldModel
+from taskdecomp.planner.stacks import Stacks
+
+if TYPE_CHECKING:  # annotations only: importing Q-learning loads no TextWorld
+    from taskdecomp.planner.model import Facts, TextWorldModel
 
 __all__ = ["QLearningConfig", "QLearningResult", "q_learning"]
 
@@ -123,19 +131,21 @@ def q_learning(
 def _greedy_plan(
     model: TextWorldModel, q: dict[Facts, dict[str, float]], max_steps: int
 ) -> tuple[str, ...] | None:
-    """Follow the best command from the start (ties: alphabetically first); None if the
-    policy loops, leaves the learned states or runs past max_steps."""
-    facts, seen = model.start, {model.start}
+    """Follow the best command the holders' stacks allow from the start (ties: alphabetically
+    first); None if the policy loops, leaves the learned states or runs past max_steps."""
+    stacks = Stacks(model.text_game.scene, [])
+    facts, order = model.start, stacks.start
+    seen = {(facts, order)}
     plan: list[str] = []
     while not model.is_goal(facts):
-        values = q.get(facts)
+        values = {c: v for c, v in q.get(facts, {}).items() if stacks.allows(order, c)}
         if not values or len(plan) >= max_steps:
             return None
         best = max(values.values())
         command = min(c for c, v in values.items() if v == best)
-        facts = model.step(facts, command)
-        if facts in seen:
+        facts, order = model.step(facts, command), stacks.after(order, command)
+        if (facts, order) in seen:
             return None
-        seen.add(facts)
+        seen.add((facts, order))
         plan.append(command)
     return tuple(plan)

@@ -10,6 +10,11 @@ The search leaves out 'close' commands. No shortest plan uses one: closing only 
 no closed thing, so dropping a close and the re-open after it gives a shorter valid plan. The
 length and the reachable goals are the same as with them, and the state space grows with
 the doors instead of with their subsets.
+
+A state is the game's facts and the order of the things on each holder: MiniGrid takes from
+a holder's top only (:mod:`taskdecomp.planner.stacks`), as the other planners do; without
+the stacks (``stacks=False``) it searches TextWorld's rules alone, which let any thing be
+taken.
 """
 
 from __future__ import annotations
@@ -54,22 +59,34 @@ class SearchResult:
         return None if self.plan is None else len(self.plan)
 
 
-def shortest_plan(model: TextWorldModel, budget: int = DEFAULT_BUDGET) -> SearchResult:
-    """Breadth-first search; ties between shortest plans go to the alphabetically first."""
+def shortest_plan(
+    model: TextWorldModel, budget: int = DEFAULT_BUDGET, stacks: bool = True
+) -> SearchResult:
+    """Breadth-first search; ties between shortest plans go to the alphabetically first.
+    ``stacks``: a take from a holder only of its top thing (see the module docstring)."""
+    from taskdecomp.planner.stacks import Stacks
+
     started = time.perf_counter()
-    parent: dict[Facts, tuple[Facts, str] | None] = {model.start: None}
-    frontier = deque([model.start])
-    goal = model.start if model.is_goal(model.start) else None
+    order = Stacks(model.text_game.scene, []) if stacks else None
+    root: tuple[Facts, tuple] = (model.start, order.start if order else ())
+    parent: dict[tuple[Facts, tuple], tuple[tuple[Facts, tuple], str] | None] = {root: None}
+    frontier = deque([root])
+    goal = root if model.is_goal(model.start) else None
     while frontier and goal is None:
-        facts = frontier.popleft()
+        node = frontier.popleft()
+        facts, held = node
         for transition in model.transitions(facts):
-            if transition.command.startswith("close ") or transition.target in parent:
+            command = transition.command
+            if command.startswith("close ") or (order and not order.allows(held, command)):
                 continue
-            parent[transition.target] = (facts, transition.command)
+            child = (transition.target, order.after(held, command) if order else held)
+            if child in parent:
+                continue
+            parent[child] = (node, command)
             if model.is_goal(transition.target):
-                goal = transition.target
+                goal = child
                 break
-            frontier.append(transition.target)
+            frontier.append(child)
         if len(parent) > budget:
             return SearchResult(
                 None,
@@ -80,7 +97,8 @@ def shortest_plan(model: TextWorldModel, budget: int = DEFAULT_BUDGET) -> Search
             )
     seconds = time.perf_counter() - started
     if goal is None:
-        return SearchResult(None, len(parent), seconds, _why_unreachable(model, parent))
+        reached = dict.fromkeys(facts for facts, _ in parent)
+        return SearchResult(None, len(parent), seconds, _why_unreachable(model, reached))
     plan: list[str] = []
     node = goal
     while (step := parent[node]) is not None:

@@ -26,21 +26,32 @@ class Stacks:
         self.start = tuple(
             tuple(o.name for o in scene.objects if o.holder == name) for name in holders
         )
-        #: command -> (+1 adds / -1 takes, holder index, thing)
-        self.effect: dict[str, tuple[int, int, str]] = {}
+        self.scene = scene
+        #: command -> (+1 adds / -1 takes, holder index, thing), None if it moves no stack;
+        #: ``commands`` are read now, any other command when first met
+        self.effect: dict[str, tuple[int, int, str] | None] = {}
         for text in commands:
-            command = parse_command(scene, text)
+            self.effect_of(text)
+
+    def effect_of(self, text: str) -> tuple[int, int, str] | None:
+        if text in self.effect:
+            return self.effect[text]
+        effect = None
+        if text.split(" ", 1)[0] in ("take", "put", "insert"):
+            command = parse_command(self.scene, text)
             if command.verb == "take" and command.target in self.index:
-                self.effect[text] = (-1, self.index[command.target], command.object)
+                effect = (-1, self.index[command.target], command.object)
             elif command.verb in ("put", "insert") and command.target in self.index:
-                self.effect[text] = (1, self.index[command.target], command.object)
+                effect = (1, self.index[command.target], command.object)
+        self.effect[text] = effect
+        return effect
 
     def allows(self, stacks: tuple, command: str) -> bool:
-        effect = self.effect.get(command)
+        effect = self.effect_of(command)
         return effect is None or effect[0] > 0 or stacks[effect[1]][-1:] == (effect[2],)
 
     def after(self, stacks: tuple, command: str) -> tuple:
-        effect = self.effect.get(command)
+        effect = self.effect_of(command)
         if effect is None:
             return stacks
         sign, h, thing = effect

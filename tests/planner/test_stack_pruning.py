@@ -1,0 +1,168 @@
+"""The optimal planner's pruning with stacks: a thing on top of a goal's thing or a key is
+taken off first (planner/prune.py), the planners agree with the unpruned breadth-first
+search, and the plans they print can be carried out one stack top at a time."""
+
+from __future__ import annotations
+
+import pytest
+
+from taskdecomp.abstraction.game import build_game
+from taskdecomp.planner import TextWorldModel, make_plan, shortest_plan
+from taskdecomp.planner.grounded import GroundedGame, optimal_plan
+from taskdecomp.planner.qlearning import QLearningConfig
+from taskdecomp.planner.search import ImpossibleTaskError
+from taskdecomp.planner.stacks import Stacks
+from taskdecomp.scene import parse_scene
+from taskdecomp.task import default_tasks
+
+# the issue's first case: the remote is listed after the book, so it lies on top of it
+BOOK_UNDER_REMOTE = """
+name: book under remote
+map: |
+  #######
+  #@...B#
+  #.S...#
+  #######
+rooms:
+  living room: [1, 1]
+objects:
+  S: {name: sofa, kind: support, color: purple}
+  B: {name: bookshelf, kind: support, color: blue}
+  book: {kind: movable, on: sofa, color: red}
+  remote: {kind: movable, on: sofa, color: green}
+agent: {direction: east}
+task: {object: book, support: bookshelf, room: living room}
+"""
+
+# the issue's second case: the key of the storeroom lies in a wardrobe under a sweater
+KEY_UNDER_SWEATER = """
+name: key under sweater
+map: |
+  #######
+  #@.W#.#
+  #...D.#
+  #..T#X#
+  #######
+rooms:
+  hall: [1, 1]
+  storeroom: [5, 1]
+objects:
+  D: {name: storeroom door, kind: door, state: locked, color: yellow}
+  W: {name: wardrobe, kind: container, state: closed, color: blue}
+  T: {name: table, kind: support, color: purple}
+  key: {kind: key, in: wardrobe, color: yellow}
+  sweater: {kind: movable, in: wardrobe, color: green}
+  X: {name: box, kind: movable, color: red}
+agent: {direction: east}
+task: {object: box, support: table, room: hall}
+"""
+
+# a pen under the goal's thing (never needed), two things over it, and a second objective
+# whose thing lies under the first objective's
+TALL_STACK = """
+name: tall stack
+map: |
+  ########
+  #@.S.B.#
+  #....T.#
+  ########
+rooms:
+  den: [1, 1]
+objects:
+  S: {name: sofa, kind: support, color: purple}
+  B: {name: bookshelf, kind: support, color: blue}
+  T: {name: table, kind: support, color: grey}
+  pen: {kind: movable, on: sofa, color: yellow}
+  book: {kind: movable, on: sofa, color: red}
+  mug: {kind: movable, on: sofa, color: green}
+  remote: {kind: movable, on: sofa, color: grey}
+agent: {direction: east}
+task:
+  - {object: mug, support: table, room: den}
+  - {object: book, support: bookshelf, room: den}
+"""
+
+# the key lies in the goal's box under a sock; the box is closed and behind nothing
+KEY_IN_GOAL_BOX = """
+name: key in goal box
+map: |
+  ########
+  #@.C#..#
+  #...D.Y#
+  ########
+rooms:
+  hall: [1, 1]
+  closet: [5, 1]
+objects:
+  D: {name: closet door, kind: door, state: locked, color: red}
+  C: {name: box, kind: container, state: closed, color: blue}
+  Y: {name: toy, kind: movable, color: green}
+  key: {kind: key, in: box, color: red}
+  sock: {kind: movable, in: box, color: grey}
+agent: {direction: east}
+task: {object: toy, support: box, room: hall}
+"""
+
+CASES = [BOOK_UNDER_REMOTE, KEY_UNDER_SWEATER, TALL_STACK, KEY_IN_GOAL_BOX]
+
+
+def carry_out(text_game, plan) -> bool:
+    """Whether ``plan`` is admissible in TextWorld's own model, one holder's top at a time,
+    and ends in the goal."""
+    model = TextWorldModel(text_game)
+    stacks = Stacks(text_game.scene, [])
+    facts, order = model.start, stacks.start
+    for command in plan:
+        assert stacks.allows(order, command), f"'{command}' takes from under a stack's top"
+        facts, order = model.step(facts, command), stacks.after(order, command)
+    return model.is_goal(facts)
+
+
+@pytest.mark.parametrize("text", CASES, ids=lambda t: t.split("\n")[1][6:])
+def test_a_thing_on_top_is_taken_off_and_the_plan_is_as_short_as_breadth_first(text):
+    scene = parse_scene(text)
+    game = build_game(scene, default_tasks(scene))
+    result = optimal_plan(GroundedGame(game))
+    exact = shortest_plan(TextWorldModel(game))
+    assert exact.plan is not None and result.plan is not None, result.reason
+    assert len(result.plan) == len(exact.plan)
+    assert carry_out(game, result.plan)
+    # TextWorld alone (no stacks) would take from under the top: the stacks cost commands
+    assert len(exact.plan) > shortest_plan(TextWorldModel(game), stacks=False).length
+
+
+def test_the_pruning_takes_a_thing_off_its_stack_only_and_nothing_under_the_goals():
+    scene = parse_scene(TALL_STACK)
+    grounded = GroundedGame(build_game(scene, default_tasks(scene)))
+    pruned = {a.command for a in grounded.pruned}
+    kept = {a.command for a in grounded.actions} - pruned
+    assert {"take remote from sofa", "take mug from sofa", "take book from sofa"} <= kept
+    assert "take pen from sofa" in pruned  # under the goals' things: never needed
+    assert "take remote" in pruned and "put remote on table" in pruned  # dropped, left there
+    assert "take mug" in kept  # a goal's thing may be dropped and taken again
+
+
+def test_q_learning_no_longer_refuses_and_reads_its_plan_off_the_stacks():
+    # the refusal came from the optimal search make_plan runs first; the plan it prints is
+    # one the stacks allow (Q-learning's own when it finds one, else the optimal search's)
+    scene = parse_scene(BOOK_UNDER_REMOTE)
+    plan = make_plan(scene, default_tasks(scene), planner="q-learning")
+    game = build_game(scene, default_tasks(scene))
+    assert carry_out(game, plan.commands) and carry_out(game, plan.shortest)
+    assert plan.commands[0] == "take remote from sofa"
+    assert plan.learning is not None and plan.learning.plan in (None, plan.commands)
+
+
+def test_a_key_out_of_reach_is_still_impossible_for_both_planners():
+    # the wardrobe with the key moved behind the door the key unlocks
+    text = KEY_UNDER_SWEATER.replace("#@.W#.#", "#@..#W#").replace("#..T#X#", "#.XT#.#")
+    scene = parse_scene(
+        text.replace("support: table, room: hall", "support: wardrobe, room: storeroom")
+    )
+    game = build_game(scene, default_tasks(scene))
+    assert shortest_plan(TextWorldModel(game)).plan is None
+    assert optimal_plan(GroundedGame(game)).plan is None
+    config = QLearningConfig(max_epochs=1, max_episodes=5)
+    for planner in ("optimal", "q-learning"):
+        with pytest.raises(ImpossibleTaskError, match="never unlocked"):
+            make_plan(scene, default_tasks(scene), planner=planner, config=config)
