@@ -10,7 +10,6 @@ import textworld
 from taskdecomp.abstraction.game import build_game, compile_game
 from taskdecomp.planner import TextWorldModel, make_plan
 from taskdecomp.scene import load_scene, parse_scene
-from taskdecomp.scene.errors import SceneObjectError
 from taskdecomp.task import default_task
 
 SCENES = ["easy", "medium", "hard"]
@@ -168,16 +167,20 @@ objects:
 """
 
 
-def test_two_exits_on_one_side_are_refused_by_the_loader_with_the_rooms_and_doors():
-    with pytest.raises(SceneObjectError, match="hall has two doors on its east side") as caught:
-        parse_scene(TWO_DOORS_ONE_SIDE)
-    assert "'door a' and 'door b'" in str(caught.value) and ":13: objects.b:" in str(caught.value)
+def test_two_exits_on_one_side_cut_the_room_into_zones_the_game_joins_by_a_passage():
+    scene = parse_scene(TWO_DOORS_ONE_SIDE)
+    hall = [z for z in scene.zones if z.room == "hall"]
+    assert len(hall) == 2 and {z.name for z in hall} == {"hall by the door a", "hall by the door b"}
+    game = build_game(scene, []).game
+    names = {info.name for info in game.infos.values()}
+    assert {"hall by the door a", "hall by the door b", "kitchen", "pantry"} <= names
 
 
-def test_two_doors_between_the_same_rooms_are_refused_by_the_loader():
-    with pytest.raises(SceneObjectError, match="joined by two doors") as caught:
-        parse_scene(TWO_DOORS_SAME_ROOMS)
-    assert "'door a' and 'door b'" in str(caught.value)
+def test_two_doors_between_the_same_rooms_lead_to_two_zones_of_one_of_them():
+    scene = parse_scene(TWO_DOORS_SAME_ROOMS)
+    pairs = [frozenset(e.zones) for e in scene.exits if e.door]
+    assert len(pairs) == 2 and len(set(pairs)) == 2
+    assert build_game(scene, []).game.infos
 
 
 def test_the_parsed_text_grammar_is_kept_in_the_cache_and_read_back(tmp_path, monkeypatch):

@@ -132,7 +132,7 @@
 - {args: [task, medium, "put the apple on the sofa"], exit: 2, says: "sofa"}
 - {args: [task, medium, --object, apple, --support, table, --json, "{tmp}/file.txt/x.json"], exit: 2, says: "is a file, not a folder"}
 - {args: [scenes, attic], exit: 2, says: "no scene 'attic'"}
-- {args: [scenes, "{bad}/two_doors_one_side.yaml"], exit: 2, says: "has two doors on its east side"}
+- {args: [scenes, "{bad}/piece_with_hole.yaml"], exit: 2, says: "surrounds this cell"}
 - {args: [play, attic], exit: 2, says: "no scene 'attic'"}
 - {args: [reproduce, --only, bogus], exit: 2, says: "argument --only: invalid choice: 'bogus'"}
 - {args: [reproduce, --seeds, "-1"], exit: 2, says: "argument --seeds: must be from 0"}

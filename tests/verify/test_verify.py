@@ -9,8 +9,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from taskdecomp.abstraction.game import build_game
 from taskdecomp.cli import main
 from taskdecomp.planner import SubTask, make_plan
+from taskdecomp.planner.execute import CarryOutError
+from taskdecomp.planner.grounded import GroundedGame, optimal_plan
+from taskdecomp.planner.subtasks import merge
 from taskdecomp.scene import load_scene, parse_scene
 from taskdecomp.simulator import make_env
 from taskdecomp.task import default_task, make_task
@@ -127,8 +131,11 @@ def test_a_room_cut_in_two_by_a_support_fails_a2_a3():
 def test_a_table_in_front_of_a_door_fails_a4_and_the_theorem():
     text = load_scene("medium").source.read_text().replace("#..D.#\n  #.T#.#", "#.TD.#\n  #..#.#")
     scene = parse_scene(text)
-    plan = make_plan(scene, [default_task(scene)], learn=False)
-    report = verify(scene, default_task(scene), plan.subtasks, plan.commands)
+    # plan refuses what the robot cannot carry out; the text game's plan, checked by verify:
+    with pytest.raises(CarryOutError, match="command 1 'open door'"):
+        make_plan(scene, [default_task(scene)], learn=False)
+    commands = optimal_plan(GroundedGame(build_game(scene, [default_task(scene)]))).plan
+    report = verify(scene, default_task(scene), merge(scene, commands), commands)
     failed = {c.name: c.detail for c in report.checks if not c.passed}
     assert "holds the table" in failed["A4 doors join rooms"]
     assert "cannot be carried out" in failed["abstraction faithful"]

@@ -7,7 +7,9 @@ Holds:
     compile_game -- the same, written as .json (logic-only env) and .z8 (Inform7), cached by
         content under a cache folder.
 
-Rooms keep the scene's names; each door is an exit on the side of each room its cell lies on;
+The game's rooms are the scene's zones (:mod:`taskdecomp.scene.zones`): a room keeps its name
+when it is one zone; each door is an exit on the side of each zone its cell lies on, and the
+zones of one room are joined by open passages;
 containers, supports and movables keep their names; keys match the locked doors of their colour.
 """
 
@@ -38,9 +40,9 @@ __all__ = ["AbstractionError", "TextGame", "build_game", "cache_dir", "compile_g
 
 
 class AbstractionError(TaskdecompError):
-    """A game that cannot be built (no task). What TextWorld cannot express (two exits on one
-    side of a room, two doors between the same rooms, two keys for one lock) the scene loader
-    refuses first."""
+    """A game that cannot be built (no task). Two keys for one lock the scene loader refuses
+    first; several doors on one side of a room, or between the same two rooms, it cuts into
+    zones."""
 
 
 @dataclass
@@ -83,14 +85,16 @@ def build_game(scene: Scene, tasks: tuple[Task, ...] | list[Task]) -> TextGame:
     options = GameOptions()
     options.kb = knowledge_base()
     maker = GameMaker(options)
-    rooms = {room.name: maker.new_room(room.name) for room in scene.rooms}
+    # the text game's rooms are the scene's zones: a room whole, or its parts
+    rooms = {zone.name: maker.new_room(zone.name) for zone in scene.zones}
     entities = {}
-    for link in scene.doors:
-        (room_a, room_b), (side_a, side_b) = link.rooms, link.sides
+    for link in scene.exits:
+        (room_a, room_b), (side_a, side_b) = link.zones, link.sides
         path = maker.connect(getattr(rooms[room_a], side_a), getattr(rooms[room_b], side_b))
-        entity = maker.new_door(path, name=link.name)
-        entity.add_property(scene.object(link.name).state)
-        entities[link.name] = entity
+        if link.door is not None:
+            entity = maker.new_door(path, name=link.door)
+            entity.add_property(scene.object(link.door).state)
+            entities[link.door] = entity
     for obj in scene.objects:
         if not obj.spec.door:
             entities[obj.name] = maker.new(type=obj.spec.textworld_type, name=obj.name)
@@ -102,20 +106,25 @@ def build_game(scene: Scene, tasks: tuple[Task, ...] | list[Task]) -> TextGame:
         if obj.holder is not None:
             entities[obj.holder].add(entities[obj.name])
         else:
-            rooms[scene.room_of(obj.cell) or ""].add(entities[obj.name])
+            rooms[scene.zone_of_object(obj.name) or ""].add(entities[obj.name])
     for key in scene.keys:
         for door in scene.door_objects:
             if door.state == "locked" and door.color == key.color:
                 maker.add_fact("match", entities[key.name], entities[door.name])
-    maker.set_player(rooms[scene.room_of(scene.agent_cell) or ""])
+    maker.set_player(rooms[scene.zone_of(scene.agent_cell) or ""])
     maker.add_fact("handsfree", maker.inventory)
     if tasks:  # a task with time and no placement has no quest: its automaton is the goal
         conditions = {
             maker.new_fact(task.relation, entities[task.object], entities[task.support])
             for task in tasks
         }
-        conditions.add(maker.new_fact("at", maker.player, rooms[goal_room(tasks)]))
-        maker.quests = [Quest(win_events=[Event(conditions=conditions)])]
+        # the player ends in the goal room: in any of its zones, one winning event each
+        zones = [z.name for z in scene.zones if z.room == goal_room(tasks)]
+        events = [
+            Event(conditions=conditions | {maker.new_fact("at", maker.player, rooms[zone])})
+            for zone in zones
+        ]
+        maker.quests = [Quest(win_events=events)]
     files = _grammar_files(options)
     _load_grammar(files)
     game = maker.build()
@@ -172,6 +181,9 @@ def content_key(scene: Scene, tasks: tuple[Task, ...]) -> str:
     content = {
         "map": scene.map_rows,
         "rooms": sorted((r.name, sorted(r.cells)) for r in scene.rooms),
+        "zones": [(z.name, sorted(z.cells)) for z in scene.zones],
+        "exits": [repr(e) for e in scene.exits],
+        "holder_zones": sorted(scene.holder_zones.items()),
         "objects": [repr(o) for o in scene.objects],
         "agent": scene.agent_cell,
         "tasks": [repr(t) for t in tasks],

@@ -32,26 +32,46 @@ def _do(env: SceneEnv, actions: list[HomeActions]) -> list[HomeActions]:
     return actions
 
 
-def _face(env: SceneEnv, cell: Cell, command: str) -> list[HomeActions]:
-    room = env.scene.room_of(env.agent_pos)
-    allowed = set(env.scene.room(room).cells) if room else None
-    path = path_to_face(env, cell, allowed)
+def _face(env: SceneEnv, cell, command: str, into: frozenset[Cell] | None = None):
+    """Walk inside the agent's zone (and ``into`` a neighbouring one) to face ``cell`` (a
+    cell or a piece's cells), or onto a cell of ``into``."""
+    zone = env.scene.zone_of(env.agent_pos)
+    allowed = set(env.scene.zone(zone).cells) if zone else None
+    if allowed is not None and into is not None:
+        allowed |= into
+    path = path_to_face(env, into if into is not None else cell, allowed, into is not None)
     if path is None:
+        where = sorted(cell)[0] if isinstance(cell, frozenset) else cell
         raise RealizationError(
-            f"'{command}': no path in the {room} to a cell facing {cell} from {env.agent_pos}"
+            f"'{command}': no path in the {zone} to a cell facing {where} from "
+            f"{as_cell(env.agent_pos)}: something stands in the way"
         )
     return _do(env, path)
 
 
 def drop_cell(env: SceneEnv) -> Cell | None:
-    """A free cell of the agent's room where a dropped object leaves the room connected."""
-    room = env.scene.room(env.scene.room_of(env.agent_pos) or "")
-    free = {c for c in room.cells if walkable(env, c)}
+    """A free cell of the agent's zone, which the agent can walk to, where a dropped object
+    leaves the zone's walkable cells (those the agent reaches) connected and every object and
+    door beside them still beside them."""
+    room = env.scene.zone(env.scene.zone_of(env.agent_pos) or "")
     agent = as_cell(env.agent_pos)
+    free = {c for c in room.cells if walkable(env, c)} | {agent}
+    reached = next((part for part in components(free) if agent in part), frozenset())
+
+    def beside(cell: Cell):
+        return ((cell[0] + dx, cell[1] + dy) for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)))
+
+    faced = {
+        n
+        for c in reached
+        for n in beside(c)
+        if n not in reached and env.grid.get(*n) is not None and env.grid.get(*n).type != "wall"
+    }
     for cell in sorted(
-        free - {agent}, key=lambda c: (abs(c[0] - agent[0]) + abs(c[1] - agent[1]), c)
+        reached - {agent}, key=lambda c: (abs(c[0] - agent[0]) + abs(c[1] - agent[1]), c)
     ):
-        if len(components(free - {cell})) == 1:
+        rest = reached - {cell}
+        if len(components(rest)) == 1 and all(any(n in rest for n in beside(f)) for f in faced):
             return cell
     return None
 
@@ -65,20 +85,28 @@ def realize(env: SceneEnv, command: str) -> list[HomeActions]:
     parsed = parse_command(env.scene, command)
     scene = env.scene
     if parsed.verb == "go":
-        room = scene.room_of(env.agent_pos)
-        for door in scene.doors:
-            if room in door.rooms and door.sides[door.rooms.index(room)] == parsed.object:
-                actions = _face(env, door.cell, command)
+        zone = scene.zone_of(env.agent_pos)
+        for link in scene.exits:
+            if zone in link.zones and link.sides[link.zones.index(zone)] == parsed.object:
+                if link.door is None:  # a passage to the next zone of the room
+                    other = link.zones[1 - link.zones.index(zone)]
+                    return _face(env, None, command, into=scene.zone(other).cells)
+                actions = _face(env, scene.object(link.door).cell, command)
                 return actions + _do(env, [HomeActions.forward, HomeActions.forward])
-        raise RealizationError(f"'{command}': the {room} has no door on its {parsed.object} side")
+        raise RealizationError(
+            f"'{command}': the {zone} has no way out on its {parsed.object} side"
+        )
     state = env.dfa_state()
     if parsed.verb == "drop":
         cell = drop_cell(env)
         if cell is None:
             raise RealizationError(f"'{command}': no free cell to drop it on in the room")
         return _face(env, cell, command) + _do(env, [HomeActions.drop])
+    where: Cell | frozenset[Cell]
     if parsed.verb in ("take", "put", "insert") and parsed.target is not None:
-        where = state.object(parsed.target).cell
+        where = frozenset(scene.object(parsed.target).covers)
+    elif scene.object(parsed.object).is_holder:
+        where = frozenset(scene.object(parsed.object).covers)
     else:
         where = state.object(parsed.object).cell
     action = {

@@ -4,6 +4,7 @@ game as text) and ``verify`` (A1-A4, Theorem 1, the abstraction, the optimum).""
 from __future__ import annotations
 
 import argparse
+import sys
 
 from taskdecomp.cli.common import (
     SEED,
@@ -15,15 +16,14 @@ from taskdecomp.cli.common import (
     spec_from,
     tasks_from,
 )
-from taskdecomp.files import write_atomically, write_json
-from taskdecomp.scene import load_scene
-from taskdecomp.scene.structure import require_structure
-from taskdecomp.task.model import TaskError
 
 __all__ = ["add_commands"]
 
 
 def _cmd_task(args: argparse.Namespace) -> int:
+    from taskdecomp.files import write_json
+    from taskdecomp.scene import load_scene
+
     out = output_file(args.json, args.force, "--json")
     scene = load_scene(args.scene)
     tasks = tasks_from(args, scene, menu=True)
@@ -39,7 +39,10 @@ def _cmd_task(args: argparse.Namespace) -> int:
 
 
 def _cmd_plan(args: argparse.Namespace) -> int:
-    from taskdecomp.planner import QLearningConfig, make_plan
+    from taskdecomp.files import write_atomically, write_json
+    from taskdecomp.scene import load_scene
+    from taskdecomp.scene.structure import require_structure
+    from taskdecomp.task.model import TaskError
 
     out_json = output_file(args.json, args.force, "--json")
     out_plot = output_file(args.plot, args.force, "--plot")
@@ -57,21 +60,26 @@ def _cmd_plan(args: argparse.Namespace) -> int:
             "--reward-machine writes its plan's reward machine"
         )
     require_structure(scene)
-    plan = make_plan(scene, tasks, seed=args.seed, config=QLearningConfig(), budget=args.budget,
-                     planner=planner, q_seconds=args.q_seconds, spec=spec)  # fmt: skip
     print(f"scene: {scene.name} ({scene.label})")
     if spec is not None:
         print(f"spec: {spec.text} (an automaton of {spec.automaton.states} states)")
-        tasks = list(plan.tasks)
     else:
         for task in tasks:
             print(f"task: {task.mission}")
+    sys.stdout.flush()  # what was asked, before the planning (TextWorld, the search) starts
+    plan, cached = _plan(args, scene, tasks, spec, planner)
+    if spec is not None:
+        tasks = list(plan.tasks)
+    repaired = ", repaired in the simulator" if plan.repairs else ""
+    shortest = "the text game's shortest" if plan.repairs else "shortest"
     print(
-        f"plan from {plan.source}: {len(plan.commands)} commands (shortest: "
+        f"plan from {plan.source}{repaired}: {len(plan.commands)} commands ({shortest}: "
         f"{len(plan.shortest)}, A* over {plan.search.states_explored:,} states)"
     )
     for number, command in enumerate(plan.commands, start=1):
         print(f"  {number}. {command}")
+    for note in plan.repairs:
+        print(f"carried out in the simulator: {note}")
     print(f"sub-tasks: {len(plan.subtasks)}")
     for number, sub in enumerate(plan.subtasks, start=1):
         print(f"  {number}. {sub.text}  [{sub.rule}]")
@@ -81,7 +89,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         f"time: abstraction {seconds['abstraction']:.3f} s, A* {seconds['search']:.4f} s, "
         f"merge {seconds['merge']:.4f} s"
     )
-    print(timing)
+    print(timing + (" (when planned; read from the plan cache now)" if cached else ""))
     if learning is not None:
         verdict = "optimal" if learning.length == len(plan.shortest) else "NOT optimal"
         found = (
@@ -119,8 +127,23 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     return 0
 
 
+def _plan(args: argparse.Namespace, scene, tasks, spec, planner: str):
+    """The plan and whether it came from the plan cache: A*'s alone is kept there (with the
+    Q-learning seed its JSON records); Q-learning, which runs to a time budget, runs again."""
+    if planner == "optimal":
+        from taskdecomp.planner.cache import optimal_plan_cached
+
+        return optimal_plan_cached(scene, tasks, seed=args.seed, budget=args.budget, spec=spec)
+    from taskdecomp.planner import QLearningConfig, make_plan
+
+    plan = make_plan(scene, tasks, seed=args.seed, config=QLearningConfig(), budget=args.budget,
+                     planner=planner, q_seconds=args.q_seconds, spec=spec)  # fmt: skip
+    return plan, False
+
+
 def _cmd_play(args: argparse.Namespace) -> int:
     from taskdecomp.abstraction.play import play
+    from taskdecomp.scene import load_scene
 
     scene = load_scene(args.scene)
     return play(scene, tasks_from(args, scene))
@@ -129,6 +152,8 @@ def _cmd_play(args: argparse.Namespace) -> int:
 def _cmd_verify(args: argparse.Namespace) -> int:
     from taskdecomp.planner import load_plan, make_plan
     from taskdecomp.planner.search import ImpossibleTaskError
+    from taskdecomp.scene import load_scene
+    from taskdecomp.task.model import TaskError
     from taskdecomp.verify import verify
 
     out = output_file(args.json, args.force, "--json")
@@ -178,6 +203,8 @@ def _verify_spec(args: argparse.Namespace, scene, spec, out) -> int:
 
 
 def _report(report, out) -> int:
+    from taskdecomp.files import write_json
+
     print("sub-tasks: " + "; ".join(s.text for s in report.subtasks))
     for check in report.checks:
         print(check.line())

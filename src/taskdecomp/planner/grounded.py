@@ -115,10 +115,16 @@ class GroundedGame:
                 )
             )
         self.start = self.mask(start)
-        goal = game.quests[0].win_events[0].condition.preconditions if game.quests else []
+        events = (
+            [e.condition.preconditions for e in game.quests[0].win_events] if game.quests else [[]]
+        )
+        goal = [f for f in events[0] if all(f in other for other in events[1:])]
         # a goal fact no action can ever make true: a bit no state has, so the search
         # explores what it can reach and says why the goal is not there
         self.goal = sum(1 << self.index.get(f, len(self.facts)) for f in set(goal))
+        # the goal room cut into zones (scene.zones): the player in any of them
+        self.goal_any = sum(1 << self.index[f] for e in events for f in e
+                            if f not in goal and f in self.index)  # fmt: skip
         self._prepare_heuristic()
         self.stacks = Stacks(text_game.scene, sorted({a.command for a in self.actions}))
         self.pruned = useless_actions(self) if prune else set()
@@ -126,6 +132,11 @@ class GroundedGame:
         for grounded in self.actions:
             if grounded not in self.pruned:
                 self.by_room.setdefault(grounded.room, []).append(grounded)
+
+    def reached(self, state: int) -> bool:
+        """Whether ``state`` wins: every goal fact, and the player in a zone of the goal
+        room."""
+        return state & self.goal == self.goal and (not self.goal_any or bool(state & self.goal_any))
 
     def mask(self, facts) -> int:
         value = 0
@@ -340,7 +351,7 @@ def optimal_plan(grounded: GroundedGame, budget: int = DEFAULT_BUDGET) -> Search
         if cost > best[node]:
             continue
         state, order = node
-        if state & goal == goal:
+        if state & goal == goal and grounded.reached(state):
             plan = []
             while (step := parent[node]) is not None:
                 node, command = step

@@ -51,7 +51,9 @@ class TextWorldModel:
         self._constants = self.game.kb.types.constants_mapping
         self._logic = self.game.kb.logic
         self._inform7 = Inform7Game(self.game)
-        self._goal = self.game.quests[0].win_events[0].condition
+        # one winning event per zone of the goal room (:mod:`taskdecomp.scene.zones`)
+        self._goals = [event.condition for event in self.game.quests[0].win_events]
+        self._goal = self._goals[0]
         self.start: Facts = frozenset(self.game.world.state.facts)
         self._transitions: dict[Facts, tuple[Transition, ...]] = {}
 
@@ -85,11 +87,17 @@ class TextWorldModel:
 
     def is_goal(self, facts: Facts) -> bool:
         """Whether the quest's win condition (Definition 8) holds."""
-        return State(self._logic, facts).is_applicable(self._goal)
+        state = State(self._logic, facts)
+        return any(state.is_applicable(goal) for goal in self._goals)
 
     @property
     def goal_facts(self) -> tuple[Proposition, ...]:
-        return tuple(self._goal.preconditions)
+        """The facts every winning event needs (the goal room's zone aside when it has
+        several)."""
+        common = set(self._goal.preconditions)
+        for goal in self._goals[1:]:
+            common &= set(goal.preconditions)
+        return tuple(f for f in self._goal.preconditions if f in common)
 
     def readable(self, fact: Proposition) -> str:
         """'on(apple, table)' with the scene's names."""

@@ -51,7 +51,11 @@ def _atom(proposition) -> str:
 def domain_text(game) -> str:
     kb = game.kb
     types = kb.types
-    lines = ["(define (domain taskdecomp)", "  (:requirements :strips :typing)", "  (:types"]
+    lines = [
+        "(define (domain taskdecomp)",
+        "  (:requirements :strips :typing :disjunctive-preconditions)",
+        "  (:types",
+    ]
     for name in types.types:
         parents = [p for p in types.get_ancestors(name) if p != name]
         lines.append(f"    {_type(name)} - {_type(parents[0]) if parents else 'entity'}")
@@ -92,7 +96,10 @@ def problem_text(game, name: str) -> str:
         (v for v in game.world.state.variables if v.name not in CONSTANTS), key=lambda v: v.name
     )
     facts = sorted(game.world.state.facts, key=str)
-    goal = game.quests[0].win_events[0].condition.preconditions
+    events = [event.condition.preconditions for event in game.quests[0].win_events]
+    goal = [f for f in events[0] if all(f in other for other in events[1:])]
+    # the goal room cut into zones: in any of them
+    anywhere = [f for event in events for f in event if f not in goal]
     lines = [
         f"; {name}",
         "; "
@@ -103,7 +110,14 @@ def problem_text(game, name: str) -> str:
         "  (:domain taskdecomp)",
         "  (:objects " + " ".join(f"{_name(v.name)} - {_type(v.type)}" for v in variables) + ")",
         "  (:init " + " ".join(_atom(f).replace("?", "") for f in facts) + ")",
-        "  (:goal (and " + " ".join(_atom(f).replace("?", "") for f in goal) + "))",
+        "  (:goal (and "
+        + " ".join(_atom(f).replace("?", "") for f in goal)
+        + (
+            " (or " + " ".join(_atom(f).replace("?", "") for f in anywhere) + ")"
+            if anywhere
+            else ""
+        )
+        + "))",
         ")",
     ]
     return "\n".join(lines) + "\n"

@@ -13,19 +13,21 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from taskdecomp import __version__
-from taskdecomp.abstraction.game import build_game
 from taskdecomp.files import read_document
-from taskdecomp.planner.model import TextWorldModel
-from taskdecomp.planner.qlearning import QLearningConfig, QLearningResult, q_learning
+from taskdecomp.planner.qlearning import QLearningConfig
 from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult, require_plan
 from taskdecomp.planner.subtasks import PlanError, SubTask, check_subtasks, merge
 from taskdecomp.scene.model import Scene
-from taskdecomp.spec.task_spec import TaskSpec
 from taskdecomp.task.model import Task
 
-__all__ = ["PLANNERS", "PLAN_FORMAT", "Plan", "load_plan", "make_plan"]
+if TYPE_CHECKING:  # TextWorld and the spec's parser load only when a plan is made
+    from taskdecomp.planner.qlearning import QLearningResult
+    from taskdecomp.spec.task_spec import TaskSpec
+
+__all__ = ["PLANNERS", "PLAN_FORMAT", "Plan", "load_plan", "make_plan", "planned_tasks"]
 
 PLAN_FORMAT = "taskdecomp-plan/1"
 
@@ -52,6 +54,8 @@ class Plan:
     planner: str = "optimal"
     #: the task with time it plans, when it was given as one
     spec: TaskSpec | None = None
+    #: what carrying the plan out in the simulator changed (:mod:`taskdecomp.planner.execute`)
+    repairs: tuple[str, ...] = ()
 
     @property
     def source(self) -> str:
@@ -101,12 +105,81 @@ class Plan:
                 "exploration": [round(e, 6) for e in learning.exploration] if learning else [],
             },
             "seconds": {k: round(v, 4) for k, v in self.seconds.items()},
+            "repairs": list(self.repairs),
         }
+
+    @classmethod
+    def from_dict(
+        cls,
+        data: dict,
+        scene: Scene,
+        tasks: tuple[Task, ...],
+        spec: TaskSpec | None = None,
+    ) -> Plan:
+        """The Plan of :meth:`to_dict`'s JSON of A*'s plan (the planner 'optimal') of these
+        tasks (as :func:`planned_tasks` gives them) on this scene; its ``to_dict`` is the
+        JSON again.
+
+        Raises:
+            PlanError: the JSON is not such a plan, or names what the scene lacks.
+        """
+
+        def commands(name: str) -> tuple[str, ...]:
+            value = data.get(name)
+            if not isinstance(value, list) or not all(isinstance(c, str) for c in value):
+                raise PlanError(f"plan JSON: '{name}' is not a list of commands")
+            return tuple(value)
+
+        if data.get("format") != PLAN_FORMAT or data.get("planner") != "optimal":
+            raise PlanError(f"plan JSON: not a {PLAN_FORMAT} plan of the optimal planner")
+        asked = [
+            {"object": t.object, "support": t.support, "room": t.room, "relation": t.relation}
+            for t in tasks
+        ]
+        if data.get("scene") != scene.name or data.get("tasks") != asked:
+            raise PlanError("plan JSON: a plan of another scene or other tasks")
+        shortest, plan = commands("shortest_plan"), commands("plan")
+        items, repairs = data.get("subtasks"), data.get("repairs", [])
+        if not isinstance(repairs, list) or not all(isinstance(r, str) for r in repairs):
+            raise PlanError("plan JSON: 'repairs' is not a list of notes")
+        if (plan != shortest and not repairs) or not isinstance(items, list):
+            raise PlanError("plan JSON: the plan is not the shortest one, or has no sub-tasks")
+        subtasks = tuple(
+            SubTask.from_dict(item, f"plan JSON: subtasks[{i}]") for i, item in enumerate(items)
+        )
+        check_subtasks(scene, subtasks, "plan JSON: sub-task")
+        search, learned, seconds = data.get("search"), data.get("q_learning"), data.get("seconds")
+        states = search.get("states_explored") if isinstance(search, dict) else None
+        if not isinstance(states, int) or not isinstance(learned, dict):
+            raise PlanError("plan JSON: no 'search.states_explored' or 'q_learning'")
+        if not isinstance(seconds, dict) or not all(
+            isinstance(v, int | float) for v in seconds.values()
+        ):
+            raise PlanError("plan JSON: 'seconds' is not a table of timings")
+        config, seed = learned.get("config"), learned.get("seed")
+        if config != QLearningConfig().as_dict() or not isinstance(seed, int):
+            raise PlanError("plan JSON: Q-learning's settings are not the default ones")
+        found = SearchResult(shortest, states, float(seconds.get("search", 0.0)))
+        return cls(scene, tuple(tasks), plan, subtasks, shortest, found, None,
+                   QLearningConfig(), seed, {k: float(v) for k, v in seconds.items()},
+                   "optimal", spec, tuple(repairs))  # fmt: skip
 
 
 #: the planners ``make_plan`` knows: A* on the grounded game (proven shortest; the default),
 #: Table A1's Q-learning (its plan when it reaches the goal, else A*'s), and both compared
 PLANNERS = ("optimal", "q-learning", "compare")
+
+
+def planned_tasks(tasks, spec: TaskSpec | None = None) -> tuple[Task, ...]:
+    """The tasks a plan is made of: the spec's placements when it is a final-state task,
+    its objectives when it is a task with time, else ``tasks``."""
+    if spec is not None and spec.reach is not None:
+        return tuple(spec.reach)
+    if spec is not None:
+        return tuple(spec.objectives)
+    return tuple(tasks)
+
+
 #: Q-learning's wall-clock budget unless told (Table A1's episodes take 0.2-0.3 s on the
 #: bundled scenes and minutes on a large house)
 Q_LEARNING_SECONDS = 120.0
@@ -136,21 +209,23 @@ def make_plan(
     tasks, exactly as above; any other spec by A* in the product of the game and its
     automaton (:func:`~taskdecomp.planner.temporal.product_plan`), ``tasks`` ignored.
     """
+    from taskdecomp.abstraction.game import build_game
+    from taskdecomp.planner.execute import carry_out
     from taskdecomp.planner.grounded import GroundedGame, optimal_plan
+    from taskdecomp.planner.model import TextWorldModel
+    from taskdecomp.planner.qlearning import q_learning
 
     if planner not in PLANNERS:
         raise PlanError(f"unknown planner '{planner}'; choose one of: {', '.join(PLANNERS)}")
     if learn is not None:  # the older switch: learn=False is the optimal planner alone
         planner = "q-learning" if learn else "optimal"
-    if spec is not None and spec.reach is not None:
-        tasks = spec.reach
     temporal = spec is not None and spec.reach is None
     if spec is not None and temporal and planner != "optimal":
         raise PlanError(
             f"{scene.label}: Q-learning plans final-state tasks; the task with time "
             f"'{spec.text}' is planned by the optimal planner (leave out --planner)"
         )
-    tasks = tuple(spec.objectives) if temporal and spec is not None else tuple(tasks)
+    tasks = planned_tasks(tasks, spec)
     config = config or QLearningConfig()
     seconds = {}
     started = time.perf_counter()
@@ -173,10 +248,17 @@ def make_plan(
     learned = learning.plan if planner == "q-learning" and learning is not None else None
     commands = learned if learned is not None else shortest
     started = time.perf_counter()
+    if temporal:
+        from taskdecomp.planner.temporal import TEMPORAL_SKIPPED
+
+        grounded = GroundedGame(text_game, skipped=TEMPORAL_SKIPPED, prune=False)
+    commands, repairs = carry_out(scene, tasks, spec, commands, grounded)
+    seconds["carry_out"] = time.perf_counter() - started
+    started = time.perf_counter()
     subtasks = merge(scene, commands)
     seconds["merge"] = time.perf_counter() - started
     return Plan(scene, tasks, commands, subtasks, shortest, search, learning, config, seed,
-                seconds, planner, spec)  # fmt: skip
+                seconds, planner, spec, repairs)  # fmt: skip
 
 
 def load_plan(path: str | Path, scene: Scene | None = None) -> tuple[SubTask, ...]:

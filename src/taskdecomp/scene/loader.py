@@ -19,7 +19,7 @@ from typing import Any, NoReturn
 
 import yaml
 
-from taskdecomp.files import size_limit, yaml_anchor_line
+from taskdecomp.files import yaml_anchor_line
 from taskdecomp.scene.errors import (
     SceneError,
     SceneFieldError,
@@ -29,17 +29,16 @@ from taskdecomp.scene.errors import (
     SceneSyntaxError,
 )
 from taskdecomp.scene.errors import did_you_mean as _did_you_mean
-from taskdecomp.scene.geometry import components
 from taskdecomp.scene.kinds import KINDS
 from taskdecomp.scene.limits import (
-    MAX_CELLS,
-    MAX_CELLS_VARIABLE,
     SceneLoader,
     check_size,
 )
 from taskdecomp.scene.model import Cell, Scene
+from taskdecomp.scene.parse_map import MapParsing
 from taskdecomp.scene.parse_objects import ObjectParsing
 from taskdecomp.scene.parse_rooms import RoomParsing
+from taskdecomp.scene.zones import ZoneError, plan_zones
 
 __all__ = [
     "SceneError",
@@ -102,7 +101,7 @@ def parse_scene(text: str, source: Path | None = None) -> Scene:
     return _SceneParser(text, source).parse()
 
 
-class _SceneParser(ObjectParsing, RoomParsing):
+class _SceneParser(MapParsing, ObjectParsing, RoomParsing):
     """One pass over one file: YAML nodes for line numbers, plain values for the content."""
 
     def __init__(self, text: str, source: Path | None) -> None:
@@ -231,6 +230,7 @@ class _SceneParser(ObjectParsing, RoomParsing):
         self.check_locks(objects)
         self.check_doors(objects, doors)
         self.check_reachable(rooms, doors, room_of.get(agent_cell))
+        zones, exits, holder_zones = self.cut_zones(rooms, doors, objects)
         direction = self.parse_agent(data)
         objectives = self.parse_task(data)
         for i, objective in enumerate(objectives):
@@ -262,105 +262,27 @@ class _SceneParser(ObjectParsing, RoomParsing):
             source=self.source,
             spec=spec,
             spec_line=self.lines.get(("spec",)),
+            zones=zones,
+            exits=exits,
+            holder_zones=holder_zones,
         )
 
-    def parse_map(self, text: str) -> list[str]:
-        rows = [row.rstrip() for row in text.split("\n")]
-        while rows and not rows[-1]:
-            rows.pop()
-        if len(rows) < 3:
-            self.fail(SceneMapError, "a map needs at least 3 rows", ("map",))
-        width = len(rows[0])
-        for y, row in enumerate(rows):
-            if len(row) != width:
-                self.fail_at_cell(
-                    SceneMapError,
-                    f"ragged map: this row has {len(row)} cells, the first has {width}",
-                    (0, y),
-                    "Make every row the same length",
-                )
-        limit = size_limit(MAX_CELLS_VARIABLE, MAX_CELLS)
-        if width * len(rows) > limit:
-            self.fail(
-                SceneMapError,
-                f"the map has {width} x {len(rows)} = {width * len(rows):,} cells, more than "
-                f"the {limit:,} allowed",
-                ("map",),
-                f"Draw the home smaller, or set {MAX_CELLS_VARIABLE} to raise the limit",
+    def cut_zones(self, rooms, doors, objects):
+        """The text game's places (:mod:`taskdecomp.scene.zones`), or the room it cannot
+        express, at its first cell."""
+        obstacles = {c: o.name for o in objects if o.is_holder for c in o.covers}
+        floor = [o.cell for o in objects if o.is_movable and o.holder is None]
+        try:
+            return plan_zones(
+                ((r.name, r.cells) for r in rooms),
+                ((d.name, d.cell, d.rooms, d.sides) for d in doors),
+                obstacles,
+                floor,
             )
-        return rows
-
-    def entry_is_door(self, legend: dict, key: str) -> bool:
-        entry = legend.get(key)
-        kind = KINDS.get(str(entry.get("kind"))) if isinstance(entry, dict) else None
-        return kind is not None and kind.door
-
-    def place_letters(self, rows: list[str], legend: dict) -> dict[str, Cell]:
-        letters: dict[str, Cell] = {}
-        for y, row in enumerate(rows):
-            for x, char in enumerate(row):
-                if char in (WALL, FLOOR, AGENT):
-                    continue
-                if char not in legend:
-                    self.fail_at_cell(
-                        SceneMapError,
-                        f"letter '{char}' has no entry under objects",
-                        (x, y),
-                        f"Add '{char}: {{name: ..., kind: ...}}' under objects, "
-                        "or use '#' for wall and '.' for floor",
-                    )
-                if char in letters:
-                    first = letters[char]
-                    self.fail_at_cell(
-                        SceneMapError,
-                        f"letter '{char}' is also at column {first[0]}, row {first[1]}",
-                        (x, y),
-                        "Each letter places one object: give the second its own letter",
-                    )
-                letters[char] = (x, y)
-        height, width = len(rows), len(rows[0])
-        for y, row in enumerate(rows):
-            for x, char in enumerate(row):
-                if x in (0, width - 1) or y in (0, height - 1):
-                    if char in letters:
-                        self.fail_at_cell(
-                            SceneObjectError,
-                            f"object '{char}' stands on the outer wall",
-                            (x, y),
-                            "Objects stand inside rooms and doors in inner walls: move it in",
-                        )
-                    if char != WALL:
-                        self.fail_at_cell(
-                            SceneMapError,
-                            "the map is not closed by walls",
-                            (x, y),
-                            "Make the first and last row and column all '#'",
-                        )
-        return letters
-
-    def find_agent(self, rows: list[str]) -> Cell:
-        cells = [
-            (x, y) for y, row in enumerate(rows) for x, char in enumerate(row) if char == AGENT
-        ]
-        if not cells:
-            self.fail(
-                SceneMapError,
-                "no agent: the map has no '@'",
-                ("map",),
-                "Put one '@' on a free cell",
-            )
-        if len(cells) > 1:
+        except ZoneError as error:
             self.fail_at_cell(
-                SceneMapError,
-                f"a second agent '@' (the first is at column {cells[0][0]}, row {cells[0][1]})",
-                cells[1],
-                "Keep exactly one '@'",
+                SceneObjectError,
+                str(error),
+                error.cell,
+                "Move a door to another wall of the room, or split the room with a wall",
             )
-        return cells[0]
-
-    def find_components(self, rows, walls, door_cells) -> list[frozenset[Cell]]:
-        """Free cells joined without crossing a wall or a door, in reading order."""
-        blocked = walls | door_cells
-        return components(
-            (x, y) for y, row in enumerate(rows) for x in range(len(row)) if (x, y) not in blocked
-        )

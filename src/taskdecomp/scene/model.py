@@ -22,9 +22,11 @@ __all__ = [
     "KINDS",
     "Cell",
     "Door",
+    "Exit",
     "Room",
     "Scene",
     "SceneObject",
+    "Zone",
 ]
 
 Cell = tuple[int, int]
@@ -50,6 +52,8 @@ class SceneObject:
         holder: the container or support it starts in or on, if any.
         relation: "in" or "on" when it has a holder, else None.
         aliases: other names commands may use ("refrigerator" for the fridge).
+        cells: every map cell it covers: furniture drawn over several cells (a sofa ``SS``)
+            covers them all; empty for an object in or on another. ``cell`` is the first.
     """
 
     name: str
@@ -61,6 +65,12 @@ class SceneObject:
     holder: str | None = None
     relation: str | None = None
     aliases: tuple[str, ...] = ()
+    cells: tuple[Cell, ...] = ()
+
+    @property
+    def covers(self) -> tuple[Cell, ...]:
+        """The map cells it stands on (its one cell for most objects)."""
+        return self.cells or (self.cell,)
 
     @property
     def spec(self) -> Kind:
@@ -99,6 +109,26 @@ class Door:
 
 
 @dataclass(frozen=True)
+class Zone:
+    """A place of the text game: a room, or a part of one cut by :mod:`taskdecomp.scene.zones`."""
+
+    name: str
+    room: str
+    cells: frozenset[Cell]
+
+
+@dataclass(frozen=True)
+class Exit:
+    """A way between two zones: a door, or an open passage between zones of one room."""
+
+    zones: tuple[str, str]
+    #: the side of zones[0] and of zones[1] it leaves by, e.g. ("east", "west")
+    sides: tuple[str, str]
+    #: the door's name, or None for an open passage between two zones of one room
+    door: str | None
+
+
+@dataclass(frozen=True)
 class Scene:
     """A validated scene. Build one with :func:`taskdecomp.scene.load_scene`."""
 
@@ -124,13 +154,47 @@ class Scene:
     #: :func:`taskdecomp.spec.scene_spec`), and its line in the file
     spec: str | None = None
     spec_line: int | None = None
+    #: the places of the text game: each room whole, or cut into zones (scene.zones)
+    zones: tuple[Zone, ...] = ()
+    #: the ways between zones: the doors, and the passages between zones of one room
+    exits: tuple[Exit, ...] = ()
+    #: piece of furniture -> the zone the text game has it in (where it is used from)
+    holder_zones: dict[str, str] = field(default_factory=dict, compare=False)
     _room_of_cell: dict[Cell, str] = field(default_factory=dict, repr=False, compare=False)
+    _zone_of_cell: dict[Cell, str] = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if not self._room_of_cell:
             for room in self.rooms:
                 for cell in room.cells:
                     self._room_of_cell[cell] = room.name
+        if not self.zones:  # a Scene built by hand: each room one zone, each door an exit
+            zones = tuple(Zone(r.name, r.name, r.cells) for r in self.rooms)
+            exits = tuple(Exit(d.rooms, d.sides, d.name) for d in self.doors)
+            object.__setattr__(self, "zones", zones)
+            object.__setattr__(self, "exits", exits)
+        if not self._zone_of_cell:
+            for zone in self.zones:
+                for cell in zone.cells:
+                    self._zone_of_cell[cell] = zone.name
+
+    def zone_of(self, cell: Cell | Iterable[Any]) -> str | None:
+        """The zone of the text game a cell belongs to (its room's name when the room is
+        one zone); None for walls and door cells."""
+        x, y = cell
+        return self._zone_of_cell.get((int(x), int(y)))
+
+    def zone(self, name: str) -> Zone:
+        for zone in self.zones:
+            if zone.name == name:
+                return zone
+        raise KeyError(name)
+
+    def zone_of_object(self, name: str) -> str | None:
+        """The zone the text game has a piece of furniture or a thing on the floor in."""
+        if name in self.holder_zones:
+            return self.holder_zones[name]
+        return self.zone_of(self.object(name).cell)
 
     def room_of(self, cell: Cell | Iterable[Any]) -> str | None:
         """The room a cell (or a position such as MiniGrid's agent_pos) belongs to; None

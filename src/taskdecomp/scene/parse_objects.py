@@ -36,6 +36,7 @@ class ObjectParsing:
     mapping: Any
     read_aliases: Any
     claim_name: Any
+    pieces: dict[str, tuple[Cell, ...]]
 
     def build_objects(self, legend, letters, rooms) -> tuple[SceneObject, ...]:
         taken = {room.name.lower(): ("rooms", room.name) for room in rooms}
@@ -123,6 +124,7 @@ class ObjectParsing:
                     holder=holder,
                     relation=relation,
                     aliases=aliases,
+                    cells=self.pieces[key] if is_letter and len(self.pieces[key]) > 1 else (),
                 )
             )
         return tuple(objects)
@@ -226,33 +228,8 @@ class ObjectParsing:
                 )
 
     def check_doors(self, objects: tuple[SceneObject, ...], doors: tuple[Door, ...]) -> None:
-        """What the text game cannot express: a room has one exit per compass side, two
-        rooms are linked once, and a key matches one lock."""
-        letters = {obj.name: obj.letter for obj in objects}
-        exits: dict[tuple[str, str], str] = {}
-        joined: dict[frozenset[str], str] = {}
-        for door in doors:
-            where = ("objects", letters[door.name])
-            for room, side in zip(door.rooms, door.sides, strict=True):
-                if (room, side) in exits:
-                    self.fail(
-                        SceneObjectError,
-                        f"the {room} has two doors on its {side} side ('{exits[room, side]}' "
-                        f"and '{door.name}'); a room has one exit per compass side",
-                        where,
-                        "Move one door to another wall of the room",
-                    )
-                exits[room, side] = door.name
-            pair = frozenset(door.rooms)
-            if pair in joined:
-                self.fail(
-                    SceneObjectError,
-                    f"the {door.rooms[0]} and the {door.rooms[1]} are joined by two doors "
-                    f"('{joined[pair]}' and '{door.name}'); two rooms are linked once",
-                    where,
-                    "Remove one door or put a room between them",
-                )
-            joined[pair] = door.name
+        """A key matches one lock. (Several doors on one side of a room, or between the same
+        two rooms, are cut into zones: :mod:`taskdecomp.scene.zones`.)"""
         locked = [o for o in objects if KINDS[o.kind].door and o.state == "locked"]
         keys = [o for o in objects if KINDS[o.kind].unlocks]
         for lock in locked:

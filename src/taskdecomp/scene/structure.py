@@ -25,7 +25,7 @@ class StructureError(TaskdecompError):
 
 def _obstacles(scene: Scene) -> dict[Cell, str]:
     """Cells no agent stands on, whatever is moved: supports and containers."""
-    return {o.cell: o.name for o in scene.holders}
+    return {cell: o.name for o in scene.holders for cell in o.covers}
 
 
 def rooms_disconnected(scene: Scene) -> str | None:

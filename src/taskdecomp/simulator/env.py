@@ -144,9 +144,12 @@ class SceneEnv(MiniGridEnv):
         # objects anew each episode: they are mutable and the episode changes them
         self.objects = {obj.name: build_object(obj) for obj in self.scene.objects}
         self._holders = [w for w in self.objects.values() if isinstance(w, Holder)]
+        self._pieces = {o.name: o.cells for o in self.scene.objects if len(o.cells) > 1}
         for obj in self.scene.objects:
             if obj.holder is None:
                 self.put_obj(self.objects[obj.name], *obj.cell)
+                for x, y in obj.cells[1:]:  # furniture over several cells: one object on each
+                    self.grid.set(x, y, self.objects[obj.name])
             else:
                 self._holder(obj.holder).items.append(self.objects[obj.name])
         self.agent_pos = self.scene.agent_cell
@@ -167,6 +170,8 @@ class SceneEnv(MiniGridEnv):
         ahead = self.grid.get(*front)
         if action in (HomeActions.pickup, HomeActions.drop, HomeActions.toggle):
             self._changed.append((int(front[0]), int(front[1])))  # encoded again at gen_obs
+            if isinstance(ahead, Holder) and ahead.name in self._pieces:
+                self._changed += self._pieces[ahead.name]  # each cell of the piece shows it
         if isinstance(ahead, Holder) and action in (HomeActions.pickup, HomeActions.drop):
             self._use_holder(ahead, action)
             # MiniGrid's no-op still counts the step and renders the observation
@@ -184,6 +189,7 @@ class SceneEnv(MiniGridEnv):
         # an env pickled in a checkpoint from before the encoded grid: encoded at first use
         state.setdefault("_codes", None)
         state.setdefault("_changed", [])
+        state.setdefault("_pieces", {})
         self.__dict__.update(state)
 
     def gen_obs(self) -> dict:

@@ -35,17 +35,23 @@ def _ahead(cell: Cell, direction: int) -> Cell:
 
 
 def path_to_face(
-    env: SceneEnv, target: Cell, allowed: set[Cell] | None = None
+    env: SceneEnv,
+    target: Cell | frozenset[Cell] | set[Cell],
+    allowed: set[Cell] | frozenset[Cell] | None = None,
+    into: bool = False,
 ) -> list[HomeActions] | None:
-    """Breadth-first over (cell, direction): actions to end facing ``target``; None if no
-    walkable path exists. ``allowed`` limits the cells the agent may cross."""
+    """Breadth-first over (cell, direction): actions to end facing ``target`` (a cell, or
+    any cell of a set: a piece of furniture over several); with ``into``, to end standing on
+    one of them. None if no walkable path exists. ``allowed`` limits the cells the agent may
+    cross."""
+    targets = {tuple(target)} if isinstance(target, tuple) else set(target)
     start = (as_cell(env.agent_pos), int(env.agent_dir))
     parent: dict[tuple[Cell, int], tuple[tuple[Cell, int], HomeActions] | None] = {start: None}
     frontier = deque([start])
     while frontier:
         pose = frontier.popleft()
         cell, direction = pose
-        if _ahead(cell, direction) == tuple(target):
+        if (cell if into else _ahead(cell, direction)) in targets:
             actions = []
             while (step := parent[pose]) is not None:
                 pose, action = step
@@ -65,8 +71,23 @@ def path_to_face(
     return None
 
 
+def _furniture(scene: Scene) -> set[Cell]:
+    return {cell for obj in scene.holders for cell in obj.covers}
+
+
+def _piece(scene: Scene, target: Cell) -> list[Cell]:
+    """The cells to face for ``target``: every cell of the piece of furniture it is a cell
+    of (facing any one of them is facing the piece), else the cell alone."""
+    target = (int(target[0]), int(target[1]))
+    for obj in scene.holders:
+        if target in obj.covers:
+            return list(obj.covers)
+    return [target]
+
+
 def distances_to_face(scene: Scene, target: Cell) -> dict[Cell, int]:
-    """Breadth-first from the cells next to ``target``: cell -> the fewest forward moves from
+    """Breadth-first from the cells next to ``target`` (every cell of its piece, for a piece
+    of furniture drawn over several): cell -> the fewest forward moves from
     it to a cell from which the agent can face ``target`` (turns not counted). Walls,
     containers and supports block; doors are crossed whatever their state and movables are
     ignored, so the field depends on the scene alone and holds for every episode. A cell
@@ -78,7 +99,8 @@ def distances_to_face(scene: Scene, target: Cell) -> dict[Cell, int]:
     >>> field[(4, 2)], field[(1, 1)]
     (0, 6)
     """
-    blocked = {tuple(target), *scene.walls} | {obj.cell for obj in scene.holders}
+    piece = _piece(scene, target)
+    blocked = {*piece, *scene.walls} | _furniture(scene)
 
     def open_neighbours(cell: Cell):
         for dx, dy in STEPS.values():
@@ -86,7 +108,7 @@ def distances_to_face(scene: Scene, target: Cell) -> dict[Cell, int]:
             if 0 <= nxt[0] < scene.width and 0 <= nxt[1] < scene.height and nxt not in blocked:
                 yield nxt
 
-    field = dict.fromkeys(open_neighbours(target), 0)
+    field = dict.fromkeys((n for cell in sorted(piece) for n in open_neighbours(cell)), 0)
     frontier = deque(field)
     while frontier:
         cell = frontier.popleft()
@@ -102,16 +124,18 @@ def actions_to_face(scene: Scene, target: Cell) -> dict[tuple[Cell, int], int]:
     moves (turns and forward moves) from that pose to one facing ``target``, with what
     blocks and what does not as in :func:`distances_to_face`, so never more than the moves
     in any episode. Directions are MiniGrid's (0 east, 1 south, 2 west, 3 north)."""
-    blocked = {tuple(target), *scene.walls} | {obj.cell for obj in scene.holders}
+    piece = _piece(scene, target)
+    blocked = {*piece, *scene.walls} | _furniture(scene)
 
     def free(cell) -> bool:
         return 0 <= cell[0] < scene.width and 0 <= cell[1] < scene.height and cell not in blocked
 
     field: dict[tuple[Cell, int], int] = {}
-    for direction, (dx, dy) in enumerate(DIR_TO_VEC):
-        cell = (target[0] - int(dx), target[1] - int(dy))
-        if free(cell):
-            field[(cell, direction)] = 0
+    for x, y in sorted(piece):
+        for direction, (dx, dy) in enumerate(DIR_TO_VEC):
+            cell = (x - int(dx), y - int(dy))
+            if free(cell):
+                field[(cell, direction)] = 0
     frontier = deque(field)
     while frontier:
         pose = frontier.popleft()

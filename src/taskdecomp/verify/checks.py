@@ -112,7 +112,9 @@ def check_a1(scene: Scene, task: Task, subtasks: tuple[SubTask, ...]) -> Check:
     named += [n for s in subtasks for n in (s.object, s.target, s.key) if n is not None]
     scene_names = {o.name for o in scene.objects} | {r.name for r in scene.rooms}
     missing_scene = sorted({n for n in named if n not in scene_names})
-    missing_text = sorted(scene_names - text_names)
+    # a room cut into zones is in the game as its zones (taskdecomp.scene.zones)
+    in_game = {o.name for o in scene.objects} | {z.name for z in scene.zones}
+    missing_text = sorted(in_game - text_names)
     if missing_scene or missing_text:
         parts = []
         if missing_scene:
@@ -123,7 +125,12 @@ def check_a1(scene: Scene, task: Task, subtasks: tuple[SubTask, ...]) -> Check:
     return Check(
         "A1 objects identified",
         True,
-        f"{len(scene.objects)} objects and {len(scene.rooms)} rooms in both worlds",
+        f"{len(scene.objects)} objects and {len(scene.rooms)} rooms in both worlds"
+        + (
+            f" (the rooms as {len(scene.zones)} places)"
+            if len(scene.zones) > len(scene.rooms)
+            else ""
+        ),
     )
 
 

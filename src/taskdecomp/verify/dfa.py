@@ -53,7 +53,7 @@ class SceneDFA:
         self.movable_index = {o.name: i for i, o in enumerate(self.movables)}
         self.holder_index = {o.name: i for i, o in enumerate(self.holders)}
         self.switch_index = {o.name: i for i, o in enumerate(self.switches)}
-        self.holder_at = {o.cell: i for i, o in enumerate(self.holders)}
+        self.holder_at = {c: i for i, o in enumerate(self.holders) for c in o.covers}
         self.door_at = {o.cell: self.switch_index[o.name] for o in scene.door_objects}
         self.container_switch = {
             i: self.switch_index[o.name] for i, o in enumerate(self.holders) if o.spec.opens

@@ -1,4 +1,4 @@
-# expect: has two doors on its east side
+# Two doors on the east side of one room: the room is cut into two zones (once refused).
 map: |
   #######
   #@..#.#

@@ -1,0 +1,168 @@
+"""A plan carried out in the simulator before anyone is shown it.
+
+Holds:
+    carry_out -- the plan's commands realized in MiniGrid from every start direction, the
+        facts of both worlds compared after each; a thing on the floor that stands in the
+        only way is moved aside (its take and drop put in the plan), else the plan is refused
+        with the command, the start direction and what stands in the way.
+    CarryOutError -- no plan the robot can carry out was found from the abstract one.
+
+Why. The text game does not see where things lie inside a room: a ball on the floor in the
+only gap between two pieces of furniture blocks the way in MiniGrid, never in TextWorld. A
+plan printed must be one the robot can carry out; this is verify's faithfulness check, run on
+every plan, with the one repair the abstraction allows (the thing in the way taken and set
+down where it leaves its zone walkable: :func:`taskdecomp.abstraction.realize.drop_cell`).
+"""
+
+from __future__ import annotations
+
+import copy
+
+from taskdecomp.abstraction.facts import facts_of_state
+from taskdecomp.abstraction.realize import RealizationError, realize
+from taskdecomp.errors import TaskdecompError
+from taskdecomp.scene.model import DIRECTIONS, Scene
+from taskdecomp.simulator.env import SceneEnv
+from taskdecomp.task.model import Task
+
+__all__ = ["CarryOutError", "carry_out"]
+
+#: repairs tried before the plan is refused
+MAX_REPAIRS = 8
+
+
+class CarryOutError(TaskdecompError):
+    """The plan has a command the robot cannot carry out in the simulator."""
+
+
+class _StepFailedError(Exception):
+    def __init__(self, direction: int, index: int, reason: str, envs: list[SceneEnv]) -> None:
+        #: the simulator before each command up to the failed one (none: the facts disagree)
+        self.direction, self.index, self.reason, self.envs = direction, index, reason, envs
+
+
+def carry_out(
+    scene: Scene, tasks, spec, commands: tuple[str, ...], grounded
+) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """The commands, checked (and repaired) in the simulator; and a note per repair.
+
+    ``grounded``: the game's :class:`~taskdecomp.planner.grounded.GroundedGame`, whose
+    actions (pruned ones too) step the abstract state.
+
+    Raises:
+        CarryOutError: a command fails from some start direction and no repair helps.
+    """
+    notes: list[str] = []
+    tried = {commands}
+    for _ in range(MAX_REPAIRS + 1):
+        try:
+            _check(scene, tasks, spec, commands, grounded)
+            return commands, tuple(notes)
+        except _StepFailedError as failure:
+            repaired = _repair(scene, commands, failure, grounded)
+            if repaired is not None and repaired[0] in tried:
+                repaired = None
+            if repaired is None:
+                raise CarryOutError(
+                    f"{scene.label}: the plan cannot be carried out in the simulator: facing "
+                    f"{DIRECTIONS[failure.direction]} at the start, command "
+                    f"{failure.index + 1} '{commands[failure.index]}': {failure.reason}. Move "
+                    "what stands in the way on the map (taskdecomp verify shows the check)"
+                ) from None
+            commands, note = repaired
+            tried.add(commands)
+            notes.append(note)
+    raise CarryOutError(f"{scene.label}: the plan needed more than {MAX_REPAIRS} repairs")
+
+
+def _env(scene: Scene, tasks, spec) -> SceneEnv:
+    task = tasks[0] if tasks else None
+    if task is None and spec is None:
+        task = Task(*_any_placement(scene))
+    return SceneEnv(scene, task, spec=spec if task is None else None)
+
+
+def _any_placement(scene: Scene) -> tuple[str, str, str]:
+    thing = next(o for o in scene.objects if o.is_movable)
+    holder = next(o for o in scene.holders if o.name != thing.holder)
+    return thing.name, holder.name, scene.room_of(holder.cell) or ""
+
+
+def _named(grounded, state: int) -> frozenset[tuple[str, ...]]:
+    name = grounded.text_game.name_of
+    return frozenset(
+        (f.name, *(name(v.name) for v in f.arguments))
+        for i, f in enumerate(grounded.facts)
+        if state >> i & 1
+    )
+
+
+def _step(grounded, state: int, command: str) -> int | None:
+    for action in grounded.actions:
+        if action.command == command and state & action.pre == action.pre:
+            return grounded.apply(state, action)
+    return None
+
+
+def _check(scene: Scene, tasks, spec, commands, grounded) -> None:
+    directions = range(4) if scene.agent_direction is None else [scene.agent_direction]
+    for direction in directions:
+        env = _env(scene, tasks, spec)
+        env.reset(seed=0)
+        env.agent_dir = direction
+        state = grounded.start
+        history: list[SceneEnv] = []
+        for index, command in enumerate(commands):
+            history.append(copy.deepcopy(env))
+            try:
+                realize(env, command)
+            except (RealizationError, KeyError) as error:
+                raise _StepFailedError(direction, index, str(error), history) from None
+            after = _step(grounded, state, command)
+            if after is None:
+                reason = "not a command of the text game here"
+                raise _StepFailedError(direction, index, reason, [])
+            state = after
+            ours, theirs = facts_of_state(scene, env.dfa_state()), _named(grounded, state)
+            if ours != theirs:
+                diff = ", ".join(sorted(map(str, ours ^ theirs)))
+                raise _StepFailedError(direction, index, f"the worlds disagree on {diff}", [])
+
+
+def _repair(scene: Scene, commands, failure: _StepFailedError, grounded):
+    """The thing on the floor whose removal lets the failed command be carried out, taken
+    and dropped before it: just before, or, when the hand is full there, before the latest
+    command with the hand free and the agent in the thing's zone; None if there is none.
+    (The repaired plan is checked again from the start.)"""
+    if not failure.envs:
+        return None
+    failed = failure.envs[-1]
+    command = commands[failure.index]
+    for obj in failed.dfa_state().objects:
+        if not scene.object(obj.name).is_movable or obj.carried or obj.holder is not None:
+            continue
+        trial = copy.deepcopy(failed)
+        trial.grid.set(*obj.cell, None)
+        try:
+            realize(trial, command)
+        except (RealizationError, KeyError):
+            continue
+        zone = scene.zone_of(obj.cell)
+        for index in range(failure.index, -1, -1):
+            env = failure.envs[index]
+            if env.carrying is None and scene.zone_of(env.agent_pos) == zone:
+                where = _floor_cell(env, obj.name)
+                if where != obj.cell:
+                    continue  # the thing was elsewhere then: moved by the plan since
+                inserted = (f"take {obj.name}", f"drop {obj.name}")
+                fixed = (*commands[:index], *inserted, *commands[index:])
+                return fixed, (
+                    f"the {obj.name} at {obj.cell} stood in the way of '{command}': it is "
+                    "taken and set down aside first"
+                )
+    return None
+
+
+def _floor_cell(env: SceneEnv, name: str):
+    obj = env.dfa_state().object(name)
+    return None if obj.carried or obj.holder is not None else obj.cell
