@@ -2,14 +2,65 @@
 
 The system of Petsanis et al., "Decomposing user-defined tasks in a reinforcement learning
 setup using TextWorld" (Frontiers in Robotics and AI, 2023). Importing the package registers
-its Gymnasium ids (``taskdecomp/Medium-v0``, ``taskdecomp/Medium-Dense-v0`` and the others).
+its Gymnasium ids (``taskdecomp/Medium-v0``, ``taskdecomp/Medium-Dense-v0`` and the others):
+at once if Gymnasium is loaded, else as soon as it is, so that ``import taskdecomp`` (and
+the command line, most of whose commands need no Gymnasium) does not load it.
 """
+
+from __future__ import annotations
+
+import sys
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from importlib.machinery import ModuleSpec
 
 __version__ = "0.1.0"
 
 from taskdecomp.errors import TaskdecompError  # noqa: E402
-from taskdecomp.registry import register_envs  # noqa: E402
 
 __all__ = ["TaskdecompError", "__version__"]
 
-register_envs()
+
+def _register() -> None:
+    from taskdecomp.registry import register_envs
+
+    register_envs()
+
+
+class _RegisterWithGymnasium:
+    """A finder of ``sys.meta_path`` (importlib.abc's protocol; not its class, whose import
+    costs more than the rest of this module) that finds nothing itself: it hands on
+    Gymnasium's spec with a loader that registers our ids once the module has run, then
+    leaves ``sys.meta_path``."""
+
+    def find_spec(self, name, path=None, target=None) -> ModuleSpec | None:
+        if name != "gymnasium":
+            return None
+        for finder in sys.meta_path:
+            if finder is self or not hasattr(finder, "find_spec"):
+                continue
+            spec = finder.find_spec(name, path, target)
+            if spec is not None:
+                break
+        else:
+            return None
+        loader = spec.loader
+        if loader is None or not hasattr(loader, "exec_module"):
+            return spec
+        run = loader.exec_module
+
+        def exec_module(module) -> None:
+            run(module)
+            if self in sys.meta_path:
+                sys.meta_path.remove(self)
+            _register()
+
+        loader.exec_module = exec_module  # type: ignore[method-assign]
+        return spec
+
+
+if "gymnasium" in sys.modules:
+    _register()
+elif not any(isinstance(f, _RegisterWithGymnasium) for f in sys.meta_path):
+    sys.meta_path.insert(0, _RegisterWithGymnasium())

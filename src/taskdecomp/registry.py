@@ -12,8 +12,6 @@ classes nor TextWorld.
 
 from __future__ import annotations
 
-import gymnasium as gym
-
 from taskdecomp.reward_names import REWARDS
 from taskdecomp.scene.loader import bundled_scenes
 
@@ -34,6 +32,8 @@ def reward_env_id(scene_name: str, reward: str) -> str:
 
 
 def _register(id: str, entry_point: str, **kwargs) -> None:
+    import gymnasium as gym  # here, not above: ``import taskdecomp`` need not load Gymnasium
+
     if id not in gym.registry:
         gym.register(id=id, entry_point=entry_point, kwargs=kwargs)
 

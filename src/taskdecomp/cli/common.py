@@ -17,10 +17,12 @@ import dataclasses
 import os
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.scene import Scene
-from taskdecomp.task.model import TaskError
+
+if TYPE_CHECKING:  # the command modules import what they use when they run (`--help` is fast)
+    from taskdecomp.scene import Scene
 
 __all__ = [
     "SEED",
@@ -62,8 +64,6 @@ def add_spec_argument(parser: argparse.ArgumentParser) -> None:
 def spec_from(args: argparse.Namespace, scene: Scene):
     """The TaskSpec of ``--spec`` or of words with order or constraints (None: a plain task);
     ``--spec`` refused beside a task."""
-    from taskdecomp.spec import make_spec
-
     text = getattr(args, "spec", None)
     if text is None:
         if args.text is None:
@@ -77,7 +77,14 @@ def spec_from(args: argparse.Namespace, scene: Scene):
                     return spec_of_tasks(scene, default_tasks(scene))
             return None
         args.reading = read_command(scene, args.text, args.yes)
-        return make_spec(scene, args.reading.spec_text) if args.reading.spec_text else None
+        if not args.reading.spec_text:
+            return None
+        from taskdecomp.spec import make_spec
+
+        return make_spec(scene, args.reading.spec_text)
+    from taskdecomp.spec import make_spec
+    from taskdecomp.task.model import TaskError
+
     if args.text is not None or args.object is not None:
         raise TaskError("give a task (words or --object) or a spec (--spec), not both")
     return make_spec(scene, text)
@@ -114,6 +121,7 @@ def tasks_from(args: argparse.Namespace, scene: Scene, menu: bool = False, every
     ``every``, all its objectives). A command in words leaves its Reading in
     ``args.reading`` (None otherwise)."""
     from taskdecomp.task import ask_tasks, default_task, default_tasks, make_task
+    from taskdecomp.task.model import TaskError
 
     flags = [args.object, args.support, args.room]
     read_before = getattr(args, "reading", None)  # by spec_from, for the same words

@@ -5,9 +5,8 @@ from __future__ import annotations
 
 import argparse
 import shutil
+from importlib import resources
 from pathlib import Path
-
-import yaml
 
 from taskdecomp.cli.common import SEED, add_backend_arguments, bounded_int, output_folder
 from taskdecomp.errors import TaskdecompError
@@ -16,6 +15,8 @@ __all__ = ["add_commands", "reproduction_configs"]
 
 
 def _grid_from(args: argparse.Namespace):
+    import yaml
+
     from taskdecomp.experiments.grid import GridError, load_grid, parse_grid
 
     if args.grid:
@@ -147,9 +148,16 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_commands(commands) -> None:
-    from taskdecomp.experiments.grid import bundled_grids
+def _grid_names() -> tuple[str, ...]:
+    """The bundled grids' names (``reproduce`` reads and checks the files when it runs;
+    reading them here would load the trainer's settings and TextWorld for every command)."""
+    folder = resources.files("taskdecomp.experiments") / "grids"
+    return tuple(
+        sorted(p.name[: -len(".yaml")] for p in folder.iterdir() if p.name.endswith(".yaml"))
+    )
 
+
+def add_commands(commands) -> None:
     experiment = commands.add_parser("experiment", help="run a grid of runs and report on it")
     experiment.add_argument(
         "--grid", help="a YAML grid file (axes over any setting, variants, settings)"
@@ -186,7 +194,7 @@ def add_commands(commands) -> None:
     add_backend_arguments(demo)
     demo.set_defaults(run=_cmd_demo)
 
-    groups = tuple(bundled_grids())
+    groups = _grid_names()
     reproduce = commands.add_parser("reproduce", help="the bundled grids: " + ", ".join(groups))
     reproduce.add_argument("--seeds", nargs="+", type=SEED, default=[1, 2, 3])
     reproduce.add_argument("--runs-dir", default="runs/reproduce")

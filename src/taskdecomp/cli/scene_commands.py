@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
 
 from taskdecomp.cli.common import SEED, bounded_int, output_file
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.files import write_atomically
-from taskdecomp.scene import Scene, bundled_scenes, load_scene
+
+if TYPE_CHECKING:
+    from taskdecomp.scene import Scene
 
 __all__ = ["add_commands"]
 
@@ -23,6 +25,8 @@ def _describe(scene: Scene) -> str:
 
 
 def _cmd_scenes(args: argparse.Namespace) -> int:
+    from taskdecomp.scene import bundled_scenes, load_scene
+
     scenes = [load_scene(name) for name in bundled_scenes()] + [load_scene(p) for p in args.paths]
     for scene in scenes:
         print(_describe(scene))
@@ -32,6 +36,8 @@ def _cmd_scenes(args: argparse.Namespace) -> int:
 def _cmd_show(args: argparse.Namespace) -> int:
     from PIL import Image
 
+    from taskdecomp.files import write_atomically
+    from taskdecomp.scene import load_scene
     from taskdecomp.simulator import make_env
 
     out = output_file(args.out, args.force, "--out")
@@ -48,6 +54,7 @@ def _cmd_show(args: argparse.Namespace) -> int:
 
 
 def _cmd_generate(args: argparse.Namespace) -> int:
+    from taskdecomp.files import write_atomically
     from taskdecomp.scene import parse_scene
     from taskdecomp.scene.generate import GenerateError, generate_house
     from taskdecomp.scene.structure import require_structure

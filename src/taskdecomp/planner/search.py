@@ -23,9 +23,12 @@ import time
 from collections import deque
 from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.planner.model import Facts, TextWorldModel
+
+if TYPE_CHECKING:  # annotations only: importing the search loads no TextWorld
+    from taskdecomp.planner.model import Facts, TextWorldModel
 
 __all__ = [
     "ImpossibleTaskError",
