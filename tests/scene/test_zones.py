@@ -267,3 +267,36 @@ objects:
     with pytest.raises(CarryOutError, match="cannot be carried out in the simulator") as caught:
         make_plan(scene, [task])
     assert "'go east'" in str(caught.value) and "facing" in str(caught.value)
+
+
+def test_a_corridor_one_cell_wide_is_a_zone_where_nothing_is_set_down():
+    from taskdecomp.scene.zones import zones_without_drop
+
+    scene = load_scene(HOMES / "house14.yaml")
+    cramped = zones_without_drop(scene)
+    hallway = [z.name for z in scene.zones if z.room == "hallway"]
+    # the dead ends of the hallway take a thing; every cell between them is on the way
+    assert set(hallway[1:-1]) <= cramped and not {hallway[0], hallway[-1]} & cramped
+    assert not cramped & {"bedroom", "living room", "kitchen"}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("home", "command"),
+    [
+        ("house14.yaml", "put the hammer on the bookshelf"),
+        ("apartment.yaml", "put the notebook on the table"),
+        ("apartment.yaml", "put the book on the bed"),
+    ],
+)
+def test_hand_drawn_homes_plan_keys_in_drawers_behind_doors_and_the_robot_carries_it_out(
+    home, command
+):
+    from taskdecomp.planner import make_plan
+    from taskdecomp.task import parse_command
+    from taskdecomp.verify.checks import check_abstraction
+
+    scene = load_scene(HOMES / home)
+    (task,) = parse_command(scene, command).tasks
+    plan = make_plan(scene, [task])
+    assert plan.optimal and check_abstraction(scene, task, plan.commands).passed

@@ -51,8 +51,8 @@ def _face(env: SceneEnv, cell, command: str, into: frozenset[Cell] | None = None
 
 def drop_cell(env: SceneEnv) -> Cell | None:
     """A free cell of the agent's zone, which the agent can walk to, where a dropped object
-    leaves the zone's walkable cells (those the agent reaches) connected and every object and
-    door beside them still beside them."""
+    leaves the zone's walkable cells (those the agent reaches) connected and every object,
+    door and neighbouring zone beside them still beside them."""
     room = env.scene.zone(env.scene.zone_of(env.agent_pos) or "")
     agent = as_cell(env.agent_pos)
     free = {c for c in room.cells if walkable(env, c)} | {agent}
@@ -61,11 +61,16 @@ def drop_cell(env: SceneEnv) -> Cell | None:
     def beside(cell: Cell):
         return ((cell[0] + dx, cell[1] + dy) for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)))
 
-    faced = {
+    zone = env.scene.zone_of(agent)
+    faced = {  # objects and doors beside the walkable cells, and the next zones' cells
         n
         for c in reached
         for n in beside(c)
-        if n not in reached and env.grid.get(*n) is not None and env.grid.get(*n).type != "wall"
+        if n not in reached
+        and (
+            (env.grid.get(*n) is not None and env.grid.get(*n).type != "wall")
+            or env.scene.zone_of(n) not in (None, zone)
+        )
     }
     for cell in sorted(
         reached - {agent}, key=lambda c: (abs(c[0] - agent[0]) + abs(c[1] - agent[1]), c)

@@ -51,6 +51,7 @@ from taskdecomp.planner.prune import useless_actions
 from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult
 from taskdecomp.planner.stacks import Stacks
 from taskdecomp.scene.geometry import cheapest
+from taskdecomp.scene.zones import zones_without_drop
 
 __all__ = ["SKIPPED_VERBS", "GroundedAction", "GroundedGame", "optimal_plan"]
 
@@ -101,10 +102,18 @@ class GroundedGame:
         ordered = sorted(actions.values(), key=str)
         commands = Inform7Game(game).gen_commands_from_actions(ordered)
         self.actions: list[GroundedAction] = []
+        # nothing is dropped where it would block the way (a corridor one cell wide)
+        cramped = zones_without_drop(text_game.scene)
         # one command text can name several actions ('go east' from each room): keep them all
         for command, action in sorted(zip(commands, ordered, strict=True), key=lambda p: p[0]):
             pre, post = set(action.preconditions), set(action.postconditions)
             rooms = [f for f in pre if f.name == "at" and f.arguments[0].name == "P"]
+            if (
+                command.startswith("drop ")
+                and rooms
+                and text_game.name_of(rooms[0].arguments[1].name) in cramped
+            ):
+                continue
             self.actions.append(
                 GroundedAction(
                     command,

@@ -286,3 +286,28 @@ def _passage_sides(parts, ends, axis) -> list[tuple[str, str]] | None:
         used[i + 1].add(OPPOSITE[side])
         found.append((side, OPPOSITE[side]))
     return found
+
+
+def zones_without_drop(scene) -> frozenset[str]:
+    """The zones where nothing can be set down without blocking the way: every free cell,
+    once taken, splits the zone's free cells or cuts a door, a piece of furniture or the next
+    zone off from them (a corridor one cell wide). The planners never drop there."""
+    furniture = {c for o in scene.holders for c in o.covers}
+    doors = {o.cell for o in scene.door_objects}
+    found = set()
+    for zone in scene.zones:
+        free = set(zone.cells) - furniture
+        faced = {
+            n
+            for c in free
+            for n in _neighbours(c)
+            if n not in free
+            and (n in furniture or n in doors or scene.zone_of(n) not in (None, zone.name))
+        }
+        if not any(
+            len(components(free - {cell})) == 1
+            and all(any(n in free - {cell} for n in _neighbours(f)) for f in faced)
+            for cell in free
+        ):
+            found.add(zone.name)
+    return frozenset(found)
