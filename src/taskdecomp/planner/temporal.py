@@ -6,14 +6,65 @@ Holds:
     fact_letters -- the game's facts -> the automaton's letters (the labelling function of the
         abstraction).
 
-The product's states are (game state, automaton state); a command moves the game, and the
-automaton reads the atoms true in the new game state. A state whose automaton state is dead
-(a constraint broken) is never entered. Every verb the agent can do is grounded, 'close'
-included (a spec may ask for a closed thing), and nothing is pruned: the quest planner's
-pruning argues from a final-state goal, which a spec need not be.
+The product's states are (game state, automaton state, the holders' stacks); a command moves
+the game, and the automaton reads the atoms true in the new game state. A state whose
+automaton state is dead (a constraint broken) is never entered. The quest planner's pruning
+and bound (:mod:`taskdecomp.planner.grounded`) carry over, per automaton state
+(:mod:`taskdecomp.planner.product` computes them); why they are sound follows.
 
-The heuristic is admissible: the automaton's distance to acceptance counts letters, and each
-letter is one more state of the trace, so one more command.
+The bound is admissible. In automaton state q an atom is *required* when no path of the
+automaton from q to acceptance avoids it, over all letters (the game's traces read some of
+them): some later state of every accepted trace has it. The bound is the larger of the
+automaton's distance to acceptance (each letter is one more state of the trace, so one more
+command) and the quest heuristic with the required placements and one required room as its
+goal. That heuristic adds up commands each unmet goal needs on its own (a put per placement, a
+take per thing not in hand, the 'go's to reach every room of those things and holders and
+the goal room, the door commands on the way, each thing carried on its own from where it lies
+to its holder's room) and never reads that its goals hold at the same time. So it bounds any
+rest of a trace that makes each goal true at some point: "A and B" at once, "A, then B" one
+after the other (before A both are required, after it B only), and beside a constraint
+(which only removes traces). One placement per thing is given to it: a thing placed twice is
+carried the second time from its first holder, not from where it lies now. A* reopens a state
+reached more cheaply, so the plan it returns is a shortest one.
+
+The pruning keeps a shortest plan. It rests on the automaton being stutter invariant:
+reading a letter twice leads where reading it once does, from every state (the minimal DFA of
+a formula without X is; it is checked, and without it nothing is pruned and 'close' is
+grounded), so a command whose state has the letter of the state before it can be cut from a
+trace without changing the automaton's run. In automaton state q an atom is *irrelevant*
+when it changes no transition of any state reachable from q; a thing, holder or door is
+*named* in q when an atom that is not irrelevant names it. A thing is *kept* in a product
+state (game state, q, stacks) when it is named, a key, or lies in a holder's stack above such
+a thing. Say a drop *stands in* for a put on a holder when the game has that thing's drop in
+the holder's room (a room, or zone, where a thing set down would block the way has none:
+:func:`taskdecomp.scene.zones.zones_without_drop`). In such a state the planner leaves out:
+
+(a) the take of a thing that is not kept;
+(b) a put or insert of a thing where no relevant atom asks for it, when a drop stands in;
+(c) the open of a container that is not named, holds no kept thing, and for each insert into
+    which a drop stands in;
+(d) a close of a thing whose open or closed no relevant atom names ('close' is grounded only
+    when the spec has an open or closed atom at all).
+
+Take an accepted rest of a plan from that state that uses some of these; it becomes one no
+longer that uses none. Cut every command that handles a thing of (a), its takes and what lets
+it go after each (with one hand no take comes between, and no rule reads a full hand): it
+stays where it is, which no other command reads, and no thing taken lies under it in a stack
+(that thing is kept, so it would be too). Cut each close of (d) and the open after it: no
+command between needs the thing open, and only an open needs it closed ('lock' is never
+grounded). Replace each put of (b) by the drop, and the next take of that thing from the
+holder by a take from the floor: the same length, the thing lies where no relevant atom looks,
+and it is on no stack to block a take. Now nothing goes into a container of (c) and nothing
+comes out of it, so its opens and closes can be cut. Each state cut repeats its predecessor's
+letter up to irrelevant atoms, and each state kept has its old letter up to them, so the
+automaton's run from q ends where it did: the rest is still accepted, and never dead on the
+way. Among the shortest plans take one whose first left-out command comes latest: rewriting
+its rest from that command's state gives one as short whose first left-out command is later.
+So some shortest plan uses none of them, and the pruned product holds it.
+
+The same rewrite, stopped where an atom first holds, shows that an atom no state searched has,
+relevant in every automaton state expanded, holds in no state of the unpruned product short of
+breaking the spec: the reason given for a spec no plan satisfies names only such atoms.
 """
 
 from __future__ import annotations
@@ -24,8 +75,9 @@ import time
 
 from taskdecomp.abstraction.game import TextGame
 from taskdecomp.planner.grounded import SKIPPED_VERBS, GroundedGame
+from taskdecomp.planner.product import ProductRules, stutter_invariant
+from taskdecomp.planner.product import fact_letters as _letters_of
 from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult
-from taskdecomp.spec.formula import Atom
 from taskdecomp.spec.task_spec import TaskSpec
 
 __all__ = ["fact_letters", "product_plan"]
@@ -34,39 +86,27 @@ __all__ = ["fact_letters", "product_plan"]
 TEMPORAL_SKIPPED = frozenset(SKIPPED_VERBS - {"close"})
 
 
-def _atom_facts(atom: Atom) -> list[tuple[str, ...]]:
-    """The game facts (predicate, scene names...) any of which makes ``atom`` true."""
-    p, args = atom.predicate, atom.args
-    if p in ("on", "in"):
-        return [(p, *args)]
-    if p == "open":
-        return [("open", args[0])]
-    if p == "closed":
-        return [("closed", args[0]), ("locked", args[0])]
-    if p == "holding":
-        return [("in", args[0], "I")]
-    return [("at", "P", args[0])]  # at
-
-
 def fact_letters(grounded: GroundedGame, spec: TaskSpec) -> list[int]:
     """Per atom of the spec's automaton, the bit mask of the game facts that make it true."""
-    text_game = grounded.text_game
-    bit_of = {}
-    for i, fact in enumerate(grounded.facts):
-        names = tuple(text_game.name_of(a.name) for a in fact.arguments)
-        bit_of[(fact.name, *names)] = i
-    return [
-        sum(1 << bit_of[f] for f in _atom_facts(atom) if f in bit_of)
-        for atom in spec.automaton.atoms
-    ]
+    return _letters_of(grounded, spec.automaton.atoms)
+
+
+def _skipped(spec: TaskSpec) -> frozenset[str]:
+    """The verbs not grounded: 'close' too when no atom reads open or closed (see (d))."""
+    automaton = spec.automaton
+    reads = any(a.predicate in ("open", "closed") for a in automaton.atoms)
+    return (
+        TEMPORAL_SKIPPED if reads or not stutter_invariant(automaton) else frozenset(SKIPPED_VERBS)
+    )
 
 
 def product_plan(text_game: TextGame, spec: TaskSpec, budget: int = DEFAULT_BUDGET) -> SearchResult:
     """A shortest plan of ``spec`` on the game (see the module docstring), or why none."""
     started = time.perf_counter()
-    grounded = GroundedGame(text_game, skipped=TEMPORAL_SKIPPED, prune=False)
+    grounded = GroundedGame(text_game, skipped=_skipped(spec), prune=False)
     automaton = spec.automaton
     masks = fact_letters(grounded, spec)
+    rules = ProductRules(grounded, automaton)
 
     def letter(state: int) -> int:
         return sum(1 << i for i, mask in enumerate(masks) if state & mask)
@@ -86,10 +126,12 @@ def product_plan(text_game: TextGame, spec: TaskSpec, budget: int = DEFAULT_BUDG
     best = {root: 0}
     parent: dict[tuple, tuple[tuple, str] | None] = {root: None}
     counter = itertools.count()
-    frontier = [(automaton.distance[first] or 0, next(counter), 0, root)]
+    # ties of f broken toward the deeper node, then first come (as the quest planner does)
+    frontier = [(rules.bound(grounded.start, first), 0, next(counter), 0, root)]
     seen = letter(grounded.start)  # the atoms true in some state that keeps the spec
+    kept = (1 << len(masks)) - 1  # the atoms relevant in every automaton state expanded
     while frontier:
-        _, _, cost, node = heapq.heappop(frontier)
+        _, _, _, cost, node = heapq.heappop(frontier)
         if cost > best[node]:
             continue
         if node[1] in automaton.accepting:
@@ -105,7 +147,9 @@ def product_plan(text_game: TextGame, spec: TaskSpec, budget: int = DEFAULT_BUDG
                 exhausted_budget=True,
             )  # fmt: skip
         state, q, order = node
-        for action in grounded.successors(state):
+        if rules.prunes:
+            kept &= ~rules.irrelevant[q]
+        for action in rules.successors(state, q, order):
             if not stacks.allows(order, action.command):
                 continue  # MiniGrid takes from a holder's top only (planner/stacks.py)
             after = grounded.apply(state, action)
@@ -115,11 +159,14 @@ def product_plan(text_game: TextGame, spec: TaskSpec, budget: int = DEFAULT_BUDG
             child = (after, q_after, stacks.after(order, action.command))
             seen |= letter(after)
             if cost + 1 < best.get(child, 1 << 60):
+                estimate = rules.bound(after, q_after)
                 best[child] = cost + 1
                 parent[child] = (node, action.command)
-                estimate = automaton.distance[q_after] or 0
-                heapq.heappush(frontier, (cost + 1 + estimate, next(counter), cost + 1, child))
-    never = [str(a) for i, a in enumerate(automaton.atoms) if not seen >> i & 1]
+                f = cost + 1 + estimate
+                heapq.heappush(frontier, (f, -(cost + 1), next(counter), cost + 1, child))
+    # an atom relevant in every state expanded that no state searched has holds in no state
+    # of the whole product either (the rewrite of the module docstring keeps its states)
+    never = [str(a) for i, a in enumerate(automaton.atoms) if not seen >> i & 1 and kept >> i & 1]
     why = (
         f"; {', '.join(never)} never hold{'s' if len(never) == 1 else ''} without breaking it"
         if never
