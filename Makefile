@@ -45,3 +45,4 @@ bench: install
 	$(BIN)/python bench/bad_inputs.py | tee bench/results/bad_inputs.txt
 	$(BIN)/python bench/scaling.py | tee bench/results/scaling.txt
 	$(BIN)/python bench/greedy_checks.py | tee bench/results/greedy_checks.txt
+	$(BIN)/python bench/ordered.py | tee bench/results/ordered.txt
