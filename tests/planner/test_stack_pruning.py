@@ -64,6 +64,7 @@ name: tall stack
 map: |
   ########
   #@.S.B.#
+  #......#
   #....T.#
   ########
 rooms:
@@ -103,7 +104,32 @@ agent: {direction: east}
 task: {object: toy, support: box, room: hall}
 """
 
-CASES = [BOOK_UNDER_REMOTE, KEY_UNDER_SWEATER, TALL_STACK, KEY_IN_GOAL_BOX]
+# found by test_sound_pruning.py: a room where nothing can be set down without blocking the
+# way has no drop (scene.zones.zones_without_drop), so the things over the book go into the
+# drawer, which no goal asks for them to be in
+NO_ROOM_TO_DROP = """
+name: no room to drop
+map: |
+  ####
+  #AB#
+  #@.#
+  ####
+rooms:
+  hall: [1, 2]
+objects:
+  A: {name: sofa, kind: support, color: grey}
+  B: {name: drawer, kind: container, state: closed}
+  book: {kind: movable, on: sofa, color: purple}
+  sweater: {kind: movable, on: sofa, color: green}
+  remote: {kind: movable, on: sofa, color: red}
+  mug: {kind: movable, on: sofa, color: green}
+  sock: {kind: movable, on: sofa, color: red}
+agent: {direction: east}
+task:
+  - {object: book, support: drawer, room: hall}
+"""
+
+CASES = [BOOK_UNDER_REMOTE, KEY_UNDER_SWEATER, TALL_STACK, KEY_IN_GOAL_BOX, NO_ROOM_TO_DROP]
 
 
 def carry_out(text_game, plan) -> bool:
@@ -114,6 +140,7 @@ def carry_out(text_game, plan) -> bool:
     facts, order = model.start, stacks.start
     for command in plan:
         assert stacks.allows(order, command), f"'{command}' takes from under a stack's top"
+        assert not model.sets_down_in_the_way(facts, command), f"'{command}' blocks the way"
         facts, order = model.step(facts, command), stacks.after(order, command)
     return model.is_goal(facts)
 
@@ -166,3 +193,35 @@ def test_a_key_out_of_reach_is_still_impossible_for_both_planners():
     for planner in ("optimal", "q-learning"):
         with pytest.raises(ImpossibleTaskError, match="never unlocked"):
             make_plan(scene, default_tasks(scene), planner=planner, config=config)
+
+
+# found by test_sound_pruning.py: briefly trained, Q-learning's greedy plan closed the open
+# door on the way ('take book', 'close grey door', 'insert book into fridge'), which the
+# grounded game the plan is checked on has no command for: make_plan refused a solvable task
+CLOSES_A_DOOR = """
+name: closes a door
+map: |
+  ########
+  #BCE#..#
+  #@..A..#
+  ########
+rooms:
+  hall: [1, 2]
+  living room: [5, 2]
+objects:
+  A: {name: grey door, kind: door, state: open, color: grey}
+  B: {name: fridge, kind: container, state: open}
+  C: {name: book, kind: movable, color: red}
+  E: {name: red key, kind: key, color: red}
+agent: {direction: east}
+task:
+  - {object: book, support: fridge, room: hall}
+"""
+
+
+def test_q_learnings_greedy_plan_closes_nothing():
+    scene = parse_scene(CLOSES_A_DOOR)
+    config = QLearningConfig(max_epochs=1, max_episodes=40, max_steps=100)
+    plan = make_plan(scene, default_tasks(scene), planner="q-learning", config=config)
+    assert not any(c.startswith("close ") for c in plan.commands)
+    assert carry_out(build_game(scene, default_tasks(scene)), plan.commands)

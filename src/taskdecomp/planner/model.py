@@ -56,6 +56,7 @@ class TextWorldModel:
         self._goal = self._goals[0]
         self.start: Facts = frozenset(self.game.world.state.facts)
         self._transitions: dict[Facts, tuple[Transition, ...]] = {}
+        self._cramped: frozenset[str] | None = None
 
     def transitions(self, facts: Facts) -> tuple[Transition, ...]:
         """The admissible commands from ``facts`` (sorted, without EXCLUDED_VERBS) and where
@@ -84,6 +85,23 @@ class TextWorldModel:
                 return transition.target
         admissible = ", ".join(t.command for t in self.transitions(facts))
         raise KeyError(f"'{command}' is not admissible here; admissible: {admissible}")
+
+    def sets_down_in_the_way(self, facts: Facts, command: str) -> bool:
+        """Whether ``command`` drops a thing in a zone where nothing can be set down without
+        blocking the way (:func:`taskdecomp.scene.zones.zones_without_drop`): TextWorld admits
+        it, the planners never take it (the grounded game has no such drop)."""
+        if not command.startswith("drop "):
+            return False
+        if self._cramped is None:
+            from taskdecomp.scene.zones import zones_without_drop
+
+            self._cramped = zones_without_drop(self.text_game.scene)
+        return bool(self._cramped) and any(
+            f.name == "at"
+            and f.arguments[0].name == "P"
+            and self.text_game.name_of(f.arguments[1].name) in self._cramped
+            for f in facts
+        )
 
     def is_goal(self, facts: Facts) -> bool:
         """Whether the quest's win condition (Definition 8) holds."""

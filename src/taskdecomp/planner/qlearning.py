@@ -12,11 +12,13 @@ look/inventory/examine (and lock, which MiniGrid lacks). It learns on TextWorld'
 paper's RL-TextWorld did, which let any thing be taken from a holder; MiniGrid takes the top
 of its stack only (:mod:`taskdecomp.planner.stacks`), so the greedy plan is read off with the
 stacks: the best command they allow (a plan that took the book from under the remote would
-be one the robot cannot carry out). The goal pays 100 + 100/n, n the
-steps the episode took (Definition 8); every other step pays 0. Exploration decays per episode
-as max(min_expl, exp(-expl_decay_rate * episode)): the paper's appendix says the rate was
-chosen so that exploration reaches min_expl by the end of training, and exp(-0.004 * 749) is
-0.050.
+be one the robot cannot carry out), never a drop where it would block the way, and never a
+'close' (no shortest plan needs one, :mod:`taskdecomp.planner.search`; the grounded game the
+plan is checked on has none). The goal pays 100 + 100/n, n the steps the episode took
+(Definition 8); every other step pays 0.
+Exploration decays per episode as max(min_expl, exp(-expl_decay_rate * episode)): the paper's
+appendix says the rate was chosen so that exploration reaches min_expl by the end of
+training, and exp(-0.004 * 749) is 0.050.
 """
 
 from __future__ import annotations
@@ -131,14 +133,21 @@ def q_learning(
 def _greedy_plan(
     model: TextWorldModel, q: dict[Facts, dict[str, float]], max_steps: int
 ) -> tuple[str, ...] | None:
-    """Follow the best command the holders' stacks allow from the start (ties: alphabetically
-    first); None if the policy loops, leaves the learned states or runs past max_steps."""
+    """Follow the best command the holders' stacks allow from the start, no 'close' and no
+    drop in the way (ties: alphabetically first); None if the policy loops, leaves the
+    learned states or runs past max_steps."""
     stacks = Stacks(model.text_game.scene, [])
     facts, order = model.start, stacks.start
     seen = {(facts, order)}
     plan: list[str] = []
     while not model.is_goal(facts):
-        values = {c: v for c, v in q.get(facts, {}).items() if stacks.allows(order, c)}
+        values = {
+            c: v
+            for c, v in q.get(facts, {}).items()
+            if stacks.allows(order, c)
+            and not model.sets_down_in_the_way(facts, c)
+            and not c.startswith("close ")
+        }
         if not values or len(plan) >= max_steps:
             return None
         best = max(values.values())

@@ -14,7 +14,8 @@ the doors instead of with their subsets.
 A state is the game's facts and the order of the things on each holder: MiniGrid takes from
 a holder's top only (:mod:`taskdecomp.planner.stacks`), as the other planners do; without
 the stacks (``stacks=False``) it searches TextWorld's rules alone, which let any thing be
-taken.
+taken. Nor does it drop a thing where that would block the way (a corridor one cell wide:
+:meth:`~taskdecomp.planner.model.TextWorldModel.sets_down_in_the_way`), as the planners do not.
 """
 
 from __future__ import annotations
@@ -82,6 +83,8 @@ def shortest_plan(
             command = transition.command
             if command.startswith("close ") or (order and not order.allows(held, command)):
                 continue
+            if model.sets_down_in_the_way(facts, command):
+                continue  # as the planners: nothing set down where it blocks the way
             child = (transition.target, order.after(held, command) if order else held)
             if child in parent:
                 continue
