@@ -19,7 +19,7 @@ from taskdecomp.planner import (
     q_learning,
     shortest_plan,
 )
-from taskdecomp.planner import plan as plan_module
+from taskdecomp.planner import qlearning as qlearning_module
 from taskdecomp.scene import load_scene, parse_scene
 from taskdecomp.scene.generate import row_of_rooms
 from taskdecomp.simulator import make_env
@@ -127,7 +127,9 @@ def no_learning(*args, **kwargs):
 
 
 def test_a_key_locked_inside_the_room_it_opens_is_refused_before_learning(monkeypatch):
-    monkeypatch.setattr(plan_module, "q_learning", no_learning)
+    monkeypatch.setattr(
+        qlearning_module, "q_learning", no_learning
+    )  # make_plan imports it when it runs
     scene = parse_scene(LOCKED_IN)
     with pytest.raises(ImpossibleTaskError) as caught:
         make_plan(scene, [make_task(scene, "apple", "table", "living room")])
@@ -154,7 +156,9 @@ objects:
 
 
 def test_a_support_in_an_unreachable_room_is_refused(monkeypatch):
-    monkeypatch.setattr(plan_module, "q_learning", no_learning)
+    monkeypatch.setattr(
+        qlearning_module, "q_learning", no_learning
+    )  # make_plan imports it when it runs
     scene = parse_scene(UNREACHABLE_TABLE)
     with pytest.raises(ImpossibleTaskError, match="the player never reaches: kitchen"):
         make_plan(scene, [make_task(scene, "apple", "table", "kitchen")])

@@ -67,10 +67,7 @@ def drop_cell(env: SceneEnv) -> Cell | None:
         for c in reached
         for n in beside(c)
         if n not in reached
-        and (
-            (env.grid.get(*n) is not None and env.grid.get(*n).type != "wall")
-            or env.scene.zone_of(n) not in (None, zone)
-        )
+        and (_is_thing(env, n) or env.scene.zone_of(n) not in (None, zone))
     }
     for cell in sorted(
         reached - {agent}, key=lambda c: (abs(c[0] - agent[0]) + abs(c[1] - agent[1]), c)
@@ -79,6 +76,12 @@ def drop_cell(env: SceneEnv) -> Cell | None:
         if len(components(rest)) == 1 and all(any(n in rest for n in beside(f)) for f in faced):
             return cell
     return None
+
+
+def _is_thing(env: SceneEnv, cell: Cell) -> bool:
+    """Whether an object or a door stands on ``cell`` (not a wall, not the floor)."""
+    content = env.grid.get(*cell)
+    return content is not None and content.type != "wall"
 
 
 def realize(env: SceneEnv, command: str) -> list[HomeActions]:

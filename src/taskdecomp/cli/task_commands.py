@@ -87,6 +87,7 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     learning = plan.learning
     timing = (
         f"time: abstraction {seconds['abstraction']:.3f} s, A* {seconds['search']:.4f} s, "
+        f"carried out in the simulator {seconds.get('carry_out', 0.0):.3f} s, "
         f"merge {seconds['merge']:.4f} s"
     )
     print(timing + (" (when planned; read from the plan cache now)" if cached else ""))
@@ -151,6 +152,7 @@ def _cmd_play(args: argparse.Namespace) -> int:
 
 def _cmd_verify(args: argparse.Namespace) -> int:
     from taskdecomp.planner import load_plan, make_plan
+    from taskdecomp.planner.execute import CarryOutError
     from taskdecomp.planner.search import ImpossibleTaskError
     from taskdecomp.scene import load_scene
     from taskdecomp.task.model import TaskError
@@ -176,12 +178,16 @@ def _cmd_verify(args: argparse.Namespace) -> int:
         except ImpossibleTaskError as error:
             print(f"FAIL  plan: {error}")
             return 1
+        except CarryOutError as error:  # the checks below say why, on the text game's plan
+            print(f"FAIL  plan: {error}")
+            plan = make_plan(scene, tasks, check=False)
         subtasks, commands = plan.subtasks, plan.commands
     return _report(verify(scene, task, subtasks, commands, budget=args.budget), out)
 
 
 def _verify_spec(args: argparse.Namespace, scene, spec, out) -> int:
     from taskdecomp.planner import load_plan, make_plan
+    from taskdecomp.planner.execute import CarryOutError
     from taskdecomp.planner.search import ImpossibleTaskError
     from taskdecomp.task import task_of
     from taskdecomp.verify import verify
@@ -198,6 +204,9 @@ def _verify_spec(args: argparse.Namespace, scene, spec, out) -> int:
         except ImpossibleTaskError as error:
             print(f"FAIL  plan: {error}")
             return 1
+        except CarryOutError as error:  # the checks below say why, on the text game's plan
+            print(f"FAIL  plan: {error}")
+            plan = make_plan(scene, [], spec=spec, budget=min(args.budget, 10**6), check=False)
         subtasks, commands = plan.subtasks, plan.commands
     return _report(verify(scene, task, subtasks, commands, budget=args.budget, spec=spec), out)
 

@@ -36,9 +36,10 @@ class CarryOutError(TaskdecompError):
 
 
 class _StepFailedError(Exception):
-    def __init__(self, direction: int, index: int, reason: str, envs: list[SceneEnv]) -> None:
-        #: the simulator before each command up to the failed one (none: the facts disagree)
-        self.direction, self.index, self.reason, self.envs = direction, index, reason, envs
+    def __init__(self, direction: int, index: int, reason: str, seen: list | None) -> None:
+        #: per command up to the failed one: (hand free, the agent's zone, things on the
+        #: floor by cell); None when the facts disagree (nothing to repair)
+        self.direction, self.index, self.reason, self.seen = direction, index, reason, seen
 
 
 def carry_out(
@@ -59,7 +60,7 @@ def carry_out(
             _check(scene, tasks, spec, commands, grounded)
             return commands, tuple(notes)
         except _StepFailedError as failure:
-            repaired = _repair(scene, commands, failure, grounded)
+            repaired = _repair(scene, tasks, spec, commands, failure)
             if repaired is not None and repaired[0] in tried:
                 repaired = None
             if repaired is None:
@@ -107,62 +108,68 @@ def _step(grounded, state: int, command: str) -> int | None:
 def _check(scene: Scene, tasks, spec, commands, grounded) -> None:
     directions = range(4) if scene.agent_direction is None else [scene.agent_direction]
     for direction in directions:
-        env = _env(scene, tasks, spec)
-        env.reset(seed=0)
-        env.agent_dir = direction
+        env = _start(scene, tasks, spec, direction)
         state = grounded.start
-        history: list[SceneEnv] = []
+        seen: list = []
         for index, command in enumerate(commands):
-            history.append(copy.deepcopy(env))
+            seen.append(_summary(scene, env))
             try:
                 realize(env, command)
             except (RealizationError, KeyError) as error:
-                raise _StepFailedError(direction, index, str(error), history) from None
+                raise _StepFailedError(direction, index, str(error), seen) from None
             after = _step(grounded, state, command)
             if after is None:
                 reason = "not a command of the text game here"
-                raise _StepFailedError(direction, index, reason, [])
+                raise _StepFailedError(direction, index, reason, None)
             state = after
             ours, theirs = facts_of_state(scene, env.dfa_state()), _named(grounded, state)
             if ours != theirs:
                 diff = ", ".join(sorted(map(str, ours ^ theirs)))
-                raise _StepFailedError(direction, index, f"the worlds disagree on {diff}", [])
+                raise _StepFailedError(direction, index, f"the worlds disagree on {diff}", None)
 
 
-def _repair(scene: Scene, commands, failure: _StepFailedError, grounded):
+def _start(scene: Scene, tasks, spec, direction: int) -> SceneEnv:
+    env = _env(scene, tasks, spec)
+    env.reset(seed=0)
+    env.agent_dir = direction
+    return env
+
+
+def _summary(scene: Scene, env: SceneEnv) -> tuple:
+    floor = {
+        o.cell: o.name
+        for o in env.dfa_state().objects
+        if scene.object(o.name).is_movable and not o.carried and o.holder is None
+    }
+    return env.carrying is None, scene.zone_of(env.agent_pos), floor
+
+
+def _repair(scene: Scene, tasks, spec, commands, failure: _StepFailedError):
     """The thing on the floor whose removal lets the failed command be carried out, taken
     and dropped before it: just before, or, when the hand is full there, before the latest
     command with the hand free and the agent in the thing's zone; None if there is none.
     (The repaired plan is checked again from the start.)"""
-    if not failure.envs:
+    if failure.seen is None:
         return None
-    failed = failure.envs[-1]
+    failed = _start(scene, tasks, spec, failure.direction)
+    for done in commands[: failure.index]:
+        realize(failed, done)
     command = commands[failure.index]
-    for obj in failed.dfa_state().objects:
-        if not scene.object(obj.name).is_movable or obj.carried or obj.holder is not None:
-            continue
+    for cell, name in sorted(failure.seen[-1][2].items()):
         trial = copy.deepcopy(failed)
-        trial.grid.set(*obj.cell, None)
+        trial.grid.set(cell[0], cell[1], None)
         try:
             realize(trial, command)
         except (RealizationError, KeyError):
             continue
-        zone = scene.zone_of(obj.cell)
+        zone = scene.zone_of(cell)
         for index in range(failure.index, -1, -1):
-            env = failure.envs[index]
-            if env.carrying is None and scene.zone_of(env.agent_pos) == zone:
-                where = _floor_cell(env, obj.name)
-                if where != obj.cell:
-                    continue  # the thing was elsewhere then: moved by the plan since
-                inserted = (f"take {obj.name}", f"drop {obj.name}")
+            free, where, floor = failure.seen[index]
+            if free and where == zone and floor.get(cell) == name:
+                inserted = (f"take {name}", f"drop {name}")
                 fixed = (*commands[:index], *inserted, *commands[index:])
                 return fixed, (
-                    f"the {obj.name} at {obj.cell} stood in the way of '{command}': it is "
-                    "taken and set down aside first"
+                    f"the {name} at {cell} stood in the way of '{command}': it is taken and "
+                    "set down aside first"
                 )
     return None
-
-
-def _floor_cell(env: SceneEnv, name: str):
-    obj = env.dfa_state().object(name)
-    return None if obj.carried or obj.holder is not None else obj.cell

@@ -195,6 +195,7 @@ def make_plan(
     planner: str = "optimal",
     q_seconds: float | None = Q_LEARNING_SECONDS,
     spec: TaskSpec | None = None,
+    check: bool = True,
 ) -> Plan:
     """Plan the tasks together: A* on the grounded game always (the optimum), and
     Q-learning too with ``planner`` 'q-learning' (whose plan is used when it reaches the
@@ -208,6 +209,10 @@ def make_plan(
     With ``spec``: a final-state spec (``F`` of placements and a room) is planned as its
     tasks, exactly as above; any other spec by A* in the product of the game and its
     automaton (:func:`~taskdecomp.planner.temporal.product_plan`), ``tasks`` ignored.
+
+    The plan is carried out in the simulator before it is returned
+    (:func:`~taskdecomp.planner.execute.carry_out`: CarryOutError if the robot cannot);
+    ``check=False`` returns the text game's plan unchecked (verify reports on it).
     """
     from taskdecomp.abstraction.game import build_game
     from taskdecomp.planner.execute import carry_out
@@ -252,7 +257,9 @@ def make_plan(
         from taskdecomp.planner.temporal import TEMPORAL_SKIPPED
 
         grounded = GroundedGame(text_game, skipped=TEMPORAL_SKIPPED, prune=False)
-    commands, repairs = carry_out(scene, tasks, spec, commands, grounded)
+    repairs: tuple[str, ...] = ()
+    if check:
+        commands, repairs = carry_out(scene, tasks, spec, commands, grounded)
     seconds["carry_out"] = time.perf_counter() - started
     started = time.perf_counter()
     subtasks = merge(scene, commands)
