@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import pickle
 
 import pytest
 import textworld
@@ -205,3 +206,30 @@ def test_the_parsed_text_grammar_is_kept_in_the_cache_and_read_back(tmp_path, mo
     kept.write_bytes(b"not a pickle")
     monkeypatch.setattr(text_grammar.Grammar, "_cache", {})
     assert build_game(scene, [default_task(scene)]).game.infos
+
+
+def test_the_parsed_knowledge_base_is_kept_in_the_cache_and_a_damaged_one_parsed_again(
+    tmp_path, monkeypatch
+):
+    from textworld.generator.data import KnowledgeBase
+
+    from taskdecomp.abstraction import knowledge
+
+    monkeypatch.setenv("TASKDECOMP_CACHE", str(tmp_path))
+    knowledge.knowledge_base.cache_clear()
+    first = knowledge.knowledge_base()
+    (kept,) = (tmp_path / "logic").glob("kb-*.pickle")
+    knowledge.knowledge_base.cache_clear()
+
+    def no_parsing(*args, **kwargs):
+        raise AssertionError("the knowledge base was parsed again")
+
+    with monkeypatch.context() as inside:
+        inside.setattr(KnowledgeBase, "load", no_parsing)
+        again = knowledge.knowledge_base()
+    assert set(again.rules) == set(first.rules)
+    for damage in (b"not a pickle", pickle.dumps({"rules": "wrong"})):
+        kept.write_bytes(damage)
+        knowledge.knowledge_base.cache_clear()
+        assert set(knowledge.knowledge_base().rules) == set(first.rules)
+    knowledge.knowledge_base.cache_clear()

@@ -12,11 +12,13 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import pickle
 import shutil
 import tempfile
 from importlib import resources
 from pathlib import Path
 
+import textworld
 from textworld.generator.data import KnowledgeBase
 
 __all__ = ["KB_FILES", "knowledge_base", "logic_digest"]
@@ -51,11 +53,34 @@ def _logic_files() -> list[Path]:
 
 @functools.cache
 def knowledge_base() -> KnowledgeBase:
-    """TextWorld's knowledge base with one-object hands (cached for the process)."""
+    """TextWorld's knowledge base with one-object hands (cached for the process, and parsed
+    once per content of its logic files: the parsed base is kept in the cache folder, read
+    back with checks, and parsed again when the entry is missing or damaged)."""
+    from taskdecomp.abstraction.game import cache_dir
+    from taskdecomp.files import write_atomically
+
+    kept = cache_dir() / "logic" / f"kb-{textworld.__version__}-{logic_digest()}.pickle"
+    try:
+        found = pickle.loads(kept.read_bytes())  # our own cache's file, checked below
+        if isinstance(found, KnowledgeBase) and set(RULES) <= set(found.rules):
+            return found
+    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError,
+            ValueError, IndexError):  # fmt: skip
+        pass
     folder = Path(tempfile.mkdtemp(prefix="taskdecomp-logic-"))
     try:
         for path in _logic_files():
             shutil.copy(path, folder / path.name)
-        return KnowledgeBase.load(logic_path=str(folder))
+        built = KnowledgeBase.load(logic_path=str(folder))
     finally:
         shutil.rmtree(folder, ignore_errors=True)
+    try:
+        data = pickle.dumps(built)
+        write_atomically(kept, lambda tmp: tmp.write_bytes(data))
+    except OSError:
+        pass  # a cache that cannot be written is skipped
+    return built
+
+
+#: rules the one-hand inventory defines, which a kept base must have
+RULES = ("take", "drop", "take/c", "insert", "take/s", "put")
