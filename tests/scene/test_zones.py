@@ -300,3 +300,13 @@ def test_hand_drawn_homes_plan_keys_in_drawers_behind_doors_and_the_robot_carrie
     (task,) = parse_command(scene, command).tasks
     plan = make_plan(scene, [task])
     assert plan.optimal and check_abstraction(scene, task, plan.commands).passed
+
+
+def test_a_default_task_without_its_room_takes_the_supports_room():
+    text = (HOMES / "apartment.yaml").read_text()
+    text = text.replace(
+        "  - {object: notebook, support: table, room: living room}",
+        "  - {object: notebook, support: table}",
+    )
+    scene = parse_scene(text)
+    assert scene.objectives[0] == {"object": "notebook", "support": "table", "room": "living room"}

@@ -269,7 +269,8 @@ class ObjectParsing:
                 )
 
     def check_task(self, task: dict[str, str], objects, rooms, room_of, path=("task",)) -> None:
-        """The default task names a movable, a container or support, and the room it is in."""
+        """The default task names a movable, a container or support, and the room it is in
+        (the support's, when the file leaves it out)."""
         by_name = {obj.name: obj for obj in objects}
         movables = [o.name for o in objects if KINDS[o.kind].movable]
         holders = [o.name for o in objects if KINDS[o.kind].holds]
@@ -281,6 +282,7 @@ class ObjectParsing:
                       f"'{task['support']}' is not a support or container of the scene",
                       (*path, "support"), _did_you_mean(task["support"], holders))  # fmt: skip
         names = [r.name for r in rooms]
+        task.setdefault("room", room_of.get(by_name[task["support"]].cell) or "")
         if task["room"] not in names:
             self.fail(SceneFieldError, f"'{task['room']}' is not a room of the scene",
                       (*path, "room"), _did_you_mean(task["room"], names))  # fmt: skip
@@ -320,7 +322,7 @@ class ObjectParsing:
             if not isinstance(task, dict):
                 self.fail(SceneFieldError, "must be a mapping {object, support, room}", path)
             self.check_fields(task, TASK_FIELDS, path)
-            for key in TASK_FIELDS:
+            for key in TASK_FIELDS[:2]:  # the room, when left out, is the support's
                 if key not in task:
                     self.fail(
                         SceneFieldError,
@@ -328,5 +330,5 @@ class ObjectParsing:
                         path,
                         "A task is {object, support, room}",
                     )
-            objectives.append({key: str(task[key]) for key in TASK_FIELDS})
+            objectives.append({key: str(task[key]) for key in TASK_FIELDS if key in task})
         return objectives

@@ -1,4 +1,4 @@
-# expect: missing 'room'
+# expect: missing 'support'
 # medium.yaml: the paper's running example (its Figures 2 and 4)
 name: medium
 description: Two rooms joined by a door; the apple is in the closed fridge.
@@ -18,4 +18,4 @@ objects:                    # a map letter, or a name for what is not on the map
   T: {name: table, kind: support, color: purple}
   apple: {kind: movable, in: fridge, color: red}
 agent: {direction: random}  # '@' marks the start cell; or east/south/west/north
-task: {object: apple, support: table}   # the menu's default
+task: {object: apple, room: living room}   # no support
