@@ -19,12 +19,15 @@ experiment_commands); this one assembles the parser. Every bad input ends in one
 stderr naming the place at fault, exit status 2, and no file written. Any other exception is
 a bug of taskdecomp's: one line saying so, exit status 1 (``--debug`` prints the traceback),
 but for an operating-system error (a full or read-only disk: exit 2, as a bad input); an
-interrupt (Ctrl-C) exits 130.
+interrupt (Ctrl-C) exits 130. A reader of the output that stops reading (``| head``) ends the
+command quietly with 141, as Unix tools do; a closed standard stream reads as /dev/null.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import select
 import sys
 import traceback
 from collections.abc import Sequence
@@ -50,11 +53,37 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _closed_streams_read_as_null() -> None:
+    """A standard stream the shell closed (``>&-``) reads and writes as /dev/null, as it
+    would for a C program's writes, instead of failing where a library first touches it."""
+    for name, mode in (("stdin", "r"), ("stdout", "w"), ("stderr", "w")):
+        if getattr(sys, name) is None:
+            setattr(sys, name, open(os.devnull, mode))  # noqa: SIM115 - kept for the process
+
+
+def _stdout_gone() -> bool:
+    """Whether standard output's reader went away (``taskdecomp scenes | head -c 20``)."""
+    try:
+        poller = select.poll()
+        poller.register(sys.stdout.fileno(), select.POLLOUT)
+        return any(events & select.POLLERR for _, events in poller.poll(0))
+    except (OSError, ValueError, AttributeError):  # not a file, or no poll on this system
+        return False
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
+    _closed_streams_read_as_null()
     args = build_parser().parse_args(argv)
     try:
         return args.run(args)
+    except BrokenPipeError as error:
+        if not _stdout_gone():
+            print(f"taskdecomp: error: {error}", file=sys.stderr)
+            return 2
+        # as Unix tools do when their reader stops reading: quietly, 128 + SIGPIPE
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
     except TaskdecompError as error:
         print(f"taskdecomp: error: {error}", file=sys.stderr)
         return 2
