@@ -233,3 +233,16 @@ def test_the_parsed_knowledge_base_is_kept_in_the_cache_and_a_damaged_one_parsed
         knowledge.knowledge_base.cache_clear()
         assert set(knowledge.knowledge_base().rules) == set(first.rules)
     knowledge.knowledge_base.cache_clear()
+
+
+@pytest.mark.slow
+def test_the_inform7_compiler_writes_nothing_in_the_users_home(tmp_path, monkeypatch):
+    home = tmp_path / "home"
+    home.mkdir()
+    monkeypatch.setenv("HOME", str(home))
+    scene = load_scene("easy")
+    game = compile_game(scene, [default_task(scene)], folder=tmp_path / "games")
+    assert game.z8_path.is_file() and list(home.iterdir()) == []
+    assert sorted(p.name for p in (tmp_path / "games").iterdir()) == sorted(
+        [game.json_path.name, game.z8_path.name]
+    )

@@ -15,6 +15,7 @@ containers, supports and movables keep their names; keys match the locked doors 
 
 from __future__ import annotations
 
+import contextlib
 import glob
 import hashlib
 import json
@@ -193,6 +194,20 @@ def content_key(scene: Scene, tasks: tuple[Task, ...]) -> str:
     return hashlib.sha256(json.dumps(content, sort_keys=True).encode()).hexdigest()[:20]
 
 
+@contextlib.contextmanager
+def _home(folder: Path):
+    """HOME set to ``folder`` for a while (for the subprocesses started meanwhile)."""
+    before = os.environ.get("HOME")
+    os.environ["HOME"] = str(folder)
+    try:
+        yield
+    finally:
+        if before is None:
+            os.environ.pop("HOME", None)
+        else:
+            os.environ["HOME"] = before
+
+
 def compile_game(
     scene: Scene, tasks: tuple[Task, ...] | list[Task], folder: Path | None = None
 ) -> TextGame:
@@ -210,7 +225,8 @@ def compile_game(
         folder.mkdir(parents=True, exist_ok=True)
         with tempfile.TemporaryDirectory(dir=folder, prefix=".compile-") as tmp:
             assert text_game.maker is not None  # build_game keeps it
-            tmp_z8 = text_game.maker.compile(str(Path(tmp) / f"{stem}.z8"))
+            with _home(Path(tmp)):  # the Inform7 compiler writes $HOME/Inform: keep it here
+                tmp_z8 = text_game.maker.compile(str(Path(tmp) / f"{stem}.z8"))
             text_game.game.save(str(Path(tmp) / f"{stem}.json"))
             os.replace(Path(tmp) / f"{stem}.json", json_path)
             os.replace(tmp_z8, z8_path)
