@@ -310,3 +310,43 @@ def test_a_default_task_without_its_room_takes_the_supports_room():
     )
     scene = parse_scene(text)
     assert scene.objectives[0] == {"object": "notebook", "support": "table", "room": "living room"}
+
+
+CRAMPED = """\
+map: |
+  #######
+  #EF#BC#
+  #..#..#
+  #..A@.#
+  #######
+rooms: {hall: [1, 3], living room: [4, 3]}
+objects:
+  A: {name: grey door, kind: door, state: locked, color: grey}
+  B: {name: fridge, kind: container, state: open}
+  C: {name: shelf, kind: support, color: grey}
+  E: {name: wardrobe, kind: container, state: open}
+  F: {name: book, kind: movable, color: red}
+  remote: {kind: movable, in: fridge, color: red}
+  sweater: {kind: movable, in: fridge, color: red}
+  grey key: {kind: key, in: fridge, color: grey}
+agent: {direction: east}
+task: {object: remote, support: shelf}
+"""
+
+
+def test_with_no_free_cell_left_for_a_drop_the_thing_goes_on_a_holder_of_the_room():
+    """Found by the property test: two things to move off the remote in a room of four free
+    cells, one of which is the way out; the second drop would wall in the fridge or the
+    shelf."""
+    from taskdecomp.planner import make_plan
+    from taskdecomp.verify.checks import check_abstraction
+
+    scene = parse_scene(CRAMPED)
+    task = scene.objectives[0]
+    from taskdecomp.task import make_task
+
+    task = make_task(scene, task["object"], task["support"], task["room"])
+    plan = make_plan(scene, [task])
+    assert "put sweater on shelf" in plan.commands and plan.commands[-1] == "put remote on shelf"
+    assert any("goes on the shelf" in note for note in plan.repairs)
+    assert check_abstraction(scene, task, plan.commands).passed

@@ -27,8 +27,8 @@ from taskdecomp.task.model import Task
 
 __all__ = ["CarryOutError", "carry_out"]
 
-#: repairs tried before the plan is refused
-MAX_REPAIRS = 8
+#: repaired plans checked before the plan is refused
+MAX_TRIES = 24
 
 
 class CarryOutError(TaskdecompError):
@@ -53,27 +53,31 @@ def carry_out(
     Raises:
         CarryOutError: a command fails from some start direction and no repair helps.
     """
-    notes: list[str] = []
+    frontier: list[tuple[tuple[str, ...], tuple[str, ...]]] = [(commands, ())]
     tried = {commands}
-    for _ in range(MAX_REPAIRS + 1):
+    first = None
+    for _ in range(MAX_TRIES):
+        if not frontier:
+            break
+        plan, notes = frontier.pop(0)
         try:
-            _check(scene, tasks, spec, commands, grounded)
-            return commands, tuple(notes)
+            _check(scene, tasks, spec, plan, grounded)
+            return plan, notes
         except _StepFailedError as failure:
-            repaired = _repair(scene, tasks, spec, commands, failure)
-            if repaired is not None and repaired[0] in tried:
-                repaired = None
-            if repaired is None:
-                raise CarryOutError(
-                    f"{scene.label}: the plan cannot be carried out in the simulator: facing "
-                    f"{DIRECTIONS[failure.direction]} at the start, command "
-                    f"{failure.index + 1} '{commands[failure.index]}': {failure.reason}. Move "
-                    "what stands in the way on the map (taskdecomp verify shows the check)"
-                ) from None
-            commands, note = repaired
-            tried.add(commands)
-            notes.append(note)
-    raise CarryOutError(f"{scene.label}: the plan needed more than {MAX_REPAIRS} repairs")
+            first = first or (plan, failure)
+            for fixed, note in _repairs(scene, tasks, spec, plan, failure):
+                if fixed not in tried:
+                    tried.add(fixed)
+                    frontier.append((fixed, (*notes, note)))
+    assert first is not None  # the loop ran at least once
+    plan, why = first
+    raise CarryOutError(
+        f"{scene.label}: the plan cannot be carried out in the simulator: facing "
+        f"{DIRECTIONS[why.direction]} at the start, command {why.index + 1} "
+        f"'{plan[why.index]}': {why.reason}"
+        + ("" if not frontier else f" (and no repair of {MAX_TRIES} tried carried it out)")
+        + ". Move what stands in the way on the map (taskdecomp verify shows every check)"
+    )
 
 
 def _env(scene: Scene, tasks, spec) -> SceneEnv:
@@ -144,17 +148,21 @@ def _summary(scene: Scene, env: SceneEnv) -> tuple:
     return env.carrying is None, scene.zone_of(env.agent_pos), floor
 
 
-def _repair(scene: Scene, tasks, spec, commands, failure: _StepFailedError):
-    """The thing on the floor whose removal lets the failed command be carried out, taken
-    and dropped before it: just before, or, when the hand is full there, before the latest
-    command with the hand free and the agent in the thing's zone; None if there is none.
-    (The repaired plan is checked again from the start.)"""
+def _repairs(scene: Scene, tasks, spec, commands, failure: _StepFailedError):
+    """Repaired plans to check, each with its note: the thing on the floor whose removal lets
+    the failed command be carried out, taken and dropped before it (just before, or, when the
+    hand is full there, before the latest command with the hand free and the agent in the
+    thing's zone); and a drop with no free cell left turned into a put on (or an insert into)
+    a holder of the zone, the thing's later take from the floor into a take from there."""
     if failure.seen is None:
-        return None
+        return
+    command = commands[failure.index]
+    words = command.split(" ", 1)
+    if words[0] == "drop":
+        yield from _drops_on_holders(scene, commands, failure, words[1])
     failed = _start(scene, tasks, spec, failure.direction)
     for done in commands[: failure.index]:
         realize(failed, done)
-    command = commands[failure.index]
     for cell, name in sorted(failure.seen[-1][2].items()):
         trial = copy.deepcopy(failed)
         trial.grid.set(cell[0], cell[1], None)
@@ -167,9 +175,34 @@ def _repair(scene: Scene, tasks, spec, commands, failure: _StepFailedError):
             free, where, floor = failure.seen[index]
             if free and where == zone and floor.get(cell) == name:
                 inserted = (f"take {name}", f"drop {name}")
-                fixed = (*commands[:index], *inserted, *commands[index:])
-                return fixed, (
-                    f"the {name} at {cell} stood in the way of '{command}': it is taken and "
-                    "set down aside first"
+                yield (
+                    (*commands[:index], *inserted, *commands[index:]),
+                    (
+                        f"the {name} at {cell} stood in the way of '{command}': it is taken and "
+                        "set down aside first"
+                    ),
                 )
-    return None
+                break
+
+
+def _drops_on_holders(scene: Scene, commands, failure: _StepFailedError, thing: str):
+    zone = failure.seen[-1][1] if failure.seen else None
+    for holder in scene.holders:
+        if scene.zone_of_object(holder.name) != zone:
+            continue
+        put = (
+            f"insert {thing} into {holder.name}"
+            if holder.spec.holds == "in"
+            else f"put {thing} on {holder.name}"
+        )
+        later = tuple(
+            f"take {thing} from {holder.name}" if c == f"take {thing}" else c
+            for c in commands[failure.index + 1 :]
+        )
+        yield (
+            (*commands[: failure.index], put, *later),
+            (
+                f"no free cell was left to set the {thing} down where it stood in nobody's way: "
+                f"it goes {holder.spec.holds} the {holder.name}"
+            ),
+        )
