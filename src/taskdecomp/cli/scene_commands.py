@@ -62,7 +62,8 @@ def _cmd_generate(args: argparse.Namespace) -> int:
     out = output_file(args.out, args.force, "--out")
     assert out is not None
     try:
-        text = generate_house(args.rooms, args.movables, args.locked, args.seed, args.objectives)
+        text = generate_house(args.rooms, args.movables, args.locked, args.seed, args.objectives,
+                              layout=args.layout)  # fmt: skip
     except GenerateError as error:
         raise TaskdecompError(f"generate: {error}") from None
     scene = parse_scene(text)  # the loader's checks, as for any file
@@ -83,6 +84,16 @@ def add_commands(commands) -> None:
     generate.add_argument("--objectives", type=bounded_int(1, 3), default=1,
                           help="objectives of the task (1-3)")  # fmt: skip
     generate.add_argument("--seed", type=SEED, default=1, help="same seed, same house")
+    generate.add_argument(
+        "--layout",
+        choices=("grid", "home"),
+        default="grid",
+        help="grid: rooms on a grid, one door a side, one-cell furniture, one thing per holder "
+        "(default; the study's houses); home: a hallway with rooms off both sides (several "
+        "doors a side), rooms behind rooms, furniture over several cells, things stacked 2-3 "
+        "a holder, keys in containers behind locked doors in a chain, a thing on the floor in "
+        "a gap between two pieces of furniture",
+    )
     generate.add_argument("--out", required=True, help="the scene file to write")
     generate.add_argument("--force", action="store_true", help="replace an existing --out file")
     generate.set_defaults(run=_cmd_generate)

@@ -4,7 +4,9 @@ Holds:
     row_of_rooms -- n rooms in a row joined by closed doors; the apple in a closed fridge in
         the last room, the table in the first.
     generate_house -- a house on a grid of rooms with locked doors, keys, furniture,
-        distractors and a task (``taskdecomp generate``).
+        distractors and a task (``taskdecomp generate``); or, ``layout="home"``, a home as a
+        person draws it (:func:`taskdecomp.scene.home.generate_home`).
+    LAYOUTS -- the layouts generate_house makes.
     GenerateError -- a house the arguments do not allow.
 """
 
@@ -12,7 +14,11 @@ from __future__ import annotations
 
 import string
 
-__all__ = ["GenerateError", "generate_house", "row_of_rooms"]
+__all__ = ["LAYOUTS", "GenerateError", "generate_house", "row_of_rooms"]
+
+#: grid: rooms on a grid, one door a side, one-cell furniture (the study's houses);
+#: home: a hallway with rooms off both sides, furniture over cells, stacks, a thing in a gap
+LAYOUTS = ("grid", "home")
 
 
 def row_of_rooms(rooms: int) -> str:
@@ -74,13 +80,19 @@ class GenerateError(ValueError):
 
 
 def generate_house(
-    rooms: int, movables: int = 1, locked: int = 0, seed: int = 1, objectives: int = 1
+    rooms: int,
+    movables: int = 1,
+    locked: int = 0,
+    seed: int = 1,
+    objectives: int = 1,
+    layout: str = "grid",
 ) -> str:
     """The YAML text of a house: ``rooms`` rooms on a grid joined by doors along a random
     spanning tree, ``locked`` of them locked with their key somewhere the agent can reach
     first (sometimes in a container), a support or container in each room, ``movables``
     things to move (the first ``objectives`` make the task, the rest are distractors). Same
-    arguments, same house.
+    arguments, same house. ``layout="home"``: a hallway with the rooms off it instead
+    (:func:`taskdecomp.scene.home.generate_home`); the grid's houses are unchanged by it.
 
     Raises:
         GenerateError: a house the arguments do not allow (no rooms, more locks than doors
@@ -100,6 +112,12 @@ def generate_house(
         )
     if not 1 <= objectives <= min(3, movables):
         raise GenerateError(f"objectives must be 1 to {min(3, movables)}, got {objectives}")
+    if layout not in LAYOUTS:
+        raise GenerateError(f"layout must be one of {', '.join(LAYOUTS)}, got {layout!r}")
+    if layout == "home":
+        from taskdecomp.scene.home import generate_home
+
+        return generate_home(rooms, movables, locked, seed, objectives)
     rng = random.Random(seed)
     cols = math.ceil(math.sqrt(rooms))
     rows = math.ceil(rooms / cols)
