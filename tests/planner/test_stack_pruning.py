@@ -8,6 +8,7 @@ import pytest
 
 from taskdecomp.abstraction.game import build_game
 from taskdecomp.planner import TextWorldModel, make_plan, shortest_plan
+from taskdecomp.planner.execute import CarryOutError
 from taskdecomp.planner.grounded import GroundedGame, optimal_plan
 from taskdecomp.planner.qlearning import QLearningConfig
 from taskdecomp.planner.search import ImpossibleTaskError
@@ -225,3 +226,101 @@ def test_q_learnings_greedy_plan_closes_nothing():
     plan = make_plan(scene, default_tasks(scene), planner="q-learning", config=config)
     assert not any(c.startswith("close ") for c in plan.commands)
     assert carry_out(build_game(scene, default_tasks(scene)), plan.commands)
+
+
+# found by test_sound_pruning.py: the pruning's "a drop does as well" holds in the text game,
+# which does not count the floor's cells, but three things set down fill this floor: the
+# simulator's check of the plan refused it ("needed more than 8 repairs"); putting them in
+# the open drawer before the book is as short and can be carried out
+FLOOR_FILLS_UP = """
+name: floor fills up
+map: |
+  ####
+  #AB#
+  #..#
+  #@.#
+  ####
+rooms:
+  hall: [1, 3]
+objects:
+  A: {name: sofa, kind: support, color: grey}
+  B: {name: drawer, kind: container, state: open}
+  book: {kind: movable, on: sofa, color: red}
+  remote: {kind: movable, on: sofa, color: red}
+  sweater: {kind: movable, on: sofa, color: red}
+  mug: {kind: movable, on: sofa, color: red}
+agent: {direction: east}
+task:
+  - {object: book, support: drawer, room: hall}
+"""
+
+
+def test_a_floor_that_fills_up_still_has_a_plan_of_the_same_length():
+    scene = parse_scene(FLOOR_FILLS_UP)
+    game = build_game(scene, default_tasks(scene))
+    result = optimal_plan(GroundedGame(game))
+    into_the_drawer = tuple(
+        command
+        for thing in ("mug", "sweater", "remote", "book")
+        for command in (f"take {thing} from sofa", f"insert {thing} into drawer")
+    )
+    assert carry_out(game, into_the_drawer) and result.length == len(into_the_drawer)
+
+
+def test_a_floor_that_fills_up_is_planned_and_carried_out():
+    # the plan's check in the simulator turns the drop with no free cell left into an insert
+    scene = parse_scene(FLOOR_FILLS_UP)
+    for planner in ("optimal", "q-learning"):
+        plan = make_plan(scene, default_tasks(scene), planner=planner)
+        assert len(plan.commands) == 8 and plan.optimal
+
+
+# found by test_sound_pruning.py: three objectives, five things stacked on the sofa; the
+# simulator reaches the goal (verify's search: 53 actions), but the optimal plan drops the mug
+# where no free cell is left and none of the plan check's repairs carries it out
+NO_FREE_CELL_LEFT = """
+name: no free cell left
+map: |
+  ###########
+  #CE.#F.#..#
+  #@..A..B..#
+  ###########
+rooms:
+  hall: [1, 2]
+  living room: [5, 2]
+  study: [8, 2]
+objects:
+  A: {name: grey door, kind: door, state: locked, color: grey}
+  B: {name: yellow door, kind: door, state: open, color: yellow}
+  C: {name: sofa, kind: support, color: grey}
+  E: {name: shelf, kind: support, color: grey}
+  F: {name: wardrobe, kind: container, state: open}
+  book: {kind: movable, on: sofa, color: red}
+  grey key: {kind: key, on: sofa, color: grey}
+  mug: {kind: movable, on: sofa, color: red}
+  sweater: {kind: movable, on: sofa, color: red}
+  remote: {kind: movable, on: sofa, color: red}
+agent: {direction: east}
+task:
+  - {object: book, support: shelf, room: hall}
+  - {object: mug, support: wardrobe, room: living room}
+  - {object: sweater, support: shelf, room: hall}
+"""
+
+
+def test_the_text_game_plans_a_task_whose_floor_runs_out():
+    scene = parse_scene(NO_FREE_CELL_LEFT)
+    game = build_game(scene, default_tasks(scene))
+    result = optimal_plan(GroundedGame(game))
+    assert result.plan is not None and carry_out(game, result.plan)
+    assert len(result.plan) == shortest_plan(TextWorldModel(game)).length
+
+
+@pytest.mark.xfail(
+    raises=CarryOutError,
+    strict=True,
+    reason="the plan's check in the simulator finds no free cell for a drop and no repair",
+)
+def test_a_task_whose_floor_runs_out_is_planned_and_carried_out():
+    scene = parse_scene(NO_FREE_CELL_LEFT)
+    make_plan(scene, default_tasks(scene))

@@ -17,10 +17,11 @@ for why no shortest plan uses one) and the verbs the planner never takes.
 The heuristic is admissible: :mod:`taskdecomp.planner.heuristic` says why.
 
 The pruning keeps a shortest plan: it leaves out the takes of things no shortest plan
-moves (a distractor is taken only when it lies in a stack above a goal's thing or a key,
-and then only off that stack), the opens of containers no shortest plan needs open, and the
-puts on holders no goal names (a drop does as well); :mod:`taskdecomp.planner.prune` lists
-them and proves that a shortest plan of the full game (with the stacks) uses none of them.
+moves (a distractor is taken only when it lies in a stack above a goal's thing or a key, and
+then off that stack, or off a holder where nothing can be set down), the opens of containers
+no shortest plan needs open, and the puts on holders no goal names where a drop does as
+well; :mod:`taskdecomp.planner.prune` lists them and proves that a shortest plan of the full
+game (with the stacks) uses none of them.
 """
 
 from __future__ import annotations
