@@ -8,10 +8,18 @@ they finish within their budgets, and verify's Theorem 1 check (several objectiv
 state, their spec): 'Thm 1' is the shortest solution with the sub-tasks from the first
 direction, 'optimum' the goal alone's, or, past the budget, the least it can be (A*'s
 frontier) and the most (the sub-tasks' solution), and 'verify' the check's time, both
-searches from every direction, proven or not. A search past its budget is '>budget'.
-Writes the plot to docs/results/scaling/scaling.png.
+searches from every direction, proven or not. A search past its budget is '>budget'. 'sim'
+is A*'s plan carried out in the simulator from every start direction, as ``taskdecomp plan``
+does before it prints it: 'ok', with the things in the way it moved aside, or 'refused'.
 
-    python bench/scaling.py [--quick]
+Then homes as a person draws them, beside generated ones that look like them: the
+hand-drawn homes of tests/data/homes (a hallway with several doors a side, furniture over
+several cells, stacks, keys in drawers) and houses of ``taskdecomp generate --layout home``
+(seed 1), measured alike; the Q-learning and BFS columns where the home has at most
+--q-rooms and --bfs-rooms rooms.
+Writes the plot (the grid houses) to docs/results/scaling/scaling.png, or --plot.
+
+    python bench/scaling.py [--quick] [--homes-only] [--plot PNG]
 """
 
 from __future__ import annotations
@@ -22,9 +30,10 @@ from pathlib import Path
 
 from taskdecomp.abstraction.game import build_game
 from taskdecomp.planner import QLearningConfig, TextWorldModel, q_learning, shortest_plan
+from taskdecomp.planner.execute import CarryOutError, carry_out
 from taskdecomp.planner.grounded import GroundedGame, optimal_plan
 from taskdecomp.planner.subtasks import merge
-from taskdecomp.scene import parse_scene
+from taskdecomp.scene import Scene, load_scene, parse_scene
 from taskdecomp.scene.generate import GenerateError, generate_house
 from taskdecomp.spec import spec_of_tasks
 from taskdecomp.task import make_task
@@ -33,6 +42,11 @@ from taskdecomp.verify.checks import check_theorem
 from taskdecomp.verify.search import DEFAULT_STATE_BUDGET
 
 PLOT = Path(__file__).parents[1] / "docs" / "results" / "scaling" / "scaling.png"
+#: the homes written by hand, as a person describes their home
+HAND_DRAWN = Path(__file__).parents[1] / "tests" / "data" / "homes"
+#: generated homes (rooms, movables, locked, objectives), seed 1: the sizes of the
+#: hand-drawn ones (house14: 14 rooms, 8 movables, 2 locks in a chain) and between
+GENERATED_HOMES = ((4, 3, 1, 1), (8, 3, 2, 1), (8, 4, 2, 2), (14, 8, 2, 1), (14, 6, 2, 2))
 
 
 def house(rooms: int, movables: int, objectives: int):
@@ -44,6 +58,11 @@ def house(rooms: int, movables: int, objectives: int):
 
 def measure(rooms, movables, objectives, args) -> dict:
     scene, tasks, locked = house(rooms, movables, objectives)
+    return measure_scene(scene, tasks, locked, movables, args)
+
+
+def measure_scene(scene: Scene, tasks, locked: int, movables: int, args) -> dict:
+    rooms, objectives = len(scene.rooms), len(tasks)
     row = {"rooms": rooms, "movables": movables, "objectives": objectives, "locked": locked}
     started = time.perf_counter()
     game = build_game(scene, tasks)
@@ -63,8 +82,15 @@ def measure(rooms, movables, objectives, args) -> dict:
         learned = q_learning(TextWorldModel(game), QLearningConfig(), 1, args.q_seconds)
         row["qlearning"] = learned.seconds if learned.plan else None
         row["q_found"] = learned.plan is not None
-    if result.plan and rooms <= args.verify_rooms:
-        subtasks = merge(scene, result.plan)
+    commands = result.plan
+    if commands:
+        try:
+            commands, repairs = carry_out(scene, tasks, None, commands, grounded)
+            row["sim"] = f"ok ({len(repairs)} aside)" if repairs else "ok"
+        except CarryOutError:
+            row["sim"] = "refused"
+    if commands and rooms <= args.verify_rooms:
+        subtasks = merge(scene, commands)
         # several objectives: one final state, the spec of them all
         spec = spec_of_tasks(scene, tasks) if objectives > 1 else None
         dfa = SceneDFA(scene, tasks[-1], spec)
@@ -98,6 +124,8 @@ def fmt(value) -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="2-8 rooms only")
+    parser.add_argument("--homes-only", action="store_true", help="the homes' table alone")
+    parser.add_argument("--plot", type=Path, default=PLOT, help="where the plot goes")
     parser.add_argument("--replot", metavar="TXT", help="redraw the plot from printed output")
     parser.add_argument("--budget", type=int, default=300_000, help="A* states")
     parser.add_argument("--bfs-budget", type=int, default=20_000)
@@ -113,14 +141,14 @@ def main() -> None:
     )
     args = parser.parse_args()
     if args.replot:
-        plot(read_rows(Path(args.replot)))
+        plot(read_rows(Path(args.replot)), args.plot)
         return
-    sizes = (2, 4, 8) if args.quick else (2, 4, 8, 16, 32)
+    sizes = () if args.homes_only else (2, 4, 8) if args.quick else (2, 4, 8, 16, 32)
     rows = []
-    print("generated houses (seed 1; locked doors: 1 up to 4 rooms, then 2); times on this machine")
-    print(f"{'rooms':>5} {'mov':>3} {'obj':>3} {'lock':>4} {'build':>8} {'A*':>8} {'states':>8} "
-          f"{'length':>6} {'BFS':>8} {'Q-learn':>8} {'Thm 1':>8} {'optimum':>8} "
-          f"{'verify':>8}")  # fmt: skip
+    if sizes:
+        print("generated houses (seed 1; locked doors: 1 up to 4 rooms, then 2); times on this "
+              "machine")  # fmt: skip
+        print(HEADER)
     for rooms in sizes:
         for movables in (1, 3, 6):
             for objectives in (1, 2, 3):
@@ -132,16 +160,50 @@ def main() -> None:
                     print(f"{rooms:>5} {movables:>3} {objectives:>3}  (no such house)")
                     continue
                 rows.append(row)
-                q = row.get("qlearning", "-") if "qlearning" in row else "-"
-                print(f"{rooms:>5} {movables:>3} {objectives:>3} {row['locked']:>4} "
-                      f"{fmt(row['build']):>8} {fmt(row['astar']):>8} {row['states']:>8,} "
-                      f"{row['length'] if row['length'] else '-':>6} "
-                      f"{fmt(row['bfs']) if 'bfs' in row else '-':>8} "
-                      f"{fmt(q) if q != '-' else '-':>8} "
-                      f"{_theorem(row):>8} {row.get('optimum', '-'):>8} {_verify_time(row):>8}",
-                      flush=True)  # fmt: skip
-    plot(rows)
-    print(f"plot: {PLOT.relative_to(Path(__file__).parents[1])}")
+                print(line(row), flush=True)
+    print()
+    print("homes: drawn by hand (tests/data/homes) and generated (--layout home, seed 1)")
+    print(f"{'home':<20} {HEADER}")
+    for label, scene in homes():
+        tasks = [make_task(scene, **o) for o in scene.objectives]
+        if not tasks:
+            print(f"{label:<20} (no task in the file)")
+            continue
+        locked = sum(d.state == "locked" for d in scene.door_objects)
+        movables = sum(o.kind == "movable" for o in scene.objects)
+        print(f"{label:<20} {line(measure_scene(scene, tasks, locked, movables, args))}",
+              flush=True)  # fmt: skip
+    if rows:
+        plot(rows, args.plot)
+        shown = args.plot.resolve()
+        root = Path(__file__).parents[1].resolve()
+        print(f"plot: {shown.relative_to(root) if shown.is_relative_to(root) else shown}")
+
+
+HEADER = (f"{'rooms':>5} {'mov':>3} {'obj':>3} {'lock':>4} {'build':>8} {'A*':>8} {'states':>8} "
+          f"{'length':>6} {'BFS':>8} {'Q-learn':>8} {'Thm 1':>8} {'optimum':>8} "
+          f"{'verify':>8}  sim")  # fmt: skip
+
+
+def line(row) -> str:
+    """A row of the table, under HEADER."""
+    q = row.get("qlearning", "-") if "qlearning" in row else "-"
+    return (f"{row['rooms']:>5} {row['movables']:>3} {row['objectives']:>3} {row['locked']:>4} "
+            f"{fmt(row['build']):>8} {fmt(row['astar']):>8} {row['states']:>8,} "
+            f"{row['length'] if row['length'] else '-':>6} "
+            f"{fmt(row['bfs']) if 'bfs' in row else '-':>8} "
+            f"{fmt(q) if q != '-' else '-':>8} "
+            f"{_theorem(row):>8} {row.get('optimum', '-'):>8} {_verify_time(row):>8}  "
+            f"{row.get('sim', '-')}")  # fmt: skip
+
+
+def homes():
+    """(label, scene): the hand-drawn homes by file name, then the generated ones."""
+    for path in sorted(HAND_DRAWN.glob("*.yaml")):
+        yield path.stem, load_scene(path)
+    for rooms, movables, locked, objectives in GENERATED_HOMES:
+        text = generate_house(rooms, movables, locked, 1, objectives, layout="home")
+        yield f"generated {rooms}/{movables}/{objectives}", parse_scene(text)
 
 
 def _theorem(row) -> str:
@@ -174,7 +236,7 @@ def read_rows(path: Path) -> list[dict]:
     return rows
 
 
-def plot(rows) -> None:
+def plot(rows, where: Path = PLOT) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -201,8 +263,8 @@ def plot(rows) -> None:
         axis.grid(alpha=0.3)
     axes[0].set_ylabel("plan time, grounded game (s)")
     figure.tight_layout()
-    PLOT.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(PLOT, dpi=100)
+    where.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(where, dpi=100)
 
 
 if __name__ == "__main__":

@@ -66,8 +66,7 @@ def drop_cell(env: SceneEnv) -> Cell | None:
         n
         for c in reached
         for n in beside(c)
-        if n not in reached
-        and (_is_thing(env, n) or env.scene.zone_of(n) not in (None, zone))
+        if n not in reached and (_is_thing(env, n) or env.scene.zone_of(n) not in (None, zone))
     }
     for cell in sorted(
         reached - {agent}, key=lambda c: (abs(c[0] - agent[0]) + abs(c[1] - agent[1]), c)

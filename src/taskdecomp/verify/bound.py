@@ -63,6 +63,7 @@ class Bound:
         self.memo: dict = {}
         self.support = dfa.scene.object(dfa.task.support).cell
         self.locks = self._locks()
+        self.door_rooms = {o.cell: dfa.scene.door(o.name).rooms[0] for o in dfa.scene.door_objects}
         unlocking = [key for _, key, _ in self.locks]
         self.shared_keys = {k for k in unlocking if unlocking.count(k) > 1}  # several doors
         self.goal_place = [(dfa.goal_object, dfa.goal_support)]
@@ -107,6 +108,15 @@ class Bound:
             found.append((door_object, key, sides))
         return found
 
+    def room_at(self, cell) -> str | None:
+        """The room of ``cell``; for a door's cell, the first of the rooms it joins (the
+        agent stands there only with the door open, and every other door the one way
+        between two sides has both of this one's rooms on one side)."""
+        room = self.dfa.scene.room_of(cell)
+        if room is None and cell in self.door_rooms:
+            return self.door_rooms[cell]
+        return room
+
     def field(self, cell):
         """(cell, direction) -> the fewest moves to face ``cell``
         (:func:`~taskdecomp.simulator.navigation.actions_to_face`)."""
@@ -149,6 +159,8 @@ class Bound:
     def _estimate(self, state: DFAState, done: int) -> int:
         spec = self.dfa.spec
         if spec is not None:  # each letter on the way to acceptance is one more state
+            if state.spec in spec.automaton.accepting:
+                return 0  # a goal, whatever holds now (the spec's acceptance may be for good)
             left = spec.automaton.distance[state.spec] or 0
             if self.parts:  # all objectives must hold at once: each one's bound is a bound
                 left = max(left, objectives_bound(self, state))
@@ -204,7 +216,9 @@ class Bound:
         key = (start, target)
         known = self.legs.get(key)
         if known is None:
-            known = self.legs[key] = _least_next_to(self.field(target), start)
+            holder = self.dfa.holder_at.get(start)
+            piece = (start,) if holder is None else self.dfa.holders[holder].covers
+            known = self.legs[key] = _least_next_to(self.field(target), piece)
         return known
 
     def _goal_alone(self, state: DFAState) -> int:
@@ -257,12 +271,14 @@ class Bound:
             largest = max(largest, walk + 1 + after)
         return largest
 
-    def _toggles(self, state: DFAState, start) -> dict:
+    def _toggles(self, state: DFAState, start, status: tuple[str, ...] | None = None) -> dict:
         """Room -> the fewest doors not open on a way from ``start`` (each needs a toggle, a
-        manipulation apart from the moves, the take and the put counted beside it)."""
+        manipulation apart from the moves, the take and the put counted beside it); with
+        ``status``, the doors' and containers' status read from it instead."""
         if start is None:
             return {}
-        key = (state.status, start)
+        status = state.status if status is None else status
+        key = (status, start)
         known = self.toggles.get(key)
         if known is not None:
             return known
@@ -272,16 +288,16 @@ class Bound:
             for door in dfa.scene.doors:
                 if room in door.rooms:
                     other = door.rooms[1] if door.rooms[0] == room else door.rooms[0]
-                    yield other, int(state.status[dfa.switch_index[door.name]] != "open")
+                    yield other, int(status[dfa.switch_index[door.name]] != "open")
 
         known = self.toggles[key] = cheapest(start, edges)
         return known
 
 
-def _least_next_to(field: dict, cell) -> int:
-    """The least value of a pose field over the poses facing ``cell`` from a cell next to
-    it (0: none): where the agent stands after a manipulation of ``cell``."""
-    x, y = cell
-    return min((field[pose] for direction, (dx, dy) in enumerate(VECTORS)
+def _least_next_to(field: dict, piece) -> int:
+    """The least value of a pose field over the poses facing a cell of ``piece`` (one cell,
+    or the cells a piece of furniture covers) from a cell next to it (0: none): where the
+    agent stands after a manipulation there."""
+    return min((field[pose] for x, y in piece for direction, (dx, dy) in enumerate(VECTORS)
                 if (pose := ((x - dx, y - dy), direction)) in field),
                default=0)  # fmt: skip
