@@ -5,23 +5,28 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install demo test test-quick lint format bench docs
+.PHONY: install browser demo test test-quick lint format bench docs
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -c constraints.txt -e '.[dev,docs]'
+	$(BIN)/pip install --quiet -c constraints.txt -e '.[dev,docs,web]'
 	touch $(STAMP)
 
 install: $(STAMP)
 
+# Chromium and its driver from Debian, for the browser tests (the site's pages, the web page)
+browser:
+	@command -v chromium >/dev/null && command -v chromedriver >/dev/null || \
+	  { SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); $$SUDO apt-get install -y --no-install-recommends chromium chromium-driver || { $$SUDO apt-get update -qq && $$SUDO apt-get install -y --no-install-recommends chromium chromium-driver; }; }
+
 demo: install
 	$(BIN)/taskdecomp demo
 
-test: install
+test: install browser
 	$(BIN)/pytest -q
 
-test-quick: install
+test-quick: install browser
 	$(BIN)/pytest -q -m "not slow"
 
 docs: install
