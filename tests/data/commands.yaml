@@ -10,6 +10,9 @@ scenes:
   pear: tests/data/medium_with_pear.yaml
   flat: tests/data/language/flat.yaml
   cottage: tests/data/language/cottage.yaml
+  apartment: tests/data/homes/apartment.yaml
+  house14: tests/data/homes/house14.yaml
+  twodoors: tests/data/homes/two_doors_one_side.yaml
 commands:
   # -- one objective, many ways of saying it --------------------------------------------
   - {scene: medium, say: "put the apple on the table", tasks: [apple -> table]}
@@ -60,7 +63,7 @@ commands:
   - {scene: medium, say: "put the apple on the table if you can", tasks: [apple -> table]}
   - {scene: medium, say: "when you have time, put the apple on the table", tasks: [apple -> table]}
   - {scene: medium, say: "put the apple on the table now please", tasks: [apple -> table]}
-  - {scene: medium, say: "would you mind bringing the apple to the table", refused: unknown-word}
+  - {scene: medium, say: "would you mind bringing the apple to the table", tasks: [apple -> table]}
   - {scene: medium, say: "Put the apple in the living room on the table.", tasks: [apple -> table]}
   - {scene: medium, say: "I want the apple moved to the table.", tasks: [apple -> table]}
   - {scene: medium, say: "Go to the kitchen and get the apple, then go back to the living room and put it on the table.", tasks: [apple -> table], note: "'go back to the living room' is a step"}
@@ -95,7 +98,6 @@ commands:
   - {scene: hard, say: "put the apple on the table without taking the door", refused: constraint-target}
   - {scene: medium, say: "put the apple on the table without opening the fridg", refused: near-miss}
   - {scene: medium, say: "if the fridge is open, put the apple on the table", refused: condition}
-  - {scene: medium, say: "put the apple on the table before you open the door", refused: condition}
   - {scene: medium, say: "put the apple on the table until noon", refused: condition}
   - {scene: medium, say: "put all the apples on the table", refused: quantity}
   - {scene: medium, say: "put two apples on the table", refused: quantity}
@@ -147,25 +149,25 @@ commands:
   - {scene: hard, say: "put the key in the fridge", tasks: [key -> fridge]}
   - {scene: hard, say: "put the key on the fridge", tasks: [key -> fridge], note: "the fridge is a container"}
   - {scene: hard, say: "put the apple on the table and the key in the fridge", tasks: [apple -> table, key -> fridge], spec: "F(on(apple, table) & in(key, fridge) & at(kitchen))"}
-  - {scene: hard, say: "put the key in the fridge and then the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & F(on(apple, table) & at(living room)))"}
+  - {scene: hard, say: "put the key in the fridge and then the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
   - {scene: hard, say: "put the key and the apple on the table", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
   - {scene: hard, say: "take the key and the apple and put them on the table", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
   - {scene: hard, say: "put the yellow key on the table", tasks: [key -> table]}
   - {scene: hard, say: "unlock the door and put the apple on the table", tasks: [apple -> table], note: "a step the plan takes"}
-  - {scene: hard, say: "put the key on the table, then the apple too", tasks: [key -> table, apple -> table], note: "where the key goes", spec: "F(on(key, table) & F(on(apple, table) & at(living room)))"}
+  - {scene: hard, say: "put the key on the table, then the apple too", tasks: [key -> table, apple -> table], note: "where the key goes", spec: "F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple, table) U on(key, table))"}
   - {scene: hard, say: "put the apple on the table and put the key on the table", tasks: [apple -> table, key -> table], spec: "F(on(apple, table) & on(key, table) & at(living room))"}
-  - {scene: hard, say: "put the apple on the table, and after that put the key in the fridge", tasks: [apple -> table, key -> fridge], spec: "F(on(apple, table) & F(in(key, fridge) & at(kitchen)))"}
+  - {scene: hard, say: "put the apple on the table, and after that put the key in the fridge", tasks: [apple -> table, key -> fridge], spec: "F(on(apple, table) & in(key, fridge) & at(kitchen)) & (!in(key, fridge) U on(apple, table))"}
   - {scene: hard, say: "put the key in the kitchen", tasks: [key -> fridge], note: "one support or container"}
   - {scene: hard, say: "take the key from the fridge and put it on the table", refused: source}
   - {scene: hard, say: "put the key in the door", refused: not-a-holder}
   - {scene: hard, say: "put them on the table", refused: no-antecedent}
   # -- several objectives ------------------------------------------------------------------
   - {scene: pear, say: "put the apple on the table and the pear in the fridge", tasks: [apple -> table, pear -> fridge], spec: "F(on(apple, table) & in(pear, fridge) & at(kitchen))"}
-  - {scene: pear, say: "swap them: put the apple on the table and the pear in the fridge", refused: unknown-word}
-  - {scene: pear, say: "put the pear in the fridge, then put the apple on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & F(on(apple, table) & at(living room)))"}
+  - {scene: pear, say: "swap them: put the apple on the table and the pear in the fridge", refused: verb}
+  - {scene: pear, say: "put the pear in the fridge, then put the apple on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(pear, fridge))"}
   - {scene: pear, say: "move the pear from the table to the fridge and the apple from the fridge to the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room))"}
   - {scene: pear, say: "take the pear off the table and put it in the fridge", tasks: [pear -> fridge]}
-  - {scene: pear, say: "take the apple out of the fridge and put it on the table, then put the pear in the fridge", tasks: [apple -> table, pear -> fridge], spec: "F(on(apple, table) & F(in(pear, fridge) & at(kitchen)))"}
+  - {scene: pear, say: "take the apple out of the fridge and put it on the table, then put the pear in the fridge", tasks: [apple -> table, pear -> fridge], spec: "F(on(apple, table) & in(pear, fridge) & at(kitchen)) & (!in(pear, fridge) U on(apple, table))"}
   - {scene: pear, say: "put the green pear into the fridge; put the red apple onto the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room))"}
   - {scene: pear, say: "put the pear on the table", refused: already-true}
   - {scene: pear, say: "put the apple and the pear in the fridge", refused: already-true}
@@ -195,7 +197,7 @@ commands:
   - {scene: flat, say: "take the red ball and the blue ball and put them on the dining table", tasks: [red ball -> dining table, blue ball -> dining table], spec: "F(on(red ball, dining table) & on(blue ball, dining table) & at(kitchen))"}
   - {scene: flat, say: "put the red ball on the dining table and the blue ball too", tasks: [red ball -> dining table, blue ball -> dining table], spec: "F(on(red ball, dining table) & on(blue ball, dining table) & at(kitchen))"}
   - {scene: flat, say: "pick up the red ball and the milk on the dining table", refused: source}
-  - {scene: flat, say: "put the red ball in the box, then the milk on the dining table", tasks: [red ball -> box, milk -> dining table], spec: "F(in(red ball, box) & F(on(milk, dining table) & at(kitchen)))"}
+  - {scene: flat, say: "put the red ball in the box, then the milk on the dining table", tasks: [red ball -> box, milk -> dining table], spec: "F(in(red ball, box) & on(milk, dining table) & at(kitchen)) & (!on(milk, dining table) U in(red ball, box))"}
   - {scene: flat, say: "put the green ball in the box", refused: no-such-thing}
   - {scene: flat, say: "move the red ball from the box to the fridge", refused: source}
   - {scene: flat, say: "put the milk on the dining table and the milk in the box", refused: contradictory}
@@ -236,7 +238,7 @@ commands:
   - {scene: cottage, say: "put the book in the drawer in the office", refused: wrong-room}
   - {scene: cottage, say: "put the book in the bedroom", refused: which-support}
   - {scene: cottage, say: "put the book on the dsk", accept: true, tasks: [book -> desk]}
-  - {scene: cottage, say: "place the book onto the desk in the hall, then set the yellow mug on the shelf", tasks: [book -> desk, yellow mug -> shelf], spec: "F(on(book, desk) & F(on(yellow mug, shelf) & at(bedroom)))"}
+  - {scene: cottage, say: "place the book onto the desk in the hall, then set the yellow mug on the shelf", tasks: [book -> desk, yellow mug -> shelf], spec: "F(on(book, desk) & on(yellow mug, shelf) & at(bedroom)) & (!on(yellow mug, shelf) U on(book, desk))"}
   - {scene: cottage, say: "the yellow mug belongs on the shelf", tasks: [yellow mug -> shelf]}
   - {scene: cottage, say: "unlock the study door with the key and put the book on the bookcase", tasks: [book -> bookcase], note: "is a step"}
   - {scene: cottage, say: "put the book on the desk with the key", refused: with}
@@ -256,16 +258,395 @@ commands:
   - {scene: medium, say: "without closing the door, put the apple on the table", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"}
   - {scene: medium, say: "put the apple on the table without closing the door or the fridge", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door)) & G(open(fridge) -> G open(fridge))"}
   - {scene: medium, say: "keep the apple on the table", tasks: [apple -> table]}
-  - {scene: hard, say: "first put the key on the table, then the apple", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & F(on(apple, table) & at(living room)))", note: "in the order said: the key, then the apple"}
-  - {scene: hard, say: "first put the key on the table and then put the apple on the table, without closing the fridge", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & F(on(apple, table) & at(living room))) & G(open(fridge) -> G open(fridge))"}
+  - {scene: hard, say: "first put the key on the table, then the apple", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple, table) U on(key, table))", note: "in the order said: the key, then the apple"}
+  - {scene: hard, say: "first put the key on the table and then put the apple on the table, without closing the fridge", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple, table) U on(key, table)) & G(open(fridge) -> G open(fridge))"}
   - {scene: hard, say: "put the key on the table without going into the kitchen", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !at(kitchen)"}
   - {scene: hard, say: "put the key on the table and never enter the kitchen", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !at(kitchen)"}
   - {scene: hard, say: "avoid the kitchen and put the key on the table", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !at(kitchen)"}
   - {scene: hard, say: "put the key on the table, keep the door closed", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !open(door)"}
-  - {scene: pear, say: "first put the pear in the fridge, then put the apple on the table, and don't touch the pear again", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & F(on(apple, table) & at(living room))) & G !holding(pear)"}
+  - {scene: pear, say: "first put the pear in the fridge, then put the apple on the table, and don't touch the pear again", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(pear, fridge)) & G !holding(pear)"}
   - {scene: pear, say: "put the apple on the table without taking the pear", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !holding(pear)"}
   - {scene: flat, say: "put the red ball in the box without entering the kitchen", tasks: [red ball -> box], spec: "F(in(red ball, box) & at(living room)) & G !at(kitchen)"}
   - {scene: cottage, say: "put the book on the desk and stay out of the office", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !at(study)"}
-  - {scene: cottage, say: "first place the book onto the desk in the hall, then set the yellow mug on the shelf, without opening the drawer", tasks: [book -> desk, yellow mug -> shelf], spec: "F(on(book, desk) & F(on(yellow mug, shelf) & at(bedroom))) & G !open(drawer)"}
+  - {scene: cottage, say: "first place the book onto the desk in the hall, then set the yellow mug on the shelf, without opening the drawer", tasks: [book -> desk, yellow mug -> shelf], spec: "F(on(book, desk) & on(yellow mug, shelf) & at(bedroom)) & (!on(yellow mug, shelf) U on(book, desk)) & G !open(drawer)"}
   - {scene: cottage, say: "put the book on the desk without opening the dresser", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !open(drawer)"}
   - {scene: cottage, say: "put the book on the desk without opening the mug", refused: ambiguous}
+  # -- words as people say them (issue 34): written with their readings before they ran ------
+  # polite and indirect requests, questions that are requests
+  - {scene: medium, say: "Would it be possible to put the apple on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "can the apple go on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "Do you think you could put the apple on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "would you be able to set the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "the apple ought to go on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "Mind putting the apple on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "I'd love it if the apple were on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "I'd appreciate it if you put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "could the apple end up on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "should the apple go on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "would you mind putting the apple on the table please", tasks: [apple -> table]}
+  - {scene: medium, say: "Any chance you could put the apple on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "It would be great if you could put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "I'd be grateful if you would put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "Would you be so kind as to put the apple on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "can you get the apple out of the fridge and put it on the table for me?", tasks: [apple -> table]}
+  - {scene: medium, say: "Is it possible to move the apple onto the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "do you mind moving the apple to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "you ought to put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "I would really appreciate it if the apple ended up on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "how about putting the apple on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "why don't you put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "I'd love for the apple to be on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "Would you put the apple on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "Could the apple go in the fridge?", refused: already-true}
+  - {scene: medium, say: "put the apple on the table if you want", tasks: [apple -> table]}
+  - {scene: flat, say: "would you be able to put the milk on the coffee table", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "could the milk end up on the dining table?", tasks: [milk -> dining table]}
+  - {scene: flat, say: "the milk ought to be on the coffee table", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "mind taking the red ball off the coffee table and dropping it in the box?", tasks: [red ball -> box]}
+  - {scene: flat, say: "I'd appreciate it if the blue ball were on the dining table", tasks: [blue ball -> dining table]}
+  - {scene: cottage, say: "Would it be possible to put the book on the desk?", tasks: [book -> desk]}
+  - {scene: cottage, say: "could the book end up on the bookcase?", tasks: [book -> bookcase]}
+  - {scene: cottage, say: "do you think you could move the green mug to the shelf", tasks: [green mug -> shelf]}
+  - {scene: pear, say: "can the pear go in the fridge?", tasks: [pear -> fridge]}
+  - {scene: pear, say: "the pear ought to go in the fridge", tasks: [pear -> fridge]}
+  - {scene: apartment, say: "would you mind putting the sweater in the wardrobe?", tasks: [sweater -> wardrobe]}
+  - {scene: apartment, say: "I'd really like it if the notebook were on the table", tasks: [notebook -> table]}
+  - {scene: house14, say: "do you think you could hang the towel on the coat hook?", tasks: [towel -> coat hook]}
+  - {scene: house14, say: "Is it possible for the teddy to end up on the bed?", tasks: [teddy -> bed]}
+  # questions about the world: not requests
+  - {scene: medium, say: "is the apple in the fridge?", refused: question}
+  - {scene: medium, say: "where is the apple?", refused: question}
+  - {scene: medium, say: "is the fridge open?", refused: question}
+  - {scene: medium, say: "what is on the table?", refused: question}
+  - {scene: medium, say: "does the fridge have the apple in it?", refused: question}
+  - {scene: medium, say: "are there any apples on the table?", refused: question}
+  - {scene: medium, say: "how many apples are in the fridge?", refused: question}
+  - {scene: medium, say: "which room is the table in?", refused: question}
+  - {scene: flat, say: "is the milk in the fridge?", refused: question}
+  - {scene: flat, say: "where is the red ball?", refused: question}
+  - {scene: cottage, say: "is the key in the drawer?", refused: question}
+  - {scene: cottage, say: "what's on the shelf?", refused: question}
+  - {scene: apartment, say: "where did I leave the remote?", refused: question}
+  - {scene: house14, say: "is the garage door locked?", refused: question}
+  - {scene: medium, say: "can you see the apple?", refused: verb}
+  # conditions (an "if" that is one), times
+  - {scene: medium, say: "if the apple is in the fridge, put it on the table", refused: condition}
+  - {scene: medium, say: "put the apple on the table if the door is open", refused: condition}
+  - {scene: medium, say: "put the apple on the table unless the fridge is closed", refused: condition}
+  - {scene: medium, say: "when the door opens, put the apple on the table", refused: condition}
+  - {scene: medium, say: "put the apple on the table in case it rains", refused: condition}
+  - {scene: medium, say: "put the apple on the table only if you can reach it", refused: condition}
+  - {scene: medium, say: "put the apple on the table as soon as the door is open", refused: condition}
+  - {scene: medium, say: "I'd love it if you put the apple on the table, if the fridge is open", refused: condition}
+  - {scene: medium, say: "put the apple on the table if it fits", refused: condition}
+  - {scene: medium, say: "put the apple on the table unless it's dirty", refused: condition}
+  - {scene: medium, say: "put the apple on the table so that I can eat it", refused: condition}
+  - {scene: medium, say: "put the apple on the table because I'm hungry", refused: condition}
+  - {scene: medium, say: "put the apple on the table, then if the door is open close it", refused: condition}
+  - {scene: medium, say: "put the apple on the table quickly, before anyone sees", refused: condition}
+  - {scene: cottage, say: "if the study is locked, put the book on the desk", refused: condition}
+  - {scene: house14, say: "put the towel in the washing machine if it is dirty", refused: condition}
+  - {scene: medium, say: "put the apple on the table tomorrow", refused: time}
+  - {scene: medium, say: "put the apple on the table in five minutes", refused: time}
+  - {scene: medium, say: "put the apple on the table for an hour", refused: time}
+  - {scene: medium, say: "put the apple on the table every morning", refused: time}
+  - {scene: medium, say: "put the apple on the table at 5 pm", refused: time}
+  - {scene: medium, say: "leave the apple on the table for a while", refused: time}
+  - {scene: medium, say: "put the apple on the table after dinner", refused: time}
+  - {scene: medium, say: "put the apple on the table for 10 minutes", refused: time}
+  - {scene: apartment, say: "put the mug in the fridge tonight", refused: time}
+  - {scene: medium, say: "I want the apple on the table by the time I get back", tasks: [apple -> table], note: "by the time I get back"}
+  - {scene: medium, say: "put the apple on the table and wait", refused: verb}
+  # negations and quantities that must be refused
+  - {scene: medium, say: "don't put the apple on the table", refused: negation}
+  - {scene: medium, say: "do not put the apple on the table", refused: negation}
+  - {scene: medium, say: "put the apple anywhere but the table", refused: choice}
+  - {scene: medium, say: "put the apple not on the table but in the fridge", refused: negation}
+  - {scene: medium, say: "no, don't put the apple on the table", refused: negation}
+  - {scene: medium, say: "put the apple on the table, but not yet", refused: negation}
+  - {scene: medium, say: "put the apple on the table without the door", refused: negation}
+  - {scene: medium, say: "make sure the apple isn't on the table", refused: negation}
+  - {scene: medium, say: "the apple shouldn't be on the table", refused: negation}
+  - {scene: medium, say: "I don't want the apple on the table", refused: negation}
+  - {scene: hard, say: "put the key on the table, not on the table", refused: negation}
+  - {scene: cottage, say: "don't put the book on the desk", refused: negation}
+  - {scene: house14, say: "never put the towel in the washing machine", refused: negation}
+  - {scene: medium, say: "put the apple on the table and never take it off", refused: negation}
+  - {scene: medium, say: "put both apples on the table", refused: quantity}
+  - {scene: medium, say: "put half the apple on the table", refused: quantity}
+  - {scene: medium, say: "put a few things on the table", refused: quantity}
+  - {scene: medium, say: "put everything in the fridge", refused: quantity}
+  - {scene: medium, say: "put the apple on the table twice", refused: quantity}
+  - {scene: medium, say: "put some fruit on the table", refused: quantity}
+  - {scene: medium, say: "put nothing on the table", refused: quantity}
+  - {scene: medium, say: "put the apple on the table three times", refused: quantity}
+  - {scene: flat, say: "take both balls and put them in the fridge", refused: quantity}
+  - {scene: house14, say: "put all the keys in the bedside drawer", refused: quantity}
+  - {scene: apartment, say: "put every book on the bed", refused: quantity}
+  - {scene: medium, say: "put the apple on the table or don't", refused: negation}
+  - {scene: hard, say: "put the apple or the key on the table", refused: choice}
+  - {scene: medium, say: "put the apple on the table and then put it back in the fridge", refused: contradictory}
+  - {scene: pear, say: "swap the apple and the pear", refused: verb}
+  # the verbs people use for placing and taking
+  - {scene: medium, say: "shove the apple onto the table", tasks: [apple -> table]}
+  - {scene: medium, say: "chuck the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "rest the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "deposit the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "dump the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "plonk the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "park the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "lug the apple to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "ferry the apple over to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "take the apple to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "bring over the apple to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "grab the apple from the fridge and drop it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "fish the apple out of the fridge and put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "pull the apple out of the fridge and set it down on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "yank the apple out of the fridge and put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "nab the apple and put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "move over the apple to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "throw away the apple", refused: relation}
+  - {scene: medium, say: "hide the apple in the fridge", refused: verb}
+  - {scene: hard, say: "chuck the key in the fridge", tasks: [key -> fridge]}
+  - {scene: hard, say: "key in fridge please", tasks: [key -> fridge]}
+  - {scene: flat, say: "shove the blue ball into the fridge", tasks: [blue ball -> fridge]}
+  - {scene: flat, say: "chuck the red ball in the box", tasks: [red ball -> box]}
+  - {scene: cottage, say: "deposit the key on the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "rest the book on the bookcase", tasks: [book -> bookcase]}
+  - {scene: apartment, say: "stick the mug in the fridge", tasks: [mug -> fridge]}
+  - {scene: apartment, say: "drop the remote on the bed", tasks: [remote -> bed]}
+  - {scene: apartment, say: "stuff the sweater in the laundry basket", tasks: [sweater -> laundry basket]}
+  - {scene: house14, say: "hang the towel on the coat hook", tasks: [towel -> coat hook]}
+  - {scene: house14, say: "could you grab the towel and toss it in the washing machine", tasks: [towel -> washing machine]}
+  - {scene: house14, say: "dump the sweater in the washing machine", tasks: [sweater -> washing machine]}
+  - {scene: house14, say: "plop the teddy on the sofa", tasks: [teddy -> sofa]}
+  # forms in -ing
+  - {scene: medium, say: "Start by putting the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "putting the apple on the table, please", tasks: [apple -> table]}
+  - {scene: medium, say: "start by taking the apple out of the fridge, then put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "begin by grabbing the apple from the fridge and then placing it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "moving the apple to the table would be great", tasks: [apple -> table]}
+  - {scene: medium, say: "how about moving the apple onto the table", tasks: [apple -> table]}
+  - {scene: cottage, say: "start by fetching the key from the drawer and putting it on the desk", tasks: [key -> desk]}
+  - {scene: house14, say: "begin by taking the hammer out of the toolbox, then bringing it to the bookshelf", tasks: [hammer -> bookshelf]}
+  # places said first
+  - {scene: medium, say: "on the table, put the apple", tasks: [apple -> table]}
+  - {scene: medium, say: "the table is where the apple should go", tasks: [apple -> table]}
+  - {scene: hard, say: "into the fridge goes the key", tasks: [key -> fridge]}
+  - {scene: hard, say: "on the table goes the key", tasks: [key -> table]}
+  - {scene: medium, say: "put on the table the apple", tasks: [apple -> table]}
+  - {scene: medium, say: "put on the table the apple from the fridge", tasks: [apple -> table]}
+  - {scene: hard, say: "the fridge is where the key goes", tasks: [key -> fridge]}
+  - {scene: hard, say: "in the fridge, put the key", tasks: [key -> fridge]}
+  - {scene: cottage, say: "on the desk, put the book from the shelf", tasks: [book -> desk]}
+  - {scene: cottage, say: "put on the desk the blue book from the shelf", tasks: [book -> desk]}
+  - {scene: cottage, say: "the bookcase is where the book should go", tasks: [book -> bookcase]}
+  - {scene: cottage, say: "the desk is where the book should go", tasks: [book -> desk]}
+  - {scene: cottage, say: "on the shelf, put the yellow mug", tasks: [yellow mug -> shelf]}
+  - {scene: apartment, say: "onto the bed goes the sweater", tasks: [sweater -> bed]}
+  - {scene: apartment, say: "put in the fridge the mug", tasks: [mug -> fridge]}
+  - {scene: flat, say: "into the box goes the red ball", tasks: [red ball -> box]}
+  - {scene: flat, say: "on the dining table, put the milk", tasks: [milk -> dining table]}
+  - {scene: medium, say: "on the table, put", refused: no-thing}
+  - {scene: medium, say: "on the table, put the fridge", refused: not-movable}
+  # references back: it, that one, them, both, there, it as a place
+  - {scene: hard, say: "find the key and put it on the table", tasks: [key -> table]}
+  - {scene: medium, say: "take out the apple and put that one on the table", tasks: [apple -> table]}
+  - {scene: hard, say: "put the key on the table, then put the apple there too", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple, table) U on(key, table))"}
+  - {scene: hard, say: "put the key on the table, and the apple on it too", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "grab both the apple and the key and drop them on the table", tasks: [apple -> table, key -> table], spec: "F(on(apple, table) & on(key, table) & at(living room))"}
+  - {scene: cottage, say: "take both the green mug and the yellow mug and put them in the drawer", tasks: [green mug -> drawer, yellow mug -> drawer], spec: "F(in(green mug, drawer) & in(yellow mug, drawer) & at(bedroom))"}
+  - {scene: cottage, say: "put both of them in the drawer", refused: no-antecedent}
+  - {scene: medium, say: "pick up the apple. put it on the table.", tasks: [apple -> table]}
+  - {scene: flat, say: "get the milk out of the fridge and put it on the coffee table", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "take the red ball and put that on the dining table", tasks: [red ball -> dining table]}
+  - {scene: flat, say: "put the red ball in the box and then put the milk there too", tasks: [red ball -> box, milk -> box], spec: "F(in(red ball, box) & in(milk, box) & at(living room)) & (!in(milk, box) U in(red ball, box))"}
+  - {scene: apartment, say: "put the sweater on the bed and the book there as well", tasks: [sweater -> bed, book -> bed], spec: "F(on(sweater, bed) & on(book, bed) & at(bedroom))"}
+  - {scene: medium, say: "put it there", refused: no-antecedent}
+  - {scene: medium, say: "put the apple there", refused: no-antecedent}
+  - {scene: hard, say: "put the key on the table and leave it there", tasks: [key -> table]}
+  - {scene: cottage, say: "put the book on the desk and leave it there", tasks: [book -> desk]}
+  - {scene: apartment, say: "put the mug on the table and keep it there", tasks: [mug -> table]}
+  - {scene: cottage, say: "find the key and put it on the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "fetch the key from the drawer and put it on the bookcase", tasks: [key -> bookcase]}
+  - {scene: cottage, say: "put the book on the desk, then put the key there too", tasks: [book -> desk, key -> desk], spec: "F(on(book, desk) & on(key, desk) & at(hall)) & (!on(key, desk) U on(book, desk))"}
+  - {scene: cottage, say: "put the yellow mug on the desk and the green mug on it too", tasks: [yellow mug -> desk, green mug -> desk], spec: "F(on(yellow mug, desk) & on(green mug, desk) & at(hall))"}
+  - {scene: flat, say: "grab both the red ball and the blue ball and drop them in the fridge", tasks: [red ball -> fridge, blue ball -> fridge], spec: "F(in(red ball, fridge) & in(blue ball, fridge) & at(kitchen))"}
+  - {scene: flat, say: "put the red ball in the box and then put the blue one there too", refused: already-true}
+  - {scene: flat, say: "take out the milk and put it on the coffee table", tasks: [milk -> coffee table]}
+  - {scene: house14, say: "take the teddy off the bunk bed and put it on the sofa", tasks: [teddy -> sofa]}
+  - {scene: pear, say: "put the pear where the apple is", tasks: [pear -> fridge]}
+  - {scene: medium, say: "put the apple on it", refused: no-antecedent}
+  # a statement of where a thing is: a check on the scene, not an objective
+  - {scene: cottage, say: "the key is in the drawer; put it on the desk", tasks: [key -> desk]}
+  - {scene: hard, say: "the key is on the table; put it in the fridge", refused: not-so}
+  - {scene: cottage, say: "put the key on the shelf, where the book is", tasks: [key -> shelf]}
+  - {scene: cottage, say: "put the key on the desk, where the book is", refused: not-so}
+  - {scene: flat, say: "the red ball is on the coffee table; put it in the fridge", tasks: [red ball -> fridge]}
+  - {scene: flat, say: "the red ball is in the box; put it in the fridge", refused: not-so}
+  - {scene: flat, say: "put the red ball in the fridge, where the milk is", tasks: [red ball -> fridge]}
+  - {scene: flat, say: "put the red ball in the box, where the milk is", refused: not-so}
+  - {scene: medium, say: "the apple is in the fridge; take it out and put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "the apple is on the table; put it in the fridge", refused: not-so}
+  - {scene: medium, say: "the apple's in the fridge, put it on the table", tasks: [apple -> table]}
+  - {scene: hard, say: "the key is on the floor; put it on the table", tasks: [key -> table]}
+  - {scene: hard, say: "the apple is in the fridge, so put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "the fridge is closed; put the apple on the table", tasks: [apple -> table]}
+  - {scene: hard, say: "the door is open, put the apple on the table", refused: not-so}
+  - {scene: apartment, say: "the remote is on the sofa, put it on the bed", tasks: [remote -> bed]}
+  - {scene: apartment, say: "the remote is in the kitchen, put it on the bed", refused: not-so}
+  - {scene: house14, say: "the hammer is in the toolbox; bring it to the workbench", tasks: [hammer -> workbench]}
+  # self-corrections
+  - {scene: medium, say: "put the apple in the fridge, no wait, on the table", tasks: [apple -> table]}
+  - {scene: hard, say: "put the key on the table, sorry, in the fridge", tasks: [key -> fridge]}
+  - {scene: hard, say: "put the key in the fridge, I mean on the table", tasks: [key -> table]}
+  - {scene: cottage, say: "put the book on the shelf, no, on the desk", tasks: [book -> desk]}
+  - {scene: cottage, say: "put the green mug, I mean the yellow mug, on the shelf", tasks: [yellow mug -> shelf]}
+  - {scene: hard, say: "put the key in the fridge, actually on the table", tasks: [key -> table]}
+  - {scene: hard, say: "put the key on the, uh, table", tasks: [key -> table]}
+  - {scene: medium, say: "put the apple on the table, no wait, in the fridge", refused: already-true}
+  - {scene: flat, say: "move the red ball, er, the blue ball to the dining table", tasks: [blue ball -> dining table]}
+  - {scene: hard, say: "put the key in the fridge, or rather on the table", tasks: [key -> table]}
+  - {scene: medium, say: "no wait, put the apple on the table", tasks: [apple -> table]}
+  - {scene: flat, say: "put the milk in the fridge, no wait, on the dining table", tasks: [milk -> dining table]}
+  - {scene: apartment, say: "put the book on the sofa, sorry, I meant the bed", tasks: [book -> bed]}
+  - {scene: house14, say: "put the mug on the counter, um, no, on the dining table", tasks: [mug -> dining table]}
+  # order words
+  - {scene: hard, say: "Start by putting the key in the fridge, after that put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "put the apple on the table, followed by the key", tasks: [apple -> table, key -> table], spec: "F(on(apple, table) & on(key, table) & at(living room)) & (!on(key, table) U on(apple, table))"}
+  - {scene: hard, say: "put the apple on the table, but before that put the key in the fridge", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "put the apple on the table after you put the key in the fridge", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "before you put the apple on the table, put the key in the fridge", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "after putting the key in the fridge, put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "put the key in the fridge before putting the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "put the key in the fridge before the apple goes on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "first the key in the fridge, then the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "put the key in the fridge first, then put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "once you've put the key in the fridge, put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "put the apple on the table, but first put the key in the fridge", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "put the key into the fridge, and after you've done that put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: cottage, say: "put the book on the desk; then, put the green mug on the shelf", tasks: [book -> desk, green mug -> shelf], spec: "F(on(book, desk) & on(green mug, shelf) & at(bedroom)) & (!on(green mug, shelf) U on(book, desk))"}
+  - {scene: apartment, say: "first the sweater on the bed, then the book on the table, and lastly the mug in the fridge", tasks: [sweater -> bed, book -> table, mug -> fridge], spec: "F(on(sweater, bed) & on(book, table) & in(mug, fridge) & at(kitchen)) & (!on(book, table) U on(sweater, bed)) & (!in(mug, fridge) U on(book, table))"}
+  - {scene: pear, say: "put the pear in the fridge and the apple on the table, in that order", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(pear, fridge))"}
+  - {scene: pear, say: "put the apple on the table, then put the pear in the fridge", tasks: [apple -> table, pear -> fridge], spec: "F(on(apple, table) & in(pear, fridge) & at(kitchen)) & (!in(pear, fridge) U on(apple, table))"}
+  - {scene: pear, say: "put the pear in the fridge before putting the apple on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(pear, fridge))"}
+  - {scene: flat, say: "put the milk on the dining table, followed by the red ball", tasks: [milk -> dining table, red ball -> dining table], spec: "F(on(milk, dining table) & on(red ball, dining table) & at(kitchen)) & (!on(red ball, dining table) U on(milk, dining table))"}
+  - {scene: apartment, say: "first put the notebook on the table, then put the book on the bed", tasks: [notebook -> table, book -> bed], spec: "F(on(notebook, table) & on(book, bed) & at(bedroom)) & (!on(book, bed) U on(notebook, table))"}
+  - {scene: apartment, say: "put the notebook on the counter, then the remote on the desk", tasks: [notebook -> counter, remote -> desk], spec: "F(on(notebook, counter) & on(remote, desk) & at(study)) & (!on(remote, desk) U on(notebook, counter))"}
+  - {scene: house14, say: "before you put the book on the bunk bed, put the teddy on the sofa", tasks: [teddy -> sofa, book -> bunk bed], spec: "F(on(teddy, sofa) & on(book, bunk bed) & at(kids room)) & (!on(book, bunk bed) U on(teddy, sofa))"}
+  - {scene: medium, say: "put the apple on the table before you open the door", refused: order-step}
+  - {scene: medium, say: "after you open the fridge, put the apple on the table", refused: order-step}
+  - {scene: medium, say: "before the apple goes on the table", refused: condition}
+  # constraints
+  - {scene: house14, say: "put the book on the bookshelf avoiding the garage", tasks: [book -> bookshelf], spec: "F(on(book, bookshelf) & at(living room)) & G !at(garage)"}
+  - {scene: house14, say: "stay away from the kitchen and put the book on the bookshelf", tasks: [book -> bookshelf], spec: "F(on(book, bookshelf) & at(living room)) & G !at(kitchen)"}
+  - {scene: house14, say: "put the book on the bookshelf and keep the office door locked", tasks: [book -> bookshelf], spec: "F(on(book, bookshelf) & at(living room)) & G !open(office door)"}
+  - {scene: house14, say: "leave the fridge closed and put the mug on the dining table", tasks: [mug -> dining table], spec: "F(on(mug, dining table) & at(dining room)) & G !open(fridge)"}
+  - {scene: house14, say: "put the towel on the bed, do not set foot in the kitchen", tasks: [towel -> bed], spec: "F(on(towel, bed) & at(bedroom)) & G !at(kitchen)"}
+  - {scene: house14, say: "put the towel on the bed without setting foot in the garage", tasks: [towel -> bed], spec: "F(on(towel, bed) & at(bedroom)) & G !at(garage)"}
+  - {scene: house14, say: "put the teddy on the bed, staying out of the bathroom", tasks: [teddy -> bed], spec: "F(on(teddy, bed) & at(bedroom)) & G !at(bathroom)"}
+  - {scene: house14, say: "put the teddy on the sofa and keep the kitchen door shut", tasks: [teddy -> sofa], spec: "F(on(teddy, sofa) & at(living room)) & G !open(kitchen door)"}
+  - {scene: house14, say: "put the book on the bookshelf while avoiding the garage", tasks: [book -> bookshelf], spec: "F(on(book, bookshelf) & at(living room)) & G !at(garage)"}
+  - {scene: house14, say: "avoiding the garage", refused: constraint-alone}
+  - {scene: house14, say: "put the hammer on the bookshelf without entering the kitchen", tasks: [hammer -> bookshelf], spec: "F(on(hammer, bookshelf) & at(living room)) & G !at(kitchen)"}
+  - {scene: house14, say: "put the sweater on the sofa and don't open the fridge", tasks: [sweater -> sofa], spec: "F(on(sweater, sofa) & at(living room)) & G !open(fridge)"}
+  - {scene: apartment, say: "avoid the study and put the sweater on the bed", tasks: [sweater -> bed], spec: "F(on(sweater, bed) & at(bedroom)) & G !at(study)"}
+  - {scene: cottage, say: "put the book on the desk but stay away from the study", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !at(study)"}
+  - {scene: cottage, say: "put the book on the desk and leave the study door locked", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !open(study door)"}
+  - {scene: cottage, say: "put the book on the desk and keep the bedroom door closed", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !open(bedroom door)"}
+  - {scene: cottage, say: "put the book on the desk but stay out of the study", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !at(study)"}
+  - {scene: cottage, say: "put the book on the desk and don't set foot in the study", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !at(study)"}
+  - {scene: medium, say: "put the apple on the table and leave the door closed", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
+  - {scene: medium, say: "put the apple on the table, keep the fridge closed", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(fridge)"}
+  - {scene: medium, say: "put the apple on the table and keep the door locked", refused: constraint-target}
+  - {scene: hard, say: "put the apple on the table and keep the door locked", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
+  - {scene: medium, say: "do not set foot in the kitchen", refused: constraint-alone}
+  - {scene: medium, say: "stay away from the table and put the apple on it", refused: constraint-target}
+  - {scene: flat, say: "put the milk on the coffee table and keep the fridge closed", tasks: [milk -> coffee table], spec: "F(on(milk, coffee table) & at(living room)) & G !open(fridge)"}
+  - {scene: flat, say: "put the milk on the coffee table avoiding the kitchen", tasks: [milk -> coffee table], spec: "F(on(milk, coffee table) & at(living room)) & G !at(kitchen)"}
+  - {scene: medium, say: "never open the fridge and put the apple on the table", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(fridge)"}
+  - {scene: house14, say: "stay away from the sofa", refused: constraint-target}
+  # others
+  - {scene: hard, say: "put away the key in the fridge", tasks: [key -> fridge]}
+  - {scene: cottage, say: "go through the red door and put the yellow mug on the desk", tasks: [yellow mug -> desk], note: "a step the plan takes"}
+  - {scene: cottage, say: "put the book (the blue one) on the desk", tasks: [book -> desk]}
+  - {scene: cottage, say: "put the mug (the green one) on the shelf", tasks: [green mug -> shelf]}
+  - {scene: cottage, say: "put the mug (the purple one) on the shelf", refused: no-such-thing}
+  - {scene: flat, say: "put the ball (the red one) in the fridge", tasks: [red ball -> fridge]}
+  - {scene: hard, say: "put the key on the table, not in the fridge", tasks: [key -> table]}
+  - {scene: apartment, say: "put the sweater away in the wardrobe", tasks: [sweater -> wardrobe]}
+  - {scene: apartment, say: "put the sweater away", refused: relation}
+  - {scene: apartment, say: "bring the notebook from the study to the living room table", tasks: [notebook -> table]}
+  - {scene: house14, say: "put the hammer on the living room bookshelf", tasks: [hammer -> bookshelf]}
+  - {scene: house14, say: "put the mug on the kitchen counter", refused: already-true}
+  - {scene: house14, say: "put the book on the kitchen counter", tasks: [book -> counter]}
+  - {scene: house14, say: "put the apple on the office desk", tasks: [apple -> desk]}
+  - {scene: house14, say: "put the hammer on the kitchen desk", refused: wrong-room}
+  # near misses: transpositions, inside constraints, never a suggestion that is refused
+  - {scene: hard, say: "put the kye on the table", refused: near-miss}
+  - {scene: hard, say: "put the kye on the table", accept: true, tasks: [key -> table]}
+  - {scene: medium, say: "put the apple on teh table", accept: true, tasks: [apple -> table]}
+  - {scene: medium, say: "moev the apple to the table", refused: near-miss}
+  - {scene: medium, say: "moev the apple to the table", accept: true, tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple on the table withuot opening the fridge", refused: near-miss}
+  - {scene: medium, say: "put the apple on the table withuot opening the fridge", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(fridge)"}
+  - {scene: hard, say: "put the apple on the table and keep the door lokced", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
+  - {scene: medium, say: "put the appel on the tabel", accept: true, tasks: [apple -> table]}
+  - {scene: cottage, say: "put the book on the dsek", accept: true, tasks: [book -> desk]}
+  - {scene: apartment, say: "put the sweatr on the bed", accept: true, tasks: [sweater -> bed]}
+  - {scene: house14, say: "put the hamer on the workbench", accept: true, tasks: [hammer -> workbench]}
+  - {scene: house14, say: "put the hammer on the wrokbench", accept: true, tasks: [hammer -> workbench]}
+  - {scene: medium, say: "put the banana on the table", refused: unknown-word}
+  - {scene: medium, say: "put the apple on the table in the garage", refused: unknown-word}
+  - {scene: apartment, say: "put the tv on the sofa", refused: unknown-word}
+  # the hand-drawn homes
+  - {scene: apartment, say: "put the notebook on the table", tasks: [notebook -> table]}
+  - {scene: apartment, say: "take the book off the sofa and put it on the bed", tasks: [book -> bed]}
+  - {scene: apartment, say: "the remote goes on the table", tasks: [remote -> table]}
+  - {scene: apartment, say: "put the mug in the fridge", tasks: [mug -> fridge]}
+  - {scene: apartment, say: "can you put the sweater in the wardrobe", tasks: [sweater -> wardrobe]}
+  - {scene: apartment, say: "grab the apple from the fridge and put it on the counter", tasks: [apple -> counter]}
+  - {scene: apartment, say: "put the study key on the desk", tasks: [study key -> desk]}
+  - {scene: apartment, say: "put the key on the desk", tasks: [study key -> desk]}
+  - {scene: apartment, say: "take the sweater out of the bedside drawer and put it in the laundry basket", tasks: [sweater -> laundry basket]}
+  - {scene: apartment, say: "put the notebook on the table and the book on the bed", tasks: [notebook -> table, book -> bed], spec: "F(on(notebook, table) & on(book, bed) & at(bedroom))"}
+  - {scene: apartment, say: "put the remote in the drawer", tasks: [remote -> bedside drawer]}
+  - {scene: apartment, say: "put the book in the basket", tasks: [book -> laundry basket]}
+  - {scene: apartment, say: "put the mug on the sofa in the kitchen", refused: wrong-room}
+  - {scene: apartment, say: "put the book on the bed in the bedroom", tasks: [book -> bed]}
+  - {scene: apartment, say: "put the apple in the wardrobe in the guest room", tasks: [apple -> wardrobe]}
+  - {scene: apartment, say: "put the book on the sofa", refused: already-true}
+  - {scene: apartment, say: "put the remote in the bathroom", tasks: [remote -> laundry basket], note: "one support or container"}
+  - {scene: apartment, say: "take the remote to the study", tasks: [remote -> desk]}
+  - {scene: apartment, say: "the notebook should end up on the table", tasks: [notebook -> table]}
+  - {scene: apartment, say: "i'd like the book on the bed", tasks: [book -> bed]}
+  - {scene: apartment, say: "put the mug and the book in the fridge", tasks: [mug -> fridge, book -> fridge], spec: "F(in(mug, fridge) & in(book, fridge) & at(kitchen))"}
+  - {scene: apartment, say: "put the mug in the fridge and the apple on the counter", tasks: [mug -> fridge, apple -> counter], spec: "F(in(mug, fridge) & on(apple, counter) & at(kitchen))"}
+  - {scene: apartment, say: "put the notebook in the living room", refused: which-support}
+  - {scene: house14, say: "put the hammer on the bookshelf", tasks: [hammer -> bookshelf]}
+  - {scene: house14, say: "take the hammer out of the toolbox and bring it to the bookshelf", tasks: [hammer -> bookshelf]}
+  - {scene: house14, say: "put the towel in the washing machine", tasks: [towel -> washing machine]}
+  - {scene: house14, say: "put the teddy on the bed", tasks: [teddy -> bed]}
+  - {scene: house14, say: "put the teddy on the bunk bed", refused: already-true}
+  - {scene: house14, say: "put the mug on the dining table", tasks: [mug -> dining table]}
+  - {scene: house14, say: "put the apple on the pantry shelf", tasks: [apple -> pantry shelf]}
+  - {scene: house14, say: "put the apple on the shelf", tasks: [apple -> pantry shelf]}
+  - {scene: house14, say: "put the garage key on the workbench", tasks: [garage key -> workbench]}
+  - {scene: house14, say: "put the key on the desk", refused: ambiguous}
+  - {scene: house14, say: "put the yellow key on the desk", tasks: [office key -> desk]}
+  - {scene: house14, say: "put the sweater in the washing machine", tasks: [sweater -> washing machine]}
+  - {scene: house14, say: "bring the book to the office", refused: which-support}
+  - {scene: house14, say: "put the remote on the plant stand on the porch", tasks: [remote -> plant stand]}
+  - {scene: house14, say: "put the book in the kids room", tasks: [book -> bunk bed], note: "one support or container"}
+  - {scene: house14, say: "move the mug from the counter to the dining table", tasks: [mug -> dining table]}
+  - {scene: house14, say: "put the mug from the sofa on the table", refused: source}
+  - {scene: house14, say: "put the apple in the fridge", refused: already-true}
+  - {scene: house14, say: "put the hammer in the garage", tasks: [hammer -> workbench], note: "one support or container"}
+  - {scene: house14, say: "put the hammer on the workbench and the towel on the coat hook", tasks: [hammer -> workbench, towel -> coat hook], spec: "F(on(hammer, workbench) & on(towel, coat hook) & at(closet))"}
+  - {scene: house14, say: "the towel belongs in the washing machine", tasks: [towel -> washing machine]}
+  - {scene: twodoors, say: "put the apple on the table", refused: already-true}
+  - {scene: twodoors, say: "put the apple in the kitchen", refused: empty-room}
+  - {scene: twodoors, say: "put the apple on the table in the kitchen", refused: wrong-room}
+  - {scene: twodoors, say: "put the apple on the floor", refused: floor}
+  - {scene: twodoors, say: "go through door a and put the apple on the table", refused: already-true}
+  - {scene: hard, say: "put the key in the fridge and the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}

@@ -26,7 +26,7 @@ REFUSALS = {
     "no-such-thing": r"there is no .* in the scene; it has",
     "negation": r"negation is not one the parser reads|negations and constraints",
     "constraint-alone": r"is a constraint with no objective",
-    "constraint-target": r"does not open or close|is not a room|cannot be moved",
+    "constraint-target": r"does not open or close|is not a room|cannot be moved|is not locked",
     "condition": r"conditions and timing",
     "quantity": r"quantities",
     "verb": r"is not a task this version can plan",
@@ -48,6 +48,11 @@ REFUSALS = {
     "floor": r"the floor is not a destination",
     "step-after": r"comes after the last objective",
     "with": r"leave the tools to the plan",
+    "question": r"is a question",
+    "not-so": r"does not fit the scene",
+    "time": r"times .* are not read",
+    "empty-room": r"has no support or container",
+    "order-step": r"orders a step",
 }
 
 

@@ -9,9 +9,12 @@ Holds:
         raises CommandError naming the word where reading stopped and what could come there.
 
 A command is clauses between separators. A clause is a verb with an optional noun phrase and
-its prepositional phrases ("put the apple on the table"), a step of any plan ("go to the
-kitchen", "open the fridge"), a noun phrase with its places ("and the pear in the fridge",
-"the apple goes on the table"), or places alone ("and then in the fridge"). Which phrase is
+its prepositional phrases ("put the apple on the table", "put on the table the apple"), a
+step of any plan ("go to the kitchen", "go through the red door", "open the fridge"), a
+statement of how things are, checked against the scene ("the key is in the drawer", "the
+fridge is closed"), a noun phrase with its places ("and the pear in the fridge", "the apple
+goes on the table"), or places alone ("and then in the fridge"). "There" is a place alone:
+the last destination said. Which phrase is
 a source, a destination or the destination's room is decided with the scene
 (:mod:`taskdecomp.task.reading`), not here.
 """
@@ -33,13 +36,17 @@ __all__ = ["GRAMMAR", "Clause", "NounPhrase", "Phrase", "parse_clauses"]
 GRAMMAR = r"""
 start: SEP* clause (SEP+ clause)* SEP*
 clause: VERB ME? PART? np? PART? pp*     -> act
-      | STEP PART? np? pp*               -> step
+      | VERB PART? pp np pp*             -> act
+      | STEP PART? np? (pp | via)*       -> step
+      | np FACT (pp+ | STATE | STEP)     -> fact
       | np BE? pp*                       -> state
       | pp+                              -> state
-pp: prep np
+pp: prep np | THERE
+via: VIA np
 prep: PREP_SRC | PREP_LOC | PREP_DEST | WITH
 np: DET? ENT+ | PRON
-%declare VERB STEP PART PREP_SRC PREP_LOC PREP_DEST WITH DET PRON ME BE SEP ENT
+%declare VERB STEP PART PREP_SRC PREP_LOC PREP_DEST WITH DET PRON ME BE SEP ENT THERE VIA FACT
+%declare STATE
 """
 
 
@@ -58,8 +65,8 @@ class NounPhrase:
 
 @dataclass(frozen=True)
 class Phrase:
-    """A prepositional phrase: its class (PREP_SRC, PREP_LOC, PREP_DEST), the preposition
-    and the noun phrase."""
+    """A prepositional phrase: its class (PREP_SRC, PREP_LOC, PREP_DEST, or THERE: the last
+    destination, with no noun phrase), the preposition and the noun phrase."""
 
     cls: str
     prep: str
@@ -68,7 +75,8 @@ class Phrase:
 
 @dataclass
 class Clause:
-    """One clause: ``kind`` is "act" (a verb moves the thing), "step" or "state"."""
+    """One clause: ``kind`` is "act" (a verb moves the thing), "step", "state" or "fact" (how
+    things are: ``phrases``, or ``state``, "open", "closed", "locked")."""
 
     kind: str
     verb: str | None = None
@@ -77,12 +85,13 @@ class Clause:
     be: bool = False
     np: NounPhrase | None = None
     phrases: list[Phrase] = field(default_factory=list)
+    state: str | None = None
 
     @property
     def said(self) -> str:
         """The clause's words, without the ones that carry no role."""
         words = [self.verb or "", *self.particles, self.np.text if self.np else ""]
-        words += [f"{p.prep} the {p.np.text}" for p in self.phrases]
+        words += [f"{p.prep} the {p.np.text}" if p.np.text else p.prep for p in self.phrases]
         return " ".join(w for w in words if w)
 
 
@@ -112,7 +121,9 @@ def _clause(tree: Tree) -> Clause:
     clause = Clause(kind=str(tree.data))
     for child in tree.children:
         if isinstance(child, Token):
-            if child.type in ("VERB", "STEP"):
+            if child.type in ("VERB", "STEP") and clause.kind == "fact" or child.type == "STATE":
+                clause.state = child.value
+            elif child.type in ("VERB", "STEP"):
                 clause.verb = child.value
             elif child.type == "PART":
                 clause.particles += (child.value,)
@@ -122,6 +133,12 @@ def _clause(tree: Tree) -> Clause:
                 clause.be = True
         elif child.data == "np":
             clause.np = _noun(child)
+        elif child.data == "via":
+            (np_tree,) = [c for c in child.children if isinstance(c, Tree)]
+            clause.phrases.append(Phrase("VIA", "through", _noun(np_tree)))
+        elif child.data == "pp" and len(child.children) == 1:
+            (there,) = child.children
+            clause.phrases.append(Phrase("THERE", str(there), NounPhrase()))
         elif child.data == "pp":
             prep_tree, np_tree = child.children
             (prep,) = prep_tree.children

@@ -18,6 +18,8 @@ commas). WRAP phrases carry no role and are dropped ("could you", "please", "for
 
 from __future__ import annotations
 
+from taskdecomp.task.verbs import PLACE_VERBS, STEP_VERBS, TAKE_VERBS, gerund
+
 __all__ = ["CLASS_NAMES", "COLOR_WORDS", "PHRASES", "REFUSED", "TAKE_VERBS"]
 
 
@@ -26,34 +28,20 @@ def _words(classname: str, text: str) -> dict[tuple[str, ...], tuple[str, str]]:
     return {tuple(p.split()): (classname, p) for p in text.split("|")}
 
 
-#: verbs that move a thing somewhere: with "in"/"on" alone the place is where it goes
-PLACE_VERBS = (
-    "put|place|set|lay|leave|stick|drop|store|insert|stash|stow|hang|return|move|bring|carry|"
-    "transfer|deliver|relocate|shift|keep|toss|throw|pop|plop|position|stuff|slide|load|"
-    "transport|haul|put back|place back|go get|go fetch|go grab|go take"
-)
-#: verbs that pick a thing up: with "in"/"on" alone the place says where the thing is
-TAKE_VERBS = frozenset(
-    [
-        "take",
-        "grab",
-        "get",
-        "pick",
-        "fetch",
-        "remove",
-        "retrieve",
-        "collect",
-        "lift",
-        "pull",
-        "snatch",
-        "obtain",
-    ]
-)
+def _verbs(classname: str, verbs) -> dict[tuple[str, ...], tuple[str, str]]:
+    """The verbs and their -ing forms, each read as the verb ("putting" is "put"; "go get"
+    has no -ing form read)."""
+    forms = {tuple(v.split()): (classname, v) for v in verbs}
+    forms.update(
+        (tuple(gerund(v).split()), (classname, v)) for v in verbs if not v.startswith("go ")
+    )
+    return forms
+
 
 PHRASES: dict[tuple[str, ...], tuple[str, str]] = {
-    **_words("VERB", PLACE_VERBS),
-    **_words("VERB", "|".join(sorted(TAKE_VERBS))),
-    **_words("STEP", "go|walk|head|come|open|unlock|enter|approach|visit|find|locate"),
+    **_verbs("VERB", PLACE_VERBS),
+    **_verbs("VERB", sorted(TAKE_VERBS)),
+    **_verbs("STEP", STEP_VERBS),
     **_words("PART", "up|down|out|back|over|along|across"),
     **_words("PREP_SRC", "from|out of|off|off of|out from|from inside|from within|from inside of"
                          "|from on top of|from off|out from inside|away from"),  # fmt: skip
@@ -61,17 +49,24 @@ PHRASES: dict[tuple[str, ...], tuple[str, str]] = {
     **_words("PREP_DEST", "into|onto|on to|in to|to|at|over to|back to|back into|back onto"
                           "|towards|toward|up to|down on|down in|back on|back in"),  # fmt: skip
     **_words("WITH", "with|using"),
-    **_words("DET", "the|a|an|my|your|our|his|her|their|this|that|that one"),
-    **_words("PRON", "it|them|they|both of them|this one"),
+    **_words("DET", "the|a|an|my|your|our|his|her|their|this|that"),
+    **_words("PRON", "it|them|they|both of them|the both of them|this one|that one"
+                     "|those|these|those ones|these ones"),  # fmt: skip
+    **_words("THERE", "there|over there|right there|in there|on there|back there"),
+    **_words("VIA", "through|via|past|by way of"),
+    **_words("FACT", "is|are|lies|sits|is lying|is sitting|are lying|is sat|is kept"
+                     "|is now|are now|is still|are still"),  # fmt: skip
+    **_words("STATE", "closed|shut|locked|unlocked"),
     **_words("ME", "me|us"),
-    **_words("BE", "is|are|goes|should be|must be|needs to be|has to be|ought to be|to be"
-                   "|should go|must go|needs to go|has to go|belongs|belong|ends up|end up"
-                   "|should end up|be|stays|stay|should stay|sits|sit|lies|to go|moved|placed"
-                   "|brought|carried|taken|returned"),  # fmt: skip
+    **_words("BE", "goes|were|would be|ought to go|ought to end up|to end up|should be|must be"
+                   "|needs to be|has to be|ought to be|to be|should go|must go|needs to go"
+                   "|has to go|belongs|belong|ends up|end up|ended up|should end up|be|stays|stay"
+                   "|should stay|sit|to go|moved|placed|brought|carried|taken|returned"),
     **_words("SEP", ",|;|and|then|and then|, then|after that|and after that|afterwards|"
                     "and afterwards|next|and next|finally|and finally|lastly|also|and also|"
                     "as well as|plus|and then also|after which|once done|when done|"
-                    "once that's done|when that's done|once you're done|when you're done"),
+                    "once that's done|when that's done|once you're done|when you're done|so|and so"
+                    "|and then after that|after which"),
     **_words("WRAP", "please|pls|plz|kindly|robot|hey|hey robot|hi|hello|ok|okay|now|right now|"
                      "for me|thanks|thank you|thank you very much|cheers|could you|can you|"
                      "would you|will you|could you please|can you please|would you please|"
@@ -84,7 +79,8 @@ PHRASES: dict[tuple[str, ...], tuple[str, str]] = {
                      "if you can|if you could|if possible|when you can|when you have time|"
                      "if you don't mind|if you do not mind|would you mind|do me a favour and|"
                      "do me a favor and|be so kind as to|that is|which is|that's|which's|"
-                     "that are|which are|there|over there|here|over here|right|"
+                     "that are|which are|here|over here|right|really|maybe|perhaps|you ought to|"
+                     "ought to|you might want to|you may want to|could you maybe|"
                      "can i ask you to|i'm asking you to|i ask you to|try to|try and"),
 }  # fmt: skip
 
@@ -107,20 +103,23 @@ REFUSED: dict[str, str] = {
 PHRASES.update(
     {
         **_words("NEG", "don't|do not|dont|never|not|without|avoid|no|nor|neither|except|"
+                        "isn't|aren't|wasn't|can't|cannot|couldn't|wouldn't|no longer|nowhere|"
                         "but not|instead of|rather than|doesn't|does not|mustn't|must not|"
                         "shouldn't|should not|won't|will not|stop"),
         **_words("COND", "if|unless|when|whenever|once|until|till|while|before|after|as soon as"
                          "|in case|only if|provided|because|since|so that"),
         **_words("QUANT", "all|every|each|both|some|any|everything|several|many|few|none|two|"
+                          "nothing|anything|something|a couple|couple|a pair|pair|a bunch|"
                           "three|four|five|six|seven|eight|nine|ten|half|most|all of|both the|"
                           "every single|the rest|one of|more|less|twice|thrice"),
-        **_words("BADVERB", "wash|clean|cook|eat|drink|close|shut|lock|cut|slice|heat|cool|"
+        **_words("BADVERB", "see|swap|exchange|wash|clean|cook|eat|drink|close|shut|lock|cut|"
+                            "slice|heat|cool|"
                             "warm|chill|boil|fry|bake|turn|switch|push|kick|break|fix|repair|"
                             "give|hand|show|look|watch|fill|empty|pour|wipe|dry|fold|sort|"
                             "stack|hide|smell|taste|touch|hold|use|make|buy|sell|wait|stay in"
                             "|follow|pass|serve|feed|water|charge|play|read|write|paint|"
                             "tidy|clear|arrange|organise|organize|hit"),
-        **_words("CHOICE", "or|either|whichever|or else|otherwise"),
+        **_words("CHOICE", "or|either|whichever|or else|otherwise|anywhere|somewhere|wherever"),
         **_words("BADREL", "under|underneath|beneath|below|behind|beside|besides|next to|near|"
                            "nearby|by|above|over the|between|among|around|left of|right of|"
                            "in front of|close to|against|outside|outside of|away|far from|"
@@ -141,6 +140,10 @@ CLASS_NAMES = {
     "WITH": "'with'",
     "DET": "'the'",
     "PRON": "'it'",
+    "THERE": "'there'",
+    "VIA": "'through'",
+    "FACT": "'is'",
+    "STATE": "'closed'",
     "ME": "'me'",
     "BE": "'goes'",
     "SEP": "'and' or 'then'",

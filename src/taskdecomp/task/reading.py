@@ -27,11 +27,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from taskdecomp.scene.model import Scene
-from taskdecomp.task.grammar import Clause, NounPhrase, Phrase
-from taskdecomp.task.lexicon import TAKE_VERBS
+from taskdecomp.task.facts import check_fact
+from taskdecomp.task.grammar import Clause, Phrase
 from taskdecomp.task.model import Task, make_task
-from taskdecomp.task.words import CommandError, Entity, Vocabulary, choices, either, exact_first
+from taskdecomp.task.naming import Namer
+from taskdecomp.task.verbs import TAKE_VERBS
+from taskdecomp.task.words import Entity, Vocabulary, choices, either, exact_first
 
 __all__ = ["read_clauses"]
 
@@ -49,92 +50,8 @@ class _Objective:
     room: Entity | None = None
 
 
-class _Reader:
-    def __init__(self, vocabulary: Vocabulary, command: str) -> None:
-        self.vocabulary = vocabulary
-        self.scene: Scene = vocabulary.scene
-        self.command = command
-        self.mentioned: list[Entity] = []
-        self.last: list[Entity] = []
-        self.notes: list[str] = []
-
-    def fail(self, problem: str) -> CommandError:
-        return CommandError(f"{self.scene.label}: {self.command!r}: {problem}")
-
-    # -- naming things ----------------------------------------------------------------------
-
-    def resolve(self, np: NounPhrase, roles: tuple[str, ...], many: bool = False) -> list[Entity]:
-        """The entities a noun phrase names, of one of ``roles``; exactly one unless the
-        phrase is "them" (or, with ``many``, all that fit, for the caller to choose)."""
-        if np.pronoun is not None:
-            if roles != ("movable",):
-                raise self.fail(f"'{np.pronoun}' as a place: name the place")
-            if not self.last:
-                raise self.fail(f"'{np.pronoun}' names nothing said before it")
-            if np.pronoun in ("it", "this one") and len(self.last) > 1:
-                both = " or ".join(f"the {e.name}" for e in self.last)
-                raise self.fail(f"'it' could be {both}; name the thing")
-            return list(self.last)
-        other = any(w in ("other", "another") for w in np.words)
-        words = [w for w in np.words if w not in ("other", "another")]
-        if not words or words[-1] == "one":
-            pool = self._one(words[:-1] if words else [], roles, other)
-        else:
-            pool = [e for e in self.vocabulary.entities if e.matches(words)]
-            if other:
-                pool = [e for e in pool if e not in self.mentioned]
-        said = " ".join(np.words)
-        if not pool:
-            raise self.fail(self._nothing(words, said, other))
-        fitting = [e for e in pool if e.role in roles]
-        if not fitting:
-            raise self.fail(self._wrong_role(exact_first(pool, words)[0], roles))
-        if len(fitting) > 1 and many:
-            return fitting
-        fitting = exact_first(fitting, words)
-        if len(fitting) > 1:
-            raise self.fail(f"'the {said}' could be {either(fitting)}; say which")
-        passed = [e for e in pool if e.named_exactly(words) and e not in fitting]
-        if passed and not fitting[0].named_exactly(words):
-            why = "cannot be moved" if roles == ("movable",) else "is not a place"
-            self.notes.append(f"'the {said}' read as the {fitting[0].name}: the "
-                              f"{passed[0].name} {why}")  # fmt: skip
-        self.mentioned.extend(e for e in fitting if e not in self.mentioned)
-        return fitting
-
-    def _one(self, adjectives: list[str], roles: tuple[str, ...], other: bool) -> list[Entity]:
-        """'the red one', 'the other one': the entities of the role (not yet named, for
-        "other"), of the colour or words said; with none said, those sharing a name's head
-        with the last one named, if any do."""
-        pool = [e for e in self.vocabulary.entities if e.role in roles]
-        if other:
-            pool = [e for e in pool if e not in self.mentioned]
-        last = next((e for e in reversed(self.mentioned) if e.role in roles), None)
-        if last is not None and not adjectives:
-            pool = [e for e in pool if e.heads & last.heads] or pool
-        return [
-            e
-            for e in pool
-            if all(a == e.color or any(a in p for p in e.phrases) for a in adjectives)
-        ]
-
-    def _nothing(self, words: list[str], said: str, other: bool) -> str:
-        same_head = [e for e in self.vocabulary.entities if words and words[-1] in e.heads]
-        if other and same_head:
-            return f"'the {said}': every {words[-1]} was named already"
-        if same_head:
-            listed = ", ".join(f"the {e.name} ({e.color})" if e.color else e.name
-                               for e in same_head)  # fmt: skip
-            return f"there is no {said} in the scene; it has {listed}"
-        return f"'{said}' names nothing in the scene; it has {choices(self.scene)}"
-
-    def _wrong_role(self, entity: Entity, roles: tuple[str, ...]) -> str:
-        if "movable" in roles:
-            movables = ", ".join(o.name for o in self.scene.objects if o.is_movable)
-            return f"the {entity.name} cannot be moved; the things to move are: {movables}"
-        holders = ", ".join(o.name for o in self.scene.holders)
-        what = "a room" if entity.role == "room" else "a support or container"
-        return f"the {entity.name} is not {what}; supports and containers: {holders}"
+class _Reader(Namer):
+    """Clauses -> objectives, with the checks of the scene."""
 
     # -- clauses ----------------------------------------------------------------------------
 
@@ -142,7 +59,8 @@ class _Reader:
         done: list[_Objective] = []
         pending: list[_Objective] = []
         previous: _Objective | None = None
-        last_objective = max((i for i, c in enumerate(clauses) if c.kind != "step"), default=-1)
+        last_objective = max((i for i, c in enumerate(clauses) if c.kind not in ("step", "fact")),
+                             default=-1)  # fmt: skip
         for number, clause in enumerate(clauses):
             if clause.kind == "step" and number > last_objective >= 0:
                 raise self.fail(
@@ -152,6 +70,9 @@ class _Reader:
                 )
             if clause.kind == "step":
                 self.step(clause)
+                continue
+            if clause.kind == "fact":
+                self.fact(clause)
                 continue
             if clause.np is not None:
                 things = self.resolve(clause.np, ("movable",), many=True)
@@ -196,6 +117,8 @@ class _Reader:
             else:
                 self.complete(objective, pending)
                 done.append(objective)
+                if objective.destination is not None:
+                    self.last_place = objective.destination[1]
             previous = objective
         if pending:
             names = " and ".join(f"the {e.name}" for o in pending for e in o.things)
@@ -232,32 +155,43 @@ class _Reader:
         self.mentioned.append(fits[0])
         return fits
 
-    def where(self, thing: Entity) -> str:
-        """'in the fridge in the kitchen', 'on the floor in the hall'."""
-        obj = self.scene.object(thing.name)
-        held = f"{obj.relation} the {obj.holder}" if obj.holder else "on the floor"
-        return f"{held} in the {self.scene.room_of(obj.cell)}"
-
-    def relation_to(self, place: Entity) -> str:
-        """'in' a room or container, 'on' a support."""
-        if place.role in ("room", "floor"):
-            return "in" if place.role == "room" else "on"
-        return self.scene.object(place.name).spec.holds or "on"
-
-    def is_at(self, thing: Entity, place: Entity) -> bool:
-        obj = self.scene.object(thing.name)
-        if place.role == "floor":
-            return obj.holder is None
-        if place.role == "room":
-            return self.scene.room_of(obj.cell) == place.name
-        return obj.holder == place.name
+    def fact(self, clause: Clause) -> None:
+        """'the key is in the drawer': checked against the scene, never an objective; 'it'
+        names the thing after it."""
+        assert clause.np is not None
+        things = self.resolve(clause.np, ("movable", "holder", "fixed", "room"), many=True)
+        if len(things) > 1:
+            things = [t for t in things if t.role == "movable"] or things
+        said = clause.np.text
+        places = [self.resolve(p.np, ("holder", "room", "floor"))[0] if p.cls != "THERE"
+                  else self.there() for p in clause.phrases]  # fmt: skip
+        for thing in things[:1] if len(things) == 1 else things:
+            for place in places or [None]:  # type: ignore[list-item]
+                wrong = check_fact(self.scene, thing, place, clause.state)
+                if wrong is None:
+                    continue
+                what = (f"{self.relation_to(place)} the {place.name}" if place is not None
+                        else clause.state)  # fmt: skip
+                raise self.fail(
+                    f"'the {said} is {what}' does not fit the scene: {wrong}; a statement of "
+                    "how things are is checked, not made true (to move a thing, say where it "
+                    "goes: 'put the ... on the ...')"
+                )
+        if len(things) > 1:
+            raise self.fail(f"'the {said}' could be {either(things)}; say which")
+        note = f"'the {said} is ...' checked against the scene: so it is (not an objective)"
+        self.notes.append(note)
+        self.last = things
 
     def step(self, clause: Clause) -> None:
         any_role = ("movable", "holder", "room", "fixed")
         if clause.np is not None:
-            self.resolve(clause.np, any_role)
+            named = self.resolve(clause.np, any_role)
+            if all(e.role == "movable" for e in named):
+                self.last = named  # "find the key and put it on the table"
         for phrase in clause.phrases:
-            self.resolve(phrase.np, any_role)
+            if phrase.cls != "THERE":
+                self.resolve(phrase.np, any_role)
         note = f"'{clause.said}' is a step the plan takes where needed, not an objective"
         if note not in self.notes:
             self.notes.append(note)
@@ -269,8 +203,13 @@ class _Reader:
             if phrase.cls == "WITH":
                 raise self.fail(f"'with the {phrase.np.text}': say where the thing goes, and "
                                 "leave the tools to the plan")  # fmt: skip
-        resolved = [(p, self.resolve(p.np, ("holder", "room", "floor"))[0]) for p in phrases]
-        takes = objective.verb in TAKE_VERBS and not any(p.cls == "PREP_DEST" for p, _ in resolved)
+        places = ("holder", "room", "floor")
+        resolved = [
+            (p, self.there() if p.cls == "THERE" else self.resolve(p.np, places)[0])
+            for p in phrases
+        ]
+        dest = ("PREP_DEST", "THERE")
+        takes = objective.verb in TAKE_VERBS and not any(p.cls in dest for p, _ in resolved)
         rest = []
         for phrase, entity in resolved:
             if phrase.cls == "PREP_SRC" or (takes and phrase.cls == "PREP_LOC"):
@@ -287,7 +226,7 @@ class _Reader:
         last_holder = holders[-1] if holders else None
         for i, (phrase, entity) in enumerate(rest):
             if entity.role == "holder" and i != last_holder:
-                if phrase.cls == "PREP_DEST":
+                if phrase.cls in dest:
                     other = rest[last_holder][1].name  # type: ignore[index]
                     raise self.fail(f"two destinations, the {entity.name} and the {other}")
                 objective.sources.append((phrase, entity))

@@ -19,7 +19,8 @@ word for word wins over longer ones ending with it, as in a task):
 
 Each becomes a safety constraint: ``G !open(X)``, ``G(open(X) -> G open(X))``, ``G !at(R)``,
 ``G !holding(X)``. Objectives said with "first", "then", "after that", "next", "finally" are
-ordered, ``F(o1 & F(o2 & ...))``; joined by "and" alone they are one final state, as before.
+ordered, ``F(o1 & o2 & ...) & (!o2 U o1) & ...``: all hold at the end, and each is reached
+only after the one before; joined by "and" alone they are one final state, as before.
 """
 
 from __future__ import annotations
@@ -32,13 +33,17 @@ from taskdecomp.task.lexicon import PHRASES
 from taskdecomp.task.model import Task
 from taskdecomp.task.words import CommandError, Entity, Vocabulary, either, exact_first
 
-__all__ = ["Constraint", "says_order", "spec_text", "split_constraints"]
+__all__ = ["WORDS", "Constraint", "says_order", "spec_text", "split_constraints"]
 
 #: the words that start a constraint and the verb form after them
 _NEGATIONS = {("without",): "gerund", ("don't",): "verb", ("dont",): "verb",
               ("do", "not"): "verb", ("never",): "verb", ("please", "don't"): "verb",
-              ("avoid",): "avoid", ("stay", "out", "of"): "room", ("keep", "out", "of"): "room",
-              ("keep",): "keep", ("leave",): "leave"}  # fmt: skip
+              ("avoid",): "avoid", ("avoiding",): "avoid", ("stay", "out", "of"): "room",
+              ("keep", "out", "of"): "room", ("staying", "out", "of"): "room",
+              ("keeping", "out", "of"): "room", ("stay", "away", "from"): "room",
+              ("staying", "away", "from"): "room", ("keep", "away", "from"): "room",
+              ("keeping", "away", "from"): "room", ("keep",): "keep", ("keeping",): "keep",
+              ("leave",): "leave", ("leaving",): "leave"}  # fmt: skip
 #: verb phrase -> what it does to its object
 _VERBS = {
     "open": "open", "opening": "open", "close": "close", "closing": "close", "shut": "close",
@@ -48,10 +53,14 @@ _VERBS = {
     "going to": "enter", "visit": "enter", "visiting": "enter", "take": "take",
     "taking": "take", "pick up": "take", "picking up": "take", "touch": "take",
     "touching": "take", "move": "take", "moving": "take", "carry": "take",
-    "carrying": "take", "hold": "take", "holding": "take",
+    "carrying": "take", "hold": "take", "holding": "take", "set foot in": "enter",
+    "setting foot in": "enter", "set foot into": "enter", "setting foot into": "enter",
+    "step in": "enter", "stepping in": "enter",
 }  # fmt: skip
+#: the states "keep X ..." and "leave X ..." keep
+_STATES = {"open": "close", "closed": "open", "shut": "open", "locked": "open"}
 _DETERMINERS = {"the", "a", "an", "my", "your", "our", "this", "that"}
-_ENDS = {",", ";", "and", "or", "nor", "then", "but", "please", "also", "so", "while"}
+_ENDS = {",", ";", "and", "or", "nor", "then", "but", "please", "also", "so", "while", "first"}
 #: words that may end a constraint without naming anything ("don't touch the pear again")
 _FILLERS = {w for phrase, (cls, _) in PHRASES.items() if cls == "WRAP" for w in phrase} | {
     "ever", "at", "all", "either", "anymore", "any", "more", "time", "times",
@@ -76,7 +85,7 @@ def _formula(effect: str, name: str) -> str:
 
 
 def _verb(words: list[str], i: int) -> tuple[str, int] | None:
-    for size in (2, 1):
+    for size in (3, 2, 1):
         phrase = " ".join(words[i : i + size])
         if phrase in _VERBS and len(words[i : i + size]) == size:
             return _VERBS[phrase], size
@@ -89,7 +98,7 @@ def _noun(words: list[str], i: int) -> tuple[list[str], int]:
         j += 1
     k = j
     while k < len(words) and words[k] not in _ENDS and tuple(words[k : k + 1]) not in _NEGATIONS:
-        if words[k] in ("open", "closed", "shut") and k > j:
+        if words[k] in _STATES and k > j:
             break
         k += 1
     return words[j:k], k
@@ -143,6 +152,19 @@ class _Splitter:
             raise self.fail(f"'{said}': the {entity.name} cannot be moved")
         return _formula(effect, entity.name)
 
+    def check_state(self, entity: Entity, state: str, said: str) -> None:
+        """'keep the door locked' of a door that is not locked, 'keep the box closed' of an
+        open box: refused, the start already breaks it."""
+        obj = self.vocabulary.scene.object(entity.name)
+        now = obj.state or "closed"
+        if state == "locked" and now != "locked":
+            raise self.fail(f"'{said}': the {entity.name} is not locked at the start ({now})")
+        if state in ("closed", "shut") and now == "open":
+            raise self.fail(
+                f"'{said}': the {entity.name} is open at the start; say 'don't close the "
+                f"{entity.name}' or 'leave the {entity.name} open'"
+            )
+
     def split(self, words: list[str]) -> tuple[list[str], list[Constraint]]:
         kept: list[str] = []
         constraints: list[Constraint] = []
@@ -158,13 +180,14 @@ class _Splitter:
             if form in ("keep", "leave"):
                 noun, k = _noun(words, j)
                 state = words[k] if k < len(words) else None
-                if state not in ("open", "closed", "shut") or (form == "leave" and state != "open"):
+                if state not in _STATES:
                     kept.append(words[i])  # "keep the apple on the table": a placement verb
                     i += 1
                     continue
                 said = " ".join(words[i : k + 1])
-                effect = "close" if state == "open" else "open"
-                formula = self.effect_on(effect, self.entity(noun, said), said)
+                entity = self.entity(noun, said)
+                formula = self.effect_on(_STATES[state], entity, said)
+                self.check_state(entity, state, said)
                 end = k + 1
             else:
                 if form in ("room", "avoid"):
@@ -182,6 +205,12 @@ class _Splitter:
                     effect, size = verb
                 noun, end = _noun(words, j + size)
                 said = " ".join(words[i:end])
+                if noun and noun[0] in ("it", "them", "that", "this", "one", "there"):
+                    raise self.fail(
+                        f"'{said}': this negation is not one the parser reads: a constraint "
+                        "names its thing ('don't touch the apple'); give other formulas with "
+                        "--spec"
+                    )
                 formula = self.effect_on(effect, self.entity(noun, said), said)
                 # "without opening the fridge or the box": one constraint per thing named
                 while end < len(words) and words[end] in ("or", "nor", "and"):
@@ -193,7 +222,7 @@ class _Splitter:
                     formula += " & " + self.effect_on(effect, found[0], said)
                     end = after
             constraints.append(Constraint(said, formula))
-            while kept and kept[-1] in (",", ";", "and", "but", "please"):
+            while kept and kept[-1] in (",", ";", "and", "but", "please", "while", "so"):
                 kept.pop()  # the connective before the constraint
             i = end
         return kept, constraints
@@ -210,14 +239,19 @@ def says_order(words: list[str]) -> bool:
 
 
 def spec_text(tasks: tuple[Task, ...], ordered: bool, constraints) -> str:
-    """``F(o1 & ... & at(room))``, or ordered ``F(o1 & F(o2 & ... at(room)))``, with each
-    constraint conjoined."""
+    """``F(o1 & ... & on & at(room))``, the state every objective ends in, with each
+    constraint conjoined; in order, also ``(!o2 U o1) & (!o3 U o2) ...``: each objective
+    is reached only after the one before it (an objective that already held when its turn
+    came would not be one said after), and the final state keeps the earlier ones, so none
+    is undone on the way."""
     atoms = [f"{t.relation}({t.object}, {t.support})" for t in tasks]
-    room = f"at({tasks[-1].room})"
-    if ordered and len(atoms) > 1:
-        formula = f"F({atoms[-1]} & {room})"
-        for atom in reversed(atoms[:-1]):
-            formula = f"F({atom} & {formula})"
-    else:
-        formula = f"F({' & '.join([*atoms, room])})"
-    return " & ".join([formula, *(c.formula for c in constraints)])
+    parts = [f"F({' & '.join([*atoms, f'at({tasks[-1].room})'])})"]
+    if ordered:
+        parts += [
+            f"(!{later} U {earlier})" for earlier, later in zip(atoms, atoms[1:], strict=False)
+        ]
+    return " & ".join([*parts, *(c.formula for c in constraints)])
+
+
+#: the words the constraints read
+WORDS = {w for phrase in [*_NEGATIONS, *(v.split() for v in _VERBS)] for w in phrase} | set(_STATES)

@@ -23,12 +23,16 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from taskdecomp.scene.model import Scene
+from taskdecomp.task import phrasing, temporal
 from taskdecomp.task.grammar import parse_clauses
 from taskdecomp.task.model import Task, TaskError, default_task
 from taskdecomp.task.reading import read_clauses
 from taskdecomp.task.temporal import Constraint, says_order, spec_text, split_constraints
 from taskdecomp.task.words import CommandError, Vocabulary
 from taskdecomp.task.words import _split as split_words
+
+#: the words the rewrites and the constraints read as they are, and those a near miss may be
+_READ = (frozenset(phrasing.WORDS | temporal.WORDS), frozenset(temporal.WORDS))
 
 __all__ = ["Reading", "parse_command", "parse_text", "task_of"]
 
@@ -116,18 +120,19 @@ def parse_command(
             suggestions for near misses), or a reading that does not fit the scene.
     """
     vocabulary = _vocabulary(scene)
-    kept, constraints = split_constraints(vocabulary, text, split_words(text))
+    words, corrections, suggestions = vocabulary.correct(split_words(text), _READ, confirm)
+    words, rewritten = phrasing.rephrase(vocabulary, text, words)
+    kept, constraints = split_constraints(vocabulary, text, words)
     if constraints and not [w for w in kept if w not in (",", ";")]:
         said = "; ".join(c.said for c in constraints)
         raise CommandError(
             f"{scene.label}: {text!r}: '{said}' is a constraint with no objective: say what "
             "goes where as well ('put the apple on the table without opening the fridge')"
         )
-    main = " ".join(kept) if constraints else text
-    words, corrections = vocabulary.lex(main, confirm)
-    clauses = parse_clauses(words, text, scene.label)
+    lexed = vocabulary.lex(kept, text, suggestions)
+    clauses = parse_clauses(lexed, text, scene.label)
     tasks, roles, notes = read_clauses(vocabulary, text, clauses)
-    notes[:0] = [f"'{w}' read as '{m}'" for w, m in corrections.items()]
+    notes[:0] = [f"'{w}' read as '{m}'" for w, m in corrections.items()] + rewritten
     ordered = len(tasks) > 1 and says_order(kept)
     if ordered:
         notes.append("in the order said: " + ", then ".join(f"the {t.object}" for t in tasks))

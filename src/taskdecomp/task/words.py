@@ -25,6 +25,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from rapidfuzz import fuzz, process
+from rapidfuzz.distance import DamerauLevenshtein
 
 from taskdecomp.scene.model import COLORS, Scene
 from taskdecomp.task.lexicon import COLOR_WORDS, PHRASES, REFUSED
@@ -32,7 +33,7 @@ from taskdecomp.task.model import TaskError
 
 __all__ = ["CommandError", "Entity", "Vocabulary", "Word", "choices", "either", "exact_first"]
 
-#: the least rapidfuzz ratio (0-100) of a near miss ("aple" -> "apple" is 89, "tabel" 80)
+#: the least rapidfuzz ratio (0-100) of a near name in the menu ("aple" -> "apple" is 89)
 NEAR = 80
 #: words of the grammar a scene name may not be: the lexer would read them as the name
 _RESERVED = {p[0] for p, (cls, _) in PHRASES.items() if len(p) == 1 and cls != "WRAP"}
@@ -103,7 +104,13 @@ def _split(command: str) -> list[str]:
     text = command.lower().replace("\u2019", "'").replace("-", " ")
     # a full stop or question mark inside the command separates objectives like a comma
     text = re.sub(r"[.!?:]+(?=\s*[^\s.!?:])", ",", text)
-    return re.findall(r"[^\W_]+(?:'[^\W_]+)*|[,;]", text)
+    return re.findall(r"[^\W_]+(?:'[^\W_]+)*|[,;()]", text)
+
+
+def _edits(word: str) -> int:
+    """How many edits (Damerau-Levenshtein: a swap of two letters is one) a near miss may
+    have: one up to 5 letters ("kye", "teh", "moev", "tabel"), two up to 9, three beyond."""
+    return 1 if len(word) <= 5 else 2 if len(word) <= 9 else 3
 
 
 def choices(scene: Scene) -> str:
@@ -135,9 +142,14 @@ class Vocabulary:
         self.full = {phrase: e for e in entities for phrase in e.phrases}
         self.name_words = {w for e in entities for p in e.phrases for w in p}
         self.longest = max(len(p) for p in [*self.full, *PHRASES])
-        grammar_words = {w for phrase in PHRASES for w in phrase if w.isalpha()}
-        known = self.name_words | set(COLORS) | grammar_words | {"one", "other"}
-        self.known = sorted(w for w in known if len(w) >= 3)
+        #: what a near miss may be taken for: no word of a class the parser refuses
+        refused = {w for p, (cls, _) in PHRASES.items() if cls in REFUSED for w in p}
+        meant = {w for p, (cls, _) in PHRASES.items() if cls not in REFUSED for w in p}
+        self.grammar_words = {w for phrase in PHRASES for w in phrase}
+        self.targets = (self.name_words | set(COLORS) | meant | {"other"}) - (refused - meant)
+        self._read: tuple[frozenset[str], frozenset[str]] | None = None
+        self._known: set[str] = set()
+        self._targets: list[str] = []
 
     def _phrases(self, names) -> tuple[tuple[str, ...], ...]:
         phrases = tuple(tuple(_split(name)) for name in names)
@@ -164,29 +176,59 @@ class Vocabulary:
         near = process.extractOne(answer.lower(), values, scorer=fuzz.ratio, score_cutoff=NEAR)
         return None, near[0] if near else None
 
-    def lex(self, command: str, confirm: Callable[[str, str], bool] | None = None):
-        """The command's Words and the corrections applied ({written: meant}).
+    def correct(
+        self,
+        words: list[str],
+        read: tuple[frozenset[str], frozenset[str]],
+        confirm: Callable[[str, str], bool] | None = None,
+    ) -> tuple[list[str], dict[str, str], dict[str, str]]:
+        """Near misses, before anything else reads the words: (the words with the corrections
+        ``confirm`` accepted, those corrections {written: meant}, the suggestions not
+        applied). ``read`` is (the words the rewrites and the constraints read, known as they
+        are; those of them a near miss may be taken for: the constraints'). A suggestion is
+        never a word the parser refuses ("lokc" is not "lock"); of the nearest, a name of the
+        scene first, then the closest by rapidfuzz's ratio."""
+        if self._read is not read:
+            self._read = read
+            self._known = self.grammar_words | self.name_words | set(COLORS) | read[0] | {"one"}
+            self._targets = sorted(w for w in self.targets | read[1] if len(w) >= 3)
+        out: list[str] = []
+        corrections: dict[str, str] = {}
+        suggestions: dict[str, str] = {}
+        for word in words:
+            if word in self._known or len(word) < 3 or not word.isalpha() or word in COLOR_WORDS:
+                out.append(word)
+                continue
+            near = process.extract(word, self._targets, scorer=DamerauLevenshtein.distance,
+                                   score_cutoff=_edits(word), limit=None)  # fmt: skip
+            if not near:
+                out.append(word)
+                continue
+            best = min(near, key=lambda m: (m[1], m[0] not in self.name_words,
+                                            -fuzz.ratio(word, m[0]), m[0]))[0]  # fmt: skip
+            if confirm is not None and confirm(word, best):
+                corrections[word] = best
+                out.append(best)
+            else:
+                suggestions[word] = best
+                out.append(word)
+        return out, corrections, suggestions
+
+    def lex(self, words: list[str], command: str, suggestions: dict[str, str] | None = None):
+        """The Words of a command's (corrected, rewritten) words.
 
         Raises:
             CommandError: a phrase the parser refuses (negation, condition, quantity, unknown
                 verb or place), or unknown words (with their near matches as suggestions).
         """
-        words = _split(command)
+        suggestions = suggestions or {}
         out: list[Word] = []
-        corrections: dict[str, str] = {}
         unknown: dict[str, str | None] = {}
         i = 0
         while i < len(words):
             found = self._match(words, i)
             if found is None:
-                word = words[i]
-                near = process.extractOne(word, self.known, scorer=fuzz.ratio, score_cutoff=NEAR)
-                suggestion = near[0] if near and len(word) >= 3 and near[0] != word else None
-                if suggestion is not None and confirm is not None and confirm(word, suggestion):
-                    corrections[word] = suggestion
-                    words[i] = suggestion
-                    continue
-                unknown[word] = suggestion
+                unknown[words[i]] = suggestions.get(words[i])
                 i += 1
                 continue
             cls, text, size = found
@@ -202,7 +244,7 @@ class Vocabulary:
             i += size
         if unknown:
             self._refuse_unknown(command, unknown)
-        return out, corrections
+        return out
 
     def _match(self, words: list[str], i: int) -> tuple[str, str, int] | None:
         for size in range(min(self.longest, len(words) - i), 0, -1):

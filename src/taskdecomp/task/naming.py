@@ -1,0 +1,157 @@
+"""Naming things and places in a command's words: the part of reading that finds, for a noun
+phrase, the entities of the scene it names.
+
+Holds:
+    Namer -- what a reading keeps as it goes (the things named, the last ones for "it" and
+        "them", the last destination for "there" and "it" as a place, the notes), and
+        ``resolve``: a noun phrase -> its entities of the role wanted, or a refusal that says
+        what the scene has.
+
+A name or alias said word for word wins over longer names ending with it ("the table" beside a
+"hall table"); a room's name before a name is the room it is in ("the kitchen counter");
+"the red one" and "the other one" name by colour and by what was not named yet.
+"""
+
+from __future__ import annotations
+
+from taskdecomp.scene.model import Scene
+from taskdecomp.task.facts import is_at, relation_to, where
+from taskdecomp.task.grammar import NounPhrase
+from taskdecomp.task.words import CommandError, Entity, Vocabulary, choices, either, exact_first
+
+__all__ = ["Namer"]
+
+
+class Namer:
+    """The scene's names, and what a reading has named so far."""
+
+    def __init__(self, vocabulary: Vocabulary, command: str) -> None:
+        self.vocabulary = vocabulary
+        self.scene: Scene = vocabulary.scene
+        self.command = command
+        self.mentioned: list[Entity] = []
+        self.last: list[Entity] = []
+        self.last_place: Entity | None = None
+        self.notes: list[str] = []
+
+    def fail(self, problem: str) -> CommandError:
+        return CommandError(f"{self.scene.label}: {self.command!r}: {problem}")
+
+    # -- naming things ----------------------------------------------------------------------
+
+    def resolve(self, np: NounPhrase, roles: tuple[str, ...], many: bool = False) -> list[Entity]:
+        """The entities a noun phrase names, of one of ``roles``; exactly one unless the
+        phrase is "them" (or, with ``many``, all that fit, for the caller to choose)."""
+        if np.pronoun is not None and roles != ("movable",) and "movable" not in roles:
+            if self.last_place is None:
+                raise self.fail(f"'{np.pronoun}' as a place names nothing said before it: "
+                                "name the place")  # fmt: skip
+            return [self.last_place]
+        if np.pronoun is not None:
+            if not self.last:
+                raise self.fail(f"'{np.pronoun}' names nothing said before it")
+            if np.pronoun in ("it", "this one") and len(self.last) > 1:
+                both = " or ".join(f"the {e.name}" for e in self.last)
+                raise self.fail(f"'it' could be {both}; name the thing")
+            return list(self.last)
+        other = any(w in ("other", "another") for w in np.words)
+        words = [w for w in np.words if w not in ("other", "another")]
+        if not words or words[-1] == "one":
+            pool = self._one(words[:-1] if words else [], roles, other)
+        else:
+            pool = [e for e in self.vocabulary.entities if e.matches(words)]
+            if other:
+                pool = [e for e in pool if e not in self.mentioned]
+        said = " ".join(np.words)
+        if not pool:
+            pool = self._in_room(words, roles)
+        if not pool:
+            raise self.fail(self._nothing(words, said, other))
+        fitting = [e for e in pool if e.role in roles]
+        if not fitting:
+            raise self.fail(self._wrong_role(exact_first(pool, words)[0], roles))
+        if len(fitting) > 1 and many:
+            return fitting
+        fitting = exact_first(fitting, words)
+        if len(fitting) > 1:
+            raise self.fail(f"'the {said}' could be {either(fitting)}; say which")
+        passed = [e for e in pool if e.named_exactly(words) and e not in fitting]
+        if passed and not fitting[0].named_exactly(words):
+            why = "cannot be moved" if roles == ("movable",) else "is not a place"
+            self.notes.append(f"'the {said}' read as the {fitting[0].name}: the "
+                              f"{passed[0].name} {why}")  # fmt: skip
+        self.mentioned.extend(e for e in fitting if e not in self.mentioned)
+        return fitting
+
+    def _in_room(self, words: list[str], roles: tuple[str, ...]) -> list[Entity]:
+        """'the kitchen counter', 'the living room table': a room's name before a name is
+        the room it is in; none of that name there is refused, saying where it is."""
+        rooms = [e for e in self.vocabulary.entities if e.role == "room"]
+        for room in rooms:
+            for phrase in room.phrases:
+                size = len(phrase)
+                if tuple(words[:size]) != phrase or len(words) <= size:
+                    continue
+                rest = words[size:]
+                named = [e for e in self.vocabulary.entities if e.matches(rest)
+                         and e.role in roles]  # fmt: skip
+                here = [
+                    e
+                    for e in named
+                    if self.scene.room_of(self.scene.object(e.name).cell) == room.name
+                ]
+                if named and not here:
+                    elsewhere = "; ".join(f"the {e.name} is in the "
+                                          f"{self.scene.room_of(self.scene.object(e.name).cell)}"
+                                          for e in named)  # fmt: skip
+                    raise self.fail(f"{elsewhere}, not in the {room.name}")
+                return here
+        return []
+
+    def _one(self, adjectives: list[str], roles: tuple[str, ...], other: bool) -> list[Entity]:
+        """'the red one', 'the other one': the entities of the role (not yet named, for
+        "other"), of the colour or words said; with none said, those sharing a name's head
+        with the last one named, if any do."""
+        pool = [e for e in self.vocabulary.entities if e.role in roles]
+        if other:
+            pool = [e for e in pool if e not in self.mentioned]
+        last = next((e for e in reversed(self.mentioned) if e.role in roles), None)
+        if last is not None and not adjectives:
+            pool = [e for e in pool if e.heads & last.heads] or pool
+        return [
+            e
+            for e in pool
+            if all(a == e.color or any(a in p for p in e.phrases) for a in adjectives)
+        ]
+
+    def _nothing(self, words: list[str], said: str, other: bool) -> str:
+        same_head = [e for e in self.vocabulary.entities if words and words[-1] in e.heads]
+        if other and same_head:
+            return f"'the {said}': every {words[-1]} was named already"
+        if same_head:
+            listed = ", ".join(f"the {e.name} ({e.color})" if e.color else e.name
+                               for e in same_head)  # fmt: skip
+            return f"there is no {said} in the scene; it has {listed}"
+        return f"'{said}' names nothing in the scene; it has {choices(self.scene)}"
+
+    def _wrong_role(self, entity: Entity, roles: tuple[str, ...]) -> str:
+        if "movable" in roles:
+            movables = ", ".join(o.name for o in self.scene.objects if o.is_movable)
+            return f"the {entity.name} cannot be moved; the things to move are: {movables}"
+        holders = ", ".join(o.name for o in self.scene.holders)
+        what = "a room" if entity.role == "room" else "a support or container"
+        return f"the {entity.name} is not {what}; supports and containers: {holders}"
+
+    def where(self, thing: Entity) -> str:
+        return where(self.scene, thing)
+
+    def relation_to(self, place: Entity) -> str:
+        return relation_to(self.scene, place)
+
+    def is_at(self, thing: Entity, place: Entity) -> bool:
+        return is_at(self.scene, thing, place)
+
+    def there(self) -> Entity:
+        if self.last_place is None:
+            raise self.fail("'there' names nothing said before it: name the place")
+        return self.last_place

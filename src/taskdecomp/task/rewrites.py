@@ -1,0 +1,119 @@
+"""Small rewrites of a command's words, each of one form people use (see
+:mod:`taskdecomp.task.phrasing`, which applies them in turn).
+
+Holds:
+    word_class, is_prep, is_verb -- a single word's class in the lexicon.
+    split_is -- "the apple's in the fridge" -> "the apple is in the fridge".
+    parentheses -- "the book (the blue one)" -> "the blue book".
+    fronted -- places said first: "on the table, put the apple", "into the fridge goes the
+        key", "the table is where the apple should go".
+    both -- "both the apple and the key" -> "the apple and the key".
+    away -- "put away the key in the fridge" -> "put the key in the fridge".
+    particles -- "bring over the apple" (a particle, not "over the"), "put that on the table".
+"""
+
+from __future__ import annotations
+
+import re
+
+from taskdecomp.task.lexicon import PHRASES
+
+__all__ = ["NP_START", "SEPARATORS", "away", "both", "fronted", "is_prep", "is_verb",
+           "parentheses", "particles", "split_is", "text_of", "word_class"]  # fmt: skip
+
+NP_START = r"(?:the|a|an|my|your|our|this|that)"
+SEPARATORS = {",", ";", "and", "then"}
+_NP_START = NP_START
+_SEPARATORS = SEPARATORS
+
+
+def word_class(word: str) -> str | None:
+    found = PHRASES.get((word,))
+    return found[0] if found else None
+
+
+def is_prep(word: str) -> bool:
+    return (word_class(word) or "").startswith("PREP_")
+
+
+def is_verb(word: str) -> bool:
+    return word_class(word) in ("VERB", "STEP")
+
+
+def text_of(words: list[str]) -> str:
+    return " ".join(words)
+
+
+def split_is(words: list[str], names: set[str]) -> list[str]:
+    """ "the apple's in the fridge", "what's on the shelf": the 's is 'is'."""
+    out: list[str] = []
+    for word in words:
+        base = word[:-2] if word.endswith("'s") else None
+        if base and (base in names or base in ("what", "where", "it", "who", "that", "there")):
+            out += [base, "is"]
+        else:
+            out.append(word)
+    return out
+
+
+def parentheses(words: list[str]) -> list[str]:
+    """ "the book (the blue one)" -> "the blue book"; other brackets are commas."""
+    while "(" in words:
+        i = words.index("(")
+        j = words.index(")", i) if ")" in words[i:] else len(words)
+        inner = words[i + 1 : j]
+        if len(inner) >= 3 and word_class(inner[0]) == "DET" and inner[-1] == "one" and i > 0:
+            words = [*words[: i - 1], *inner[1:-1], words[i - 1], *words[j + 1 :]]
+        else:
+            words = [*words[:i], ",", *inner, ",", *words[j + 1 :]]
+    return [w for w in words if w != ")"]
+
+
+def fronted(text: str) -> str:
+    """Places said first, put after the thing."""
+    preps = r"(?:on|in|into|onto|inside|on top of|to)"
+    text = re.sub(rf"(^|, |; |and ){preps.replace('(?:', '(')} ({_NP_START} [^,;]+?) "
+                  rf"(?:goes|go|belongs|should go) ({_NP_START} [^,;]+?)(?=$| ,| ;| and )",
+                  r"\1\4 goes \2 \3", text)  # fmt: skip
+    text = re.sub(rf"(^|, |; )({_NP_START} [^,;]+?) (?:is|are) where ({_NP_START} [^,;]+?) "
+                  r"(?:should go|goes|belongs|should be|must go|needs to go|go|has to go)"
+                  r"(?=$| ,| ;| and )", r"\1\3 goes to \2", text)  # fmt: skip
+    found = re.match(rf"^({preps} {_NP_START} [^,;]+?) , ((?:[^,;]+))(.*)$", text)
+    if found and is_verb(found.group(2).split()[0]):
+        text = f"{found.group(2)} {found.group(1)}{found.group(3)}"
+    return text
+
+
+def both(text: str) -> str:
+    return re.sub(rf"\bboth (?={_NP_START} [^,;]+? and )", "", text)
+
+
+def away(words: list[str]) -> list[str]:
+    """'put away the key in the fridge', 'put the sweater away in the wardrobe': "away" with
+    a place after it in the clause is no place ("put the apple away" alone is refused)."""
+    out = list(words)
+    for i in range(len(out) - 1, 0, -1):
+        if out[i] != "away":
+            continue
+        end = next((k for k in range(i, len(out)) if out[k] in _SEPARATORS), len(out))
+        verb = next((k for k in range(i - 1, -1, -1) if is_verb(out[k]) or out[k] in
+                     _SEPARATORS), None)  # fmt: skip
+        placed = any(w in ("in", "into", "on", "onto", "inside", "to") for w in out[i + 1 : end])
+        if placed and verb is not None and is_verb(out[verb]):
+            del out[i]
+    return out
+
+
+def particles(words: list[str]) -> list[str]:
+    """'bring over the apple': "over" after a verb is its particle, not "over the" (above);
+    'put that on the table': "that" with no name after it is "that one"."""
+    out: list[str] = []
+    for i, word in enumerate(words):
+        nxt = words[i + 1] if i + 1 < len(words) else ""
+        if word == "over" and out and is_verb(out[-1]) and word_class(nxt) == "DET":
+            continue
+        if word == "that" and (not nxt or nxt in _SEPARATORS or is_prep(nxt)):
+            out += ["that", "one"]
+            continue
+        out.append(word)
+    return out
