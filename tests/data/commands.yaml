@@ -650,3 +650,125 @@ commands:
   - {scene: twodoors, say: "put the apple on the floor", refused: floor}
   - {scene: twodoors, say: "go through door a and put the apple on the table", refused: already-true}
   - {scene: hard, say: "put the key in the fridge and the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}
+  # -- a second batch, written before it ran (its first run is reported in the commit) ------
+  - {scene: medium, say: "hey, would it be possible for you to move the apple onto the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "Could you possibly put the apple on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "can you be a dear and put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "would you mind taking the apple out of the fridge and putting it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "do you mind getting the apple from the fridge for the table", refused: unknown-word}
+  - {scene: medium, say: "I'd really appreciate it if you could bring the apple to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "it'd be nice if the apple ended up on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "will the apple go on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "apple goes on the table, please", tasks: [apple -> table]}
+  - {scene: medium, say: "The apple should really be on the table.", tasks: [apple -> table]}
+  - {scene: medium, say: "could you just chuck the apple onto the table", tasks: [apple -> table]}
+  - {scene: medium, say: "grab the apple out of the fridge, then plonk it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "first get the apple out of the fridge; after that, put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "take out the apple, put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple in the fridge, er, no, on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple on the tabel please", refused: near-miss}
+  - {scene: medium, say: "put teh apple on teh table", accept: true, tasks: [apple -> table]}
+  - {scene: medium, say: "palce the apple on the table", accept: true, tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple ont he table", refused: unknown-word}
+  - {scene: medium, say: "is the apple on the table?", refused: question}
+  - {scene: medium, say: "what's in the fridge?", refused: question}
+  - {scene: medium, say: "how do I get the apple out of the fridge?", refused: question}
+  - {scene: medium, say: "put the apple on the table when the fridge is open", refused: condition}
+  - {scene: medium, say: "put the apple on the table later", refused: time}
+  - {scene: medium, say: "put the apple on the table in an hour", refused: time}
+  - {scene: medium, say: "put the apple on the table when I get back", refused: condition}
+  - {scene: medium, say: "put the apple on the table before the door is closed", refused: condition}
+  - {scene: medium, say: "don't bother putting the apple on the table", refused: negation}
+  - {scene: medium, say: "I'd rather you didn't put the apple on the table", refused: negation}
+  - {scene: medium, say: "put the apple on the table, but don't open the door", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
+  - {scene: medium, say: "put the apple on the table and stay out of the kitchen", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !at(kitchen)"}
+  - {scene: medium, say: "put the apple on the table while keeping the door closed", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
+  - {scene: medium, say: "put any apple on the table", refused: quantity}
+  - {scene: medium, say: "put an apple or two on the table", refused: choice}
+  - {scene: hard, say: "Could you shove the key in the fridge?", tasks: [key -> fridge]}
+  - {scene: hard, say: "pop the key in the fridge, then bring the apple over to the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "the key goes in the fridge and the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "get the key off the floor and put it on the table", tasks: [key -> table]}
+  - {scene: hard, say: "the key is on the floor in the living room; pop it in the fridge", tasks: [key -> fridge]}
+  - {scene: hard, say: "the key's on the floor, put it on the table", tasks: [key -> table]}
+  - {scene: hard, say: "put the key on the table, and the apple goes there too", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "before putting the apple on the table, drop the key in the fridge", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "put the apple on the table only after the key is in the fridge", refused: condition}
+  - {scene: hard, say: "put the key in the fridge. Then the apple on the table.", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "into the fridge with the key, please", refused: no-thing}
+  - {scene: hard, say: "put the key in the fridge and keep the door locked", tasks: [key -> fridge], spec: "F(in(key, fridge) & at(kitchen)) & G !open(door)"}
+  - {scene: hard, say: "put the key on the table, um, actually in the fridge", tasks: [key -> fridge]}
+  - {scene: hard, say: "is the door locked?", refused: question}
+  - {scene: hard, say: "put the key on the table and the apple too, in that order", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple, table) U on(key, table))"}
+  - {scene: pear, say: "swap the pear for the apple", refused: verb}
+  - {scene: pear, say: "put the pear in the fridge and then the apple where the pear was", refused: unknown-word}
+  - {scene: pear, say: "take the pear off the table and stick it in the fridge", tasks: [pear -> fridge]}
+  - {scene: pear, say: "the pear is on the table; put it in the fridge", tasks: [pear -> fridge]}
+  - {scene: pear, say: "the pear is in the fridge; put the apple on the table", refused: not-so}
+  - {scene: pear, say: "the green one goes in the fridge", tasks: [pear -> fridge]}
+  - {scene: pear, say: "put the pear in the fridge, followed by the apple on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(pear, fridge))"}
+  - {scene: flat, say: "could you toss the blue ball onto the dining table", tasks: [blue ball -> dining table]}
+  - {scene: flat, say: "take the milk out and leave it on the coffee table", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "put the milk carton on the coffee table, thanks", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "the milk should go on the coffee table, not in the box", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "put the red ball on the kitchen table", tasks: [red ball -> dining table]}
+  - {scene: flat, say: "put the red ball on the dining table in the kitchen", tasks: [red ball -> dining table]}
+  - {scene: flat, say: "put the red ball in the fridge and the blue one there as well", tasks: [red ball -> fridge, blue ball -> fridge], spec: "F(in(red ball, fridge) & in(blue ball, fridge) & at(kitchen))"}
+  - {scene: flat, say: "grab both balls", refused: quantity}
+  - {scene: flat, say: "put the ball on the coffee table", refused: ambiguous}
+  - {scene: flat, say: "where's the milk?", refused: question}
+  - {scene: flat, say: "put the blue ball on the dining table without going into the kitchen", tasks: [blue ball -> dining table], spec: "F(on(blue ball, dining table) & at(kitchen)) & G !at(kitchen)"}
+  - {scene: flat, say: "put the milk on the coffee table, sorry, the dining table", tasks: [milk -> dining table]}
+  - {scene: flat, say: "put the red ball in the fridge, then put the milk in it too", refused: already-true}
+  - {scene: cottage, say: "could you stick the book on the desk for me?", tasks: [book -> desk]}
+  - {scene: cottage, say: "grab the key out of the dresser and leave it on the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "the book belongs on the bookcase in the office", tasks: [book -> bookcase]}
+  - {scene: cottage, say: "put the blue book on the desk, then the green mug on the shelf", tasks: [book -> desk, green mug -> shelf], spec: "F(on(book, desk) & on(green mug, shelf) & at(bedroom)) & (!on(green mug, shelf) U on(book, desk))"}
+  - {scene: cottage, say: "the key is in the dresser, bring it to the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "the key is on the desk, bring it to the bookcase", refused: not-so}
+  - {scene: cottage, say: "put the yellow mug in the drawer and leave the study door closed", tasks: [yellow mug -> drawer], spec: "F(in(yellow mug, drawer) & at(bedroom)) & G !open(study door)"}
+  - {scene: cottage, say: "without going into the study, put the green mug on the shelf", tasks: [green mug -> shelf], spec: "F(on(green mug, shelf) & at(bedroom)) & G !at(study)"}
+  - {scene: cottage, say: "put the green mug on the shelf and steer clear of the study", tasks: [green mug -> shelf], spec: "F(on(green mug, shelf) & at(bedroom)) & G !at(study)"}
+  - {scene: cottage, say: "put the mugs on the shelf", refused: near-miss}
+  - {scene: cottage, say: "put the book on the shelf, the desk, I mean", refused: grammar}
+  - {scene: cottage, say: "is the study door locked", refused: question}
+  - {scene: cottage, say: "take the book to the hall", tasks: [book -> desk], note: "one support or container"}
+  - {scene: cottage, say: "start with the book on the desk, then the key in the drawer", refused: already-true}
+  - {scene: apartment, say: "can you stick the apple on the counter?", tasks: [apple -> counter]}
+  - {scene: apartment, say: "would you be able to take the remote to the bedroom and put it on the bed", tasks: [remote -> bed]}
+  - {scene: apartment, say: "the sweater goes in the wardrobe, and the book on the bed", tasks: [sweater -> wardrobe, book -> bed], spec: "F(in(sweater, wardrobe) & on(book, bed) & at(bedroom))"}
+  - {scene: apartment, say: "put the mug in the fridge, then put the apple there too", refused: already-true}
+  - {scene: apartment, say: "get the notebook from the desk and drop it on the sofa", tasks: [notebook -> sofa]}
+  - {scene: apartment, say: "put the remote on the bed without entering the study", tasks: [remote -> bed], spec: "F(on(remote, bed) & at(bedroom)) & G !at(study)"}
+  - {scene: apartment, say: "put the remote on the bed and keep the study door locked", tasks: [remote -> bed], spec: "F(on(remote, bed) & at(bedroom)) & G !open(study door)"}
+  - {scene: apartment, say: "put the remote on the kitchen counter", tasks: [remote -> counter]}
+  - {scene: apartment, say: "put the remote on the bedroom table", refused: wrong-room}
+  - {scene: apartment, say: "put the sweater in the laundry", refused: names-nothing}
+  - {scene: apartment, say: "where is my sweater?", refused: question}
+  - {scene: apartment, say: "put all my stuff in the wardrobe", refused: quantity}
+  - {scene: apartment, say: "move the book to the bed, after you put the mug in the fridge", tasks: [mug -> fridge, book -> bed], spec: "F(in(mug, fridge) & on(book, bed) & at(bedroom)) & (!on(book, bed) U in(mug, fridge))"}
+  - {scene: apartment, say: "the notebook is on the desk in the study; bring it to the table", tasks: [notebook -> table]}
+  - {scene: house14, say: "could you hang the towel on the hook", tasks: [towel -> coat hook]}
+  - {scene: house14, say: "put the teddy on the bed in the bedroom please", tasks: [teddy -> bed]}
+  - {scene: house14, say: "take the hammer from the toolbox and set it on the workbench in the garage", tasks: [hammer -> workbench]}
+  - {scene: house14, say: "put the hammer on the workbench but don't go through the kitchen", tasks: [hammer -> workbench], spec: "F(on(hammer, workbench) & at(garage)) & G !at(kitchen)"}
+  - {scene: house14, say: "put the hammer on the workbench avoiding the kitchen and the dining room", tasks: [hammer -> workbench], spec: "F(on(hammer, workbench) & at(garage)) & G !at(kitchen) & G !at(dining room)"}
+  - {scene: house14, say: "put the remote on the sofa", refused: already-true}
+  - {scene: house14, say: "put the remote in the washing machine, no wait, on the bookshelf", tasks: [remote -> bookshelf]}
+  - {scene: house14, say: "put the mug in the dishwasher", refused: unknown-word}
+  - {scene: house14, say: "first the towel in the washing machine, then the sweater on the bed", tasks: [towel -> washing machine, sweater -> bed], spec: "F(in(towel, washing machine) & on(sweater, bed) & at(bedroom)) & (!on(sweater, bed) U in(towel, washing machine))"}
+  - {scene: house14, say: "the teddy is on the bunk bed; put it on the sofa", tasks: [teddy -> sofa]}
+  - {scene: house14, say: "the teddy is on the sofa; put it on the bed", refused: not-so}
+  - {scene: house14, say: "put the garage key in the bedside drawer and the office key on the desk", tasks: [garage key -> bedside drawer, office key -> desk], spec: "F(in(garage key, bedside drawer) & on(office key, desk) & at(office))"}
+  - {scene: house14, say: "put the keys in the bedside drawer", refused: near-miss}
+  - {scene: house14, say: "put the hammer on the workbench tomorrow morning", refused: time}
+  - {scene: house14, say: "put the hammer on the workbench if the garage is unlocked", refused: condition}
+  - {scene: house14, say: "could the book end up on the dining table?", tasks: [book -> dining table]}
+  - {scene: house14, say: "book on the dining table", tasks: [book -> dining table]}
+  - {scene: house14, say: "put the book on the dining table, followed by the mug", tasks: [book -> dining table, mug -> dining table], spec: "F(on(book, dining table) & on(mug, dining table) & at(dining room)) & (!on(mug, dining table) U on(book, dining table))"}
+  - {scene: house14, say: "stay out of the garage and the workshop, and put the towel on the coat hook", tasks: [towel -> coat hook], spec: "F(on(towel, coat hook) & at(closet)) & G !at(garage) & G !at(workshop)"}
+  - {scene: easy, say: "pick up the apple and place it on the table, would you?", tasks: [apple -> table]}
+  - {scene: easy, say: "could the apple go on the table please", tasks: [apple -> table]}
+  - {scene: easy, say: "the apple is on the floor, put it on the table", tasks: [apple -> table]}
+  - {scene: easy, say: "the apple is on the table", refused: not-so}
+  - {scene: easy, say: "put it on the table, the apple I mean", refused: grammar}

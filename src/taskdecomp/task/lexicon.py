@@ -104,6 +104,7 @@ PHRASES.update(
     {
         **_words("NEG", "don't|do not|dont|never|not|without|avoid|no|nor|neither|except|"
                         "isn't|aren't|wasn't|can't|cannot|couldn't|wouldn't|no longer|nowhere|"
+                        "didn't|did not|haven't|hasn't|"
                         "but not|instead of|rather than|doesn't|does not|mustn't|must not|"
                         "shouldn't|should not|won't|will not|stop"),
         **_words("COND", "if|unless|when|whenever|once|until|till|while|before|after|as soon as"

@@ -51,7 +51,7 @@ class Namer:
             if not self.last:
                 raise self.fail(f"'{np.pronoun}' names nothing said before it")
             if np.pronoun in ("it", "this one") and len(self.last) > 1:
-                both = " or ".join(f"the {e.name}" for e in self.last)
+                both = " or ".join(dict.fromkeys(f"the {e.name}" for e in self.last))
                 raise self.fail(f"'it' could be {both}; name the thing")
             return list(self.last)
         other = any(w in ("other", "another") for w in np.words)

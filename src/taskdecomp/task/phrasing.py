@@ -53,8 +53,9 @@ __all__ = ["WORDS", "rephrase"]
 _NP_START = NP_START
 #: request frames -> what is left of them ("" drops the frame)
 _FRAMES: list[tuple[str, str]] = [
-    (r"(?:would|could|will|can) it be (?:possible|ok|okay) (?:for (.+?) )?to (?:be )?", r"\1 "),
-    (r"is it (?:possible|ok|okay) (?:for (.+?) )?to (?:be )?", r"\1 "),
+    (r"(?:would|could|will|can) it be (?:possible|ok|okay) (?:for you )?(?:for (.+?) )?to "
+     r"(?:be )?", r"\1 "),
+    (r"is it (?:possible|ok|okay) (?:for you )?(?:for (.+?) )?to (?:be )?", r"\1 "),
     (r"do you think (?:that )?you (?:could|can|would|might) ", ""),
     (r"(?:would|could|will) you be (?:able|so kind as|kind enough) to ", ""),
     (r"are you able to ", ""),
@@ -73,7 +74,8 @@ _FRAMES: list[tuple[str, str]] = [
     (r"why don't you ", ""),
     (r"why not ", ""),
     (r"maybe you could ", ""),
-    (r"(?:start|begin) (?:off )?by ", "first "),
+    (r"(?:start|begin) (?:off )?(?:by|with) ", "first "),
+    (r"(?:(?:can|could|would|will) you )?be a (?:dear|love|star|darling) and ", ""),
     (r"to (?:start|begin) with ", "first "),
 ]  # fmt: skip
 #: frames said after the command
@@ -90,7 +92,7 @@ _MODAL_GO = re.compile(
 _QUESTION = {"is", "are", "was", "were", "does", "did", "where", "what", "which", "who", "whose",
              "how", "why", "has", "have", "am"}  # fmt: skip
 _DEADLINE = re.compile(
-    r",? (?:by the time|before|when|once) (?:i|we) (?:get|come|am|are|'m) (?:back|home|in)"
+    r",? (?:by the time|before) (?:i|we) (?:get|come|am|are|'m) (?:back|home|in)"
     r"|,? by the time i'm (?:back|home)"
 )
 _TIMES = re.compile(
@@ -105,6 +107,11 @@ _CORRECTIONS = ("no wait", "wait no", "no no", "sorry i mean", "sorry i meant", 
                 "correction")  # fmt: skip
 _FILLERS = ("uh", "um", "er", "erm", "uhm", "hmm", "ah")
 _SEPARATORS = SEPARATORS
+#: words that carry no meaning wherever they are said ("should really be")
+_ADVERBS = {"really", "just", "definitely", "possibly", "kindly", "quickly", "carefully",
+            "gently", "simply"}  # fmt: skip
+#: the words of "the apple goes on the table": an objective said without a verb
+_PLACED = {"goes", "go", "belongs", "ends", "end"}
 
 
 class _Rephraser:
@@ -183,6 +190,11 @@ class _Rephraser:
                 words = after if (is_verb(head) or det or correcting) else words
                 i = 0 if words is after else i + 1
                 continue
+            if not after and correcting:
+                raise self.fail(
+                    f"cannot read '{text_of(words[i:j])}' at the end: say the correction after "
+                    "what it corrects ('put the book on the shelf, I mean on the desk')"
+                )
             start = self._replaced(before, head)
             if start is None:
                 i += 1  # not a correction: the word stays (and is read, or refused)
@@ -328,6 +340,8 @@ class _Rephraser:
                 main, sub = words[:i], words[sub_start:]
                 while main and main[-1] == ",":
                     main.pop()
+            if not any(word_class(w) == "VERB" or w in _PLACED for w in sub):
+                continue  # "before the door is closed": a condition, refused as one
             first, second = (main, sub) if word == "before" else (sub, main)
             if not first or not second:
                 continue
@@ -346,7 +360,7 @@ def _goes(verb: str) -> str:
 def rephrase(vocabulary: Vocabulary, command: str, words: list[str]) -> tuple[list[str], list]:
     """(the words in the grammar's forms, notes); see the module's docstring."""
     rephraser = _Rephraser(vocabulary, command)
-    words = parentheses(split_is(words, vocabulary.name_words))
+    words = [w for w in parentheses(split_is(words, vocabulary.name_words)) if w not in _ADVERBS]
     text = rephraser.frames(text_of(words))
     words = rephraser.corrections(text.split())
     words = rephraser.contrast(words)

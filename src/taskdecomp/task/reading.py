@@ -83,7 +83,8 @@ class _Reader(Namer):
             elif self.last and clause.phrases and clause.verb is None:
                 things = list(self.last)  # "... and then in the fridge"
             else:
-                raise self.fail(f"'{clause.verb}' with no thing to move: name it")
+                said = f"'{clause.verb}'" if clause.verb else f"'{clause.said}'"
+                raise self.fail(f"{said} names no thing to move: name it")
             objective = _Objective(things, verb=clause.verb)
             bare = clause.verb is None and not clause.be
             open_before = previous is not None and previous in pending
@@ -115,7 +116,7 @@ class _Reader(Namer):
             if objective.destination is None and objective.room is None:
                 pending.append(objective)
             else:
-                self.complete(objective, pending)
+                self.complete(objective, pending, done)
                 done.append(objective)
                 if objective.destination is not None:
                     self.last_place = objective.destination[1]
@@ -159,6 +160,10 @@ class _Reader(Namer):
         """'the key is in the drawer': checked against the scene, never an objective; 'it'
         names the thing after it."""
         assert clause.np is not None
+        if clause.state is not None and clause.state not in ("open", "closed", "shut", "locked",
+                                                             "unlocked"):  # fmt: skip
+            raise self.fail(f"cannot read '{clause.np.text} is {clause.state}': say what goes "
+                            "where ('put the apple on the table')")  # fmt: skip
         things = self.resolve(clause.np, ("movable", "holder", "fixed", "room"), many=True)
         if len(things) > 1:
             things = [t for t in things if t.role == "movable"] or things
@@ -260,8 +265,22 @@ class _Reader(Namer):
             f"{source.name}{fix}"
         )
 
-    def complete(self, objective: _Objective, pending: list[_Objective]) -> None:
-        """Give the objective the sources said for its things in earlier clauses."""
+    def complete(
+        self, objective: _Objective, pending: list[_Objective], done: list[_Objective]
+    ) -> None:
+        """Give the objective the sources said for its things in earlier clauses; an earlier
+        objective of the same things to a room alone ("take the remote to the bedroom and put
+        it on the bed") is the room of this one's destination."""
+        for earlier in list(done):
+            if (
+                earlier.destination is None
+                and objective.destination is not None
+                and all(e in objective.things for e in earlier.things)
+            ):
+                done.remove(earlier)
+                objective.sources.extend(earlier.sources)
+                if objective.room is None:
+                    objective.room = earlier.room
         for earlier in list(pending):
             shared = [e for e in earlier.things if e in objective.things]
             if shared:

@@ -112,7 +112,8 @@ def particles(words: list[str]) -> list[str]:
         nxt = words[i + 1] if i + 1 < len(words) else ""
         if word == "over" and out and is_verb(out[-1]) and word_class(nxt) == "DET":
             continue
-        if word == "that" and (not nxt or nxt in _SEPARATORS or is_prep(nxt)):
+        after = bool(out) and out[-1] in ("after", "before", "like", "do", "done")
+        if word == "that" and not after and (not nxt or nxt in _SEPARATORS or is_prep(nxt)):
             out += ["that", "one"]
             continue
         out.append(word)

@@ -42,7 +42,9 @@ _NEGATIONS = {("without",): "gerund", ("don't",): "verb", ("dont",): "verb",
               ("keep", "out", "of"): "room", ("staying", "out", "of"): "room",
               ("keeping", "out", "of"): "room", ("stay", "away", "from"): "room",
               ("staying", "away", "from"): "room", ("keep", "away", "from"): "room",
-              ("keeping", "away", "from"): "room", ("keep",): "keep", ("keeping",): "keep",
+              ("keeping", "away", "from"): "room", ("steer", "clear", "of"): "room",
+              ("steering", "clear", "of"): "room", ("stay", "clear", "of"): "room",
+              ("keep", "clear", "of"): "room", ("keep",): "keep", ("keeping",): "keep",
               ("leave",): "leave", ("leaving",): "leave"}  # fmt: skip
 #: verb phrase -> what it does to its object
 _VERBS = {
@@ -55,7 +57,9 @@ _VERBS = {
     "touching": "take", "move": "take", "moving": "take", "carry": "take",
     "carrying": "take", "hold": "take", "holding": "take", "set foot in": "enter",
     "setting foot in": "enter", "set foot into": "enter", "setting foot into": "enter",
-    "step in": "enter", "stepping in": "enter",
+    "step in": "enter", "stepping in": "enter", "go through": "enter",
+    "going through": "enter", "walk through": "enter", "walking through": "enter",
+    "pass through": "enter", "passing through": "enter",
 }  # fmt: skip
 #: the states "keep X ..." and "leave X ..." keep
 _STATES = {"open": "close", "closed": "open", "shut": "open", "locked": "open"}
