@@ -71,7 +71,9 @@ def test_words_with_order_and_constraints_plan_as_a_spec_everywhere(tmp_path, ca
     printed = capsys.readouterr().out
     assert "note: in the order said: the key, then the apple" in printed
     data = json.loads(out.read_text())
-    assert data["spec"].startswith("F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple")
+    assert data["spec"].startswith(
+        "F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple"
+    )
     assert data["command"]["spec"] == data["spec"]
     # the same words for a training run and for a reward env
     config = TrainConfig(scene="hard", task=said).check()
