@@ -1,17 +1,27 @@
 """The command parser on its corpus (tests/data/commands.yaml): how many phrasings are read
-as meant, refused for the right reason, misread or wrongly refused, and the time per
-command with the scene loaded.
+right, misread (another task, or another order or constraint), wrongly refused, rightly
+refused; the time per command with the scene loaded; and what a user waits for, each a fresh
+process: ``taskdecomp task SCENE "TEXT"`` and ``taskdecomp --help``.
 
-    python bench/language.py [--rounds 20]
+    python bench/language.py [--rounds 20] [--cold 15]
+
+The fresh processes run with their bytecode cached (in a temporary folder, as an installed
+package has it) after one run to write it; wall and CPU seconds (user + system) are the
+medians of ``--cold`` runs. The load average is printed beside them: on a shared machine the
+wall time is the CPU time plus the wait for a core.
 """
 
 from __future__ import annotations
 
 import argparse
 import contextlib
+import os
 import re
+import resource
 import statistics
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -22,6 +32,17 @@ from test_commands import CORPUS, REFUSALS, _expected, scene  # noqa: E402
 
 from taskdecomp.task import TaskError, parse_command  # noqa: E402
 
+OUTCOMES = ("read right", "MISREAD (another task, order or constraint)", "wrongly refused",
+            "rightly refused", "read, though it should be refused",
+            "refused, for another reason")  # fmt: skip
+#: the commands timed from a fresh process
+COLD = [
+    ("medium", "put the apple on the table"),
+    ("hard", "would you mind putting the key in the fridge, then the apple on the table?"),
+    ("tests/data/homes/house14.yaml",
+     "put the book on the bookshelf avoiding the garage and keep the office door locked"),
+]  # fmt: skip
+
 
 def outcome(entry) -> str:
     confirm = (lambda written, meant: True) if entry.get("accept") else None
@@ -29,18 +50,37 @@ def outcome(entry) -> str:
         reading = parse_command(scene(entry["scene"]), entry["say"], confirm)
     except TaskError as error:
         if "refused" not in entry:
-            return "refused, though meant"
+            return "wrongly refused"
         pattern = REFUSALS[entry["refused"]]
-        return "refused as expected" if re.search(pattern, str(error)) else "refused, other reason"
+        return "rightly refused" if re.search(pattern, str(error)) else OUTCOMES[-1]
     if "refused" in entry:
         return "read, though it should be refused"
     got = [(t.object, t.support, t.room) for t in reading.tasks]
-    return "read as meant" if got == _expected(entry) else "MISREAD (another task)"
+    if got != _expected(entry) or reading.spec_text != entry.get("spec"):
+        return OUTCOMES[1]
+    return "read right"
+
+
+def cold(args: list[str], runs: int, env: dict) -> tuple[float, float]:
+    """Median wall and CPU seconds of ``taskdecomp ARGS`` in a fresh process."""
+    walls, cpus = [], []
+    for _ in range(runs):
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        started = time.perf_counter()
+        done = subprocess.run([sys.executable, "-m", "taskdecomp.cli", *args], env=env,
+                              capture_output=True, text=True)  # fmt: skip
+        walls.append(time.perf_counter() - started)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
+        if done.returncode != 0:
+            raise SystemExit(f"taskdecomp {' '.join(args)} failed:\n{done.stderr[-2000:]}")
+    return statistics.median(walls), statistics.median(cpus)
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=20, help="timed passes over the corpus")
+    parser.add_argument("--cold", type=int, default=15, help="fresh processes per command")
     args = parser.parse_args()
     entries = CORPUS["commands"]
     counts: dict[str, int] = {}
@@ -48,13 +88,15 @@ def main() -> None:
         result = outcome(entry)
         counts[result] = counts.get(result, 0) + 1
     scenes = sorted({e["scene"] for e in entries})
-    print(f"corpus: {len(entries)} commands over {len(scenes)} scenes ({', '.join(scenes)})")
-    for result in ("read as meant", "refused as expected", "MISREAD (another task)",
-                   "read, though it should be refused", "refused, though meant",
-                   "refused, other reason"):  # fmt: skip
-        print(f"  {result:<36} {counts.get(result, 0):>4}")
-    right = counts.get("read as meant", 0) + counts.get("refused as expected", 0)
-    print(f"  accuracy {right / len(entries):.1%}")
+    refusals = sum("refused" in e for e in entries)
+    print(f"corpus: {len(entries)} commands ({len(entries) - refusals} meant, {refusals} to "
+          f"refuse) over {len(scenes)} scenes ({', '.join(scenes)})")  # fmt: skip
+    for result in OUTCOMES:
+        print(f"  {result:<44} {counts.get(result, 0):>4}")
+    right = counts.get("read right", 0) + counts.get("rightly refused", 0)
+    meant = len(entries) - refusals
+    print(f"  accuracy {right / len(entries):.1%}; meant and read right "
+          f"{counts.get('read right', 0) / meant:.1%}")  # fmt: skip
     times = []
     for _ in range(args.rounds):
         for entry in entries:
@@ -69,6 +111,24 @@ def main() -> None:
         f"median {statistics.median(times):.2f} ms, p95 {times[int(0.95 * len(times))]:.2f} ms, "
         f"max {times[-1]:.2f} ms"
     )
+    if args.cold <= 0:
+        return
+    with tempfile.TemporaryDirectory() as folder:
+        env = {key: value for key, value in os.environ.items()
+               if key != "PYTHONDONTWRITEBYTECODE"}  # fmt: skip
+        env |= {"PYTHONPYCACHEPREFIX": str(Path(folder) / "pyc"),
+                "TASKDECOMP_CACHE": str(Path(folder) / "cache")}  # fmt: skip
+        cold(["task", "medium", "put the apple on the table"], 1, env)  # writes the bytecode
+        load = os.getloadavg()[0]
+        print(f"a fresh process, {args.cold} runs each, median (load average {load:.1f} on "
+              f"{os.cpu_count()} cores):")  # fmt: skip
+        wall, cpu = cold(["--help"], args.cold, env)
+        print(f"  taskdecomp --help{'':<40} {wall:5.2f} s wall, {cpu:5.2f} s CPU")
+        for name, text in COLD:
+            wall, cpu = cold(["task", str(ROOT / name) if "/" in name else name, text],
+                             args.cold, env)  # fmt: skip
+            shown = f'task {Path(name).stem} "{text[:30]}..."'
+            print(f"  {shown:<57} {wall:5.2f} s wall, {cpu:5.2f} s CPU")
 
 
 if __name__ == "__main__":

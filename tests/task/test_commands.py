@@ -73,7 +73,8 @@ def _expected(entry):
 
 
 def test_the_corpus_is_large_and_every_refusal_kind_is_known():
-    assert len(CORPUS["commands"]) >= 150
+    assert len(CORPUS["commands"]) >= 500
+    assert sum("refused" in e for e in CORPUS["commands"]) >= 100
     kinds = {e["refused"] for e in CORPUS["commands"] if "refused" in e}
     assert kinds <= set(REFUSALS) and len(kinds) >= 20
     assert all(("tasks" in e) != ("refused" in e) for e in CORPUS["commands"])
@@ -89,6 +90,7 @@ def test_command(entry):
             parse_command(scene(entry["scene"]), entry["say"], confirm)
         assert re.search(REFUSALS[entry["refused"]], str(caught.value)), str(caught.value)
         assert "\n" not in str(caught.value)
+        assert not _leaks(str(caught.value)), str(caught.value)
         return
     reading = parse_command(scene(entry["scene"]), entry["say"], confirm)
     assert [(t.object, t.support, t.room) for t in reading.tasks] == _expected(entry)
@@ -96,6 +98,12 @@ def test_command(entry):
     assert reading.spec_text == entry.get("spec"), reading.spec_text
     if "note" in entry:
         assert any(entry["note"] in note for note in reading.notes), reading.notes
+    assert not any(_leaks(note) for note in reading.notes), reading.notes
+
+
+def _leaks(message: str) -> bool:
+    """A message with a None or an empty list in it ("a support in the garage: ")."""
+    return bool(re.search(r"\bNone\b|:\s*(;|\.|,|$)|, ,|\(\)|''|\[\]", message))
 
 
 def test_a_near_miss_is_applied_only_when_confirmed():

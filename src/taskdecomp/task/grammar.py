@@ -5,7 +5,7 @@ Holds:
         :mod:`taskdecomp.task.lexicon`.
     NounPhrase, Phrase, Clause -- what one objective's words say, before the scene resolves
         them.
-    parse_clauses -- Words -> [Clause], by lark's Earley parser; a command outside the grammar
+    parse_clauses -- Words -> [Clause], by lark's LALR(1) parser; a command outside the grammar
         raises CommandError naming the word where reading stopped and what could come there.
 
 A command is clauses between separators. A clause is a verb with an optional noun phrase and
@@ -21,8 +21,10 @@ a source, a destination or the destination's room is decided with the scene
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass, field
 from functools import cache
+from pathlib import Path
 
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedEOF, UnexpectedInput, UnexpectedToken
@@ -105,9 +107,24 @@ class _WordLexer(Lexer):
         yield from data
 
 
+def _cache_file() -> str | bool:
+    """Where lark keeps the parser it builds from GRAMMAR ($TASKDECOMP_CACHE, else
+    ~/.cache/taskdecomp): read back in a few milliseconds, checked by lark against the
+    grammar's digest and rebuilt when it differs or does not read; none where the folder
+    cannot be made."""
+    root = Path(os.environ.get("TASKDECOMP_CACHE") or Path.home() / ".cache" / "taskdecomp")
+    try:
+        root.mkdir(parents=True, exist_ok=True)
+    except OSError:
+        return False
+    return str(root / "command-grammar.lark")
+
+
 @cache
 def _parser() -> Lark:
-    return Lark(GRAMMAR, parser="earley", lexer=_WordLexer)
+    """LALR(1): the grammar has no conflicts (lark refuses one), and its parser loads from
+    lark's cache in milliseconds where Earley's is built anew in every process."""
+    return Lark(GRAMMAR, parser="lalr", lexer=_WordLexer, cache=_cache_file())
 
 
 def _noun(tree: Tree) -> NounPhrase:
@@ -152,6 +169,13 @@ def _expected(names) -> str:
     return ", ".join(wanted)
 
 
+def _too_soon(label: str, command: str, words: list[Word], expected) -> CommandError:
+    return CommandError(
+        f"{label}: {command!r} ends too soon: expected {_expected(expected)} after "
+        f"'{words[-1].said}'"
+    )
+
+
 def parse_clauses(words: list[Word], command: str, label: str) -> list[Clause]:
     """The clauses of a command's Words.
 
@@ -160,16 +184,16 @@ def parse_clauses(words: list[Word], command: str, label: str) -> list[Clause]:
             with no place after it, two things with nothing between).
     """
     if not words:
-        raise CommandError(f"{label}: {command!r} says nothing to do; say what goes where")
+        said = repr(command) if command.strip() else "an empty command"
+        raise CommandError(f"{label}: {said} says nothing to do; say what goes where")
     tokens = [Token(w.cls, w.text, start_pos=i) for i, w in enumerate(words)]
     try:
         tree = _parser().parse(tokens)  # type: ignore[arg-type]
     except UnexpectedEOF as error:
-        raise CommandError(
-            f"{label}: {command!r} ends too soon: expected {_expected(error.expected)} after "
-            f"'{words[-1].said}'"
-        ) from None
+        raise _too_soon(label, command, words, error.expected) from None
     except UnexpectedToken as error:
+        if error.token.type == "$END":
+            raise _too_soon(label, command, words, error.expected) from None
         position = error.token.start_pos
         said = words[position].said if isinstance(position, int) else str(error.token)
         raise CommandError(

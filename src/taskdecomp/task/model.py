@@ -67,10 +67,15 @@ def make_task(scene: Scene, object: str, support: str, room: str) -> Task:
         )
     support_room = scene.room_of(by_name[support].cell)
     if support_room != room:
+        here = [n for n, o in by_name.items() if scene.room_of(o.cell) == room]
+        other = (
+            f"a support in the {room}: {', '.join(here)}"
+            if here
+            else f"another room (the {room} has no support or container)"
+        )
         raise TaskError(
             f"{scene.label}: the {support} is in the {support_room}, not in the {room}; "
-            f"choose room '{support_room}' or a support in the {room}: "
-            + ", ".join(n for n, o in by_name.items() if scene.room_of(o.cell) == room)
+            f"choose room '{support_room}' or {other}"
         )
     relation = by_name[support].spec.holds or "on"
     if scene.object(object).holder == support:

@@ -136,9 +136,9 @@ class Namer:
 
     def _wrong_role(self, entity: Entity, roles: tuple[str, ...]) -> str:
         if "movable" in roles:
-            movables = ", ".join(o.name for o in self.scene.objects if o.is_movable)
+            movables = ", ".join(o.name for o in self.scene.objects if o.is_movable) or "(none)"
             return f"the {entity.name} cannot be moved; the things to move are: {movables}"
-        holders = ", ".join(o.name for o in self.scene.holders)
+        holders = ", ".join(o.name for o in self.scene.holders) or "(none)"
         what = "a room" if entity.role == "room" else "a support or container"
         return f"the {entity.name} is not {what}; supports and containers: {holders}"
 

@@ -27,11 +27,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from rapidfuzz import fuzz, process
-
 from taskdecomp.task.lexicon import PHRASES
 from taskdecomp.task.model import Task
-from taskdecomp.task.words import CommandError, Entity, Vocabulary, either, exact_first
+from taskdecomp.task.words import (
+    CommandError,
+    Entity,
+    Vocabulary,
+    choices,
+    either,
+    exact_first,
+)
 
 __all__ = ["WORDS", "Constraint", "says_order", "spec_text", "split_constraints"]
 
@@ -134,9 +139,14 @@ class _Splitter:
         if found:
             raise self.fail(f"'{named}' in '{said}' could be {either(found)}; say which")
         names = [" ".join(p) for e in self.vocabulary.entities for p in e.phrases]
+        from rapidfuzz import fuzz, process  # only for a name that is not found
+
         near = process.extractOne(named, names, scorer=fuzz.ratio, score_cutoff=70)
         hint = f" (did you mean '{near[0]}'?)" if near else ""
-        raise self.fail(f"'{named}' in '{said}' names nothing in the scene{hint}")
+        raise self.fail(
+            f"'{named}' in '{said}' names nothing in the scene{hint}; it has "
+            f"{choices(self.vocabulary.scene)}"
+        )
 
     def effect_on(self, effect: str, entity: Entity, said: str) -> str:
         """The constraint's formula, checked against what the entity is."""

@@ -24,9 +24,6 @@ import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from rapidfuzz import fuzz, process
-from rapidfuzz.distance import DamerauLevenshtein
-
 from taskdecomp.scene.model import COLORS, Scene
 from taskdecomp.task.lexicon import COLOR_WORDS, PHRASES, REFUSED
 from taskdecomp.task.model import TaskError
@@ -115,9 +112,9 @@ def _edits(word: str) -> int:
 
 def choices(scene: Scene) -> str:
     """What the scene has, for error messages."""
-    movables = ", ".join(o.name for o in scene.objects if o.is_movable)
-    holders = ", ".join(o.name for o in scene.holders)
-    rooms = ", ".join(r.name for r in scene.rooms)
+    movables = ", ".join(o.name for o in scene.objects if o.is_movable) or "(none)"
+    holders = ", ".join(o.name for o in scene.holders) or "(none)"
+    rooms = ", ".join(r.name for r in scene.rooms) or "(none)"
     return f"objects: {movables}; supports and containers: {holders}; rooms: {rooms}"
 
 
@@ -173,6 +170,8 @@ class Vocabulary:
         named = exact_first(named, words)
         if len(named) == 1:
             return named[0].name, None
+        from rapidfuzz import fuzz, process
+
         near = process.extractOne(answer.lower(), values, scorer=fuzz.ratio, score_cutoff=NEAR)
         return None, near[0] if near else None
 
@@ -199,6 +198,10 @@ class Vocabulary:
             if word in self._known or len(word) < 3 or not word.isalpha() or word in COLOR_WORDS:
                 out.append(word)
                 continue
+            # imported only here: a command of known words never loads rapidfuzz
+            from rapidfuzz import fuzz, process
+            from rapidfuzz.distance import DamerauLevenshtein
+
             near = process.extract(word, self._targets, scorer=DamerauLevenshtein.distance,
                                    score_cutoff=_edits(word), limit=None)  # fmt: skip
             if not near:
