@@ -772,3 +772,50 @@ commands:
   - {scene: easy, say: "the apple is on the floor, put it on the table", tasks: [apple -> table]}
   - {scene: easy, say: "the apple is on the table", refused: not-so}
   - {scene: easy, say: "put it on the table, the apple I mean", refused: grammar}
+  # -- a third batch, written before it ran ---------------------------------------------------
+  - {scene: cottage, say: "put the book on the desk and leave the red door closed", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !open(study door)"}
+  - {scene: cottage, say: "put on the desk the blue book from the shelf, please", tasks: [book -> desk]}
+  - {scene: cottage, say: "put the book (the blue one) on the desk and leave it there", tasks: [book -> desk]}
+  - {scene: cottage, say: "go through the yellow door and put the book on the desk", tasks: [book -> desk], note: "a step the plan takes"}
+  - {scene: cottage, say: "the key is in the drawer. could you put it on the bookcase?", tasks: [key -> bookcase]}
+  - {scene: cottage, say: "grab both the green mug and the book and drop them on the desk", tasks: [green mug -> desk, book -> desk], spec: "F(on(green mug, desk) & on(book, desk) & at(hall))"}
+  - {scene: cottage, say: "would you be able to set the key on the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "I'd appreciate it if you put the yellow mug in the drawer", tasks: [yellow mug -> drawer]}
+  - {scene: cottage, say: "put the key on the desk, and the book on it too", tasks: [key -> desk, book -> desk], spec: "F(on(key, desk) & on(book, desk) & at(hall))"}
+  - {scene: cottage, say: "put the key on the bookcase, where the yellow mug is", refused: not-so}
+  - {scene: cottage, say: "put the green mug where the book is", tasks: [green mug -> shelf]}
+  - {scene: cottage, say: "put the green mug in the drawer, followed by the yellow mug", tasks: [green mug -> drawer, yellow mug -> drawer], spec: "F(in(green mug, drawer) & in(yellow mug, drawer) & at(bedroom)) & (!in(yellow mug, drawer) U in(green mug, drawer))"}
+  - {scene: cottage, say: "Put the green mug on the shelf after you put the book on the desk", tasks: [book -> desk, green mug -> shelf], spec: "F(on(book, desk) & on(green mug, shelf) & at(bedroom)) & (!on(green mug, shelf) U on(book, desk))"}
+  - {scene: cottage, say: "do not set foot in the study and put the book on the desk", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !at(study)"}
+  - {scene: cottage, say: "put the book on the desk, avoiding the study", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !at(study)"}
+  - {scene: cottage, say: "put the book on the desk, no wait, on the bookcase", tasks: [book -> bookcase]}
+  - {scene: cottage, say: "put the book on the desk if the door is open", refused: condition}
+  - {scene: cottage, say: "where should the book go?", refused: question}
+  - {scene: cottage, say: "put the book on the desk in ten minutes", refused: time}
+  - {scene: cottage, say: "don't take the book to the desk", refused: negation}
+  - {scene: cottage, say: "put two mugs on the shelf", refused: quantity}
+  - {scene: hard, say: "could the key end up in the fridge?", tasks: [key -> fridge]}
+  - {scene: hard, say: "mind dropping the key into the fridge?", tasks: [key -> fridge]}
+  - {scene: hard, say: "rest the key on the table, then shove the apple there as well", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple, table) U on(key, table))"}
+  - {scene: hard, say: "find the apple and put it on the table", tasks: [apple -> table]}
+  - {scene: hard, say: "the table is where the key should go", tasks: [key -> table]}
+  - {scene: hard, say: "into the fridge goes the key, and on the table goes the apple", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "put the key in the fridge, but before that put the apple on the table", tasks: [apple -> table, key -> fridge], spec: "F(on(apple, table) & in(key, fridge) & at(kitchen)) & (!in(key, fridge) U on(apple, table))"}
+  - {scene: hard, say: "put the key in the fridge, not on the table", tasks: [key -> fridge]}
+  - {scene: hard, say: "is the key on the table?", refused: question}
+  - {scene: hard, say: "put the key on the table without unlocking the door", refused: negation}
+  - {scene: flat, say: "deposit the milk on the coffee table", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "take out the milk and put that one on the coffee table", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "the milk is in the fridge; move it to the coffee table", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "put the milk on the coffee table, and the red ball in the box, in that order", tasks: [milk -> coffee table, red ball -> box], spec: "F(on(milk, coffee table) & in(red ball, box) & at(living room)) & (!in(red ball, box) U on(milk, coffee table))"}
+  - {scene: flat, say: "stay away from the kitchen and put the red ball in the box", tasks: [red ball -> box], spec: "F(in(red ball, box) & at(living room)) & G !at(kitchen)"}
+  - {scene: flat, say: "keep the fridge closed, and move the blue ball to the coffee table", tasks: [blue ball -> coffee table], spec: "F(on(blue ball, coffee table) & at(living room)) & G !open(fridge)"}
+  - {scene: apartment, say: "chuck the sweater in the laundry basket", tasks: [sweater -> laundry basket]}
+  - {scene: apartment, say: "Start by putting the mug in the fridge, then put the book on the bed", tasks: [mug -> fridge, book -> bed], spec: "F(in(mug, fridge) & on(book, bed) & at(bedroom)) & (!on(book, bed) U in(mug, fridge))"}
+  - {scene: apartment, say: "the book is on the sofa; put it on the table", tasks: [book -> table]}
+  - {scene: apartment, say: "put the notebook on the table and keep the study door locked", tasks: [notebook -> table], spec: "F(on(notebook, table) & at(living room)) & G !open(study door)"}
+  - {scene: apartment, say: "put the remote on the table by the time I get back", tasks: [remote -> table]}
+  - {scene: house14, say: "shove the teddy onto the bed", tasks: [teddy -> bed]}
+  - {scene: house14, say: "would it be possible to put the apple on the counter?", tasks: [apple -> counter]}
+  - {scene: house14, say: "put the hammer on the workbench and keep the garage door locked", tasks: [hammer -> workbench], spec: "F(on(hammer, workbench) & at(garage)) & G !open(garage door)"}
+  - {scene: house14, say: "take the towel off the towel rack and put it on the coat hook", tasks: [towel -> coat hook]}

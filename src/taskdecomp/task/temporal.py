@@ -219,7 +219,8 @@ class _Splitter:
                     effect, size = verb
                 noun, end = _noun(words, j + size)
                 said = " ".join(words[i:end])
-                if noun and noun[0] in ("it", "them", "that", "this", "one", "there"):
+                placed = any(PHRASES.get((w,), ("",))[0].startswith("PREP_") for w in noun)
+                if noun and (placed or noun[0] in ("it", "them", "that", "this", "one", "there")):
                     raise self.fail(
                         f"'{said}': this negation is not one the parser reads: a constraint "
                         "names its thing ('don't touch the apple'); give other formulas with "
