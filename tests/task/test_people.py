@@ -4,7 +4,9 @@ ordered reading asks of the trace; the scene's things listed where a name is mis
 
 from __future__ import annotations
 
+import re
 from functools import cache
+from pathlib import Path
 
 import pytest
 
@@ -13,6 +15,7 @@ from taskdecomp.spec.automaton import holds_on
 from taskdecomp.spec.formula import Atom, parse_formula
 from taskdecomp.task import CommandError, TaskError, parse_command, temporal
 from taskdecomp.task.lexicon import PHRASES, REFUSED
+from taskdecomp.task.verbs import PLACE_VERBS, STEP_VERBS, TAKE_VERBS, gerund
 
 
 @cache
@@ -107,3 +110,12 @@ def test_before_and_after_put_the_objectives_in_the_order_they_are_done():
         "F(in(key, fridge) & on(apple, table) & at(living room)) "
         "& (!on(apple, table) U in(key, fridge))"
     }
+
+
+def test_every_verb_of_the_lexicon_is_documented_and_read_in_its_ing_form():
+    docs = (Path(__file__).parents[2] / "docs" / "commands.md").read_text()
+    for verb in [*PLACE_VERBS, *TAKE_VERBS, *STEP_VERBS]:
+        assert re.search(rf"\b{verb}\b", docs), verb
+    for verb in [v for v in PLACE_VERBS if " " not in v]:
+        reading = parse_command(_scene("hard"), f"start by {gerund(verb)} the key in the fridge")
+        assert [t.support for t in reading.tasks] == ["fridge"], verb
