@@ -819,3 +819,7 @@ commands:
   - {scene: house14, say: "would it be possible to put the apple on the counter?", tasks: [apple -> counter]}
   - {scene: house14, say: "put the hammer on the workbench and keep the garage door locked", tasks: [hammer -> workbench], spec: "F(on(hammer, workbench) & at(garage)) & G !open(garage door)"}
   - {scene: house14, say: "take the towel off the towel rack and put it on the coat hook", tasks: [towel -> coat hook]}
+  - {scene: flat, say: "the ball is on the coffee table; put it in the fridge", tasks: [red ball -> fridge], note: "so the red ball is"}
+  - {scene: flat, say: "the ball is in the fridge; put it on the coffee table", refused: not-so}
+  - {scene: flat, say: "the ball is in the living room; put it in the fridge", refused: ambiguous}
+  - {scene: medium, say: "should the apple be on the table?", refused: unknown-word}

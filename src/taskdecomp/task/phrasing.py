@@ -86,7 +86,7 @@ _END_FRAMES = [
 ]
 #: "could the apple go on the table?": a question that asks for the thing to go there
 _MODAL_GO = re.compile(
-    rf"^(?:can|could|should|would|will|may|might|shall) ({_NP_START} .+?) (go|end up|be|stay)"
+    rf"^(?:can|could|should|would|will|may|might|shall) ({_NP_START} .+?) (go|end up)"
     r"(?= )"
 )
 _QUESTION = {"is", "are", "was", "were", "does", "did", "where", "what", "which", "who", "whose",
@@ -354,7 +354,7 @@ def _is_det(word: str) -> bool:
 
 
 def _goes(verb: str) -> str:
-    return {"go": "goes", "be": "should be", "stay": "stays", "end up": "ends up"}[verb]
+    return {"go": "goes", "end up": "ends up"}[verb]
 
 
 def rephrase(vocabulary: Vocabulary, command: str, words: list[str]) -> tuple[list[str], list]:

@@ -170,21 +170,32 @@ class _Reader(Namer):
         said = clause.np.text
         places = [self.resolve(p.np, ("holder", "room", "floor"))[0] if p.cls != "THERE"
                   else self.there() for p in clause.phrases]  # fmt: skip
-        for thing in things[:1] if len(things) == 1 else things:
-            for place in places or [None]:  # type: ignore[list-item]
-                wrong = check_fact(self.scene, thing, place, clause.state)
-                if wrong is None:
-                    continue
-                what = (f"{self.relation_to(place)} the {place.name}" if place is not None
-                        else clause.state)  # fmt: skip
-                raise self.fail(
-                    f"'the {said} is {what}' does not fit the scene: {wrong}; a statement of "
-                    "how things are is checked, not made true (to move a thing, say where it "
-                    "goes: 'put the ... on the ...')"
-                )
-        if len(things) > 1:
-            raise self.fail(f"'the {said}' could be {either(things)}; say which")
-        note = f"'the {said} is ...' checked against the scene: so it is (not an objective)"
+        wrongs = {
+            thing.name: [w for p in places or [None] if (w := check_fact(self.scene, thing, p,
+                                                                        clause.state))]
+            for thing in things
+        }  # fmt: skip
+        fits = [thing for thing in things if not wrongs[thing.name]]
+        if not fits:
+            what = " and ".join(
+                f"{self.relation_to(p)} the {p.name}" if p is not None else str(clause.state)
+                for p in places or [None]
+            )
+            now = "; ".join(dict.fromkeys(w for t in things for w in wrongs[t.name]))
+            raise self.fail(
+                f"'the {said} is {what}' does not fit the scene: {now}; a statement of how "
+                "things are is checked, not made true (to move a thing, say where it goes: "
+                "'put the ... on the ...')"
+            )
+        if len(fits) > 1:
+            raise self.fail(f"'the {said}' could be {either(fits)}; say which")
+        things = fits
+        where_said = " and ".join(
+            f"{self.relation_to(p)} the {p.name}" if p is not None else str(clause.state)
+            for p in places or [None]
+        )
+        note = (f"'the {said} is {where_said}' checked against the scene: so the "
+                f"{things[0].name} is (not an objective)")  # fmt: skip
         self.notes.append(note)
         self.last = things
 
