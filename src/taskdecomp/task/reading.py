@@ -168,10 +168,12 @@ class _Reader(Namer):
         if len(things) > 1:
             things = [t for t in things if t.role == "movable"] or things
         said = clause.np.text
-        places = [self.resolve(p.np, ("holder", "room", "floor"))[0] if p.cls != "THERE"
-                  else self.there() for p in clause.phrases]  # fmt: skip
+        places: list[Entity | None] = [
+            self.resolve(p.np, ("holder", "room", "floor"))[0] if p.cls != "THERE" else self.there()
+            for p in clause.phrases
+        ] or [None]  # a state ("the fridge is closed"), no place
         wrongs = {
-            thing.name: [w for p in places or [None] if (w := check_fact(self.scene, thing, p,
+            thing.name: [w for p in places if (w := check_fact(self.scene, thing, p,
                                                                         clause.state))]
             for thing in things
         }  # fmt: skip
@@ -179,7 +181,7 @@ class _Reader(Namer):
         if not fits:
             what = " and ".join(
                 f"{self.relation_to(p)} the {p.name}" if p is not None else str(clause.state)
-                for p in places or [None]
+                for p in places
             )
             now = "; ".join(dict.fromkeys(w for t in things for w in wrongs[t.name]))
             raise self.fail(
@@ -192,7 +194,7 @@ class _Reader(Namer):
         things = fits
         where_said = " and ".join(
             f"{self.relation_to(p)} the {p.name}" if p is not None else str(clause.state)
-            for p in places or [None]
+            for p in places
         )
         note = (f"'the {said} is {where_said}' checked against the scene: so the "
                 f"{things[0].name} is (not an objective)")  # fmt: skip
