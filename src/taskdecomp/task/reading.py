@@ -16,7 +16,10 @@ Objectives across clauses: a clause with a thing and no destination ("take the a
 the fridge") is completed by a later clause about the same thing ("... and put it on the
 table"); "and the pear" after "put the apple" joins the pear to the apple's destination; "and
 the pear" after a complete clause takes that clause's destination. "It" and "them" are the
-things of the last clause; "the other one" is the thing of the same name not yet named.
+things of the last clause; "the other one" is the thing of the same name not yet named;
+"there", and "it" as a place, is the last destination. A statement ("the key is in the
+drawer") is checked against the scene and names the thing for "it", never an objective; a
+thing sent to a room alone and then to a support there is one objective.
 
 Names: among the entities of the role wanted (and, for a thing, at the place said), a name or
 alias said word for word wins over longer names ending with it ("the table" beside a "hall

@@ -6,12 +6,16 @@ Holds:
     either -- "the a, the b or the c", for a refusal that lists what the words could name.
     Word -- one classed token: its class, its canonical text, the words the person wrote.
     CommandError -- a command the parser refuses; carries the suggestions for near misses.
-    Vocabulary -- a scene's entities and words; ``lex`` turns text into Words.
+    Vocabulary -- a scene's entities and words; ``correct`` finds near misses, ``lex`` turns
+        words into Words.
 
-The lexer matches, at each position, the longest of: a scene name or alias (every word of it
-an ENT), a phrase of :data:`~taskdecomp.task.lexicon.PHRASES`, one word of a scene name, a
-colour, "one" or "other". A word it cannot place is matched against every word it knows with
-rapidfuzz; a near match is a suggestion, applied only when ``confirm`` says so.
+Near misses come first, before anything reads the words: a word neither the scene nor the
+grammar knows is matched by Damerau-Levenshtein distance (a swap of two letters is one edit)
+against the words a command may mean, never a word of a class the parser refuses; a near
+match is a suggestion, applied only when ``confirm`` says so. The lexer then matches, at each
+position, the longest of: a scene name or alias (every word of it an ENT), a phrase of
+:data:`~taskdecomp.task.lexicon.PHRASES`, one word of a scene name, a colour, "one" or
+"other".
 
 A name said word for word wins over the longer names that end with it: "the table" is the
 table, not the hall table (:func:`exact_first`); "the book" beside a red book and a blue book
