@@ -823,3 +823,66 @@ commands:
   - {scene: flat, say: "the ball is in the fridge; put it on the coffee table", refused: not-so}
   - {scene: flat, say: "the ball is in the living room; put it in the fridge", refused: ambiguous}
   - {scene: medium, say: "should the apple be on the table?", refused: unknown-word}
+  # -- a fourth batch, written before it ran --------------------------------------------------
+  - {scene: medium, say: "Hey robot, would you kindly take the apple out of the fridge and set it on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "could you do me a favour and put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "I was wondering if you could put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "would you mind terribly putting the apple on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "please could you move the apple to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "it would be lovely if the apple were on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "I need you to get the apple from the fridge and leave it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "the apple, put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple onto the table, would you", tasks: [apple -> table]}
+  - {scene: medium, say: "table: the apple, please", refused: not-movable}
+  - {scene: medium, say: "take the apple out of the fridge, and then set it down on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "putting the apple on the table would be nice", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple on the table, um, thanks", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple on the table, no, in the fridge", refused: already-true}
+  - {scene: medium, say: "put the apple on the table unless you can't", refused: condition}
+  - {scene: medium, say: "can you tell me where the apple is?", refused: unknown-word}
+  - {scene: medium, say: "did you put the apple on the table?", refused: question}
+  - {scene: medium, say: "why is the apple in the fridge?", refused: question}
+  - {scene: medium, say: "put the apple on the table at noon", refused: time}
+  - {scene: medium, say: "put the apple on the table every day", refused: time}
+  - {scene: medium, say: "put the apple on the table and don't ever open the door again", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
+  - {scene: hard, say: "shove the key in the fridge, then chuck the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "I'd like the key in the fridge and the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "put the key in the fridge. after that, the apple goes on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "take the key off the floor and stick it in the fridge", tasks: [key -> fridge]}
+  - {scene: hard, say: "place the key on the table and keep the fridge shut", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !open(fridge)"}
+  - {scene: hard, say: "leave the door locked and put the key on the table", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !open(door)"}
+  - {scene: hard, say: "put the key on the table, then the apple, but first open the fridge", tasks: [key -> table, apple -> table], note: "a step the plan takes", spec: "F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple, table) U on(key, table))"}
+  - {scene: hard, say: "put the apple on the table, but first put the key on it", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple, table) U on(key, table))"}
+  - {scene: hard, say: "the yellow key goes on the purple table", tasks: [key -> table]}
+  - {scene: hard, say: "put the key in the fridge in case", refused: condition}
+  - {scene: flat, say: "could the red ball go in the box?", tasks: [red ball -> box]}
+  - {scene: flat, say: "pop the milk on the dining table, ta", refused: unknown-word}
+  - {scene: flat, say: "the milk carton should end up on the dining table", tasks: [milk -> dining table]}
+  - {scene: flat, say: "put the blue ball on the coffee table, sorry, the dining table", tasks: [blue ball -> dining table]}
+  - {scene: flat, say: "take the blue ball out of the box and put it on the coffee table", tasks: [blue ball -> coffee table]}
+  - {scene: flat, say: "put the red ball in the box, then put the milk on the coffee table", tasks: [red ball -> box, milk -> coffee table], spec: "F(in(red ball, box) & on(milk, coffee table) & at(living room)) & (!on(milk, coffee table) U in(red ball, box))"}
+  - {scene: flat, say: "the red ball is on the coffee table, the blue ball is in the box; swap them", refused: verb}
+  - {scene: flat, say: "move the milk to the coffee table without going in the kitchen", tasks: [milk -> coffee table], spec: "F(on(milk, coffee table) & at(living room)) & G !at(kitchen)"}
+  - {scene: cottage, say: "can the yellow mug go on the shelf please", tasks: [yellow mug -> shelf]}
+  - {scene: cottage, say: "the book should go on the desk and the key in the drawer", refused: already-true}
+  - {scene: cottage, say: "get the key out of the drawer, then stick it on the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "before moving the book to the desk, put the green mug on the shelf", tasks: [green mug -> shelf, book -> desk], spec: "F(on(green mug, shelf) & on(book, desk) & at(hall)) & (!on(book, desk) U on(green mug, shelf))"}
+  - {scene: cottage, say: "put the yellow mug on the bookcase, then leave the study", refused: not-movable}
+  - {scene: cottage, say: "put the book in the office, on the bookcase", tasks: [book -> bookcase]}
+  - {scene: cottage, say: "drop the key on the desk, I mean on the bookcase", tasks: [key -> bookcase]}
+  - {scene: cottage, say: "keep out of the study and put the key on the desk", tasks: [key -> desk], spec: "F(on(key, desk) & at(hall)) & G !at(study)"}
+  - {scene: apartment, say: "could you take the notebook from the study and put it on the table in the living room?", tasks: [notebook -> table]}
+  - {scene: apartment, say: "the apple ought to be on the counter", tasks: [apple -> counter]}
+  - {scene: apartment, say: "put the sweater on the bed, then the remote on it too", tasks: [sweater -> bed, remote -> bed], spec: "F(on(sweater, bed) & on(remote, bed) & at(bedroom)) & (!on(remote, bed) U on(sweater, bed))"}
+  - {scene: apartment, say: "grab the mug off the counter and chuck it in the fridge", tasks: [mug -> fridge]}
+  - {scene: apartment, say: "the study key is in the bedside drawer; put it on the desk", tasks: [study key -> desk]}
+  - {scene: apartment, say: "the study key is on the desk; put it in the drawer", refused: not-so}
+  - {scene: apartment, say: "put the book on the bed avoiding the kitchen", tasks: [book -> bed], spec: "F(on(book, bed) & at(bedroom)) & G !at(kitchen)"}
+  - {scene: apartment, say: "put the book on the bed and the remote on the table, followed by the mug in the fridge", tasks: [book -> bed, remote -> table, mug -> fridge], spec: "F(on(book, bed) & on(remote, table) & in(mug, fridge) & at(kitchen)) & (!on(remote, table) U on(book, bed)) & (!in(mug, fridge) U on(remote, table))"}
+  - {scene: house14, say: "would you be so kind as to hang the towel on the coat hook", tasks: [towel -> coat hook]}
+  - {scene: house14, say: "put the teddy back on the bunk bed", refused: already-true}
+  - {scene: house14, say: "the teddy needs to go on the sofa", tasks: [teddy -> sofa]}
+  - {scene: house14, say: "put the hammer in the workshop", refused: already-true}
+  - {scene: house14, say: "put the apple on the dining table without opening the pantry door", tasks: [apple -> dining table], spec: "F(on(apple, dining table) & at(dining room)) & G !open(pantry door)"}
+  - {scene: house14, say: "where can I find the hammer?", refused: question}
+  - {scene: house14, say: "put the mug in the washing machine, then the towel there too", tasks: [mug -> washing machine, towel -> washing machine], spec: "F(in(mug, washing machine) & in(towel, washing machine) & at(laundry)) & (!in(towel, washing machine) U in(mug, washing machine))"}

@@ -69,6 +69,8 @@ _FRAMES: list[tuple[str, str]] = [
     (r"i(?:'d| would)(?: really)? (?:love|like) for ", ""),
     (r"i(?:'d| would)(?: really)? be (?:grateful|glad|happy|thankful) if (?:you "
      r"(?:could |would |can )?)?", ""),
+    (r"i (?:was|am|'m) wondering if you (?:could|would|can|might) ", ""),
+    (r"i wonder if you (?:could|would|can|might) ", ""),
     (r"how about ", ""),
     (r"what about ", ""),
     (r"why don't you ", ""),
@@ -109,7 +111,7 @@ _FILLERS = ("uh", "um", "er", "erm", "uhm", "hmm", "ah")
 _SEPARATORS = SEPARATORS
 #: words that carry no meaning wherever they are said ("should really be")
 _ADVERBS = {"really", "just", "definitely", "possibly", "kindly", "quickly", "carefully",
-            "gently", "simply"}  # fmt: skip
+            "gently", "simply", "terribly", "awfully", "ever"}  # fmt: skip
 #: the words of "the apple goes on the table": an objective said without a verb
 _PLACED = {"goes", "go", "belongs", "ends", "end"}
 
@@ -306,7 +308,8 @@ class _Rephraser:
         text = re.sub(r"\bfollowed by\b", "then", text)
         found = re.search(r"(.+?) (?:, but before that|, before that|, but first) (.+)", text)
         if found:
-            text = f"first {found.group(2)} , then {found.group(1)}"
+            later, first = found.group(1).split(), found.group(2).split()
+            text = text_of(["first", *_placed_back(first, later), ",", "then", *later])
         words = text.split()
         for i, word in enumerate(words):
             if word not in ("before", "after", "once") or (word == "once" and i > 0):
@@ -347,6 +350,24 @@ class _Rephraser:
                 continue
             return ["first", *first, ",", "then", *second]
         return words
+
+
+def _placed_back(words: list[str], before: list[str]) -> list[str]:
+    """'put the apple on the table, but first put the key on it': said first but done first,
+    "it" as a place and "there" are the place of the words said before them."""
+    preps = [k for k, w in enumerate(before) if is_prep(w)]
+    if not preps:
+        return words
+    place = before[preps[-1] :]
+    out: list[str] = []
+    for k, word in enumerate(words):
+        if word == "it" and out and is_prep(out[-1]):
+            out[-1:] = place
+        elif word == "there" and (k == len(words) - 1 or words[k + 1] in _SEPARATORS | {"too"}):
+            out += place
+        else:
+            out.append(word)
+    return out
 
 
 def _is_det(word: str) -> bool:
