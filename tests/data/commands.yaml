@@ -886,3 +886,54 @@ commands:
   - {scene: house14, say: "put the apple on the dining table without opening the pantry door", tasks: [apple -> dining table], spec: "F(on(apple, dining table) & at(dining room)) & G !open(pantry door)"}
   - {scene: house14, say: "where can I find the hammer?", refused: question}
   - {scene: house14, say: "put the mug in the washing machine, then the towel there too", tasks: [mug -> washing machine, towel -> washing machine], spec: "F(in(mug, washing machine) & in(towel, washing machine) & at(laundry)) & (!in(towel, washing machine) U in(mug, washing machine))"}
+  # -- a fifth batch, adversarial, written before it ran: each must be refused (or read as said)
+  - {scene: medium, say: "I'd love it if you didn't put the apple on the table", refused: negation}
+  - {scene: medium, say: "would you mind not putting the apple on the table", refused: negation}
+  - {scene: medium, say: "can the apple not go on the table?", refused: negation}
+  - {scene: medium, say: "could the apple go on the table if the door is open?", refused: condition}
+  - {scene: medium, say: "put the apple on the table, no wait, don't", refused: negation}
+  - {scene: medium, say: "put the apple on the table, actually never mind", refused: negation}
+  - {scene: medium, say: "put the apple on the table before the door opens", refused: condition}
+  - {scene: medium, say: "once the door is open, put the apple on the table", refused: condition}
+  - {scene: medium, say: "after the fridge is opened, put the apple on the table", refused: condition}
+  - {scene: medium, say: "put the apple on the table after the door", refused: condition}
+  - {scene: medium, say: "the apple is on the table", refused: not-so}
+  - {scene: medium, say: "the apple is in the fridge", refused: no-objective}
+  - {scene: medium, say: "the apple is in the fridge and the door is closed", refused: no-objective}
+  - {scene: medium, say: "where the apple is, put the apple", refused: question}
+  - {scene: medium, say: "put the apple where the table is", refused: names-one}
+  - {scene: medium, say: "put the apple on the table, not in the fridge, not on the table", refused: negation}
+  - {scene: medium, say: "put the apple on the table, and not in the fridge", refused: negation}
+  - {scene: medium, say: "put both the apple on the table", refused: quantity}
+  - {scene: medium, say: "put the apple on the table for now", refused: unknown-word}
+  - {scene: medium, say: "put the apple on the table until I get back", refused: condition}
+  - {scene: medium, say: "put the apple on the table when I get back", refused: condition}
+  - {scene: medium, say: "is it possible that the apple is on the table?", refused: question}
+  - {scene: medium, say: "mind the door and put the apple on the table", refused: not-movable}
+  - {scene: medium, say: "put the apple on the table, or rather don't", refused: negation}
+  - {scene: medium, say: "put the apple, um, somewhere", refused: choice}
+  - {scene: medium, say: "put the apple on the table and keep it closed", refused: names-nothing}
+  - {scene: medium, say: "keep the apple closed and put it on the table", refused: constraint-target}
+  - {scene: medium, say: "stay away from the apple and put it on the table", refused: constraint-target}
+  - {scene: medium, say: "put the apple on the table, avoiding it", refused: negation}
+  - {scene: hard, say: "put the key on the table, then put the apple there, no wait, in the fridge", refused: negation}
+  - {scene: hard, say: "put the key on the table, followed by", refused: ends-open}
+  - {scene: hard, say: "followed by the key, put the apple on the table", refused: no-destination}
+  - {scene: hard, say: "before that, put the key on the table", refused: condition}
+  - {scene: hard, say: "put the key on the table, but before that", refused: condition}
+  - {scene: hard, say: "put it on the table, but first find the key", tasks: [key -> table], note: "a step the plan takes"}
+  - {scene: hard, say: "the key is on the floor in the kitchen; put it on the table", refused: not-so}
+  - {scene: hard, say: "the door is locked; put the apple on the table", tasks: [apple -> table]}
+  - {scene: hard, say: "the door is unlocked; put the apple on the table", refused: not-so}
+  - {scene: flat, say: "put the ball where the milk is", refused: ambiguous}
+  - {scene: flat, say: "put the red ball where the blue ball is", tasks: [red ball -> box]}
+  - {scene: flat, say: "put the red ball there, where the milk is", refused: no-antecedent}
+  - {scene: flat, say: "the red one is in the box; put it in the fridge", refused: not-so}
+  - {scene: cottage, say: "put the book on the desk, I mean the shelf", refused: already-true}
+  - {scene: cottage, say: "put the key in the drawer, er, on the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "leave the drawer open and put the key on the desk", tasks: [key -> desk], spec: "F(on(key, desk) & at(hall)) & G(open(drawer) -> G open(drawer))"}
+  - {scene: cottage, say: "keep the drawer closed and put the key on the desk", tasks: [key -> desk], spec: "F(on(key, desk) & at(hall)) & G !open(drawer)"}
+  - {scene: apartment, say: "put the book on the bed tonight or tomorrow", refused: time}
+  - {scene: apartment, say: "put the remote on the sofa's cushion", refused: unknown-word}
+  - {scene: house14, say: "put the hammer in the toolbox, then take it out again", refused: no-destination}
+  - {scene: house14, say: "would it be possible to not enter the garage", refused: negation}

@@ -22,6 +22,8 @@ REFUSALS = {
     "no-destination": r"does not say where",
     "no-thing": r"names no thing to move",
     "names-nothing": r"names nothing in the scene; it has",
+    "names-one": r"name one thing the scene has",
+    "ends-open": r"ends the command: say what follows",
     "to-a-person": r"cannot hand things to a person",
     "already-true": r"is already (in|on) the .* at the start",
     "no-such-thing": r"there is no .* in the scene; it has",

@@ -305,6 +305,8 @@ class _Rephraser:
         text = re.sub(r"\b(?:and )?(?:after|once|when) (?:you've|you have|you're|you are) "
                       r"(?:done|finished)(?: with)? (?:that|this|it)\b|\b(?:and )?after doing "
                       r"(?:that|this)\b", "then", text)  # fmt: skip
+        if re.search(r"\bfollowed by(?: ,| ;)*$", text):
+            raise self.fail("'followed by' ends the command: say what follows it")
         text = re.sub(r"\bfollowed by\b", "then", text)
         found = re.search(r"(.+?) (?:, but before that|, before that|, but first) (.+)", text)
         if found:
