@@ -937,3 +937,47 @@ commands:
   - {scene: apartment, say: "put the remote on the sofa's cushion", refused: unknown-word}
   - {scene: house14, say: "put the hammer in the toolbox, then take it out again", refused: no-destination}
   - {scene: house14, say: "would it be possible to not enter the garage", refused: negation}
+  # -- a sixth batch, written before it ran ---------------------------------------------------
+  - {scene: medium, say: "Can you please get the apple out of the fridge and put it on the table? Thanks!", tasks: [apple -> table]}
+  - {scene: medium, say: "would you put the apple on the table for me please?", tasks: [apple -> table]}
+  - {scene: medium, say: "Robot, I need the apple on the table.", tasks: [apple -> table]}
+  - {scene: medium, say: "I want you to grab the apple and set it down on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "can you make sure the apple ends up on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "apple -> table", tasks: [apple -> table]}
+  - {scene: medium, say: "go and fetch the apple, then put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "fetch me the apple and put it on the table", refused: to-a-person}
+  - {scene: medium, say: "the apple needs to be on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "on top of the table, please put the apple", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple on the table, that's all", refused: quantity}
+  - {scene: hard, say: "could you first put the key in the fridge and then the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "grab the key and stick it in the fridge; afterwards, put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "put the apple on the table once you've put the key in the fridge", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "After you've put the key in the fridge, bring the apple to the table.", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "the key belongs in the fridge, the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "put the key on the table, the apple too", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "set the apple on the table and do not go into the kitchen again", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !at(kitchen)"}
+  - {scene: hard, say: "is the apple in the fridge? if so, put it on the table", refused: question}
+  - {scene: flat, say: "would you mind moving the milk over to the coffee table?", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "the milk is in the fridge, could you put it in the box?", tasks: [milk -> box]}
+  - {scene: flat, say: "put the red ball in the box and leave the fridge closed", tasks: [red ball -> box], spec: "F(in(red ball, box) & at(living room)) & G !open(fridge)"}
+  - {scene: flat, say: "start with the milk: put it on the coffee table", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "put the red ball, the one on the coffee table, in the fridge", tasks: [red ball -> fridge]}
+  - {scene: flat, say: "drop the red ball in the fridge, then the blue ball in there too", tasks: [red ball -> fridge, blue ball -> fridge], spec: "F(in(red ball, fridge) & in(blue ball, fridge) & at(kitchen)) & (!in(blue ball, fridge) U in(red ball, fridge))"}
+  - {scene: cottage, say: "bring the book over to the desk in the hall, please", tasks: [book -> desk]}
+  - {scene: cottage, say: "I'd like the yellow mug on the shelf, and the green mug in the drawer", tasks: [yellow mug -> shelf, green mug -> drawer], spec: "F(on(yellow mug, shelf) & in(green mug, drawer) & at(bedroom))"}
+  - {scene: cottage, say: "take the key from the dresser to the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "put the key on the desk, then the book there as well", tasks: [key -> desk, book -> desk], spec: "F(on(key, desk) & on(book, desk) & at(hall)) & (!on(book, desk) U on(key, desk))"}
+  - {scene: cottage, say: "could you move the green mug to the bookcase without going through the bedroom", tasks: [green mug -> bookcase], spec: "F(on(green mug, bookcase) & at(study)) & G !at(bedroom)"}
+  - {scene: cottage, say: "put the yellow mug in the drawer, but don't open the study door", tasks: [yellow mug -> drawer], spec: "F(in(yellow mug, drawer) & at(bedroom)) & G !open(study door)"}
+  - {scene: apartment, say: "put the remote on the bed in the bedroom and the mug in the fridge", tasks: [remote -> bed, mug -> fridge], spec: "F(on(remote, bed) & in(mug, fridge) & at(kitchen))"}
+  - {scene: apartment, say: "would you be able to put the book in the wardrobe?", tasks: [book -> wardrobe]}
+  - {scene: apartment, say: "first, the notebook on the table; second, the book on the bed", refused: unknown-word}
+  - {scene: apartment, say: "take the sweater to the guest room and put it in the wardrobe", tasks: [sweater -> wardrobe]}
+  - {scene: apartment, say: "move the apple from the fridge to the counter, please and thank you", tasks: [apple -> counter]}
+  - {scene: apartment, say: "the mug is on the counter: put it in the fridge", tasks: [mug -> fridge]}
+  - {scene: house14, say: "bring the teddy from the kids room to the sofa", tasks: [teddy -> sofa]}
+  - {scene: house14, say: "put the towel on the coat hook in the closet", tasks: [towel -> coat hook]}
+  - {scene: house14, say: "could you put the apple on the pantry shelf without entering the dining room?", tasks: [apple -> pantry shelf], spec: "F(on(apple, pantry shelf) & at(pantry)) & G !at(dining room)"}
+  - {scene: house14, say: "the remote goes on the bookshelf, the book on the sofa is fine where it is", refused: unknown-word}
+  - {scene: house14, say: "hang the towel on the towel rack", refused: already-true}
+  - {scene: house14, say: "could you put the sweater on the bed, then put the teddy on it too", tasks: [sweater -> bed, teddy -> bed], spec: "F(on(sweater, bed) & on(teddy, bed) & at(bedroom)) & (!on(teddy, bed) U on(sweater, bed))"}

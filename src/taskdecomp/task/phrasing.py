@@ -111,7 +111,7 @@ _FILLERS = ("uh", "um", "er", "erm", "uhm", "hmm", "ah")
 _SEPARATORS = SEPARATORS
 #: words that carry no meaning wherever they are said ("should really be")
 _ADVERBS = {"really", "just", "definitely", "possibly", "kindly", "quickly", "carefully",
-            "gently", "simply", "terribly", "awfully", "ever"}  # fmt: skip
+            "gently", "simply", "terribly", "awfully", "ever", "please", "pls", "plz"}  # fmt: skip
 #: the words of "the apple goes on the table": an objective said without a verb
 _PLACED = {"goes", "go", "belongs", "ends", "end"}
 
@@ -314,7 +314,10 @@ class _Rephraser:
             text = text_of(["first", *_placed_back(first, later), ",", "then", *later])
         words = text.split()
         for i, word in enumerate(words):
-            if word not in ("before", "after", "once") or (word == "once" and i > 0):
+            said_by_you = i + 1 < len(words) and words[i + 1] in ("you've", "you", "you're")
+            if word not in ("before", "after", "once") or (
+                word == "once" and i and not said_by_you
+            ):
                 continue
             if i + 1 < len(words) and words[i + 1] in ("that", "this", "which"):
                 continue  # "after that": a separator

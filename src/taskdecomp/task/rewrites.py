@@ -85,6 +85,10 @@ def fronted(text: str) -> str:
 
 
 def both(text: str) -> str:
+    """'both the apple and the key'; and 'the red ball, the one on the table, ...': the
+    place of a thing said between commas is where it is, as 'the red ball on the table'."""
+    text = re.sub(r" , (?:the one|the one that is|the one that's|which is|that is) "
+                  r"((?:on|in|inside|from|off) [^,;]+?) , ", r" \1 ", text)  # fmt: skip
     return re.sub(rf"\bboth (?={_NP_START} [^,;]+? and )", "", text)
 
 

@@ -102,7 +102,8 @@ class Word:
 
 
 def _split(command: str) -> list[str]:
-    text = command.lower().replace("\u2019", "'").replace("-", " ")
+    text = command.lower().replace("\u2019", "'")
+    text = re.sub(r"\s*(?:->|=>|\u2192)\s*", " to ", text).replace("-", " ")  # "apple -> table"
     # a full stop or question mark inside the command separates objectives like a comma
     text = re.sub(r"[.!?:]+(?=\s*[^\s.!?:])", ",", text)
     return re.findall(r"[^\W_]+(?:'[^\W_]+)*|[,;()]", text)
