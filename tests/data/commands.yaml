@@ -981,3 +981,33 @@ commands:
   - {scene: house14, say: "the remote goes on the bookshelf, the book on the sofa is fine where it is", refused: unknown-word}
   - {scene: house14, say: "hang the towel on the towel rack", refused: already-true}
   - {scene: house14, say: "could you put the sweater on the bed, then put the teddy on it too", tasks: [sweater -> bed, teddy -> bed], spec: "F(on(sweater, bed) & on(teddy, bed) & at(bedroom)) & (!on(teddy, bed) U on(sweater, bed))"}
+  # -- a seventh batch, written before it ran -------------------------------------------------
+  - {scene: medium, say: "plz put teh apple on the tabel", accept: true, tasks: [apple -> table]}
+  - {scene: medium, say: "could you move the aple to the table without opening the dor", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
+  - {scene: medium, say: "put the apple on the table wihtout closing the door", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"}
+  - {scene: medium, say: "put the apple on the table and avodi the kitchen", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !at(kitchen)"}
+  - {scene: hard, say: "Would you mind puttting the key in the fridge?", accept: true, tasks: [key -> fridge]}
+  - {scene: hard, say: "shvoe the key in the fridge", accept: true, tasks: [key -> fridge]}
+  - {scene: cottage, say: "put the book on the deks, then the key on the bookcsae", accept: true, tasks: [book -> desk, key -> bookcase], spec: "F(on(book, desk) & on(key, bookcase) & at(study)) & (!on(key, bookcase) U on(book, desk))"}
+  - {scene: apartment, say: "put the notebook on the tabel in the livng room", accept: true, tasks: [notebook -> table]}
+  - {scene: apartment, say: "can the remote go on the bed in the bedroom?", tasks: [remote -> bed]}
+  - {scene: apartment, say: "the book's on the sofa, pop it on the bed", tasks: [book -> bed]}
+  - {scene: apartment, say: "Would it be possible to get the mug off the counter and put it in the fridge?", tasks: [mug -> fridge]}
+  - {scene: apartment, say: "put the study key on the desk and stay out of the bathroom", tasks: [study key -> desk], spec: "F(on(study key, desk) & at(study)) & G !at(bathroom)"}
+  - {scene: apartment, say: "put the sweater in the wardrobe, not the laundry basket", refused: negation}
+  - {scene: apartment, say: "put the sweater in the wardrobe, not in the laundry basket", tasks: [sweater -> wardrobe]}
+  - {scene: apartment, say: "put the remote, no, the book on the bed", tasks: [book -> bed]}
+  - {scene: apartment, say: "before you put the book on the bed, move the remote to the table", tasks: [remote -> table, book -> bed], spec: "F(on(remote, table) & on(book, bed) & at(bedroom)) & (!on(book, bed) U on(remote, table))"}
+  - {scene: apartment, say: "I'd appreciate it if the remote ended up on the table", tasks: [remote -> table]}
+  - {scene: apartment, say: "is the study door locked?", refused: question}
+  - {scene: house14, say: "take the office key out of the bedside drawer and leave it on the desk", tasks: [office key -> desk]}
+  - {scene: house14, say: "Start by putting the towel in the washing machine, followed by the sweater", tasks: [towel -> washing machine, sweater -> washing machine], spec: "F(in(towel, washing machine) & in(sweater, washing machine) & at(laundry)) & (!in(sweater, washing machine) U in(towel, washing machine))"}
+  - {scene: house14, say: "the garage key is in the desk drawer; put it on the workbench", tasks: [garage key -> workbench]}
+  - {scene: house14, say: "put the teddy on the bunk bed, er, the bed", tasks: [teddy -> bed]}
+  - {scene: house14, say: "put the book on the bookshelf in the living room while staying out of the kitchen", tasks: [book -> bookshelf], spec: "F(on(book, bookshelf) & at(living room)) & G !at(kitchen)"}
+  - {scene: house14, say: "put the apple on the counter in the pantry", refused: wrong-room}
+  - {scene: house14, say: "put the mug on the dining table and keep the serving door closed", tasks: [mug -> dining table], spec: "F(on(mug, dining table) & at(dining room)) & G !open(serving door)"}
+  - {scene: house14, say: "would you mind bringing the hammer to the workbench, then the garage key there too", tasks: [hammer -> workbench, garage key -> workbench], spec: "F(on(hammer, workbench) & on(garage key, workbench) & at(garage)) & (!on(garage key, workbench) U on(hammer, workbench))"}
+  - {scene: house14, say: "where's the teddy?", refused: question}
+  - {scene: twodoors, say: "could the apple go in the kitchen?", refused: empty-room}
+  - {scene: twodoors, say: "go through door b and put the apple on the table", refused: already-true}
