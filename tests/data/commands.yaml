@@ -1011,3 +1011,29 @@ commands:
   - {scene: house14, say: "where's the teddy?", refused: question}
   - {scene: twodoors, say: "could the apple go in the kitchen?", refused: empty-room}
   - {scene: twodoors, say: "go through door b and put the apple on the table", refused: already-true}
+  # -- an eighth batch, written before it ran -------------------------------------------------
+  - {scene: pear, say: "Could you please swap nothing and just put the pear in the fridge?", refused: verb}
+  - {scene: pear, say: "pear in the fridge, apple on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room))"}
+  - {scene: pear, say: "put the pear in the fridge and the apple on the table, please do it in that order", refused: unknown-word}
+  - {scene: pear, say: "first the pear goes in the fridge, then the apple goes on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(pear, fridge))"}
+  - {scene: pear, say: "take the apple from the fridge and put the pear in its place", refused: unknown-word}
+  - {scene: pear, say: "the pear should end up in the fridge", tasks: [pear -> fridge]}
+  - {scene: pear, say: "mind popping the pear into the fridge?", tasks: [pear -> fridge]}
+  - {scene: pear, say: "put the pear in the fridge, the apple on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room))"}
+  - {scene: easy, say: "apple on table, thanks robot", tasks: [apple -> table]}
+  - {scene: easy, say: "Would you be a star and put the apple on the table?", tasks: [apple -> table]}
+  - {scene: easy, say: "lift the apple off the floor and rest it on the table", tasks: [apple -> table]}
+  - {scene: easy, say: "the apple is on the floor; could it go on the table?", refused: unknown-word}
+  - {scene: easy, say: "put the apple on the table, after which stop", refused: negation}
+  - {scene: hard, say: "put the key in the fridge and lock the door", refused: verb}
+  - {scene: hard, say: "unlock the door, then put the apple on the table", tasks: [apple -> table], note: "a step the plan takes"}
+  - {scene: hard, say: "open the door with the key and bring the apple to the table", tasks: [apple -> table], note: "a step the plan takes"}
+  - {scene: hard, say: "put the key in the fridge and then, once that's done, put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: flat, say: "could you put the milk on the coffee table, and the red ball in the fridge, thanks", tasks: [milk -> coffee table, red ball -> fridge], spec: "F(on(milk, coffee table) & in(red ball, fridge) & at(kitchen))"}
+  - {scene: flat, say: "would it be possible to put both balls in the box", refused: quantity}
+  - {scene: flat, say: "put the blue ball on the dining table, then bring the milk there as well", tasks: [blue ball -> dining table, milk -> dining table], spec: "F(on(blue ball, dining table) & on(milk, dining table) & at(kitchen)) & (!on(milk, dining table) U on(blue ball, dining table))"}
+  - {scene: cottage, say: "can you put the book on the desk and then the green mug on it?", tasks: [book -> desk, green mug -> desk], spec: "F(on(book, desk) & on(green mug, desk) & at(hall)) & (!on(green mug, desk) U on(book, desk))"}
+  - {scene: cottage, say: "the drawer is closed; get the key out of it and put it on the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "put the book on the bookcase but stay out of the hall", tasks: [book -> bookcase], spec: "F(on(book, bookcase) & at(study)) & G !at(hall)"}
+  - {scene: medium, say: "open the fridge and take the apple out of it, then put it on the table", tasks: [apple -> table], note: "a step the plan takes"}
+  - {scene: flat, say: "open the fridge, take the milk out of it and put it on the coffee table", tasks: [milk -> coffee table]}

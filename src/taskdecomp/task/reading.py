@@ -203,6 +203,8 @@ class _Reader(Namer):
                 f"{things[0].name} is (not an objective)")  # fmt: skip
         self.notes.append(note)
         self.last = things
+        if things[0].role in ("holder", "room"):
+            self.last_place = things[0]  # "the drawer is closed; take the key out of it"
 
     def step(self, clause: Clause) -> None:
         any_role = ("movable", "holder", "room", "fixed")
@@ -210,6 +212,8 @@ class _Reader(Namer):
             named = self.resolve(clause.np, any_role)
             if all(e.role == "movable" for e in named):
                 self.last = named  # "find the key and put it on the table"
+            elif len(named) == 1 and named[0].role in ("holder", "room"):
+                self.last_place = named[0]  # "open the fridge and take the apple out of it"
         for phrase in clause.phrases:
             if phrase.cls != "THERE":
                 self.resolve(phrase.np, any_role)

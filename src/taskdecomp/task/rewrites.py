@@ -49,7 +49,7 @@ def split_is(words: list[str], names: set[str]) -> list[str]:
     out: list[str] = []
     for word in words:
         base = word[:-2] if word.endswith("'s") else None
-        if base and (base in names or base in ("what", "where", "it", "who", "that", "there")):
+        if base and (base in names or base in ("what", "where", "it", "who", "there")):
             out += [base, "is"]
         else:
             out.append(word)
