@@ -42,6 +42,7 @@ from taskdecomp.task.rewrites import (
     is_verb,
     parentheses,
     particles,
+    placed_back,
     split_is,
     text_of,
     word_class,
@@ -311,7 +312,7 @@ class _Rephraser:
         found = re.search(r"(.+?) (?:, but before that|, before that|, but first) (.+)", text)
         if found:
             later, first = found.group(1).split(), found.group(2).split()
-            text = text_of(["first", *_placed_back(first, later), ",", "then", *later])
+            text = text_of(["first", *placed_back(first, later), ",", "then", *later])
         words = text.split()
         for i, word in enumerate(words):
             said_by_you = i + 1 < len(words) and words[i + 1] in ("you've", "you", "you're")
@@ -355,24 +356,6 @@ class _Rephraser:
                 continue
             return ["first", *first, ",", "then", *second]
         return words
-
-
-def _placed_back(words: list[str], before: list[str]) -> list[str]:
-    """'put the apple on the table, but first put the key on it': said first but done first,
-    "it" as a place and "there" are the place of the words said before them."""
-    preps = [k for k, w in enumerate(before) if is_prep(w)]
-    if not preps:
-        return words
-    place = before[preps[-1] :]
-    out: list[str] = []
-    for k, word in enumerate(words):
-        if word == "it" and out and is_prep(out[-1]):
-            out[-1:] = place
-        elif word == "there" and (k == len(words) - 1 or words[k + 1] in _SEPARATORS | {"too"}):
-            out += place
-        else:
-            out.append(word)
-    return out
 
 
 def _is_det(word: str) -> bool:

@@ -10,6 +10,7 @@ Holds:
     both -- "both the apple and the key" -> "the apple and the key".
     away -- "put away the key in the fridge" -> "put the key in the fridge".
     particles -- "bring over the apple" (a particle, not "over the"), "put that on the table".
+    placed_back -- "it" as a place and "there" in words said after what they refer to.
 """
 
 from __future__ import annotations
@@ -19,7 +20,8 @@ import re
 from taskdecomp.task.lexicon import PHRASES
 
 __all__ = ["NP_START", "SEPARATORS", "away", "both", "fronted", "is_prep", "is_verb",
-           "parentheses", "particles", "split_is", "text_of", "word_class"]  # fmt: skip
+           "parentheses", "particles", "placed_back", "split_is", "text_of",
+           "word_class"]  # fmt: skip
 
 NP_START = r"(?:the|a|an|my|your|our|this|that)"
 SEPARATORS = {",", ";", "and", "then"}
@@ -121,4 +123,22 @@ def particles(words: list[str]) -> list[str]:
             out += ["that", "one"]
             continue
         out.append(word)
+    return out
+
+
+def placed_back(words: list[str], before: list[str]) -> list[str]:
+    """'put the apple on the table, but first put the key on it': said first but done first,
+    "it" as a place and "there" are the place of the words said before them."""
+    preps = [k for k, w in enumerate(before) if is_prep(w)]
+    if not preps:
+        return words
+    place = before[preps[-1] :]
+    out: list[str] = []
+    for k, word in enumerate(words):
+        if word == "it" and out and is_prep(out[-1]):
+            out[-1:] = place
+        elif word == "there" and (k == len(words) - 1 or words[k + 1] in SEPARATORS | {"too"}):
+            out += place
+        else:
+            out.append(word)
     return out
