@@ -21,6 +21,7 @@ LAYERS = [
     {"problem"},
     {"train"},
     {"experiments"},
+    {"web"},
     {"cli"},
 ]
 LEVEL = {name: level for level, names in enumerate(LAYERS) for name in names}

@@ -13,6 +13,8 @@ Commands:
     demo                          the paper's running example end to end (about ten minutes)
     reproduce [--only GROUP]      the bundled grid files: the paper's protocol, the shield
                                   study, ours and the never-stopped runs
+    serve [--port N] [--host H]   the web page: draw the home, type the command, see the
+                                  plan, train and watch (the web extra)
 
 One module per command family (scene_commands, task_commands, train_commands,
 experiment_commands); this one assembles the parser. Every bad input ends in one line on
@@ -33,7 +35,13 @@ import traceback
 from collections.abc import Sequence
 from pathlib import Path
 
-from taskdecomp.cli import experiment_commands, scene_commands, task_commands, train_commands
+from taskdecomp.cli import (
+    experiment_commands,
+    scene_commands,
+    serve_commands,
+    task_commands,
+    train_commands,
+)
 from taskdecomp.errors import TaskdecompError
 
 __all__ = ["build_parser", "main"]
@@ -48,7 +56,8 @@ def build_parser() -> argparse.ArgumentParser:
         "--debug", action="store_true", help="print the traceback of an unexpected error"
     )
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for family in (scene_commands, task_commands, train_commands, experiment_commands):
+    for family in (scene_commands, task_commands, train_commands, experiment_commands,
+                   serve_commands):  # fmt: skip
         family.add_commands(commands)
     return parser
 
