@@ -19,6 +19,7 @@ plugins:
       scripts: [docs/gen_pages.py]
 exclude_docs: |
   gen_pages.py
+  web_screenshot.py
   results/**/logs/
 validation:
   nav:
@@ -40,6 +41,7 @@ nav:
   - "Tasks with time": tasks-with-time.md
   - Training: training.md
   - Experiments and reports: experiments.md
+  - The web page: web.md
   - Architecture: architecture.md
   - Extending: extending.md
   - Reference:

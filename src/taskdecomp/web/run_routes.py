@@ -53,6 +53,10 @@ def run_folder(job) -> Path | None:
     return found[0] if found else None
 
 
+def _number(text: str | None) -> float | None:
+    return float(text) if text else None
+
+
 def progress(run: Path | None) -> dict:
     """The run's curve (a point per update) and where it stands."""
     if run is None:
@@ -63,10 +67,12 @@ def progress(run: Path | None) -> dict:
     if log.is_file():
         with log.open(newline="") as handle:
             for row in csv.DictReader(handle):
-                try:
-                    points.append([int(row["frames"]), float(row["success_rate"]),
-                                   float(row["return_mean"])])  # fmt: skip
-                except (KeyError, ValueError):
+                if None in row.values():
+                    continue  # a row being written
+                try:  # an update in which no episode ended has no success rate or return
+                    points.append([int(row["frames"]), _number(row["success_rate"]),
+                                   _number(row["return_mean"])])  # fmt: skip
+                except (KeyError, ValueError, TypeError):
                     continue  # a row being written
     return {
         "run": run.name,
@@ -114,8 +120,9 @@ def train(request: Request, session: str, body: Any = Body(...)):  # noqa: B008
     runs = own.runs / job_id
     argv = ["-m", "taskdecomp.cli", "train", "--preset", preset, "--scene", str(path),
             "--frames", str(frames), "--runs-dir", str(runs), "--no-progress", "--yes"]  # fmt: skip
-    if isinstance(body.get("save_interval"), int) and body["save_interval"] > 0:
-        argv += ["--save-interval", str(body["save_interval"])]
+    for setting in ("save_interval", "eval_episodes"):  # checked by train, as flags
+        if isinstance(body.get(setting), int) and body[setting] > 0:
+            argv += ["--" + setting.replace("_", "-"), str(body[setting])]
     if isinstance(command, str) and command.strip():
         argv += ["--task", command.strip()]
     label = f"{scene.name}: {command.strip() if command else 'the scene task'} ({preset}, " \

@@ -172,6 +172,7 @@ function showFieldError(error) {
 
 function changed(redrawPanel = true) {
   state.version += 1;
+  sessionStorage.setItem("taskdecomp-model", JSON.stringify(state.model)); // kept over a reload
   state.plan = null;
   if (redrawPanel && typeof drawPanel === "function") drawPanel();
   drawMap();

@@ -147,7 +147,9 @@ async function start() {
   state.meta = await getJSON("/api/meta");
   setupEditor(); setupPanel(); setupCommand(); await setupRuns();
   await listScenes();
-  await openScene("medium", "bundled");
+  const kept = sessionStorage.getItem("taskdecomp-model");
+  if (kept) setModel(JSON.parse(kept)); // the scene this tab was drawing before a reload
+  else await openScene("medium", "bundled");
   document.body.dataset.ready = "1";
 }
 

@@ -10,9 +10,12 @@ function curve(points, total) {
   ctx.strokeStyle = "#ddd"; ctx.strokeRect(0, 0, 260, 80);
   ctx.fillStyle = "#888"; ctx.font = "9px sans-serif"; ctx.fillText("success", 3, 10);
   ctx.strokeStyle = "#2a6"; ctx.lineWidth = 2; ctx.beginPath();
-  points.forEach(([frames, success], i) => {
+  let first = true;
+  points.forEach(([frames, success]) => {
+    if (success === null) return; // no episode ended in that update
     const x = (frames / right) * 256 + 2, y = 78 - success * 74;
-    if (i === 0) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+    if (first) ctx.moveTo(x, y); else ctx.lineTo(x, y);
+    first = false;
   });
   ctx.stroke();
   return canvas;
@@ -29,7 +32,8 @@ function drawJobs(jobs) {
   const items = jobs.filter((j) => j.kind === "train").map((job) => {
     const p = job.progress;
     const share = p.total ? ` ${p.frames.toLocaleString()} of ${p.total.toLocaleString()} frames` : "";
-    const last = p.points.length ? `, success ${p.points[p.points.length - 1][1].toFixed(2)}` : "";
+    const known = p.points.filter((q) => q[1] !== null);
+    const last = known.length ? `, success ${known[known.length - 1][1].toFixed(2)}` : "";
     const buttons = [];
     if (job.state === "running" || job.state === "queued") buttons.push(el("button", { class: "stop", text: "stop", on: { click: act(job, "stop") } }));
     if (["stopped", "interrupted", "failed"].includes(job.state) && !p.finished) buttons.push(el("button", { class: "resume", text: "resume", on: { click: act(job, "resume") } }));
@@ -100,6 +104,7 @@ async function setupRuns() {
   $("train-button").addEventListener("click", async () => {
     const answer = await postJSON(api("train"), {
       model: state.model, preset: $("preset").value, frames: Number($("frames").value),
+      eval_episodes: Number($("eval-episodes").value),
       command: $("command").value.trim() || null,
     });
     $("train-status").textContent = answer.ok ? "queued" : answer.message;

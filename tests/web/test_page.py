@@ -1,0 +1,216 @@
+"""The web page in headless Chromium (Debian's, ``make browser``): bad input shown inline with
+nothing written, a bundled scene from command to verified plan, and a home painted in the
+page planned, trained and watched. Screenshots of each step go to out/artifacts."""
+
+from __future__ import annotations
+
+import socket
+import threading
+import time
+
+import pytest
+
+pytest.importorskip("fastapi")
+pytest.importorskip("selenium")
+
+import browser  # noqa: E402
+
+pytestmark = pytest.mark.skipif(not browser.available(), reason="make browser: no chromium")
+
+T = 48  # the page's pixels per cell
+
+
+@pytest.fixture(scope="module")
+def server(tmp_path_factory):
+    import uvicorn
+
+    from taskdecomp.web.app import create_app
+
+    root = tmp_path_factory.mktemp("web")
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        port = probe.getsockname()[1]
+    config = uvicorn.Config(create_app(root), host="127.0.0.1", port=port, log_level="warning")
+    uvicorn_server = uvicorn.Server(config)
+    thread = threading.Thread(target=uvicorn_server.run, daemon=True)
+    thread.start()
+    while not uvicorn_server.started:
+        time.sleep(0.05)
+    yield f"http://127.0.0.1:{port}/", root
+    uvicorn_server.should_exit = True
+    thread.join(timeout=20)
+
+
+@pytest.fixture
+def page(server):
+    url, root = server
+    with browser.chromium(1300, 1400) as driver:
+        driver.get(url)
+        _wait(driver, lambda: driver.find_element("tag name", "body").get_attribute("data-ready"))
+        _wait(driver, lambda: "accepts" in _text(driver, "scene-status"))
+        driver.session_folder = (
+            root
+            / "sessions"
+            / driver.execute_script("return sessionStorage.getItem('taskdecomp-session')")
+        )
+        yield driver
+        assert browser.console_errors(driver) == []
+
+
+def _wait(driver, condition, seconds=30.0):
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        try:
+            value = condition()
+        except Exception:  # an element not there yet
+            value = None
+        if value:
+            return value
+        time.sleep(0.1)
+    browser.screenshot(driver, "timeout")
+    raise AssertionError("the page did not get there in time (out/artifacts/timeout.png)")
+
+
+def _text(driver, element_id: str) -> str:
+    return driver.find_element("id", element_id).text
+
+
+def _written(folder) -> list[str]:
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*") if p.is_file())
+
+
+def test_a_bad_upload_a_bad_edit_and_a_bad_command_are_shown_inline_nothing_written(page, tmp_path):
+    bad = tmp_path / "mine.yaml"
+    from taskdecomp.scene.loader import scene_text
+
+    bad.write_text(scene_text("medium").replace("kind: container", "kind: containr"))
+    page.find_element("id", "upload").send_keys(str(bad))
+    _wait(page, lambda: "objects.F.kind" in _text(page, "upload-error"))
+    assert "Did you mean 'container'" in _text(page, "upload-error")
+    browser.screenshot(page, "web-bad-upload")
+
+    name = page.find_element("css selector", '[data-field="objects.T.name"]')
+    name.clear()
+    name.send_keys("fridge")  # a name used twice
+    _wait(page, lambda: "fridge" in _text(page, "scene-error"))
+    beside = page.find_element("css selector", '[data-field="objects.T.name"] + .field-error')
+    assert "twice" in beside.text or "fridge" in beside.text
+    page.find_element("id", "save").click()
+    time.sleep(0.5)
+    assert _text(page, "save-status") == ""
+    browser.screenshot(page, "web-bad-edit")
+    name.clear()
+    name.send_keys("table")
+    _wait(page, lambda: "accepts" in _text(page, "scene-status"))
+
+    page.find_element("id", "command").send_keys("put the appel on the tabel")
+    _wait(page, lambda: "unknown words 'appel'" in _text(page, "command-error"))
+    suggestions = [b.text for b in page.find_elements("css selector", "#suggestions button")]
+    assert suggestions == ["apple (for 'appel')", "table (for 'tabel')"]
+    browser.screenshot(page, "web-bad-command")
+    assert _written(page.session_folder) == []
+
+
+@pytest.mark.slow
+def test_a_bundled_scene_from_the_command_to_the_verified_plan(page):
+    from selenium.webdriver.support.ui import Select
+
+    Select(page.find_element("id", "scene-pick")).select_by_visible_text("hard")
+    page.find_element("id", "load-scene").click()
+    _wait(page, lambda: "hard" in _text(page, "scene-status"))
+    browser.screenshot(page, "web-1-bundled-scene")
+    page.find_element("id", "command").send_keys("put the appel on the table")
+    button = _wait(page, lambda: page.find_element("css selector", "#suggestions button"))
+    button.click()
+    _wait(page, lambda: _text(page, "understood").startswith("understood: put the apple"))
+    page.find_element("id", "plan-button").click()
+    _wait(page, lambda: len(page.find_elements("css selector", "#verdicts li.pass")) == 5, 90)
+    subtasks = [li.text for li in page.find_elements("css selector", "#subtasks li")]
+    assert subtasks[0].startswith("take key") and subtasks[-1].startswith("put apple on table")
+    browser.screenshot(page, "web-2-plan-verified")
+    page.find_element("id", "step-prev").click()
+    assert _text(page, "step-label") == f"sub-task {len(subtasks) - 1} of {len(subtasks)}"
+    page.find_element("css selector", "#subtasks li.current")
+    browser.screenshot(page, "web-3-plan-step")
+
+
+def _paint(page):
+    from selenium.webdriver.common.action_chains import ActionChains
+
+    page.find_element("id", "new-scene").click()
+    _wait(page, lambda: "my-home" in _text(page, "scene-status"))
+    canvas = page.find_element("id", "map")
+    width, height = canvas.size["width"], canvas.size["height"]
+
+    def at(x, y):
+        return x * T + T // 2 - width // 2, y * T + T // 2 - height // 2
+
+    def tool(name):
+        page.find_element("css selector", f'.tool[data-tool="{name}"]').click()
+
+    def click(x, y):
+        ActionChains(page).move_to_element_with_offset(canvas, *at(x, y)).click().perform()
+
+    tool("wall")
+    drag = ActionChains(page).move_to_element_with_offset(canvas, *at(4, 1)).click_and_hold()
+    for y in range(2, 6):
+        drag = drag.move_to_element_with_offset(canvas, *at(4, y))
+    drag.release().perform()
+    tool("door")
+    click(4, 3)
+    tool("support")
+    click(2, 4)
+    tool("movable")
+    click(6, 2)
+    tool("room")
+    click(6, 1)
+    _wait(page, lambda: "2 room(s)" in _text(page, "scene-status"))
+
+
+@pytest.mark.slow
+def test_a_home_painted_in_the_page_planned_trained_and_watched(page):
+    _paint(page)
+    browser.screenshot(page, "web-4-painted-home")
+    page.find_element("id", "save").click()
+    _wait(page, lambda: "saved scenes/my-home.yaml" in _text(page, "save-status"))
+    from taskdecomp.scene import load_scene
+
+    saved = load_scene(page.session_folder / "scenes" / "my-home.yaml")
+    assert {o.kind for o in saved.objects} == {"door", "support", "movable"}
+    assert len(saved.rooms) == 2 and len(saved.doors) == 1
+
+    page.find_element("id", "command").send_keys("put the ball on the table")
+    _wait(page, lambda: "understood: put the ball on the table" in _text(page, "understood"))
+    page.find_element("id", "plan-button").click()
+    _wait(page, lambda: len(page.find_elements("css selector", "#verdicts li.pass")) == 5, 90)
+    browser.screenshot(page, "web-5-painted-plan")
+
+    for element_id, value in (("frames", "2048"), ("eval-episodes", "1")):
+        field = page.find_element("id", element_id)
+        field.clear()
+        field.send_keys(value)
+    page.find_element("id", "train-button").click()
+    _wait(page, lambda: page.find_element("css selector", ".job[data-state='running']"), 60)
+    page.refresh()  # the page finds its run again, and the home it was drawing
+    _wait(page, lambda: page.find_element("css selector", ".job"))
+    _wait(page, lambda: "my-home, 2 room(s)" in _text(page, "scene-status"))
+    _wait(page, lambda: page.find_element("css selector", ".job[data-state='finished']"), 400)
+    browser.screenshot(page, "web-6-trained")
+    assert "2,048 of 2,048 frames" in page.find_element("css selector", ".job").text
+
+    page.find_element("css selector", ".job button.episode").click()
+    _wait(page, lambda: page.find_element("id", "ep-frame").get_attribute("src"), 300)
+    page.find_element("id", "ep-next").click()
+    assert "step 1 of" in _text(page, "ep-status")
+    info = _text(page, "ep-info")
+    assert "sub-task" in info
+    assert any(a in info for a in ("left", "right", "forward", "pickup", "drop", "toggle", "done"))
+    page.find_element("id", "ep-play").click()
+    time.sleep(1.0)
+    browser.screenshot(page, "web-7-episode")
+    assert int(page.find_element("id", "ep-slider").get_attribute("value")) > 1
+
+    page.find_element("css selector", ".job button.report").click()
+    _wait(page, lambda: page.find_element("css selector", "#report img"), 400)
+    assert "Frames to solve" in _text(page, "report")
+    browser.screenshot(page, "web-8-report")
