@@ -48,6 +48,8 @@ bench: install
 	$(BIN)/python bench/trainer_fps.py | tee bench/results/trainer_fps.txt
 	$(BIN)/python bench/language.py | tee bench/results/language.txt
 	$(BIN)/python bench/bad_inputs.py | tee bench/results/bad_inputs.txt
+	$(BIN)/python bench/web_latency.py | tee bench/results/web_latency.txt
+	$(BIN)/python bench/web_page_latency.py | tee bench/results/web_page_latency.txt
 	$(BIN)/python bench/scaling.py | tee bench/results/scaling.txt
 	$(BIN)/python bench/greedy_checks.py | tee bench/results/greedy_checks.txt
 	$(BIN)/python bench/ordered.py | tee bench/results/ordered.txt

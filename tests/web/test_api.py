@@ -96,6 +96,8 @@ def test_uploads_are_checked_by_the_loader_size_limited_and_never_written(client
     assert "Did you mean 'container'" in bad["error"]["message"]
     big = client.post(f"/api/s/{A}/upload", files={"file": ("big.yaml", b"#" * 1_100_000)})
     assert big.status_code == 413  # the request itself is over the limit
+    chunked = client.post(f"/api/s/{A}/validate", content=iter([b"{}"]))
+    assert chunked.status_code == 411  # a body of no stated length is not read
     binary = client.post(f"/api/s/{A}/upload", files={"file": ("x.yaml", b"\xff\xfe\x00")}).json()
     assert not binary["ok"] and "UTF-8" in binary["error"]["message"]
     assert _written(client.root) == before

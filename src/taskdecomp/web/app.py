@@ -51,6 +51,9 @@ def create_app(root: str | Path, run_jobs: bool = True) -> FastAPI:
     @app.middleware("http")
     async def limit_body(request: Request, call_next):
         length = request.headers.get("content-length")
+        if length is None and request.method == "POST":  # a body sent in chunks, unbounded
+            message = "a request with a body must say its length (Content-Length)"
+            return JSONResponse({"error": {"message": message}}, status_code=411)
         if length is not None and (not length.isdigit() or int(length) > MAX_BODY):
             message = f"the request is over {MAX_BODY:,} bytes; a scene file is far smaller"
             return JSONResponse({"error": {"message": message}}, status_code=413)

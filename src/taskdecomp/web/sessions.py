@@ -4,7 +4,7 @@ Holds:
     Workspace -- the server's folder: ``sessions/<id>/`` per page (its scenes, runs, jobs,
         reports, episodes), made on first use.
     Session -- one page's folder and the paths in it: a name from the page becomes a path
-        only through ``scene_path`` and ``run_path``, checked to stay inside.
+        only through ``scene_path`` and ``inside``, checked to stay inside.
     SESSION_ID -- what a page's id looks like (32 hex digits the page draws at random).
 
 A page keeps its id in the browser tab's session storage: a reload keeps it (and the page
@@ -25,8 +25,6 @@ from taskdecomp.files import safe_slug
 __all__ = ["SESSION_ID", "Session", "Workspace"]
 
 SESSION_ID = re.compile(r"^[0-9a-f]{32}$")
-#: a saved scene's or a run's name as the page may give it
-NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,119}$")
 
 
 @dataclass(frozen=True)
@@ -57,11 +55,6 @@ class Session:
     def scene_path(self, name: str) -> Path:
         """The saved scene ``name`` (a slug of it, ``.yaml``) in this session's folder."""
         return self.inside(self.scenes, f"{safe_slug(name.removesuffix('.yaml'))}.yaml")
-
-    def run_path(self, name: str) -> Path:
-        if not NAME.match(name) or ".." in name:
-            raise HTTPException(404, f"no run called {name!r}")
-        return self.inside(self.runs, name)
 
     def inside(self, base: Path, name: str) -> Path:
         path = (base / name).resolve()

@@ -3,13 +3,13 @@
 "use strict";
 let planEvents = null;
 
-const readCommand = debounce(async () => {
+const readCommand = latest(async () => {
   const command = $("command").value.trim();
   if (!command || !state.valid) { $("understood").textContent = ""; return; }
   const answer = await postJSON(api("read"), { model: state.model, command });
   if (command !== $("command").value.trim()) return;
   showReading(answer);
-}, 300);
+});
 
 function showReading(answer) {
   $("understood").textContent = answer.ok ? `understood: ${answer.understood}` : "";

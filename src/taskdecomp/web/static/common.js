@@ -51,9 +51,19 @@ function showError(id, message) {
   box.textContent = message || "";
 }
 
-function debounce(fn, ms) {
-  let timer = null;
-  return (...args) => { clearTimeout(timer); timer = setTimeout(() => fn(...args), ms); };
+// at once when nothing is asked yet, else once more when the answer in flight comes back:
+// each change is answered without waiting for a pause, and typing never piles up requests
+function latest(fn) {
+  let running = false, again = false;
+  const run = async () => {
+    if (running) { again = true; return; }
+    running = true;
+    try { await fn(); } finally {
+      running = false;
+      if (again) { again = false; run(); }
+    }
+  };
+  return run;
 }
 
 // which letters the map may still use for a new object

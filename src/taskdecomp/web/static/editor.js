@@ -117,7 +117,7 @@ function label(ctx, text, x, y, color = "#fff") {
   ctx.fillStyle = color; ctx.fillText(text, x, y);
 }
 
-const validate = debounce(async () => {
+const validate = latest(async () => {
   const version = state.version;
   const answer = await postJSON(api("validate"), state.model);
   if (version !== state.version) return; // an older edit's answer
@@ -129,7 +129,7 @@ const validate = debounce(async () => {
   showYaml(answer.error);
   if (answer.ok) await render(version);
   drawMap();
-}, 250);
+});
 
 async function render(version) {
   const response = await fetch(api(`render?tile=${T}`), {
@@ -173,6 +173,7 @@ function showFieldError(error) {
 function changed(redrawPanel = true) {
   state.version += 1;
   sessionStorage.setItem("taskdecomp-model", JSON.stringify(state.model)); // kept over a reload
+  if (state.plan) $("plan-status").textContent = "the home changed: plan again";
   state.plan = null;
   if (redrawPanel && typeof drawPanel === "function") drawPanel();
   drawMap();
