@@ -81,8 +81,18 @@ def test_a_new_server_resumes_the_trainings_the_last_one_left(tmp_path):
     dead = [sys.executable, "-c", "pass"]
     gone = subprocess.Popen(dead)
     gone.wait()
+    run = tmp_path / "runs" / "killed" / "scene__dense__seed1__abc"
+    run.mkdir(parents=True)
+    (run / "config.json").write_text("{}")  # train wrote its run folder before it was killed
     records = {
-        "killed": Job("killed", "train", SLEEPER, state="running", pid=gone.pid),
+        "killed": Job(
+            "killed",
+            "train",
+            SLEEPER,
+            state="running",
+            pid=gone.pid,
+            info={"runs": str(run.parent)},
+        ),  # fmt: skip
         "interrupted": Job("interrupted", "train", SLEEPER, state="interrupted"),
         "stopped": Job("stopped", "train", SLEEPER, state="stopped"),
         "episode": Job("episode", "episode", SLEEPER, state="running", pid=gone.pid),
@@ -96,9 +106,16 @@ def test_a_new_server_resumes_the_trainings_the_last_one_left(tmp_path):
     assert after["interrupted"].state == "queued" and after["interrupted"].resume
     assert after["stopped"].state == "stopped"  # the user stopped it: stays stopped
     assert after["episode"].state == "failed"
-    jobs.step()  # the first starts, with --resume
+    jobs.step()  # the first starts, with --resume: it has a run to resume
     running = [job for job in jobs.all(session) if job.state == "running"]
-    assert len(running) == 1
-    assert "--resume" in jobs.output(session, running[0])
+    assert [job.id for job in running] == ["killed"]
+    assert jobs.output(session, running[0]).splitlines()[0].endswith("--resume")
     jobs.shutdown()
-    assert jobs.read(session, running[0].id).state == "interrupted"
+    assert jobs.read(session, "killed").state == "interrupted"
+    jobs = Jobs(workspace)
+    jobs.recover()
+    jobs.cancel(session, "killed")
+    jobs.step()  # stopped before train wrote a run: it starts afresh, not with --resume
+    assert jobs.read(session, "interrupted").state == "running"
+    assert not jobs.output(session, jobs.read(session, "interrupted")).strip().endswith("--resume")
+    jobs.shutdown()

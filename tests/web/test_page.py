@@ -46,6 +46,7 @@ def page(server):
     url, root = server
     with browser.chromium(1300, 1400) as driver:
         driver.get(url)
+        driver.session_url = url
         _wait(driver, lambda: driver.find_element("tag name", "body").get_attribute("data-ready"))
         _wait(driver, lambda: "accepts" in _text(driver, "scene-status"))
         driver.session_folder = (
@@ -109,6 +110,33 @@ def test_a_bad_upload_a_bad_edit_and_a_bad_command_are_shown_inline_nothing_writ
     assert suggestions == ["apple (for 'appel')", "table (for 'tabel')"]
     browser.screenshot(page, "web-bad-command")
     assert _written(page.session_folder) == []
+
+
+def test_two_tabs_keep_their_own_work(page):
+    first = page.current_window_handle
+    page.find_element("id", "save").click()
+    _wait(page, lambda: "saved scenes/medium.yaml" in _text(page, "save-status"))
+    page.switch_to.new_window("tab")  # a tab of its own: its own session storage
+    page.get(page.session_url)
+    _wait(page, lambda: "accepts" in _text(page, "scene-status"))
+    assert [o.text for o in page.find_elements("css selector", "#saved-pick option")] == []
+    other = page.execute_script("return sessionStorage.getItem('taskdecomp-session')")
+    assert other != page.session_folder.name
+    page.find_element("id", "scene-name").send_keys("-other")
+    page.find_element("id", "save-name").clear()
+    page.find_element("id", "save-name").send_keys("theirs")
+    page.find_element("id", "save").click()
+    _wait(page, lambda: "saved scenes/theirs.yaml" in _text(page, "save-status"))
+    assert _written(page.session_folder) == ["scenes/medium.yaml"]
+    assert _written(page.session_folder.parent / other) == ["scenes/theirs.yaml"]
+    page.switch_to.window(first)
+    page.find_element("id", "save").click()  # the first tab's list, again from its server
+    _wait(
+        page,
+        lambda: (
+            [o.text for o in page.find_elements("css selector", "#saved-pick option")] == ["medium"]
+        ),
+    )
 
 
 @pytest.mark.slow
@@ -190,6 +218,10 @@ def test_a_home_painted_in_the_page_planned_trained_and_watched(page):
         field.clear()
         field.send_keys(value)
     page.find_element("id", "train-button").click()
+    _wait(page, lambda: page.find_element("css selector", ".job[data-state='running']"), 60)
+    page.find_element("css selector", ".job button.stop").click()
+    _wait(page, lambda: page.find_element("css selector", ".job[data-state='stopped']"))
+    page.find_element("css selector", ".job button.resume").click()
     _wait(page, lambda: page.find_element("css selector", ".job[data-state='running']"), 60)
     page.refresh()  # the page finds its run again, and the home it was drawing
     _wait(page, lambda: page.find_element("css selector", ".job"))

@@ -185,8 +185,16 @@ class Jobs:
         runs = Path(job.info.get("runs", ""))
         return job.kind == "train" and any(runs.glob("*/summary.json"))
 
+    @staticmethod
+    def _resumable(job: Job) -> bool:
+        """Whether the training has a run to resume: one stopped before ``train`` wrote its
+        run folder's config.json (while it planned and checked the task) starts afresh."""
+        runs = Path(job.info.get("runs", ""))
+        return runs.is_dir() and any(runs.glob("*/config.json"))
+
     def _launch(self, session: Session, job: Job) -> None:
-        argv = [sys.executable, *job.argv, *(["--resume"] if job.resume else [])]
+        again = job.resume and self._resumable(job)
+        argv = [sys.executable, *job.argv, *(["--resume"] if again else [])]
         out = (session.jobs / f"{job.id}.out").open("ab")
         out.write(f"$ {' '.join(argv[1:])}\n".encode())
         out.flush()

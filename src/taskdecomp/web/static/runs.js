@@ -56,12 +56,28 @@ function drawJobs(jobs) {
   }
 }
 
+// the report's markdown as the page shows it: headings, its figures, tables and the rest as text
+function reportNodes(id, markdown, files) {
+  const nodes = [], table = [];
+  const flush = () => { if (table.length) nodes.push(el("pre", { text: table.splice(0).join("\n") })); };
+  for (const line of markdown.split("\n")) {
+    const heading = line.match(/^(#+) (.*)/), image = line.match(/^!\[(.*)\]\((.*)\)$/);
+    if (line.startsWith("|")) { table.push(line); continue; }
+    flush();
+    if (heading) nodes.push(el(`h${Math.min(heading[1].length + 2, 6)}`, { text: heading[2] }));
+    else if (image && files.includes(image[2])) nodes.push(el("img", { src: api(`reports/${id}/${image[2]}`), alt: image[1] }));
+    else if (line.trim()) nodes.push(el("p", { class: "small", text: line }));
+  }
+  flush();
+  return nodes;
+}
+
 async function loadReport(id) {
   const answer = await getJSON(api(`reports/${id}`));
   const box = $("report");
   box.hidden = false;
-  const images = answer.files.filter((f) => /\.(png|gif)$/.test(f)).map((f) => el("img", { src: api(`reports/${id}/${f}`), alt: f }));
-  box.replaceChildren(el("h3", { text: "report" }), ...images, el("pre", { text: answer.markdown }));
+  box.replaceChildren(el("h3", { text: "report" }), ...reportNodes(id, answer.markdown, answer.files));
+  box.scrollIntoView();
 }
 
 async function loadEpisode(id) {
