@@ -94,7 +94,11 @@ function drawPlan(ctx) {
 }
 
 function setupCommand() {
-  $("command").addEventListener("input", readCommand);
+  $("command").value = sessionStorage.getItem("taskdecomp-command") || "";
+  $("command").addEventListener("input", () => {
+    sessionStorage.setItem("taskdecomp-command", $("command").value); // kept over a reload
+    readCommand();
+  });
   $("command").addEventListener("keydown", (e) => { if (e.key === "Enter") plan(); });
   $("plan-button").addEventListener("click", plan);
   $("step-prev").addEventListener("click", () => { if (state.plan) { state.step = Math.max(1, Math.min(state.step, state.plan.subtasks.length) - 1); showStep(); } });
