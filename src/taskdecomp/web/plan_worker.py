@@ -42,10 +42,9 @@ def route(scene: Scene, tasks, spec, commands, subtasks) -> list[dict]:
     the number (from 1) of the sub-task it carries out or walks towards."""
     from taskdecomp.abstraction.realize import RealizationError, realize
     from taskdecomp.simulator.env import SceneEnv
-    from taskdecomp.task.model import Task
 
-    task = tasks[0] if tasks else Task(subtasks[-1].object, subtasks[-1].target or "", "")
-    env = SceneEnv(scene, task if spec is None or tasks else None, spec=None)
+    # a task with time and no final state starts the simulator with its spec
+    env = SceneEnv(scene, tasks[0]) if tasks else SceneEnv(scene, None, spec=spec)
     env.reset(seed=0)
     if scene.agent_direction is None:
         env.agent_dir = 0
