@@ -124,7 +124,9 @@ def time_torch_ac(updates: int, trained) -> tuple[float, float, float]:
 
 
 def time_ours(updates: int, trained, **settings) -> tuple[float, float, float]:
-    config = TrainConfig(scene="medium", reward="dense", eval_episodes=0, **settings)
+    config = TrainConfig(
+        preset="paper", scene="medium", reward="dense", eval_episodes=0, **settings
+    )
     model = _new_model(config, resolve(config))
     key = "recurrent" if BACKENDS[config.algorithm].recurrent else "ppo"
     if trained is not None:
@@ -167,9 +169,12 @@ def trained_policies() -> dict:
 
     from taskdecomp.train.trainer import train
 
-    (recurrent,) = (ROOT / "docs/results/logs").glob("medium__dense-segment__seed1__*/model.zip")
-    config = TrainConfig(scene="medium", algorithm="ppo", observe_subtask=True, navigation=True,
-                         frames=60 * FRAMES, stop_when_solved=5, eval_episodes=0)  # fmt: skip
+    (recurrent,) = (ROOT / "docs/results/logs").glob(
+        "medium__paper-q-segment-stop50__seed1__*/model.zip"
+    )
+    config = TrainConfig(preset="paper", scene="medium", algorithm="ppo", observe_subtask=True,
+                         navigation=True, frames=60 * FRAMES, stop_when_solved=5,
+                         eval_episodes=0)  # fmt: skip
     with tempfile.TemporaryDirectory() as folder:
         train(config, Path(folder) / "run", progress=False)
         ppo = PPO.load(Path(folder) / "run" / "model.zip", device="cpu").policy

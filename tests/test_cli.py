@@ -191,7 +191,7 @@ def test_reproduce_lists_the_protocol_the_shield_study_ours_and_the_long_runs(tm
     assert main(args) == 0
     out = capsys.readouterr().out
     assert "already published" not in out and out.count("start") == 6
-    long_nav = TrainConfig(scene="hard", seed=2, navigation=True, frames=614_400,
+    long_nav = TrainConfig(preset="paper", scene="hard", seed=2, navigation=True, frames=614_400,
                            planner="q-learning", algorithm="recurrent-ppo-segment")  # fmt: skip
     assert str(tmp_path / "runs" / "long" / long_nav.run_name) in out
 

@@ -99,7 +99,7 @@ def test_names_from_a_scene_file_never_become_paths(tmp_path, monkeypatch):
     assert all(len(p.name) < 100 for p in written)
     long = tmp_path / ("y" * 200 + ".yaml")
     long.write_text(MEDIUM)
-    assert len(TrainConfig(scene=str(long)).run_name) < 100
+    assert len(TrainConfig(preset="paper", scene=str(long)).run_name) < 100
 
 
 def test_a_huge_scene_file_is_refused_before_it_is_read(tmp_path):

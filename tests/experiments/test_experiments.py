@@ -17,7 +17,14 @@ from taskdecomp.experiments.runs import RunsError, identity_key
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.metrics import LOG_COLUMNS
 
-TINY = {"frames": 256, "procs": 2, "frames_per_proc": 128, "batch_size": 128, "eval_episodes": 2}
+TINY = {
+    "preset": "paper",
+    "frames": 256,
+    "procs": 2,
+    "frames_per_proc": 128,
+    "batch_size": 128,
+    "eval_episodes": 2,
+}
 
 
 def fake_run(
@@ -29,7 +36,7 @@ def fake_run(
 ) -> None:
     """A run folder as train writes it, without a model, named the old way (scene, variant,
     seed; no hash): runs are found by their config, never by their names."""
-    run = runs_dir / (name or f"{config.label}__seed{config.seed}")
+    run = runs_dir / (name or f"{config.scene_label}__{config.reward_label}__seed{config.seed}")
     run.mkdir(parents=True)
     (run / "config.json").write_text(json.dumps(config.to_dict()))
     with open(run / "log.csv", "w", newline="") as handle:
@@ -56,9 +63,13 @@ def fixture_runs(tmp_path):
         (2, [0.1, 0.5, 0.92, 1.0]),
         (3, [0.0, 0.3, 0.6, 0.95]),
     ):
-        fake_run(runs, TrainConfig(scene="medium", reward="dense", seed=seed), dense)
         fake_run(
-            runs, TrainConfig(scene="medium", reward="sparse", seed=seed), [0.0, 0.1, 0.2, 0.3]
+            runs, TrainConfig(preset="paper", scene="medium", reward="dense", seed=seed), dense
+        )
+        fake_run(
+            runs,
+            TrainConfig(preset="paper", scene="medium", reward="sparse", seed=seed),
+            [0.0, 0.1, 0.2, 0.3],
         )
     return runs
 
@@ -98,23 +109,26 @@ def test_the_report_is_built_from_fixture_logs(fixture_runs, tmp_path):
 
 
 def test_dry_run_lists_the_grid_and_finished_runs_are_skipped(fixture_runs, capsys):
-    assert main(["experiment", "--scenes", "medium", "hard", "--seeds", "1", "4", "--dry-run",
-                 "--runs-dir", str(fixture_runs)]) == 0  # fmt: skip
+    assert main(["experiment", "--preset", "paper", "--scenes", "medium", "hard", "--seeds", "1",
+                 "4", "--dry-run", "--runs-dir", str(fixture_runs)]) == 0  # fmt: skip
     out = capsys.readouterr().out
     assert "skip   " + str(fixture_runs / "medium__dense__seed1") in out
-    assert "start  " + str(fixture_runs / TrainConfig(scene="medium", seed=4).run_name) in out
+    assert (
+        "start  " + str(fixture_runs / TrainConfig(preset="paper", scene="medium", seed=4).run_name)
+        in out
+    )
     assert out.count("start") == 6 and out.count("skip") == 2
 
 
 def test_publishing_copies_the_compact_logs_of_the_finished_runs_asked_for(fixture_runs, tmp_path):
     from taskdecomp.experiments.publish import compact_copy
 
-    fake_run(fixture_runs, TrainConfig(scene="hard", seed=1), [0.5], finished=False)
+    fake_run(fixture_runs, TrainConfig(preset="paper", scene="hard", seed=1), [0.5], finished=False)
     checked = fixture_runs / "medium__dense__seed2"
     (checked / "eval.csv").write_text("update,frames\n5,10240\n")
     (checked / "model.zip").write_bytes(b"not copied: only seed 1's model goes")
     dest = tmp_path / "published"
-    keys = {identity_key(TrainConfig(scene=s, reward=r, seed=n))
+    keys = {identity_key(TrainConfig(preset="paper", scene=s, reward=r, seed=n))
             for s, r, n in (("medium", "dense", 2), ("medium", "sparse", 1), ("hard", "dense", 1))}  # fmt: skip
     assert compact_copy(fixture_runs, dest, keys) == 2  # the hard run is not finished
     assert sorted(p.name for p in dest.iterdir()) == [
@@ -131,7 +145,7 @@ def test_publishing_copies_the_compact_logs_of_the_finished_runs_asked_for(fixtu
 
 
 def test_a_run_with_a_checkpoint_is_resumed(tmp_path):
-    config = TrainConfig(scene="medium", seed=9)
+    config = TrainConfig(preset="paper", scene="medium", seed=9)
     fake_run(tmp_path, config, [0.1], finished=False)
     (tmp_path / "medium__dense__seed9" / "checkpoint.json").write_text("{}")
     assert [action for _, _, action in plan_runs([config], tmp_path)] == ["resume"]
@@ -140,13 +154,14 @@ def test_a_run_with_a_checkpoint_is_resumed(tmp_path):
 def test_grid_files(tmp_path):
     path = tmp_path / "grid.yaml"
     path.write_text(
-        "scenes: [medium, hard]\nrewards: [dense]\nshields: [default, false]\nseeds: [1, 2]\nsettings: {frames: 4096}\n"
+        "preset: paper\nscenes: [medium, hard]\nrewards: [dense]\nshields: [default, false]\n"
+        "seeds: [1, 2]\nsettings: {frames: 4096}\n"
     )
-    names = [f"{c.label}__seed{c.seed}" for c in load_grid(path).configs()]
+    names = [c.run_name[:-10] for c in load_grid(path).configs()]
     assert names == [
-        "medium__dense__seed1", "medium__dense__seed2", "medium__dense-noshield__seed1",
-        "medium__dense-noshield__seed2", "hard__dense__seed1", "hard__dense__seed2",
-        "hard__dense-noshield__seed1", "hard__dense-noshield__seed2",
+        "medium__paper__seed1", "medium__paper__seed2", "medium__paper-noshield__seed1",
+        "medium__paper-noshield__seed2", "hard__paper__seed1", "hard__paper__seed2",
+        "hard__paper-noshield__seed1", "hard__paper-noshield__seed2",
     ]  # fmt: skip
     path.write_text("scenes: [medium]\nseedz: [1]\n")
     with pytest.raises(GridError, match="Did you mean 'seeds'"):
@@ -161,8 +176,8 @@ def test_the_ray_backend_runs_two_tiny_runs_on_a_local_ray(tmp_path):
     grid = Grid.of(("easy",), ("dense", "sparse"), (None,), (1,), TINY)
     summaries = run_grid(grid.configs(), tmp_path, backend="ray", say=lambda _: None)
     assert sorted(s["run"][:-10] for s in summaries) == [
-        "easy__dense__seed1",
-        "easy__sparse__seed1",
+        "easy__paper__seed1",
+        "easy__paper-sparse__seed1",
     ]
     assert all((tmp_path / s["run"] / "summary.json").is_file() for s in summaries)
     assert run_grid(grid.configs(), tmp_path, backend="ray", say=lambda _: None) == []
@@ -181,16 +196,18 @@ def test_the_local_pool_runs_and_an_unknown_scene_fails_first(tmp_path, capsys):
 
 def test_runs_are_matched_by_their_whole_config_never_by_name(fixture_runs):
     # the same label and seed with another learning rate is another run: never skipped
-    other = TrainConfig(scene="medium", reward="dense", seed=1, learning_rate=3e-4)
+    other = TrainConfig(preset="paper", scene="medium", reward="dense", seed=1, learning_rate=3e-4)
     [(config, run_dir, action)] = plan_runs([other], fixture_runs)
     assert action == "start" and run_dir == fixture_runs / other.run_name
     # the shield the reward takes anyway is the same run as the default one
-    [(_, run_dir, action)] = plan_runs([TrainConfig(seed=1, shield=True)], fixture_runs)
+    [(_, run_dir, action)] = plan_runs(
+        [TrainConfig(preset="paper", seed=1, shield=True)], fixture_runs
+    )
     assert action == "skip" and run_dir.name == "medium__dense__seed1"
     # a folder of the new run's name holding some other run is refused, not overwritten
     squatter = fixture_runs / other.run_name
     squatter.mkdir()
-    (squatter / "config.json").write_text(json.dumps(TrainConfig(seed=7).to_dict()))
+    (squatter / "config.json").write_text(json.dumps(TrainConfig(preset="paper", seed=7).to_dict()))
     with pytest.raises(RunsError, match="holds another run"):
         plan_runs([other], fixture_runs)
 
@@ -198,7 +215,10 @@ def test_runs_are_matched_by_their_whole_config_never_by_name(fixture_runs):
 def test_the_table_keeps_runs_that_differ_in_an_unnamed_setting_apart(fixture_runs):
     for seed in (1, 2):
         fake_run(
-            fixture_runs, TrainConfig(seed=seed, learning_rate=3e-4), [1.0, 1.0], name=f"lr{seed}"
+            fixture_runs,
+            TrainConfig(preset="paper", seed=seed, learning_rate=3e-4),
+            [1.0, 1.0],
+            name=f"lr{seed}",
         )
     rewards = sorted(row["reward"] for row in summarize(collect(fixture_runs)))
     assert rewards == ["dense [learning_rate=0.0003]", "dense [learning_rate=0.001]", "sparse"]
@@ -207,7 +227,7 @@ def test_the_table_keeps_runs_that_differ_in_an_unnamed_setting_apart(fixture_ru
 def test_grids_sweep_any_setting_with_variants(tmp_path):
     path = tmp_path / "grid.yaml"
     path.write_text(
-        "axes: {learning_rate: [0.001, 0.0003], seed: [1, 2]}\n"
+        "preset: paper\naxes: {learning_rate: [0.001, 0.0003], seed: [1, 2]}\n"
         "settings: {scene: hard, frames: 4096}\n"
         "variants: [{}, {navigation: true}]\n"
     )
@@ -232,12 +252,12 @@ def test_grids_sweep_any_setting_with_variants(tmp_path):
 def test_the_report_describes_the_task_each_run_trained_on(fixture_runs, tmp_path):
     from taskdecomp.problem import resolve
 
-    config = TrainConfig(scene="hard", task="put the key in the fridge", seed=1)
+    config = TrainConfig(preset="paper", scene="hard", task="put the key in the fridge", seed=1)
     fake_run(fixture_runs, config, [1.0, 1.0])
     problem = resolve(config)
-    (fixture_runs / f"{config.label}__seed1" / "problem.json").write_text(
-        json.dumps(problem.to_dict())
-    )
+    (
+        fixture_runs / f"{config.scene_label}__{config.reward_label}__seed1" / "problem.json"
+    ).write_text(json.dumps(problem.to_dict()))
     text = build_report(fixture_runs, tmp_path / "report", "fixture").read_text()
     assert "### hard: put the key in the fridge in the kitchen" in text
     assert "### medium: put the apple on the table in the living room" in text

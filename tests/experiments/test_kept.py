@@ -29,20 +29,24 @@ def _finish(run, kept: dict, last: dict | None, update: int = 10) -> None:
 
 def test_the_kept_policy_is_shown_beside_the_last_and_counted_near_optimal(tmp_path):
     runs = tmp_path / "runs"
-    config = TrainConfig(scene="medium", eval_interval=10, keep_best=True)
+    config = TrainConfig(preset="paper", scene="medium", eval_interval=10, keep_best=True)
     _finish(write_run(runs, config, [1.0] * 3), _greedy(1.0, 1.04), _greedy(0.5, 1.3), 20)
-    second = TrainConfig(scene="medium", eval_interval=10, keep_best=True, seed=2)
+    second = TrainConfig(preset="paper", scene="medium", eval_interval=10, keep_best=True, seed=2)
     _finish(write_run(runs, second, [1.0] * 3), _greedy(1.0, 1.12), _greedy(1.0, 1.1), 30)
     summary = json.loads((runs / second.run_name / "summary.json").read_text())
     summary["best"]["length_over_optimum"] = 1.098  # four starts once each: within 1.1x
     (runs / second.run_name / "summary.json").write_text(json.dumps(summary))
-    third = TrainConfig(scene="medium", eval_interval=10, keep_best=True, seed=3)
+    third = TrainConfig(preset="paper", scene="medium", eval_interval=10, keep_best=True, seed=3)
     _finish(write_run(runs, third, [1.0] * 3), _greedy(0.0, None), _greedy(0.0, None))
     summary = json.loads((runs / third.run_name / "summary.json").read_text())
     (runs / third.run_name / "summary.json").write_text(
         json.dumps({**summary, "kept": "last update"})
     )
-    _finish(write_run(runs, TrainConfig(scene="medium", seed=4), [1.0] * 3), _greedy(1, 1.0), None)
+    _finish(
+        write_run(runs, TrainConfig(preset="paper", scene="medium", seed=4), [1.0] * 3),
+        _greedy(1, 1.0),
+        None,
+    )
     lines = kept_markdown(collect(runs)).splitlines()
     assert lines[2] == (
         "| medium | dense-best | 1 | 20 | 1.040 | 1.090 | 1.00 | 1.040 | 0.50 | 1.300 |"
@@ -62,7 +66,11 @@ def test_the_kept_policy_is_shown_beside_the_last_and_counted_near_optimal(tmp_p
 
 def test_runs_that_keep_their_last_policy_have_no_such_section(tmp_path):
     runs = tmp_path / "runs"
-    _finish(write_run(runs, TrainConfig(scene="medium"), [1.0] * 3), _greedy(1.0, 1.0), None)
+    _finish(
+        write_run(runs, TrainConfig(preset="paper", scene="medium"), [1.0] * 3),
+        _greedy(1.0, 1.0),
+        None,
+    )
     assert kept_markdown(collect(runs)) is None
     text = build_report(runs, tmp_path / "report", "last").read_text()
     assert "The policy kept" not in text and not (tmp_path / "report" / "kept.md").exists()

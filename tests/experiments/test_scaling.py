@@ -53,8 +53,8 @@ def test_the_report_of_scenes_of_several_lengths_has_the_scaling_section(tmp_pat
     runs = tmp_path / "runs"
     for scene, solved_from in (("easy", 2), ("medium", 3), ("hard", 5)):
         for seed in (1, 2):
-            _run(runs, TrainConfig(scene=scene, seed=seed), solved_from)
-        _run(runs, TrainConfig(scene=scene, reward="sparse", seed=1), None)
+            _run(runs, TrainConfig(preset="paper", scene=scene, seed=seed), solved_from)
+        _run(runs, TrainConfig(preset="paper", scene=scene, reward="sparse", seed=1), None)
     text = build_report(runs, tmp_path / "report", "sizes").read_text()
     assert "## Frames to solve as the task grows" in text and "![" in text
     assert (tmp_path / "report" / "scaling.png").stat().st_size > 0

@@ -29,9 +29,13 @@ def test_the_solve_is_the_start_of_the_first_full_hold_and_later_falls_are_count
 
 def test_the_report_of_runs_trained_on_says_which_fell(tmp_path):
     runs = tmp_path / "runs"
-    write_run(runs, TrainConfig(scene="medium", seed=1), [0.0] + [1.0] * 60)
-    write_run(runs, TrainConfig(scene="medium", seed=2), [0.0] + [1.0] * 55 + [0.25] + [1.0] * 4)
-    write_run(runs, TrainConfig(scene="medium", seed=3), [0.0] * 61)
+    write_run(runs, TrainConfig(preset="paper", scene="medium", seed=1), [0.0] + [1.0] * 60)
+    write_run(
+        runs,
+        TrainConfig(preset="paper", scene="medium", seed=2),
+        [0.0] + [1.0] * 55 + [0.25] + [1.0] * 4,
+    )
+    write_run(runs, TrainConfig(preset="paper", scene="medium", seed=3), [0.0] * 61)
     lines = stability_markdown(collect(runs)).splitlines()
     assert lines[2] == "| medium | dense | 1 | 4.1k | 4.1k | 0 of 59 | 1.00 | - | 124.9k |"
     assert lines[3] == "| medium | dense | 2 | 4.1k | 118.8k | 1 of 59 | 0.25 | 116.7k | 124.9k |"
@@ -44,7 +48,9 @@ def test_the_report_of_runs_trained_on_says_which_fell(tmp_path):
 
 def test_runs_stopped_at_their_hold_have_no_stability_section(tmp_path):
     runs = tmp_path / "runs"
-    write_run(runs, TrainConfig(scene="medium", stop_when_solved=50), [0.0] + [1.0] * 50)
+    write_run(
+        runs, TrainConfig(preset="paper", scene="medium", stop_when_solved=50), [0.0] + [1.0] * 50
+    )
     text = build_report(runs, tmp_path / "report", "stopped").read_text()
     assert "## Stable once solved" not in text
 
@@ -53,13 +59,15 @@ def test_the_report_counts_the_guards_undone_updates_and_their_longest_run(tmp_p
     import json
 
     runs = tmp_path / "runs"
-    config = TrainConfig(scene="medium", solved_hold=3, solved_guard=1.5)
+    config = TrainConfig(preset="paper", scene="medium", solved_hold=3, solved_guard=1.5)
     for seed, undone, released in ((1, [5, 7, 8, 9, 12], [10]), (2, [], [])):
         run = write_run(runs, TrainConfig(**{**config.to_dict(), "seed": seed}), [1.0] * 20)
         (run / "summary.json").write_text(json.dumps(
             {"final_success_rate": 1.0, "undone_updates": undone, "guard_released": released}
         ))  # fmt: skip
-    write_run(runs, TrainConfig(scene="medium", seed=3), [1.0] * 20)  # no guard: not listed
+    write_run(
+        runs, TrainConfig(preset="paper", scene="medium", seed=3), [1.0] * 20
+    )  # no guard: not listed
     lines = undone_markdown(collect(runs)).splitlines()
     assert lines[2:] == [
         "| medium | dense-hold3-guard1.5 | 1 | 5 | 3 | 10 |",

@@ -167,7 +167,7 @@ def test_route_drops_needs_the_route():
     with pytest.raises(RewardError, match="route_drops works on observe_route"):
         make_reward_env("medium", "dense", route_drops=True)
     with pytest.raises(ConfigError, match="route_drops works on observe_route"):
-        TrainConfig(route_drops=True).check()
+        TrainConfig(preset="paper", route_drops=True).check()
 
 
 def test_a_route_pickled_before_the_drops_were_routed_reads_as_without():

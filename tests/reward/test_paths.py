@@ -102,7 +102,7 @@ def test_verifys_shortest_solutions_go_through(scene, tmp_path):
         text = generate_house(rooms=4, movables=3, locked=1, objectives=1, seed=1)
         (tmp_path / "house.yaml").write_text(text)
         scene = str(tmp_path / "house.yaml")
-    problem = resolve(TrainConfig(scene=scene))
+    problem = resolve(TrainConfig(preset="paper", scene=scene))
     env = make_reward_env(problem.scene, task=problem.task, subtasks=problem.subtasks,
                           reward="dense", keep_paths=True)  # fmt: skip
     dfa = SceneDFA(problem.scene, problem.task)
@@ -119,8 +119,11 @@ def test_the_add_on_sits_on_the_core_and_names_the_run():
 
     env = _env(True)
     assert isinstance(env, KeepPaths) and len(core_of(env).blockers) == 1
-    assert TrainConfig(keep_paths=True, navigation=True).reward_label == "dense-nav-paths"
-    assert "keep_paths" not in TrainConfig().identity()
+    assert (
+        TrainConfig(preset="paper", keep_paths=True, navigation=True).reward_label
+        == "dense-nav-paths"
+    )
+    assert "keep_paths" not in TrainConfig(preset="paper").overrides()
 
 
 def test_the_rule_goes_into_a_checkpoint_and_an_older_one_still_loads(tmp_path):
@@ -137,7 +140,7 @@ def test_the_rule_goes_into_a_checkpoint_and_an_older_one_still_loads(tmp_path):
     older = make_reward_env("medium", reward="dense")
     del core_of(older).__dict__["blockers"]  # as pickled before the rules existed
     assert core_of(pickle.loads(pickle.dumps(older))).blockers == []
-    config = TrainConfig(scene="medium", keep_paths=True, procs=4, frames_per_proc=64,
+    config = TrainConfig(preset="paper", scene="medium", keep_paths=True, procs=4, frames_per_proc=64,
                          batch_size=64, frames=2 * 256, save_interval=1, eval_episodes=0)  # fmt: skip
     train(config, tmp_path / "run", progress=False)
     assert list((tmp_path / "run" / "checkpoints").glob("*.pkl"))

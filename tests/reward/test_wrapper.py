@@ -442,7 +442,7 @@ def test_an_episode_started_along_the_plan_still_ends_at_the_goal():
     dfa = SceneDFA(scene_env.scene, scene_env.task)
     rest = core.subtasks[core.done :]
     solution = solve(dfa, dfa.from_env(scene_env), rest)
-    assert resolve(TrainConfig(scene="medium")).subtasks[core.done :] == rest
+    assert resolve(TrainConfig(preset="paper", scene="medium")).subtasks[core.done :] == rest
     for action in solution.actions:
         _, reward, terminated, *_ = env.step(action)
     assert terminated and reward > 90  # the goal's 100, times the time factor from 0

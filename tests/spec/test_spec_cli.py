@@ -54,14 +54,16 @@ def test_bad_specs_are_refused_with_the_reason_and_nothing_written(
 
 
 def test_a_run_with_a_spec_has_its_own_identity_and_the_others_keep_theirs():
-    plain = TrainConfig(scene="hard")
-    assert "spec" not in plain.identity()
-    ordered = TrainConfig(scene="hard", spec=ORDERED).check()
-    assert ordered.run_id != plain.run_id and ordered.label.startswith("hard-spec")
+    plain = TrainConfig(preset="paper", scene="hard")
+    assert "spec" not in plain.overrides()
+    ordered = TrainConfig(preset="paper", scene="hard", spec=ORDERED).check()
+    assert ordered.run_id != plain.run_id and ordered.run_name.startswith("hard-spec")
     with pytest.raises(ConfigError, match="not both"):
-        TrainConfig(scene="hard", spec=ORDERED, task="put the apple on the table").check()
+        TrainConfig(
+            preset="paper", scene="hard", spec=ORDERED, task="put the apple on the table"
+        ).check()
     with pytest.raises(ConfigError, match="optimal planner"):
-        TrainConfig(scene="hard", spec=ORDERED, planner="q-learning").check()
+        TrainConfig(preset="paper", scene="hard", spec=ORDERED, planner="q-learning").check()
 
 
 def test_words_with_order_and_constraints_plan_as_a_spec_everywhere(tmp_path, capsys):
@@ -76,7 +78,7 @@ def test_words_with_order_and_constraints_plan_as_a_spec_everywhere(tmp_path, ca
     )
     assert data["command"]["spec"] == data["spec"]
     # the same words for a training run and for a reward env
-    config = TrainConfig(scene="hard", task=said).check()
+    config = TrainConfig(preset="paper", scene="hard", task=said).check()
     _, task, spec = config.scene_task_spec()
     assert spec is not None and spec.text == data["spec"] and task.object == "apple"
     from taskdecomp.reward import make_reward_env
@@ -103,7 +105,7 @@ def test_a_scene_file_spec_is_the_default_task_with_time(tmp_path, capsys):
     path = _scene_with(tmp_path, f'spec: "{ORDERED}"')
     assert main(["plan", str(path)]) == 0
     assert f"spec: {ORDERED}" in capsys.readouterr().out
-    _, task, spec = TrainConfig(scene=str(path)).check().scene_task_spec()
+    _, task, spec = TrainConfig(preset="paper", scene=str(path)).check().scene_task_spec()
     assert spec is not None and spec.text == ORDERED and task.object == "apple"
 
 

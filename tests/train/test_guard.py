@@ -21,7 +21,7 @@ def row(update: int, success: float | None, episodes: int) -> dict:
 def test_the_guard_keeps_the_policies_that_passed_and_puts_an_earlier_one_back():
     policy = nn.Linear(3, 2)
     policy.optimizer = torch.optim.Adam(policy.parameters())  # type: ignore[assignment]
-    config = TrainConfig(solved_hold=3, solved_guard=1.5)  # 2048 frames an update
+    config = TrainConfig(preset="paper", solved_hold=3, solved_guard=1.5)  # 2048 frames an update
     guard, rows = Guard(), []
 
     def after(*new: dict) -> list[bool]:
@@ -89,11 +89,17 @@ def test_the_guard_is_refused_where_it_could_not_act():
         ),
     ]:
         with pytest.raises(ConfigError, match=message):
-            TrainConfig(**settings).check()
+            TrainConfig(preset="paper", **settings).check()
     TrainConfig(
-        solved_guard=1.5, stop_when_solved=50, stop_when_optimal=1.1, eval_interval=5
+        preset="paper",
+        solved_guard=1.5,
+        stop_when_solved=50,
+        stop_when_optimal=1.1,
+        eval_interval=5,
     ).check()
-    assert "solved_guard" not in TrainConfig().identity()  # the published runs keep theirs
+    assert (
+        "solved_guard" not in TrainConfig(preset="paper").overrides()
+    )  # the published runs keep theirs
 
 
 @pytest.mark.slow
@@ -116,10 +122,10 @@ def test_an_undone_update_is_not_trained_on_and_a_resumed_run_keeps_the_guard(
 
     monkeypatch.setattr(TruncatedRecurrentPPO, "collect_rollouts", recording)
 
-    config = TrainConfig(scene="easy", frames=8 * 2048, solved_hold=2, solved_guard=1.5,
+    config = TrainConfig(preset="paper", scene="easy", frames=8 * 2048, solved_hold=2, solved_guard=1.5,
                          save_interval=2, eval_episodes=0)  # fmt: skip
     summary = train(config, tmp_path / "whole", progress=False)
-    assert summary["run"].startswith("easy__dense-hold2-guard1.5__seed1__")
+    assert summary["run"] == config.run_name and config.reward_label == "dense-hold2-guard1.5"
     assert summary["undone_updates"] == [4, 5] and summary["updates"] == 8
     assert summary["guard_released"] == []
     _, model = load_model(tmp_path / "whole")
@@ -161,11 +167,12 @@ def test_a_policy_put_back_starts_its_rollout_from_a_cleared_memory(tmp_path, mo
     monkeypatch.setattr(TruncatedRecurrentPPO, "collect_rollouts", recording)
     for forget in (False, True):
         starts.clear()
-        config = TrainConfig(scene="easy", frames=7 * 2048, solved_hold=2, solved_guard=1.5,
+        config = TrainConfig(preset="paper", scene="easy", frames=7 * 2048, solved_hold=2, solved_guard=1.5,
                              guard_forget=forget, eval_episodes=0)  # fmt: skip
         summary = train(config, tmp_path / str(forget), progress=False)
         assert summary["undone_updates"] == [4, 5]
-        assert summary["run"].split("__")[1] == "dense-hold2-guard1.5" + "-forget" * forget
+        assert summary["run"] == config.run_name
+        assert config.reward_label == "dense-hold2-guard1.5" + "-forget" * forget
         # rollout 1 starts from the zeros of the first reset; rollouts 5 and 6 follow the
         # rollouts undone, and start from zeros only when the memory is cleared
         cleared = [i + 1 for i, sums in enumerate(starts) if not any(sums)]

@@ -1,76 +1,143 @@
-"""Presets: what ``taskdecomp train`` does with no flags, the paper's one flag away."""
+"""Presets: one default everywhere (the recommended preset), the paper's one flag away; a
+run's identity is its preset and its overrides, so an added setting renames no run."""
 
 from __future__ import annotations
+
+import dataclasses
+import json
+from pathlib import Path
 
 import pytest
 
 from taskdecomp.cli import build_parser
 from taskdecomp.cli.common import config_from
-from taskdecomp.train.config import ConfigError, TrainConfig
+from taskdecomp.experiments.grid import parse_grid
+from taskdecomp.experiments.migrate import migrate_runs
+from taskdecomp.files import write_json
+from taskdecomp.train.config import ConfigError, TrainConfig, read_run_config
+from taskdecomp.train.labels import MAX_RUN_NAME
 from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS, preset_config
+
+ROOT = Path(__file__).resolve().parents[2]
+PUBLISHED = sorted((ROOT / "docs" / "results").rglob("config.json"))
 
 
 def from_command(*argv: str) -> TrainConfig:
     return config_from(build_parser().parse_args(["train", *argv]))
 
 
-def test_the_paper_preset_is_the_configs_own_defaults_so_published_runs_keep_their_names():
-    assert preset_config("paper") == TrainConfig()
-    assert from_command("--preset", "paper", "--scene", "hard").run_name == (
-        TrainConfig(scene="hard").run_name
-    )
-    assert from_command("--preset", "paper").run_name.startswith("medium__dense__seed1__")
+def label(*argv: str) -> str:
+    return from_command(*argv).run_name.split("__")[1]
 
 
-def test_train_with_no_flags_takes_the_recommended_preset_and_flags_go_over_it():
-    assert DEFAULT_PRESET == "home"
-    assert from_command("--scene", "hard") == preset_config("home", scene="hard")
-    label = from_command("--scene", "hard").run_name.split("__")[1]
-    assert label == "dense-nav-kind-route-drops-paths-hold50-guard1.5-forget-best"
-    assert from_command("--no-navigation").run_name.split("__")[1] == (
-        "dense-kind-route-drops-paths-hold50-guard1.5-forget-best"
+def test_one_default_everywhere_the_recommended_preset_and_home_its_alias():
+    assert DEFAULT_PRESET == "home-v1" and TrainConfig() == preset_config("home")
+    assert from_command() == TrainConfig() == preset_config("home-v1")
+    assert from_command("--preset", "home").preset == "home-v1"
+    grid = parse_grid({"scenes": ["hard"], "seeds": [2]}, "grid")
+    assert grid.configs() == [TrainConfig(scene="hard", seed=2)]
+    # the paper's is a flag away: the fields' own defaults, Table A2
+    paper = TrainConfig(preset="paper")
+    fields = [f for f in dataclasses.fields(TrainConfig) if f.name != "preset"]
+    assert all(getattr(paper, f.name) == f.default for f in fields)
+    assert from_command("--preset", "paper") == paper
+    assert parse_grid({"preset": "paper"}, "grid").configs() == [paper]
+    for preset in PRESETS.values():
+        config = TrainConfig(preset=preset.name)
+        assert preset.text and all(getattr(config, k) == v for k, v in preset.settings.items())
+
+
+def test_the_run_label_is_the_preset_and_its_overrides_short():
+    home = from_command("--scene", "hard")
+    assert (
+        home.label == "home-v1" and len(home.label) <= 20 and home.overrides() == {"scene": "hard"}
     )
-    home = from_command()
-    assert home.eval_interval == 10 and home.keep_best and home.guard_forget
-    assert from_command("--reward", "sparse").reward == "sparse"
-    for name, (settings, text) in PRESETS.items():
-        assert text and preset_config(name) == TrainConfig(**settings)
+    assert label("--no-navigation") == "home-v1-nonav"
+    assert label("--preset", "paper", "--reward", "sparse") == "paper-sparse"
+    assert label("--preset", "paper", "--navigation") == "paper-nav"
+    long = from_command("--preset", "paper", "--task", "put the apple in the fridge",
+                        "--algorithm", "ppo", "--observe-subtask", "--seed", "4294967000",
+                        "--procs", "2")  # fmt: skip
+    assert len(long.run_name) <= MAX_RUN_NAME
+    assert len(TrainConfig(seed=123).run_name) <= MAX_RUN_NAME
+
+
+def test_train_help_shows_what_runs_the_presets_values():
+    text = build_parser()._subparsers._group_actions[0].choices["train"].format_help()
+    flat = " ".join(text.split())
+    assert "(default 10; paper: 0)" in flat  # --eval-interval
+    assert "(default 50; paper: 0)" in flat  # --solved-hold
+    assert "(default 0.001)" in flat  # the learning rate, the same in both
 
 
 def test_an_unknown_preset_is_refused_with_the_known_ones():
-    with pytest.raises(ConfigError, match="no preset called 'fast'; the presets: home, paper"):
+    with pytest.raises(ConfigError, match="no preset called 'fast'; the presets: home-v1, paper"):
         preset_config("fast")
     with pytest.raises(SystemExit):
         build_parser().parse_args(["train", "--preset", "fast"])
 
 
 def test_the_presets_guard_is_left_out_where_it_cannot_act_or_is_turned_off():
-    def label(*argv: str) -> str:
-        return from_command(*argv).run_name.split("__")[1]
-
     # the memoryless PPO has no guard, so no hold nor memory to clear either
-    assert label("--algorithm", "ppo") == "dense-nav-kind-route-drops-paths-ppo-best"
-    # the guard off: the hold and the clearing go with it, unless the lower rate uses the
-    # hold or they are given; no greedy checks: no best check kept
+    ppo = from_command("--algorithm", "ppo")
+    assert (ppo.solved_guard, ppo.solved_hold, ppo.guard_forget) == (0.0, 0, False)
     off = ("--solved-guard", "0", "--no-route-drops", "--eval-interval", "0")
-    before = "dense-nav-kind-route-paths"  # the home preset before the guard and the drops
-    assert label(*off) == before
-    assert from_command(*off) == TrainConfig(
-        navigation=True, keep_paths=True, observe_kind=True, observe_route=True
+    assert (
+        from_command(*off).settings_identity()
+        == TrainConfig(
+            preset="paper", navigation=True, keep_paths=True, observe_kind=True, observe_route=True
+        ).settings_identity()
     )
-    # the home preset before the memory cleared and the best check kept
-    assert from_command("--no-guard-forget", "--eval-interval", "0") == TrainConfig(
-        **{k: v for k, v in PRESETS["home"][0].items()
-           if k not in ("guard_forget", "eval_interval", "keep_best")}
-    )  # fmt: skip
     with pytest.raises(ConfigError, match="keep_best needs an eval_interval"):
         from_command("--eval-interval", "0", "--keep-best")
     with pytest.raises(ConfigError, match="give solved_guard too"):
         from_command("--solved-guard", "0", "--guard-forget")
-    assert label("--solved-guard", "0", "--solved-learning-rate", "1e-4").endswith(
-        "-slr0.0001-hold50-best"
-    )
+    kept = from_command("--solved-guard", "0", "--solved-learning-rate", "1e-4")
+    assert kept.solved_hold == 50 and kept.solved_learning_rate == 1e-4
     with pytest.raises(ConfigError, match="solved_hold 50 is the hold before"):
         from_command("--solved-guard", "0", "--solved-hold", "50")
     with pytest.raises(ConfigError, match="needs the recurrent-ppo algorithm"):
         from_command("--algorithm", "ppo", "--solved-guard", "1.5")
+
+
+def test_every_published_run_is_found_under_its_name_and_a_new_setting_renames_none():
+    assert len(PUBLISHED) > 300
+    # a component added later: one more setting, with a default that leaves it off
+    extended = dataclasses.make_dataclass(
+        "Extended",
+        [("observe_compass", bool, dataclasses.field(default=False, metadata={"help": "",
+                                                                            "range": None}))],
+        bases=(TrainConfig,), frozen=True, init=False,
+    )  # fmt: skip
+    for path in PUBLISHED:
+        config = read_run_config(path.parent)
+        data = json.loads(path.read_text())
+        assert "preset" in data and config.run_name == path.parent.name
+        later = extended.from_dict(data, str(path))
+        assert later.observe_compass is False
+        assert later.identity() == config.identity() and later.run_name == config.run_name
+
+
+def test_a_run_from_before_presets_is_migrated_to_its_name(tmp_path):
+    home = TrainConfig(scene="easy")
+    paper = TrainConfig(preset="paper", scene="easy", reward="sparse")
+    for config, old in ((home, "easy__dense-nav-kind__seed1__0"), (paper, "easy__sparse__x")):
+        folder = tmp_path / "logs" / old
+        folder.mkdir(parents=True)
+        data = config.to_dict()
+        del data["preset"]
+        write_json(folder / "config.json", data)
+        write_json(folder / "summary.json", {"run": old, "frames": 1})
+    grid = tmp_path / "home.yaml"
+    grid.write_text("preset: home-v1\naxes: {scene: [easy]}\n")
+    moved = dict(migrate_runs(tmp_path, [grid]))
+    assert moved == {"easy__dense-nav-kind__seed1__0": home.run_name,
+                     "easy__sparse__x": paper.run_name}  # fmt: skip
+    for config in (home, paper):
+        folder = tmp_path / "logs" / config.run_name
+        assert read_run_config(folder) == config
+        assert json.loads((folder / "summary.json").read_text()) == {
+            "run": config.run_name,
+            "frames": 1,
+        }
+    assert migrate_runs(tmp_path, [grid]) == []  # once migrated, left alone

@@ -86,7 +86,7 @@ def test_rollout_workers_give_the_same_log_twice_and_train_alike(tmp_path):
     from taskdecomp.train.trainer import train
 
     def log(name, **settings):
-        config = TrainConfig(scene="medium", seed=3, procs=4, frames_per_proc=64, batch_size=64,
+        config = TrainConfig(preset="paper", scene="medium", seed=3, procs=4, frames_per_proc=64, batch_size=64,
                              frames=8 * 256, max_steps=150, eval_episodes=0, **settings)  # fmt: skip
         train(config, tmp_path / name, progress=False)
         with open(tmp_path / name / "log.csv") as handle:
@@ -120,7 +120,7 @@ def test_update_threads_serve_the_update_alone_and_repeat_a_run(tmp_path, monkey
     monkeypatch.setattr(RecurrentPPO, "train", counted)
 
     def log(name):
-        config = TrainConfig(scene="medium", seed=5, procs=4, frames_per_proc=64, batch_size=64,
+        config = TrainConfig(preset="paper", scene="medium", seed=5, procs=4, frames_per_proc=64, batch_size=64,
                              frames=3 * 256, max_steps=100, eval_episodes=0,
                              update_threads=2)  # fmt: skip
         train(config, tmp_path / name, progress=False)
@@ -131,8 +131,10 @@ def test_update_threads_serve_the_update_alone_and_repeat_a_run(tmp_path, monkey
     first = log("a")
     assert log("b") == first and len(first) == 3
     assert seen == [2] * 6 and torch.get_num_threads() == 1  # the rollouts keep one
-    assert "update_threads" in TrainConfig(update_threads=2).identity()
-    assert "update_threads" not in TrainConfig().identity()  # the published runs' identity
+    assert "update_threads" in TrainConfig(preset="paper", update_threads=2).overrides()
+    assert (
+        "update_threads" not in TrainConfig(preset="paper").overrides()
+    )  # the published runs' identity
 
 
 @pytest.mark.slow
@@ -141,7 +143,7 @@ def test_a_separate_critic_keeps_the_value_loss_off_the_policy(tmp_path, separat
     from taskdecomp.train.config import TrainConfig
     from taskdecomp.train.trainer import load_model, train
 
-    config = TrainConfig(scene="medium", seed=2, procs=4, frames_per_proc=64, batch_size=64,
+    config = TrainConfig(preset="paper", scene="medium", seed=2, procs=4, frames_per_proc=64, batch_size=64,
                          frames=2 * 256, max_steps=100, eval_episodes=0, observe_kind=True,
                          observe_route=True, navigation=True,
                          separate_critic=separate)  # fmt: skip
@@ -166,4 +168,4 @@ def test_a_separate_critic_keeps_the_value_loss_off_the_policy(tmp_path, separat
     assert not moved(policy.action_net) and not moved(policy.mlp_extractor.policy_net)
     critic = [policy.vf_features_extractor, policy.lstm_critic]
     assert [module is not None and moved(module) for module in critic] == [separate] * 2
-    assert ("separate_critic" in config.identity()) is separate  # old runs keep their names
+    assert ("separate_critic" in config.overrides()) is separate  # old runs keep their names

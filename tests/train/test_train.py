@@ -28,7 +28,13 @@ def test_a_short_training_on_easy_with_the_dense_reward_reaches_success(tmp_path
     # max_steps 100 so that a random walk does not already succeed; over seeds 1-3 this
     # config solved easy by 16k-25k frames, so 41k is the reliable budget
     config = TrainConfig(
-        scene="easy", reward="dense", frames=20 * 2048, max_steps=100, seed=1, eval_episodes=5
+        preset="paper",
+        scene="easy",
+        reward="dense",
+        frames=20 * 2048,
+        max_steps=100,
+        seed=1,
+        eval_episodes=5,
     )
     summary = train(config, tmp_path / "run", progress=False)
     assert summary["frames_to_solve"] is not None and summary["frames_to_solve"] <= 40_960
@@ -60,11 +66,7 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
     deadline = time.monotonic() + 300
     logs: list[Path] = []
     while not (logs and len(logs[0].read_text().splitlines()) >= 8):  # 7 updates logged
-        logs = list(
-            (tmp_path / "killed").glob(
-                "easy__dense-nav-kind-route-drops-paths-hold50-guard1.5-forget-best__seed1__*/log.csv"
-            )
-        )
+        logs = list((tmp_path / "killed").glob("easy__home-v1__seed1__*/log.csv"))
         assert time.monotonic() < deadline and killed.poll() is None
         time.sleep(0.1)
     killed.send_signal(signal.SIGKILL)
@@ -77,9 +79,7 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
         _train_command(tmp_path / "killed", *checked, "--resume"), capture_output=True, text=True
     )
     assert done.returncode == 0, done.stderr
-    (whole_log,) = (tmp_path / "whole").glob(
-        "easy__dense-nav-kind-route-drops-paths-hold50-guard1.5-forget-best__seed1__*/log.csv"
-    )
+    (whole_log,) = (tmp_path / "whole").glob("easy__home-v1__seed1__*/log.csv")
     whole = seed_columns(whole_log)
     resumed = seed_columns(log)
     assert [int(r["update"]) for r in resumed] == list(range(1, 13))  # no gap, no duplicate
@@ -115,7 +115,13 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
 @pytest.mark.slow
 def test_an_existing_run_is_never_overwritten_unless_asked(tmp_path):
     config = TrainConfig(
-        scene="easy", frames=2048, procs=4, frames_per_proc=128, batch_size=128, eval_episodes=0
+        preset="paper",
+        scene="easy",
+        frames=2048,
+        procs=4,
+        frames_per_proc=128,
+        batch_size=128,
+        eval_episodes=0,
     )
     train(config, tmp_path / "run", progress=False)
     before = (tmp_path / "run" / "log.csv").read_text()
@@ -135,73 +141,109 @@ def test_a_task_the_planner_refuses_fails_before_any_file(tmp_path):
         + "task: {object: apple, support: table, room: living room}\n"
     )
     with pytest.raises(TaskdecompError, match="cannot be done"):
-        train(TrainConfig(scene=str(scene), frames=2048), tmp_path / "run", progress=False)
+        train(
+            TrainConfig(preset="paper", scene=str(scene), frames=2048),
+            tmp_path / "run",
+            progress=False,
+        )
     assert not (tmp_path / "run").exists()
 
 
 def test_bad_settings_are_refused():
     with pytest.raises(ConfigError, match="choose one of: sparse, dense, potential"):
-        TrainConfig(reward="shaped").check()
+        TrainConfig(preset="paper", reward="shaped").check()
     with pytest.raises(ConfigError, match="must divide"):
-        TrainConfig(batch_size=300).check()
+        TrainConfig(preset="paper", batch_size=300).check()
     with pytest.raises(
         ConfigError, match=r"frames \(--frames\) must be in \[1, 10000000000\], got 0"
     ):
-        TrainConfig(frames=0).check()
+        TrainConfig(preset="paper", frames=0).check()
     with pytest.raises(ConfigError, match="unknown setting"):
         TrainConfig.from_dict({"frame": 10})
     with pytest.raises(
         ConfigError, match=r"target_kl \(--target-kl\) must be more than 0, got 0.0"
     ):
-        TrainConfig(target_kl=0.0).check()
+        TrainConfig(preset="paper", target_kl=0.0).check()
     with pytest.raises(ConfigError, match=r"idle_penalty \(--idle-penalty\) must be at least 0"):
-        TrainConfig(idle_penalty=-0.1).check()
+        TrainConfig(preset="paper", idle_penalty=-0.1).check()
 
 
 def test_run_names_are_readable_and_exact(tmp_path):
-    name = TrainConfig(scene="medium", reward="dense").run_name
-    assert re.fullmatch(r"medium__dense__seed1__[0-9a-f]{8}", name)
-    assert TrainConfig(reward="dense", shield=False, seed=2).label == "medium__dense-noshield"
+    name = TrainConfig(preset="paper", scene="medium", reward="dense").run_name
+    assert re.fullmatch(r"medium__paper__seed1__[0-9a-f]{8}", name)
+    assert TrainConfig(preset="paper", reward="dense", shield=False, seed=2).label == (
+        "paper-noshield"
+    )
     # the shield the reward takes anyway is the same run; any other setting is another run
-    assert TrainConfig(shield=True).run_name == name
-    other = TrainConfig(learning_rate=3e-4)
-    assert other.label == TrainConfig().label and other.run_name != name
+    assert TrainConfig(preset="paper", shield=True).run_name == name
+    other = TrainConfig(preset="paper", learning_rate=3e-4)
+    assert other.label == "paper-lr0.0003" and other.run_name != name
     # two scene files of one stem, and one file edited, are different runs
     for folder in ("a", "b"):
         (tmp_path / folder).mkdir()
         (tmp_path / folder / "house.yaml").write_text((DATA / "medium_with_pear.yaml").read_text())
     (tmp_path / "b" / "house.yaml").write_text((DATA / "medium_with_pear.yaml").read_text() + "\n")
-    a, b = (TrainConfig(scene=str(tmp_path / f / "house.yaml")) for f in "ab")
-    assert a.label == b.label == "house__dense" and a.run_name != b.run_name
-    assert TrainConfig(reward="sparse", shield=True).reward_label == "sparse-shield"
-    assert TrainConfig(reward="sparse", shield=False).reward_label == "sparse"
-    assert TrainConfig(algorithm="ppo", observe_subtask=True).reward_label == "dense-subtask-ppo"
-    assert TrainConfig(navigation=True, target_kl=0.02).reward_label == "dense-nav-kl0.02"
-    assert TrainConfig(navigation=True, anneal_lr=True).reward_label == "dense-nav-anneal"
-    assert TrainConfig(navigation=True, idle_penalty=0.1).reward_label == "dense-nav-idle0.1"
+    a, b = (TrainConfig(preset="paper", scene=str(tmp_path / f / "house.yaml")) for f in "ab")
+    assert a.label == b.label == "paper" and a.run_name != b.run_name
+    assert a.run_name.startswith("house__paper__seed1__")
+    assert TrainConfig(preset="paper", reward="sparse", shield=True).reward_label == "sparse-shield"
+    assert TrainConfig(preset="paper", reward="sparse", shield=False).reward_label == "sparse"
+    assert (
+        TrainConfig(preset="paper", algorithm="ppo", observe_subtask=True).reward_label
+        == "dense-subtask-ppo"
+    )
+    assert (
+        TrainConfig(preset="paper", navigation=True, target_kl=0.02).reward_label
+        == "dense-nav-kl0.02"
+    )
+    assert (
+        TrainConfig(preset="paper", navigation=True, anneal_lr=True).reward_label
+        == "dense-nav-anneal"
+    )
+    assert (
+        TrainConfig(preset="paper", navigation=True, idle_penalty=0.1).reward_label
+        == "dense-nav-idle0.1"
+    )
 
 
 @pytest.mark.slow
 def test_the_lstm_policy_takes_the_sub_task_index_too(tmp_path):
-    config = TrainConfig(scene="medium", observe_subtask=True, frames=2048, eval_episodes=1)
+    config = TrainConfig(
+        preset="paper", scene="medium", observe_subtask=True, frames=2048, eval_episodes=1
+    )
     summary = train(config, tmp_path / "run", progress=False)
-    assert summary["run"].startswith("medium__dense-subtask__seed1__") and summary["updates"] == 1
+    assert (
+        summary["run"] == config.run_name
+        and config.reward_label == "dense-subtask"
+        and summary["updates"] == 1
+    )
 
 
 @pytest.mark.slow
 def test_the_lstm_policy_takes_the_target_too(tmp_path):
-    config = TrainConfig(scene="medium", observe_target=True, frames=2048, eval_episodes=1)
+    config = TrainConfig(
+        preset="paper", scene="medium", observe_target=True, frames=2048, eval_episodes=1
+    )
     summary = train(config, tmp_path / "run", progress=False)
-    assert summary["run"].startswith("medium__dense-target__seed1__") and summary["updates"] == 1
+    assert (
+        summary["run"] == config.run_name
+        and config.reward_label == "dense-target"
+        and summary["updates"] == 1
+    )
 
 
 @pytest.mark.slow
 def test_the_lstm_policy_takes_the_kind_and_the_route(tmp_path):
     config = TrainConfig(
-        scene="medium", observe_kind=True, observe_route=True, frames=2048, eval_episodes=1
+        preset="paper",
+        scene="medium",
+        observe_kind=True,
+        observe_route=True,
+        frames=2048,
+        eval_episodes=1,
     )
     summary = train(config, tmp_path / "run", progress=False)
-    assert summary["run"].startswith("medium__dense-kind-route__seed1__")
+    assert summary["run"] == config.run_name and config.reward_label == "dense-kind-route"
     assert summary["updates"] == 1
 
 
@@ -222,7 +264,9 @@ def test_a_model_that_cannot_be_built_leaves_no_run_folder(tmp_path, monkeypatch
 
     monkeypatch.setitem(BACKENDS, "recurrent-ppo", Broken("recurrent-ppo", "", "", True))
     with pytest.raises(TypeError, match="input_size"):
-        train(TrainConfig(scene="easy", frames=2048), tmp_path / "run", progress=False)
+        train(
+            TrainConfig(preset="paper", scene="easy", frames=2048), tmp_path / "run", progress=False
+        )
     assert not (tmp_path / "run").exists()
 
 
@@ -231,6 +275,7 @@ def test_the_navigation_potential_annealing_and_target_kl_reach_the_trained_mode
     from sb3_contrib import RecurrentPPO
 
     config = TrainConfig(
+        preset="paper",
         scene="easy",
         navigation=True,
         target_kl=0.02,
@@ -239,7 +284,7 @@ def test_the_navigation_potential_annealing_and_target_kl_reach_the_trained_mode
         eval_episodes=1,
     )
     summary = train(config, tmp_path / "run", progress=False)
-    assert summary["run"].startswith("easy__dense-nav-anneal-kl0.02__seed1__")
+    assert summary["run"] == config.run_name and config.reward_label == "dense-nav-anneal-kl0.02"
     assert json.loads((tmp_path / "run" / "config.json").read_text())["navigation"] is True
     model = RecurrentPPO.load(tmp_path / "run" / "model.zip", device="cpu")
     assert model.target_kl == 0.02
@@ -268,7 +313,10 @@ def test_the_greedy_check_prefers_success_then_shorter_episodes():
     assert sorted(ranked, key=GreedyCheck.score) == ranked
     from taskdecomp.problem import resolve
 
-    check = GreedyCheck(TrainConfig(scene="hard"), resolve(TrainConfig(scene="hard")))
+    check = GreedyCheck(
+        TrainConfig(preset="paper", scene="hard"),
+        resolve(TrainConfig(preset="paper", scene="hard")),
+    )
     assert sorted(check.seeds) == sorted(check.optimum) == [0, 1, 2, 3]
     for direction, seed in check.seeds.items():
         check.env.reset(seed=seed)
@@ -300,21 +348,23 @@ def test_a_near_optimal_greedy_check_stops_the_run_with_that_policy(
                 "longest_over_optimum": longest}  # fmt: skip
 
     monkeypatch.setattr(GreedyCheck, "__call__", scripted)
-    config = TrainConfig(scene="easy", frames=20 * 2048, eval_interval=2, stop_when_optimal=1.1,
+    config = TrainConfig(preset="paper", scene="easy", frames=20 * 2048, eval_interval=2, stop_when_optimal=1.1,
                          optimal_measure=measure, eval_episodes=0)  # fmt: skip
     summary = train(config, tmp_path / "run", progress=False)
     # 'longest': the third check is the first with every start within 1.1x; 'mean': the
     # second already has the mean within it (its longest start at 1.3x). The run ends there.
-    assert summary["run"].startswith(f"easy__dense-{label}__seed1__")
+    assert summary["run"] == config.run_name and config.reward_label == f"dense-{label}"
     assert summary["stopped_early"] and summary["updates"] == stop_update
     assert summary["best"]["update"] == stop_update and summary["best"][ratio[0]] == ratio[1]
     final = RecurrentPPO.load(tmp_path / "run" / "model.zip", device="cpu").policy.state_dict()
     at_check = checked[max(checked)]
     assert all(torch.equal(final[k], at_check[k]) for k in final)
     with pytest.raises(ConfigError, match="needs a factor of 1 or more and an eval_interval"):
-        TrainConfig(stop_when_optimal=1.1).check()
+        TrainConfig(preset="paper", stop_when_optimal=1.1).check()
     with pytest.raises(ConfigError, match="unknown optimal_measure 'median'; choose one of"):
-        TrainConfig(stop_when_optimal=1.1, eval_interval=5, optimal_measure="median").check()
+        TrainConfig(
+            preset="paper", stop_when_optimal=1.1, eval_interval=5, optimal_measure="median"
+        ).check()
 
 
 @pytest.mark.slow
@@ -344,18 +394,18 @@ def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(
     monkeypatch.setattr(GreedyCheck, "__call__", lambda self, model: {
         "success_rate": 0.5, "length_over_optimum": 1.0, "longest_over_optimum": 1.0})  # fmt: skip
     # easy with the shield is solved from the first update: the hold of 3 ends at update 3
-    config = TrainConfig(scene="easy", frames=6 * 2048, solved_learning_rate=1e-4, save_interval=4,
+    config = TrainConfig(preset="paper", scene="easy", frames=6 * 2048, solved_learning_rate=1e-4, save_interval=4,
                          eval_episodes=0, **settings)  # fmt: skip
     summary = train(config, tmp_path / "run", progress=False)
-    assert summary["run"].startswith(f"easy__dense-{label}__seed1__")
+    assert summary["run"] == config.run_name and config.reward_label == f"dense-{label}"
     assert rates == [1e-3, 1e-3, 1e-4, 1e-4, 1e-4, 1e-4] and summary["updates"] == 6
     # the checkpoint a resumed run starts from keeps the new rate
     saved = RecurrentPPO.load(tmp_path / "run" / "checkpoints" / "update00004.zip", device="cpu")
     assert saved.learning_rate == 1e-4
     with pytest.raises(ConfigError, match="stop_when_optimal to train on past it"):
-        TrainConfig(stop_when_solved=50, solved_learning_rate=1e-4).check()
+        TrainConfig(preset="paper", stop_when_solved=50, solved_learning_rate=1e-4).check()
     with pytest.raises(ConfigError, match="give one of them too"):
-        TrainConfig(solved_hold=50).check()
+        TrainConfig(preset="paper", solved_hold=50).check()
 
 
 @pytest.mark.slow
@@ -378,10 +428,11 @@ def test_the_best_check_kept_is_the_runs_policy_and_its_evaluation(tmp_path, mon
     settings = dict(scene="easy", frames=6 * 2048, max_steps=100, eval_interval=2, eval_episodes=6)
     runs = {}
     for keep in (False, True):
-        config = TrainConfig(**settings, keep_best=keep)
+        config = TrainConfig(preset="paper", **settings, keep_best=keep)
         runs[keep] = (config, train(config, tmp_path / str(keep), progress=False))
     (config, kept), (_, last) = runs[True], runs[False]
-    assert kept["run"].split("__")[1] == "dense-best" and kept["best"] == last["best"]
+    assert kept["run"] == config.run_name and config.reward_label == "dense-best"
+    assert kept["best"] == last["best"]
     assert kept["best"]["update"] == 4
     # the same training; only which policy is the run's differs
     assert seed_columns(tmp_path / "True" / "log.csv") == seed_columns(
@@ -404,7 +455,7 @@ def test_a_run_none_of_whose_checks_succeeded_keeps_its_last_policy(tmp_path):
     from sb3_contrib import RecurrentPPO
 
     # two updates on hard: the greedy policy succeeds from no start at either check
-    config = TrainConfig(scene="hard", frames=2 * 2048, eval_interval=1, keep_best=True,
+    config = TrainConfig(preset="paper", scene="hard", frames=2 * 2048, eval_interval=1, keep_best=True,
                          eval_episodes=2, max_steps=50)  # fmt: skip
     summary = train(config, tmp_path / "run", progress=False)
     assert summary["best"]["success_rate"] == 0 and summary["best"]["update"] == 1
@@ -421,7 +472,7 @@ def test_a_run_none_of_whose_checks_succeeded_keeps_its_last_policy(tmp_path):
 def test_a_run_stopped_by_the_solved_hold_still_checks_its_final_policy(tmp_path):
     # easy with the shield is solved from the first update; the hold of 2 ends it at update 2,
     # before the first interval's check at 5
-    config = TrainConfig(scene="easy", frames=10 * 2048, stop_when_solved=2, eval_interval=5,
+    config = TrainConfig(preset="paper", scene="easy", frames=10 * 2048, stop_when_solved=2, eval_interval=5,
                          eval_episodes=0)  # fmt: skip
     summary = train(config, tmp_path / "run", progress=False)
     assert summary["stopped_early"] and summary["updates"] == 2
@@ -458,9 +509,11 @@ def test_the_train_command_refuses_bad_flags():
 
 
 def test_a_task_in_words_and_sub_tasks_that_block_every_solution(tmp_path, monkeypatch):
-    config = TrainConfig(scene="hard", task="put the key in the fridge", frames=2048)
-    assert config.label == "hard-key-in-fridge__dense"
-    scene, task = config.scene_and_task()
+    config = TrainConfig(
+        preset="paper", scene="hard", task="put the key in the fridge", frames=2048
+    )
+    assert config.run_name.startswith("hard-key-in-fridge__paper__seed1__")
+    scene, task, _ = config.scene_task_spec()
     assert (task.object, task.support, task.relation) == ("key", "fridge", "in")
     # hard's sub-tasks without putting the key down (the seed code's fault): verify refuses
     import taskdecomp.planner.cache as cache
@@ -471,7 +524,9 @@ def test_a_task_in_words_and_sub_tasks_that_block_every_solution(tmp_path, monke
     plan = {"plan": [], "subtasks": [s.to_dict() for s in broken]}
     monkeypatch.setattr(cache, "cached_plan", lambda scene, tasks, **kwargs: plan)
     with pytest.raises(TaskdecompError, match="verify finds no solution: sub-task 4 of 5"):
-        train(TrainConfig(scene="hard", frames=2048), tmp_path / "run", progress=False)
+        train(
+            TrainConfig(preset="paper", scene="hard", frames=2048), tmp_path / "run", progress=False
+        )
     assert not (tmp_path / "run").exists()
 
 
@@ -574,7 +629,7 @@ def test_a_damaged_checkpoint_or_log_is_refused_and_nothing_is_touched(tmp_path)
 
 @pytest.mark.slow
 def test_a_run_killed_while_writing_a_checkpoint_resumes_from_the_one_before(tmp_path, monkeypatch):
-    config = TrainConfig(scene="medium", seed=5, procs=4, frames_per_proc=64, batch_size=64,
+    config = TrainConfig(preset="paper", scene="medium", seed=5, procs=4, frames_per_proc=64, batch_size=64,
                          frames=8 * 256, max_steps=150, save_interval=2, eval_episodes=0)  # fmt: skip
     train(config, tmp_path / "whole", progress=False)
     # the process dies half-way through this file
@@ -592,14 +647,14 @@ def test_episodes_started_along_the_plan_are_trained_on_not_counted(tmp_path):
 
     def episodes(plan_starts: float) -> list[int]:
         # 40 steps an episode: many end within an update, by the time limit if not sooner
-        config = TrainConfig(scene="medium", plan_starts=plan_starts, frames=2048,
+        config = TrainConfig(preset="paper", scene="medium", plan_starts=plan_starts, frames=2048,
                              max_steps=40, eval_episodes=0)  # fmt: skip
         train(config, tmp_path / config.run_name, progress=False)
         with open(tmp_path / config.run_name / "log.csv") as handle:
             return [int(row["episodes"]) for row in csv.DictReader(handle)]
 
     assert episodes(0.0)[0] > 16 and episodes(1.0) == [0]  # every episode a plan start
-    config = TrainConfig(scene="medium", plan_starts=1.0)
+    config = TrainConfig(preset="paper", scene="medium", plan_starts=1.0)
     assert config.reward_label == "dense-starts1"
     problem = resolve(config)
     assert "plan_start" in make_env(config, problem)().reset(seed=0)[1]

@@ -5,6 +5,7 @@
 # repository's root:
 #   taskdecomp experiment --grid docs/results/houses/candidates.yaml --runs-dir runs/houses
 title: "Generated houses, candidates: the sub-task and its target observed"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house4.yaml

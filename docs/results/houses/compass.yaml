@@ -6,6 +6,7 @@
 # runs are skipped):
 #   taskdecomp experiment --grid docs/results/houses/compass.yaml --runs-dir runs/houses
 title: "Generated houses: the sub-task's kind with the compass in place of the route"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house4.yaml

@@ -3,6 +3,7 @@
 # stopped once success >= 0.9 held for 50 updates. Run from the repository's root:
 #   taskdecomp experiment --grid docs/results/houses/grid.yaml --runs-dir runs/houses
 title: "Generated houses, a pilot: the paper's dense reward and the navigation potential"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house2.yaml

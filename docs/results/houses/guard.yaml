@@ -6,6 +6,7 @@
 # the repository's root (finished runs are skipped, a killed one resumes):
 #   taskdecomp experiment --grid docs/results/houses/guard.yaml --runs-dir runs/houses-stable
 title: "Generated houses: the drops routed, the solved guard"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house4.yaml

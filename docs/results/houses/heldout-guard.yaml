@@ -4,6 +4,7 @@
 # repository's root:
 #   taskdecomp experiment --grid docs/results/houses/heldout-guard.yaml --runs-dir runs/houses-stable
 title: "The held-out four-room house, the drops routed, the solved guard"
+preset: paper
 axes:
   scene: [bench/scenes/four_rooms.yaml]
   seed: [1, 2, 3]

@@ -7,6 +7,7 @@
 # skipped, a killed one resumes):
 #   taskdecomp experiment --grid docs/results/houses/kl.yaml --runs-dir runs/houses-stable
 title: "Generated houses: the drops routed, with a target KL"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house4.yaml

@@ -5,6 +5,7 @@
 # for 50 updates. Run from the repository's root (finished runs are skipped):
 #   taskdecomp experiment --grid docs/results/houses/limit.yaml --runs-dir runs/houses
 title: "Generated houses: a shorter episode limit"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house2.yaml

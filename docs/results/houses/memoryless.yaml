@@ -5,6 +5,7 @@
 # root (finished runs are skipped):
 #   taskdecomp experiment --grid docs/results/houses/memoryless.yaml --runs-dir runs/houses
 title: "Generated houses: the home preset without memory"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house4.yaml

@@ -6,6 +6,7 @@
 # Run from the repository's root (finished runs are skipped):
 #   taskdecomp experiment --grid docs/results/houses/paths-dense.yaml --runs-dir runs/houses
 title: "Generated houses: keeping the ways open, the paper's dense reward"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house2.yaml

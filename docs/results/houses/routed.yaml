@@ -6,6 +6,7 @@
 # repository's root (finished runs are skipped, a killed one resumes):
 #   taskdecomp experiment --grid docs/results/houses/routed.yaml --runs-dir runs/houses-stable
 title: "Generated houses: the home preset with the drops routed"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house4.yaml

@@ -6,6 +6,7 @@
 # one resumes):
 #   taskdecomp experiment --grid docs/results/houses/separate.yaml --runs-dir runs/houses-stable
 title: "Generated houses: the drops routed, the critic separate"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house4.yaml

@@ -6,6 +6,7 @@
 # Run from the repository's root (finished runs are skipped, a killed one resumes):
 #   taskdecomp experiment --grid docs/results/houses/slr.yaml --runs-dir runs/houses-stable
 title: "Generated houses: the learning rate lowered once solved"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house8.yaml

@@ -5,6 +5,7 @@
 # skipped, a killed one resumes):
 #   taskdecomp experiment --grid docs/results/houses/stable.yaml --runs-dir runs/houses-stable
 title: "Generated houses: the home preset over the whole budget"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house2.yaml

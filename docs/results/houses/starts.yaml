@@ -5,6 +5,7 @@
 # repository's root:
 #   taskdecomp experiment --grid docs/results/houses/starts.yaml --runs-dir runs/houses
 title: "Generated houses, a candidate: episodes started along the plan"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house4.yaml

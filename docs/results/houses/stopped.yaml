@@ -6,6 +6,7 @@
 # repository's root (finished runs are skipped, a killed one resumes):
 #   taskdecomp experiment --grid docs/results/houses/stopped.yaml --runs-dir runs/houses-stable
 title: "The drops routed or not, stopped at the solve"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house2.yaml

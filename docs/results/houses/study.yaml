@@ -5,6 +5,7 @@
 # are its first rows. Run from the repository's root (finished runs are skipped):
 #   taskdecomp experiment --grid docs/results/houses/study.yaml --runs-dir runs/houses
 title: "Generated houses: frames to solve as the house grows"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house2.yaml

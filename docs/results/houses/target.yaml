@@ -6,6 +6,7 @@
 # skipped):
 #   taskdecomp experiment --grid docs/results/houses/target.yaml --runs-dir runs/houses
 title: "Generated houses: the target observed, the ways kept open"
+preset: paper
 axes:
   scene:
     - docs/results/houses/scenes/house2.yaml

@@ -10,16 +10,6 @@ title: "A house of three objectives: the home preset and the paper's dense rewar
 axes:
   scene: [docs/results/houses/scenes/house8-three.yaml]
   seed: [1, 2, 3]
-settings: {reward: dense, frames: 614400}
 variants:
-  - navigation: true
-    keep_paths: true
-    observe_kind: true
-    observe_route: true
-    route_drops: true
-    solved_hold: 50
-    solved_guard: 1.5
-    guard_forget: true
-    eval_interval: 10
-    keep_best: true
-  - {stop_when_solved: 50}
+  - {preset: home-v1}
+  - {preset: paper, stop_when_solved: 50}

@@ -149,38 +149,40 @@ def refuse_existing(path: Path | None, force: bool) -> None:
 
 
 def add_config_arguments(parser: argparse.ArgumentParser, skip=()) -> None:
-    """One flag per TrainConfig field, its help from the field's description."""
+    """One flag per TrainConfig field but the preset, its help from the field's description
+    and its default the recommended preset's (the paper's beside it where they differ)."""
     from taskdecomp.train.config import TrainConfig
 
+    shown, paper = TrainConfig(), TrainConfig(preset="paper")
     for item in dataclasses.fields(TrainConfig):
-        if item.name in skip:
+        if item.name in skip or item.name == "preset":
             continue
         flag = "--" + item.name.replace("_", "-")
+        default = getattr(shown, item.name)
+        other = getattr(paper, item.name)
+        note = f"default {default}" + (f"; paper: {other}" if other != default else "")
         if item.type in ("bool", "bool | None"):
             parser.add_argument(flag, action=argparse.BooleanOptionalAction, default=None,
-                                help=item.metadata["help"])  # fmt: skip
+                                help=f"{item.metadata['help']} ({note})")  # fmt: skip
         else:
             kind = {"int": int, "float": float, "float | None": float}.get(str(item.type), str)
             parser.add_argument(
-                flag,
-                type=kind,
-                default=None,
-                help=f"{item.metadata['help']} (default {item.default})",
+                flag, type=kind, default=None, help=f"{item.metadata['help']} ({note})"
             )
 
 
 def config_from(args: argparse.Namespace, **fixed):
-    """The flags given, over the preset ``args.preset`` (the paper's settings without one)."""
+    """The flags given, over the preset ``args.preset`` (the recommended one without one)."""
     from taskdecomp.train.config import TrainConfig
-    from taskdecomp.train.presets import preset_config
+    from taskdecomp.train.presets import DEFAULT_PRESET, preset_config
 
     values = {
         f.name: getattr(args, f.name)
         for f in dataclasses.fields(TrainConfig)
-        if getattr(args, f.name, None) is not None
+        if f.name != "preset" and getattr(args, f.name, None) is not None
     }
     values.update(fixed)
-    return preset_config(getattr(args, "preset", None) or "paper", **values)
+    return preset_config(getattr(args, "preset", None) or DEFAULT_PRESET, **values)
 
 
 def add_backend_arguments(parser: argparse.ArgumentParser) -> None:

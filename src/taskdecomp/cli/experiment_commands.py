@@ -20,8 +20,10 @@ def _grid_from(args: argparse.Namespace):
     from taskdecomp.experiments.grid import GridError, load_grid, parse_grid
 
     if args.grid:
+        if args.preset:
+            raise GridError("--preset is for a grid of flags; a grid file names its own (preset:)")
         return load_grid(args.grid)
-    settings = {}
+    settings = {"preset": args.preset} if args.preset else {}
     for item in args.set or []:
         key, sign, value = item.partition("=")
         if not sign or not key:
@@ -92,7 +94,8 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     if args.force and runs_dir.exists():
         shutil.rmtree(runs_dir)
     grid = Grid.of(("medium",), ("dense", "sparse"), (None,), (1,),
-                   {"frames": args.frames, "stop_when_solved": 10})  # fmt: skip
+                   {"preset": args.preset, "frames": args.frames,
+                    "stop_when_solved": 10})  # fmt: skip
     print(
         "training PPO + LSTM with the dense and the sparse reward, "
         f"{args.frames:,} frames at most each"
@@ -162,6 +165,14 @@ def add_commands(commands) -> None:
     experiment.add_argument(
         "--grid", help="a YAML grid file (axes over any setting, variants, settings)"
     )
+    from taskdecomp.train.presets import ALIASES, DEFAULT_PRESET, PRESETS
+
+    presets = (*PRESETS, *ALIASES)
+    experiment.add_argument(
+        "--preset",
+        choices=presets,
+        help=f"the preset the settings go over (default {DEFAULT_PRESET})",
+    )
     experiment.add_argument("--scenes", nargs="+", default=["medium"])
     experiment.add_argument("--rewards", nargs="+", default=["dense", "sparse"])
     experiment.add_argument(
@@ -188,6 +199,12 @@ def add_commands(commands) -> None:
     demo = commands.add_parser("demo", help="the paper's running example end to end")
     demo.add_argument("--frames", type=bounded_int(2048, 10**10), default=409_600,
                       help="frames at most per run (default 409,600)")  # fmt: skip
+    demo.add_argument(
+        "--preset",
+        choices=presets,
+        default=DEFAULT_PRESET,
+        help=f"the settings both rewards train with (default {DEFAULT_PRESET})",
+    )
     demo.add_argument("--runs-dir", default="runs/demo")
     demo.add_argument("--report", default="out/demo")
     demo.add_argument("--force", action="store_true", help="train again from scratch")

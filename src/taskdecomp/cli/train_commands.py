@@ -69,14 +69,17 @@ def print_summary(summary: dict) -> None:
 
 def add_commands(commands) -> None:
     train = commands.add_parser("train", help="train PPO + LSTM on a reward env (Table A2)")
-    from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS
+    from taskdecomp.train.presets import ALIASES, DEFAULT_PRESET, PRESETS
 
     train.add_argument(
         "--preset",
-        choices=tuple(PRESETS),
+        choices=(*PRESETS, *ALIASES),
         default=DEFAULT_PRESET,
-        help="the settings the flags go over: "
-        + "; ".join(f"{name}: {text}" for name, (_, text) in PRESETS.items())
+        help="the settings the flags go over (the defaults shown are "
+        + f"{DEFAULT_PRESET}'s): "
+        + "; ".join(f"{name}: {preset.text}" for name, preset in PRESETS.items())
+        + "; "
+        + "; ".join(f"{alias}: {name}" for alias, name in ALIASES.items())
         + f" (default {DEFAULT_PRESET})",
     )
     add_config_arguments(train)

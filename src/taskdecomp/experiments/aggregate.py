@@ -88,7 +88,7 @@ def _names(groups: dict[str, list[RunRecord]]) -> dict[str, tuple[str, str]]:
     for (scene, reward), keys in clashes.items():
         if len(keys) == 1:
             continue
-        identities = {key: groups[key][0].config.identity() for key in keys}
+        identities = {key: groups[key][0].config.settings_identity() for key in keys}
         differing = sorted(
             {f for key in keys for f, v in identities[key].items() if f != "seed"
              and any(identities[other].get(f) != v for other in keys)}

@@ -12,6 +12,7 @@ A grid file::
 
     title: The paper's protocol            # optional: the report's title
     publish: .                             # optional: reproduce's folder under --publish
+    preset: paper                          # optional: the settings go over it (home-v1)
     axes: {scene: [medium, hard], reward: [dense, sparse], seed: [1, 2, 3]}
     settings: {frames: 614400, stop_when_solved: 50}
     variants: [{}, {navigation: true}]     # optional
@@ -40,7 +41,7 @@ from taskdecomp.train.config import TrainConfig
 __all__ = ["Grid", "GridError", "bundled_grids", "load_grid"]
 
 SHORT_AXES = {"scenes": "scene", "rewards": "reward", "shields": "shield", "seeds": "seed"}
-FILE_FIELDS = ("title", "publish", "axes", "settings", "variants", *SHORT_AXES)
+FILE_FIELDS = ("title", "publish", "preset", "axes", "settings", "variants", *SHORT_AXES)
 SETTINGS = tuple(f.name for f in dataclasses.fields(TrainConfig))
 MAX_GRID_BYTES = 100_000
 #: the most runs one grid may ask for (a typo in an axis should not start a million runs)
@@ -130,6 +131,8 @@ def parse_grid(data: Any, where: str) -> Grid:
             items = [_shield(item, f"{where}: shields") for item in items]
         axes[name] = tuple(items)
     settings = _check_settings(data.get("settings") or {}, f"{where}: settings")
+    if "preset" in data:
+        settings = {"preset": data["preset"], **settings}
     variants = data.get("variants") or [{}]
     if not isinstance(variants, list):
         raise GridError(f"{where}: variants is a list of settings mappings")

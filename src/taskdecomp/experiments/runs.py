@@ -24,7 +24,11 @@ class RunsError(TaskdecompError):
 
 
 def identity_key(config: TrainConfig, without: tuple[str, ...] = ()) -> str:
-    identity = {k: v for k, v in config.identity().items() if k not in without}
+    """The run's identity as a string; with ``without``, its settings less those (a
+    variant: the runs of one setting but the seed, whichever preset spells them)."""
+    if not without:
+        return json.dumps(config.identity(), sort_keys=True)
+    identity = {k: v for k, v in config.settings_identity().items() if k not in without}
     return json.dumps(identity, sort_keys=True)
 
 

@@ -1,9 +1,13 @@
-"""A training run's settings: the paper's Table A2 with rl-starter-files' defaults.
+"""A training run's settings: a preset (:mod:`taskdecomp.train.presets`) and settings over it.
 
 Holds:
-    TrainConfig -- every setting of one run, each described in a line (the --help). A run is
-        identified by ``identity()``, every setting resolved (the shield, a digest of the
-        scene file), ``run_name`` is ``scene__label__seedN__<hash of the identity>``.
+    TrainConfig -- every setting of one run, each described in a line (the --help), its
+        field defaults the base (the paper's Table A2 with rl-starter-files' defaults) that
+        presets are written over. ``TrainConfig(**settings)`` is the recommended preset with
+        ``settings`` over it, ``TrainConfig(preset="paper", ...)`` the paper's. A run is
+        identified by ``identity()``: its preset, the settings it gives over it (resolved:
+        the shield the reward takes) and a digest of the scene file; ``run_name`` is
+        ``scene__label__seedN__<hash of the identity>``, at most 48 characters.
     ALGORITHMS -- the backends' names (:mod:`taskdecomp.train.backends`).
     OPTIMAL_MEASURES -- what a near-optimal stop bounds: the longest greedy episode, or the mean.
 """
@@ -11,17 +15,19 @@ Holds:
 from __future__ import annotations
 
 import dataclasses
+import functools
 import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from taskdecomp.files import safe_slug
 from taskdecomp.reward_names import REWARDS
-from taskdecomp.train.backends import BACKENDS
-from taskdecomp.train.labels import reward_label, task_label
+from taskdecomp.train.checks import ALGORITHMS, OPTIMAL_MEASURES
+from taskdecomp.train.labels import MAX_RUN_NAME, reward_label, run_label, task_label
+from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS, SCHEMA, resolve_settings
 from taskdecomp.train.settings import (
-    ADDED,
     NONNEGATIVE,
     POSITIVE,
     SEEDS,
@@ -42,15 +48,18 @@ __all__ = [
     "read_run_config",
 ]
 
-ALGORITHMS = tuple(BACKENDS)
-#: what stop_when_optimal bounds -> the greedy check's column (eval.csv) holding it
-OPTIMAL_MEASURES = {"longest": "longest_over_optimum", "mean": "length_over_optimum"}
 
-
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class TrainConfig:
-    """One training run (Table A2; the rest rl-starter-files' defaults)."""
+    """One training run: a preset and settings over it (the field defaults: Table A2, the
+    rest rl-starter-files' defaults)."""
 
+    preset: str = _doc(
+        "the named settings the others go over (presets: "
+        + ", ".join(PRESETS)
+        + "; home is the newest home-vN)",
+        default=DEFAULT_PRESET,
+    )
     scene: str = _doc("a bundled scene or a scene file", default="medium")
     task: str | None = _doc(
         'the task in words, e.g. "put the apple on the table" (default: the scene\'s)',
@@ -220,6 +229,12 @@ class TrainConfig:
         default=False,
     )
 
+    def __init__(self, preset: str = DEFAULT_PRESET, **settings: Any) -> None:
+        name, values = resolve_settings(_base(type(self)), preset, settings)  # type: ignore[arg-type]
+        object.__setattr__(self, "preset", name)
+        for key, value in values.items():
+            object.__setattr__(self, key, value)
+
     @property
     def frames_per_update(self) -> int:
         return self.procs * self.frames_per_proc
@@ -237,12 +252,6 @@ class TrainConfig:
     def task_label(self) -> str:
         """'' for the scene's task, else its words or a spec's hash (:func:`labels.task_label`)."""
         return task_label(self)
-
-    def scene_and_task(self):
-        """The loaded scene and the Task of this run (the scene's default if none given)."""
-
-        scene, task, _ = self.scene_task_spec()
-        return scene, task
 
     def scene_task_spec(self):
         """The loaded scene, the Task and the TaskSpec of this run (None without ``spec`` or
@@ -264,20 +273,43 @@ class TrainConfig:
 
         return {name: getattr(self, name) for name in ADDONS}
 
-    def identity(self) -> dict:
-        """Every setting, resolved: the shield the reward takes, and the sha256 of the scene
-        file's text beside its name, so two files of one stem, or one file edited, are
-        different runs. Two configs are the same run exactly when their identities are
-        equal."""
-        from taskdecomp.scene.loader import scene_text
-
+    def resolved(self) -> dict:
+        """Every setting but the preset, resolved: the shield the reward takes, no recurrence
+        for the algorithms that take no chunk length."""
         data = self.to_dict()
+        del data["preset"]
         data["shield"] = self.shield_on
         if self.algorithm != "recurrent-ppo":
-            data["recurrence"] = None  # the others take no chunk length
+            data["recurrence"] = None
+        return data
+
+    def overrides(self) -> dict:
+        """The settings of this run that differ from its preset's (resolved)."""
+        preset, data = type(self)(preset=self.preset).resolved(), self.resolved()
+        if data["recurrence"] is None:  # an algorithm that takes none: not an override
+            data["recurrence"] = preset["recurrence"]
+        return {k: v for k, v in data.items() if preset[k] != v}
+
+    def settings_identity(self) -> dict:
+        """Every setting resolved and the scene file's sha256, the preset left out: what
+        makes two runs the same variant in a report, whichever preset spells it."""
+        from taskdecomp.scene.loader import scene_text
+
+        data = self.resolved()
         data["scene_sha256"] = hashlib.sha256(scene_text(self.scene).encode()).hexdigest()
-        # the runs from before these settings keep their identity while they are off
-        return {k: v for k, v in data.items() if k not in ("spec", *ADDED) or v}
+        return data
+
+    def identity(self) -> dict:
+        """The schema version, the preset, the overrides, and the sha256 of the scene file's
+        text (two files of one stem, or one file edited, are different runs). Two configs
+        are the same run exactly when their identities are equal; a setting added with a
+        default is no override, so no published run's identity changes with it."""
+        return {
+            "schema": SCHEMA,
+            "preset": self.preset,
+            "overrides": self.overrides(),
+            "scene_sha256": self.settings_identity()["scene_sha256"],
+        }
 
     @property
     def run_id(self) -> str:
@@ -287,93 +319,22 @@ class TrainConfig:
 
     @property
     def label(self) -> str:
-        """scene, task and variant, readable (not unique: ``run_name`` adds the hash)."""
-        return f"{safe_slug(self.scene_label)}{self.task_label}__{self.reward_label}"
+        """The preset and its overrides, short ('home-v1', 'paper-sparse-q-stop50'; scene,
+        task and seed are the run name's own parts)."""
+        return run_label(self.preset, self.overrides())
 
     @property
     def run_name(self) -> str:
-        return f"{self.label}__seed{self.seed}__{self.run_id}"
+        """scene[-task]__label__seedN__hash, the readable part cut to fit MAX_RUN_NAME."""
+        tail = f"__seed{self.seed}__{self.run_id}"
+        readable = f"{safe_slug(self.scene_label)}{self.task_label}__{self.label}"
+        return readable[: MAX_RUN_NAME - len(tail)].rstrip("-_") + tail
 
     def check(self) -> TrainConfig:
         """Raise ConfigError for a setting no run can use; return self."""
-        for item in dataclasses.fields(self):
-            check_value(item.name, str(item.type), getattr(self, item.name), item.metadata["range"])
-        if self.seed + self.procs - 1 > 2**32 - 1:
-            raise ConfigError(
-                f"seed (--seed) {self.seed} + procs {self.procs} - 1 passes 2**32 - 1, "
-                "the largest seed NumPy takes; choose a smaller seed"
-            )
-        if self.reward not in REWARDS:
-            raise ConfigError(
-                f"unknown reward '{self.reward}'; choose one of: {', '.join(REWARDS)}"
-            )
-        if self.spec is not None:
-            from taskdecomp.spec import SpecError, parse_formula
+        from taskdecomp.train.checks import check_config
 
-            try:
-                parse_formula(self.spec)
-            except SpecError as error:
-                raise ConfigError(f"spec (--spec): {error}") from None
-        if self.spec is not None and self.task is not None:
-            raise ConfigError("give the task in words (--task) or as a spec (--spec), not both")
-        if self.spec is not None and self.planner != "optimal":
-            raise ConfigError(
-                "a task with time (--spec) is planned by the optimal planner; leave out --planner"
-            )
-        if self.planner not in ("optimal", "q-learning"):
-            raise ConfigError(
-                f"unknown planner '{self.planner}'; choose one of: optimal, q-learning"
-            )
-        if self.algorithm not in ALGORITHMS:
-            raise ConfigError(
-                f"unknown algorithm '{self.algorithm}'; choose one of: {', '.join(ALGORITHMS)}"
-            )
-        for name in ("rollout_workers", "update_threads"):
-            value = getattr(self, name)
-            if value > (name == "rollout_workers") and self.algorithm != "recurrent-ppo":
-                raise ConfigError(
-                    f"{name} {value} is for recurrent-ppo; leave it out for {self.algorithm}"
-                )
-        if self.frames_per_update < 2:
-            raise ConfigError(
-                f"an update of procs x frames_per_proc = {self.frames_per_update} frame is "
-                "too few for PPO; use at least 2"
-            )
-        if self.frames_per_update % self.batch_size:
-            raise ConfigError(
-                f"batch_size {self.batch_size} must divide the {self.frames_per_update} "
-                "frames of an update"
-            )
-        if self.algorithm == "recurrent-ppo" and (
-            self.frames_per_proc % self.recurrence or self.batch_size % self.recurrence
-        ):
-            raise ConfigError(
-                f"recurrence {self.recurrence} must divide frames_per_proc "
-                f"({self.frames_per_proc}) and batch_size ({self.batch_size}): "
-                "recurrent-ppo trains on chunks of that many steps"
-            )
-        from taskdecomp.train.guard import check_after_solve
-
-        check_after_solve(self)
-        from taskdecomp.reward.addons import check_addons
-        from taskdecomp.reward.wrapper import RewardError
-
-        try:
-            check_addons(self.addon_values())
-        except RewardError as error:
-            raise ConfigError(str(error)) from error
-        if self.keep_best and not self.eval_interval:
-            raise ConfigError("keep_best needs an eval_interval: the greedy checks it keeps from")
-        if self.stop_when_optimal and (self.stop_when_optimal < 1 or not self.eval_interval):
-            raise ConfigError(
-                f"stop_when_optimal {self.stop_when_optimal} needs a factor of 1 or more and "
-                "an eval_interval to check it at (or 0 to stop otherwise)"
-            )
-        if self.optimal_measure not in OPTIMAL_MEASURES:
-            raise ConfigError(
-                f"unknown optimal_measure '{self.optimal_measure}'; choose one of: "
-                f"{', '.join(OPTIMAL_MEASURES)}"
-            )
+        check_config(self)
         return self
 
     def to_dict(self) -> dict:
@@ -381,6 +342,9 @@ class TrainConfig:
 
     @classmethod
     def from_dict(cls, data: dict, where: str = "config") -> TrainConfig:
+        """A config.json's settings; one written before presets (no ``preset``) is over the
+        paper's, as every setting's default then was (the runs of a grid naming another
+        preset are migrated to it: :mod:`taskdecomp.experiments.migrate`)."""
         names = {f.name for f in dataclasses.fields(cls)}
         unknown = sorted(set(data) - names)
         if unknown:
@@ -388,4 +352,10 @@ class TrainConfig:
                 f"{where}: unknown setting(s) {', '.join(unknown)}; "
                 f"known: {', '.join(sorted(names))}"
             )
-        return cls(**data)
+        return cls(**{"preset": "paper", **data})
+
+
+@functools.cache
+def _base(cls: Any) -> dict[str, Any]:
+    """Every setting's field default: the base the presets are written over."""
+    return {f.name: f.default for f in dataclasses.fields(cls) if f.name != "preset"}

@@ -1,7 +1,10 @@
-"""The readable parts of a run's name: the variant and the task.
+"""The readable parts of a run's name, and the variant's description in a report's table.
 
 Holds:
-    reward_label -- the reward, its add-ons and the training settings off the paper's.
+    run_label -- the preset and its overrides, short: a run name's (and TensorBoard's) part.
+    MAX_RUN_NAME -- the longest run name (a run's folder).
+    reward_label -- the reward, its add-ons and the training settings off the paper's, in
+        full: the variant column of a report's table.
     task_label -- the task's words or a spec's hash, '' for the scene's task.
 """
 
@@ -15,7 +18,70 @@ from taskdecomp.reward_names import REWARDS
 if TYPE_CHECKING:
     from taskdecomp.train.config import TrainConfig
 
-__all__ = ["reward_label", "task_label"]
+__all__ = ["MAX_RUN_NAME", "reward_label", "run_label", "task_label"]
+
+MAX_RUN_NAME = 48
+#: a setting's short name in a run label; another setting's is its words' initials
+SHORT = {
+    "navigation": "nav",
+    "keep_paths": "paths",
+    "observe_kind": "kind",
+    "observe_route": "route",
+    "route_drops": "drops",
+    "observe_subtask": "subtask",
+    "observe_target": "target",
+    "solved_hold": "hold",
+    "solved_guard": "guard",
+    "guard_forget": "forget",
+    "keep_best": "best",
+    "eval_interval": "eval",
+    "stop_when_solved": "stop",
+    "stop_when_optimal": "opt",
+    "frames": "f",
+    "learning_rate": "lr",
+    "solved_learning_rate": "slr",
+    "idle_penalty": "idle",
+    "plan_starts": "starts",
+    "separate_critic": "sep",
+    "anneal_lr": "anneal",
+    "target_kl": "kl",
+}
+#: settings named apart in a run name (scene, task, seed), and those of how long or how a
+#: run is measured or computed, not what it trains: in its identity, not its label
+_IN_NAME = ("scene", "task", "spec", "seed", "frames", "eval_episodes", "save_interval",
+            "torch_threads", "update_threads", "verify_budget", "strict_verify")  # fmt: skip
+_VALUE_ALONE = {
+    "reward": lambda v: v,
+    "algorithm": lambda v: {"recurrent-ppo-segment": "segment"}.get(v, v),
+    "planner": lambda v: {"q-learning": "q"}.get(v, v),
+    "optimal_measure": lambda v: v,
+    "shield": lambda v: "shield" if v else "noshield",
+}
+
+
+def _part(name: str, value) -> str:
+    if name in _VALUE_ALONE:
+        return _VALUE_ALONE[name](value)
+    short = SHORT.get(name) or "".join(word[0] for word in name.split("_"))
+    if isinstance(value, bool):
+        return short if value else f"no{short}"
+    if value is None:
+        return f"no{short}"
+    return f"{short}{value:g}" if isinstance(value, float) else f"{short}{value}"
+
+
+def run_label(preset: str, overrides: dict) -> str:
+    """'home-v1' for the preset as it is; each override adds a part, in the order of the
+    settings ('paper-q-segment-stop50', 'home-v1-noguard'), the reward and the algorithm by
+    their names."""
+    reward = overrides.get("reward")
+    parts = [
+        _part(name, value)
+        for name, value in overrides.items()
+        if name not in _IN_NAME
+        and not (name == "shield" and reward is not None and value == REWARDS[reward])
+    ]
+    return "-".join([preset, *parts])
 
 
 def reward_label(config: TrainConfig) -> str:

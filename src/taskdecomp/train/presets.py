@@ -1,65 +1,120 @@
-"""Named sets of training settings: what ``taskdecomp train`` does with no flags, and the
+"""Named, versioned sets of training settings: what every command runs with no flags, and the
 paper's exact settings one flag away.
 
 Holds:
-    PRESETS -- each preset's name -> (its settings over TrainConfig's defaults, one line).
-    DEFAULT_PRESET -- the preset ``taskdecomp train`` takes when none is named.
-    preset_config -- a preset with settings over it, as a checked TrainConfig.
+    Preset -- a name, its settings over the base (TrainConfig's field defaults: the paper's
+        Table A2 with rl-starter-files' defaults) and a line saying what it is.
+    PRESETS -- every preset by name; ALIASES -- other names of a preset ('home').
+    DEFAULT_PRESET -- the recommendation: what ``TrainConfig()``, ``train``, a grid file,
+        ``demo`` and ``reproduce`` take when no preset is named.
+    SCHEMA -- the version of a run's identity (``TrainConfig.identity``).
+    preset_named -- a preset by name or alias, or ConfigError listing them.
+    resolve_settings -- a preset with settings over it: every setting's value.
+    preset_config -- the same as a checked TrainConfig.
 
-TrainConfig's own defaults are the paper's (Algorithm 1's dense reward with the shield,
-Table A2's PPO + LSTM), so that a grid file, a published run and ``reproduce`` mean the
-same runs whatever the command line's default is; a preset fills only the settings a
-command leaves unset.
+A preset's settings never change once runs of it are published: a new recommendation is a
+new version ('home-v2'), the alias moving to it. A run's identity is its preset and the
+settings it gives over it (its overrides), so a setting added later with a default leaves
+every published run's identity, and name, as it was.
 """
 
 from __future__ import annotations
 
-from typing import Any
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
-from taskdecomp.train.config import ConfigError, TrainConfig
+from taskdecomp.train.settings import ConfigError
 
-__all__ = ["DEFAULT_PRESET", "PRESETS", "preset_config"]
+if TYPE_CHECKING:
+    from taskdecomp.train.config import TrainConfig
 
-PRESETS: dict[str, tuple[dict[str, Any], str]] = {
-    "home": (
-        {
-            "navigation": True,
-            "keep_paths": True,
-            "observe_kind": True,
-            "observe_route": True,
-            "route_drops": True,
-            "solved_hold": 50,
-            "solved_guard": 1.5,
-            "guard_forget": True,
-            "eval_interval": 10,
-            "keep_best": True,
-        },
-        "the houses study's recommendation: the paper's dense reward with the navigation "
-        "potential and the ways kept open; the policy told the sub-task's kind and the way "
-        "to its target, a drop's way leading into the room where the plan goes on; once "
-        "success has held 0.9 for 50 updates, an update after which the episodes take 1.5x "
-        "the frames is undone and the memory it wrote cleared (recurrent-ppo); the run's "
-        "policy is the best of its greedy checks, one every 10 updates",
-    ),
-    "paper": ({}, "the paper's: Algorithm 1's dense reward with the shield, Table A2's PPO"),
+__all__ = [
+    "ALIASES",
+    "DEFAULT_PRESET",
+    "PRESETS",
+    "SCHEMA",
+    "Preset",
+    "preset_config",
+    "preset_named",
+    "resolve_settings",
+]
+
+#: the version of a run's identity: {schema, preset, overrides, scene_sha256}
+SCHEMA = 2
+
+
+@dataclass(frozen=True)
+class Preset:
+    name: str
+    settings: dict[str, Any] = field(default_factory=dict)
+    text: str = ""
+
+
+PRESETS: dict[str, Preset] = {
+    preset.name: preset
+    for preset in (
+        Preset(
+            "home-v1",
+            {
+                "navigation": True,
+                "keep_paths": True,
+                "observe_kind": True,
+                "observe_route": True,
+                "route_drops": True,
+                "solved_hold": 50,
+                "solved_guard": 1.5,
+                "guard_forget": True,
+                "eval_interval": 10,
+                "keep_best": True,
+            },
+            "the houses study's recommendation (2026-12-15): the paper's dense reward with "
+            "the navigation potential and the ways kept open; the policy told the sub-task's "
+            "kind and the way to its target, a drop's way leading into the room where the plan "
+            "goes on; once success has held 0.9 for 50 updates, an update after which the "
+            "episodes take 1.5x the frames is undone and the memory it wrote cleared "
+            "(recurrent-ppo); the run's policy is the best of its greedy checks, one every 10 "
+            "updates",
+        ),
+        Preset(
+            "paper",
+            {},
+            "the paper's: Algorithm 1's dense reward with the shield, Table A2's PPO + LSTM",
+        ),
+    )
 }
-DEFAULT_PRESET = "home"
+ALIASES = {"home": "home-v1"}
+DEFAULT_PRESET = "home-v1"
 
 
-def preset_config(name: str = DEFAULT_PRESET, **settings: Any) -> TrainConfig:
-    """The preset ``name``'s settings, ``settings`` over them, the rest TrainConfig's
-    defaults; checked.
+def preset_named(name: str) -> Preset:
+    """The preset called ``name`` (or an alias of it), or ConfigError listing them."""
+    preset = PRESETS.get(ALIASES.get(name, name))
+    if preset is None:
+        known = [*PRESETS, *(f"{a} (= {n})" for a, n in ALIASES.items())]
+        raise ConfigError(f"no preset called {name!r}; the presets: {', '.join(known)}")
+    return preset
 
-    The preset's solved guard is recurrent-ppo's: another algorithm leaves it out, and
-    so does ``solved_guard=0``, the preset's hold and memory clearing with it (unless
-    given, or solved_learning_rate uses the hold). ``eval_interval=0`` leaves out keeping
-    the best check (unless given).
+
+def resolve_settings(
+    base: dict[str, Any], name: str, settings: dict[str, Any]
+) -> tuple[str, dict[str, Any]]:
+    """(the preset's own name, every setting): ``base``, the preset's over it, ``settings``
+    over those.
+
+    The preset's solved guard acts in recurrent-ppo alone: another algorithm given leaves it
+    out, and so does ``solved_guard=0``, with the hold and the memory clearing that serve it
+    (unless given, or solved_learning_rate uses the hold); ``eval_interval=0`` leaves out
+    keeping the best check (unless given). Each is a component turned off whole.
     """
-    if name not in PRESETS:
-        raise ConfigError(f"no preset called {name!r}; the presets: {', '.join(PRESETS)}")
-    merged = {**PRESETS[name][0], **settings}
+    preset = preset_named(name)
+    unknown = sorted(set(settings) - set(base))
+    if unknown:
+        raise ConfigError(
+            f"unknown setting(s) {', '.join(unknown)}; known: {', '.join(sorted(base))}"
+        )
+    merged = {**preset.settings, **settings}
     if (
-        merged.get("algorithm", "recurrent-ppo") != "recurrent-ppo"
+        merged.get("algorithm", base["algorithm"]) != "recurrent-ppo"
         and "solved_guard" not in settings
     ):
         merged.pop("solved_guard", None)
@@ -73,4 +128,11 @@ def preset_config(name: str = DEFAULT_PRESET, **settings: Any) -> TrainConfig:
         merged.pop("guard_forget", None)
     if not merged.get("eval_interval") and "keep_best" not in settings:
         merged.pop("keep_best", None)
-    return TrainConfig(**merged).check()
+    return preset.name, {**base, **merged}
+
+
+def preset_config(name: str = DEFAULT_PRESET, **settings: Any) -> TrainConfig:
+    """The preset ``name`` with ``settings`` over it, checked."""
+    from taskdecomp.train.config import TrainConfig
+
+    return TrainConfig(preset=name, **settings).check()

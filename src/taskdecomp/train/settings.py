@@ -67,23 +67,6 @@ POSITIVE = Range(1, None)
 NONNEGATIVE = Range(0, None)
 
 
-#: settings added after runs were published: left out of a run's identity while off
-ADDED = (
-    "observe_target",
-    "plan_starts",
-    "update_threads",
-    "keep_paths",
-    "observe_kind",
-    "observe_route",
-    "route_drops",
-    "solved_hold",
-    "separate_critic",
-    "solved_guard",
-    "guard_forget",
-    "keep_best",
-)
-
-
 def _doc(text: str, rule: Range | None = None, **kwargs):
     return field(metadata={"help": text, "range": rule}, **kwargs)
 

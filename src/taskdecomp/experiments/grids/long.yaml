@@ -2,6 +2,7 @@
 # paper's dense reward, ours, and ours with PPO on the sub-task index).
 title: "Trained the whole budget: the paper's dense reward and ours, never stopped"
 publish: long
+preset: paper
 axes:
   scene: [medium, hard]
   seed: [1, 2, 3]

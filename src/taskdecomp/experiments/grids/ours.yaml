@@ -4,6 +4,7 @@
 # a tenth of the learning rate once solved.
 title: The paper's protocol, reproduced, the shield measured apart, and ours
 publish: .
+preset: paper
 axes:
   scene: [medium, hard]
   seed: [1, 2, 3]

@@ -3,6 +3,7 @@
 # updates.
 title: The paper's protocol, reproduced, the shield measured apart, and ours
 publish: .
+preset: paper
 axes:
   scene: [easy, medium, hard]
   reward: [dense, sparse]

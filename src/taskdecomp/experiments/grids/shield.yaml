@@ -2,6 +2,7 @@
 # potential-based shaping both ways; the paper's protocol otherwise.
 title: The paper's protocol, reproduced, the shield measured apart, and ours
 publish: .
+preset: paper
 axes:
   scene: [medium, hard]
   seed: [1, 2, 3]

@@ -4,6 +4,7 @@
 # Table A2's budget, stopped once success >= 0.9 held for 50 updates.
 title: "Tasks with time: ordered, with a constraint, both; dense vs sparse"
 publish: temporal
+preset: paper
 axes:
   reward: [dense, sparse]
   seed: [1, 2, 3]

@@ -4,6 +4,7 @@
 # recurrent-ppo-segment (sb3-contrib's whole-segment RecurrentPPO) with the same settings.
 title: "The default trainer (truncated BPTT, recurrence 8) on the paper's protocol"
 publish: trainer
+preset: paper
 axes:
   scene: [easy, medium, hard]
   seed: [1, 2, 3]

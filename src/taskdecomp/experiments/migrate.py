@@ -1,0 +1,69 @@
+"""Published runs moved to the run names of presets (schema 2): run once on docs/results.
+
+A run written before presets has a config.json of every setting and no preset; its name
+was ``scene__<every setting off the paper's>__seedN__<hash of all settings>``. Migrated,
+its config.json names its preset (the paper's, as every default then was, unless a grid
+file that made it names another: forget.yaml's home-v1), its summary.json the new run name,
+and its folder is renamed to that name. Nothing else changes: the report's tables describe
+the variants by their settings, as before.
+
+    python -m taskdecomp.experiments.migrate docs/results [GRID.yaml ...]
+
+Holds:
+    migrate_runs -- the run folders under a root, migrated; returns (old, new) names.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from taskdecomp.experiments.grid import bundled_grids, load_grid
+from taskdecomp.files import write_json
+from taskdecomp.train.config import TrainConfig
+
+__all__ = ["migrate_runs"]
+
+
+def _grid_presets(grid_files: list[Path]) -> dict[str, str]:
+    """The settings (as JSON) of every run of the grids -> the preset its grid names."""
+    grids = [*bundled_grids().values(), *(load_grid(path) for path in grid_files)]
+    return {
+        json.dumps(config.resolved(), sort_keys=True): config.preset
+        for grid in grids
+        for config in grid.configs()
+    }
+
+
+def migrate_runs(root: Path, grid_files: list[Path]) -> list[tuple[str, str]]:
+    """Every run folder under ``root`` whose config.json names no preset, migrated."""
+    presets = _grid_presets(grid_files)
+    moved = []
+    for config_path in sorted(root.rglob("config.json")):
+        run_dir = config_path.parent
+        data = json.loads(config_path.read_text())
+        if "preset" in data:
+            continue
+        legacy = TrainConfig.from_dict(data, str(config_path))
+        preset = presets.get(json.dumps(legacy.resolved(), sort_keys=True), "paper")
+        config = TrainConfig.from_dict({"preset": preset, **data}, str(config_path))
+        write_json(config_path, {"preset": preset, **data})
+        summary = run_dir / "summary.json"
+        if summary.is_file():
+            record = json.loads(summary.read_text())
+            record["run"] = config.run_name
+            write_json(summary, record)
+        target = run_dir.with_name(config.run_name)
+        if target != run_dir:
+            if target.exists():
+                raise SystemExit(f"{target}: two published runs of one identity")
+            run_dir.rename(target)
+        moved.append((run_dir.name, config.run_name))
+    return moved
+
+
+if __name__ == "__main__":
+    root, *grids = sys.argv[1:]
+    for old, new in migrate_runs(Path(root), [Path(g) for g in grids]):
+        print(f"{old} -> {new}")

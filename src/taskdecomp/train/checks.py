@@ -1,0 +1,101 @@
+"""The checks of a run's settings together: what no run can use, said with the fix.
+
+Holds:
+    check_config -- ConfigError for a setting out of range, or settings that cannot go
+        together (each message names the flag).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from typing import TYPE_CHECKING
+
+from taskdecomp.reward_names import REWARDS
+from taskdecomp.train.backends import BACKENDS
+from taskdecomp.train.settings import ConfigError, check_value
+
+if TYPE_CHECKING:
+    from taskdecomp.train.config import TrainConfig
+
+__all__ = ["check_config"]
+
+ALGORITHMS = tuple(BACKENDS)
+#: what stop_when_optimal bounds -> the greedy check's column (eval.csv) holding it
+OPTIMAL_MEASURES = {"longest": "longest_over_optimum", "mean": "length_over_optimum"}
+
+
+def check_config(config: TrainConfig) -> None:
+    for item in dataclasses.fields(config):
+        check_value(item.name, str(item.type), getattr(config, item.name), item.metadata["range"])
+    if config.seed + config.procs - 1 > 2**32 - 1:
+        raise ConfigError(
+            f"seed (--seed) {config.seed} + procs {config.procs} - 1 passes 2**32 - 1, "
+            "the largest seed NumPy takes; choose a smaller seed"
+        )
+    if config.reward not in REWARDS:
+        raise ConfigError(f"unknown reward '{config.reward}'; choose one of: {', '.join(REWARDS)}")
+    if config.spec is not None:
+        from taskdecomp.spec import SpecError, parse_formula
+
+        try:
+            parse_formula(config.spec)
+        except SpecError as error:
+            raise ConfigError(f"spec (--spec): {error}") from None
+    if config.spec is not None and config.task is not None:
+        raise ConfigError("give the task in words (--task) or as a spec (--spec), not both")
+    if config.spec is not None and config.planner != "optimal":
+        raise ConfigError(
+            "a task with time (--spec) is planned by the optimal planner; leave out --planner"
+        )
+    if config.planner not in ("optimal", "q-learning"):
+        raise ConfigError(f"unknown planner '{config.planner}'; choose one of: optimal, q-learning")
+    if config.algorithm not in ALGORITHMS:
+        raise ConfigError(
+            f"unknown algorithm '{config.algorithm}'; choose one of: {', '.join(ALGORITHMS)}"
+        )
+    for name in ("rollout_workers", "update_threads"):
+        value = getattr(config, name)
+        if value > (name == "rollout_workers") and config.algorithm != "recurrent-ppo":
+            raise ConfigError(
+                f"{name} {value} is for recurrent-ppo; leave it out for {config.algorithm}"
+            )
+    if config.frames_per_update < 2:
+        raise ConfigError(
+            f"an update of procs x frames_per_proc = {config.frames_per_update} frame is "
+            "too few for PPO; use at least 2"
+        )
+    if config.frames_per_update % config.batch_size:
+        raise ConfigError(
+            f"batch_size {config.batch_size} must divide the {config.frames_per_update} "
+            "frames of an update"
+        )
+    if config.algorithm == "recurrent-ppo" and (
+        config.frames_per_proc % config.recurrence or config.batch_size % config.recurrence
+    ):
+        raise ConfigError(
+            f"recurrence {config.recurrence} must divide frames_per_proc "
+            f"({config.frames_per_proc}) and batch_size ({config.batch_size}): "
+            "recurrent-ppo trains on chunks of that many steps"
+        )
+    from taskdecomp.train.guard import check_after_solve
+
+    check_after_solve(config)
+    from taskdecomp.reward.addons import check_addons
+    from taskdecomp.reward.wrapper import RewardError
+
+    try:
+        check_addons(config.addon_values())
+    except RewardError as error:
+        raise ConfigError(str(error)) from error
+    if config.keep_best and not config.eval_interval:
+        raise ConfigError("keep_best needs an eval_interval: the greedy checks it keeps from")
+    if config.stop_when_optimal and (config.stop_when_optimal < 1 or not config.eval_interval):
+        raise ConfigError(
+            f"stop_when_optimal {config.stop_when_optimal} needs a factor of 1 or more and "
+            "an eval_interval to check it at (or 0 to stop otherwise)"
+        )
+    if config.optimal_measure not in OPTIMAL_MEASURES:
+        raise ConfigError(
+            f"unknown optimal_measure '{config.optimal_measure}'; choose one of: "
+            f"{', '.join(OPTIMAL_MEASURES)}"
+        )
