@@ -1,4 +1,4 @@
-"""Scene files: the bundled scenes as DESIGN.md draws them, and every bad input named."""
+"""Scene files: the bundled scenes as the paper draws them, and every bad input named."""
 
 from __future__ import annotations
 

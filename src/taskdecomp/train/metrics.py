@@ -3,7 +3,8 @@
 Holds:
     LOG_COLUMNS -- the columns of a run's ``log.csv``, one row per update.
     update_row -- one row from the episodes that ended in an update.
-    frames_to_solve -- DESIGN.md's definition, on a list of rows.
+    frames_to_solve -- the frames of the first update after which success stays at 0.9 or
+        more, on a list of rows.
     read_log -- a run's log.csv as a list of dicts of floats (None for empty cells).
 """
 
