@@ -293,9 +293,9 @@ def test_the_navigation_potential_annealing_and_target_kl_reach_the_trained_mode
     rates = [group["lr"] for group in model.policy.optimizer.param_groups]
     assert rates and all(rate < config.learning_rate for rate in rates)
     from taskdecomp.problem import read_problem
-    from taskdecomp.train.envs import make_env
+    from taskdecomp.train.envs import env_factory
 
-    env = make_env(config, read_problem(tmp_path / "run" / "problem.json"))()
+    env = env_factory(config, read_problem(tmp_path / "run" / "problem.json"))()
     assert env.get_wrapper_attr("_phi") is not None  # the navigation add-on is on
     env.reset(seed=0)
     assert "shaping" in env.step(2)[4]
@@ -643,7 +643,7 @@ def test_a_run_killed_while_writing_a_checkpoint_resumes_from_the_one_before(tmp
 
 def test_episodes_started_along_the_plan_are_trained_on_not_counted(tmp_path):
     from taskdecomp.problem import resolve
-    from taskdecomp.train.envs import make_env
+    from taskdecomp.train.envs import env_factory
 
     def episodes(plan_starts: float) -> list[int]:
         # 40 steps an episode: many end within an update, by the time limit if not sooner
@@ -657,5 +657,5 @@ def test_episodes_started_along_the_plan_are_trained_on_not_counted(tmp_path):
     config = TrainConfig(preset="paper", scene="medium", plan_starts=1.0)
     assert config.reward_label == "dense-starts1"
     problem = resolve(config)
-    assert "plan_start" in make_env(config, problem)().reset(seed=0)[1]
-    assert "plan_start" not in make_env(config, problem, evaluation=True)().reset(seed=0)[1]
+    assert "plan_start" in env_factory(config, problem)().reset(seed=0)[1]
+    assert "plan_start" not in env_factory(config, problem, evaluation=True)().reset(seed=0)[1]

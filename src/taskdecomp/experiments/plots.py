@@ -123,11 +123,11 @@ def rollout_gif(run_dir: Path, path: Path, seed: int = 10_000, max_frames: int =
     from PIL import Image
 
     from taskdecomp.problem import problem_of_run
-    from taskdecomp.train.envs import make_env
+    from taskdecomp.train.envs import env_factory
     from taskdecomp.train.trainer import load_model
 
     config, model = load_model(run_dir)
-    env = make_env(config, problem_of_run(run_dir, config), True, render_mode="rgb_array")()
+    env = env_factory(config, problem_of_run(run_dir, config), True, render_mode="rgb_array")()
     obs, _ = env.reset(seed=seed)
     scene_env: Any = env.unwrapped
     images = [scene_env.get_frame(highlight=True, tile_size=24)]

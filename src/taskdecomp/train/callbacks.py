@@ -31,7 +31,7 @@ from taskdecomp.files import write_atomically
 from taskdecomp.train.checkpoint import clear_memory, save_checkpoint, set_learning_rate
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.evaluation import GreedyCheck
-from taskdecomp.train.guard import Guard, judge
+from taskdecomp.train.guard import Guard, guard_hold, judge
 from taskdecomp.train.metrics import LOG_COLUMNS, solved_for, update_row
 
 __all__ = ["EVAL_COLUMNS", "RunState", "callbacks_for"]
@@ -179,8 +179,8 @@ class SolvedHold(_Job):
         held, solved = config.stop_when_solved, solved_for(self.run.rows)
         if held and solved >= held and not config.stop_when_optimal:
             self.run.stop = True
-        # the lower rate's hold: its own, else the stop's in a run trained on past it
-        lower = config.solved_hold or (held if config.stop_when_optimal else 0)
+        # the lower rate's hold: the guard's (its own, else the stop's in a run trained on)
+        lower = guard_hold(config)
         if config.solved_learning_rate is not None and lower and solved >= lower:
             set_learning_rate(self.model, config.solved_learning_rate)
 

@@ -3,7 +3,7 @@
 Holds:
     PolicyObservation -- keeps the image (and the sub-task index) of the observation; SB3
         takes no text space, and rl-starter-files' network reads the image alone.
-    make_env -- a thunk for a vector env: reward env (+ add-ons) -> PolicyObservation ->
+    env_factory -- a thunk for a vector env: reward env (+ add-ons) -> PolicyObservation ->
         Monitor.
     make_vec_env -- ``procs`` envs seeded ``seed, seed + 1, ...``, in one process or in
         rollout worker processes (:mod:`taskdecomp.train.workers`).
@@ -25,7 +25,7 @@ from taskdecomp.reward import make_reward_env
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.network import VECTORS
 
-__all__ = ["InfoCopyVecEnv", "PolicyObservation", "make_env", "make_vec_env", "vec_env_of"]
+__all__ = ["InfoCopyVecEnv", "PolicyObservation", "env_factory", "make_vec_env", "vec_env_of"]
 
 MONITOR_KEYS = ("success", "subtasks_done")
 
@@ -45,7 +45,7 @@ class PolicyObservation(gym.ObservationWrapper):
         return {k: observation[k] for k in self.keys}
 
 
-def make_env(
+def env_factory(
     config: TrainConfig, problem, evaluation: bool = False, **env_kwargs
 ) -> Callable[[], gym.Env]:
     """A thunk making one training env of ``problem`` (:class:`taskdecomp.problem.Problem`);
@@ -77,7 +77,7 @@ def make_env(
 def make_vec_env(config: TrainConfig, problem) -> VecEnv:
     """``config.procs`` envs seeded ``seed, seed + 1, ...``, in this process or in
     ``config.rollout_workers`` worker processes."""
-    fns = [make_env(config, problem) for _ in range(config.procs)]
+    fns = [env_factory(config, problem) for _ in range(config.procs)]
     vec_env = vec_env_of(fns, config.rollout_workers)
     vec_env.seed(config.seed)
     return vec_env

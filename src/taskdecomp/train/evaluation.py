@@ -15,7 +15,7 @@ import numpy as np
 import torch
 
 from taskdecomp.train.config import OPTIMAL_MEASURES, TrainConfig
-from taskdecomp.train.envs import make_env
+from taskdecomp.train.envs import env_factory
 
 __all__ = ["GreedyCheck", "episode", "evaluate"]
 
@@ -43,7 +43,7 @@ class GreedyCheck:
     looping), so a check costs at most twice the optimum's steps per direction."""
 
     def __init__(self, config: TrainConfig, problem, first_seed: int = 10_000) -> None:
-        self.env = make_env(config, problem, evaluation=True)()
+        self.env = env_factory(config, problem, evaluation=True)()
         self.optimum = problem.optimum
         self.seeds: dict[int, int] = {}
         for seed in range(first_seed, first_seed + 1000):
@@ -84,7 +84,7 @@ def evaluate(config: TrainConfig, model, episodes: int, problem, seed: int = 10_
     """Rollouts of the trained policy, greedy (argmax) and sampled (as rl-starter-files'
     evaluate does): success rate and mean length, beside verify's optimum for the same start
     directions (with the sub-tasks when the shield is on, of the goal alone when it is off)."""
-    env = make_env(config, problem, evaluation=True)()
+    env = env_factory(config, problem, evaluation=True)()
     optimum = problem.optimum
     result = {"episodes": episodes, "optimum_by_direction": {str(k): v for k, v in optimum.items()}}
     for mode in ("greedy", "sampled"):
