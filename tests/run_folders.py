@@ -10,7 +10,10 @@ from pathlib import Path
 import pytest
 
 from taskdecomp.train.config import TrainConfig
-from taskdecomp.train.metrics import LOG_COLUMNS, TIMING_COLUMNS
+from taskdecomp.train.metrics import LOG_COLUMNS
+
+#: columns that depend on the machine's speed, not on the seed
+TIMING_COLUMNS = ("fps", "seconds")
 
 
 def write_run(runs: Path, config: TrainConfig, rates, seconds_per_update: int = 1) -> Path:

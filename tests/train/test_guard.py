@@ -11,7 +11,7 @@ from torch import nn
 import taskdecomp.train.guard as guard_module
 from run_folders import seed_columns, train_killed_writing
 from taskdecomp.train.config import ConfigError, TrainConfig
-from taskdecomp.train.guard import DELAY, WINDOW, Guard, judge
+from taskdecomp.train.guard import DELAY, WINDOW, Guard, GuardRule, judge
 
 
 def row(update: int, success: float | None, episodes: int) -> dict:
@@ -28,7 +28,7 @@ def test_the_guard_keeps_the_policies_that_passed_and_puts_an_earlier_one_back()
         verdicts = []
         for r in new:
             rows.append(r)
-            verdicts.append(judge(guard, rows, config, policy))
+            verdicts.append(judge(guard, rows, GuardRule.of(config), policy))
         return verdicts
 
     def nudge() -> None:  # an update: the weights move, Adam's state with them

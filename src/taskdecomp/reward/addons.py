@@ -9,7 +9,8 @@ Holds:
         TrainConfig field; see the Extending page of the docs).
     apply_addons -- wrap a core reward env in the add-ons whose values are on.
     addon_label -- the run-label part of the add-ons that are on ('-nav-idle0.1').
-    check_addons -- the add-on values checked, each and together.
+    check_addons -- the add-on values checked, each and together (make_reward_env's).
+    check_needs -- the add-ons on together with the ones they work on (TrainConfig's).
 
 The add-ons change the reward by adding to it, so the order they are stacked in fixes the
 order of a float sum: ``layer`` (lowest innermost) keeps that order the same in every run.
@@ -42,6 +43,7 @@ __all__ = [
     "addon_label",
     "apply_addons",
     "check_addons",
+    "check_needs",
     "register_addon",
     "split_addons",
 ]
@@ -197,11 +199,17 @@ def check_addons(values: Mapping[str, Any]) -> dict[str, Any]:
     """The add-on values checked, or RewardError for a bad one or one on without the add-on
     it works on."""
     checked = {name: ADDONS[name].check(name, value) for name, value in values.items()}
-    for name, value in checked.items():
-        needs, off = ADDONS[name].needs, ADDONS[name].off
-        if needs and value != off and checked.get(needs, ADDONS[needs].off) == ADDONS[needs].off:
-            raise RewardError(f"{name} works on {needs}: turn {needs} on too, or {name} off")
+    check_needs(checked)
     return checked
+
+
+def check_needs(values: Mapping[str, Any]) -> None:
+    """RewardError for an add-on on without the add-on it works on (the values themselves
+    checked already: a TrainConfig's by its fields' ranges)."""
+    for name, value in values.items():
+        needs, off = ADDONS[name].needs, ADDONS[name].off
+        if needs and value != off and values.get(needs, ADDONS[needs].off) == ADDONS[needs].off:
+            raise RewardError(f"{name} works on {needs}: turn {needs} on too, or {name} off")
 
 
 def split_addons(kwargs: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:

@@ -1,4 +1,6 @@
-"""The trainer's jobs during ``learn``, one SB3 callback each, sharing one RunState.
+"""The trainer's jobs during ``learn``, one SB3 callback each, sharing one RunState (the
+log rows, the best check, the guard's state); each takes its own settings, and only
+``callbacks_for`` reads the run's config.
 
 Holds:
     RunState -- what the callbacks share: the update count, the log rows, the best greedy
@@ -31,7 +33,7 @@ from taskdecomp.files import write_atomically
 from taskdecomp.train.checkpoint import clear_memory, save_checkpoint, set_learning_rate
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.evaluation import GreedyCheck
-from taskdecomp.train.guard import Guard, guard_hold, judge
+from taskdecomp.train.guard import Guard, GuardRule, guard_hold, judge
 from taskdecomp.train.metrics import LOG_COLUMNS, solved_for, update_row
 
 __all__ = ["EVAL_COLUMNS", "RunState", "callbacks_for"]
@@ -102,15 +104,15 @@ class UpdateLog(_Job):
 
 
 class ProgressBar(_Job):
+    def __init__(self, run: RunState, frames: int, label: str) -> None:
+        super().__init__(run)
+        self.frames, self.label = frames, label
+
     def _on_training_start(self) -> None:
         from tqdm import tqdm
 
-        self.bar = tqdm(
-            total=self.run.config.frames,
-            initial=self.num_timesteps,
-            unit="frames",
-            desc=self.run.config.label,
-        )
+        self.bar = tqdm(total=self.frames, initial=self.num_timesteps, unit="frames",
+                        desc=self.label)  # fmt: skip
 
     def _on_rollout_end(self) -> None:
         row = self.run.rows[-1]
@@ -124,32 +126,40 @@ class ProgressBar(_Job):
 
 
 class Checkpoints(_Job):
-    def __init__(self, run: RunState) -> None:
+    """A checkpoint every ``every`` updates."""
+
+    def __init__(self, run: RunState, every: int) -> None:
         super().__init__(run)
-        self.saved_update = run.update
+        self.every, self.saved_update = every, run.update
 
     def _on_rollout_start(self) -> None:
         # after the previous update's optimisation: what a resumed run must start from
         update = self.run.update
-        if update and update % self.run.config.save_interval == 0 and update != self.saved_update:
+        if update and update % self.every == 0 and update != self.saved_update:
             save_checkpoint(self.model, self.run, self.run.run_dir)
             self.saved_update = update
 
 
 class GreedyChecks(_Job):
-    def __init__(self, run: RunState, check: GreedyCheck) -> None:
+    """A greedy check every ``every`` updates, the best kept as best_model.zip; with a
+    ``stop`` factor, the run stops at a check within it of verify's optimum (by ``measure``)
+    once success has held ``hold`` updates (0: at once)."""
+
+    def __init__(self, run: RunState, check: GreedyCheck, every: int, stop: float = 0.0,
+                 measure: str = "longest", hold: int = 0) -> None:  # fmt: skip
         super().__init__(run)
-        self.check = check
+        self.check, self.every = check, every
+        self.stop, self.measure, self.hold = stop, measure, hold
         self.checked_update: int | None = None
 
     def _on_rollout_start(self) -> None:
-        if self.run.update and self.run.update % self.run.config.eval_interval == 0:
+        if self.run.update and self.run.update % self.every == 0:
             self.run_check()
 
     def run_check(self) -> None:
         """Check the policy of the current update (once); a better one than the best so far
         (more successes, then shorter episodes) becomes best_model.zip."""
-        run, config = self.run, self.run.config
+        run = self.run
         if run.update == self.checked_update:
             return
         self.checked_update = run.update
@@ -164,34 +174,44 @@ class GreedyChecks(_Job):
         for key in ("success_rate", "length_over_optimum"):
             if result[key] is not None:
                 self.logger.record(f"greedy/{key}", result[key])
-        factor, held = config.stop_when_optimal, config.stop_when_solved
         if (
-            factor
-            and GreedyCheck.near_optimal(result, factor, config.optimal_measure)
-            and (not held or solved_for(run.rows) >= held)
+            self.stop
+            and GreedyCheck.near_optimal(result, self.stop, self.measure)
+            and (not self.hold or solved_for(run.rows) >= self.hold)
         ):
             run.stop = True  # the final model is this checked policy
 
 
 class SolvedHold(_Job):
+    """Once success has held: the stop after ``stop`` updates (0: none), and the learning
+    rate ``rate`` from ``rate_hold`` updates on (None: the rate throughout)."""
+
+    def __init__(self, run: RunState, stop: int, rate: float | None, rate_hold: int) -> None:
+        super().__init__(run)
+        self.stop, self.rate, self.rate_hold = stop, rate, rate_hold
+
     def _on_rollout_end(self) -> None:
-        config = self.run.config
-        held, solved = config.stop_when_solved, solved_for(self.run.rows)
-        if held and solved >= held and not config.stop_when_optimal:
+        solved = solved_for(self.run.rows)
+        if self.stop and solved >= self.stop:
             self.run.stop = True
-        # the lower rate's hold: the guard's (its own, else the stop's in a run trained on)
-        lower = guard_hold(config)
-        if config.solved_learning_rate is not None and lower and solved >= lower:
-            set_learning_rate(self.model, config.solved_learning_rate)
+        if self.rate is not None and self.rate_hold and solved >= self.rate_hold:
+            set_learning_rate(self.model, self.rate)
 
 
 class SolvedGuard(_Job):
+    """The solved guard (:mod:`taskdecomp.train.guard`) by its own settings: ``rule``, and
+    ``forget`` to clear the memory the policy undone wrote; it reads the run's log rows."""
+
+    def __init__(self, run: RunState, rule: GuardRule, forget: bool) -> None:
+        super().__init__(run)
+        self.rule, self.forget = rule, forget
+
     def _on_rollout_end(self) -> None:
         run = self.run
         # after SolvedHold: the good policy kept is the one with the rate it trains at
-        train = judge(run.guard, run.rows, run.config, self.model.policy)
+        train = judge(run.guard, run.rows, self.rule, self.model.policy)
         self.model.skip_update = not train  # type: ignore[attr-defined]  # TruncatedRecurrentPPO
-        if not train and run.config.guard_forget:
+        if not train and self.forget:
             # the memory of the episodes in progress is the undone policy's: looping episodes
             # the policy put back would otherwise go on with it
             clear_memory(self.model)
@@ -204,14 +224,19 @@ def callbacks_for(
     """The jobs of a run in the order they run: at an update's end the row is logged before
     the stops read it; at the next update's start the checkpoint is written before the check
     (a resumed run checks that update again)."""
+    config = run.config
     jobs: list[BaseCallback] = [UpdateLog(run)]
     if progress:
-        jobs.append(ProgressBar(run))
-    jobs.append(Checkpoints(run))
-    checks = GreedyChecks(run, check) if check is not None else None
-    if checks is not None:
+        jobs.append(ProgressBar(run, config.frames, config.label))
+    jobs.append(Checkpoints(run, config.save_interval))
+    checks = None
+    if check is not None:
+        checks = GreedyChecks(run, check, config.eval_interval, config.stop_when_optimal,
+                              config.optimal_measure, config.stop_when_solved)  # fmt: skip
         jobs.append(checks)
-    jobs.append(SolvedHold(run))
+    # the stop at a near-optimal check is the check's; the lower rate's hold the guard's
+    stop = 0 if config.stop_when_optimal else config.stop_when_solved
+    jobs.append(SolvedHold(run, stop, config.solved_learning_rate, guard_hold(config)))
     if run.config.solved_guard:
-        jobs.append(SolvedGuard(run))
+        jobs.append(SolvedGuard(run, GuardRule.of(run.config), run.config.guard_forget))
     return CallbackList(jobs), checks

@@ -80,11 +80,11 @@ def check_config(config: TrainConfig) -> None:
     from taskdecomp.train.guard import check_after_solve
 
     check_after_solve(config)
-    from taskdecomp.reward.addons import check_addons
+    from taskdecomp.reward.addons import check_needs
     from taskdecomp.reward.wrapper import RewardError
 
-    try:
-        check_addons(config.addon_values())
+    try:  # the values by the fields' ranges above; here what goes together
+        check_needs(config.addon_values())
     except RewardError as error:
         raise ConfigError(str(error)) from error
     if config.keep_best and not config.eval_interval:

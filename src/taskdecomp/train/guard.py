@@ -5,6 +5,7 @@ Holds:
         the policies of the last rollouts that passed with their optimizer states, the
         updates undone), kept in the run's checkpoints.
     guard_hold -- the updates success must hold 0.9 before the guard takes over.
+    GuardRule -- the guard's own settings (factor, hold, frames per update, patience).
     judge -- after a rollout: arm the guard, keep the policy that passed, or put an earlier
         one back and say that this rollout is not to be trained on.
     check_after_solve -- the checks of the settings that act once a run is solved.
@@ -41,7 +42,7 @@ from dataclasses import dataclass, field
 from taskdecomp.train.config import ConfigError
 from taskdecomp.train.metrics import SOLVED, solved_for
 
-__all__ = ["DELAY", "WINDOW", "Guard", "check_after_solve", "guard_hold", "judge"]
+__all__ = ["DELAY", "WINDOW", "Guard", "GuardRule", "check_after_solve", "guard_hold", "judge"]
 
 #: how many of the last rollouts that passed the yardstick's median is taken over
 WINDOW = 10
@@ -71,16 +72,39 @@ def guard_hold(config) -> int:
     return config.solved_hold or (config.stop_when_solved if config.stop_when_optimal else 0)
 
 
+@dataclass(frozen=True)
+class GuardRule:
+    """The guard's settings: a rollout fails at ``factor`` times the yardstick's frames per
+    episode; the guard arms once success has held ``hold`` updates; an update is ``frames``
+    frames; a policy put back is trained on again after failing ``patience`` rollouts."""
+
+    factor: float
+    hold: int
+    frames: int
+    patience: int
+
+    @classmethod
+    def of(cls, config) -> GuardRule:
+        """A run's rule: solved_guard, guard_hold, and as many rollouts as the longest
+        episode spans."""
+        return cls(
+            factor=config.solved_guard,
+            hold=guard_hold(config),
+            frames=config.frames_per_update,
+            patience=math.ceil(config.max_steps / config.frames_per_proc),
+        )
+
+
 def frames_per_episode(row: dict, frames: int) -> float:
     """An update's ``frames`` over the episodes that ended in it (inf: none ended)."""
     return frames / row["episodes"] if row["episodes"] else math.inf
 
 
-def judge(guard: Guard, rows: list[dict], config, policy) -> bool:
+def judge(guard: Guard, rows: list[dict], rule: GuardRule, policy) -> bool:
     """After a rollout whose row is ``rows[-1]``: whether to train on it. Arms the guard at
     the end of the hold, keeps ``policy`` after a rollout that passes, and after one that
     fails puts the best policy kept back in ``policy`` (and its optimizer)."""
-    hold, frames = guard_hold(config), config.frames_per_update
+    hold, frames = rule.hold, rule.frames
     measure = frames_per_episode(rows[-1], frames)
     update = int(rows[-1]["update"])
     if guard.yardstick is None:
@@ -88,12 +112,12 @@ def judge(guard: Guard, rows: list[dict], config, policy) -> bool:
             return True
         ended = [row for row in rows[-hold:] if row["episodes"]]
         guard.yardstick = [frames_per_episode(row, frames) for row in ended[-WINDOW:]]
-    elif _passes(rows[-1], measure, guard.yardstick, config.solved_guard):
+    elif _passes(rows[-1], measure, guard.yardstick, rule.factor):
         guard.yardstick = [*guard.yardstick, measure][-WINDOW:]
         guard.failing = 0
     elif not guard.kept:  # released: trained on until a rollout passes again
         return True
-    elif guard.failing >= math.ceil(config.max_steps / config.frames_per_proc):
+    elif guard.failing >= rule.patience:
         guard.released.append(update)  # the policy put back fails on its own: train it
         guard.kept, guard.failing = [], 0
         return True

@@ -32,8 +32,6 @@ LOG_COLUMNS = (
 )
 #: the success rate an update must hold to count as solved
 SOLVED = 0.9
-#: columns that depend on the machine's speed, not on the seed
-TIMING_COLUMNS = ("fps", "seconds")
 
 
 def update_row(update: int, frames: int, fps: float, seconds: float, episodes: list[dict]) -> dict:
