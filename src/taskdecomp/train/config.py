@@ -25,7 +25,13 @@ from typing import Any
 from taskdecomp.files import safe_slug
 from taskdecomp.reward_names import REWARDS
 from taskdecomp.train.checks import ALGORITHMS, OPTIMAL_MEASURES
-from taskdecomp.train.labels import MAX_RUN_NAME, reward_label, run_label, task_label
+from taskdecomp.train.labels import (
+    MAX_RUN_NAME,
+    label_parts,
+    reward_label,
+    run_label,
+    task_label,
+)
 from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS, SCHEMA, resolve_settings
 from taskdecomp.train.settings import (
     NONNEGATIVE,
@@ -325,10 +331,15 @@ class TrainConfig:
 
     @property
     def run_name(self) -> str:
-        """scene[-task]__label__seedN__hash, the readable part cut to fit MAX_RUN_NAME."""
+        """scene[-task]__label__seedN__hash in MAX_RUN_NAME characters: the label's last
+        parts left out where it is too long (the hash tells the runs apart)."""
         tail = f"__seed{self.seed}__{self.run_id}"
-        readable = f"{safe_slug(self.scene_label)}{self.task_label}__{self.label}"
-        return readable[: MAX_RUN_NAME - len(tail)].rstrip("-_") + tail
+        head = f"{safe_slug(self.scene_label)}{self.task_label}__"
+        room = MAX_RUN_NAME - len(tail) - len(head)
+        parts = label_parts(self.preset, self.overrides())
+        while len(parts) > 1 and len("-".join(parts)) > room:
+            parts.pop()
+        return (head + "-".join(parts))[: MAX_RUN_NAME - len(tail)].rstrip("-_") + tail
 
     def check(self) -> TrainConfig:
         """Raise ConfigError for a setting no run can use; return self."""

@@ -1,7 +1,8 @@
 """The readable parts of a run's name, and the variant's description in a report's table.
 
 Holds:
-    run_label -- the preset and its overrides, short: a run name's (and TensorBoard's) part.
+    run_label, label_parts -- the preset and its overrides, short: a run name's (and
+        TensorBoard's) part, whole or in its parts.
     MAX_RUN_NAME -- the longest run name (a run's folder).
     reward_label -- the reward, its add-ons and the training settings off the paper's, in
         full: the variant column of a report's table.
@@ -18,7 +19,7 @@ from taskdecomp.reward_names import REWARDS
 if TYPE_CHECKING:
     from taskdecomp.train.config import TrainConfig
 
-__all__ = ["MAX_RUN_NAME", "reward_label", "run_label", "task_label"]
+__all__ = ["MAX_RUN_NAME", "label_parts", "reward_label", "run_label", "task_label"]
 
 MAX_RUN_NAME = 48
 #: a setting's short name in a run label; another setting's is its words' initials
@@ -70,10 +71,9 @@ def _part(name: str, value) -> str:
     return f"{short}{value:g}" if isinstance(value, float) else f"{short}{value}"
 
 
-def run_label(preset: str, overrides: dict) -> str:
-    """'home-v1' for the preset as it is; each override adds a part, in the order of the
-    settings ('paper-q-segment-stop50', 'home-v1-noguard'), the reward and the algorithm by
-    their names."""
+def label_parts(preset: str, overrides: dict) -> list[str]:
+    """The preset, then a part per override in the order of the settings, the reward and
+    the algorithm by their names ('paper', 'q', 'segment', 'stop50')."""
     reward = overrides.get("reward")
     parts = [
         _part(name, value)
@@ -81,7 +81,12 @@ def run_label(preset: str, overrides: dict) -> str:
         if name not in _IN_NAME
         and not (name == "shield" and reward is not None and value == REWARDS[reward])
     ]
-    return "-".join([preset, *parts])
+    return [preset, *parts]
+
+
+def run_label(preset: str, overrides: dict) -> str:
+    """'home-v1' for the preset as it is, 'paper-q-segment-stop50', 'home-v1-nonav'."""
+    return "-".join(label_parts(preset, overrides))
 
 
 def reward_label(config: TrainConfig) -> str:
