@@ -130,7 +130,9 @@ def test_a_run_from_before_presets_is_migrated_to_its_name(tmp_path):
         write_json(folder / "summary.json", {"run": old, "frames": 1})
     grid = tmp_path / "home.yaml"
     grid.write_text("preset: home-v1\naxes: {scene: [easy]}\n")
+    (tmp_path / "report.md").write_text("A sampled episode of `easy__sparse__x`:\n")
     moved = dict(migrate_runs(tmp_path, [grid]))
+    assert (tmp_path / "report.md").read_text() == f"A sampled episode of `{paper.run_name}`:\n"
     assert moved == {"easy__dense-nav-kind__seed1__0": home.run_name,
                      "easy__sparse__x": paper.run_name}  # fmt: skip
     for config in (home, paper):

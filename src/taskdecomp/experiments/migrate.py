@@ -4,13 +4,15 @@ A run written before presets has a config.json of every setting and no preset; i
 was ``scene__<every setting off the paper's>__seedN__<hash of all settings>``. Migrated,
 its config.json names its preset (the paper's, as every default then was, unless a grid
 file that made it names another: forget.yaml's home-v1), its summary.json the new run name,
-and its folder is renamed to that name. Nothing else changes: the report's tables describe
-the variants by their settings, as before.
+and its folder is renamed to that name; a report naming the run (report.md, of its GIF)
+names it by its new name. Nothing else changes: the report's tables describe the variants
+by their settings, as before.
 
     python -m taskdecomp.experiments.migrate docs/results [GRID.yaml ...]
 
 Holds:
     migrate_runs -- the run folders under a root, migrated; returns (old, new) names.
+    rename_in_reports -- the old names in the reports under a root replaced by the new.
 """
 
 from __future__ import annotations
@@ -23,7 +25,7 @@ from taskdecomp.experiments.grid import bundled_grids, load_grid
 from taskdecomp.files import write_json
 from taskdecomp.train.config import TrainConfig
 
-__all__ = ["migrate_runs"]
+__all__ = ["migrate_runs", "rename_in_reports"]
 
 
 def _grid_presets(grid_files: list[Path]) -> dict[str, str]:
@@ -60,7 +62,19 @@ def migrate_runs(root: Path, grid_files: list[Path]) -> list[tuple[str, str]]:
                 raise SystemExit(f"{target}: two published runs of one identity")
             run_dir.rename(target)
         moved.append((run_dir.name, config.run_name))
+    rename_in_reports(root, moved)
     return moved
+
+
+def rename_in_reports(root: Path, moved: list[tuple[str, str]]) -> None:
+    """The old run names in the reports under ``root`` (report.md names the run of its
+    GIF) replaced by the new ones, as the reports rebuilt from the renamed logs write them."""
+    for report in sorted(root.rglob("*.md")):
+        text = original = report.read_text()
+        for old, new in moved:
+            text = text.replace(f"`{old}`", f"`{new}`")
+        if text != original:
+            report.write_text(text)
 
 
 if __name__ == "__main__":
