@@ -66,7 +66,7 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
     deadline = time.monotonic() + 300
     logs: list[Path] = []
     while not (logs and len(logs[0].read_text().splitlines()) >= 8):  # 7 updates logged
-        logs = list((tmp_path / "killed").glob("easy__home-v1__seed1__*/log.csv"))
+        logs = list((tmp_path / "killed").glob("easy__home-v1*__seed1__*/log.csv"))
         assert time.monotonic() < deadline and killed.poll() is None
         time.sleep(0.1)
     killed.send_signal(signal.SIGKILL)
@@ -79,7 +79,7 @@ def test_a_killed_run_resumes_into_one_unbroken_log_identical_to_an_uninterrupte
         _train_command(tmp_path / "killed", *checked, "--resume"), capture_output=True, text=True
     )
     assert done.returncode == 0, done.stderr
-    (whole_log,) = (tmp_path / "whole").glob("easy__home-v1__seed1__*/log.csv")
+    (whole_log,) = (tmp_path / "whole").glob("easy__home-v1*__seed1__*/log.csv")
     whole = seed_columns(whole_log)
     resumed = seed_columns(log)
     assert [int(r["update"]) for r in resumed] == list(range(1, 13))  # no gap, no duplicate
