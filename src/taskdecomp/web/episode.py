@@ -38,12 +38,12 @@ def _png(frame) -> str:
 
 def record(run_dir: Path, seed: int = 10_000, max_steps: int = 300, tile: int = 32) -> dict:
     from taskdecomp.problem import problem_of_run
-    from taskdecomp.train.envs import make_env
+    from taskdecomp.train.envs import env_factory
     from taskdecomp.train.trainer import load_model
 
     config, model = load_model(run_dir)
     problem = problem_of_run(run_dir, config)
-    env = make_env(config, problem, True, render_mode="rgb_array")()
+    env = env_factory(config, problem, True, render_mode="rgb_array")()
     obs, reset_info = env.reset(seed=seed)
     scene_env: Any = env.unwrapped
     subtasks = [s.text for s in problem.subtasks]

@@ -44,7 +44,7 @@ def _own(request: Request, session: str) -> tuple[Session, Any]:
 def presets() -> dict:
     from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS
 
-    return {"default": DEFAULT_PRESET, "presets": {k: text for k, (_, text) in PRESETS.items()}}
+    return {"default": DEFAULT_PRESET, "presets": {k: p.text for k, p in PRESETS.items()}}
 
 
 def run_folder(job) -> Path | None:
