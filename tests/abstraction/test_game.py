@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 import pickle
+import subprocess
+import sys
 
 import pytest
 import textworld
@@ -218,7 +220,7 @@ def test_the_parsed_knowledge_base_is_kept_in_the_cache_and_a_damaged_one_parsed
     monkeypatch.setenv("TASKDECOMP_CACHE", str(tmp_path))
     knowledge.knowledge_base.cache_clear()
     first = knowledge.knowledge_base()
-    (kept,) = (tmp_path / "logic").glob("kb-*.pickle")
+    (kept,) = (tmp_path / "logic").glob("kb2-*.pickle")
     knowledge.knowledge_base.cache_clear()
 
     def no_parsing(*args, **kwargs):
@@ -246,3 +248,27 @@ def test_the_inform7_compiler_writes_nothing_in_the_users_home(tmp_path, monkeyp
     assert sorted(p.name for p in (tmp_path / "games").iterdir()) == sorted(
         [game.json_path.name, game.z8_path.name]
     )
+
+
+def test_the_kept_knowledge_base_works_in_a_process_of_another_hash_seed(tmp_path):
+    """TextWorld's Signature and Proposition keep their hash, a string's, seeded per process:
+    the base kept by one process must find its predicates in the next (else the Inform7
+    source of every game has empty conditions, and `plan` then `play` failed to compile)."""
+    script = (
+        "import sys\n"
+        "from taskdecomp.abstraction.knowledge import _rehashed, knowledge_base\n"
+        "from textworld.logic import Signature\n"
+        "kb = knowledge_base()\n"
+        "assert _rehashed(kb)\n"
+        "found = [Signature(s.name, s.types) in kb.inform7_predicates for s in kb.inform7_predicates]\n"
+        "print(len(found), all(found))\n"
+    )
+    env = {**os.environ, "TASKDECOMP_CACHE": str(tmp_path)}
+    outputs = []
+    for seed in ("1", "2"):  # the first writes the kept base, the second reads it
+        done = subprocess.run([sys.executable, "-c", script], env={**env, "PYTHONHASHSEED": seed},
+                              capture_output=True, text=True)  # fmt: skip
+        assert done.returncode == 0, done.stderr
+        outputs.append(done.stdout.split())
+    assert list((tmp_path / "logic").glob("kb2-*.pickle"))
+    assert outputs[0] == outputs[1] and outputs[1][1] == "True" and int(outputs[1][0]) > 10

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import io
 import pickle
 import shutil
 import tempfile
@@ -59,10 +60,10 @@ def knowledge_base() -> KnowledgeBase:
     from taskdecomp.abstraction.game import cache_dir
     from taskdecomp.files import write_atomically
 
-    kept = cache_dir() / "logic" / f"kb-{textworld.__version__}-{logic_digest()}.pickle"
+    kept = cache_dir() / "logic" / f"kb2-{textworld.__version__}-{logic_digest()}.pickle"
     try:
         found = pickle.loads(kept.read_bytes())  # our own cache's file, checked below
-        if isinstance(found, KnowledgeBase) and set(RULES) <= set(found.rules):
+        if isinstance(found, KnowledgeBase) and set(RULES) <= set(found.rules) and _rehashed(found):
             return found
     except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError,
             ValueError, IndexError):  # fmt: skip
@@ -75,11 +76,43 @@ def knowledge_base() -> KnowledgeBase:
     finally:
         shutil.rmtree(folder, ignore_errors=True)
     try:
-        data = pickle.dumps(built)
+        data = _dumps(built)
         write_atomically(kept, lambda tmp: tmp.write_bytes(data))
     except OSError:
         pass  # a cache that cannot be written is skipped
     return built
+
+
+def _dumps(kb: KnowledgeBase) -> bytes:
+    """``kb`` pickled so that TextWorld's objects that keep their hash in a slot (Variable,
+    Placeholder, Signature, Proposition) are built again when read, their hash computed
+    anew: Python seeds the hash of a string per process, so a hash pickled as it is would
+    find none of them in the base's dicts in another process (the Inform7 source written
+    from such a base has empty conditions, and does not compile)."""
+    from textworld.logic import Placeholder, Proposition, Signature, Variable
+
+    class Pickler(pickle.Pickler):
+        def reducer_override(self, obj):
+            kind = type(obj)
+            if kind is Variable or kind is Placeholder:
+                return kind, (obj.name, obj.type)
+            if kind is Signature:
+                return kind, (obj.name, obj.types)
+            if kind is Proposition:
+                return kind, (obj.name, obj.arguments)
+            return NotImplemented
+
+    buffer = io.BytesIO()
+    Pickler(buffer, protocol=pickle.HIGHEST_PROTOCOL).dump(kb)
+    return buffer.getvalue()
+
+
+def _rehashed(kb: KnowledgeBase) -> bool:
+    """Whether a signature built here finds its entry in the base read back (the check that
+    its hashes are this process's)."""
+    from textworld.logic import Signature
+
+    return all(Signature(s.name, s.types) in kb.logic.predicates for s in kb.logic.predicates)
 
 
 #: rules the one-hand inventory defines, which a kept base must have
