@@ -5,6 +5,8 @@ site_dir: out/site
 strict: true
 theme:
   name: material
+  # the system's fonts: no request to Google Fonts (the site reads offline, no console error)
+  font: false
   features: [navigation.sections, content.code.copy]
 markdown_extensions:
   - tables

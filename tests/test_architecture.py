@@ -16,7 +16,7 @@ LAYERS = [
     {"simulator"},
     {"abstraction"},
     {"planner"},
-    {"reward"},
+    {"reward", "wrappers"},
     {"verify"},
     {"problem"},
     {"train"},

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import importlib.util
 import json
 from pathlib import Path
 
@@ -157,6 +158,9 @@ def test_grid_files(tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.skipif(
+    importlib.util.find_spec("ray") is None, reason="Ray, the extra: pip install 'taskdecomp[ray]'"
+)
 def test_the_ray_backend_runs_two_tiny_runs_on_a_local_ray(tmp_path):
     grid = Grid.of(("easy",), ("dense", "sparse"), (None,), (1,), TINY)
     summaries = run_grid(grid.configs(), tmp_path, backend="ray", say=lambda _: None)

@@ -8,6 +8,7 @@ Commands:
     play SCENE [TEXT]             play the TextWorld game of the scene as text
     verify SCENE [TEXT]           check A1-A4, Theorem 1 and the abstraction; the optimum
     train --scene S --reward R    train PPO + LSTM on a reward env (Table A2)
+    watch RUN [--ascii]           play a trained policy: a window, a GIF, or text
     experiment [--grid FILE]      run a grid of runs (any setting swept), and report
     report RUNS_DIR --out DIR     rebuild the table, plots and report from run logs
     demo                          the paper's running example end to end (about ten minutes)
@@ -33,6 +34,7 @@ import traceback
 from collections.abc import Sequence
 from pathlib import Path
 
+from taskdecomp import __version__
 from taskdecomp.cli import experiment_commands, scene_commands, task_commands, train_commands
 from taskdecomp.errors import TaskdecompError
 
@@ -47,6 +49,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--debug", action="store_true", help="print the traceback of an unexpected error"
     )
+    parser.add_argument("--version", action="version", version=f"taskdecomp {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for family in (scene_commands, task_commands, train_commands, experiment_commands):
         family.add_commands(commands)

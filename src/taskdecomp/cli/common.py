@@ -183,9 +183,27 @@ def config_from(args: argparse.Namespace, **fixed):
     return preset_config(getattr(args, "preset", None) or "paper", **values)
 
 
+RAY_MISSING = "Ray is an optional extra: pip install 'taskdecomp[ray]' (or pip install ray)"
+
+
+def backend(text: str) -> str:
+    """An argparse type: ``local``, or ``ray`` where Ray is installed."""
+    import importlib.util
+
+    if text not in ("local", "ray"):
+        raise argparse.ArgumentTypeError(f"choose from 'local', 'ray', got {text!r}")
+    if text == "ray" and importlib.util.find_spec("ray") is None:
+        raise argparse.ArgumentTypeError(RAY_MISSING)
+    return text
+
+
 def add_backend_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
-        "--backend", choices=("local", "ray"), default="local", help="where runs go"
+        "--backend",
+        type=backend,
+        default="local",
+        metavar="{local,ray}",
+        help="where runs go (ray: the extra taskdecomp[ray])",
     )
     parser.add_argument("--address", help="an existing Ray cluster (ray backend)")
     parser.add_argument(

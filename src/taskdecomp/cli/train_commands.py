@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+from pathlib import Path
 
 from taskdecomp.cli.common import (
     add_config_arguments,
     add_yes_argument,
+    bounded_int,
     config_from,
     output_folder,
     read_command,
@@ -42,6 +44,28 @@ def _cmd_train(args: argparse.Namespace) -> int:
         problem=problem,
     )
     print_summary(summary)
+    runs = args.runs_dir
+    print("next:")
+    print(f"  taskdecomp report {runs} --out {runs}/report   # the table, the plots, a GIF")
+    print(f"  tensorboard --logdir {runs}   # return, success and greedy checks per update")
+    print(f"  taskdecomp watch {run_dir}   # the trained policy: a window, a GIF or --ascii")
+    return 0
+
+
+def _cmd_watch(args: argparse.Namespace) -> int:
+    from taskdecomp.errors import TaskdecompError
+
+    run_dir = Path(args.run_dir)
+    if not (run_dir / "model.zip").is_file():
+        raise TaskdecompError(
+            f"{run_dir}: no model.zip; give the folder of a finished run "
+            "(`taskdecomp train` prints it)"
+        )
+    from taskdecomp.experiments.watch import watch
+
+    mode = "ascii" if args.ascii else "gif" if args.out else "auto"
+    print(watch(run_dir, mode, Path(args.out) if args.out else None, args.seed, args.episodes,
+                args.delay))  # fmt: skip
     return 0
 
 
@@ -65,6 +89,17 @@ def print_summary(summary: dict) -> None:
                 f"{'-' if length is None else f'{length:.1f}'}, length / optimum "
                 f"{'-' if ratio is None else f'{ratio:.2f}'}"
             )
+
+
+def seconds(text: str) -> float:
+    """An argparse type: seconds from 0 to 10."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number of seconds, got {text!r}") from None
+    if not 0 <= value <= 10:
+        raise argparse.ArgumentTypeError(f"must be from 0 to 10 seconds, got {text}")
+    return value
 
 
 def add_commands(commands) -> None:
@@ -92,3 +127,16 @@ def add_commands(commands) -> None:
     train.add_argument("--no-progress", action="store_true", help="no progress bar")
     add_yes_argument(train)
     train.set_defaults(run=_cmd_train)
+
+    watch = commands.add_parser(
+        "watch", help="play a trained policy: a window, else a GIF; --ascii in the terminal"
+    )
+    watch.add_argument("run_dir", metavar="RUN", help="a run's folder (runs/scene__variant__...)")
+    watch.add_argument("--ascii", action="store_true", help="replay it as text in the terminal")
+    watch.add_argument("--out", help="write the GIF here (default RUN/watch.gif without a display)")
+    watch.add_argument("--seed", type=bounded_int(0, 2**31 - 1), default=10_000,
+                       help="the first episode's seed (default 10000)")  # fmt: skip
+    watch.add_argument("--episodes", type=bounded_int(1, 100), default=1, help="episodes to play")
+    watch.add_argument("--delay", type=seconds, default=0.15,
+                       help="seconds between steps (window and --ascii)")  # fmt: skip
+    watch.set_defaults(run=_cmd_watch)

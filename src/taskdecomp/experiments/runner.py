@@ -16,6 +16,7 @@ import multiprocessing
 import os
 from pathlib import Path
 
+from taskdecomp.errors import TaskdecompError
 from taskdecomp.experiments.runs import RunsError, identity_key, index_runs
 from taskdecomp.train.config import TrainConfig
 
@@ -95,7 +96,12 @@ def _announce(summary: dict, say) -> dict:
 
 
 def _run_ray(jobs, address: str | None, say) -> list[dict]:
-    import ray
+    try:
+        import ray
+    except ImportError:
+        raise TaskdecompError(
+            "the ray backend needs Ray, an optional extra: pip install 'taskdecomp[ray]'"
+        ) from None
 
     ray.init(
         address=address, ignore_reinit_error=True, include_dashboard=False, log_to_driver=False

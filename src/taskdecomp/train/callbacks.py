@@ -161,9 +161,10 @@ class GreedyChecks(_Job):
             run.best = row
         with open(run.run_dir / "eval.csv", "a", newline="") as handle:
             csv.DictWriter(handle, EVAL_COLUMNS).writerow(row)
-        for key in ("success_rate", "length_over_optimum"):
+        for key in ("success_rate", "length_over_optimum", "longest_over_optimum"):
             if result[key] is not None:
                 self.logger.record(f"greedy/{key}", result[key])
+        self.logger.dump(self.num_timesteps)  # at the check's frames, as eval.csv has them
         factor, held = config.stop_when_optimal, config.stop_when_solved
         if (
             factor

@@ -80,24 +80,43 @@ class GreedyCheck:
         return (result["success_rate"], -ratio if ratio is not None else -np.inf)
 
 
-def evaluate(config: TrainConfig, model, episodes: int, problem, seed: int = 10_000) -> dict:
+def evaluate(
+    config: TrainConfig,
+    model,
+    episodes: int,
+    problem,
+    seed: int = 10_000,
+    progress: str | None = None,
+) -> dict:
     """Rollouts of the trained policy, greedy (argmax) and sampled (as rl-starter-files'
     evaluate does): success rate and mean length, beside verify's optimum for the same start
-    directions (with the sub-tasks when the shield is on, of the goal alone when it is off)."""
+    directions (with the sub-tasks when the shield is on, of the goal alone when it is off).
+    ``progress``: a bar of that title over the episodes (an episode that fails runs to the
+    step limit, so the evaluation of a poor policy takes a while)."""
     env = make_env(config, problem, evaluation=True)()
     optimum = problem.optimum
     result = {"episodes": episodes, "optimum_by_direction": {str(k): v for k, v in optimum.items()}}
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=2 * episodes, unit="episodes", desc=progress)
     for mode in ("greedy", "sampled"):
-        result[mode] = _rollouts(model, env, optimum, episodes, seed, mode == "greedy")
+        result[mode] = _rollouts(model, env, optimum, episodes, seed, mode == "greedy", bar)
+    if bar is not None:
+        bar.close()
     env.close()
     return result
 
 
-def _rollouts(model, env, optimum, episodes: int, seed: int, greedy: bool) -> dict:
+def _rollouts(model, env, optimum, episodes: int, seed: int, greedy: bool, bar=None) -> dict:
     successes, lengths, ratios = 0, [], []
     torch.manual_seed(seed)  # sampled actions: the same every evaluation
     for number in range(episodes):
         success, steps, direction = episode(model, env, seed + number, greedy)
+        if bar is not None:
+            bar.set_postfix_str(f"{'greedy' if greedy else 'sampled'}, {steps} steps")
+            bar.update()
         if success:
             successes += 1
             lengths.append(steps)

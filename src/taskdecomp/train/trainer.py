@@ -195,18 +195,28 @@ def train(
         summary["guard_released"] = run.guard.released
     if config.keep_best:
         summary["kept"] = "last update" if policy is model else "best check"
+
+    def final(title: str) -> str | None:  # a bar per evaluation after training's
+        return f"evaluation of {title}" if progress else None
+
     if config.eval_episodes:
-        summary["evaluation"] = evaluate(config, policy, config.eval_episodes, problem)
+        summary["evaluation"] = evaluate(
+            config, policy, config.eval_episodes, problem, progress=final("model.zip")
+        )
     if run.best is not None:
         summary["best"] = run.best
     if run.best is not None and config.eval_episodes:  # the policy model.zip is not
         if not config.keep_best:
             best = backend.cls.load(run_dir / "best_model.zip", device="cpu")
-            summary["evaluation_best"] = evaluate(config, best, config.eval_episodes, problem)
+            summary["evaluation_best"] = evaluate(
+                config, best, config.eval_episodes, problem, progress=final("best_model.zip")
+            )
         elif policy is model:
             summary["evaluation_last"] = summary["evaluation"]
         else:
-            summary["evaluation_last"] = evaluate(config, model, config.eval_episodes, problem)
+            summary["evaluation_last"] = evaluate(
+                config, model, config.eval_episodes, problem, progress=final("last_model.zip")
+            )
     write_json(run_dir / "summary.json", summary)
     return summary
 
