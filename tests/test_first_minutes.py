@@ -138,3 +138,42 @@ def test_watch_replays_as_text_and_writes_a_gif_without_a_display(small_run, tmp
     gif = _run("-m", "taskdecomp", "watch", str(run), env={"DISPLAY": "", "WAYLAND_DISPLAY": ""})
     assert gif.returncode == 0, gif.stderr
     assert (run / "watch.gif").read_bytes()[:6] == b"GIF89a" and "--ascii" in gif.stdout
+
+
+@pytest.mark.slow
+def test_the_wheel_pulls_no_ray_and_holds_the_entry_points(tmp_path):
+    """What `pip install` of the wheel (docs/getting-started.md) installs: Ray only with the
+    extra; the package's `__main__`, its wrappers and its data files inside."""
+    import shutil
+    import zipfile
+
+    source = tmp_path / "source"  # built from a copy: setuptools writes build/ beside the sources
+    source.mkdir()
+    for name in ("pyproject.toml", "README.md"):
+        shutil.copy(ROOT / name, source / name)
+    shutil.copytree(
+        ROOT / "src", source / "src", ignore=shutil.ignore_patterns("__pycache__", "*.egg-info")
+    )
+    built = _run(
+        "-m",
+        "pip",
+        "wheel",
+        "--no-deps",
+        "--no-build-isolation",
+        "-q",
+        "-w",
+        str(tmp_path / "dist"),
+        str(source),
+    )
+    assert built.returncode == 0, built.stderr
+    (wheel,) = (tmp_path / "dist").glob("taskdecomp-*.whl")
+    with zipfile.ZipFile(wheel) as archive:
+        names = set(archive.namelist())
+        metadata = archive.read(next(n for n in names if n.endswith("METADATA"))).decode()
+    requires = [line for line in metadata.splitlines() if line.startswith("Requires-Dist: ray")]
+    assert requires == ['Requires-Dist: ray<3,>=2.60; extra == "ray"']
+    assert {
+        "taskdecomp/__main__.py",
+        "taskdecomp/wrappers.py",
+        "taskdecomp/scene/scenes/medium.yaml",
+    } <= names
