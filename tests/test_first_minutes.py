@@ -177,3 +177,21 @@ def test_the_wheel_pulls_no_ray_and_holds_the_entry_points(tmp_path):
         "taskdecomp/wrappers.py",
         "taskdecomp/scene/scenes/medium.yaml",
     } <= names
+
+
+def test_a_step_of_more_than_a_second_says_so_and_a_quick_one_says_nothing(capsys):
+    import time
+
+    from taskdecomp.cli.common import working
+
+    with working("quick", after=0.5):
+        pass
+    assert capsys.readouterr().err == ""
+    with working("slow step", after=0.05):
+        time.sleep(0.3)
+    err = capsys.readouterr().err  # not a terminal: a line when shown, one at the end
+    assert err.startswith("slow step ...\n") and err.splitlines()[-1].startswith("slow step: ")
+    with pytest.raises(ValueError), working("failing", after=0.05):
+        time.sleep(0.2)
+        raise ValueError("bad")
+    assert capsys.readouterr().err == "failing ...\n"  # the error's line is the last word

@@ -13,9 +13,13 @@ Holds:
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import os
 import sys
+import threading
+import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -272,3 +276,41 @@ def output_folder(text: str, what: str = "output folder") -> Path:
     else:
         _check_writable_parent(path, what)
     return path
+
+
+@contextlib.contextmanager
+def working(text: str, after: float = 1.0, every: float = 1.0) -> Iterator[None]:
+    """Say on stderr that a step is running once it has taken ``after`` seconds: on a
+    terminal its seconds counted in place, else a line when that is and one when it ends. A
+    quicker step says nothing; standard output stays the command's own."""
+    stream, start, done = sys.stderr, time.monotonic(), threading.Event()
+    shown = threading.Event()
+    tty = hasattr(stream, "isatty") and stream.isatty()
+
+    def tell() -> None:
+        if done.wait(after):
+            return
+        shown.set()
+        while True:
+            seconds = time.monotonic() - start
+            stream.write(f"\r{text} ... {seconds:.0f} s" if tty else f"{text} ...\n")
+            stream.flush()
+            if not tty or done.wait(every):
+                return
+
+    teller = threading.Thread(target=tell, daemon=True)
+    teller.start()
+    failed = True
+    try:
+        yield
+        failed = False
+    finally:
+        done.set()
+        teller.join()
+        if shown.is_set():
+            seconds = time.monotonic() - start
+            if failed:  # the error's own line follows: the count cleared from a terminal
+                stream.write("\r\x1b[K" if tty else "")
+            else:
+                stream.write(f"\r{text}: {seconds:.1f} s\n")
+            stream.flush()

@@ -8,7 +8,13 @@ import shutil
 from importlib import resources
 from pathlib import Path
 
-from taskdecomp.cli.common import SEED, add_backend_arguments, bounded_int, output_folder
+from taskdecomp.cli.common import (
+    SEED,
+    add_backend_arguments,
+    bounded_int,
+    output_folder,
+    working,
+)
 from taskdecomp.errors import TaskdecompError
 
 __all__ = ["add_commands", "reproduction_configs"]
@@ -49,7 +55,9 @@ def _run_experiment(configs, runs_dir: Path, args, report_dir: Path | None, titl
         return 0
     run_grid(configs, runs_dir, backend=args.backend, workers=args.workers, address=args.address)
     if report_dir is not None:
-        print(f"report: {build_report(runs_dir, report_dir, title)}")
+        with working(f"building the report of {runs_dir}"):
+            built = build_report(runs_dir, report_dir, title)
+        print(f"report: {built}")
     return 0
 
 
@@ -67,7 +75,9 @@ def _cmd_report(args: argparse.Namespace) -> int:
     if not runs_dir.is_dir():
         raise TaskdecompError(f"{runs_dir}: not a folder of runs; give the --runs-dir of a run")
     out = output_folder(args.out, "--out")
-    print(f"report: {build_report(runs_dir, out, args.title)}")
+    with working(f"building the report of {runs_dir} (tables, plots, aggregates, a GIF)"):
+        built = build_report(runs_dir, out, args.title)
+    print(f"report: {built}")
     return 0
 
 
@@ -144,7 +154,9 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
             continue
         keys = {identity_key(c) for c in configs}
         print(f"copied {compact_copy(runs_dir, logs, keys)} runs' logs to {logs}")
-        print(f"report: {build_report(logs, publish / 'report', grids[names[0]].title)}")
+        with working(f"building the report of {logs}"):
+            built = build_report(logs, publish / "report", grids[names[0]].title)
+        print(f"report: {built}")
     return 0
 
 

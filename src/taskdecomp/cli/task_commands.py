@@ -15,6 +15,7 @@ from taskdecomp.cli.common import (
     output_folder,
     spec_from,
     tasks_from,
+    working,
 )
 
 __all__ = ["add_commands"]
@@ -67,7 +68,8 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         for task in tasks:
             print(f"task: {task.mission}")
     sys.stdout.flush()  # what was asked, before the planning (TextWorld, the search) starts
-    plan, cached = _plan(args, scene, tasks, spec, planner)
+    with working("planning (the TextWorld game is compiled once, then cached)"):
+        plan, cached = _plan(args, scene, tasks, spec, planner)
     if spec is not None:
         tasks = list(plan.tasks)
     repaired = ", repaired in the simulator" if plan.repairs else ""
@@ -174,7 +176,8 @@ def _cmd_verify(args: argparse.Namespace) -> int:
         subtasks = load_plan(args.plan, scene)
     else:
         try:
-            plan = make_plan(scene, tasks)
+            with working("planning (the TextWorld game is compiled once, then cached)"):
+                plan = make_plan(scene, tasks)
         except ImpossibleTaskError as error:
             print(f"FAIL  plan: {error}")
             return 1
@@ -182,7 +185,9 @@ def _cmd_verify(args: argparse.Namespace) -> int:
             print(f"FAIL  plan: {error}")
             plan = make_plan(scene, tasks, check=False)
         subtasks, commands = plan.subtasks, plan.commands
-    return _report(verify(scene, task, subtasks, commands, budget=args.budget), out)
+    with working("verifying (A1-A4, Theorem 1's search, the abstraction)"):
+        report = verify(scene, task, subtasks, commands, budget=args.budget)
+    return _report(report, out)
 
 
 def _verify_spec(args: argparse.Namespace, scene, spec, out) -> int:

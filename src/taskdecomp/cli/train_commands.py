@@ -13,6 +13,7 @@ from taskdecomp.cli.common import (
     config_from,
     output_folder,
     read_command,
+    working,
 )
 
 __all__ = ["add_commands", "print_summary"]
@@ -32,7 +33,8 @@ def _cmd_train(args: argparse.Namespace) -> int:
 
     run_dir = output_folder(args.runs_dir, "--runs-dir") / config.run_name
     print(f"run {config.run_name} in {run_dir}")
-    problem = resolve(config)
+    with working("resolving the task (its plan, sub-tasks and verify's optimum)"):
+        problem = resolve(config)
     for note in problem.notes:
         print(note)
     summary = train(
