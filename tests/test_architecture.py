@@ -16,13 +16,13 @@ LAYERS = [
     {"simulator"},
     {"abstraction"},
     {"planner"},
-    {"reward"},
+    {"reward", "wrappers"},
     {"verify"},
     {"problem"},
     {"train"},
     {"experiments"},
     {"web"},
-    {"cli"},
+    {"cli", "__main__"},
 ]
 LEVEL = {name: level for level, names in enumerate(LAYERS) for name in names}
 MODULES = sorted(p for p in SRC.rglob("*.py") if p.name != "__init__.py" or p.parent != SRC)
