@@ -34,7 +34,9 @@ HOMES = ROOT / "tests" / "data" / "homes"
 SCENES = ROOT / "bench" / "scenes"
 CASES = [
     (HOMES / "house14.yaml", "put the hammer on the bookshelf"),
+    (HOMES / "house14.yaml", "put the book on the bed"),
     (HOMES / "apartment.yaml", "put the notebook on the table"),
+    (HOMES / "apartment.yaml", "put the notebook on the table and put the book on the bed"),
     (SCENES / "four_rooms.yaml", "put the book on the desk"),
     (SCENES / "house14.yaml", "put the jar on the dining table"),
     (SCENES / "house14.yaml", "put the towel in the laundry basket"),

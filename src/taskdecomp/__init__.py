@@ -28,6 +28,17 @@ def _register() -> None:
     register_envs()
 
 
+def _spec_of(hook, name, path, target) -> ModuleSpec | None:
+    """The spec the other finders of ``sys.meta_path`` give ``name``."""
+    for finder in sys.meta_path:
+        if finder is hook or not hasattr(finder, "find_spec"):
+            continue
+        spec = finder.find_spec(name, path, target)
+        if spec is not None:
+            return spec
+    return None
+
+
 class _RegisterWithGymnasium:
     """A finder of ``sys.meta_path`` (importlib.abc's protocol; not its class, whose import
     costs more than the rest of this module) that finds nothing itself: it hands on
@@ -37,15 +48,8 @@ class _RegisterWithGymnasium:
     def find_spec(self, name, path=None, target=None) -> ModuleSpec | None:
         if name != "gymnasium":
             return None
-        for finder in sys.meta_path:
-            if finder is self or not hasattr(finder, "find_spec"):
-                continue
-            spec = finder.find_spec(name, path, target)
-            if spec is not None:
-                break
-        else:
-            return None
-        loader = spec.loader
+        spec = _spec_of(self, name, path, target)
+        loader = spec.loader if spec is not None else None
         if loader is None or not hasattr(loader, "exec_module"):
             return spec
         run = loader.exec_module
@@ -60,7 +64,45 @@ class _RegisterWithGymnasium:
         return spec
 
 
+class _DefaultLogicFromCache:
+    """A finder like the one above for ``textworld.generator.data``, whose import parses
+    TextWorld's default knowledge base: its loader runs the module with ``GameLogic.load``
+    reading the parsed logic from the cache folder
+    (:func:`taskdecomp.abstraction.default_logic.load_kept`), and restores it after."""
+
+    def find_spec(self, name, path=None, target=None) -> ModuleSpec | None:
+        if name != "textworld.generator.data":
+            return None
+        spec = _spec_of(self, name, path, target)
+        loader = spec.loader if spec is not None else None
+        if loader is None or not hasattr(loader, "exec_module"):
+            return spec
+        run = loader.exec_module
+
+        def exec_module(module) -> None:
+            if self in sys.meta_path:
+                sys.meta_path.remove(self)
+            from textworld.logic import GameLogic
+
+            from taskdecomp.abstraction.default_logic import load_kept
+
+            own = GameLogic.__dict__["load"]
+            parse = GameLogic.load
+            GameLogic.load = classmethod(lambda cls, paths: load_kept(GameLogic, parse, paths))
+            try:
+                run(module)
+            finally:
+                GameLogic.load = own
+
+        loader.exec_module = exec_module  # type: ignore[method-assign]
+        return spec
+
+
 if "gymnasium" in sys.modules:
     _register()
 elif not any(isinstance(f, _RegisterWithGymnasium) for f in sys.meta_path):
     sys.meta_path.insert(0, _RegisterWithGymnasium())
+if "textworld.generator.data" not in sys.modules and not any(
+    isinstance(f, _DefaultLogicFromCache) for f in sys.meta_path
+):
+    sys.meta_path.insert(0, _DefaultLogicFromCache())

@@ -21,6 +21,8 @@ from pathlib import Path
 import textworld
 from textworld.generator.data import KnowledgeBase
 
+from taskdecomp.abstraction.default_logic import dumps
+
 __all__ = ["KB_FILES", "knowledge_base", "logic_digest"]
 
 KB_FILES = ("inventory.twl",)
@@ -59,7 +61,7 @@ def knowledge_base() -> KnowledgeBase:
     from taskdecomp.abstraction.game import cache_dir
     from taskdecomp.files import write_atomically
 
-    kept = cache_dir() / "logic" / f"kb-{textworld.__version__}-{logic_digest()}.pickle"
+    kept = cache_dir() / "logic" / f"knowledge-{textworld.__version__}-{logic_digest()}.pickle"
     try:
         found = pickle.loads(kept.read_bytes())  # our own cache's file, checked below
         if isinstance(found, KnowledgeBase) and set(RULES) <= set(found.rules):
@@ -75,7 +77,7 @@ def knowledge_base() -> KnowledgeBase:
     finally:
         shutil.rmtree(folder, ignore_errors=True)
     try:
-        data = pickle.dumps(built)
+        data = dumps(built)
         write_atomically(kept, lambda tmp: tmp.write_bytes(data))
     except OSError:
         pass  # a cache that cannot be written is skipped

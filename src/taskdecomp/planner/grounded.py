@@ -30,12 +30,11 @@ import heapq
 import itertools
 import time
 from dataclasses import dataclass
-from typing import Any
 
-from textworld.generator.inform7 import Inform7Game
-from textworld.logic import Proposition, State
+from textworld.logic import Proposition
 
 from taskdecomp.abstraction.game import TextGame
+from taskdecomp.planner.grounding import ground
 from taskdecomp.planner.heuristic import QuestBound
 from taskdecomp.planner.model import EXCLUDED_VERBS
 from taskdecomp.planner.prune import useless_actions
@@ -70,47 +69,28 @@ class GroundedGame(QuestBound):
         game = text_game.game
         self.text_game = text_game
         leave_out = SKIPPED_VERBS if skipped is None else skipped
-        rules = [r for r in game.kb.rules.values() if r.name.split("/")[0] not in leave_out]
-        constants = game.kb.types.constants_mapping
         start = list(game.world.state.facts)
-        relaxed = State(game.kb.logic, start)
-        actions: dict[str, Any] = {}
-        while True:
-            new = [
-                a for a in relaxed.all_applicable_actions(rules, constants) if str(a) not in actions
-            ]
-            if not new:
-                break
-            for action in new:
-                actions[str(action)] = action
-                relaxed.add_facts(action.postconditions)
-        self.facts: list[Proposition] = []
-        self.index: dict[Proposition, int] = {}
-        for fact in sorted(relaxed.facts, key=str):
-            self.index[fact] = len(self.facts)
-            self.facts.append(fact)
-        ordered = sorted(actions.values(), key=str)
-        commands = Inform7Game(game).gen_commands_from_actions(ordered)
+        self.facts, reachable = ground(text_game, leave_out)
+        self.index = {fact: i for i, fact in enumerate(self.facts)}
         self.actions: list[GroundedAction] = []
         # nothing is dropped where it would block the way (a corridor one cell wide)
         cramped = zones_without_drop(text_game.scene)
-        # one command text can name several actions ('go east' from each room): keep them all
-        for command, action in sorted(zip(commands, ordered, strict=True), key=lambda p: p[0]):
-            pre, post = set(action.preconditions), set(action.postconditions)
-            rooms = [f for f in pre if f.name == "at" and f.arguments[0].name == "P"]
+        for command, pre_ids, post_ids in reachable:
+            pre, post = set(pre_ids), set(post_ids)
+            rooms = [i for i in pre_ids if self._player_at(self.facts[i])]
             if (
                 command.startswith("drop ")
                 and rooms
-                and text_game.name_of(rooms[0].arguments[1].name) in cramped
+                and text_game.name_of(self.facts[rooms[0]].arguments[1].name) in cramped
             ):
                 continue
             self.actions.append(
                 GroundedAction(
                     command,
-                    self.mask(pre),
-                    self.mask(pre - post),
-                    self.mask(post - pre),
-                    self.index[rooms[0]] if rooms else -1,
+                    self._bits(pre),
+                    self._bits(pre - post),
+                    self._bits(post - pre),
+                    rooms[0] if rooms else -1,
                 )
             )
         self.start = self.mask(start)
@@ -136,6 +116,17 @@ class GroundedGame(QuestBound):
         """Whether ``state`` wins: every goal fact, and the player in a zone of the goal
         room."""
         return state & self.goal == self.goal and (not self.goal_any or bool(state & self.goal_any))
+
+    @staticmethod
+    def _player_at(fact: Proposition) -> bool:
+        return fact.name == "at" and fact.arguments[0].name == "P"
+
+    @staticmethod
+    def _bits(ids) -> int:
+        value = 0
+        for i in ids:
+            value |= 1 << i
+        return value
 
     def mask(self, facts) -> int:
         value = 0

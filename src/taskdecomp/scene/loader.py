@@ -33,6 +33,7 @@ from taskdecomp.scene.kinds import KINDS
 from taskdecomp.scene.limits import (
     SceneLoader,
     check_size,
+    read_fast,
 )
 from taskdecomp.scene.model import Cell, Scene
 from taskdecomp.scene.parse_map import MapParsing
@@ -133,6 +134,9 @@ class _SceneParser(MapParsing, ObjectParsing, RoomParsing):
 
     def read_yaml(self) -> dict[str, Any]:
         check_size(len(self.text.encode("utf-8", "replace")), self.file)
+        fast = read_fast(self.text)  # libyaml; else (an error to tell) PyYAML's own words
+        if fast is not None:
+            return self._indexed(*fast)
         try:
             anchor = yaml_anchor_line(self.text)
             if anchor is not None:
@@ -156,6 +160,10 @@ class _SceneParser(MapParsing, ObjectParsing, RoomParsing):
         except yaml.YAMLError as error:
             text = " ".join(str(error).split())  # one line
             raise SceneSyntaxError(f"not valid YAML: {text}", file=self.file) from error
+        return self._indexed(root, data)
+
+    def _indexed(self, root, data) -> dict[str, Any]:
+        """``data`` once its fields' lines are known from the nodes under ``root``."""
         if not isinstance(data, dict) or not isinstance(root, yaml.MappingNode):
             raise SceneSyntaxError(
                 "a scene file is a YAML mapping of fields",
