@@ -76,8 +76,18 @@ def carry_out(
         f"{DIRECTIONS[why.direction]} at the start, command {why.index + 1} "
         f"'{plan[why.index]}': {why.reason}"
         + ("" if not frontier else f" (and no repair of {MAX_TRIES} tried carried it out)")
-        + ". Move what stands in the way on the map (taskdecomp verify shows every check)"
+        + (_FLOOR if "no free cell" in why.reason else _MOVE)
     )
+
+
+_MOVE = ". Move what stands in the way on the map (taskdecomp verify shows every check)"
+#: the text game lets a room take any number of things on its floor, the robot only as many
+#: as it has cells that leave every way, door and piece of furniture reachable
+_FLOOR = (
+    ". The room has too little free floor for all the plan sets down there out of everyone's "
+    "way: give it more floor cells on the map, or a holder to put things on "
+    "(taskdecomp verify shows every check)"
+)
 
 
 def _env(scene: Scene, tasks, spec) -> SceneEnv:
