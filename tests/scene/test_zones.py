@@ -240,6 +240,24 @@ def test_with_the_hand_full_where_the_way_is_needed_the_thing_is_moved_aside_ear
     assert check_abstraction(scene, task, plan.commands).passed
 
 
+def test_never_there_with_the_hand_free_what_it_holds_is_set_down_while_the_way_is_cleared():
+    # the flat: the lamp comes from a storeroom behind two locks in a chain and the robot
+    # first enters the living room holding it; the ball fills the only gap to the bookshelf
+    # (once refused: "no path in the living room to a cell facing (1, 6)")
+    from taskdecomp.planner import make_plan
+    from taskdecomp.task import make_task
+    from taskdecomp.verify.checks import check_abstraction
+
+    scene = load_scene(HOMES / "flat.yaml")
+    (task,) = [make_task(scene, **o) for o in scene.objectives]
+    plan = make_plan(scene, [task])
+    at = plan.commands.index("take ball")
+    assert plan.commands[at + 1] == "drop ball" and plan.commands[-1] == "put lamp on bookshelf"
+    assert plan.commands[at - 1].startswith("put lamp on") or plan.commands[at - 1] == "drop lamp"
+    assert plan.commands[at + 2].startswith("take lamp") and len(plan.repairs) >= 1
+    assert check_abstraction(scene, task, plan.commands).passed
+
+
 def test_a_plan_the_robot_cannot_carry_out_is_refused_with_the_command_and_the_cause():
     from taskdecomp.planner import make_plan
     from taskdecomp.planner.execute import CarryOutError

@@ -155,14 +155,16 @@ def _summary(scene: Scene, env: SceneEnv) -> tuple:
         for o in env.dfa_state().objects
         if scene.object(o.name).is_movable and not o.carried and o.holder is None
     }
-    return env.carrying is None, scene.zone_of(env.agent_pos), floor
+    carried = next((o.name for o in env.dfa_state().objects if o.carried), None)
+    return carried, scene.zone_of(env.agent_pos), floor
 
 
 def _repairs(scene: Scene, tasks, spec, commands, failure: _StepFailedError):
     """Repaired plans to check, each with its note: the thing on the floor whose removal lets
     the failed command be carried out, taken and dropped before it (just before, or, when the
     hand is full there, before the latest command with the hand free and the agent in the
-    thing's zone); and a drop with no free cell left turned into a put on (or an insert into)
+    thing's zone, else with what the hand holds set down meanwhile and taken again); and a
+    drop with no free cell left turned into a put on (or an insert into)
     a holder of the zone, the thing's later take from the floor into a take from there."""
     if failure.seen is None:
         return
@@ -181,18 +183,22 @@ def _repairs(scene: Scene, tasks, spec, commands, failure: _StepFailedError):
         except (RealizationError, KeyError):
             continue
         zone = scene.zone_of(cell)
+        note = f"the {name} at {cell} stood in the way of '{command}': it is taken and set down"
         for index in range(failure.index, -1, -1):
-            free, where, floor = failure.seen[index]
-            if free and where == zone and floor.get(cell) == name:
+            carried, where, floor = failure.seen[index]
+            if carried is None and where == zone and floor.get(cell) == name:
                 inserted = (f"take {name}", f"drop {name}")
+                yield (*commands[:index], *inserted, *commands[index:]), f"{note} aside first"
+                break
+        else:  # never there with the hand free: what it holds is set down for the while
+            carried, where, floor = failure.seen[failure.index]
+            if carried is not None and where == zone and floor.get(cell) == name:
+                inserted = (f"drop {carried}", f"take {name}", f"drop {name}", f"take {carried}")
+                index = failure.index
                 yield (
                     (*commands[:index], *inserted, *commands[index:]),
-                    (
-                        f"the {name} at {cell} stood in the way of '{command}': it is taken and "
-                        "set down aside first"
-                    ),
+                    f"{note} aside, the {carried} set down meanwhile and taken again",
                 )
-                break
 
 
 def _drops_on_holders(scene: Scene, commands, failure: _StepFailedError, thing: str):
