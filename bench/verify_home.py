@@ -46,8 +46,11 @@ CASES = [
 SCRIPT = Path(sys.executable).with_name("taskdecomp")
 
 
-def run_verify(scene: Path, command: str, cache: str, budget: int) -> tuple[float, float, dict]:
-    """(wall seconds, peak resident MB, the JSON report) of one ``taskdecomp verify``."""
+def run_verify(
+    scene: Path, command: str, cache: str, budget: int
+) -> tuple[float, float, float, dict]:
+    """(wall seconds, CPU seconds, peak resident MB, the JSON report) of one
+    ``taskdecomp verify``."""
     with tempfile.TemporaryDirectory() as folder:
         out = Path(folder) / "report.json"
         args = [str(SCRIPT), "verify", str(scene), command, "--budget", str(budget)]
@@ -58,7 +61,8 @@ def run_verify(scene: Path, command: str, cache: str, budget: int) -> tuple[floa
         seconds = time.perf_counter() - started
         if os.waitstatus_to_exitcode(status) not in (0, 1):
             raise SystemExit(f"taskdecomp verify {scene} {command!r} failed")
-        return seconds, usage.ru_maxrss / 1024, json.loads(out.read_text())
+        cpu = usage.ru_utime + usage.ru_stime
+        return seconds, cpu, usage.ru_maxrss / 1024, json.loads(out.read_text())
 
 
 def searches(scene: Path, command: str, budget: int) -> list[str]:
@@ -99,18 +103,20 @@ def main() -> None:
     cases = [(Path(c.split("=", 1)[0]), c.split("=", 1)[1]) for c in args.cases] or CASES
     load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
     print(f"verify on homes, budget {args.budget:,} states (load average {load}; 2 cores)")
-    print("  the process: wall seconds with an empty cache (cold) and the plan cached (warm),")
-    print("  peak resident memory; the goal-alone search per start direction as verify runs it")
+    print("  the process: wall and CPU seconds with an empty cache (cold) and the plan cached")
+    print("  (warm), peak resident memory; the goal-alone search per start direction as verify")
+    print("  runs it (seconds of wall time)")
     for scene, command in cases:
         with tempfile.TemporaryDirectory() as cache:
-            cold, cold_mb, _ = run_verify(scene, command, cache, args.budget)
-            warm, warm_mb, report = run_verify(scene, command, cache, args.budget)
+            cold, cold_cpu, cold_mb, _ = run_verify(scene, command, cache, args.budget)
+            warm, warm_cpu, warm_mb, report = run_verify(scene, command, cache, args.budget)
             os.environ["TASKDECOMP_CACHE"] = cache  # the in-process plan reads the cache
             lines = searches(scene, command, args.budget)
         name = scene.relative_to(ROOT) if scene.is_relative_to(ROOT) else scene
         print(f"{name}: {command}")
         verdict = "PASS" if report["passed"] else "FAIL"
-        print(f"  process {verdict}: cold {cold:.1f} s, warm {warm:.1f} s, "
+        print(f"  process {verdict}: cold {cold:.1f} s ({cold_cpu:.1f} s of CPU), "
+              f"warm {warm:.1f} s ({warm_cpu:.1f} s of CPU), "
               f"{max(cold_mb, warm_mb):.0f} MB")  # fmt: skip
         print("\n".join(lines))
 

@@ -193,10 +193,10 @@ def _repairs(scene: Scene, tasks, spec, commands, failure: _StepFailedError):
         else:  # never there with the hand free: what it holds is set down for the while
             carried, where, floor = failure.seen[failure.index]
             if carried is not None and where == zone and floor.get(cell) == name:
-                inserted = (f"drop {carried}", f"take {name}", f"drop {name}", f"take {carried}")
+                meanwhile = (f"drop {carried}", f"take {name}", f"drop {name}", f"take {carried}")
                 index = failure.index
                 yield (
-                    (*commands[:index], *inserted, *commands[index:]),
+                    (*commands[:index], *meanwhile, *commands[index:]),
                     f"{note} aside, the {carried} set down meanwhile and taken again",
                 )
 

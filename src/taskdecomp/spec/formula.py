@@ -302,8 +302,6 @@ def check_formula(scene: Scene, formula: Formula, text: str = "") -> None:
     Raises:
         SpecError: naming the atom, its column, and the choices (the nearest first).
     """
-    from rapidfuzz import process
-
     where = f" of {text!r}" if text else ""
     for atom in atoms_of(formula):
         place = f"column {atom.column}{where}: '{atom}'"
@@ -328,6 +326,8 @@ def check_formula(scene: Scene, formula: Formula, text: str = "") -> None:
             other = _misplaced(scene, atom, arg)
             if other:
                 raise SpecError(f"{scene.label}: {place}: {other}")
+            from rapidfuzz import process  # only for a name that is not found
+
             near = [m[0] for m in process.extract(arg, choices, limit=3, score_cutoff=60)]
             hint = f"did you mean {' or '.join(repr(n) for n in near)}? " if near else ""
             what = "door or container" if want == "opens" else want
