@@ -34,7 +34,8 @@ from verify.exhaustive import explore, homes, load, optimal_paths
 #: search of the states on the shortest solutions stops at PATHS_LIMIT, and a home past that
 #: is counted, not checked
 LIMIT, PATHS_LIMIT = 20_000, 100_000
-#: a home costs about 0.7 s of CPU (60 quick ones: 44 s): the slow run about 2 minutes
+#: a home costs about half a second of CPU (the 150 slow ones: 69 s; 1,500 had run past 9
+#: minutes): the slow run fits the suite
 QUICK_EXAMPLES, SLOW_EXAMPLES = 60, 150
 QUICK = settings(
     max_examples=QUICK_EXAMPLES,
