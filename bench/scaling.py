@@ -17,7 +17,9 @@ hand-drawn homes of tests/data/homes (a hallway with several doors a side, furni
 several cells, stacks, keys in drawers) and houses of ``taskdecomp generate --layout home``
 (seed 1), measured alike; the Q-learning and BFS columns where the home has at most
 --q-rooms and --bfs-rooms rooms.
-Writes the plot (the grid houses) to docs/results/scaling/scaling.png, or --plot.
+Writes the plot (the grid houses) to docs/results/scaling/scaling.png, or --plot. Runs with
+an empty cache folder of its own, so 'build' grounds each home (the first one also parses
+TextWorld's logic and grammar).
 
     python bench/scaling.py [--quick] [--homes-only] [--plot PNG]
 """
@@ -25,6 +27,8 @@ Writes the plot (the grid houses) to docs/results/scaling/scaling.png, or --plot
 from __future__ import annotations
 
 import argparse
+import os
+import tempfile
 import time
 from pathlib import Path
 
@@ -140,6 +144,9 @@ def main() -> None:
         help="states per search (default: verify's)",
     )
     args = parser.parse_args()
+    # an empty cache folder: each home grounded here, not read from an earlier run's
+    # (taskdecomp.planner.grounding); the first build parses TextWorld's logic too
+    os.environ["TASKDECOMP_CACHE"] = tempfile.mkdtemp(prefix="scaling-")
     if args.replot:
         plot(read_rows(Path(args.replot)), args.plot)
         return
