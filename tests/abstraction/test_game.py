@@ -220,7 +220,7 @@ def test_the_parsed_knowledge_base_is_kept_in_the_cache_and_a_damaged_one_parsed
     monkeypatch.setenv("TASKDECOMP_CACHE", str(tmp_path))
     knowledge.knowledge_base.cache_clear()
     first = knowledge.knowledge_base()
-    (kept,) = (tmp_path / "logic").glob("kb2-*.pickle")
+    (kept,) = (tmp_path / "logic").glob("knowledge-*.pickle")
     knowledge.knowledge_base.cache_clear()
 
     def no_parsing(*args, **kwargs):
@@ -256,10 +256,9 @@ def test_the_kept_knowledge_base_works_in_a_process_of_another_hash_seed(tmp_pat
     source of every game has empty conditions, and `plan` then `play` failed to compile)."""
     script = (
         "import sys\n"
-        "from taskdecomp.abstraction.knowledge import _rehashed, knowledge_base\n"
+        "from taskdecomp.abstraction.knowledge import knowledge_base\n"
         "from textworld.logic import Signature\n"
         "kb = knowledge_base()\n"
-        "assert _rehashed(kb)\n"
         "found = [Signature(s.name, s.types) in kb.inform7_predicates for s in kb.inform7_predicates]\n"
         "print(len(found), all(found))\n"
     )
@@ -270,5 +269,5 @@ def test_the_kept_knowledge_base_works_in_a_process_of_another_hash_seed(tmp_pat
                               capture_output=True, text=True)  # fmt: skip
         assert done.returncode == 0, done.stderr
         outputs.append(done.stdout.split())
-    assert list((tmp_path / "logic").glob("kb2-*.pickle"))
+    assert list((tmp_path / "logic").glob("knowledge-*.pickle"))
     assert outputs[0] == outputs[1] and outputs[1][1] == "True" and int(outputs[1][0]) > 10
