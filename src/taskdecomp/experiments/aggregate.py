@@ -2,6 +2,7 @@
 
 Holds:
     RunRecord, collect -- every run under a folder (config, log, summary).
+    variants -- the runs of each variant (settings that differ in the seed alone), named.
     summarize -- one row per variant (runs whose settings differ in the seed alone): frames
         to solve per seed, median and range, final success, learned episode length (greedy
         and sampled) over verify's optimum. Rows are named by scene and reward label; two
@@ -29,6 +30,7 @@ __all__ = [
     "run_key",
     "scene_key",
     "summarize",
+    "variants",
 ]
 
 #: the paper's scenes in its order; any other scene comes after, by name
@@ -102,17 +104,20 @@ def _names(groups: dict[str, list[RunRecord]]) -> dict[str, tuple[str, str]]:
     return names
 
 
-def summarize(records: list[RunRecord]) -> list[dict]:
+def variants(records: list[RunRecord]) -> list[tuple[str, str, list[RunRecord]]]:
+    """(scene, reward as the table names them, the runs by seed) per variant, in the
+    table's order."""
     groups: dict[str, list[RunRecord]] = {}
     for record in records:
         groups.setdefault(identity_key(record.config, without=("seed",)), []).append(record)
     names = _names(groups)
+    ordered = sorted(groups.items(), key=lambda g: (*scene_key(names[g[0]][0]), names[g[0]][1]))
+    return [(*names[key], sorted(runs, key=lambda r: r.config.seed)) for key, runs in ordered]
+
+
+def summarize(records: list[RunRecord]) -> list[dict]:
     table = []
-    for key, runs in sorted(
-        groups.items(), key=lambda g: (*scene_key(names[g[0]][0]), names[g[0]][1])
-    ):
-        scene, reward = names[key]
-        runs.sort(key=lambda r: r.config.seed)
+    for scene, reward, runs in variants(records):
         solved = [r.frames_to_solve for r in runs]
         values = sorted(math.inf if s is None else s for s in solved)
         summaries = [r.summary for r in runs if r.summary]

@@ -159,23 +159,33 @@ def profiles(scores: dict[str, tuple[list[str], np.ndarray]]) -> tuple[dict, dic
 
 
 def plot_profiles(scores: dict[str, tuple[list[str], np.ndarray]], path: Path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    """A panel per variant (rows of three): its profile and 95% band (within [0, 1]) in
+    colour, every other variant's profile thin and grey behind it."""
+    from taskdecomp.experiments.figures import (
+        label_bottom,
+        line_style,
+        panel_grid,
+        save,
+        style_axis,
+    )
 
     point, band = profiles(scores)
-    figure, axis = plt.subplots(figsize=(7, 4.5))
-    for variant in scores:
-        line = axis.plot(THRESHOLDS, point[variant], label=variant)[0]
-        axis.fill_between(THRESHOLDS, band[variant][0], band[variant][1], alpha=0.15,
-                          color=line.get_color())  # fmt: skip
-    axis.set_xlabel("solve speed threshold tau (1 - frames to solve / budget)")
-    axis.set_ylabel("fraction of runs with score > tau")
-    axis.legend(fontsize=6, ncol=2)
-    figure.tight_layout()
-    figure.savefig(path, dpi=110)
-    plt.close(figure)
+    figure, axes = panel_grid(len(scores), row_height=2.0, sharey=True)
+    for index, (axis, variant) in enumerate(zip(axes, scores, strict=True)):
+        for other in scores:
+            if other != variant:
+                axis.plot(THRESHOLDS, point[other], color="0.75", linewidth=0.7)
+        style = line_style(index)
+        axis.plot(THRESHOLDS, point[variant], linewidth=1.4, **style)
+        low, high = np.clip(band[variant][0], 0, 1), np.clip(band[variant][1], 0, 1)
+        axis.fill_between(THRESHOLDS, low, high, alpha=0.2, color=style["color"], linewidth=0)
+        axis.set_ylim(-0.04, 1.04)
+        style_axis(axis, variant, min(3, len(scores)))
+    label_bottom(axes, min(3, len(scores)), "threshold tau (1 - frames to solve / budget)")
+    figure.supylabel("fraction of runs with score > tau", fontsize=8)
+    figure.suptitle("performance profiles (band: 95% bootstrap interval; grey: the other "
+                    "variants)", fontsize=9)  # fmt: skip
+    save(figure, path)
 
 
 def aggregate_markdown(table: list[dict]) -> str:

@@ -1,24 +1,40 @@
-"""Plots like the paper's Figures 4 and 6, over seeds, and a GIF of a trained agent.
+"""Plots like the paper's Figures 4 and 6, over seeds, as small multiples at the docs' width.
 
 Holds:
     plot_curves -- mean over seeds of a log column against frames, a band of one standard
-        deviation, one panel per scene, one line per reward variant.
+        deviation (clipped to ``bounds``, [0, 1] for a rate): a panel per scene and a line
+        per reward variant, or, when there are more variants than scenes, a panel per
+        variant and a line per scene; one legend under the panels.
     plot_checks -- the greedy checks of each run (eval.csv): the mean and the longest greedy
-        episode over verify's optimum when every start succeeds, against frames.
-    rollout_gif -- an episode of a trained policy (sampled actions), as an animated GIF.
+        episode over verify's optimum when every start succeeds, against frames; a row per
+        scene, a colour and line style per variant, a marker per seed.
+
+Both draw nothing and return False when there is nothing to draw (no log rows; no check that
+succeeded from every start), so that a report never shows an empty picture.
 """
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
-from taskdecomp.experiments.aggregate import RunRecord, scene_key
+from taskdecomp.experiments.aggregate import RunRecord, scene_key, variants
+from taskdecomp.experiments.figures import (
+    COLUMNS,
+    label_bottom,
+    legend_below,
+    line_style,
+    panel_grid,
+    save,
+    style_axis,
+)
 from taskdecomp.train.config import OPTIMAL_MEASURES
 
-__all__ = ["plot_checks", "plot_curves", "rollout_gif"]
+__all__ = ["plot_checks", "plot_curves"]
+
+MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
 
 
 def _series(runs: list[RunRecord], column: str):
@@ -39,108 +55,150 @@ def _series(runs: list[RunRecord], column: str):
     return np.array(frames), np.array(means), np.array(stds)
 
 
-def plot_curves(records: list[RunRecord], column: str, path: Path, ylabel: str) -> None:
-    import matplotlib
+def _scene_order(scene: str) -> tuple:
+    """The paper's scenes first, then by name with numbers as numbers (house2 < house16)."""
+    parts = re.split(r"(\d+)", scene)
+    return (scene_key(scene)[0], [int(p) if p.isdigit() else p for p in parts])
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
-    scenes = sorted({r.config.scene_label for r in records}, key=scene_key)
-    figure, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 3.6), squeeze=False)
-    for axis, scene in zip(axes[0], scenes, strict=True):
-        variants: dict[str, list[RunRecord]] = {}
-        for record in records:
-            if record.config.scene_label == scene and record.rows:
-                variants.setdefault(record.config.reward_label, []).append(record)
-        for label, runs in sorted(variants.items()):
-            frames, mean, std = _series(runs, column)
-            if not len(frames):
+def _seeds(counts: set[int]) -> str:
+    low, high = min(counts), max(counts)
+    text = f"{low}" if low == high else f"{low}-{high}"
+    return f"{text} seed{'s' if high > 1 else ''}"
+
+
+def curves_figure(
+    records: list[RunRecord], column: str, ylabel: str, bounds: tuple[float, float] | None = None
+):
+    """The figure of :func:`plot_curves`, or None when no run logged ``column``."""
+    groups: dict[tuple[str, str], list[RunRecord]] = {}
+    for scene, variant, runs in variants(records):  # named as the table names them
+        logged = [r for r in runs if any(row.get(column) is not None for row in r.rows)]
+        if logged:
+            groups[(scene, variant)] = logged
+    if not groups:
+        return None
+    scenes = sorted({s for s, _ in groups}, key=_scene_order)
+    names = sorted({v for _, v in groups})
+    by_variant = len(names) > len(scenes)  # the longer list makes the panels
+    panels, lines = (names, scenes) if by_variant else (scenes, names)
+    figure, axes = panel_grid(len(panels), sharey=bounds is not None)
+    columns = min(COLUMNS, len(panels))
+    handles: dict[str, object] = {}
+    seeds: dict[str, set[int]] = {}
+    for axis, panel in zip(axes, panels, strict=True):
+        for index, line in enumerate(lines):
+            key = (line, panel) if by_variant else (panel, line)
+            if key not in groups:
                 continue
-            seeds = f"{len(runs)} seed{'s' if len(runs) > 1 else ''}"
-            line = axis.plot(frames / 1000, mean, label=f"{label} ({seeds})", linewidth=1.2)
-            axis.fill_between(
-                frames / 1000, mean - std, mean + std, alpha=0.2, color=line[0].get_color()
-            )
-        axis.set_title(scene)
-        axis.set_xlabel("frames (thousands)")
-        axis.set_ylabel(ylabel)
-        if axis.get_lines():
-            axis.legend(fontsize=7)
-        axis.grid(alpha=0.3)
-    figure.tight_layout()
-    figure.savefig(path, format=path.suffix.lstrip(".") or "png", dpi=110)
-    plt.close(figure)
+            runs = groups[key]
+            frames, mean, std = _series(runs, column)
+            style = line_style(index)
+            drawn = axis.plot(frames / 1000, mean, linewidth=1.1, **style)[0]
+            low, high = mean - std, mean + std
+            if bounds is not None:
+                low, high = np.clip(low, *bounds), np.clip(high, *bounds)
+            axis.fill_between(frames / 1000, low, high, alpha=0.15, color=style["color"],
+                              linewidth=0)  # fmt: skip
+            handles.setdefault(line, drawn)
+            seeds.setdefault(line, set()).add(len(runs))
+        style_axis(axis, panel, columns)
+        if bounds is not None:
+            span = bounds[1] - bounds[0]
+            axis.set_ylim(bounds[0] - 0.04 * span, bounds[1] + 0.04 * span)
+    label_bottom(axes, columns, "frames (thousands)")
+    figure.supylabel(ylabel, fontsize=8)
+    band = "one standard deviation" + (f", within [{bounds[0]:g}, {bounds[1]:g}]" if bounds else "")
+    title = f"{ylabel}: the mean over seeds (band: {band})"
+    if len(lines) == 1:
+        title += f"\n{'scene' if by_variant else 'variant'} {lines[0]}, {_seeds(seeds[lines[0]])}"
+        figure.suptitle(title, fontsize=9)
+    else:
+        figure.suptitle(title, fontsize=9)
+        labels = [f"{line} ({_seeds(seeds[line])})" for line in lines if line in handles]
+        legend_below(figure, [handles[line] for line in lines if line in handles], labels,
+                     "scene" if by_variant else "variant")  # fmt: skip
+    return figure
 
 
-def plot_checks(records: list[RunRecord], path: Path, factor: float | None = 1.1) -> None:
-    """One column per scene; the mean (top) and longest (bottom) greedy episode over the
-    optimum at each check, a line per run: colour by seed, line style by variant, a cross on
-    the last check; a gap where some start failed, a dashed line at ``factor``."""
-    import matplotlib
+def plot_curves(
+    records: list[RunRecord],
+    column: str,
+    path: Path,
+    ylabel: str,
+    bounds: tuple[float, float] | None = None,
+) -> bool:
+    """Write the curves to ``path``; False (nothing written) when no run logged them."""
+    figure = curves_figure(records, column, ylabel, bounds)
+    if figure is None:
+        return False
+    save(figure, path)
+    return True
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
-    checked = [r for r in records if r.checks]
-    scenes = sorted({r.config.scene_label for r in checked}, key=scene_key)
-    labels = sorted({r.config.reward_label for r in checked})
-    seeds = sorted({r.config.seed for r in checked})
-    styles = ("-", "--", ":", "-.")
-    measures = ("mean", "longest")
-    figure, axes = plt.subplots(
-        len(measures), len(scenes), figsize=(5 * len(scenes), 6.4), squeeze=False
+def _ratios(record: RunRecord, key: str) -> np.ndarray:
+    return np.array(
+        [c[key] if c["success_rate"] == 1.0 else np.nan for c in record.checks], dtype=float
     )
-    for column, scene in enumerate(scenes):
-        for row, name in enumerate(measures):
-            axis, key = axes[row][column], OPTIMAL_MEASURES[name]
-            for record in sorted(checked, key=lambda r: (r.config.reward_label, r.config.seed)):
+
+
+def checks_figure(records: list[RunRecord], factor: float | None = 1.1):
+    """The figure of :func:`plot_checks`, or None when no check succeeded from every start."""
+    measures = ("mean", "longest")
+    name = {id(r): variant for _, variant, runs in variants(records) for r in runs}
+    checked = [
+        r
+        for r in records
+        if r.checks and any(np.isfinite(_ratios(r, OPTIMAL_MEASURES[m])).any() for m in measures)
+    ]
+    if not checked:
+        return None
+    scenes = sorted({r.config.scene_label for r in checked}, key=_scene_order)
+    labels = sorted({name[id(r)] for r in checked})
+    seeds = sorted({r.config.seed for r in checked})
+    one = len(labels) == 1  # then the seeds take the colours and styles
+    figure, axes = panel_grid(len(scenes) * len(measures), 2.3, columns=len(measures))
+    handles: dict[str, object] = {}
+    for row, scene in enumerate(scenes):
+        for column, measure in enumerate(measures):
+            axis = axes[row * len(measures) + column]
+            for record in sorted(checked, key=lambda r: (name[id(r)], r.config.seed)):
                 if record.config.scene_label != scene:
                     continue
                 frames = np.array([c["frames"] for c in record.checks]) / 1000
-                ratio = np.array(
-                    [c[key] if c["success_rate"] == 1.0 else np.nan for c in record.checks],
-                    dtype=float,
-                )
-                colour = f"C{seeds.index(record.config.seed) % 10}"
-                style = styles[labels.index(record.config.reward_label) % len(styles)]
-                label = f"{record.config.reward_label} seed {record.config.seed}"
-                axis.plot(frames, ratio, style, color=colour, marker=".", label=label)
-                axis.plot(frames[-1:], ratio[-1:], "x", color=colour, markersize=8)
+                ratio = _ratios(record, OPTIMAL_MEASURES[measure])
+                seed = seeds.index(record.config.seed)
+                style = line_style(seed if one else labels.index(name[id(record)]))
+                marker = MARKERS[seed % len(MARKERS)]
+                drawn = axis.plot(frames, ratio, marker=marker, markersize=3.5, linewidth=1.1,
+                                  **style)[0]  # fmt: skip
+                axis.plot(frames[-1:], ratio[-1:], "x", color=style["color"], markersize=7)
+                key = f"seed {record.config.seed}" if one else name[id(record)]
+                handles.setdefault(key, drawn)
             if factor:
                 axis.axhline(factor, linestyle="--", color="grey", linewidth=0.8)
-            axis.set_title(f"{scene}: {name} over the starts")
-            axis.set_xlabel("frames (thousands)")
-            axis.set_ylabel(f"{name} greedy episode / optimum")
-            axis.grid(alpha=0.3)
-        axes[0][column].legend(fontsize=7)
-    figure.tight_layout()
-    figure.savefig(path, format=path.suffix.lstrip(".") or "png", dpi=110)
-    plt.close(figure)
+            style_axis(axis, f"{scene}: {measure} greedy episode / optimum", 2)
+    label_bottom(axes, len(measures), "frames (thousands)")
+    title = "greedy checks: episode over verify's optimum where every start succeeded"
+    title += f" (x: last check; dashed: {factor:g})" if factor else " (x: last check)"
+    if one:
+        title += f"\nvariant {labels[0]}"
+    figure.suptitle(title, fontsize=9)
+    if not one and len(seeds) > 1:
+        from matplotlib.lines import Line2D
+
+        for index, seed in enumerate(seeds):
+            handles[f"seed {seed}"] = Line2D([], [], color="grey", linestyle="none",
+                                             marker=MARKERS[index % len(MARKERS)])  # fmt: skip
+    legend_below(figure, list(handles.values()), list(handles), None if one else "variant, seed")
+    return figure
 
 
-def rollout_gif(run_dir: Path, path: Path, seed: int = 10_000, max_frames: int = 200) -> int:
-    """Save one episode of the run's trained policy; returns the number of frames."""
-    from PIL import Image
-
-    from taskdecomp.problem import problem_of_run
-    from taskdecomp.train.envs import env_factory
-    from taskdecomp.train.trainer import load_model
-
-    config, model = load_model(run_dir)
-    env = env_factory(config, problem_of_run(run_dir, config), True, render_mode="rgb_array")()
-    obs, _ = env.reset(seed=seed)
-    scene_env: Any = env.unwrapped
-    images = [scene_env.get_frame(highlight=True, tile_size=24)]
-    state, start = None, np.ones((1,), dtype=bool)
-    for _ in range(max_frames):
-        action, state = model.predict(obs, state=state, episode_start=start)
-        start = np.zeros((1,), dtype=bool)
-        obs, _, terminated, truncated, _ = env.step(int(action))
-        images.append(scene_env.get_frame(highlight=True, tile_size=24))
-        if terminated or truncated:
-            break
-    frames = [Image.fromarray(image) for image in images]
-    frames[0].save(
-        path, format="GIF", save_all=True, append_images=frames[1:], duration=150, loop=0
-    )
-    return len(frames)
+def plot_checks(records: list[RunRecord], path: Path, factor: float | None = 1.1) -> bool:
+    """Write the greedy checks to ``path``; False (nothing written) when no check of any run
+    succeeded from every start: such a plot would be empty."""
+    figure = checks_figure(records, factor)
+    if figure is None:
+        return False
+    save(figure, path)
+    return True

@@ -14,6 +14,8 @@ import tempfile
 from pathlib import Path
 
 from taskdecomp.experiments.aggregate import collect, markdown_table, summarize
+from taskdecomp.experiments.gif import rollout_gif
+from taskdecomp.experiments.headline import headline_markdown, near_optimal_runs
 from taskdecomp.experiments.intervals import (
     PAIR_REPS,
     REPS,
@@ -22,7 +24,7 @@ from taskdecomp.experiments.intervals import (
     score_table,
 )
 from taskdecomp.experiments.kept import NEAR, kept_markdown
-from taskdecomp.experiments.plots import plot_checks, plot_curves, rollout_gif
+from taskdecomp.experiments.plots import plot_checks, plot_curves
 from taskdecomp.experiments.scaling import (
     plot_scaling,
     scale_points,
@@ -85,6 +87,15 @@ def _unproven(report) -> str:
     return text
 
 
+def _gif_run(records):
+    """The run whose policy the GIF shows: a near-optimal greedy one first, then the running
+    example (medium), the paper's dense reward before the variants."""
+    dense = [r for r in records if r.config.reward == "dense" and (r.path / "model.zip").is_file()]
+    dense.sort(key=lambda r: (not near_optimal_runs([r]), r.config.scene_label != "medium",
+                              r.config.reward_label != "dense", r.config.seed))  # fmt: skip
+    return dense[0] if dense else None
+
+
 def build_report(
     runs_dir: str | Path, out_dir: str | Path, title: str = "taskdecomp experiment"
 ) -> Path:
@@ -100,11 +111,20 @@ def build_report(
     tmp = Path(tempfile.mkdtemp(dir=out_dir.parent, prefix=f".{out_dir.name}."))
     try:
         table = summarize(records)
-        plot_curves(records, "return_mean", tmp / "return.png", "mean return")
-        plot_curves(records, "success_rate", tmp / "success.png", "success rate")
         (tmp / "table.md").write_text(markdown_table(table) + "\n")
         (tmp / "table.json").write_text(json.dumps(table, indent=2, default=str))
         lines = [f"# {title}", "", f"Runs: `{runs_dir}` ({len(records)} runs).", ""]
+        headline = headline_markdown(records)
+        if headline:
+            lines += [
+                "## The greedy policy against the optimum", "",
+                "Per variant: the runs whose greedy (argmax) policy succeeds in every "
+                "evaluation episode with its mean episode within 1.1x of verify's optimum, "
+                "the greedy success and length over the optimum (the means over runs), and "
+                "beside them the paper's frames to solve, which reads the training's sampled "
+                "episodes: a run reaches it even where its greedy policy fails.", "",
+                headline, "",
+            ]  # fmt: skip
         lines += ["## Frames to solve", "", markdown_table(table), ""]
         lines += [
             "Frames to solve: the frames of the first update after which the success rate of the "
@@ -112,11 +132,15 @@ def build_report(
             "run). Length / optimum: the successful episodes of the run's policy (model.zip), "
             "greedy (argmax) and sampled, over verify's optimum for the same start direction.",
             "",
-            "![mean return](return.png)",
-            "",
-            "![success rate](success.png)",
-            "",
         ]
+        for column, name, label, bounds in (
+            ("return_mean", "return", "mean return", None),
+            ("success_rate", "success", "success rate", (0.0, 1.0)),
+        ):
+            if plot_curves(records, column, tmp / f"{name}.png", label, bounds):
+                lines += [f"![{label}]({name}.png)", ""]
+            else:
+                lines += [f"No run logged a {label} yet: no plot of it.", ""]
         aggregates = aggregate_markdown(table)
         if aggregates:
             (tmp / "aggregate.md").write_text(aggregates + "\n")
@@ -174,16 +198,21 @@ def build_report(
                     undone, "",
                 ]  # fmt: skip
         if any(r.checks for r in records):
-            plot_checks(records, tmp / "greedy.png")
-            lines += [
-                "The greedy checks (eval.csv) of the runs that made them: the mean (top) and "
-                "the longest (bottom) greedy episode over the starts, over verify's optimum, "
-                "where every start succeeded (a gap: some start failed or ran past twice its "
-                "optimum); a cross at each run's last check; dashed: 1.1.",
-                "",
-                "![greedy checks](greedy.png)",
-                "",
-            ]
+            if plot_checks(records, tmp / "greedy.png"):
+                lines += [
+                    "The greedy checks (eval.csv) of the runs that made them: the mean (left) "
+                    "and the longest (right) greedy episode over the starts, over verify's "
+                    "optimum, where every start succeeded (a gap: some start failed or ran "
+                    "past twice its optimum); a cross at each run's last check; dashed: 1.1.",
+                    "",
+                    "![greedy checks](greedy.png)",
+                    "",
+                ]
+            else:
+                lines += [
+                    "No greedy check (eval.csv) succeeded from every start: no plot of the "
+                    "checks (it would be empty).", "",
+                ]  # fmt: skip
         kept = kept_markdown(records)
         if kept:
             (tmp / "kept.md").write_text(kept + "\n")
@@ -196,17 +225,13 @@ def build_report(
                 f"policy succeeds from every start with the mean within {NEAR}x.", "",
                 kept, "",
             ]  # fmt: skip
-        dense = [
-            r for r in records if r.config.reward == "dense" and (r.path / "model.zip").is_file()
-        ]
-        # the running example first, the paper's dense reward before our variants
-        dense.sort(
-            key=lambda r: (r.config.scene_label != "medium", r.config.reward_label != "dense")
-        )
-        if dense:
-            rollout_gif(dense[0].path, tmp / "agent.gif")
+        shown = _gif_run(records)
+        if shown is not None:
+            episode = rollout_gif(shown.path, tmp / "agent.gif")
             lines += [
-                f"A sampled episode of `{dense[0].path.name}`:",
+                f"A greedy episode of `{shown.path.name}` ({episode.steps} steps, "
+                f"{episode.ended}; each frame captioned with the mission, the step, the "
+                "sub-task and the reward):",
                 "",
                 "![agent](agent.gif)",
                 "",

@@ -114,45 +114,53 @@ def growth(points: list[ScalePoint]) -> dict[str, dict]:
 
 
 def plot_scaling(points: list[ScalePoint], path: Path) -> None:
-    import matplotlib
+    """Frames to solve against verify's optimum and against the rooms, two panels at the
+    docs' width; a colour and marker per variant, one legend below."""
+    from taskdecomp.experiments.figures import (
+        legend_below,
+        line_style,
+        panel_grid,
+        save,
+        style_axis,
+    )
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    figure, axes = plt.subplots(1, 2, figsize=(11, 4))
+    figure, axes = panel_grid(2, row_height=3.0)
     fits = growth(points)
     budget = max(p.budget for p in points)
+    markers = ("o", "s", "^", "D", "v", "P", "*", "h")
+    handles, labels = [], []
     for index, (variant, runs) in enumerate(_by_variant(points).items()):
-        color = f"C{index % 10}"
+        style = line_style(index)
+        color, marker = style["color"], markers[index % len(markers)]
         # a small spread keeps the seeds of one scene apart
         spread = {p: 0.6 * (p.seed % 3 - 1) for p in runs}
         for axis, measure in zip(axes, ("optimum", "rooms"), strict=True):
             scale = 1.0 if measure == "optimum" else 0.05
             solved = [p for p in runs if p.frames_to_solve is not None]
             never = [p for p in runs if p.frames_to_solve is None]
-            axis.scatter([getattr(p, measure) + scale * spread[p] for p in solved],
-                         [(p.frames_to_solve or 0) / 1000 for p in solved], color=color, s=18,
-                         label=variant if measure == "optimum" else None)  # fmt: skip
+            drawn = axis.scatter([getattr(p, measure) + scale * spread[p] for p in solved],
+                                 [(p.frames_to_solve or 0) / 1000 for p in solved], color=color,
+                                 s=16, marker=marker)  # fmt: skip
             axis.scatter([getattr(p, measure) + scale * spread[p] for p in never],
                          [budget / 1000] * len(never), color=color, marker="x", s=22)  # fmt: skip
+        handles.append(drawn)
+        labels.append(variant)
         fit = fits[variant]
         if "slope" in fit:
             xs = np.linspace(min(p.optimum for p in runs), max(p.optimum for p in runs), 20)
-            axes[0].plot(xs, (fit["intercept"] + fit["slope"] * xs) / 1000, color=color,
-                         linewidth=0.8, linestyle="--")  # fmt: skip
+            axes[0].plot(xs, (fit["intercept"] + fit["slope"] * xs) / 1000, linewidth=0.8,
+                         **style)  # fmt: skip
     for axis, label in zip(axes, ("verify's optimum (actions, mean over starts)", "rooms"),
                            strict=True):  # fmt: skip
         axis.axhline(budget / 1000, color="grey", linewidth=0.6, linestyle=":")
-        axis.set_xlabel(label)
-        axis.set_ylabel("frames to solve (k)")
-        axis.grid(alpha=0.3)
+        axis.set_xlabel(label, fontsize=8)
+        style_axis(axis, "", 2)
+    axes[0].set_ylabel("frames to solve (k)", fontsize=8)
     axes[1].set_xscale("log", base=2)
-    axes[0].legend(fontsize=7)
-    figure.suptitle("frames to solve (x: never, drawn at the budget; dashed: fit over solved)",
+    figure.suptitle("frames to solve (x: never, drawn at the budget; lines: fit over solved)",
                     fontsize=9)  # fmt: skip
-    figure.tight_layout()
-    figure.savefig(path, dpi=110)
-    plt.close(figure)
+    legend_below(figure, handles, labels, "variant")
+    save(figure, path)
 
 
 def _median(values: list[float], unit: str = "") -> str:
