@@ -23,9 +23,12 @@ def test_scenes_lists_the_bundled_ones(capsys):
 
 def test_show_writes_a_png_of_the_scene(tmp_path):
     out = tmp_path / "pictures" / "medium.png"
-    assert main(["show", "medium", "--out", str(out), "--tile-size", "16"]) == 0
+    assert main(["show", "medium", "--out", str(out), "--minigrid", "--tile-size", "16"]) == 0
     image = Image.open(out)
     assert image.size == (6 * 16, 6 * 16)
+    plan = tmp_path / "pictures" / "plan.png"
+    assert main(["show", "medium", "--out", str(plan)]) == 0
+    assert 400 <= Image.open(plan).size[0] <= 800
 
 
 def test_show_accepts_a_users_file(tmp_path, capsys):

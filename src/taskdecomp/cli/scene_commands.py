@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import TYPE_CHECKING
 
-from taskdecomp.cli.common import SEED, bounded_int, output_file
+from taskdecomp.cli.common import SEED, add_yes_argument, bounded_int, output_file
 from taskdecomp.errors import TaskdecompError
 
 if TYPE_CHECKING:
@@ -34,8 +34,6 @@ def _cmd_scenes(args: argparse.Namespace) -> int:
 
 
 def _cmd_show(args: argparse.Namespace) -> int:
-    from PIL import Image
-
     from taskdecomp.files import write_atomically
     from taskdecomp.scene import load_scene
     from taskdecomp.simulator import make_env
@@ -43,14 +41,58 @@ def _cmd_show(args: argparse.Namespace) -> int:
     out = output_file(args.out, args.force, "--out")
     assert out is not None
     scene = load_scene(args.scene)
+    if args.minigrid and args.plan is not None:
+        raise TaskdecompError("--plan draws on the floor plan: leave out --minigrid")
     env = make_env(scene, render_mode="rgb_array")
     env.reset(seed=args.seed)
-    frame = env.get_full_render(highlight=False, tile_size=args.tile_size)
+    if args.minigrid:
+        from PIL import Image
+
+        frame = env.get_full_render(highlight=False, tile_size=args.tile_size)
+        write_atomically(out, lambda tmp: Image.fromarray(frame).save(tmp, format="PNG"))
+        size = (frame.shape[1], frame.shape[0])
+    else:
+        size = _draw(args, scene, int(env.agent_dir), out)
     env.close()
-    write_atomically(out, lambda tmp: Image.fromarray(frame).save(tmp, format="PNG"))
-    print(f"{scene.name}: wrote {out} ({frame.shape[1]}x{frame.shape[0]} pixels)")
+    print(f"{scene.name}: wrote {out} ({size[0]}x{size[1]} pixels)")
     print(env.pprint_grid())
     return 0
+
+
+def _draw(args: argparse.Namespace, scene: Scene, direction: int, out) -> tuple[int, int]:
+    """The floor plan (with ``--plan``, the plan's route and numbered sub-tasks) to ``out``."""
+    import matplotlib.pyplot as plt
+
+    from taskdecomp.files import write_atomically
+    from taskdecomp.scene.picture import draw_scene
+
+    route, title = None, scene.name
+    if args.plan is not None:
+        from taskdecomp.cli.common import spec_from, tasks_from
+        from taskdecomp.planner.cache import optimal_plan_cached
+        from taskdecomp.reward.route import plan_route
+        from taskdecomp.scene.structure import require_structure
+
+        words = argparse.Namespace(text=args.plan or None, object=None, support=None,
+                                   room=None, yes=args.yes, spec=None)  # fmt: skip
+        spec = spec_from(words, scene)
+        tasks = tasks_from(words, scene, every=True) if spec is None else list(spec.objectives)
+        require_structure(scene)
+        plan, _ = optimal_plan_cached(scene, tasks, spec=spec)
+        route = plan_route(scene, plan.commands, plan.subtasks, args.seed,
+                           tasks[0] if spec is None else None, spec)  # fmt: skip
+        mission = spec.text if spec is not None else "; ".join(t.mission for t in tasks)
+        title = (
+            f"{scene.name}: {mission}\n{len(plan.commands)} commands, {len(route.cells) - 1} steps"
+        )
+        for number, sub in enumerate(plan.subtasks, 1):
+            print(f"  {number}. {sub.text}")
+    figure = draw_scene(scene, direction, route, title)
+    figure.canvas.draw()
+    width, height = figure.canvas.get_width_height()
+    write_atomically(out, lambda tmp: figure.savefig(tmp, format="png", dpi=100))
+    plt.close(figure)
+    return width, height
 
 
 def _cmd_generate(args: argparse.Namespace) -> int:
@@ -102,11 +144,27 @@ def add_commands(commands) -> None:
     scenes.add_argument("paths", nargs="*", metavar="PATH", help="scene files to check and list")
     scenes.set_defaults(run=_cmd_scenes)
 
-    show = commands.add_parser("show", help="render a scene to a PNG")
+    show = commands.add_parser(
+        "show", help="draw a scene to a PNG: a labelled floor plan (--plan: with a plan's route)"
+    )
     show.add_argument("scene", metavar="SCENE_OR_PATH", help="a bundled scene or a YAML file")
     show.add_argument("--out", required=True, help="the PNG to write")
     show.add_argument("--seed", type=SEED, default=1, help="seed of the start direction")
+    show.add_argument(
+        "--plan",
+        nargs="?",
+        const="",
+        metavar="COMMAND",
+        help='plan COMMAND (words, e.g. "put the apple on the table"; none: the scene\'s task) '
+        "and draw the route walked and the sub-tasks, numbered",
+    )
+    add_yes_argument(show)
+    show.add_argument(
+        "--minigrid",
+        action="store_true",
+        help="the simulator's own tiles (what the agent is trained on) instead",
+    )
     show.add_argument("--tile-size", type=bounded_int(4, 128), default=64,
-                      help="pixels per cell, 4 to 128 (default 64)")  # fmt: skip
+                      help="with --minigrid: pixels per cell, 4 to 128 (default 64)")  # fmt: skip
     show.add_argument("--force", action="store_true", help="replace an existing --out file")
     show.set_defaults(run=_cmd_show)
