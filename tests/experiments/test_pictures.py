@@ -4,6 +4,7 @@ per line, the legend outside the data, no empty plot; the GIF's captions and its
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -144,3 +145,26 @@ def test_the_headline_counts_greedy_policies_near_the_optimum(tmp_path):
     headline = text.split("## The greedy policy against the optimum")[1].split("##")[0]
     assert "| medium | dense | **1/3** | 0.83 | 1.12 | 2.0k |" in headline
     assert text.index("greedy policy against the optimum") < text.index("## Frames to solve")
+
+
+@pytest.mark.slow  # the demo's plan and verify before its runs are listed
+def test_the_demo_trains_the_recommended_preset_beside_the_papers_rewards(tmp_path, capsys):
+    from taskdecomp.cli import main
+    from taskdecomp.train.presets import DEFAULT_PRESET, preset_config
+
+    runs = tmp_path / "demo"
+    assert (
+        main(["demo", "--dry-run", "--runs-dir", str(runs), "--report", str(tmp_path / "r")]) == 0
+    )
+    out = capsys.readouterr().out
+    starts = [line.split()[-1] for line in out.splitlines() if line.strip().startswith("start")]
+    # the preset that `taskdecomp train` takes, stopped at a greedy policy within 1.1x
+    recommended = preset_config(DEFAULT_PRESET, scene="medium", seed=1, frames=409_600,
+                                stop_when_solved=10, stop_when_optimal=1.1,
+                                optimal_measure="mean")  # fmt: skip
+    assert len(starts) == 3
+    names = [Path(s).name for s in starts]
+    assert names[0].startswith("medium__sparse__")  # the longest run first
+    assert recommended.run_name in names
+    assert any(n.startswith("medium__dense__") for n in names)
+    assert not runs.exists()

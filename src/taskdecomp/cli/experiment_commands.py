@@ -43,7 +43,9 @@ def _grid_from(args: argparse.Namespace):
     return parse_grid(flags, "--set")  # checked as a grid file is
 
 
-def _run_experiment(configs, runs_dir: Path, args, report_dir: Path | None, title: str) -> int:
+def _run_experiment(
+    configs, runs_dir: Path, args, report_dir: Path | None, title: str, agent: str | None = None
+) -> int:
     from taskdecomp.experiments.report import build_report
     from taskdecomp.experiments.runner import plan_runs, run_grid
     from taskdecomp.scene import load_scene
@@ -58,7 +60,7 @@ def _run_experiment(configs, runs_dir: Path, args, report_dir: Path | None, titl
     run_grid(configs, runs_dir, backend=args.backend, workers=args.workers, address=args.address)
     if report_dir is not None:
         with working(f"building the report of {runs_dir}"):
-            built = build_report(runs_dir, report_dir, title)
+            built = build_report(runs_dir, report_dir, title, agent=agent)
         print(f"report: {built}")
     return 0
 
@@ -85,9 +87,12 @@ def _cmd_report(args: argparse.Namespace) -> int:
 
 def _cmd_demo(args: argparse.Namespace) -> int:
     from taskdecomp.experiments.grid import Grid
+    from taskdecomp.experiments.kept import NEAR
+    from taskdecomp.experiments.runs import identity_key
     from taskdecomp.planner import make_plan
     from taskdecomp.scene import load_scene
     from taskdecomp.task import default_task
+    from taskdecomp.train.presets import preset_config
     from taskdecomp.verify import verify
 
     scene = load_scene("medium")
@@ -101,17 +106,43 @@ def _cmd_demo(args: argparse.Namespace) -> int:
         print(check.line())
     runs_dir = output_folder(args.runs_dir, "--runs-dir")
     report_dir = output_folder(args.report, "--report")
-    if args.force and runs_dir.exists():
+    if args.force and runs_dir.exists() and not args.dry_run:
         shutil.rmtree(runs_dir)
-    grid = Grid.of(("medium",), ("dense", "sparse"), (None,), (1,),
-                   {"preset": args.preset, "frames": args.frames,
-                    "stop_when_solved": 10})  # fmt: skip
+    # what `taskdecomp train` does (the preset, by default the default one), stopped once
+    # its greedy policy is within NEAR of the optimum from every start, beside the paper's
+    # two rewards with the paper's settings
+    recommended = preset_config(args.preset, scene="medium", seed=1, frames=args.frames,
+                                stop_when_solved=10, stop_when_optimal=NEAR,
+                                optimal_measure="mean")  # fmt: skip
+    paper = Grid.of(("medium",), ("dense", "sparse"), (None,), (1,),
+                    {"preset": "paper", "frames": args.frames,
+                     "stop_when_solved": 10}).configs()  # fmt: skip
     print(
-        "training PPO + LSTM with the dense and the sparse reward, "
-        f"{args.frames:,} frames at most each"
+        f"training PPO + LSTM: the recommended preset ({args.preset}) beside the paper's "
+        f"dense and sparse rewards, {args.frames:,} frames at most each"
     )
     title = "taskdecomp demo: medium, apple -> table"
-    return _run_experiment(grid.configs(), runs_dir, args, report_dir, title)
+    # the sparse run, which trains to its frames, first: it sets how long the demo takes
+    configs = sorted([recommended, *paper], key=lambda c: c.reward != "sparse")
+    status = _run_experiment(configs, runs_dir, args, report_dir, title,
+                             agent=identity_key(recommended))  # fmt: skip
+    if status or getattr(args, "dry_run", False):
+        return status
+    _print_headline(runs_dir)
+    print(f"its greedy episode, captioned: {report_dir / 'agent.gif'}")
+    return 0
+
+
+def _print_headline(runs_dir: Path) -> None:
+    from taskdecomp.experiments.aggregate import collect
+    from taskdecomp.experiments.headline import headline_markdown
+
+    table = headline_markdown(collect(runs_dir))
+    if table:
+        print("the greedy policy against the optimum:")
+        for line in table.splitlines():
+            if not line.startswith("|---"):
+                print("  " + " ".join(line.replace("*", "").split()))
 
 
 def reproduction_configs(seeds: tuple[int, ...], only: str) -> list:
@@ -208,18 +239,23 @@ def add_commands(commands) -> None:
     report.add_argument("--title", default="taskdecomp experiment")
     report.set_defaults(run=_cmd_report)
 
-    demo = commands.add_parser("demo", help="the paper's running example end to end")
+    demo = commands.add_parser(
+        "demo",
+        help="the paper's running example end to end: the recommended preset beside the "
+        "paper's dense and sparse rewards, a report and a GIF of the recommended agent",
+    )
     demo.add_argument("--frames", type=bounded_int(2048, 10**10), default=409_600,
                       help="frames at most per run (default 409,600)")  # fmt: skip
     demo.add_argument(
         "--preset",
         choices=presets,
         default=DEFAULT_PRESET,
-        help=f"the settings both rewards train with (default {DEFAULT_PRESET})",
+        help=f"the recommended run's preset, beside the paper's (default {DEFAULT_PRESET})",
     )
     demo.add_argument("--runs-dir", default="runs/demo")
     demo.add_argument("--report", default="out/demo")
     demo.add_argument("--force", action="store_true", help="train again from scratch")
+    demo.add_argument("--dry-run", action="store_true", help="list the runs and stop")
     add_backend_arguments(demo)
     demo.set_defaults(run=_cmd_demo)
 

@@ -25,6 +25,7 @@ from taskdecomp.experiments.intervals import (
 )
 from taskdecomp.experiments.kept import NEAR, kept_markdown
 from taskdecomp.experiments.plots import plot_checks, plot_curves
+from taskdecomp.experiments.runs import identity_key
 from taskdecomp.experiments.scaling import (
     plot_scaling,
     scale_points,
@@ -87,18 +88,25 @@ def _unproven(report) -> str:
     return text
 
 
-def _gif_run(records):
-    """The run whose policy the GIF shows: a near-optimal greedy one first, then the running
-    example (medium), the paper's dense reward before the variants."""
+def _gif_run(records, agent: str | None = None):
+    """The run whose policy the GIF shows: the run whose identity key is ``agent`` if it has
+    a model, else a near-optimal greedy one first, then the running example (medium), the
+    paper's dense reward before the variants."""
     dense = [r for r in records if r.config.reward == "dense" and (r.path / "model.zip").is_file()]
-    dense.sort(key=lambda r: (not near_optimal_runs([r]), r.config.scene_label != "medium",
-                              r.config.reward_label != "dense", r.config.seed))  # fmt: skip
+    dense.sort(key=lambda r: (identity_key(r.config) != agent, not near_optimal_runs([r]),
+                              r.config.scene_label != "medium", r.config.reward_label != "dense",
+                              r.config.seed))  # fmt: skip
     return dense[0] if dense else None
 
 
 def build_report(
-    runs_dir: str | Path, out_dir: str | Path, title: str = "taskdecomp experiment"
+    runs_dir: str | Path,
+    out_dir: str | Path,
+    title: str = "taskdecomp experiment",
+    agent: str | None = None,
 ) -> Path:
+    """The report of the runs under ``runs_dir`` in ``out_dir``; its GIF shows the run
+    whose identity key is ``agent`` (else the best greedy policy of a dense run)."""
     runs_dir, out_dir = Path(runs_dir), Path(out_dir)
     records = collect(runs_dir)
     if not records:
@@ -225,7 +233,7 @@ def build_report(
                 f"policy succeeds from every start with the mean within {NEAR}x.", "",
                 kept, "",
             ]  # fmt: skip
-        shown = _gif_run(records)
+        shown = _gif_run(records, agent)
         if shown is not None:
             episode = rollout_gif(shown.path, tmp / "agent.gif")
             lines += [
