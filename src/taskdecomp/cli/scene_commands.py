@@ -66,7 +66,7 @@ def _draw(args: argparse.Namespace, scene: Scene, direction: int, out) -> tuple[
     from taskdecomp.files import write_atomically
     from taskdecomp.scene.picture import draw_scene
 
-    route, title = None, scene.name
+    route, title = None, f"{scene.name}: {scene.description}" if scene.description else scene.name
     if args.plan is not None:
         from taskdecomp.cli.common import spec_from, tasks_from
         from taskdecomp.planner.cache import optimal_plan_cached

@@ -112,8 +112,8 @@ def draw_scene(scene: Scene, direction: int = 0, route: Route | None = None, tit
     halves: Any = figure.subfigures(2, 1, height_ratios=[map_height, legend_height])
     top, bottom = halves
     axis = top.add_axes((0.01, 0.01, 0.98, 0.98 - (0.45 / map_height if title else 0)))
-    axis.set_xlim(0, scene.width)
-    axis.set_ylim(scene.height, 0)  # y down, as the map is written
+    axis.set_xlim(0.6, scene.width - 0.6)  # the outer walls a strip, not a whole cell
+    axis.set_ylim(scene.height - 0.6, 0.6)  # y down, as the map is written
     axis.set_aspect("equal")
     axis.axis("off")
     small = 6 if scale < 0.35 else 7 if scale < 0.6 else 8
