@@ -66,6 +66,8 @@
 - {args: [show, medium, --out, "{tmp}/x.png", --seed, "-1"], exit: 2, says: "argument --seed: must be from 0 to 4294967295"}
 - {args: [show, attic, --out, "{tmp}/x.png"], exit: 2, says: "no scene 'attic'"}
 - {args: [show, "{bad}/alias_bomb.yaml", --out, "{tmp}/x.png"], exit: 2, says: "anchors and aliases"}
+- {args: [show, medium, --plan, "put the zebra on the table", --out, "{tmp}/x.png"], exit: 2, says: "unknown word 'zebra'"}
+- {args: [show, medium, --plan, --minigrid, --out, "{tmp}/x.png"], exit: 2, says: "leave out --minigrid"}
 - {args: [plan, medium, "wash the apple"], exit: 2, says: "wash"}
 - {args: [plan, medium, --object, banana, --support, table], exit: 2, says: "task object 'banana' is not a movable object"}
 - {args: [plan, medium, --object, apple], exit: 2, says: "--object and --support go together"}

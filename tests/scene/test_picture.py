@@ -70,6 +70,3 @@ def test_show_plan_writes_the_route_with_numbered_steps(tmp_path, capsys):
     default = tmp_path / "default.png"
     assert main(["show", "medium", "--plan", "--out", str(default)]) == 0
     assert "  4. put apple on table" in capsys.readouterr().out
-    assert main(["show", "medium", "--plan", "--minigrid", "--out", str(tmp_path / "x.png")]) == 2
-    assert "leave out --minigrid" in capsys.readouterr().err
-    assert not (tmp_path / "x.png").exists()
