@@ -64,15 +64,18 @@ def _captioned(image: np.ndarray, lines: list[str], rows: int, font):
     return canvas
 
 
+def _subtask(info: dict) -> str:
+    if "subtask_index" not in info:
+        return "sub-task: -"
+    done, count = info["subtask_index"], info["subtasks_total"]
+    if done >= count:
+        return f"sub-tasks: all {count} done"
+    return f"sub-task {done + 1} of {count}: {info['subtask']}"
+
+
 def _caption(mission: str, step: int, info: dict, reward: float, total: float, end: str) -> str:
-    if "subtask_index" in info:
-        done, count = info["subtask_index"], info["subtasks_total"]
-        task = f"s: all {count} done" if done >= count else (
-            f" {done + 1} of {count}: {info['subtask']}")  # fmt: skip
-    else:
-        task = ": -"
     text = f"mission: {mission}\nstep {step}   reward {reward:+.2f}   return {total:.2f}"
-    return text + f"\nsub-task{task}" + (f"\n{end}" if end else "")
+    return text + f"\n{_subtask(info)}" + (f"\n{end}" if end else "")
 
 
 def episode_gif(
