@@ -7,7 +7,7 @@ Holds:
 
 A window needs a display (``DISPLAY`` or ``WAYLAND_DISPLAY``) and pygame (MiniGrid's
 ``human`` render mode); without one, ``watch`` writes the GIF of the run's report
-(:func:`taskdecomp.experiments.plots.rollout_gif`), and ``--ascii`` replays the episode in
+(:func:`taskdecomp.experiments.gif.rollout_gif`), and ``--ascii`` replays the episode in
 the terminal anywhere.
 """
 
@@ -107,11 +107,14 @@ def watch(
     if mode == "auto":
         mode = "window" if has_display() else "gif"
     if mode == "gif":
-        from taskdecomp.experiments.plots import rollout_gif
+        from taskdecomp.experiments.gif import rollout_gif
 
         path = out or run_dir / "watch.gif"
-        frames = rollout_gif(run_dir, path, seed=seed)
-        return f"{path} ({frames} frames; no display for a window, `--ascii` plays it as text)"
+        episode = rollout_gif(run_dir, path, seed=seed)
+        return (
+            f"{path} ({episode.frames} frames, {episode.ended}; no display for a window, "
+            "`--ascii` plays it as text)"
+        )
     stream = stream or sys.stdout
     config, model = load_model(run_dir)
     render = "human" if mode == "window" else None

@@ -3,7 +3,7 @@
 
 Holds:
     record -- the run's policy (model.zip) from a seeded reset of its evaluation env, as the
-        report's GIF plays it (:func:`taskdecomp.experiments.plots.rollout_gif`): each step's
+        report's GIF plays it (:func:`taskdecomp.experiments.gif.rollout_gif`): each step's
         frame (a PNG as a data URL), action, reward, the sub-task being worked on and the
         return so far.
 """
