@@ -179,10 +179,9 @@ def test_grid_files(tmp_path):
 def test_the_ray_backend_runs_two_tiny_runs_on_a_local_ray(tmp_path):
     grid = Grid.of(("easy",), ("dense", "sparse"), (None,), (1,), TINY)
     summaries = run_grid(grid.configs(), tmp_path, backend="ray", say=lambda _: None)
-    assert sorted(s["run"][:-10] for s in summaries) == [
-        "easy__paper__seed1",
-        "easy__paper-sparse__seed1",
-    ]
+    names = sorted(s["run"] for s in summaries)
+    assert names == sorted(config.run_name for config in grid.configs())
+    assert ["sparse" in name.split("__")[1] for name in names] == [False, True]
     assert all((tmp_path / s["run"] / "summary.json").is_file() for s in summaries)
     assert run_grid(grid.configs(), tmp_path, backend="ray", say=lambda _: None) == []
 
@@ -192,7 +191,7 @@ def test_the_local_pool_runs_and_an_unknown_scene_fails_first(tmp_path, capsys):
     assert main(["experiment", "--scenes", "easy", "--rewards", "dense", "--frames", "256",
                  "--set", "procs=2", "--set", "batch_size=128", "--set", "eval_episodes=2", "--runs-dir", str(tmp_path / "runs"),
                  "--workers", "1"]) == 0  # fmt: skip
-    assert len(list((tmp_path / "runs").glob("easy__dense__seed1__*/summary.json"))) == 1
+    assert len(list((tmp_path / "runs").glob("easy__home-v1*__seed1__*/summary.json"))) == 1
     assert (tmp_path / "runs" / "report" / "report.md").is_file()
     assert main(["experiment", "--scenes", "attic", "--runs-dir", str(tmp_path / "other")]) == 2
     assert "no scene 'attic'" in capsys.readouterr().err and not (tmp_path / "other").exists()
