@@ -57,6 +57,8 @@ GROUPS = {
             [
                 "first put the mug in the dishwasher, then put the book on the shelf, then put "
                 "the towel in the cabinet",
+                "put the mug in the dishwasher and the book on the shelf, then put the towel in "
+                "the cabinet",
             ],
         ),
         (

@@ -119,3 +119,30 @@ def test_every_verb_of_the_lexicon_is_documented_and_read_in_its_ing_form():
     for verb in [v for v in PLACE_VERBS if " " not in v]:
         reading = parse_command(_scene("hard"), f"start by {gerund(verb)} the key in the fridge")
         assert [t.support for t in reading.tasks] == ["fridge"], verb
+
+
+def test_and_inside_an_order_makes_a_group_done_in_any_order_before_the_next():
+    apartment = _scene("tests/data/homes/apartment.yaml")
+    a, b, c = "on(remote, bed)", "on(book, desk)", "on(mug, sofa)"
+    end = {a, b, c, "at(living room)"}
+    groups = parse_command(
+        apartment, "put the remote on the bed and the book on the desk, then the mug on the sofa"
+    )
+    assert groups.understood == (
+        "put the remote on the bed in the bedroom and put the book on the desk in the study; "
+        "then put the mug on the sofa in the living room"
+    )
+    formula = parse_formula(groups.spec_text)
+    # the book before the remote: no order was said between them
+    assert holds_on(formula, _trace(set(), {b}, {a, b}, end))
+    # the mug before the book: the mug comes after both
+    assert not holds_on(formula, _trace(set(), {a}, {a, c}, end))
+    later = parse_command(
+        apartment, "put the remote on the bed, and then put the book on the desk and the mug on "
+        "the sofa"
+    )  # fmt: skip
+    assert "in the order said: the remote, then the book and the mug" in later.notes
+    formula = parse_formula(later.spec_text)
+    assert holds_on(formula, _trace(set(), {a}, {a, c}, end))
+    assert not holds_on(formula, _trace(set(), {c}, {a, c}, end))
+    assert not holds_on(formula, _trace(set(), {b}, {a, b}, end))

@@ -30,7 +30,7 @@ from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedEOF, UnexpectedInput, UnexpectedToken
 from lark.lexer import Lexer
 
-from taskdecomp.task.lexicon import CLASS_NAMES
+from taskdecomp.task.lexicon import CLASS_NAMES, orders
 from taskdecomp.task.words import CommandError, Word
 
 __all__ = ["GRAMMAR", "Clause", "NounPhrase", "Phrase", "parse_clauses"]
@@ -88,6 +88,8 @@ class Clause:
     np: NounPhrase | None = None
     phrases: list[Phrase] = field(default_factory=list)
     state: str | None = None
+    #: said after an order word ("then", "after that"): done after the clauses before it
+    later: bool = False
 
     @property
     def said(self) -> str:
@@ -201,4 +203,14 @@ def parse_clauses(words: list[Word], command: str, label: str) -> list[Clause]:
         ) from None
     except UnexpectedInput as error:  # pragma: no cover - the lexer hands only known classes
         raise CommandError(f"{label}: cannot read {command!r}: {error}") from None
-    return [_clause(child) for child in tree.children if isinstance(child, Tree)]
+    clauses: list[Clause] = []
+    later = False
+    for child in tree.children:
+        if isinstance(child, Token):
+            later = later or orders(str(child.value))
+            continue
+        clauses.append(_clause(child))
+        clauses[-1].later, later = later and len(clauses) > 1, False
+    if later and len(clauses) > 1:
+        clauses[-1].later = True  # "put the apple in the box and the pear on the table next"
+    return clauses

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from taskdecomp.task.verbs import PLACE_VERBS, STEP_VERBS, TAKE_VERBS, gerund
 
-__all__ = ["CLASS_NAMES", "COLOR_WORDS", "PHRASES", "REFUSED", "TAKE_VERBS"]
+__all__ = ["CLASS_NAMES", "COLOR_WORDS", "PHRASES", "REFUSED", "TAKE_VERBS", "orders"]
 
 
 def _words(classname: str, text: str) -> dict[tuple[str, ...], tuple[str, str]]:
@@ -83,6 +83,19 @@ PHRASES: dict[tuple[str, ...], tuple[str, str]] = {
                      "ought to|you might want to|you may want to|could you maybe|"
                      "can i ask you to|i'm asking you to|i ask you to|try to|try and"),
 }  # fmt: skip
+
+#: the separators' words that put what follows after what came before ("then", "after which")
+_ORDER_WORDS = {"then", "afterwards", "next", "finally", "lastly"}
+_ORDER_PHRASES = ("after that", "after which", "once done", "when done", "once that's done",
+                  "when that's done", "once you're done", "when you're done")  # fmt: skip
+
+
+def orders(separator: str) -> bool:
+    """Whether a separator ("and then", "after which", a comma) says an order."""
+    return bool(_ORDER_WORDS & set(separator.split())) or any(
+        p in separator for p in _ORDER_PHRASES
+    )
+
 
 #: classes refused before parsing: a phrase of one says what the parser cannot read yet
 REFUSED: dict[str, str] = {

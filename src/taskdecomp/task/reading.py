@@ -19,7 +19,9 @@ the pear" after a complete clause takes that clause's destination. "It" and "the
 things of the last clause; "the other one" is the thing of the same name not yet named;
 "there", and "it" as a place, is the last destination. A statement ("the key is in the
 drawer") is checked against the scene and names the thing for "it", never an objective; a
-thing sent to a room alone and then to a support there is one objective.
+thing sent to a room alone and then to a support there is one objective. Each objective has
+the group of the clause that gives its place, one more after each order word ("A and B, then
+C": A and B in 0, C in 1).
 
 Names: among the entities of the role wanted (and, for a thing, at the place said), a name or
 alias said word for word wins over longer names ending with it ("the table" beside a "hall
@@ -51,6 +53,11 @@ class _Objective:
     sources: list[tuple[Phrase, Entity]] = field(default_factory=list)
     destination: tuple[Phrase, Entity] | None = None
     room: Entity | None = None
+    #: the group of the order said ("A and B, then C": A and B in 0, C in 1)
+    group: int = 0
+    #: the group of each thing said in an earlier group ("put the apple, then the pear on
+    #: the table": the apple's)
+    early: dict[str, int] = field(default_factory=dict)
 
 
 class _Reader(Namer):
@@ -62,9 +69,11 @@ class _Reader(Namer):
         done: list[_Objective] = []
         pending: list[_Objective] = []
         previous: _Objective | None = None
+        group = 0
         last_objective = max((i for i, c in enumerate(clauses) if c.kind not in ("step", "fact")),
                              default=-1)  # fmt: skip
         for number, clause in enumerate(clauses):
+            group += clause.later
             if clause.kind == "step" and number > last_objective >= 0:
                 raise self.fail(
                     f"'{clause.said}' comes after the last objective: a task ends with the "
@@ -88,7 +97,7 @@ class _Reader(Namer):
             else:
                 said = f"'{clause.verb}'" if clause.verb else f"'{clause.said}'"
                 raise self.fail(f"{said} names no thing to move: name it")
-            objective = _Objective(things, verb=clause.verb)
+            objective = _Objective(things, verb=clause.verb, group=group)
             bare = clause.verb is None and not clause.be
             open_before = previous is not None and previous in pending
             if bare and not clause.phrases and previous is not None and open_before:
@@ -103,7 +112,9 @@ class _Reader(Namer):
                 # "put the apple and the pear on the table": the group takes the places
                 # (and the verb) of the whole
                 pending.remove(previous)
-                objective = _Objective([*previous.things, *things], verb=previous.verb)
+                early = {e.name: previous.group for e in previous.things}
+                objective = _Objective([*previous.things, *things], verb=previous.verb,
+                                       group=group, early={**early, **previous.early})  # fmt: skip
             self.last = objective.things
             if bare and not clause.phrases and previous is not None:
                 objective.destination, objective.room = previous.destination, previous.room
@@ -311,9 +322,10 @@ class _Reader(Namer):
 
     # -- tasks ------------------------------------------------------------------------------
 
-    def tasks(self, objectives: list[_Objective]) -> tuple[list[Task], list[dict]]:
-        """Checked tasks, one per thing: repeats merged (with a note), two ends for one thing
-        refused, before each is checked against the scene."""
+    def tasks(self, objectives: list[_Objective]) -> tuple[list[Task], list[dict], list[int]]:
+        """Checked tasks, one per thing, with the group of the order said of each: repeats
+        merged (with a note), two ends for one thing refused, before each is checked against
+        the scene."""
         chosen: dict[str, tuple[Entity, _Objective, Entity, str | None]] = {}
         for objective in objectives:
             support, said = self.support_of(objective)
@@ -331,7 +343,9 @@ class _Reader(Namer):
                 chosen[thing.name] = (thing, objective, support, said)
         tasks: list[Task] = []
         roles: list[dict] = []
+        groups: list[int] = []
         for thing, objective, support, said in chosen.values():
+            groups.append(objective.early.get(thing.name, objective.group))
             room = objective.room.name if objective.room else None
             task = make_task(self.scene, thing.name, support.name,
                              room or self.scene.room_of(self.scene.object(support.name).cell)
@@ -341,7 +355,7 @@ class _Reader(Namer):
             sources = sorted({e.name for _, e in objective.sources})
             roles.append({"object": task.object, "source": sources or None,
                           "destination": task.support, "room": task.room})  # fmt: skip
-        return tasks, roles
+        return tasks, roles, groups
 
     def support_of(self, objective: _Objective) -> tuple[Entity, str | None]:
         if objective.destination is not None:
@@ -370,8 +384,10 @@ class _Reader(Namer):
 
 
 def read_clauses(vocabulary: Vocabulary, command: str, clauses: list[Clause]):
-    """(tasks, roles, notes) of parsed clauses (see the module's docstring for the rules)."""
+    """(tasks, roles, notes, groups) of parsed clauses: ``groups`` the group of each task in
+    the order said, counting the clauses after an order word (see the module's docstring
+    for the rules)."""
     reader = _Reader(vocabulary, command)
     objectives = reader.read(clauses)
-    tasks, roles = reader.tasks(objectives)
-    return tasks, roles, reader.notes
+    tasks, roles, groups = reader.tasks(objectives)
+    return tasks, roles, reader.notes, groups

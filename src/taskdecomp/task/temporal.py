@@ -20,14 +20,15 @@ word for word wins over longer ones ending with it, as in a task):
 Each becomes a safety constraint: ``G !open(X)``, ``G(open(X) -> G open(X))``, ``G !at(R)``,
 ``G !holding(X)``. Objectives said with "first", "then", "after that", "next", "finally" are
 ordered, ``F(o1 & o2 & ...) & (!o2 U o1) & ...``: all hold at the end, and each is reached
-only after the one before; joined by "and" alone they are one final state, as before.
+only after the one before; joined by "and" alone they are one final state, as before. An
+order word starts a group: "A and B, then C" is ``(!C U A) & (!C U B)``, A and B in no order.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from taskdecomp.task.lexicon import PHRASES
+from taskdecomp.task.lexicon import PHRASES, orders
 from taskdecomp.task.model import Task
 from taskdecomp.task.words import (
     CommandError,
@@ -74,8 +75,6 @@ _ENDS = {",", ";", "and", "or", "nor", "then", "but", "please", "also", "so", "w
 _FILLERS = {w for phrase, (cls, _) in PHRASES.items() if cls == "WRAP" for w in phrase} | {
     "ever", "at", "all", "either", "anymore", "any", "more", "time", "times",
 }  # fmt: skip
-#: words between objectives that put them in order
-_ORDER_WORDS = {"first", "then", "afterwards", "next", "finally", "lastly", "after that"}
 
 
 @dataclass(frozen=True)
@@ -249,21 +248,27 @@ def split_constraints(vocabulary: Vocabulary, command: str, words: list[str]):
 
 
 def says_order(words: list[str]) -> bool:
-    joined = " ".join(words)
-    return any(w in words for w in _ORDER_WORDS) or "after that" in joined
+    return "first" in words or orders(" ".join(words))
 
 
-def spec_text(tasks: tuple[Task, ...], ordered: bool, constraints) -> str:
+def spec_text(tasks: tuple[Task, ...], groups: tuple[int, ...], constraints) -> str:
     """``F(o1 & ... & on & at(room))``, the state every objective ends in, with each
-    constraint conjoined; in order, also ``(!o2 U o1) & (!o3 U o2) ...``: each objective
-    is reached only after the one before it (an objective that already held when its turn
-    came would not be one said after), and the final state keeps the earlier ones, so none
-    is undone on the way."""
+    constraint conjoined; with groups in order (``groups[i]`` the group of ``tasks[i]``:
+    "A and B, then C" is (0, 0, 1)), also ``(!y U x)`` for each objective y and each x of
+    the group before y's: each objective is reached only after every one of the group
+    before it (an objective that already held when its turn came would not be one said
+    after), none inside a group before another, and the final state keeps the earlier
+    ones, so none is undone on the way. "First A, then B" is ``(!B U A)``."""
     atoms = [f"{t.relation}({t.object}, {t.support})" for t in tasks]
     parts = [f"F({' & '.join([*atoms, f'at({tasks[-1].room})'])})"]
-    if ordered:
+    order = list(dict.fromkeys(groups))
+    for before, after in zip(order, order[1:], strict=False):
         parts += [
-            f"(!{later} U {earlier})" for earlier, later in zip(atoms, atoms[1:], strict=False)
+            f"(!{later} U {earlier})"
+            for later, g in zip(atoms, groups, strict=True)
+            if g == after
+            for earlier, h in zip(atoms, groups, strict=True)
+            if h == before
         ]
     return " & ".join([*parts, *(c.formula for c in constraints)])
 

@@ -52,12 +52,23 @@ class Reading:
     ordered: bool = False
     #: the constraints said ("without opening the fridge"), each with its formula
     constraints: tuple[Constraint, ...] = ()
+    #: in order, the group of each task (0, 1, ...): "A and B, then C" is (0, 0, 1), a group
+    #: done after the whole group before it, in no order inside a group
+    groups: tuple[int, ...] = ()
 
     @property
     def understood(self) -> str:
-        """'put the apple on the table in the living room', objectives joined by ';' (by
-        '; then' in order), the constraints after."""
-        text = ("; then " if self.ordered else "; ").join(task.mission for task in self.tasks)
+        """'put the apple on the table in the living room', objectives joined by ';' (in
+        order, a group's by 'and' and the groups by '; then'), the constraints after."""
+        if self.ordered:
+            text = "; then ".join(
+                " and ".join(
+                    t.mission for t, g in zip(self.tasks, self.groups, strict=True) if g == group
+                )  # fmt: skip
+                for group in dict.fromkeys(self.groups)
+            )
+        else:
+            text = "; ".join(task.mission for task in self.tasks)
         return "; ".join([text, *(c.said for c in self.constraints)])
 
     @property
@@ -66,7 +77,8 @@ class Reading:
         one objective, a plain task)."""
         if not (self.ordered or self.constraints or len(self.tasks) > 1):
             return None
-        return spec_text(self.tasks, self.ordered, self.constraints)
+        groups = self.groups if self.ordered else (0,) * len(self.tasks)
+        return spec_text(self.tasks, groups, self.constraints)
 
     @property
     def corrected(self) -> str:
@@ -131,14 +143,23 @@ def parse_command(
         )
     lexed = vocabulary.lex(kept, text, suggestions)
     clauses = parse_clauses(lexed, text, scene.label)
-    tasks, roles, notes = read_clauses(vocabulary, text, clauses)
+    tasks, roles, notes, said_in = read_clauses(vocabulary, text, clauses)
     notes[:0] = [f"'{w}' read as '{m}'" for w, m in corrections.items()] + rewritten
-    ordered = len(tasks) > 1 and says_order(kept)
-    if ordered:
-        notes.append("in the order said: " + ", then ".join(f"the {t.object}" for t in tasks))
+    if len(set(said_in)) == 1 and says_order(kept):
+        said_in = list(range(len(tasks)))  # "first A and B", "A and B, in that order": in turn
+    rank = {g: i for i, g in enumerate(sorted(set(said_in)))}
+    ordered = len(rank) > 1
+    groups = [rank[g] for g in said_in] if ordered else []
+    if ordered:  # a group's tasks together, the groups in the order said
+        order = sorted(range(len(tasks)), key=lambda i: groups[i])
+        tasks, roles = [tasks[i] for i in order], [roles[i] for i in order]
+        groups = [groups[i] for i in order]
+        notes.append("in the order said: " + ", then ".join(
+            " and ".join(f"the {t.object}" for t, g in zip(tasks, groups, strict=True) if g == k)
+            for k in range(len(rank))))  # fmt: skip
     notes += [f"'{c.said}' read as the constraint {c.formula}" for c in constraints]
     return Reading(text, tuple(tasks), tuple(roles), tuple(notes), corrections, ordered,
-                   tuple(constraints))  # fmt: skip
+                   tuple(constraints), tuple(groups))  # fmt: skip
 
 
 def parse_text(scene: Scene, text: str) -> list[Task]:
