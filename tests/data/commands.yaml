@@ -1049,3 +1049,14 @@ commands:
   - {scene: apartment, say: "put the remote on the bed, after which put the book on the desk", tasks: [remote -> bed, book -> desk], spec: "F(on(remote, bed) & on(book, desk) & at(study)) & (!on(book, desk) U on(remote, bed))", note: "in the order said: the remote, then the book"}
   - {scene: apartment, say: "put the remote on the bed, once done put the book on the desk", tasks: [remote -> bed, book -> desk], spec: "F(on(remote, bed) & on(book, desk) & at(study)) & (!on(book, desk) U on(remote, bed))", note: "in the order said: the remote, then the book"}
   - {scene: apartment, say: "put the remote on the bed and the book on the desk, then the mug on the sofa, without entering the bathroom", tasks: [remote -> bed, book -> desk, mug -> sofa], spec: "F(on(remote, bed) & on(book, desk) & on(mug, sofa) & at(living room)) & (!on(mug, sofa) U on(remote, bed)) & (!on(mug, sofa) U on(book, desk)) & G !at(bathroom)"}
+  # -- wrongly refused in the same newcomer test ---------------------------------------------
+  - {scene: hard, say: "could u put the key in the fridge pls", tasks: [key -> fridge]}
+  - {scene: hard, say: "can u put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "Please don't forget to put the apple on the table", tasks: [apple -> table]}
+  - {scene: hard, say: "put the key in the fridge and don't forget to put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}
+  - {scene: medium, say: "remember to put the apple on the table without opening the fridge", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(fridge)"}
+  - {scene: medium, say: "don't forget to open the fridge", refused: no-objective}
+  - {scene: hard, say: "put the key on the table, I mean the apple", tasks: [apple -> table]}
+  - {scene: flat, say: "put the milk in the box, I mean the red ball", tasks: [red ball -> box]}
+  - {scene: hard, say: "put the key on the table, I mean the fridge", tasks: [key -> fridge], note: "the fridge is a container"}
+  - {scene: hard, say: "put the key on the table, I mean the apple, then put the key in the fridge", tasks: [apple -> table, key -> fridge], spec: "F(on(apple, table) & in(key, fridge) & at(kitchen)) & (!in(key, fridge) U on(apple, table))"}

@@ -45,6 +45,7 @@ from taskdecomp.task.rewrites import (
     placed_back,
     split_is,
     text_of,
+    thing_corrected,
     word_class,
 )
 from taskdecomp.task.words import CommandError, Vocabulary
@@ -80,6 +81,7 @@ _FRAMES: list[tuple[str, str]] = [
     (r"(?:start|begin) (?:off )?(?:by|with) ", "first "),
     (r"(?:(?:can|could|would|will) you )?be a (?:dear|love|star|darling) and ", ""),
     (r"to (?:start|begin) with ", "first "),
+    (r"(?:(?:don't|do not) forget|remember) to ", ""),  # a request, not a negation
 ]  # fmt: skip
 #: frames said after the command
 _END_FRAMES = [
@@ -146,6 +148,7 @@ class _Rephraser:
         for pattern, left in _FRAMES:
             text, count = re.subn(rf"(?:^|(?<=, )|(?<=; )){pattern}", left, text)
             asked = asked or count > 0
+        text = re.sub(r"(?<=\band )(?:(?:don't|do not) forget|remember) to ", "", text)
         for pattern in _END_FRAMES:
             text, count = re.subn(rf",? {pattern}(?= ,| ;|$)", "", text)
             if count and pattern == "in that order":
@@ -201,6 +204,10 @@ class _Rephraser:
             start = self._replaced(before, head)
             if start is None:
                 i += 1  # not a correction: the word stays (and is read, or refused)
+                continue
+            thing = thing_corrected(self.vocabulary, before, start, after) if det else None
+            if thing is not None:  # "put the milk on the counter, I mean the socks"
+                words, i = thing
                 continue
             if len(after) > 2 and "," in after[1:4]:
                 cut = after.index(",", 1)
@@ -369,6 +376,8 @@ def _goes(verb: str) -> str:
 def rephrase(vocabulary: Vocabulary, command: str, words: list[str]) -> tuple[list[str], list]:
     """(the words in the grammar's forms, notes); see the module's docstring."""
     rephraser = _Rephraser(vocabulary, command)
+    if "u" not in vocabulary.name_words:  # "could u put ...": you
+        words = ["you" if w == "u" else w for w in words]
     words = [w for w in parentheses(split_is(words, vocabulary.name_words)) if w not in _ADVERBS]
     text = rephraser.frames(text_of(words))
     words = rephraser.corrections(text.split())

@@ -11,6 +11,7 @@ Holds:
     away -- "put away the key in the fridge" -> "put the key in the fridge".
     particles -- "bring over the apple" (a particle, not "over the"), "put that on the table".
     placed_back -- "it" as a place and "there" in words said after what they refer to.
+    thing_corrected -- "put the milk on the counter, I mean the socks": the thing corrected.
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from taskdecomp.task.lexicon import PHRASES
 
 __all__ = ["NP_START", "SEPARATORS", "away", "both", "fronted", "is_prep", "is_verb",
            "parentheses", "particles", "placed_back", "split_is", "text_of",
-           "word_class"]  # fmt: skip
+           "thing_corrected", "word_class"]  # fmt: skip
 
 NP_START = r"(?:the|a|an|my|your|our|this|that)"
 SEPARATORS = {",", ";", "and", "then"}
@@ -142,3 +143,26 @@ def placed_back(words: list[str], before: list[str]) -> list[str]:
         else:
             out.append(word)
     return out
+
+
+def thing_corrected(
+    vocabulary, before: list[str], start: int, after: list[str]
+) -> tuple[list[str], int] | None:
+    """A correction naming a movable thing after a place ("the socks" after "on the
+    counter", ``before[start]`` the place's determiner, ``after`` the correction's words):
+    (the words with the clause's thing replaced, where the thing starts), or None where the
+    words are not that (a place corrects the place)."""
+    end = 1
+    while end < len(after) and after[end] in vocabulary.name_words:
+        end += 1
+    named = [e for e in vocabulary.entities if end > 1 and e.matches(after[1:end])]
+    if not named or any(e.role != "movable" for e in named) or not start:
+        return None
+    if not is_prep(before[start - 1]):
+        return None
+    for k in range(start - 2, -1, -1):
+        if before[k] in SEPARATORS or is_verb(before[k]):
+            return None
+        if word_class(before[k]) == "DET" and k and is_verb(before[k - 1]):
+            return [*before[:k], *after[:end], *before[start - 1 :], *after[end:]], k
+    return None
