@@ -10,6 +10,7 @@ scenes:
   pear: tests/data/medium_with_pear.yaml
   flat: tests/data/language/flat.yaml
   cottage: tests/data/language/cottage.yaml
+  mugs: tests/data/language/mugs.yaml
   apartment: tests/data/homes/apartment.yaml
   house14: tests/data/homes/house14.yaml
   twodoors: tests/data/homes/two_doors_one_side.yaml
@@ -1060,3 +1061,8 @@ commands:
   - {scene: flat, say: "put the milk in the box, I mean the red ball", tasks: [red ball -> box]}
   - {scene: hard, say: "put the key on the table, I mean the fridge", tasks: [key -> fridge], note: "the fridge is a container"}
   - {scene: hard, say: "put the key on the table, I mean the apple, then put the key in the fridge", tasks: [apple -> table, key -> fridge], spec: "F(on(apple, table) & in(key, fridge) & at(kitchen)) & (!in(key, fridge) U on(apple, table))"}
+  - {scene: mugs, say: "put the blue mug on the bed and the red one on the desk", tasks: [blue mug -> bed, red mug -> desk], spec: "F(on(blue mug, bed) & on(red mug, desk) & at(study))", note: "'the red one' read as the red mug: of the blue mug's name"}
+  - {scene: mugs, say: "put the blue mug on the desk, then the red one on the bed", tasks: [blue mug -> desk, red mug -> bed], spec: "F(on(blue mug, desk) & on(red mug, bed) & at(bedroom)) & (!on(red mug, bed) U on(blue mug, desk))"}
+  - {scene: mugs, say: "put the apple on the desk and the red one on the bed", refused: ambiguous}
+  - {scene: mugs, say: "put the red mug on the bed and the red one on the desk", refused: ambiguous}
+  - {scene: mugs, say: "put the red one on the bed", refused: ambiguous}

@@ -118,11 +118,16 @@ class Namer:
         last = next((e for e in reversed(self.mentioned) if e.role in roles), None)
         if last is not None and not adjectives:
             pool = [e for e in pool if e.heads & last.heads] or pool
-        return [
-            e
-            for e in pool
-            if all(a == e.color or any(a in p for p in e.phrases) for a in adjectives)
-        ]
+        fits = [e for e in pool if all(a == e.color or any(a in p for p in e.phrases)
+                                       for a in adjectives)]  # fmt: skip
+        # "the blue mug ... the red one": the red one of the mug's name, not yet named
+        same = [e for e in fits if last and e.heads & last.heads and e not in self.mentioned]
+        if last is not None and adjectives and len(fits) > 1 and same:
+            named = " or the ".join(e.name for e in same)
+            self.notes.append(f"'the {' '.join(adjectives)} one' read as the {named}: of "
+                              f"the {last.name}'s name")  # fmt: skip
+            return same
+        return fits
 
     def _nothing(self, words: list[str], said: str, other: bool) -> str:
         same_head = [e for e in self.vocabulary.entities if words and words[-1] in e.heads]
