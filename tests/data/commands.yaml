@@ -1066,3 +1066,10 @@ commands:
   - {scene: mugs, say: "put the apple on the desk and the red one on the bed", refused: ambiguous}
   - {scene: mugs, say: "put the red mug on the bed and the red one on the desk", refused: ambiguous}
   - {scene: mugs, say: "put the red one on the bed", refused: ambiguous}
+  - {scene: apartment, say: "if you took the remote off the sofa and put it on the bed", tasks: [remote -> bed]}
+  - {scene: apartment, say: "it would be great if you took the remote off the sofa and put it on the bed", tasks: [remote -> bed]}
+  - {scene: apartment, say: "if you took the remote and placed it on the bed", tasks: [remote -> bed]}
+  - {scene: apartment, say: "I'd appreciate it if you brought the book to the desk", tasks: [book -> desk]}
+  - {scene: apartment, say: "if you took the remote, put it on the bed", refused: condition}
+  - {scene: apartment, say: "if you see the remote, put it on the bed", refused: condition}
+  - {scene: apartment, say: "you took the remote off the sofa and put it on the bed", refused: unknown-word}

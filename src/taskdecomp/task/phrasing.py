@@ -34,6 +34,7 @@ import re
 
 from taskdecomp.task.rewrites import (
     NP_START,
+    PAST,
     SEPARATORS,
     away,
     both,
@@ -42,6 +43,7 @@ from taskdecomp.task.rewrites import (
     is_verb,
     parentheses,
     particles,
+    past_request,
     placed_back,
     split_is,
     text_of,
@@ -52,7 +54,6 @@ from taskdecomp.task.words import CommandError, Vocabulary
 
 __all__ = ["WORDS", "rephrase"]
 
-_NP_START = NP_START
 #: request frames -> what is left of them ("" drops the frame)
 _FRAMES: list[tuple[str, str]] = [
     (r"(?:would|could|will|can) it be (?:possible|ok|okay) (?:for you )?(?:for (.+?) )?to "
@@ -91,7 +92,7 @@ _END_FRAMES = [
 ]
 #: "could the apple go on the table?": a question that asks for the thing to go there
 _MODAL_GO = re.compile(
-    rf"^(?:can|could|should|would|will|may|might|shall) ({_NP_START} .+?) (go|end up)"
+    rf"^(?:can|could|should|would|will|may|might|shall) ({NP_START} .+?) (go|end up)"
     r"(?= )"
 )
 _QUESTION = {"is", "are", "was", "were", "does", "did", "where", "what", "which", "who", "whose",
@@ -153,6 +154,7 @@ class _Rephraser:
             text, count = re.subn(rf",? {pattern}(?= ,| ;|$)", "", text)
             if count and pattern == "in that order":
                 text = "first " + text
+        text, asked = past_request(text, asked)
         text, count = _MODAL_GO.subn(lambda m: f"{m.group(1)} {_goes(m.group(2))}", text)
         first = text.split(" ", 1)[0]
         question = first in _QUESTION or (first == "do" and self.asked)
@@ -161,7 +163,7 @@ class _Rephraser:
                 "is a question about the world, not a request: the robot answers no questions; "
                 "say what goes where ('put the apple on the table')"
             )
-        text = re.sub(rf"\b(?:make sure|ensure|see to it)(?: that)? ({_NP_START} [^,;]+?) "
+        text = re.sub(rf"\b(?:make sure|ensure|see to it)(?: that)? ({NP_START} [^,;]+?) "
                       r"(?:is|are) (?=on |in |inside |at |onto |into )", r"\1 should be ",
                       text)  # fmt: skip
         return re.sub(r"\s+", " ", text).strip()
@@ -394,5 +396,5 @@ def _words_of(patterns) -> set[str]:
 
 #: the words the rewrites read (never taken for near misses of others)
 WORDS = _words_of([p for p, _ in _FRAMES] + _END_FRAMES + list(_CORRECTIONS) + list(_FILLERS)
-                  + [_DEADLINE.pattern, _TIMES.pattern] + list(_QUESTION)
+                  + [_DEADLINE.pattern, _TIMES.pattern] + list(_QUESTION) + list(PAST)
                   + ["where", "followed", "having", "you've", "finished", "doing"])  # fmt: skip

@@ -11,6 +11,8 @@ Holds:
     away -- "put away the key in the fridge" -> "put the key in the fridge".
     particles -- "bring over the apple" (a particle, not "over the"), "put that on the table".
     placed_back -- "it" as a place and "there" in words said after what they refer to.
+    past_request -- "(it would be nice) if you took the apple and put it on the table": a
+        request in the past, with no main clause after it (else a condition, refused).
     thing_corrected -- "put the milk on the counter, I mean the socks": the thing corrected.
 """
 
@@ -20,8 +22,8 @@ import re
 
 from taskdecomp.task.lexicon import PHRASES
 
-__all__ = ["NP_START", "SEPARATORS", "away", "both", "fronted", "is_prep", "is_verb",
-           "parentheses", "particles", "placed_back", "split_is", "text_of",
+__all__ = ["NP_START", "PAST", "SEPARATORS", "away", "both", "fronted", "is_prep", "is_verb",
+           "parentheses", "particles", "past_request", "placed_back", "split_is", "text_of",
            "thing_corrected", "word_class"]  # fmt: skip
 
 NP_START = r"(?:the|a|an|my|your|our|this|that)"
@@ -166,3 +168,23 @@ def thing_corrected(
         if word_class(before[k]) == "DET" and k and is_verb(before[k - 1]):
             return [*before[:k], *after[:end], *before[start - 1 :], *after[end:]], k
     return None
+
+
+#: the past forms of a request ("if you took ..."), with their verbs
+PAST = {"took": "take", "brought": "bring", "placed": "place", "moved": "move", "got": "get",
+        "carried": "carry", "grabbed": "grab", "picked": "pick", "fetched": "fetch",
+        "dropped": "drop", "removed": "remove", "stored": "store"}  # fmt: skip
+_PAST_FORMS = "|".join(PAST)
+_IF_PAST = re.compile(rf"^(if )?(?:you )?(?:{_PAST_FORMS}|put|set)\b(?!.* , )")
+
+
+def past_request(text: str, asked: bool) -> tuple[str, bool]:
+    """(the text with a request in the past as the verbs, whether it is a request): "if you
+    took the apple and put it on the table" (or after a request frame, "I'd appreciate it if
+    you brought ..."); one with a main clause after it is left, a condition."""
+    past = _IF_PAST.search(text)
+    if not past or not (past.group(1) or asked):
+        return text, asked
+    text = re.sub(rf"(?:^(?:if )?(?:you )?|(?<=\band ))({_PAST_FORMS})\b",
+                  lambda m: PAST[m.group(1)], text)  # fmt: skip
+    return re.sub(r"^(?:if )?you ", "", text), True
