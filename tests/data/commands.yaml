@@ -10,6 +10,7 @@ scenes:
   pear: tests/data/medium_with_pear.yaml
   flat: tests/data/language/flat.yaml
   cottage: tests/data/language/cottage.yaml
+  mugs: tests/data/language/mugs.yaml
   apartment: tests/data/homes/apartment.yaml
   house14: tests/data/homes/house14.yaml
   twodoors: tests/data/homes/two_doors_one_side.yaml
@@ -878,7 +879,7 @@ commands:
   - {scene: apartment, say: "the study key is in the bedside drawer; put it on the desk", tasks: [study key -> desk]}
   - {scene: apartment, say: "the study key is on the desk; put it in the drawer", refused: not-so}
   - {scene: apartment, say: "put the book on the bed avoiding the kitchen", tasks: [book -> bed], spec: "F(on(book, bed) & at(bedroom)) & G !at(kitchen)"}
-  - {scene: apartment, say: "put the book on the bed and the remote on the table, followed by the mug in the fridge", tasks: [book -> bed, remote -> table, mug -> fridge], spec: "F(on(book, bed) & on(remote, table) & in(mug, fridge) & at(kitchen)) & (!on(remote, table) U on(book, bed)) & (!in(mug, fridge) U on(remote, table))"}
+  - {scene: apartment, say: "put the book on the bed and the remote on the table, followed by the mug in the fridge", tasks: [book -> bed, remote -> table, mug -> fridge], spec: "F(on(book, bed) & on(remote, table) & in(mug, fridge) & at(kitchen)) & (!in(mug, fridge) U on(book, bed)) & (!in(mug, fridge) U on(remote, table))"}
   - {scene: house14, say: "would you be so kind as to hang the towel on the coat hook", tasks: [towel -> coat hook]}
   - {scene: house14, say: "put the teddy back on the bunk bed", refused: already-true}
   - {scene: house14, say: "the teddy needs to go on the sofa", tasks: [teddy -> sofa]}
@@ -1037,3 +1038,38 @@ commands:
   - {scene: cottage, say: "put the book on the bookcase but stay out of the hall", tasks: [book -> bookcase], spec: "F(on(book, bookcase) & at(study)) & G !at(hall)"}
   - {scene: medium, say: "open the fridge and take the apple out of it, then put it on the table", tasks: [apple -> table], note: "a step the plan takes"}
   - {scene: flat, say: "open the fridge, take the milk out of it and put it on the coffee table", tasks: [milk -> coffee table]}
+  # -- order in groups: "A and B, then C" puts C after both, A and B in no order (a newcomer test)
+  - {scene: apartment, say: "put the remote on the bed and the book on the desk, then the mug on the sofa", tasks: [remote -> bed, book -> desk, mug -> sofa], spec: "F(on(remote, bed) & on(book, desk) & on(mug, sofa) & at(living room)) & (!on(mug, sofa) U on(remote, bed)) & (!on(mug, sofa) U on(book, desk))", note: "in the order said: the remote and the book, then the mug"}
+  - {scene: apartment, say: "put the remote on the bed, the book on the desk, and then the mug on the sofa", tasks: [remote -> bed, book -> desk, mug -> sofa], spec: "F(on(remote, bed) & on(book, desk) & on(mug, sofa) & at(living room)) & (!on(mug, sofa) U on(remote, bed)) & (!on(mug, sofa) U on(book, desk))", note: "in the order said: the remote and the book, then the mug"}
+  - {scene: apartment, say: "first put the remote on the bed and the book on the desk, then the mug on the sofa", tasks: [remote -> bed, book -> desk, mug -> sofa], spec: "F(on(remote, bed) & on(book, desk) & on(mug, sofa) & at(living room)) & (!on(mug, sofa) U on(remote, bed)) & (!on(mug, sofa) U on(book, desk))", note: "in the order said: the remote and the book, then the mug"}
+  - {scene: apartment, say: "put the remote on the bed and the book on the desk and after that put the mug on the sofa", tasks: [remote -> bed, book -> desk, mug -> sofa], spec: "F(on(remote, bed) & on(book, desk) & on(mug, sofa) & at(living room)) & (!on(mug, sofa) U on(remote, bed)) & (!on(mug, sofa) U on(book, desk))"}
+  - {scene: apartment, say: "put the remote on the bed, and then put the book on the desk and the mug on the sofa", tasks: [remote -> bed, book -> desk, mug -> sofa], spec: "F(on(remote, bed) & on(book, desk) & on(mug, sofa) & at(living room)) & (!on(book, desk) U on(remote, bed)) & (!on(mug, sofa) U on(remote, bed))", note: "in the order said: the remote, then the book and the mug"}
+  - {scene: apartment, say: "first put the remote on the bed, then the book on the desk and the mug on the sofa", tasks: [remote -> bed, book -> desk, mug -> sofa], spec: "F(on(remote, bed) & on(book, desk) & on(mug, sofa) & at(living room)) & (!on(book, desk) U on(remote, bed)) & (!on(mug, sofa) U on(remote, bed))", note: "in the order said: the remote, then the book and the mug"}
+  - {scene: apartment, say: "put the remote on the bed and the book on the desk, then the mug on the sofa and the sweater on the table", tasks: [remote -> bed, book -> desk, mug -> sofa, sweater -> table], spec: "F(on(remote, bed) & on(book, desk) & on(mug, sofa) & on(sweater, table) & at(living room)) & (!on(mug, sofa) U on(remote, bed)) & (!on(mug, sofa) U on(book, desk)) & (!on(sweater, table) U on(remote, bed)) & (!on(sweater, table) U on(book, desk))"}
+  - {scene: apartment, say: "put the remote on the bed and the book on the desk, in that order", tasks: [remote -> bed, book -> desk], spec: "F(on(remote, bed) & on(book, desk) & at(study)) & (!on(book, desk) U on(remote, bed))", note: "in the order said: the remote, then the book"}
+  - {scene: apartment, say: "put the remote on the bed, after which put the book on the desk", tasks: [remote -> bed, book -> desk], spec: "F(on(remote, bed) & on(book, desk) & at(study)) & (!on(book, desk) U on(remote, bed))", note: "in the order said: the remote, then the book"}
+  - {scene: apartment, say: "put the remote on the bed, once done put the book on the desk", tasks: [remote -> bed, book -> desk], spec: "F(on(remote, bed) & on(book, desk) & at(study)) & (!on(book, desk) U on(remote, bed))", note: "in the order said: the remote, then the book"}
+  - {scene: apartment, say: "put the remote on the bed and the book on the desk, then the mug on the sofa, without entering the bathroom", tasks: [remote -> bed, book -> desk, mug -> sofa], spec: "F(on(remote, bed) & on(book, desk) & on(mug, sofa) & at(living room)) & (!on(mug, sofa) U on(remote, bed)) & (!on(mug, sofa) U on(book, desk)) & G !at(bathroom)"}
+  # -- wrongly refused in the same newcomer test ---------------------------------------------
+  - {scene: hard, say: "could u put the key in the fridge pls", tasks: [key -> fridge]}
+  - {scene: hard, say: "can u put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "Please don't forget to put the apple on the table", tasks: [apple -> table]}
+  - {scene: hard, say: "put the key in the fridge and don't forget to put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}
+  - {scene: medium, say: "remember to put the apple on the table without opening the fridge", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(fridge)"}
+  - {scene: medium, say: "don't forget to open the fridge", refused: no-objective}
+  - {scene: hard, say: "put the key on the table, I mean the apple", tasks: [apple -> table]}
+  - {scene: flat, say: "put the milk in the box, I mean the red ball", tasks: [red ball -> box]}
+  - {scene: hard, say: "put the key on the table, I mean the fridge", tasks: [key -> fridge], note: "the fridge is a container"}
+  - {scene: hard, say: "put the key on the table, I mean the apple, then put the key in the fridge", tasks: [apple -> table, key -> fridge], spec: "F(on(apple, table) & in(key, fridge) & at(kitchen)) & (!in(key, fridge) U on(apple, table))"}
+  - {scene: mugs, say: "put the blue mug on the bed and the red one on the desk", tasks: [blue mug -> bed, red mug -> desk], spec: "F(on(blue mug, bed) & on(red mug, desk) & at(study))", note: "'the red one' read as the red mug: of the blue mug's name"}
+  - {scene: mugs, say: "put the blue mug on the desk, then the red one on the bed", tasks: [blue mug -> desk, red mug -> bed], spec: "F(on(blue mug, desk) & on(red mug, bed) & at(bedroom)) & (!on(red mug, bed) U on(blue mug, desk))"}
+  - {scene: mugs, say: "put the apple on the desk and the red one on the bed", refused: ambiguous}
+  - {scene: mugs, say: "put the red mug on the bed and the red one on the desk", refused: ambiguous}
+  - {scene: mugs, say: "put the red one on the bed", refused: ambiguous}
+  - {scene: apartment, say: "if you took the remote off the sofa and put it on the bed", tasks: [remote -> bed]}
+  - {scene: apartment, say: "it would be great if you took the remote off the sofa and put it on the bed", tasks: [remote -> bed]}
+  - {scene: apartment, say: "if you took the remote and placed it on the bed", tasks: [remote -> bed]}
+  - {scene: apartment, say: "I'd appreciate it if you brought the book to the desk", tasks: [book -> desk]}
+  - {scene: apartment, say: "if you took the remote, put it on the bed", refused: condition}
+  - {scene: apartment, say: "if you see the remote, put it on the bed", refused: condition}
+  - {scene: apartment, say: "you took the remote off the sofa and put it on the bed", refused: unknown-word}

@@ -34,6 +34,7 @@ import re
 
 from taskdecomp.task.rewrites import (
     NP_START,
+    PAST,
     SEPARATORS,
     away,
     both,
@@ -42,16 +43,17 @@ from taskdecomp.task.rewrites import (
     is_verb,
     parentheses,
     particles,
+    past_request,
     placed_back,
     split_is,
     text_of,
+    thing_corrected,
     word_class,
 )
 from taskdecomp.task.words import CommandError, Vocabulary
 
 __all__ = ["WORDS", "rephrase"]
 
-_NP_START = NP_START
 #: request frames -> what is left of them ("" drops the frame)
 _FRAMES: list[tuple[str, str]] = [
     (r"(?:would|could|will|can) it be (?:possible|ok|okay) (?:for you )?(?:for (.+?) )?to "
@@ -80,6 +82,7 @@ _FRAMES: list[tuple[str, str]] = [
     (r"(?:start|begin) (?:off )?(?:by|with) ", "first "),
     (r"(?:(?:can|could|would|will) you )?be a (?:dear|love|star|darling) and ", ""),
     (r"to (?:start|begin) with ", "first "),
+    (r"(?:(?:don't|do not) forget|remember) to ", ""),  # a request, not a negation
 ]  # fmt: skip
 #: frames said after the command
 _END_FRAMES = [
@@ -89,7 +92,7 @@ _END_FRAMES = [
 ]
 #: "could the apple go on the table?": a question that asks for the thing to go there
 _MODAL_GO = re.compile(
-    rf"^(?:can|could|should|would|will|may|might|shall) ({_NP_START} .+?) (go|end up)"
+    rf"^(?:can|could|should|would|will|may|might|shall) ({NP_START} .+?) (go|end up)"
     r"(?= )"
 )
 _QUESTION = {"is", "are", "was", "were", "does", "did", "where", "what", "which", "who", "whose",
@@ -146,10 +149,12 @@ class _Rephraser:
         for pattern, left in _FRAMES:
             text, count = re.subn(rf"(?:^|(?<=, )|(?<=; )){pattern}", left, text)
             asked = asked or count > 0
+        text = re.sub(r"(?<=\band )(?:(?:don't|do not) forget|remember) to ", "", text)
         for pattern in _END_FRAMES:
             text, count = re.subn(rf",? {pattern}(?= ,| ;|$)", "", text)
             if count and pattern == "in that order":
                 text = "first " + text
+        text, asked = past_request(text, asked)
         text, count = _MODAL_GO.subn(lambda m: f"{m.group(1)} {_goes(m.group(2))}", text)
         first = text.split(" ", 1)[0]
         question = first in _QUESTION or (first == "do" and self.asked)
@@ -158,7 +163,7 @@ class _Rephraser:
                 "is a question about the world, not a request: the robot answers no questions; "
                 "say what goes where ('put the apple on the table')"
             )
-        text = re.sub(rf"\b(?:make sure|ensure|see to it)(?: that)? ({_NP_START} [^,;]+?) "
+        text = re.sub(rf"\b(?:make sure|ensure|see to it)(?: that)? ({NP_START} [^,;]+?) "
                       r"(?:is|are) (?=on |in |inside |at |onto |into )", r"\1 should be ",
                       text)  # fmt: skip
         return re.sub(r"\s+", " ", text).strip()
@@ -201,6 +206,10 @@ class _Rephraser:
             start = self._replaced(before, head)
             if start is None:
                 i += 1  # not a correction: the word stays (and is read, or refused)
+                continue
+            thing = thing_corrected(self.vocabulary, before, start, after) if det else None
+            if thing is not None:  # "put the milk on the counter, I mean the socks"
+                words, i = thing
                 continue
             if len(after) > 2 and "," in after[1:4]:
                 cut = after.index(",", 1)
@@ -369,6 +378,8 @@ def _goes(verb: str) -> str:
 def rephrase(vocabulary: Vocabulary, command: str, words: list[str]) -> tuple[list[str], list]:
     """(the words in the grammar's forms, notes); see the module's docstring."""
     rephraser = _Rephraser(vocabulary, command)
+    if "u" not in vocabulary.name_words:  # "could u put ...": you
+        words = ["you" if w == "u" else w for w in words]
     words = [w for w in parentheses(split_is(words, vocabulary.name_words)) if w not in _ADVERBS]
     text = rephraser.frames(text_of(words))
     words = rephraser.corrections(text.split())
@@ -385,5 +396,5 @@ def _words_of(patterns) -> set[str]:
 
 #: the words the rewrites read (never taken for near misses of others)
 WORDS = _words_of([p for p, _ in _FRAMES] + _END_FRAMES + list(_CORRECTIONS) + list(_FILLERS)
-                  + [_DEADLINE.pattern, _TIMES.pattern] + list(_QUESTION)
+                  + [_DEADLINE.pattern, _TIMES.pattern] + list(_QUESTION) + list(PAST)
                   + ["where", "followed", "having", "you've", "finished", "doing"])  # fmt: skip
