@@ -258,13 +258,14 @@ def test_never_there_with_the_hand_free_what_it_holds_is_set_down_while_the_way_
     assert check_abstraction(scene, task, plan.commands).passed
 
 
-def test_a_plan_the_robot_cannot_carry_out_is_refused_with_the_command_and_the_cause():
+def test_a_ball_right_behind_the_door_is_taken_from_the_doorway_and_carried_back():
+    from taskdecomp.abstraction.realize import DoorwayBlockedError, realize
     from taskdecomp.planner import make_plan
-    from taskdecomp.planner.execute import CarryOutError
     from taskdecomp.task import parse_command
+    from taskdecomp.verify.checks import check_abstraction
 
     # a ball right behind the door: the robot stops in the doorway, which the text game
-    # cannot say, so the plan is refused, not printed
+    # cannot say (once refused: "the worlds disagree on ('at', 'P', 'den')")
     text = """\
 map: |
   ########
@@ -281,10 +282,18 @@ objects:
   apple: {kind: movable, on: table}
 """
     scene = parse_scene(text)
+    env = SceneEnv(scene, "put the apple in the chest")
+    env.reset(seed=0)
+    with pytest.raises(DoorwayBlockedError) as caught:
+        realize(env, "go east")
+    assert caught.value.thing == "ball" and "the ball at (5, 2) in the den" in str(caught.value)
+    assert "('at'" not in str(caught.value) and "something" not in str(caught.value)
     (task,) = parse_command(scene, "put the apple in the chest").tasks
-    with pytest.raises(CarryOutError, match="cannot be carried out in the simulator") as caught:
-        make_plan(scene, [task])
-    assert "'go east'" in str(caught.value) and "facing" in str(caught.value)
+    plan = make_plan(scene, [task])
+    at = plan.commands.index("take ball")
+    assert plan.commands[at - 1 : at + 3] == ("go east", "take ball", "go west", "drop ball")
+    assert "from the doorway" in plan.repairs[0]
+    assert check_abstraction(scene, task, plan.commands).passed
 
 
 def test_a_corridor_one_cell_wide_is_a_zone_where_nothing_is_set_down():

@@ -3,6 +3,8 @@
 Holds:
     realize -- step a SceneEnv through one TextWorld command (navigation by breadth-first
         search, then the manipulation), returning the MiniGrid actions taken.
+    realize_all -- a plan's commands in turn, a thing just past a door taken from the
+        doorway when the plan's next command takes it.
     RealizationError -- the command cannot be carried out from this state, and why.
     drop_cell -- where a dropped object leaves the agent's room connected.
 
@@ -12,6 +14,8 @@ sequence from the matching state. ``taskdecomp verify`` builds on it.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 from taskdecomp.abstraction.commands import parse_command
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.scene.geometry import as_cell, components
@@ -19,11 +23,47 @@ from taskdecomp.scene.model import Cell
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 from taskdecomp.simulator.navigation import path_to_face, walkable
 
-__all__ = ["RealizationError", "drop_cell", "realize"]
+__all__ = ["DoorwayBlockedError", "RealizationError", "drop_cell", "realize", "realize_all"]
 
 
 class RealizationError(TaskdecompError):
     """A TextWorld command with no MiniGrid counterpart from the current state."""
+
+
+class DoorwayBlockedError(RealizationError):
+    """A go that stops in the doorway: ``thing`` (if one) lies just past the door."""
+
+    def __init__(self, message: str, thing: str | None) -> None:
+        super().__init__(message)
+        self.thing = thing
+
+
+def realize_all(env: SceneEnv, commands) -> Iterator[bool]:
+    """Carry out the commands, one per ``next()``: yields after each whether the two worlds
+    can be compared now. A go stopped in the doorway by a thing just past the door, the next
+    command its take, is carried out with that take (the robot, hand free, takes the thing
+    from the doorway, then steps in): the worlds are compared after the take.
+
+    Raises:
+        RealizationError: the command due has no MiniGrid counterpart from this state.
+    """
+    commands = tuple(commands)
+    index = 0
+    while index < len(commands):
+        try:
+            realize(env, commands[index])
+        except DoorwayBlockedError as error:
+            then = commands[index + 1] if index + 1 < len(commands) else None
+            if error.thing is None or then != f"take {error.thing}" or env.carrying:
+                raise
+            _do(env, [HomeActions.pickup])
+            if env.carrying is None:
+                raise
+            _do(env, [HomeActions.forward])
+            yield False
+            index += 1
+        yield True
+        index += 1
 
 
 def _do(env: SceneEnv, actions: list[HomeActions]) -> list[HomeActions]:
@@ -39,14 +79,40 @@ def _face(env: SceneEnv, cell, command: str, into: frozenset[Cell] | None = None
     allowed = set(env.scene.zone(zone).cells) if zone else None
     if allowed is not None and into is not None:
         allowed |= into
-    path = path_to_face(env, into if into is not None else cell, allowed, into is not None)
+    target = into if into is not None else cell
+    path = path_to_face(env, target, allowed, into is not None)
     if path is None:
         where = sorted(cell)[0] if isinstance(cell, frozenset) else cell
+        if into is not None:
+            where = sorted(into)[0]
         raise RealizationError(
             f"'{command}': no path in the {zone} to a cell facing {where} from "
-            f"{as_cell(env.agent_pos)}: something stands in the way"
+            f"{as_cell(env.agent_pos)}: {_in_the_way(env, target, allowed, into is not None)}"
         )
     return _do(env, path)
+
+
+def _floor_things(env: SceneEnv):
+    """(name, cell) of every movable thing lying on the floor."""
+    for obj in env.dfa_state().objects:
+        if env.scene.object(obj.name).is_movable and not obj.carried and obj.holder is None:
+            yield obj.name, as_cell(obj.cell)
+
+
+def _in_the_way(env: SceneEnv, target, allowed, into: bool) -> str:
+    """Which thing on the floor, once gone, opens the way: named with its cell and zone."""
+    for name, cell in sorted(_floor_things(env), key=lambda t: t[1]):
+        if allowed is not None and cell not in allowed:
+            continue
+        content = env.grid.get(*cell)
+        env.grid.set(cell[0], cell[1], None)
+        try:
+            opened = path_to_face(env, target, allowed, into) is not None
+        finally:
+            env.grid.set(cell[0], cell[1], content)
+        if opened:
+            return f"the {name} at {cell} in the {env.scene.zone_of(cell)} stands in the way"
+    return "the way is walled off by furniture, doors or things"
 
 
 def drop_cell(env: SceneEnv) -> Cell | None:
@@ -77,6 +143,16 @@ def drop_cell(env: SceneEnv) -> Cell | None:
     return None
 
 
+def _past_the_door(env: SceneEnv, door: str, cell: Cell) -> tuple[str, str | None]:
+    ahead = as_cell(env.front_pos)
+    things = dict((c, n) for n, c in _floor_things(env))
+    if ahead in things:
+        zone = env.scene.zone_of(ahead)
+        why = f"the {things[ahead]} at {ahead} in the {zone} stands in the way just past the {door}"
+        return why, things[ahead]
+    return f"the way past the {door} at {cell} is blocked at {ahead}", None
+
+
 def _is_thing(env: SceneEnv, cell: Cell) -> bool:
     """Whether an object or a door stands on ``cell`` (not a wall, not the floor)."""
     content = env.grid.get(*cell)
@@ -98,8 +174,18 @@ def realize(env: SceneEnv, command: str) -> list[HomeActions]:
                 if link.door is None:  # a passage to the next zone of the room
                     other = link.zones[1 - link.zones.index(zone)]
                     return _face(env, None, command, into=scene.zone(other).cells)
-                actions = _face(env, scene.object(link.door).cell, command)
-                return actions + _do(env, [HomeActions.forward, HomeActions.forward])
+                door = scene.object(link.door).cell
+                actions = _face(env, door, command)
+                actions += _do(env, [HomeActions.forward, HomeActions.forward])
+                other = link.zones[1 - link.zones.index(zone)]
+                if scene.zone_of(env.agent_pos) != other:
+                    why, thing = _past_the_door(env, link.door, door)
+                    raise DoorwayBlockedError(
+                        f"'{command}': {why} (the robot stops in the doorway at {door}, short "
+                        f"of the {other})",
+                        thing,
+                    )
+                return actions
         raise RealizationError(
             f"'{command}': the {zone} has no way out on its {parsed.object} side"
         )

@@ -3,8 +3,10 @@
 Holds:
     carry_out -- the plan's commands realized in MiniGrid from every start direction, the
         facts of both worlds compared after each; a thing on the floor that stands in the
-        only way is moved aside (its take and drop put in the plan), else the plan is refused
-        with the command, the start direction and what stands in the way.
+        only way is moved aside (its take and drop put in the plan), carried back to the zone
+        the robot came from when it lies in a corridor one cell wide (no cell aside there),
+        or taken from the doorway when it lies just past a door; else the plan is refused
+        with the command, the start direction and what stands in the way, named.
     CarryOutError -- no plan the robot can carry out was found from the abstract one.
 
 Why. The text game does not see where things lie inside a room: a ball on the floor in the
@@ -19,9 +21,11 @@ from __future__ import annotations
 import copy
 
 from taskdecomp.abstraction.facts import facts_of_state
-from taskdecomp.abstraction.realize import RealizationError, realize
+from taskdecomp.abstraction.realize import RealizationError, realize, realize_all
 from taskdecomp.errors import TaskdecompError
+from taskdecomp.scene.geometry import OPPOSITE
 from taskdecomp.scene.model import DIRECTIONS, Scene
+from taskdecomp.scene.zones import zones_without_drop
 from taskdecomp.simulator.env import SceneEnv
 from taskdecomp.task.model import Task
 
@@ -125,10 +129,11 @@ def _check(scene: Scene, tasks, spec, commands, grounded) -> None:
         env = _start(scene, tasks, spec, direction)
         state = grounded.start
         seen: list = []
+        steps = realize_all(env, commands)
         for index, command in enumerate(commands):
             seen.append(_summary(scene, env))
             try:
-                realize(env, command)
+                comparable = next(steps)
             except (RealizationError, KeyError) as error:
                 raise _StepFailedError(direction, index, str(error), seen) from None
             after = _step(grounded, state, command)
@@ -136,6 +141,8 @@ def _check(scene: Scene, tasks, spec, commands, grounded) -> None:
                 reason = "not a command of the text game here"
                 raise _StepFailedError(direction, index, reason, None)
             state = after
+            if not comparable:  # the robot in a doorway, taking what lies past the door
+                continue
             ours, theirs = facts_of_state(scene, env.dfa_state()), _named(grounded, state)
             if ours != theirs:
                 diff = ", ".join(sorted(map(str, ours ^ theirs)))
@@ -173,8 +180,11 @@ def _repairs(scene: Scene, tasks, spec, commands, failure: _StepFailedError):
     if words[0] == "drop":
         yield from _drops_on_holders(scene, commands, failure, words[1])
     failed = _start(scene, tasks, spec, failure.direction)
-    for done in commands[: failure.index]:
-        realize(failed, done)
+    try:
+        for _ in realize_all(failed, commands[: failure.index]):
+            pass
+    except RealizationError:  # the prefix ends with a go its take completes: no repair here
+        return
     for cell, name in sorted(failure.seen[-1][2].items()):
         trial = copy.deepcopy(failed)
         trial.grid.set(cell[0], cell[1], None)
@@ -199,6 +209,73 @@ def _repairs(scene: Scene, tasks, spec, commands, failure: _StepFailedError):
                     (*commands[:index], *meanwhile, *commands[index:]),
                     f"{note} aside, the {carried} set down meanwhile and taken again",
                 )
+        if words[0] == "go" and zone != failure.seen[failure.index][1]:
+            yield from _from_the_doorway(commands, failure, name, note)
+        if zone in zones_without_drop(scene):
+            yield from _carried_back(commands, failure, cell, name, zone, note)
+
+
+def _from_the_doorway(commands, failure: _StepFailedError, name: str, note: str):
+    """The thing just past the door taken from the doorway, carried back into the zone the
+    robot comes from and set down there (the hand emptied there first)."""
+    assert failure.seen is not None
+    index, carried = failure.index, failure.seen[failure.index][0]
+    forth = commands[index]
+    back = f"go {OPPOSITE[forth[3:]]}"
+    inserted: tuple[str, ...] = (forth, f"take {name}", back, f"drop {name}")
+    home = failure.seen[index][1]
+    note = note.replace(
+        "taken and set down", f"taken from the doorway, carried back to the {home} and set down"
+    )
+    if carried is None:
+        yield (*commands[:index], *inserted, *commands[index:]), note
+    else:
+        inserted = (f"drop {carried}", *inserted, f"take {carried}")
+        yield (
+            (*commands[:index], *inserted, *commands[index:]),
+            f"{note}, the {carried} set down first and taken again",
+        )
+
+
+def _carried_back(commands, failure: _StepFailedError, cell, name: str, zone, note: str):
+    """The thing in the way taken back through the way the robot came into its zone (a
+    corridor one cell wide has no cell to set it down aside) and set down in the zone before,
+    the hand emptied there first when it holds something and that taken again after."""
+    seen, index = failure.seen, failure.index
+    assert seen is not None
+    carried, where, floor = seen[index]
+    if where != zone or floor.get(cell) != name:
+        return
+    later = next((k for k in range(index + 1, len(commands)) if commands[k] == f"take {name}"), 0)
+    if carried is None and later:  # the plan takes it anyway: taken before it is in the way
+        moved = (*commands[:index], commands[later], *commands[index:later])
+        yield (
+            (*moved, *commands[later + 1 :]),
+            note.replace(": it is taken and set down", ": it is taken earlier"),
+        )
+    entered = next(
+        (j for j in range(index - 1, -1, -1) if seen[j][1] != zone and commands[j][:3] == "go "),
+        None,
+    )
+    if entered is None:
+        return
+    forth = commands[entered]
+    back = f"go {OPPOSITE[forth[3:]]}"
+    note = note.replace(
+        "taken and set down", f"taken back to the {seen[entered][1]} and set down there"
+    )
+    if carried is None:
+        inserted: tuple[str, ...] = (f"take {name}", back, f"drop {name}", forth)
+        yield (*commands[:index], *inserted, *commands[index:]), note
+    else:
+        emptied = f"{note}, the {carried} set down there first and taken again"
+        if seen[entered][0] == carried:  # set down before the robot first goes in
+            inserted = (f"drop {carried}", forth, f"take {name}", back, f"drop {name}")
+            inserted += (f"take {carried}",)
+            yield (*commands[:entered], *inserted, *commands[entered:]), emptied
+        inserted = (back, f"drop {carried}", forth, f"take {name}", back, f"drop {name}")
+        inserted += (f"take {carried}", forth)
+        yield (*commands[:index], *inserted, *commands[index:]), emptied
 
 
 def _drops_on_holders(scene: Scene, commands, failure: _StepFailedError, thing: str):

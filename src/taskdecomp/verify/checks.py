@@ -194,20 +194,23 @@ def check_abstraction(scene: Scene, task: Task, commands: tuple[str, ...]) -> Ch
     matching state, and the facts agree after each."""
     from taskdecomp.abstraction.facts import facts_of_state
     from taskdecomp.abstraction.game import build_game
-    from taskdecomp.abstraction.realize import realize
+    from taskdecomp.abstraction.realize import realize_all
     from taskdecomp.planner.model import TextWorldModel
     from taskdecomp.simulator.env import SceneEnv
 
     model = TextWorldModel(build_game(scene, [task]))
     directions = range(4) if scene.agent_direction is None else [scene.agent_direction]
+    doorway = False
     for direction in directions:
         env = SceneEnv(scene, task)
         env.reset(seed=0)
         env.agent_dir = direction
         facts = model.start
+        steps = realize_all(env, commands)
         for number, command in enumerate(commands, start=1):
             try:
-                realize(env, command)
+                comparable = next(steps)
+                doorway = doorway or not comparable
                 facts = model.step(facts, command)
             except (TaskdecompError, KeyError) as error:
                 return Check(
@@ -217,7 +220,7 @@ def check_abstraction(scene: Scene, task: Task, commands: tuple[str, ...]) -> Ch
                     f"carried out: {error}",
                 )
             ours, theirs = facts_of_state(scene, env.dfa_state()), model.named_facts(facts)
-            if ours != theirs:
+            if comparable and ours != theirs:
                 diff = sorted(map(str, ours ^ theirs))
                 return Check(
                     "abstraction faithful",
@@ -227,7 +230,8 @@ def check_abstraction(scene: Scene, task: Task, commands: tuple[str, ...]) -> Ch
     return Check(
         "abstraction faithful",
         True,
-        f"all {len(commands)} commands carried out, facts agree after each",
+        f"all {len(commands)} commands carried out, facts agree after each"
+        + ("" if not doorway else " (a go stopped in a doorway: after the take that follows)"),
     )
 
 

@@ -40,7 +40,7 @@ def _place(scene: Scene, name: str | None) -> list[list[int]]:
 def route(scene: Scene, tasks, spec, commands, subtasks) -> list[dict]:
     """Per command: its text, the cells the agent walks (its cell after each action) and
     the number (from 1) of the sub-task it carries out or walks towards."""
-    from taskdecomp.abstraction.realize import RealizationError, realize
+    from taskdecomp.abstraction.realize import RealizationError, realize_all
     from taskdecomp.simulator.env import SceneEnv
 
     # a task with time and no final state starts the simulator with its spec
@@ -58,10 +58,11 @@ def route(scene: Scene, tasks, spec, commands, subtasks) -> list[dict]:
 
     env.step = recording  # type: ignore[method-assign]
     steps, number = [], 0
+    realized = realize_all(env, commands)
     for command in commands:
         start = len(cells)
         try:
-            realize(env, command)
+            next(realized)
         except (RealizationError, KeyError):
             break  # the plan's check found it carried out; a different start may differ
         acts = command.split()[0] in _ACTS
