@@ -1,6 +1,8 @@
-"""The bad-input corpus (tests/data/bad/, tests/data/bad_commands.yaml) run through the
-command line: how many cases end in each outcome, and the slowest. The goal is every case
-refused with a clear one-line error: 0 tracebacks, 0 hangs, 0 accepted.
+"""The bad-input corpus (tests/data/bad/, tests/data/bad_commands*.yaml) run through the
+command line in this process: how many cases end in each outcome, and the slowest. The goal:
+every bad input refused cleanly (one line naming the fault and the fix, exit 2, nothing
+written) and every good one accepted: 0 tracebacks, 0 internal errors, 0 hangs, 0 multi-line
+refusals, 0 silent accepts, 0 false refusals.
 
     python bench/bad_inputs.py
 """
@@ -17,6 +19,12 @@ sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
 
 import bad_input_cases as corpus  # noqa: E402
 
+VERDICTS = (
+    "refused cleanly", "accepted rightly", "traceback", "internal error", "hang",
+    "multi-line refusal", "silent accept", "false refusal", "refused, other message",
+    "refused, left files",
+)  # fmt: skip
+
 
 def main() -> None:
     os.environ.setdefault("TASKDECOMP_CACHE", tempfile.mkdtemp(prefix="taskdecomp-bench-"))
@@ -32,20 +40,15 @@ def main() -> None:
                 outcome = corpus.run(case, tmp)
             finally:
                 os.chdir(cwd)
-        kind = outcome.kind
-        if kind == "refused" and (outcome.status != case.exit or case.says not in outcome.stderr):
-            kind = "refused, other message"
-        if kind == "refused" and outcome.files_left:
-            kind = "refused, left files"
-        counts[kind] += 1
+        verdict = outcome.verdict(case)
+        counts[verdict] += 1
         slowest.append((outcome.seconds, case.name))
-        if kind != "refused":
-            wrong.append(f"  {kind}: {case.name}: {outcome.stderr.strip()[:150]}")
+        if verdict not in ("refused cleanly", "accepted rightly"):
+            wrong.append(f"  {verdict}: {case.name}: {outcome.stderr.strip()[:150]}")
     total = sum(counts.values())
     print(f"bad-input corpus: {total} cases (scene files and command lines), run in-process")
-    for kind in ("refused", "refused, other message", "refused, left files", "accepted",
-                 "traceback", "hang"):  # fmt: skip
-        print(f"  {kind:<24} {counts[kind]:>4}")
+    for verdict in VERDICTS:
+        print(f"  {verdict:<24} {counts[verdict]:>4}")
     print(*wrong, sep="\n") if wrong else None
     slowest.sort(reverse=True)
     print("slowest: " + ", ".join(f"{name} {seconds:.2f} s" for seconds, name in slowest[:3]))

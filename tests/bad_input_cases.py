@@ -1,6 +1,8 @@
-"""The bad-input corpus: bad scene files (tests/data/bad/*.yaml, each saying what its error must
-say) and bad command lines (tests/data/bad_commands.yaml), run in this process through
-``taskdecomp.cli.main`` with a time limit. Used by tests/test_bad_inputs.py and
+"""The bad-input corpus: bad scene files (tests/data/bad/*.yaml and tests/data/bad/*/*.yaml
+beside grids/ and plans/, each saying on its first line what its error must say, or, after
+``# accept:``, what a rightly accepted file prints) and command lines
+(tests/data/bad_commands*.yaml; exit 0 for a case that must be accepted), run in this process
+through ``taskdecomp.cli.main`` with a time limit. Used by tests/test_bad_inputs.py and
 bench/bad_inputs.py."""
 
 from __future__ import annotations
@@ -33,29 +35,61 @@ class Outcome:
     stderr: str
     seconds: float
     files_left: tuple[str, ...]
+    stdout: str = ""
 
     @property
     def kind(self) -> str:
         if self.status is None:
             return "hang"
-        if "Traceback" in self.stderr or "internal error" in self.stderr:
+        if "Traceback" in self.stderr:
             return "traceback"
+        if self.status == 1 or "internal error" in self.stderr:
+            return "internal error"
         if self.status == 0:
             return "accepted"
         return "refused"
 
+    def verdict(self, case: Case) -> str:
+        """The outcome as bench/bad_inputs.py counts it, against what the case expects."""
+        kind = self.kind
+        if kind in ("hang", "traceback", "internal error"):
+            return kind
+        if case.exit == 0:
+            return "accepted rightly" if kind == "accepted" else "false refusal"
+        if kind == "accepted":
+            return "silent accept"
+        if len(self.stderr.strip().splitlines()) != 1:
+            return "multi-line refusal"
+        if self.status != case.exit or case.says not in self.stderr:
+            return "refused, other message"
+        return "refused, left files" if self.files_left else "refused cleanly"
+
+
+#: the folders of scene files beside tests/data/bad/*.yaml (grids and plans are not scenes)
+NOT_SCENES = ("grids", "plans")
+
+
+def _scene_cases() -> list[Case]:
+    found = []
+    paths = [*BAD.glob("*.yaml")]
+    paths += [p for p in BAD.glob("*/*.yaml") if p.parent.name not in NOT_SCENES]
+    for path in sorted(paths):
+        first = path.read_bytes().split(b"\n", 1)[0].decode("utf-8", "replace")
+        accept = first.startswith("# accept:")
+        says = first.removeprefix("# accept:" if accept else "# expect:").strip()
+        name = str(path.relative_to(BAD).with_suffix(""))
+        found.append(Case(f"scene:{name}", ("scenes", str(path)), 0 if accept else 2, says))
+    return found
+
 
 def cases() -> list[Case]:
-    found = []
-    for path in sorted(BAD.glob("*.yaml")):
-        first = path.read_bytes().split(b"\n", 1)[0].decode("utf-8", "replace")
-        says = first.removeprefix("# expect:").strip()
-        found.append(Case(f"scene:{path.stem}", ("scenes", str(path)), 2, says))
-    for number, entry in enumerate(yaml.safe_load((DATA / "bad_commands.yaml").read_text())):
-        args = tuple(str(a) for a in entry["args"])
-        found.append(
-            Case(f"cli{number:03d}:{' '.join(args)[:60]}", args, entry["exit"], entry["says"])
-        )
+    found = _scene_cases()
+    for listing in sorted(DATA.glob("bad_commands*.yaml")):
+        tag = listing.stem.removeprefix("bad_commands").lstrip("_")
+        for number, entry in enumerate(yaml.safe_load(listing.read_text())):
+            args = tuple(str(a) for a in entry["args"])
+            name = f"cli{tag}{number:03d}:{' '.join(args)[:60]}"
+            found.append(Case(name, args, entry["exit"], entry["says"]))
     return found
 
 
@@ -72,6 +106,13 @@ def make_fixtures(tmp: Path) -> None:
     (tmp / "blocked.yaml").write_text(medium.replace("#..D.#\n  #.T#.#", "#.TD.#\n  #..#.#"))
 
 
+def _fill(arg: str, tmp: Path) -> str:
+    """{tmp}, {bad}, and the generated inputs' placeholders (tests/bad_input_generated.py)."""
+    from bad_input_generated import fill
+
+    return fill(arg.replace("{tmp}", str(tmp)).replace("{bad}", str(BAD)))
+
+
 def _files(tmp: Path) -> set[str]:
     return {str(p.relative_to(tmp)) for p in tmp.rglob("*")}
 
@@ -80,9 +121,9 @@ def run(case: Case, tmp: Path) -> Outcome:
     """Run one case in ``tmp`` (its fixtures made); what it printed and left behind."""
     from taskdecomp.cli import main
 
-    args = [a.replace("{tmp}", str(tmp)).replace("{bad}", str(BAD)) for a in case.args]
+    args = [_fill(a, tmp) for a in case.args]
     before = _files(tmp)
-    stderr = io.StringIO()
+    stderr, stdout = io.StringIO(), io.StringIO()
 
     def expire(signum, frame):
         raise TimeoutError
@@ -92,7 +133,7 @@ def run(case: Case, tmp: Path) -> Outcome:
     started = time.perf_counter()
     status: int | None
     try:
-        with contextlib.redirect_stderr(stderr), contextlib.redirect_stdout(io.StringIO()):
+        with contextlib.redirect_stderr(stderr), contextlib.redirect_stdout(stdout):
             try:
                 status = main(args)
             except SystemExit as done:  # argparse
@@ -103,4 +144,5 @@ def run(case: Case, tmp: Path) -> Outcome:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, previous)
     left = tuple(sorted(_files(tmp) - before))
-    return Outcome(status, stderr.getvalue(), time.perf_counter() - started, left)
+    seconds = time.perf_counter() - started
+    return Outcome(status, stderr.getvalue(), seconds, left, stdout.getvalue())

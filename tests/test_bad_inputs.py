@@ -1,5 +1,6 @@
-"""Every case of the bad-input corpus: the exit status, the message naming the fault and the
-fix, within the time limit, no traceback, and nothing written."""
+"""Every case of the bad-input corpus: a bad input refused with its exit status and a message
+naming the fault and the fix, in one line, within the time limit, no traceback, nothing
+written; a rightly accepted input (exit 0 in its case) accepted."""
 
 from __future__ import annotations
 
@@ -10,8 +11,9 @@ import bad_input_cases as corpus
 CASES = corpus.cases()
 
 
-def test_the_corpus_is_large():
-    assert len(CASES) >= 120
+def test_the_corpus_is_large_and_holds_inputs_to_accept():
+    assert len(CASES) >= 400
+    assert sum(case.exit == 0 for case in CASES) >= 30
 
 
 @pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
@@ -19,9 +21,11 @@ def test_a_bad_input_is_refused_in_one_line_leaving_nothing(case, tmp_path, monk
     corpus.make_fixtures(tmp_path)
     monkeypatch.chdir(tmp_path)
     outcome = corpus.run(case, tmp_path)
-    assert outcome.kind == "refused", (outcome.kind, outcome.stderr)
-    assert outcome.status == case.exit, outcome.stderr
-    assert case.says and case.says in outcome.stderr, outcome.stderr
-    assert outcome.files_left == ()
-    ours = [line for line in outcome.stderr.splitlines() if line.startswith("taskdecomp: error:")]
-    assert len(ours) == 1 or "usage:" in outcome.stderr  # argparse prints its usage first
+    verdict = outcome.verdict(case)
+    if case.exit == 0:
+        assert verdict == "accepted rightly", (verdict, outcome.stderr)
+        assert case.says in outcome.stdout + outcome.stderr, outcome.stdout
+        return
+    assert verdict == "refused cleanly", (verdict, outcome.stderr, outcome.files_left)
+    assert case.says, "a case says what its refusal must say"
+    assert outcome.stderr.startswith("taskdecomp"), outcome.stderr

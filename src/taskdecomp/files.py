@@ -6,8 +6,6 @@ Holds:
     source_digest -- a hash of the source files of some of taskdecomp's packages, for cache
         keys that must change when the code that made an entry does.
     safe_slug -- a name from a data file made safe as part of a file name.
-    yaml_anchor_line -- the line of a YAML text's first anchor or alias, if any: scene and
-        grid files refuse them, so that no file can expand past its own size.
     size_limit -- a byte limit with its environment variable.
     read_document -- a JSON file of one of our formats, or the caller's error naming it.
 """
@@ -30,7 +28,6 @@ __all__ = [
     "source_digest",
     "write_atomically",
     "write_json",
-    "yaml_anchor_line",
 ]
 
 
@@ -84,17 +81,6 @@ def _umask() -> int:
     return mask
 
 
-def yaml_anchor_line(text: str) -> int | None:
-    """The 1-based line of the first anchor (``&a``) or alias (``*a``) in a YAML text, or
-    None; a malformed text raises yaml.YAMLError. Linear in the text's length."""
-    import yaml
-
-    for event in yaml.parse(text, Loader=yaml.SafeLoader):
-        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None):
-            return event.start_mark.line + 1
-    return None
-
-
 def size_limit(variable: str, default: int) -> int:
     """``$variable`` as a positive whole number, else ``default``."""
     value = os.environ.get(variable, "")
@@ -104,10 +90,12 @@ def size_limit(variable: str, default: int) -> int:
 def read_document(path: Path, fmt: str, error: type[Exception], what: str, fix: str = "") -> dict:
     """The JSON mapping in ``path`` whose field 'format' is ``fmt``; else ``error`` saying
     the file is not a readable ``what`` JSON, or has another format (and ``fix``)."""
+    from taskdecomp.inputs import InputError, read_json
+
     try:
-        data = json.loads(Path(path).read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as reason:
-        raise error(f"{path}: not a readable {what} JSON ({reason})") from reason
+        data = read_json(Path(path), what)
+    except InputError as reason:
+        raise error(str(reason)) from None
     if not isinstance(data, dict) or data.get("format") != fmt:
         raise error(f"{path}: field 'format' must be '{fmt}'" + (f"; {fix}" if fix else ""))
     return data

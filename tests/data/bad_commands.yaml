@@ -87,7 +87,7 @@
 - {args: [verify, medium, --plan, "{bad}/plans/insert_into_support.json"], exit: 2, says: "'insert' needs a container"}
 - {args: [verify, medium, --plan, "{bad}/plans/open_with_apple.json"], exit: 2, says: "'apple' cannot unlock"}
 - {args: [verify, medium, --plan, "{bad}/plans/a_list.json"], exit: 2, says: "field 'format' must be"}
-- {args: [verify, medium, --plan, "{bad}/plans/subtasks_text.json"], exit: 2, says: "a sub-task is {verb, object"}
+- {args: [verify, medium, --plan, "{bad}/plans/subtasks_text.json"], exit: 2, says: "field 'subtasks' must be a list of sub-tasks, got str"}
 - {args: [verify, medium, --plan, "{tmp}/missing.json"], exit: 2, says: "not a readable plan JSON"}
 - {args: [verify, medium, --budget, "-1"], exit: 2, says: "argument --budget: must be from 1"}
 - {args: [verify, medium, --json, "{tmp}/empty"], exit: 2, says: "is a folder"}
@@ -120,7 +120,7 @@
 - {args: [experiment, --grid, "{bad}/grids/bad_learning_rate.yaml", --dry-run], exit: 2, says: "learning_rate (--learning-rate) must be in (0, 1]"}
 - {args: [experiment, --grid, "{bad}/grids/bool_for_int.yaml", --dry-run], exit: 2, says: "procs (--procs) must be a whole number, got True"}
 - {args: [experiment, --grid, "{bad}/grids/unknown_reward.yaml", --dry-run], exit: 2, says: "unknown reward 'shaped'"}
-- {args: [experiment, --grid, "{bad}/grids/broken_yaml.yaml", --dry-run], exit: 2, says: "not a readable YAML grid"}
+- {args: [experiment, --grid, "{bad}/grids/broken_yaml.yaml", --dry-run], exit: 2, says: "broken_yaml.yaml:2: not valid YAML"}
 - {args: [experiment, --grid, "{tmp}/missing.yaml", --dry-run], exit: 2, says: "not a readable YAML grid"}
 - {args: [experiment, --grid, "{tmp}/empty", --dry-run], exit: 2, says: "a folder, not a grid file"}
 - {args: [report, "{tmp}/nothing", --out, "{tmp}/r"], exit: 2, says: "not a folder of runs"}

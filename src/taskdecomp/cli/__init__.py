@@ -35,12 +35,21 @@ from pathlib import Path
 
 from taskdecomp.cli import experiment_commands, scene_commands, task_commands, train_commands
 from taskdecomp.errors import TaskdecompError
+from taskdecomp.inputs import clip_echoes
 
 __all__ = ["build_parser", "main"]
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse's parser, but a bad flag is one line on stderr (its usage is under --help)."""
+
+    def error(self, message: str):
+        message = clip_echoes(message)
+        self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="taskdecomp",
         description="Turn a command to a home robot into sub-tasks and dense rewards.",
     )
@@ -51,6 +60,18 @@ def build_parser() -> argparse.ArgumentParser:
     for family in (scene_commands, task_commands, train_commands, experiment_commands):
         family.add_commands(commands)
     return parser
+
+
+def _refuse_empty_flags(parser: argparse.ArgumentParser, args: argparse.Namespace) -> None:
+    """A flag given as '' (``--runs-dir ''``, an unset variable) is refused: an empty path
+    would mean the current folder, an empty name nothing."""
+    commands = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    command = commands.choices[args.command]
+    for action in command._actions:
+        value = getattr(args, action.dest, None) if action.option_strings else None
+        values = value if isinstance(value, list) else [value]
+        if any(isinstance(v, str) and not v.strip() for v in values):
+            command.error(f"argument {action.option_strings[-1]}: is empty; give a value")
 
 
 def _closed_streams_read_as_null() -> None:
@@ -74,7 +95,9 @@ def _stdout_gone() -> bool:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; returns the exit status."""
     _closed_streams_read_as_null()
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    _refuse_empty_flags(parser, args)
     try:
         return args.run(args)
     except BrokenPipeError as error:
@@ -85,7 +108,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
     except TaskdecompError as error:
-        print(f"taskdecomp: error: {error}", file=sys.stderr)
+        print(f"taskdecomp: error: {clip_echoes(str(error))}", file=sys.stderr)
         return 2
     except OSError as error:  # the disk, not the input: full, read-only, gone
         print(f"taskdecomp: error: {error}", file=sys.stderr)

@@ -6,7 +6,7 @@ Holds:
     refuse_existing -- an output path that exists, without --force.
     add_config_arguments, config_from -- one flag per TrainConfig field, and back.
     add_backend_arguments -- where a grid's runs go (local workers or Ray).
-    bounded_int, SEED -- argparse types for whole numbers in a range.
+    bounded_int, bounded_float, SEED -- argparse types for numbers in a range.
     output_file, output_folder -- output paths checked before any work starts.
 """
 
@@ -27,6 +27,7 @@ if TYPE_CHECKING:  # the command modules import what they use when they run (`--
 __all__ = [
     "SEED",
     "add_backend_arguments",
+    "bounded_float",
     "bounded_int",
     "output_file",
     "output_folder",
@@ -205,6 +206,22 @@ def bounded_int(low: int, high: int):
             raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
         if not low <= value <= high:
             raise argparse.ArgumentTypeError(f"must be from {low} to {high}, got {value}")
+        return value
+
+    return parse
+
+
+def bounded_float(low: float, high: float):
+    """An argparse type: a finite number more than ``low`` and at most ``high``."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+        if not low < value <= high:  # also refuses nan
+            raise argparse.ArgumentTypeError(f"must be more than {low:g} and at most {high:g}, "
+                                             f"got {text}")  # fmt: skip
         return value
 
     return parse

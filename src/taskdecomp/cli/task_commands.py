@@ -10,6 +10,7 @@ from taskdecomp.cli.common import (
     SEED,
     add_spec_argument,
     add_task_arguments,
+    bounded_float,
     bounded_int,
     output_file,
     output_folder,
@@ -254,7 +255,7 @@ def add_commands(commands) -> None:
         action="store_true",
         help="run Q-learning beside A* and report both (A*'s plan is used)",
     )
-    plan.add_argument("--q-seconds", type=float, default=120.0,
+    plan.add_argument("--q-seconds", type=bounded_float(0, 86_400), default=120.0,
                       help="Q-learning's wall-clock budget in seconds (default 120)")  # fmt: skip
     plan.add_argument(
         "--pddl", metavar="DIR", help="also write the game as PDDL (domain.pddl, problem.pddl)"

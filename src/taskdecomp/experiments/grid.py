@@ -30,10 +30,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.files import yaml_anchor_line
+from taskdecomp.inputs import InputError, load_yaml
 from taskdecomp.scene.errors import did_you_mean
 from taskdecomp.train.config import TrainConfig
 
@@ -159,15 +157,12 @@ def load_grid(path: str | Path) -> Grid:
                 "file may have; a grid lists axes and settings, not runs"
             )
         text = path.read_text(encoding="utf-8")
-        anchor = yaml_anchor_line(text)
-        if anchor is not None:
-            raise GridError(
-                f"{path}:{anchor}: YAML anchors and aliases (&name, *name) are not allowed in a "
-                "grid file; write the value out where it is used"
-            )
-        data = yaml.safe_load(text)
-    except (OSError, UnicodeDecodeError, yaml.YAMLError) as error:
+    except (OSError, UnicodeDecodeError) as error:
         raise GridError(f"{path}: not a readable YAML grid ({error})") from error
+    try:
+        data, _ = load_yaml(text, str(path), what="grid file")
+    except InputError as error:
+        raise GridError(str(error)) from None
     return parse_grid(data, str(path))
 
 
@@ -178,5 +173,7 @@ def bundled_grids() -> dict[str, Grid]:
     for item in sorted(folder.iterdir(), key=lambda p: p.name):
         if item.name.endswith(".yaml"):
             where = f"grids/{item.name}"
-            grids[item.name[: -len(".yaml")]] = parse_grid(yaml.safe_load(item.read_text()), where)
+            grids[item.name[: -len(".yaml")]] = parse_grid(
+                load_yaml(item.read_text(), where)[0], where
+            )
     return grids

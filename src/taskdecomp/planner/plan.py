@@ -276,6 +276,12 @@ def load_plan(path: str | Path, scene: Scene | None = None) -> tuple[SubTask, ..
     """
     path = Path(path)
     data = read_document(path, PLAN_FORMAT, PlanError, "plan", "write it with `plan --json`")
+    if not isinstance(data.get("subtasks", []), list):
+        raise PlanError(
+            f"{path}: field 'subtasks' must be a list of sub-tasks, got "
+            f"{'null' if data['subtasks'] is None else type(data['subtasks']).__name__}; "
+            "write it with `plan --json`"
+        )
     subtasks = tuple(
         SubTask.from_dict(item, f"{path}: subtasks[{i}]")
         for i, item in enumerate(data.get("subtasks", []))

@@ -12,7 +12,7 @@ from __future__ import annotations
 import difflib
 from collections.abc import Iterable
 
-from taskdecomp.errors import TaskdecompError
+from taskdecomp.inputs import InputError
 
 __all__ = [
     "SceneError",
@@ -25,30 +25,9 @@ __all__ = [
 ]
 
 
-class SceneError(TaskdecompError):
-    """A scene file that cannot be used, with the place at fault and how to fix it.
-
-    Attributes:
-        file: the scene file (or "<text>").
-        line: 1-based line in the file, when known.
-        field: the field at fault, dotted ("objects.F.kind"), when there is one.
-        problem: what is wrong.
-        fix: what would fix it.
-    """
-
-    def __init__(
-        self,
-        problem: str,
-        *,
-        file: str = "<text>",
-        line: int | None = None,
-        field: str | None = None,
-        fix: str | None = None,
-    ) -> None:
-        self.file, self.line, self.field, self.problem, self.fix = file, line, field, problem, fix
-        place = file if line is None else f"{file}:{line}"
-        text = f"{place}: {field}: {problem}" if field else f"{place}: {problem}"
-        super().__init__(f"{text}. {fix}" if fix else text)
+class SceneError(InputError):
+    """A scene file that cannot be used, with the place at fault and how to fix it: its
+    ``file``, ``line``, ``field``, ``problem`` and ``fix`` (see InputError)."""
 
 
 class SceneSyntaxError(SceneError):

@@ -9,11 +9,8 @@ Holds:
 
 from __future__ import annotations
 
-import re
-
-import yaml
-
 from taskdecomp.files import size_limit
+from taskdecomp.inputs import YamlLoader
 from taskdecomp.scene.errors import SceneSyntaxError
 
 __all__ = ["MAX_BYTES", "MAX_CELLS", "SceneLoader", "check_size"]
@@ -33,15 +30,5 @@ def check_size(size: int, file: str) -> None:
         )
 
 
-class SceneLoader(yaml.SafeLoader):
-    """YAML 1.2 booleans: only true/false. PyYAML's YAML 1.1 reads the key 'on' (as in
-    'on: table') and the words yes/no/off as booleans."""
-
-
-SceneLoader.yaml_implicit_resolvers = {
-    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
-    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
-}
-SceneLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF")
-)
+#: the YAML loader of scene files: YAML 1.2 booleans (true/false only)
+SceneLoader = YamlLoader

@@ -19,7 +19,7 @@ from typing import Any, NoReturn
 
 import yaml
 
-from taskdecomp.files import yaml_anchor_line
+from taskdecomp.inputs import load_yaml
 from taskdecomp.scene.errors import (
     SceneError,
     SceneFieldError,
@@ -30,10 +30,7 @@ from taskdecomp.scene.errors import (
 )
 from taskdecomp.scene.errors import did_you_mean as _did_you_mean
 from taskdecomp.scene.kinds import KINDS
-from taskdecomp.scene.limits import (
-    SceneLoader,
-    check_size,
-)
+from taskdecomp.scene.limits import check_size
 from taskdecomp.scene.model import Cell, Scene
 from taskdecomp.scene.parse_map import MapParsing
 from taskdecomp.scene.parse_objects import ObjectParsing
@@ -54,6 +51,8 @@ __all__ = [
 ]
 
 TOP_FIELDS = ("name", "description", "map", "rooms", "objects", "agent", "task", "spec")
+#: the fields whose text may run over several lines (the others are one line each)
+MULTILINE = ("map", "description", "spec")
 WALL, FLOOR, AGENT = "#", ".", "@"
 
 
@@ -133,29 +132,9 @@ class _SceneParser(MapParsing, ObjectParsing, RoomParsing):
 
     def read_yaml(self) -> dict[str, Any]:
         check_size(len(self.text.encode("utf-8", "replace")), self.file)
-        try:
-            anchor = yaml_anchor_line(self.text)
-            if anchor is not None:
-                raise SceneSyntaxError(
-                    "YAML anchors and aliases (&name, *name) are not allowed in a scene file",
-                    file=self.file,
-                    line=anchor,
-                    fix="Write the value out where it is used",
-                )
-            root = yaml.compose(self.text, Loader=SceneLoader)
-            data = yaml.load(self.text, Loader=SceneLoader)
-        except yaml.MarkedYAMLError as error:
-            mark = error.problem_mark or error.context_mark
-            line = mark.line + 1 if mark else None
-            raise SceneSyntaxError(
-                f"not valid YAML: {' '.join(str(error.problem or error).split())}",
-                file=self.file,
-                line=line,
-                fix="Check the indentation and quoting on that line",
-            ) from error
-        except yaml.YAMLError as error:
-            text = " ".join(str(error).split())  # one line
-            raise SceneSyntaxError(f"not valid YAML: {text}", file=self.file) from error
+        data, root = load_yaml(
+            self.text, self.file, what="scene file", multiline=MULTILINE, error=SceneSyntaxError
+        )
         if not isinstance(data, dict) or not isinstance(root, yaml.MappingNode):
             raise SceneSyntaxError(
                 "a scene file is a YAML mapping of fields",
@@ -212,6 +191,14 @@ class _SceneParser(MapParsing, ObjectParsing, RoomParsing):
     def parse(self) -> Scene:
         data = self.read_yaml()
         self.check_fields(data, TOP_FIELDS, ())
+        for key in ("name", "description"):
+            if key in data and not isinstance(data[key], str):
+                self.fail(
+                    SceneFieldError,
+                    f"must be text, not {type(data[key]).__name__}",
+                    (key,),
+                    f"Write '{key}: ...' as one line of text",
+                )
         if not isinstance(data.get("map"), str):
             self.fail(SceneFieldError, "missing or not text", ("map",), "Add 'map: |' and the rows")
         rows = self.parse_map(data["map"])

@@ -81,17 +81,22 @@ class MapParsing:
             for x, char in enumerate(row):
                 if char in (WALL, FLOOR, AGENT):
                     continue
-                if char not in legend:
-                    hint = (
-                        "A map row holds '#', '.', '@' and letters only: replace the tab "
-                        "with '.' or '#'"
-                        if char == "\t"
-                        else f"Add '{char}: {{name: ..., kind: ...}}' under objects, "
-                        "or use '#' for wall and '.' for floor"
-                    )
-                    shown = "a tab" if char == "\t" else f"letter '{char}'"
+                if char.isspace() or not char.isprintable():
+                    shown = {"\t": "a tab", " ": "a space"}.get(char, f"the character {char!r}")
                     self.fail_at_cell(
-                        SceneMapError, f"{shown} has no entry under objects", (x, y), hint
+                        SceneMapError,
+                        f"{shown} is not a map character",
+                        (x, y),
+                        "A map row holds '#', '.', '@' and letters only: replace "
+                        "it with '.' or '#'",
+                    )
+                if char not in legend:
+                    self.fail_at_cell(
+                        SceneMapError,
+                        f"letter '{char}' has no entry under objects",
+                        (x, y),
+                        f"Add '{char}: {{name: ..., kind: ...}}'"
+                        " under objects, or use '#' for wall and '.' for floor",
                     )
                 drawn.setdefault(char, []).append((x, y))
         self.pieces: dict[str, tuple[Cell, ...]] = {}

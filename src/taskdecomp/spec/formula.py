@@ -23,7 +23,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import cache
 
-from lark import Lark, Transformer
+from lark import Lark, Transformer, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from taskdecomp.errors import TaskdecompError
@@ -172,6 +172,39 @@ ARG: /[A-Za-z0-9][A-Za-z0-9 _'\-]*/
 """
 
 
+#: a task spec's limits: its characters, its propositions, and how deep its operators and
+#: brackets nest (a task of a home needs a few of each; the automaton grows with them)
+MAX_SPEC_CHARS, MAX_SPEC_ATOMS, MAX_SPEC_DEPTH = 2000, 32, 16
+
+
+def _check_size(tree: Tree, text: str) -> None:
+    """Refuse a spec past MAX_SPEC_ATOMS propositions or nested past MAX_SPEC_DEPTH
+    (operators or brackets), before the recursive steps that follow would fail or crawl."""
+    brackets = deepest = 0
+    for char in text:
+        brackets += (char == "(") - (char == ")")
+        deepest = max(deepest, brackets)
+    atoms, stack = 0, [(tree, 1)]
+    while stack:
+        node, depth = stack.pop()
+        atoms += node.data == "atom"
+        deepest = max(deepest, depth if node.data != "atom" else 0)
+        for child in node.children:  # a chain of & (or of |) is one level, not one a term
+            if isinstance(child, Tree):
+                flat = child.data == node.data and node.data in ("and_", "or_")
+                stack.append((child, depth + (not flat)))
+    if atoms > MAX_SPEC_ATOMS:
+        raise SpecError(
+            f"the spec has {atoms} propositions, more than the {MAX_SPEC_ATOMS} a "
+            f"task spec may have: {text!r}; split the task"
+        )
+    if deepest > MAX_SPEC_DEPTH:
+        raise SpecError(
+            f"the spec nests {deepest} levels deep, more than the {MAX_SPEC_DEPTH} a "
+            f"task spec may: {text!r}; write it flatter"
+        )
+
+
 class _Build(Transformer):
     def atom(self, items):
         pred, *args = items
@@ -234,6 +267,11 @@ def parse_formula(text: str) -> Formula:
     """
     if not isinstance(text, str) or not text.strip():
         raise SpecError("the spec is empty; write a formula such as 'F(on(apple, table))'")
+    if len(text) > MAX_SPEC_CHARS:
+        raise SpecError(
+            f"the spec has {len(text):,} characters, more than the "
+            f"{MAX_SPEC_CHARS:,} a task spec may have; split the task"
+        )
     try:
         tree = _parser().parse(text)
     except UnexpectedEOF as error:
@@ -251,6 +289,7 @@ def parse_formula(text: str) -> Formula:
         raise SpecError(
             f"column {column} of {text!r}: unexpected {found}; expected {_expected(error)}"
         ) from None
+    _check_size(tree, text)
     try:
         return _Build().transform(tree)
     except Exception as error:  # lark wraps what a callback raises

@@ -116,7 +116,7 @@ class TrainConfig:
     )
     procs: int = _doc("parallel environments (Table A2: 16)", Range(1, 1024), default=16)
     frames_per_proc: int = _doc(
-        "frames per environment per update (Table A2: 128)", Range(1, 10**6), default=128
+        "frames per environment per update (Table A2: 128)", Range(1, 2**16), default=128
     )
     learning_rate: float = _doc("Adam's learning rate", Range(0, 1, low_open=True), default=0.001)
     anneal_lr: bool = _doc(
@@ -339,6 +339,9 @@ class TrainConfig:
                 f"an update of procs x frames_per_proc = {self.frames_per_update} frame is "
                 "too few for PPO; use at least 2"
             )
+        from taskdecomp.train.sizes import check_update_frames
+
+        check_update_frames(self)
         if self.frames_per_update % self.batch_size:
             raise ConfigError(
                 f"batch_size {self.batch_size} must divide the {self.frames_per_update} "

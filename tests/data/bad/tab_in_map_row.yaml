@@ -1,4 +1,4 @@
-# expect: a tab has no entry under objects
+# expect: a tab is not a map character
 map: "#####\n#@\t.#\n#...#\n#####\n"
 rooms: {hall: [1, 1]}
 objects: {}

@@ -1,0 +1,287 @@
+"""Reading what a user hands taskdecomp: YAML and JSON documents with limits, text fields
+checked, long echoes cut.
+
+Holds:
+    InputError -- a document that cannot be used: its file, line, field, problem and fix.
+    MAX_DEPTH -- how deep a YAML or JSON document may nest (no file of ours needs 8 levels).
+    YamlLoader -- PyYAML's safe loader reading booleans as YAML 1.2 does (true/false only).
+    load_yaml -- the one way a YAML file is read: size, anchors, depth, then keys and text
+        checked; every fault one line naming the file, line and field.
+    read_json -- a JSON file, its depth checked before the (recursive) decoder runs.
+    text_fault -- what is wrong with a text field (empty, control characters), or None.
+    clip_echoes -- a message on one line, each very long word it echoes cut short.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import unicodedata
+from collections.abc import Iterable
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from taskdecomp.errors import TaskdecompError
+
+__all__ = [
+    "MAX_DEPTH",
+    "InputError",
+    "YamlLoader",
+    "clip_echoes",
+    "json_depth_fault",
+    "load_yaml",
+    "read_json",
+    "text_fault",
+]
+
+#: how deeply a YAML or JSON document may nest its lists and mappings
+MAX_DEPTH = 32
+#: a word (a run of characters without a space) longer than this is cut when a message echoes it
+MAX_ECHO = 80
+
+
+class InputError(TaskdecompError):
+    """A document that cannot be used, with the place at fault and how to fix it.
+
+    Attributes:
+        file: the file (or "<text>").
+        line: 1-based line in the file, when known.
+        field: the field at fault, dotted ("objects.F.kind"), when there is one.
+        problem: what is wrong.
+        fix: what would fix it.
+    """
+
+    def __init__(
+        self,
+        problem: str,
+        *,
+        file: str = "<text>",
+        line: int | None = None,
+        field: str | None = None,
+        fix: str | None = None,
+    ) -> None:
+        self.file, self.line, self.field, self.problem, self.fix = file, line, field, problem, fix
+        place = file if line is None else f"{file}:{line}"
+        text = f"{place}: {field}: {problem}" if field else f"{place}: {problem}"
+        super().__init__(f"{text}. {fix}" if fix else text)
+
+
+class YamlLoader(yaml.SafeLoader):
+    """YAML 1.2 booleans: only true/false. PyYAML's YAML 1.1 reads the key 'on' (as in
+    'on: table') and the words yes/no/off as booleans."""
+
+
+YamlLoader.yaml_implicit_resolvers = {
+    first: [(tag, regexp) for tag, regexp in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+YamlLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF")
+)
+
+_STR = "tag:yaml.org,2002:str"
+_NAMED_TAGS = {
+    "tag:yaml.org,2002:int": "a number",
+    "tag:yaml.org,2002:float": "a number",
+    "tag:yaml.org,2002:null": "null (nothing)",
+    "tag:yaml.org,2002:bool": "a true/false value",
+    "tag:yaml.org,2002:timestamp": "a date",
+}
+
+
+def text_fault(text: str, multiline: bool = False) -> str | None:
+    """What is wrong with a text field, or None: empty, a line break in a one-line field, or
+    a control character (a tab and, in a multi-line field, a line break are allowed)."""
+    if not multiline and not text.strip():
+        return "is empty text" if not text else "is only spaces"
+    for position, char in enumerate(text):
+        if char == "\n" and multiline or char == "\t":
+            continue
+        if char == "\n":
+            return f"holds a line break (after {text[:position]!r}); a name is one line"
+        if unicodedata.category(char) in ("Cc", "Cs") or char in "\u2028\u2029":
+            name = "a NUL byte" if char == "\0" else f"the control character {char!r}"
+            return f"holds {name} (after {text[:position]!r})"
+    return None
+
+
+def _depth_fault(events: Iterable[yaml.Event], limit: int) -> tuple[int, int] | None:
+    """(line, limit) where a YAML event stream nests deeper than ``limit``; also refuses
+    anchors and aliases (line, 0). Linear and not recursive."""
+    depth = 0
+    for event in events:
+        if isinstance(event, yaml.AliasEvent) or getattr(event, "anchor", None):
+            return event.start_mark.line + 1, 0
+        if isinstance(event, (yaml.SequenceStartEvent, yaml.MappingStartEvent)):
+            depth += 1
+            if depth > limit:
+                return event.start_mark.line + 1, limit
+        elif isinstance(event, (yaml.SequenceEndEvent, yaml.MappingEndEvent)):
+            depth -= 1
+    return None
+
+
+def _one_line(error: yaml.YAMLError) -> tuple[str, int | None]:
+    if isinstance(error, yaml.MarkedYAMLError):
+        mark = error.problem_mark or error.context_mark
+        problem = " ".join(str(error.problem or error).split())
+        if "'\\t'" in problem:
+            problem = "a tab where YAML wants spaces (YAML indents with spaces only)"
+        return problem, (mark.line + 1 if mark else None)
+    return " ".join(str(error).split()), None
+
+
+def load_yaml(
+    text: str,
+    file: str,
+    *,
+    what: str = "YAML file",
+    multiline: tuple[str, ...] = (),
+    error: type[InputError] = InputError,
+) -> tuple[Any, yaml.Node | None]:
+    """The data and the node tree of a YAML text, or ``error`` naming the line at fault: not
+    YAML (one line, not PyYAML's five), anchors or aliases, nested deeper than MAX_DEPTH, a
+    key YAML reads as a number, null, true/false or a date (named as such), a key that is not
+    one line of text, or a text value with control characters. ``multiline`` names the
+    top-level fields that may hold line breaks (a map, a description)."""
+    try:
+        fault = _depth_fault(yaml.parse(text, Loader=YamlLoader), MAX_DEPTH)
+        if fault is not None and fault[1] == 0:
+            raise error(
+                f"YAML anchors and aliases (&name, *name) are not allowed in a {what}",
+                file=file,
+                line=fault[0],
+                fix="Write the value out where it is used",
+            )
+        if fault is not None:
+            raise error(
+                f"lists and mappings nested more than {MAX_DEPTH} levels deep; a {what} "
+                f"needs a few",
+                file=file,
+                line=fault[0],
+                fix="Remove the extra brackets or indentation",
+            )
+        root = yaml.compose(text, Loader=YamlLoader)
+        if root is not None:
+            _check_nodes(root, (), file, error, multiline)
+        data = yaml.load(text, Loader=YamlLoader)
+    except yaml.YAMLError as reason:
+        problem, line = _one_line(reason)
+        raise error(
+            f"not valid YAML: {problem}",
+            file=file,
+            line=line,
+            fix="Check the indentation and quoting on that line",
+        ) from None
+    return data, root
+
+
+def _check_nodes(node, path, file, error, multiline) -> None:
+    stack = [(node, path)]
+    while stack:
+        node, path = stack.pop()
+        field = ".".join(str(p) for p in path) or None
+        line = node.start_mark.line + 1
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                if not isinstance(key, yaml.ScalarNode):
+                    raise error(
+                        "a key that is a list or mapping; a key is a name",
+                        file=file,
+                        line=key.start_mark.line + 1,
+                        field=field,
+                        fix="Write a name",
+                    )
+                if key.tag != _STR:
+                    seen = _NAMED_TAGS.get(key.tag, key.tag)
+                    raise error(
+                        f"YAML reads the key {key.value!r} as {seen}, not as a name",
+                        file=file,
+                        line=key.start_mark.line + 1,
+                        field=field,
+                        fix=f"Quote it: '{key.value}': ...",
+                    )
+                fault = text_fault(key.value)
+                if fault:
+                    raise error(
+                        f"a key {fault}",
+                        file=file,
+                        line=key.start_mark.line + 1,
+                        field=field,
+                        fix="Give it a name of one line",
+                    )
+                stack.append((value, (*path, key.value)))
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend((item, (*path, i)) for i, item in enumerate(node.value))
+        elif node.tag == _STR:
+            fault = text_fault(node.value, multiline=bool(path) and path[0] in multiline)
+            if fault:
+                raise error(
+                    fault,
+                    file=file,
+                    line=line,
+                    field=field,
+                    fix="Write it as one line of plain text",
+                )
+
+
+def json_depth_fault(text: str, limit: int = MAX_DEPTH) -> int | None:
+    """The depth past ``limit`` that a JSON text's brackets reach (outside strings), or None.
+    Linear and not recursive: json.loads recurses, and would fail on a deep file."""
+    depth, in_string, escaped = 0, False, False
+    for char in text:
+        if in_string:
+            if escaped:
+                escaped = False
+            elif char == "\\":
+                escaped = True
+            elif char == '"':
+                in_string = False
+        elif char == '"':
+            in_string = True
+        elif char in "[{":
+            depth += 1
+            if depth > limit:
+                return depth
+        elif char in "]}":
+            depth -= 1
+    return None
+
+
+def read_json(path: Path, what: str, max_bytes: int = 10_000_000) -> Any:
+    """The JSON document in ``path``; InputError (file named) when it cannot be read, is
+    larger than ``max_bytes``, nests deeper than MAX_DEPTH or is not JSON."""
+    try:
+        size = Path(path).stat().st_size
+        if size > max_bytes:
+            raise InputError(
+                f"{size:,} bytes, more than the {max_bytes:,} a {what} JSON may have",
+                file=str(path),
+            )
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as reason:
+        raise InputError(f"not a readable {what} JSON ({reason})", file=str(path)) from None
+    if json_depth_fault(text) is not None:
+        raise InputError(
+            f"not a readable {what} JSON (nested more than {MAX_DEPTH} levels deep)", file=str(path)
+        )
+    try:
+        return json.loads(text)
+    except (json.JSONDecodeError, RecursionError) as reason:
+        raise InputError(f"not a readable {what} JSON ({reason})", file=str(path)) from None
+
+
+_LONG_WORD = re.compile(r"\S{" + str(MAX_ECHO + 1) + ",}")
+
+
+def clip_echoes(message: str) -> str:
+    """``message`` on one line, each word longer than MAX_ECHO characters cut to its start
+    and its length, so that an error echoing a 10,000-letter word stays one short line."""
+
+    def cut(match: re.Match) -> str:
+        word = match.group(0)
+        return f"{word[:40]}…[{len(word):,} characters]"
+
+    return _LONG_WORD.sub(cut, " ".join(message.splitlines()))
