@@ -74,7 +74,7 @@ def _scene_cases() -> list[Case]:
     paths = [*BAD.glob("*.yaml")]
     paths += [p for p in BAD.glob("*/*.yaml") if p.parent.name not in NOT_SCENES]
     for path in sorted(paths):
-        first = path.read_bytes().split(b"\n", 1)[0].decode("utf-8", "replace")
+        first = path.read_bytes().split(b"\n", 1)[0].decode("utf-8", "replace").lstrip("\ufeff")
         accept = first.startswith("# accept:")
         says = first.removeprefix("# accept:" if accept else "# expect:").strip()
         name = str(path.relative_to(BAD).with_suffix(""))

@@ -38,8 +38,12 @@ __all__ = [
 
 #: how deeply a YAML or JSON document may nest its lists and mappings
 MAX_DEPTH = 32
+#: the most characters of a one-line text field (a name, a setting's text)
+MAX_TEXT = 2000
+#: a path echoed in a message is cut past this many characters
+MAX_PATH = 400
 #: a word (a run of characters without a space) longer than this is cut when a message echoes it
-MAX_ECHO = 80
+MAX_ECHO = 200
 
 
 class InputError(TaskdecompError):
@@ -91,19 +95,26 @@ _NAMED_TAGS = {
 }
 
 
-def text_fault(text: str, multiline: bool = False) -> str | None:
-    """What is wrong with a text field, or None: empty, a line break in a one-line field, or
-    a control character (a tab and, in a multi-line field, a line break are allowed)."""
+def text_fault(text: str, multiline: bool = False, limit: int = MAX_TEXT) -> str | None:
+    """What is wrong with a text field, or None: empty, longer than ``limit`` characters, a
+    line break or a tab in a one-line field, a control or formatting character (a byte that
+    is not UTF-8, a NUL, an escape, a right-to-left override). A multi-line field (a map, a
+    description) may be empty, long, and hold line breaks and tabs."""
     if not multiline and not text.strip():
         return "is empty text" if not text else "is only spaces"
+    if not multiline and len(text) > limit:
+        return f"is {len(text):,} characters long, more than the {limit:,} it may have"
     for position, char in enumerate(text):
-        if char == "\n" and multiline or char == "\t":
+        if char in "\n\t" and multiline:
             continue
-        if char == "\n":
-            return f"holds a line break (after {text[:position]!r}); a name is one line"
-        if unicodedata.category(char) in ("Cc", "Cs") or char in "\u2028\u2029":
+        after = f"(after {text[:position][:40]!r})"
+        if char in "\n\t":
+            return f"holds a {'line break' if char == chr(10) else 'tab'} {after}"
+        if "\udc80" <= char <= "\udcff":  # how Python reads a byte of a command line
+            return f"holds the byte 0x{ord(char) - 0xDC00:02x}, not UTF-8 text {after}"
+        if unicodedata.category(char) in ("Cc", "Cs", "Cf") and char != "\u200d":
             name = "a NUL byte" if char == "\0" else f"the control character {char!r}"
-            return f"holds {name} (after {text[:position]!r})"
+            return f"holds {name} {after}"
     return None
 
 
@@ -140,12 +151,15 @@ def load_yaml(
     what: str = "YAML file",
     multiline: tuple[str, ...] = (),
     error: type[InputError] = InputError,
+    field_error: type[InputError] | None = None,
 ) -> tuple[Any, yaml.Node | None]:
     """The data and the node tree of a YAML text, or ``error`` naming the line at fault: not
     YAML (one line, not PyYAML's five), anchors or aliases, nested deeper than MAX_DEPTH, a
     key YAML reads as a number, null, true/false or a date (named as such), a key that is not
     one line of text, or a text value with control characters. ``multiline`` names the
-    top-level fields that may hold line breaks (a map, a description)."""
+    top-level fields that may hold line breaks (a map, a description); ``field_error``, when
+    given, is raised for a fault of a key or a value, ``error`` for the others."""
+    text = text.removeprefix("\ufeff")  # a byte-order mark some editors write first
     try:
         fault = _depth_fault(yaml.parse(text, Loader=YamlLoader), MAX_DEPTH)
         if fault is not None and fault[1] == 0:
@@ -165,7 +179,7 @@ def load_yaml(
             )
         root = yaml.compose(text, Loader=YamlLoader)
         if root is not None:
-            _check_nodes(root, (), file, error, multiline)
+            _check_nodes(root, (), file, field_error or error, multiline)
         data = yaml.load(text, Loader=YamlLoader)
     except yaml.YAMLError as reason:
         problem, line = _one_line(reason)
@@ -179,52 +193,46 @@ def load_yaml(
 
 
 def _check_nodes(node, path, file, error, multiline) -> None:
+    """Every key one line of text, said once; every text value free of control characters."""
     stack = [(node, path)]
     while stack:
         node, path = stack.pop()
         field = ".".join(str(p) for p in path) or None
-        line = node.start_mark.line + 1
         if isinstance(node, yaml.MappingNode):
+            seen: dict[str, int] = {}
             for key, value in node.value:
-                if not isinstance(key, yaml.ScalarNode):
-                    raise error(
-                        "a key that is a list or mapping; a key is a name",
-                        file=file,
-                        line=key.start_mark.line + 1,
-                        field=field,
-                        fix="Write a name",
+                line = key.start_mark.line + 1
+                problem, fix = _key_fault(key)
+                if problem is None and key.value in seen:
+                    problem = f"'{key.value}' is used twice (first on line {seen[key.value]})"
+                    fix, field = (
+                        "Give each entry its own name",
+                        ".".join(map(str, (*path, key.value))),
                     )
-                if key.tag != _STR:
-                    seen = _NAMED_TAGS.get(key.tag, key.tag)
-                    raise error(
-                        f"YAML reads the key {key.value!r} as {seen}, not as a name",
-                        file=file,
-                        line=key.start_mark.line + 1,
-                        field=field,
-                        fix=f"Quote it: '{key.value}': ...",
-                    )
-                fault = text_fault(key.value)
-                if fault:
-                    raise error(
-                        f"a key {fault}",
-                        file=file,
-                        line=key.start_mark.line + 1,
-                        field=field,
-                        fix="Give it a name of one line",
-                    )
+                if problem is not None:
+                    raise error(problem, file=file, line=line, field=field, fix=fix)
+                seen[key.value] = line
                 stack.append((value, (*path, key.value)))
         elif isinstance(node, yaml.SequenceNode):
             stack.extend((item, (*path, i)) for i, item in enumerate(node.value))
         elif node.tag == _STR:
-            fault = text_fault(node.value, multiline=bool(path) and path[0] in multiline)
+            several = bool(path) and path[0] in multiline
+            fault = text_fault(node.value, multiline=several)
             if fault:
-                raise error(
-                    fault,
-                    file=file,
-                    line=line,
-                    field=field,
-                    fix="Write it as one line of plain text",
-                )
+                fix = "Remove that character" if several else "Write it as one line of plain text"
+                raise error(fault, file=file, line=node.start_mark.line + 1, field=field, fix=fix)
+
+
+def _key_fault(key: yaml.Node) -> tuple[str | None, str | None]:
+    if not isinstance(key, yaml.ScalarNode):
+        return "a key that is a list or mapping; a key is a name", "Write a name"
+    if key.tag != _STR:
+        seen = _NAMED_TAGS.get(key.tag, key.tag)
+        return f"YAML reads the key {key.value!r} as {seen}, not as a name", (
+            f"Quote it: '{key.value}': ..."
+        )
+    fault = text_fault(key.value)
+    return (f"a key {fault}", "Give it a name of one line") if fault else (None, None)
 
 
 def json_depth_fault(text: str, limit: int = MAX_DEPTH) -> int | None:
@@ -273,7 +281,8 @@ def read_json(path: Path, what: str, max_bytes: int = 10_000_000) -> Any:
         raise InputError(f"not a readable {what} JSON ({reason})", file=str(path)) from None
 
 
-_LONG_WORD = re.compile(r"\S{" + str(MAX_ECHO + 1) + ",}")
+#: a word past MAX_ECHO characters without a '/', or any past MAX_PATH (a path may be long)
+_LONG_WORD = re.compile(rf"[^\s/]{{{MAX_ECHO + 1},}}|\S{{{MAX_PATH + 1},}}")
 
 
 def clip_echoes(message: str) -> str:

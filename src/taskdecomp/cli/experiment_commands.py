@@ -15,9 +15,8 @@ __all__ = ["add_commands", "reproduction_configs"]
 
 
 def _grid_from(args: argparse.Namespace):
-    import yaml
-
     from taskdecomp.experiments.grid import GridError, load_grid, parse_grid
+    from taskdecomp.inputs import InputError, load_yaml
 
     if args.grid:
         return load_grid(args.grid)
@@ -26,7 +25,10 @@ def _grid_from(args: argparse.Namespace):
         key, sign, value = item.partition("=")
         if not sign or not key:
             raise GridError(f"--set {item!r}: write KEY=VALUE, e.g. --set learning_rate=0.0003")
-        settings[key] = yaml.safe_load(value)
+        try:
+            settings[key] = load_yaml(value, f"--set {key}", what="--set value")[0]
+        except InputError as error:
+            raise GridError(str(error)) from None
     if args.frames is not None:
         settings["frames"] = args.frames
     shields = [{"default": None, "on": True, "off": False}[s] for s in args.shields]
@@ -42,6 +44,8 @@ def _run_experiment(configs, runs_dir: Path, args, report_dir: Path | None, titl
 
     for scene in {c.scene for c in configs}:
         load_scene(scene)
+    for _, config in sorted({(c.scene, c.task, c.spec): c for c in configs}.items(), key=str):
+        config.scene_task_spec()  # each task read against its scene before any run starts
     planned = plan_runs(configs, runs_dir)
     for _, run_dir, action in planned:
         print(f"  {action:<6} {run_dir}")

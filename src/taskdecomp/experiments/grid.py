@@ -119,6 +119,8 @@ def parse_grid(data: Any, where: str) -> Grid:
     raw_axes = _check_settings(data.get("axes") or {}, f"{where}: axes")
     for short, name in SHORT_AXES.items():
         if short in data:
+            if name in raw_axes:
+                raise GridError(f"{where}: '{short}' and axes.{name} both sweep {name}; give one")
             raw_axes[name] = data[short]
     for name, values in raw_axes.items():
         items = values if isinstance(values, list) else [values]
@@ -134,6 +136,17 @@ def parse_grid(data: Any, where: str) -> Grid:
     variants = tuple(
         _check_settings(v or {}, f"{where}: variants[{i}]") for i, v in enumerate(variants)
     )
+    for place, given in [("settings", settings)] + [
+        (f"variants[{i}]", v) for i, v in enumerate(variants)
+    ]:
+        for name in sorted(set(given) & set(axes)):
+            raise GridError(
+                f"{where}: {place}.{name} is also an axis, whose values would replace it in every "
+                f"run; sweep {name} on the axis or set it in {place}, not both"
+            )
+    for key in ("title", "publish"):
+        if key in data and not isinstance(data[key], str):
+            raise GridError(f"{where}: {key} must be text, got {data[key]!r}")
     grid = Grid(
         axes=axes, settings=settings, variants=variants,
         title=str(data.get("title", Grid.title)), publish=str(data.get("publish", ".")),

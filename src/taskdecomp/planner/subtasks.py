@@ -76,6 +76,11 @@ class SubTask:
                 f"{where}: a sub-task is {{verb, object[, target, key]}} with verb one of "
                 f"{', '.join(RULES)}; got {data!r}"
             )
+        for field in ("object", "target", "key"):
+            if not isinstance(data.get(field, ""), (str, type(None))) or data.get(field) == "":
+                raise PlanError(
+                    f"{where}: field '{field}' must be the name of an object, got {data[field]!r}"
+                )
         return cls(data["verb"], data["object"], data.get("target"), data.get("key"))
 
 

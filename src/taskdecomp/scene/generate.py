@@ -59,8 +59,15 @@ def row_of_rooms(rooms: int) -> str:
 
 #: map letters of a generated house (keys quoted in the YAML, so digits stay text)
 LETTERS = (
-    string.ascii_uppercase + string.ascii_lowercase + string.digits + "αβγδεζηθικλμνξπρστυφχψω"
-)
+    string.ascii_uppercase
+    + string.ascii_lowercase
+    + string.digits
+    + "αβγδεζηθικλμνξπρστυφχψω"
+    + "ΓΔΘΛΞΠΣΦΨΩ"
+    + "абвгдежзийклмнопрстуфхцчшщыэюя"
+    + "БГДЖЗИЙЛПФЦЧШЩЫЭЮЯ"
+    + "աբգդեզէըթժիլխծկհձղճմյնշոչպջռսվտրցւփքօֆ"
+)  # at least 64 rooms' 63 doors and 64 holders, 6 keys and 16 movables on floors: 149
 ROOM_NAMES = (
     "living room", "kitchen", "bedroom", "study", "bathroom", "hall", "pantry", "attic",
     "cellar", "office", "nursery", "library", "garage", "laundry", "porch", "den",

@@ -133,7 +133,12 @@ class _SceneParser(MapParsing, ObjectParsing, RoomParsing):
     def read_yaml(self) -> dict[str, Any]:
         check_size(len(self.text.encode("utf-8", "replace")), self.file)
         data, root = load_yaml(
-            self.text, self.file, what="scene file", multiline=MULTILINE, error=SceneSyntaxError
+            self.text,
+            self.file,
+            what="scene file",
+            multiline=MULTILINE,
+            error=SceneSyntaxError,
+            field_error=SceneFieldError,
         )
         if not isinstance(data, dict) or not isinstance(root, yaml.MappingNode):
             raise SceneSyntaxError(
@@ -149,19 +154,9 @@ class _SceneParser(MapParsing, ObjectParsing, RoomParsing):
         return data
 
     def index_lines(self, node: yaml.Node, path: tuple[Any, ...]) -> None:
-        if isinstance(node, yaml.MappingNode):
-            seen: dict[str, int] = {}
+        if isinstance(node, yaml.MappingNode):  # keys said twice: refused by load_yaml
             for key, value in node.value:
                 line = key.start_mark.line + 1
-                if key.value in seen:
-                    raise SceneFieldError(
-                        f"'{key.value}' is used twice (first on line {seen[key.value]})",
-                        file=self.file,
-                        line=line,
-                        field=".".join(str(p) for p in (*path, key.value)),
-                        fix="Give each entry its own name",
-                    )
-                seen[key.value] = line
                 self.lines[(*path, key.value)] = line
                 self.index_lines(value, (*path, key.value))
         elif isinstance(node, yaml.SequenceNode):

@@ -22,6 +22,7 @@ from taskdecomp.scene.model import COLORS, DIRECTIONS, Cell, Door, SceneObject
 __all__ = ["OBJECT_FIELDS", "ObjectParsing"]
 
 OBJECT_FIELDS = ("name", "kind", "state", "color", "in", "on", "aliases")
+TEXT_FIELDS = ("name", "state", "in", "on")
 AGENT_FIELDS = ("direction",)
 TASK_FIELDS = ("object", "support", "room")
 
@@ -49,6 +50,10 @@ class ObjectParsing:
             if not isinstance(entry, dict):
                 self.fail(SceneObjectError, "must be a mapping like {kind: ..., color: ...}", path)
             self.check_fields(entry, OBJECT_FIELDS, path)
+            for field in TEXT_FIELDS:  # their text itself is checked as the file is read
+                if entry.get(field) is not None and not isinstance(entry[field], str):
+                    self.fail(SceneObjectError, f"must be text, not {type(entry[field]).__name__}",
+                              (*path, field), f"Write '{field}: ...' as one name")  # fmt: skip
             kind = entry.get("kind")
             if kind is None:
                 self.fail(

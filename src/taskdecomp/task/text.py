@@ -22,6 +22,7 @@ from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from taskdecomp.inputs import text_fault
 from taskdecomp.scene.model import Scene
 from taskdecomp.task import phrasing, temporal
 from taskdecomp.task.grammar import parse_clauses
@@ -105,6 +106,10 @@ def _vocabulary(scene: Scene) -> Vocabulary:
     return vocabulary
 
 
+#: the most characters of a command in words (a few sentences; the grammar recurses on clauses)
+MAX_COMMAND = 1000
+
+
 def parse_command(
     scene: Scene, text: str, confirm: Callable[[str, str], bool] | None = None
 ) -> Reading:
@@ -119,6 +124,12 @@ def parse_command(
         CommandError: a word or phrase that cannot be read (with the reason, and the
             suggestions for near misses), or a reading that does not fit the scene.
     """
+    if not any(char.isalnum() for char in text):  # no words at all: nothing to parse
+        raise CommandError(f"{scene.label}: {text!r} says nothing to do; say what goes where")
+    spaced = text.replace("\n", " ").replace("\r", " ").replace("\t", " ")  # all spaces
+    fault = text_fault(spaced, limit=MAX_COMMAND)
+    if fault:
+        raise CommandError(f"{scene.label}: the command {fault}; retype it as plain text")
     vocabulary = _vocabulary(scene)
     words, corrections, suggestions = vocabulary.correct(split_words(text), _READ, confirm)
     words, rewritten = phrasing.rephrase(vocabulary, text, words)

@@ -56,6 +56,7 @@ def _check_run_dir(config: TrainConfig, run_dir: Path, resume: bool, force: bool
     if resume:
         stored = run_dir / "config.json"
         if not stored.is_file():
+            _refuse_changed_scene(config, run_dir)
             raise RunError(
                 f"{run_dir}: nothing to resume (no config.json); start it without --resume"
             )
@@ -76,6 +77,22 @@ def _check_run_dir(config: TrainConfig, run_dir: Path, resume: bool, force: bool
             f"{run_dir} exists; pass --resume to continue it or --force to start it again"
         )
     return None
+
+
+def _refuse_changed_scene(config: TrainConfig, run_dir: Path) -> None:
+    """A run of these very settings beside ``run_dir`` is the run to resume, but the scene
+    file's text changed since (a run's folder is named by its scene's hash): say so."""
+    for other in sorted(run_dir.parent.glob(f"{config.label}__seed{config.seed}__*")):
+        try:
+            same = read_run_config(other).to_dict() == config.to_dict()
+        except TaskdecompError:
+            continue
+        if same:
+            raise RunError(
+                f"{other}: the scene file {config.scene} changed since this run started, so "
+                "it is another run; put the scene back as it was to resume, or start anew "
+                "without --resume"
+            )
 
 
 def _start_run_dir(config: TrainConfig, run_dir: Path) -> None:

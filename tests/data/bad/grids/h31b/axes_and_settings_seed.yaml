@@ -1,0 +1,3 @@
+scenes: [medium]
+axes: {seed: [1, 2]}
+settings: {seed: 3}

@@ -1,0 +1,3 @@
+scenes: [medium]
+settings: {frames: 614400}
+settings: {frames: 2048}

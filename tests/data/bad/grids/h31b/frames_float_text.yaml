@@ -1,0 +1,2 @@
+scenes: [medium]
+settings: {frames: 1e6}

@@ -1,0 +1,2 @@
+scenes: [medium]
+settings: {frames: 2048, procs: 32}

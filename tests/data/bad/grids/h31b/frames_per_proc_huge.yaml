@@ -1,0 +1,2 @@
+scenes: [medium]
+settings: {frames_per_proc: 1000000}

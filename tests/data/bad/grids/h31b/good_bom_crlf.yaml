@@ -1,0 +1,2 @@
+﻿scenes: [easy]
+rewards: [dense]

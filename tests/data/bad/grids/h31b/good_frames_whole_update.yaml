@@ -1,0 +1,2 @@
+scenes: [medium]
+settings: {frames: 4096, procs: 32}

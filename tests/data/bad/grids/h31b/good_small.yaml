@@ -1,0 +1,3 @@
+scenes: [medium]
+rewards: [dense]
+seeds: [1, 2]

@@ -1,0 +1,2 @@
+scenes: [medium]
+settings: {learning_rate: .inf}

@@ -1,0 +1,2 @@
+scenes: [medium]
+1: [2]

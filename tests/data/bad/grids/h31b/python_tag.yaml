@@ -1,0 +1,1 @@
+scenes: !!python/object:os.system [medium]

@@ -1,0 +1,2 @@
+seeds: [1]
+axes: {seed: [1, 2]}

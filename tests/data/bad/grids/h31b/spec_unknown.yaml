@@ -1,0 +1,2 @@
+scenes: [medium]
+settings: {spec: F smell(apple)}

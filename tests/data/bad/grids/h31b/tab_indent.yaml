@@ -1,0 +1,3 @@
+scenes: [medium]
+settings:
+	frames: 2048

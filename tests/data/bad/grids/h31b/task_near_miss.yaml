@@ -1,0 +1,2 @@
+scenes: [medium]
+settings: {task: put the aple on the table}

@@ -1,0 +1,2 @@
+scenes: [medium]
+settings: {task: wash the apple}

@@ -1,0 +1,2 @@
+title: ""
+scenes: [medium]

@@ -1,0 +1,2 @@
+title: "my\0grid"
+scenes: [medium]

@@ -1,0 +1,3 @@
+scenes: [medium]
+---
+scenes: [easy]

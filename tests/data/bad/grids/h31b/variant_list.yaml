@@ -1,0 +1,2 @@
+scenes: [medium]
+variants: [[1]]

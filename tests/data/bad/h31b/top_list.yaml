@@ -1,0 +1,3 @@
+# expect: a scene file is a YAML mapping
+- medium
+- easy

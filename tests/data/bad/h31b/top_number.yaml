@@ -1,0 +1,2 @@
+# expect: a scene file is a YAML mapping
+42

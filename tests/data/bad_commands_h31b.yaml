@@ -1,0 +1,193 @@
+# Command lines of issue 31's second half (limits, text fields, flag ranges and pairs,
+# messages), written as a new user would try them; exit 0 marks one that must be accepted
+# (its "says" then in what it prints). Placeholders as in bad_commands.yaml, and those of
+# tests/bad_input_generated.py ({gen}, {repeat:N:TEXT}, {byte:HH}, {nul}).
+# -- specs: size and depth limits
+- {args: [plan, medium, --spec, "F{repeat:2000:(}on(apple, table){repeat:2000:)}"], exit: 2, says: "the spec has 4,017 characters, more than the 2,000 a task spec may have"}
+- {args: [plan, medium, --spec, "F{repeat:40:(}on(apple, table){repeat:40:)}"], exit: 2, says: "the spec nests 41 levels deep, more than the 16"}
+- {args: [plan, medium, --spec, "{repeat:499:F on(apple, table) & }F on(apple, table)"], exit: 2, says: "more than the 2,000 a task spec may have"}
+- {args: [plan, medium, --spec, "{repeat:40:F open(door) & }F on(apple, table)"], exit: 2, says: "the spec has 41 propositions, more than the 32"}
+- {args: [plan, medium, --spec, "{repeat:300:open(door) U (}on(apple, table){repeat:300:)}"], exit: 2, says: "more than the 2,000 a task spec may have"}
+- {args: [plan, medium, --spec, "{repeat:20:open(door) U (}on(apple, table){repeat:20:)}"], exit: 2, says: "nests 21 levels deep, more than the 16"}
+- {args: [plan, medium, --spec, "{repeat:20:!}F on(apple, table)"], exit: 2, says: "levels deep, more than the 16"}
+- {args: [plan, medium, --spec, "{repeat:20:F }on(apple, table)"], exit: 2, says: "levels deep, more than the 16"}
+- {args: [plan, medium, --spec, "{repeat:40:F on(apple, table) | }F on(apple, table)"], exit: 2, says: "propositions, more than the 32"}
+- {args: [verify, medium, --spec, "{repeat:300:open(door) U (}on(apple, table){repeat:300:)}"], exit: 2, says: "more than the 2,000 a task spec may have"}
+- {args: [train, --spec, "{repeat:300:open(door) U (}on(apple, table){repeat:300:)}"], exit: 2, says: "spec (--spec): the spec has"}
+- {args: [train, --spec, "{repeat:40:F open(door) & }F on(apple, table)"], exit: 2, says: "spec (--spec): the spec has 41 propositions"}
+- {args: [experiment, --set, "spec=F{repeat:40:(}on(apple, table){repeat:40:)}", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "levels deep, more than the 16"}
+- {args: [plan, medium, --spec, "F on(apple, table) &"], exit: 2, says: "the spec ends too soon"}
+- {args: [plan, medium, --spec, "F"], exit: 2, says: "the spec ends too soon"}
+- {args: [plan, medium, --spec, "F on(apple)"], exit: 2, says: "on"}
+- {args: [plan, medium, --spec, "F on(apple, table, fridge)"], exit: 2, says: "on"}
+- {args: [plan, medium, --spec, "F on(äpple, table)"], exit: 2, says: "column"}
+- {args: [plan, medium, --spec, "F on(apple, {repeat:3000:t})"], exit: 2, says: "more than the 2,000 a task spec may have"}
+- {args: [plan, medium, --spec, "F on(apple, table{byte:ff})"], exit: 2, says: "column"}
+- {args: [plan, medium, --spec, "F on(apple, ta{nul}ble)"], exit: 2, says: "column"}
+- {args: [plan, medium, --spec, " "], exit: 2, says: "argument --spec: is empty"}
+- {args: [plan, medium, --spec, "F(on(apple, table) & F(open(door)))"], exit: 0, says: "put apple on table"}
+- {args: [plan, medium, --spec, "{repeat:15:F(}on(apple, table){repeat:15:)}"], exit: 0, says: "put apple on table"}
+- {args: [plan, medium, --spec, "{repeat:31:F on(apple, table) & }F on(apple, table)"], exit: 0, says: "put apple on table"}
+# -- commands in words
+- {args: [plan, medium, "put the {repeat:10000:a} on the table"], exit: 2, says: "more than the 1,000 it may have"}
+- {args: [task, medium, "put the {repeat:900:a} on the table"], exit: 2, says: "aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa…[900 characters]"}
+- {args: [task, medium, "put the apple{byte:ff} on the table"], exit: 2, says: "the command holds the byte 0xff, not UTF-8 text"}
+- {args: [task, medium, "put the {byte:c3}pple on the table"], exit: 2, says: "holds the byte 0xc3"}
+- {args: [task, medium, "put the apple{nul} on the table"], exit: 2, says: "the command holds a NUL byte"}
+- {args: [task, medium, "put the apple \x1b[31mon the table"], exit: 2, says: "holds the control character '\\x1b'"}
+- {args: [task, medium, "put the apple\u202e on the table"], exit: 2, says: "holds the control character"}
+- {args: [task, medium, ","], exit: 2, says: "',' says nothing to do"}
+- {args: [task, medium, ", ;"], exit: 2, says: "says nothing to do"}
+- {args: [task, medium, "..."], exit: 2, says: "says nothing to do"}
+- {args: [task, medium, "?!"], exit: 2, says: "says nothing to do"}
+- {args: [task, medium, " "], exit: 2, says: "says nothing to do"}
+- {args: [plan, medium, ";"], exit: 2, says: "says nothing to do"}
+- {args: [task, medium, "the"], exit: 2, says: "ends too soon"}
+- {args: [task, medium, "{repeat:300:put the apple on the table and }put it there"], exit: 2, says: "more than the 1,000 it may have"}
+- {args: [task, medium, "wash the apple"], exit: 2, says: "'wash' is not a task this version can plan"}
+- {args: [task, medium, "put the apple on the table"], exit: 0, says: "put the apple on the table in the living room"}
+- {args: [task, medium, "PUT THE APPLE ON THE TABLE"], exit: 0, says: "put the apple on the table"}
+- {args: [task, medium, "put the apple on the table."], exit: 0, says: "put the apple on the table"}
+- {args: [task, medium, "put the apple\non the table\n"], exit: 0, says: "put the apple on the table"}
+- {args: [task, medium, "put the apple\ton the table"], exit: 0, says: "put the apple on the table"}
+- {args: [task, medium, "  put   the apple on    the table  "], exit: 0, says: "put the apple on the table"}
+- {args: [task, medium, --object, apple, --support, table], exit: 0, says: "put the apple on the table"}
+- {args: [task, medium, "put the aple on the table", --yes], exit: 0, says: "put the apple on the table"}
+# -- flags: ranges
+- {args: [plan, medium, --q-seconds, "-1"], exit: 2, says: "argument --q-seconds: must be more than 0 and at most 86400, got -1"}
+- {args: [plan, medium, --q-seconds, nan], exit: 2, says: "argument --q-seconds: must be more than 0 and at most 86400, got nan"}
+- {args: [plan, medium, --q-seconds, inf], exit: 2, says: "got inf"}
+- {args: [plan, medium, --q-seconds, "0"], exit: 2, says: "got 0"}
+- {args: [plan, medium, --q-seconds, "1e309"], exit: 2, says: "got 1e309"}
+- {args: [plan, medium, --q-seconds, soon], exit: 2, says: "argument --q-seconds: must be a number, got 'soon'"}
+- {args: [plan, medium, --budget, "1e9"], exit: 2, says: "argument --budget: must be a whole number"}
+- {args: [plan, medium, --seed, "99999999999"], exit: 2, says: "argument --seed: must be from 0 to 4294967295"}
+- {args: [verify, medium, --budget, "0"], exit: 2, says: "argument --budget: must be from 1"}
+- {args: [show, medium, --out, "{tmp}/x.png", --tile-size, "4.5"], exit: 2, says: "argument --tile-size: must be a whole number"}
+- {args: [train, --frames-per-proc, "1000000"], exit: 2, says: "frames_per_proc (--frames-per-proc) must be in [1, 65536], got 1000000"}
+- {args: [train, --frames-per-proc, "65536"], exit: 2, says: "procs 16 x frames_per_proc 65536 = 1,048,576 frames is more than the 262,144"}
+- {args: [train, --procs, "1024", --frames-per-proc, "512"], exit: 2, says: "is more than the 262,144 one update may gather"}
+- {args: [train, --memory-size, "100000"], exit: 2, says: "memory_size (--memory-size) must be in [1, 4096]"}
+- {args: [train, --batch-size, "0"], exit: 2, says: "batch_size (--batch-size) must be at least 2"}
+- {args: [train, --max-steps, "-5"], exit: 2, says: "max_steps (--max-steps) must be in [1, 10000000]"}
+- {args: [train, --seed, "1.5"], exit: 2, says: "argument --seed: invalid int value: '1.5'"}
+- {args: [train, --frames, "1e6"], exit: 2, says: "argument --frames: invalid int value: '1e6'"}
+- {args: [train, --learning-rate, "1e-400"], exit: 2, says: "learning_rate (--learning-rate) must be in (0, 1], got 0"}
+- {args: [train, --learning-rate, "0x1"], exit: 2, says: "argument --learning-rate: invalid"}
+- {args: [train, --discount, "-0"], exit: 2, says: "discount (--discount) must be in (0, 1]"}
+- {args: [train, --recurrence, "0"], exit: 2, says: "recurrence (--recurrence) must be"}
+- {args: [train, --torch-threads, "1000"], exit: 2, says: "torch_threads (--torch-threads) must be in [0, 256]"}
+- {args: [experiment, --workers, "1000", --dry-run], exit: 2, says: "argument --workers: must be from 1 to 256, got 1000"}
+- {args: [generate, --rooms, "1.5", --out, "{tmp}/h.yaml"], exit: 2, says: "argument --rooms: must be a whole number"}
+- {args: [generate, --rooms, "65", --out, "{tmp}/h.yaml"], exit: 2, says: "argument --rooms: must be from 1 to 64, got 65"}
+- {args: [generate, --seed, "-1", --out, "{tmp}/h.yaml"], exit: 2, says: "argument --seed: must be from 0"}
+- {args: [generate, --rooms, "64", --out, "{tmp}/h.yaml"], exit: 0, says: "generated, 64 rooms"}
+- {args: [generate, --rooms, "48", --out, "{tmp}/h.yaml"], exit: 0, says: "generated, 48 rooms"}
+- {args: [generate, --rooms, "64", --movables, "16", --locked, "6", --out, "{tmp}/h.yaml"], exit: 0, says: "64 rooms, 16 movables, 6 locked"}
+# -- flags: pairs
+- {args: [train, --frames, "2048", --procs, "32"], exit: 2, says: "frames (--frames) 2,048 is not a whole number of updates of procs 32 x frames_per_proc 128 = 4,096 frames"}
+- {args: [train, --frames, "3000"], exit: 2, says: "it would train 4,096; give --frames 2048 or 4096"}
+- {args: [train, --frames, "1"], exit: 2, says: "give --frames 2048"}
+- {args: [train, --procs, "3"], exit: 2, says: "batch_size 256 must divide the 384 frames of an update"}
+- {args: [train, --procs, "1024"], exit: 2, says: "is not a whole number of updates of procs 1024 x frames_per_proc 128 = 131,072 frames"}
+- {args: [experiment, --set, frames=2048, --set, procs=32, --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "is not a whole number of updates"}
+- {args: [experiment, --set, frames_per_proc=1000000, --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "frames_per_proc (--frames-per-proc) must be in [1, 65536]"}
+- {args: [plan, medium, --object, apple, --support, table, --spec, "F on(apple, table)"], exit: 2, says: "not both"}
+# -- empty flags
+- {args: [experiment, --runs-dir, "", --dry-run], exit: 2, says: "argument --runs-dir: is empty; give a value"}
+- {args: [train, --runs-dir, ""], exit: 2, says: "argument --runs-dir: is empty"}
+- {args: [train, --scene, ""], exit: 2, says: "argument --scene: is empty"}
+- {args: [train, --task, ""], exit: 2, says: "argument --task: is empty"}
+- {args: [train, --spec, ""], exit: 2, says: "argument --spec: is empty"}
+- {args: [generate, --out, ""], exit: 2, says: "argument --out: is empty"}
+- {args: [show, medium, --out, ""], exit: 2, says: "argument --out: is empty"}
+- {args: [plan, medium, --json, ""], exit: 2, says: "argument --json: is empty"}
+- {args: [plan, medium, --pddl, "  "], exit: 2, says: "argument --pddl: is empty"}
+- {args: [report, "{tmp}/empty", --out, ""], exit: 2, says: "argument --out: is empty"}
+- {args: [experiment, --scenes, "", --dry-run], exit: 2, says: "argument --scenes: is empty"}
+- {args: [experiment, --grid, "", --dry-run], exit: 2, says: "argument --grid: is empty"}
+- {args: [reproduce, --runs-dir, "", --dry-run], exit: 2, says: "argument --runs-dir: is empty"}
+- {args: [demo, --runs-dir, ""], exit: 2, says: "argument --runs-dir: is empty"}
+- {args: [verify, medium, --plan, ""], exit: 2, says: "argument --plan: is empty"}
+# -- grid files
+- {args: [experiment, --grid, "{bad}/grids/h31b/axes_and_variants_seed.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "variants[1].seed is also an axis"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/axes_and_settings_seed.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "settings.seed is also an axis"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/short_and_long_axis.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "'seeds' and axes.seed both sweep seed"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/task_wash.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "'wash' is not a task this version can plan"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/task_axis_wash.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "'wash' is not a task"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/task_near_miss.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "aple"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/spec_unknown.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "unknown proposition 'smell'"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/task_unknown_support.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "sofa"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/tab_indent.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "tab_indent.yaml:3: not valid YAML: a tab where YAML wants spaces"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/key_number.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "YAML reads the key '1' as a number"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/key_null.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "YAML reads the key '~' as null"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/setting_key_null.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "settings: YAML reads the key '~' as null"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/title_empty.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "title: is empty text"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/title_list.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "title must be text"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/title_nul.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "title: holds a NUL byte"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/scene_empty.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "scenes.0: is empty text"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/scene_newline.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "scenes.0: holds a line break"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/variant_list.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "variants[0]: must be a mapping of training settings"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/frames_less_than_update.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "is not a whole number of updates"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/frames_per_proc_huge.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "must be in [1, 65536]"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/yes_for_true.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "navigation (--navigation) must be true or false, got 'yes'"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/frames_float_text.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "frames (--frames) must be a whole number"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/nan_rate.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "learning_rate (--learning-rate) must be a finite number"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/inf_rate.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "must be a finite number"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/two_documents.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "not valid YAML"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/python_tag.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "not valid YAML"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/duplicate_key.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "duplicate_key.yaml:3: settings: 'settings' is used twice (first on line 2)"}
+- {args: [experiment, --grid, "{gen}/deep_grid.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "nested more than 32 levels deep"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/good_small.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "medium-apple-on-table__dense__seed2"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/good_bom_crlf.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "easy"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/good_variants.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "start"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/good_frames_whole_update.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "start"}
+- {args: [experiment, --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "start"}
+- {args: [experiment, --set, "navigation=true", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "start"}
+- {args: [experiment, --set, "navigation=yes", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "must be true or false, got 'yes'"}
+- {args: [experiment, --set, "frames={repeat:40:[}{repeat:40:]}", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "nested more than 32 levels deep"}
+- {args: [experiment, --set, "frames=&a 1", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "anchors and aliases"}
+- {args: [experiment, --set, "frames=!!python/object:os.system x", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "not valid YAML"}
+- {args: [experiment, --set, "frames=[", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "not valid YAML"}
+- {args: [experiment, --set, "task=wash the apple", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "'wash' is not a task"}
+- {args: [experiment, --set, "title=x", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "title: not a training setting"}
+# -- plan JSON files
+- {args: [verify, medium, --plan, "{gen}/null_plan.json"], exit: 2, says: "field 'subtasks' must be a list of sub-tasks, got null"}
+- {args: [verify, medium, --plan, "{gen}/deep_plan.json"], exit: 2, says: "not a readable plan JSON (nested more than 32 levels deep)"}
+- {args: [verify, medium, --plan, "{gen}/deep_object_plan.json"], exit: 2, says: "nested more than 32 levels deep"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/subtasks_mapping.json"], exit: 2, says: "must be a list of sub-tasks, got dict"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/subtasks_number.json"], exit: 2, says: "must be a list of sub-tasks, got int"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/subtask_null.json"], exit: 2, says: "subtasks[0]"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/object_list.json"], exit: 2, says: "subtasks[0]: field 'object' must be the name of an object"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/verb_empty.json"], exit: 2, says: "subtasks[0]"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/object_nul.json"], exit: 2, says: "is not an object of"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/format_number.json"], exit: 2, says: "field 'format' must be 'taskdecomp-plan/1'"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/subtasks_nan.json"], exit: 2, says: "must be a list of sub-tasks, got float"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/a_string.json"], exit: 2, says: "field 'format' must be"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/bom.json"], exit: 2, says: "not a readable plan JSON"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/cut_short.json"], exit: 2, says: "not a readable plan JSON"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/empty_file.json"], exit: 2, says: "not a readable plan JSON"}
+- {args: [verify, medium, --plan, "{tmp}/empty"], exit: 2, says: "not a readable plan JSON"}
+# -- scene files through other commands
+- {args: [scenes, "{gen}/deep.yaml"], exit: 2, says: "lists and mappings nested more than 32 levels deep"}
+- {args: [scenes, "{gen}/deep_description.yaml"], exit: 2, says: "nested more than 32 levels deep"}
+- {args: [scenes, "{gen}/deep_block.yaml"], exit: 2, says: "nested more than 32 levels deep"}
+- {args: [scenes, "{gen}/long_name.yaml"], exit: 2, says: "objects.T.name: is 10,000 characters long"}
+- {args: [scenes, "{gen}/long_key.yaml"], exit: 2, says: "not valid YAML"}
+- {args: [show, "{gen}/deep.yaml", --out, "{tmp}/x.png"], exit: 2, says: "nested more than 32 levels deep"}
+- {args: [plan, "{gen}/deep.yaml"], exit: 2, says: "nested more than 32 levels deep"}
+- {args: [verify, "{gen}/deep.yaml"], exit: 2, says: "nested more than 32 levels deep"}
+- {args: [train, --scene, "{gen}/deep.yaml"], exit: 2, says: "nested more than 32 levels deep"}
+- {args: [task, "{bad}/h31b/name_nul.yaml"], exit: 2, says: "holds a NUL byte"}
+- {args: [plan, "{bad}/h31b/key_null_tilde.yaml"], exit: 2, says: "YAML reads the key '~' as null"}
+- {args: [experiment, --scenes, "{bad}/h31b/name_newline.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "holds a line break"}
+- {args: [scenes, medium, easy, hard], exit: 0, says: "hard"}
+- {args: [scenes], exit: 0, says: "medium"}
+- {args: [task, "{bad}/h31b/crlf_lines.yaml", "put the apple on the table"], exit: 0, says: "put the apple on the table"}
+- {args: [task, "{bad}/h31b/name_unicode.yaml", --object, apple, --support, "crème brûlée table"], exit: 0, says: "crème brûlée table"}
+- {args: [plan, easy], exit: 0, says: "put apple on table"}
+- {args: [plan, medium, "put the apple on the table"], exit: 0, says: "put apple on table"}
+- {args: [verify, easy], exit: 0, says: "A1"}
+- {args: [train, --help], exit: 0, says: "usage: taskdecomp train"}
+- {args: [plan, --help], exit: 0, says: "--q-seconds"}
+- {args: [--debug, scenes, easy], exit: 0, says: "easy"}
