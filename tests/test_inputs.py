@@ -90,12 +90,16 @@ def test_a_multi_line_field_may_be_empty_long_and_hold_line_breaks_and_tabs_only
 
 def test_a_long_echoed_word_is_cut_and_the_message_kept_on_one_line():
     word = "a" * 10_000
-    message = clip_echoes(f"unknown word '{word}' in 'put the {word}\non the table'")
-    assert len(message) < 200 and "\n" not in message
-    assert message.count(" characters]") == 2 and "…[10,000 characters]" in message
-    assert "on the table" in message
+    message = clip_echoes(f"unknown word '{word}' in 'put the {word} on the table'")
+    assert len(message) < 200 and message.endswith("on the table'")
+    assert message.count("…[10,00") == 2 and "…[10,000 characters]" in message
     short = "w" * MAX_ECHO
     assert clip_echoes(f"path /a/{short}") == f"path /a/{short}"
+
+
+def test_a_message_never_carries_a_control_character_to_the_terminal():
+    shown = clip_echoes("object 'app\x1b[31mle' or 'tab\nle' or '\udcff' or 'a\0b'\n")
+    assert shown == "object 'app\\x1b[31mle' or 'tab\\nle' or '\\xff' or 'a\\x00b'"
 
 
 def test_json_depth_counts_brackets_outside_strings_only():

@@ -7,6 +7,7 @@ Holds:
     YamlLoader -- PyYAML's safe loader reading booleans as YAML 1.2 does (true/false only).
     load_yaml -- the one way a YAML file is read: size, anchors, depth, then keys and text
         checked; every fault one line naming the file, line and field.
+    read_text -- a regular file's text, read up to a limit (never forever from a device).
     read_json -- a JSON file, its depth checked before the (recursive) decoder runs.
     text_fault -- what is wrong with a text field (empty, control characters), or None.
     clip_echoes -- a message on one line, each very long word it echoes cut short.
@@ -15,7 +16,9 @@ Holds:
 from __future__ import annotations
 
 import json
+import os
 import re
+import stat
 import unicodedata
 from collections.abc import Iterable
 from pathlib import Path
@@ -33,6 +36,7 @@ __all__ = [
     "json_depth_fault",
     "load_yaml",
     "read_json",
+    "read_text",
     "text_fault",
 ]
 
@@ -258,23 +262,37 @@ def json_depth_fault(text: str, limit: int = MAX_DEPTH) -> int | None:
     return None
 
 
+def read_text(path: Path, what: str, max_bytes: int) -> str:
+    """The UTF-8 text of the regular file ``path``, read up to ``max_bytes`` (a device such
+    as /dev/zero, or a file that grows, cannot make it read forever; a pipe, which would
+    block, is refused); InputError naming the file otherwise."""
+    try:
+        if not stat.S_ISREG(os.stat(path).st_mode):
+            raise InputError(
+                f"not a regular file (a folder, a device or a pipe); give a {what} file",
+                file=str(path),
+            )
+        with open(path, "rb") as handle:
+            data = handle.read(max_bytes + 1)
+    except OSError as reason:
+        problem = f"not a readable {what} ({reason.strerror or reason})"
+        raise InputError(problem, file=str(path)) from None
+    if len(data) > max_bytes:
+        raise InputError(f"more than the {max_bytes:,} bytes a {what} may have", file=str(path))
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as reason:
+        problem = f"not a readable {what}: not UTF-8 text ({reason})"
+        raise InputError(problem, file=str(path)) from None
+
+
 def read_json(path: Path, what: str, max_bytes: int = 10_000_000) -> Any:
     """The JSON document in ``path``; InputError (file named) when it cannot be read, is
     larger than ``max_bytes``, nests deeper than MAX_DEPTH or is not JSON."""
-    try:
-        size = Path(path).stat().st_size
-        if size > max_bytes:
-            raise InputError(
-                f"{size:,} bytes, more than the {max_bytes:,} a {what} JSON may have",
-                file=str(path),
-            )
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as reason:
-        raise InputError(f"not a readable {what} JSON ({reason})", file=str(path)) from None
+    text = read_text(path, f"{what} JSON", max_bytes)
     if json_depth_fault(text) is not None:
-        raise InputError(
-            f"not a readable {what} JSON (nested more than {MAX_DEPTH} levels deep)", file=str(path)
-        )
+        problem = f"not a readable {what} JSON (nested more than {MAX_DEPTH} levels deep)"
+        raise InputError(problem, file=str(path))
     try:
         return json.loads(text)
     except (json.JSONDecodeError, RecursionError) as reason:
@@ -285,12 +303,22 @@ def read_json(path: Path, what: str, max_bytes: int = 10_000_000) -> Any:
 _LONG_WORD = re.compile(rf"[^\s/]{{{MAX_ECHO + 1},}}|\S{{{MAX_PATH + 1},}}")
 
 
+def _shown(char: str) -> str:
+    if "\udc80" <= char <= "\udcff":  # a byte of a command line that is not UTF-8
+        return f"\\x{ord(char) - 0xDC00:02x}"
+    if unicodedata.category(char) in ("Cc", "Cf", "Cs") and char != "\u200d":
+        return repr(char)[1:-1]
+    return char
+
+
 def clip_echoes(message: str) -> str:
-    """``message`` on one line, each word longer than MAX_ECHO characters cut to its start
-    and its length, so that an error echoing a 10,000-letter word stays one short line."""
+    """``message`` on one line: its line breaks, control characters and undecodable bytes
+    written as escapes (a message never drives the terminal), each word longer than
+    MAX_ECHO characters cut to its start and its length, so that an error echoing a
+    10,000-letter word stays one short line."""
 
     def cut(match: re.Match) -> str:
         word = match.group(0)
         return f"{word[:40]}…[{len(word):,} characters]"
 
-    return _LONG_WORD.sub(cut, " ".join(message.splitlines()))
+    return _LONG_WORD.sub(cut, "".join(map(_shown, message.strip())))

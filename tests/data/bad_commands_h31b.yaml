@@ -167,7 +167,7 @@
 - {args: [verify, medium, --plan, "{bad}/plans/h31b/bom.json"], exit: 2, says: "not a readable plan JSON"}
 - {args: [verify, medium, --plan, "{bad}/plans/h31b/cut_short.json"], exit: 2, says: "not a readable plan JSON"}
 - {args: [verify, medium, --plan, "{bad}/plans/h31b/empty_file.json"], exit: 2, says: "not a readable plan JSON"}
-- {args: [verify, medium, --plan, "{tmp}/empty"], exit: 2, says: "not a readable plan JSON"}
+- {args: [verify, medium, --plan, "{tmp}/empty"], exit: 2, says: "empty: not a regular file (a folder, a device or a pipe); give a plan JSON file"}
 # -- scene files through other commands
 - {args: [scenes, "{gen}/deep.yaml"], exit: 2, says: "lists and mappings nested more than 32 levels deep"}
 - {args: [scenes, "{gen}/deep_description.yaml"], exit: 2, says: "nested more than 32 levels deep"}

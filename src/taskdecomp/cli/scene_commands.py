@@ -26,8 +26,11 @@ def _describe(scene: Scene) -> str:
 
 def _cmd_scenes(args: argparse.Namespace) -> int:
     from taskdecomp.scene import bundled_scenes, load_scene
+    from taskdecomp.spec import scene_spec
 
     scenes = [load_scene(name) for name in bundled_scenes()] + [load_scene(p) for p in args.paths]
+    for scene in scenes:
+        scene_spec(scene)  # a scene file's default spec, checked as its plan would check it
     for scene in scenes:
         print(_describe(scene))
     return 0

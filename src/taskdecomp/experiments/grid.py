@@ -31,7 +31,7 @@ from pathlib import Path
 from typing import Any
 
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.inputs import InputError, load_yaml
+from taskdecomp.inputs import InputError, load_yaml, read_text
 from taskdecomp.scene.errors import did_you_mean
 from taskdecomp.train.config import TrainConfig
 
@@ -164,14 +164,9 @@ def load_grid(path: str | Path) -> Grid:
     try:
         if path.is_dir():
             raise GridError(f"{path}: a folder, not a grid file")
-        if path.stat().st_size > MAX_GRID_BYTES:
-            raise GridError(
-                f"{path}: {path.stat().st_size:,} bytes, more than the {MAX_GRID_BYTES:,} a grid "
-                "file may have; a grid lists axes and settings, not runs"
-            )
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise GridError(f"{path}: not a readable YAML grid ({error})") from error
+        text = read_text(path, "YAML grid", MAX_GRID_BYTES)
+    except InputError as error:
+        raise GridError(str(error)) from None
     try:
         data, _ = load_yaml(text, str(path), what="grid file")
     except InputError as error:
