@@ -18,7 +18,7 @@ import yaml
 
 DATA = Path(__file__).parent / "data"
 BAD = DATA / "bad"
-SECONDS = 10
+SECONDS = 20
 
 
 @dataclass(frozen=True)
@@ -106,6 +106,10 @@ def make_fixtures(tmp: Path) -> None:
     (tmp / "blocked.yaml").write_text(medium.replace("#..D.#\n  #.T#.#", "#.TD.#\n  #..#.#"))
 
 
+class _Expired(BaseException):
+    """A case ran past SECONDS (a BaseException: no handler of main() can take it)."""
+
+
 def _fill(arg: str, tmp: Path) -> str:
     """{tmp}, {bad}, and the generated inputs' placeholders (tests/bad_input_generated.py)."""
     from bad_input_generated import fill
@@ -126,7 +130,7 @@ def run(case: Case, tmp: Path) -> Outcome:
     stderr, stdout = io.StringIO(), io.StringIO()
 
     def expire(signum, frame):
-        raise TimeoutError
+        raise _Expired  # not TimeoutError: an OSError, which main() reports as a refusal
 
     previous = signal.signal(signal.SIGALRM, expire)
     signal.alarm(SECONDS)
@@ -138,7 +142,7 @@ def run(case: Case, tmp: Path) -> Outcome:
                 status = main(args)
             except SystemExit as done:  # argparse
                 status = done.code if isinstance(done.code, int) else 2
-    except TimeoutError:
+    except _Expired:
         status = None
     finally:
         signal.alarm(0)

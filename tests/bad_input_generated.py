@@ -46,6 +46,8 @@ def generated() -> Path:
     long_word = "a" * 10_000
     (folder / "long_name.yaml").write_text(medium.replace("name: table", f"name: {long_word}"))
     (folder / "long_key.yaml").write_text(medium.replace("  apple: {", f"  {long_word}: {{"))
+    with (folder / "huge_plan.json").open("w") as handle:  # past read_json's 10,000,000 bytes
+        handle.write('{"format": "taskdecomp-plan/1", "subtasks": []' + " " * 10_000_000 + "}")
     return folder
 
 

@@ -191,3 +191,47 @@
 - {args: [train, --help], exit: 0, says: "usage: taskdecomp train"}
 - {args: [plan, --help], exit: 0, says: "--q-seconds"}
 - {args: [--debug, scenes, easy], exit: 0, says: "easy"}
+# -- batch two: names in flags, devices, more pairs
+- {args: [task, medium, --object, "app\x1ble", --support, table], exit: 2, says: "task object 'app\\x1ble' is not a movable object"}
+- {args: [task, medium, --object, apple, --support, "tab\nle"], exit: 2, says: "task support 'tab\\nle'"}
+- {args: [task, medium, --object, apple, --support, table, --room, "{byte:ff}"], exit: 2, says: "task room '\\xff' is not a room"}
+- {args: [task, medium, --object, "", --support, table], exit: 2, says: "argument --object: is empty"}
+- {args: [plan, medium, --object, apple, --support, table, --room, " "], exit: 2, says: "argument --room: is empty"}
+- {args: [task, medium, --object, apple, --support, table, --room, kitchen], exit: 2, says: "kitchen"}
+- {args: [train, --task, "put the apple{nul} on the table"], exit: 2, says: "the command holds a NUL byte"}
+- {args: [train, --task, "put the apple on the table", --spec, "F on(apple, table)"], exit: 2, says: "not both"}
+- {args: [train, --task, ",,,"], exit: 2, says: "says nothing to do"}
+- {args: [verify, medium, --plan, /dev/zero], exit: 2, says: "/dev/zero: not a regular file"}
+- {args: [verify, medium, --plan, "{gen}/huge_plan.json"], exit: 2, says: "more than the 10,000,000 bytes a plan JSON may have"}
+- {args: [experiment, --grid, /dev/zero, --dry-run], exit: 2, says: "/dev/zero: not a regular file"}
+- {args: [experiment, --grid, /dev/null, --dry-run], exit: 2, says: "not a regular file"}
+- {args: [scenes, /dev/zero], exit: 2, says: "not a bundled scene and not a file"}
+- {args: [scenes, "{tmp}"], exit: 2, says: "not a bundled scene and not a file"}
+- {args: [scenes, "{tmp}/file.txt"], exit: 2, says: "a scene file is a YAML mapping"}
+- {args: [plan, "{bad}/h31b/spec_unknown_proposition.yaml"], exit: 2, says: "unknown proposition 'smell'"}
+- {args: [plan, "{bad}/h31b/spec_nested_deep.yaml"], exit: 2, says: "levels deep, more than the 16"}
+- {args: [plan, "{bad}/h31b/spec_good.yaml"], exit: 0, says: "put apple on table"}
+- {args: [report, "{tmp}/empty", --out, "{tmp}/r", --title, ""], exit: 2, says: "argument --title: is empty"}
+- {args: [generate, --rooms, "2", --locked, "2", --out, "{tmp}/h.yaml"], exit: 2, says: "locked must be 0 to 1 for 2 room(s)"}
+- {args: [generate, --rooms, "64", --movables, "16", --locked, "6", --objectives, "3", --out, "{tmp}/h.yaml"], exit: 0, says: "64 rooms"}
+- {args: [generate, --rooms, "64", --seed, "7", --out, "{tmp}/h.yaml"], exit: 0, says: "seed 7"}
+- {args: [show, medium, --out, "{tmp}/x.png", --tile-size, "16"], exit: 0, says: "wrote"}
+- {args: [train, --frames, "4096", --procs, "32", --batch-size, "300"], exit: 2, says: "batch_size 300 must divide the 4096 frames of an update"}
+- {args: [train, --procs, "2", --frames-per-proc, "1"], exit: 2, says: "batch_size 256 must divide the 2 frames of an update"}
+- {args: [train, --procs, "1", --frames-per-proc, "1"], exit: 2, says: "frame is too few for PPO"}
+- {args: [train, --frames, "10000000001"], exit: 2, says: "frames (--frames) must be in [1, 10000000000]"}
+- {args: [train, --frames, "614401"], exit: 2, says: "give --frames 614400 or 616448"}
+- {args: [train, --eval-interval, "-1"], exit: 2, says: "eval_interval (--eval-interval) must be"}
+- {args: [train, --procs, "1025"], exit: 2, says: "procs (--procs) must be in [1, 1024]"}
+- {args: [experiment, --set, "procs=0", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "procs (--procs) must be in [1, 1024], got 0"}
+- {args: [experiment, --set, "frames=", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "frames (--frames) must be given"}
+- {args: [experiment, --set, "seed=~", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "--set seed: seed is swept by --seeds; give --seeds"}
+- {args: [experiment, --set, "seed=5", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "--set seed: seed is swept by --seeds"}
+- {args: [experiment, --set, "scene=easy", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "--set scene: scene is swept by --scenes"}
+- {args: [experiment, --set, "task=put the apple on the table{nul}", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "--set task: not valid YAML: unacceptable character #x0000"}
+- {args: [experiment, --set, "frames=4096", --set, "procs=32", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "start"}
+- {args: [experiment, --seeds, "1", "2", "3", --rewards, dense, --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "seed3"}
+- {args: [experiment, --scenes, "{bad}/h31b/copy_of_easy.yaml", --rewards, dense, --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "copy_of_easy"}
+- {args: [verify, medium, --spec, "F(on(apple, table))"], exit: 0, says: "A1"}
+- {args: [plan, hard, "put the apple on the table"], exit: 0, says: "put apple on table"}
+- {args: [task, "{bad}/h31b/room_named_by_digits.yaml", --object, apple, --support, table], exit: 0, says: "put the apple on the table in the 12"}

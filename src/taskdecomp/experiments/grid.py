@@ -140,6 +140,9 @@ def parse_grid(data: Any, where: str) -> Grid:
         (f"variants[{i}]", v) for i, v in enumerate(variants)
     ]:
         for name in sorted(set(given) & set(axes)):
+            flag = {v: k for k, v in SHORT_AXES.items()}.get(name, name)
+            if where == "--set":  # the command line's own axes: --scenes, --seeds, ...
+                raise GridError(f"--set {name}: {name} is swept by --{flag}; give --{flag}")
             raise GridError(
                 f"{where}: {place}.{name} is also an axis, whose values would replace it in every "
                 f"run; sweep {name} on the axis or set it in {place}, not both"
