@@ -22,7 +22,7 @@ import bad_input_cases as corpus  # noqa: E402
 VERDICTS = (
     "refused cleanly", "accepted rightly", "traceback", "internal error", "hang",
     "multi-line refusal", "silent accept", "false refusal", "refused, other message",
-    "refused, left files",
+    "refused, left files", "accepted, other output",
 )  # fmt: skip
 
 

@@ -54,8 +54,11 @@ class Outcome:
         kind = self.kind
         if kind in ("hang", "traceback", "internal error"):
             return kind
+        if case.exit == 0 and kind == "accepted":
+            said = case.says in self.stdout + self.stderr
+            return "accepted rightly" if said else "accepted, other output"
         if case.exit == 0:
-            return "accepted rightly" if kind == "accepted" else "false refusal"
+            return "false refusal"
         if kind == "accepted":
             return "silent accept"
         if len(self.stderr.strip().splitlines()) != 1:

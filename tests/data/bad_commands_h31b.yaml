@@ -138,7 +138,7 @@
 - {args: [experiment, --grid, "{bad}/grids/h31b/python_tag.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "not valid YAML"}
 - {args: [experiment, --grid, "{bad}/grids/h31b/duplicate_key.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "duplicate_key.yaml:3: settings: 'settings' is used twice (first on line 2)"}
 - {args: [experiment, --grid, "{gen}/deep_grid.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "nested more than 32 levels deep"}
-- {args: [experiment, --grid, "{bad}/grids/h31b/good_small.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "medium-apple-on-table__dense__seed2"}
+- {args: [experiment, --grid, "{bad}/grids/h31b/good_small.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "medium__dense__seed2"}
 - {args: [experiment, --grid, "{bad}/grids/h31b/good_bom_crlf.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "easy"}
 - {args: [experiment, --grid, "{bad}/grids/h31b/good_variants.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "start"}
 - {args: [experiment, --grid, "{bad}/grids/h31b/good_frames_whole_update.yaml", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "start"}

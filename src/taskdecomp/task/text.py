@@ -125,7 +125,7 @@ def parse_command(
             suggestions for near misses), or a reading that does not fit the scene.
     """
     if not any(char.isalnum() for char in text):  # no words at all: nothing to parse
-        raise CommandError(f"{scene.label}: {text!r} says nothing to do; say what goes where")
+        parse_clauses([], text, scene.label)  # says so
     spaced = text.replace("\n", " ").replace("\r", " ").replace("\t", " ")  # all spaces
     fault = text_fault(spaced, limit=MAX_COMMAND)
     if fault:

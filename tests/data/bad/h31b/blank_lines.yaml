@@ -1,4 +1,4 @@
-# accept: medium 6x6
+# accept: 6x6  rooms: living room, kitchen
 # medium.yaml: the paper's running example (its Figures 2 and 4)
 name: medium
 description: Two rooms joined by a door; the apple is in the closed fridge.

@@ -1,4 +1,4 @@
-# accept: easy 5x5
+# accept: 5x5  rooms: living room
 # easy.yaml: the paper's easy scene (its Figure 4A): one room, the apple on the floor.
 name: easy
 map: |

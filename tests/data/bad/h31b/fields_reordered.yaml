@@ -1,4 +1,4 @@
-# accept: medium 6x6
+# accept: 6x6  rooms: living room, kitchen
 rooms:                      # a name for each room, by any one of its cells [x, y]
   living room: [1, 1]
   kitchen: [4, 1]

@@ -1,4 +1,4 @@
-# accept: hard 7x7
+# accept: 7x7  rooms: living room, kitchen
 # hard.yaml: the paper's hard scene (its Figure 6): the kitchen door is locked, its key
 # lies in the living room, and the apple is in the closed fridge.
 name: hard
