@@ -5,6 +5,8 @@ site_dir: out/site
 strict: true
 theme:
   name: material
+  # the system's fonts: no request to Google Fonts (the site reads offline, no console error)
+  font: false
   features: [navigation.sections, content.code.copy]
 markdown_extensions:
   - tables
@@ -19,6 +21,7 @@ plugins:
       scripts: [docs/gen_pages.py]
 exclude_docs: |
   gen_pages.py
+  web_screenshot.py
   results/**/logs/
 validation:
   nav:
@@ -40,6 +43,7 @@ nav:
   - "Tasks with time": tasks-with-time.md
   - Training: training.md
   - Experiments and reports: experiments.md
+  - The web page: web.md
   - Architecture: architecture.md
   - Extending: extending.md
   - Reference:

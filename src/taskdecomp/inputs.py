@@ -6,7 +6,8 @@ Holds:
     MAX_DEPTH -- how deep a YAML or JSON document may nest (no file of ours needs 8 levels).
     YamlLoader -- PyYAML's safe loader reading booleans as YAML 1.2 does (true/false only).
     load_yaml -- the one way a YAML file is read: size, anchors, depth, then keys and text
-        checked; every fault one line naming the file, line and field.
+        checked; every fault one line naming the file, line and field. libyaml reads what
+        it can; a text with a fault is read again by PyYAML's own parser for its words.
     read_text -- a regular file's text, read up to a limit (never forever from a device).
     read_json -- a JSON file, its depth checked before the (recursive) decoder runs.
     text_fault -- what is wrong with a text field (empty, control characters), or None.
@@ -89,6 +90,15 @@ YamlLoader.add_implicit_resolver(
     "tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"), list("tTfF")
 )
 
+_C_LOADER = getattr(yaml, "CSafeLoader", None)
+
+
+class _FastLoader(_C_LOADER or yaml.SafeLoader):  # type: ignore[misc]
+    """YamlLoader's resolvers on libyaml's parser (about ten times as fast)."""
+
+
+_FastLoader.yaml_implicit_resolvers = YamlLoader.yaml_implicit_resolvers
+
 _STR = "tag:yaml.org,2002:str"
 _NAMED_TAGS = {
     "tag:yaml.org,2002:int": "a number",
@@ -162,8 +172,15 @@ def load_yaml(
     key YAML reads as a number, null, true/false or a date (named as such), a key that is not
     one line of text, or a text value with control characters. ``multiline`` names the
     top-level fields that may hold line breaks (a map, a description); ``field_error``, when
-    given, is raised for a fault of a key or a value, ``error`` for the others."""
+    given, is raised for a fault of a key or a value, ``error`` for the others. The text is
+    read by libyaml where PyYAML has it and the text has no fault; otherwise (or where
+    libyaml is missing) by the pure-Python parser."""
     text = text.removeprefix("\ufeff")  # a byte-order mark some editors write first
+    fast = _read_fast(text)
+    if fast is not None:
+        if fast[0] is not None:
+            _check_nodes(fast[0], (), file, field_error or error, multiline)
+        return fast[1], fast[0]
     try:
         fault = _depth_fault(yaml.parse(text, Loader=YamlLoader), MAX_DEPTH)
         if fault is not None and fault[1] == 0:
@@ -181,10 +198,14 @@ def load_yaml(
                 line=fault[0],
                 fix="Remove the extra brackets or indentation",
             )
-        root = yaml.compose(text, Loader=YamlLoader)
-        if root is not None:
-            _check_nodes(root, (), file, field_error or error, multiline)
-        data = yaml.load(text, Loader=YamlLoader)
+        loader = YamlLoader(text)
+        try:
+            root = loader.get_single_node()
+            if root is not None:
+                _check_nodes(root, (), file, field_error or error, multiline)
+            data = None if root is None else loader.construct_document(root)
+        finally:
+            loader.dispose()
     except yaml.YAMLError as reason:
         problem, line = _one_line(reason)
         raise error(
@@ -194,6 +215,27 @@ def load_yaml(
             fix="Check the indentation and quoting on that line",
         ) from None
     return data, root
+
+
+def _read_fast(text: str) -> tuple[yaml.Node | None, Any] | None:
+    """(the root node, the data) of ``text`` read by libyaml, or None where PyYAML has no
+    libyaml, or the text has an anchor, nests deeper than MAX_DEPTH or does not read: the
+    pure-Python reader then says what is wrong, in its words and lines. The depth is checked
+    on libyaml's events (linear) before it composes: its composer recurses in C, and a file
+    nested some 100,000 levels deep would crash the process."""
+    if _C_LOADER is None:
+        return None
+    try:
+        if _depth_fault(yaml.parse(text, Loader=_FastLoader), MAX_DEPTH) is not None:
+            return None
+        loader = _FastLoader(text)
+        try:
+            root = loader.get_single_node()
+            return root, None if root is None else loader.construct_document(root)
+        finally:
+            loader.dispose()
+    except yaml.YAMLError:
+        return None
 
 
 def _check_nodes(node, path, file, error, multiline) -> None:

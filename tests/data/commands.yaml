@@ -823,3 +823,217 @@ commands:
   - {scene: flat, say: "the ball is in the fridge; put it on the coffee table", refused: not-so}
   - {scene: flat, say: "the ball is in the living room; put it in the fridge", refused: ambiguous}
   - {scene: medium, say: "should the apple be on the table?", refused: unknown-word}
+  # -- a fourth batch, written before it ran --------------------------------------------------
+  - {scene: medium, say: "Hey robot, would you kindly take the apple out of the fridge and set it on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "could you do me a favour and put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "I was wondering if you could put the apple on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "would you mind terribly putting the apple on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "please could you move the apple to the table", tasks: [apple -> table]}
+  - {scene: medium, say: "it would be lovely if the apple were on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "I need you to get the apple from the fridge and leave it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "the apple, put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple onto the table, would you", tasks: [apple -> table]}
+  - {scene: medium, say: "table: the apple, please", refused: not-movable}
+  - {scene: medium, say: "take the apple out of the fridge, and then set it down on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "putting the apple on the table would be nice", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple on the table, um, thanks", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple on the table, no, in the fridge", refused: already-true}
+  - {scene: medium, say: "put the apple on the table unless you can't", refused: condition}
+  - {scene: medium, say: "can you tell me where the apple is?", refused: unknown-word}
+  - {scene: medium, say: "did you put the apple on the table?", refused: question}
+  - {scene: medium, say: "why is the apple in the fridge?", refused: question}
+  - {scene: medium, say: "put the apple on the table at noon", refused: time}
+  - {scene: medium, say: "put the apple on the table every day", refused: time}
+  - {scene: medium, say: "put the apple on the table and don't ever open the door again", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
+  - {scene: hard, say: "shove the key in the fridge, then chuck the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "I'd like the key in the fridge and the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "put the key in the fridge. after that, the apple goes on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "take the key off the floor and stick it in the fridge", tasks: [key -> fridge]}
+  - {scene: hard, say: "place the key on the table and keep the fridge shut", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !open(fridge)"}
+  - {scene: hard, say: "leave the door locked and put the key on the table", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !open(door)"}
+  - {scene: hard, say: "put the key on the table, then the apple, but first open the fridge", tasks: [key -> table, apple -> table], note: "a step the plan takes", spec: "F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple, table) U on(key, table))"}
+  - {scene: hard, say: "put the apple on the table, but first put the key on it", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room)) & (!on(apple, table) U on(key, table))"}
+  - {scene: hard, say: "the yellow key goes on the purple table", tasks: [key -> table]}
+  - {scene: hard, say: "put the key in the fridge in case", refused: condition}
+  - {scene: flat, say: "could the red ball go in the box?", tasks: [red ball -> box]}
+  - {scene: flat, say: "pop the milk on the dining table, ta", refused: unknown-word}
+  - {scene: flat, say: "the milk carton should end up on the dining table", tasks: [milk -> dining table]}
+  - {scene: flat, say: "put the blue ball on the coffee table, sorry, the dining table", tasks: [blue ball -> dining table]}
+  - {scene: flat, say: "take the blue ball out of the box and put it on the coffee table", tasks: [blue ball -> coffee table]}
+  - {scene: flat, say: "put the red ball in the box, then put the milk on the coffee table", tasks: [red ball -> box, milk -> coffee table], spec: "F(in(red ball, box) & on(milk, coffee table) & at(living room)) & (!on(milk, coffee table) U in(red ball, box))"}
+  - {scene: flat, say: "the red ball is on the coffee table, the blue ball is in the box; swap them", refused: verb}
+  - {scene: flat, say: "move the milk to the coffee table without going in the kitchen", tasks: [milk -> coffee table], spec: "F(on(milk, coffee table) & at(living room)) & G !at(kitchen)"}
+  - {scene: cottage, say: "can the yellow mug go on the shelf please", tasks: [yellow mug -> shelf]}
+  - {scene: cottage, say: "the book should go on the desk and the key in the drawer", refused: already-true}
+  - {scene: cottage, say: "get the key out of the drawer, then stick it on the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "before moving the book to the desk, put the green mug on the shelf", tasks: [green mug -> shelf, book -> desk], spec: "F(on(green mug, shelf) & on(book, desk) & at(hall)) & (!on(book, desk) U on(green mug, shelf))"}
+  - {scene: cottage, say: "put the yellow mug on the bookcase, then leave the study", refused: not-movable}
+  - {scene: cottage, say: "put the book in the office, on the bookcase", tasks: [book -> bookcase]}
+  - {scene: cottage, say: "drop the key on the desk, I mean on the bookcase", tasks: [key -> bookcase]}
+  - {scene: cottage, say: "keep out of the study and put the key on the desk", tasks: [key -> desk], spec: "F(on(key, desk) & at(hall)) & G !at(study)"}
+  - {scene: apartment, say: "could you take the notebook from the study and put it on the table in the living room?", tasks: [notebook -> table]}
+  - {scene: apartment, say: "the apple ought to be on the counter", tasks: [apple -> counter]}
+  - {scene: apartment, say: "put the sweater on the bed, then the remote on it too", tasks: [sweater -> bed, remote -> bed], spec: "F(on(sweater, bed) & on(remote, bed) & at(bedroom)) & (!on(remote, bed) U on(sweater, bed))"}
+  - {scene: apartment, say: "grab the mug off the counter and chuck it in the fridge", tasks: [mug -> fridge]}
+  - {scene: apartment, say: "the study key is in the bedside drawer; put it on the desk", tasks: [study key -> desk]}
+  - {scene: apartment, say: "the study key is on the desk; put it in the drawer", refused: not-so}
+  - {scene: apartment, say: "put the book on the bed avoiding the kitchen", tasks: [book -> bed], spec: "F(on(book, bed) & at(bedroom)) & G !at(kitchen)"}
+  - {scene: apartment, say: "put the book on the bed and the remote on the table, followed by the mug in the fridge", tasks: [book -> bed, remote -> table, mug -> fridge], spec: "F(on(book, bed) & on(remote, table) & in(mug, fridge) & at(kitchen)) & (!on(remote, table) U on(book, bed)) & (!in(mug, fridge) U on(remote, table))"}
+  - {scene: house14, say: "would you be so kind as to hang the towel on the coat hook", tasks: [towel -> coat hook]}
+  - {scene: house14, say: "put the teddy back on the bunk bed", refused: already-true}
+  - {scene: house14, say: "the teddy needs to go on the sofa", tasks: [teddy -> sofa]}
+  - {scene: house14, say: "put the hammer in the workshop", refused: already-true}
+  - {scene: house14, say: "put the apple on the dining table without opening the pantry door", tasks: [apple -> dining table], spec: "F(on(apple, dining table) & at(dining room)) & G !open(pantry door)"}
+  - {scene: house14, say: "where can I find the hammer?", refused: question}
+  - {scene: house14, say: "put the mug in the washing machine, then the towel there too", tasks: [mug -> washing machine, towel -> washing machine], spec: "F(in(mug, washing machine) & in(towel, washing machine) & at(laundry)) & (!in(towel, washing machine) U in(mug, washing machine))"}
+  # -- a fifth batch, adversarial, written before it ran: each must be refused (or read as said)
+  - {scene: medium, say: "I'd love it if you didn't put the apple on the table", refused: negation}
+  - {scene: medium, say: "would you mind not putting the apple on the table", refused: negation}
+  - {scene: medium, say: "can the apple not go on the table?", refused: negation}
+  - {scene: medium, say: "could the apple go on the table if the door is open?", refused: condition}
+  - {scene: medium, say: "put the apple on the table, no wait, don't", refused: negation}
+  - {scene: medium, say: "put the apple on the table, actually never mind", refused: negation}
+  - {scene: medium, say: "put the apple on the table before the door opens", refused: condition}
+  - {scene: medium, say: "once the door is open, put the apple on the table", refused: condition}
+  - {scene: medium, say: "after the fridge is opened, put the apple on the table", refused: condition}
+  - {scene: medium, say: "put the apple on the table after the door", refused: condition}
+  - {scene: medium, say: "the apple is on the table", refused: not-so}
+  - {scene: medium, say: "the apple is in the fridge", refused: no-objective}
+  - {scene: medium, say: "the apple is in the fridge and the door is closed", refused: no-objective}
+  - {scene: medium, say: "where the apple is, put the apple", refused: question}
+  - {scene: medium, say: "put the apple where the table is", refused: names-one}
+  - {scene: medium, say: "put the apple on the table, not in the fridge, not on the table", refused: negation}
+  - {scene: medium, say: "put the apple on the table, and not in the fridge", refused: negation}
+  - {scene: medium, say: "put both the apple on the table", refused: quantity}
+  - {scene: medium, say: "put the apple on the table for now", refused: unknown-word}
+  - {scene: medium, say: "put the apple on the table until I get back", refused: condition}
+  - {scene: medium, say: "put the apple on the table when I get back", refused: condition}
+  - {scene: medium, say: "is it possible that the apple is on the table?", refused: question}
+  - {scene: medium, say: "mind the door and put the apple on the table", refused: not-movable}
+  - {scene: medium, say: "put the apple on the table, or rather don't", refused: negation}
+  - {scene: medium, say: "put the apple, um, somewhere", refused: choice}
+  - {scene: medium, say: "put the apple on the table and keep it closed", refused: names-nothing}
+  - {scene: medium, say: "keep the apple closed and put it on the table", refused: constraint-target}
+  - {scene: medium, say: "stay away from the apple and put it on the table", refused: constraint-target}
+  - {scene: medium, say: "put the apple on the table, avoiding it", refused: negation}
+  - {scene: hard, say: "put the key on the table, then put the apple there, no wait, in the fridge", refused: negation}
+  - {scene: hard, say: "put the key on the table, followed by", refused: ends-open}
+  - {scene: hard, say: "followed by the key, put the apple on the table", refused: no-destination}
+  - {scene: hard, say: "before that, put the key on the table", refused: condition}
+  - {scene: hard, say: "put the key on the table, but before that", refused: condition}
+  - {scene: hard, say: "put it on the table, but first find the key", tasks: [key -> table], note: "a step the plan takes"}
+  - {scene: hard, say: "the key is on the floor in the kitchen; put it on the table", refused: not-so}
+  - {scene: hard, say: "the door is locked; put the apple on the table", tasks: [apple -> table]}
+  - {scene: hard, say: "the door is unlocked; put the apple on the table", refused: not-so}
+  - {scene: flat, say: "put the ball where the milk is", refused: ambiguous}
+  - {scene: flat, say: "put the red ball where the blue ball is", tasks: [red ball -> box]}
+  - {scene: flat, say: "put the red ball there, where the milk is", refused: no-antecedent}
+  - {scene: flat, say: "the red one is in the box; put it in the fridge", refused: not-so}
+  - {scene: cottage, say: "put the book on the desk, I mean the shelf", refused: already-true}
+  - {scene: cottage, say: "put the key in the drawer, er, on the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "leave the drawer open and put the key on the desk", tasks: [key -> desk], spec: "F(on(key, desk) & at(hall)) & G(open(drawer) -> G open(drawer))"}
+  - {scene: cottage, say: "keep the drawer closed and put the key on the desk", tasks: [key -> desk], spec: "F(on(key, desk) & at(hall)) & G !open(drawer)"}
+  - {scene: apartment, say: "put the book on the bed tonight or tomorrow", refused: time}
+  - {scene: apartment, say: "put the remote on the sofa's cushion", refused: unknown-word}
+  - {scene: house14, say: "put the hammer in the toolbox, then take it out again", refused: no-destination}
+  - {scene: house14, say: "would it be possible to not enter the garage", refused: negation}
+  # -- a sixth batch, written before it ran ---------------------------------------------------
+  - {scene: medium, say: "Can you please get the apple out of the fridge and put it on the table? Thanks!", tasks: [apple -> table]}
+  - {scene: medium, say: "would you put the apple on the table for me please?", tasks: [apple -> table]}
+  - {scene: medium, say: "Robot, I need the apple on the table.", tasks: [apple -> table]}
+  - {scene: medium, say: "I want you to grab the apple and set it down on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "can you make sure the apple ends up on the table?", tasks: [apple -> table]}
+  - {scene: medium, say: "apple -> table", tasks: [apple -> table]}
+  - {scene: medium, say: "go and fetch the apple, then put it on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "fetch me the apple and put it on the table", refused: to-a-person}
+  - {scene: medium, say: "the apple needs to be on the table", tasks: [apple -> table]}
+  - {scene: medium, say: "on top of the table, please put the apple", tasks: [apple -> table]}
+  - {scene: medium, say: "put the apple on the table, that's all", refused: quantity}
+  - {scene: hard, say: "could you first put the key in the fridge and then the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "grab the key and stick it in the fridge; afterwards, put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "put the apple on the table once you've put the key in the fridge", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "After you've put the key in the fridge, bring the apple to the table.", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: hard, say: "the key belongs in the fridge, the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "put the key on the table, the apple too", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "set the apple on the table and do not go into the kitchen again", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !at(kitchen)"}
+  - {scene: hard, say: "is the apple in the fridge? if so, put it on the table", refused: question}
+  - {scene: flat, say: "would you mind moving the milk over to the coffee table?", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "the milk is in the fridge, could you put it in the box?", tasks: [milk -> box]}
+  - {scene: flat, say: "put the red ball in the box and leave the fridge closed", tasks: [red ball -> box], spec: "F(in(red ball, box) & at(living room)) & G !open(fridge)"}
+  - {scene: flat, say: "start with the milk: put it on the coffee table", tasks: [milk -> coffee table]}
+  - {scene: flat, say: "put the red ball, the one on the coffee table, in the fridge", tasks: [red ball -> fridge]}
+  - {scene: flat, say: "drop the red ball in the fridge, then the blue ball in there too", tasks: [red ball -> fridge, blue ball -> fridge], spec: "F(in(red ball, fridge) & in(blue ball, fridge) & at(kitchen)) & (!in(blue ball, fridge) U in(red ball, fridge))"}
+  - {scene: cottage, say: "bring the book over to the desk in the hall, please", tasks: [book -> desk]}
+  - {scene: cottage, say: "I'd like the yellow mug on the shelf, and the green mug in the drawer", tasks: [yellow mug -> shelf, green mug -> drawer], spec: "F(on(yellow mug, shelf) & in(green mug, drawer) & at(bedroom))"}
+  - {scene: cottage, say: "take the key from the dresser to the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "put the key on the desk, then the book there as well", tasks: [key -> desk, book -> desk], spec: "F(on(key, desk) & on(book, desk) & at(hall)) & (!on(book, desk) U on(key, desk))"}
+  - {scene: cottage, say: "could you move the green mug to the bookcase without going through the bedroom", tasks: [green mug -> bookcase], spec: "F(on(green mug, bookcase) & at(study)) & G !at(bedroom)"}
+  - {scene: cottage, say: "put the yellow mug in the drawer, but don't open the study door", tasks: [yellow mug -> drawer], spec: "F(in(yellow mug, drawer) & at(bedroom)) & G !open(study door)"}
+  - {scene: apartment, say: "put the remote on the bed in the bedroom and the mug in the fridge", tasks: [remote -> bed, mug -> fridge], spec: "F(on(remote, bed) & in(mug, fridge) & at(kitchen))"}
+  - {scene: apartment, say: "would you be able to put the book in the wardrobe?", tasks: [book -> wardrobe]}
+  - {scene: apartment, say: "first, the notebook on the table; second, the book on the bed", refused: unknown-word}
+  - {scene: apartment, say: "take the sweater to the guest room and put it in the wardrobe", tasks: [sweater -> wardrobe]}
+  - {scene: apartment, say: "move the apple from the fridge to the counter, please and thank you", tasks: [apple -> counter]}
+  - {scene: apartment, say: "the mug is on the counter: put it in the fridge", tasks: [mug -> fridge]}
+  - {scene: house14, say: "bring the teddy from the kids room to the sofa", tasks: [teddy -> sofa]}
+  - {scene: house14, say: "put the towel on the coat hook in the closet", tasks: [towel -> coat hook]}
+  - {scene: house14, say: "could you put the apple on the pantry shelf without entering the dining room?", tasks: [apple -> pantry shelf], spec: "F(on(apple, pantry shelf) & at(pantry)) & G !at(dining room)"}
+  - {scene: house14, say: "the remote goes on the bookshelf, the book on the sofa is fine where it is", refused: unknown-word}
+  - {scene: house14, say: "hang the towel on the towel rack", refused: already-true}
+  - {scene: house14, say: "could you put the sweater on the bed, then put the teddy on it too", tasks: [sweater -> bed, teddy -> bed], spec: "F(on(sweater, bed) & on(teddy, bed) & at(bedroom)) & (!on(teddy, bed) U on(sweater, bed))"}
+  # -- a seventh batch, written before it ran -------------------------------------------------
+  - {scene: medium, say: "plz put teh apple on the tabel", accept: true, tasks: [apple -> table]}
+  - {scene: medium, say: "could you move the aple to the table without opening the dor", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
+  - {scene: medium, say: "put the apple on the table wihtout closing the door", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"}
+  - {scene: medium, say: "put the apple on the table and avodi the kitchen", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !at(kitchen)"}
+  - {scene: hard, say: "Would you mind puttting the key in the fridge?", accept: true, tasks: [key -> fridge]}
+  - {scene: hard, say: "shvoe the key in the fridge", accept: true, tasks: [key -> fridge]}
+  - {scene: cottage, say: "put the book on the deks, then the key on the bookcsae", accept: true, tasks: [book -> desk, key -> bookcase], spec: "F(on(book, desk) & on(key, bookcase) & at(study)) & (!on(key, bookcase) U on(book, desk))"}
+  - {scene: apartment, say: "put the notebook on the tabel in the livng room", accept: true, tasks: [notebook -> table]}
+  - {scene: apartment, say: "can the remote go on the bed in the bedroom?", tasks: [remote -> bed]}
+  - {scene: apartment, say: "the book's on the sofa, pop it on the bed", tasks: [book -> bed]}
+  - {scene: apartment, say: "Would it be possible to get the mug off the counter and put it in the fridge?", tasks: [mug -> fridge]}
+  - {scene: apartment, say: "put the study key on the desk and stay out of the bathroom", tasks: [study key -> desk], spec: "F(on(study key, desk) & at(study)) & G !at(bathroom)"}
+  - {scene: apartment, say: "put the sweater in the wardrobe, not the laundry basket", refused: negation}
+  - {scene: apartment, say: "put the sweater in the wardrobe, not in the laundry basket", tasks: [sweater -> wardrobe]}
+  - {scene: apartment, say: "put the remote, no, the book on the bed", tasks: [book -> bed]}
+  - {scene: apartment, say: "before you put the book on the bed, move the remote to the table", tasks: [remote -> table, book -> bed], spec: "F(on(remote, table) & on(book, bed) & at(bedroom)) & (!on(book, bed) U on(remote, table))"}
+  - {scene: apartment, say: "I'd appreciate it if the remote ended up on the table", tasks: [remote -> table]}
+  - {scene: apartment, say: "is the study door locked?", refused: question}
+  - {scene: house14, say: "take the office key out of the bedside drawer and leave it on the desk", tasks: [office key -> desk]}
+  - {scene: house14, say: "Start by putting the towel in the washing machine, followed by the sweater", tasks: [towel -> washing machine, sweater -> washing machine], spec: "F(in(towel, washing machine) & in(sweater, washing machine) & at(laundry)) & (!in(sweater, washing machine) U in(towel, washing machine))"}
+  - {scene: house14, say: "the garage key is in the desk drawer; put it on the workbench", tasks: [garage key -> workbench]}
+  - {scene: house14, say: "put the teddy on the bunk bed, er, the bed", tasks: [teddy -> bed]}
+  - {scene: house14, say: "put the book on the bookshelf in the living room while staying out of the kitchen", tasks: [book -> bookshelf], spec: "F(on(book, bookshelf) & at(living room)) & G !at(kitchen)"}
+  - {scene: house14, say: "put the apple on the counter in the pantry", refused: wrong-room}
+  - {scene: house14, say: "put the mug on the dining table and keep the serving door closed", tasks: [mug -> dining table], spec: "F(on(mug, dining table) & at(dining room)) & G !open(serving door)"}
+  - {scene: house14, say: "would you mind bringing the hammer to the workbench, then the garage key there too", tasks: [hammer -> workbench, garage key -> workbench], spec: "F(on(hammer, workbench) & on(garage key, workbench) & at(garage)) & (!on(garage key, workbench) U on(hammer, workbench))"}
+  - {scene: house14, say: "where's the teddy?", refused: question}
+  - {scene: twodoors, say: "could the apple go in the kitchen?", refused: empty-room}
+  - {scene: twodoors, say: "go through door b and put the apple on the table", refused: already-true}
+  # -- an eighth batch, written before it ran -------------------------------------------------
+  - {scene: pear, say: "Could you please swap nothing and just put the pear in the fridge?", refused: verb}
+  - {scene: pear, say: "pear in the fridge, apple on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room))"}
+  - {scene: pear, say: "put the pear in the fridge and the apple on the table, please do it in that order", refused: unknown-word}
+  - {scene: pear, say: "first the pear goes in the fridge, then the apple goes on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(pear, fridge))"}
+  - {scene: pear, say: "take the apple from the fridge and put the pear in its place", refused: unknown-word}
+  - {scene: pear, say: "the pear should end up in the fridge", tasks: [pear -> fridge]}
+  - {scene: pear, say: "mind popping the pear into the fridge?", tasks: [pear -> fridge]}
+  - {scene: pear, say: "put the pear in the fridge, the apple on the table", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room))"}
+  - {scene: easy, say: "apple on table, thanks robot", tasks: [apple -> table]}
+  - {scene: easy, say: "Would you be a star and put the apple on the table?", tasks: [apple -> table]}
+  - {scene: easy, say: "lift the apple off the floor and rest it on the table", tasks: [apple -> table]}
+  - {scene: easy, say: "the apple is on the floor; could it go on the table?", refused: unknown-word}
+  - {scene: easy, say: "put the apple on the table, after which stop", refused: negation}
+  - {scene: hard, say: "put the key in the fridge and lock the door", refused: verb}
+  - {scene: hard, say: "unlock the door, then put the apple on the table", tasks: [apple -> table], note: "a step the plan takes"}
+  - {scene: hard, say: "open the door with the key and bring the apple to the table", tasks: [apple -> table], note: "a step the plan takes"}
+  - {scene: hard, say: "put the key in the fridge and then, once that's done, put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
+  - {scene: flat, say: "could you put the milk on the coffee table, and the red ball in the fridge, thanks", tasks: [milk -> coffee table, red ball -> fridge], spec: "F(on(milk, coffee table) & in(red ball, fridge) & at(kitchen))"}
+  - {scene: flat, say: "would it be possible to put both balls in the box", refused: quantity}
+  - {scene: flat, say: "put the blue ball on the dining table, then bring the milk there as well", tasks: [blue ball -> dining table, milk -> dining table], spec: "F(on(blue ball, dining table) & on(milk, dining table) & at(kitchen)) & (!on(milk, dining table) U on(blue ball, dining table))"}
+  - {scene: cottage, say: "can you put the book on the desk and then the green mug on it?", tasks: [book -> desk, green mug -> desk], spec: "F(on(book, desk) & on(green mug, desk) & at(hall)) & (!on(green mug, desk) U on(book, desk))"}
+  - {scene: cottage, say: "the drawer is closed; get the key out of it and put it on the desk", tasks: [key -> desk]}
+  - {scene: cottage, say: "put the book on the bookcase but stay out of the hall", tasks: [book -> bookcase], spec: "F(on(book, bookcase) & at(study)) & G !at(hall)"}
+  - {scene: medium, say: "open the fridge and take the apple out of it, then put it on the table", tasks: [apple -> table], note: "a step the plan takes"}
+  - {scene: flat, say: "open the fridge, take the milk out of it and put it on the coffee table", tasks: [milk -> coffee table]}

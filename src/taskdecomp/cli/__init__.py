@@ -8,11 +8,14 @@ Commands:
     play SCENE [TEXT]             play the TextWorld game of the scene as text
     verify SCENE [TEXT]           check A1-A4, Theorem 1 and the abstraction; the optimum
     train --scene S --reward R    train PPO + LSTM on a reward env (Table A2)
+    watch RUN [--ascii]           play a trained policy: a window, a GIF, or text
     experiment [--grid FILE]      run a grid of runs (any setting swept), and report
     report RUNS_DIR --out DIR     rebuild the table, plots and report from run logs
     demo                          the paper's running example end to end (about ten minutes)
     reproduce [--only GROUP]      the bundled grid files: the paper's protocol, the shield
                                   study, ours and the never-stopped runs
+    serve [--port N] [--host H]   the web page: draw the home, type the command, see the
+                                  plan, train and watch (the web extra)
 
 One module per command family (scene_commands, task_commands, train_commands,
 experiment_commands); this one assembles the parser. Every bad input ends in one line on
@@ -33,7 +36,14 @@ import traceback
 from collections.abc import Sequence
 from pathlib import Path
 
-from taskdecomp.cli import experiment_commands, scene_commands, task_commands, train_commands
+from taskdecomp import __version__
+from taskdecomp.cli import (
+    experiment_commands,
+    scene_commands,
+    serve_commands,
+    task_commands,
+    train_commands,
+)
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.inputs import clip_echoes
 
@@ -56,8 +66,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--debug", action="store_true", help="print the traceback of an unexpected error"
     )
+    parser.add_argument("--version", action="version", version=f"taskdecomp {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for family in (scene_commands, task_commands, train_commands, experiment_commands):
+    for family in (scene_commands, task_commands, train_commands, experiment_commands,
+                   serve_commands):  # fmt: skip
         family.add_commands(commands)
     return parser
 

@@ -8,7 +8,13 @@ import shutil
 from importlib import resources
 from pathlib import Path
 
-from taskdecomp.cli.common import SEED, add_backend_arguments, bounded_int, output_folder
+from taskdecomp.cli.common import (
+    SEED,
+    add_backend_arguments,
+    bounded_int,
+    output_folder,
+    working,
+)
 from taskdecomp.errors import TaskdecompError
 
 __all__ = ["add_commands", "reproduction_configs"]
@@ -19,8 +25,10 @@ def _grid_from(args: argparse.Namespace):
     from taskdecomp.inputs import InputError, load_yaml
 
     if args.grid:
+        if args.preset:
+            raise GridError("--preset is for a grid of flags; a grid file names its own (preset:)")
         return load_grid(args.grid)
-    settings = {}
+    settings = {"preset": args.preset} if args.preset else {}
     for item in args.set or []:
         key, sign, value = item.partition("=")
         if not sign or not key:
@@ -53,7 +61,9 @@ def _run_experiment(configs, runs_dir: Path, args, report_dir: Path | None, titl
         return 0
     run_grid(configs, runs_dir, backend=args.backend, workers=args.workers, address=args.address)
     if report_dir is not None:
-        print(f"report: {build_report(runs_dir, report_dir, title)}")
+        with working(f"building the report of {runs_dir}"):
+            built = build_report(runs_dir, report_dir, title)
+        print(f"report: {built}")
     return 0
 
 
@@ -71,7 +81,9 @@ def _cmd_report(args: argparse.Namespace) -> int:
     if not runs_dir.is_dir():
         raise TaskdecompError(f"{runs_dir}: not a folder of runs; give the --runs-dir of a run")
     out = output_folder(args.out, "--out")
-    print(f"report: {build_report(runs_dir, out, args.title)}")
+    with working(f"building the report of {runs_dir} (tables, plots, aggregates, a GIF)"):
+        built = build_report(runs_dir, out, args.title)
+    print(f"report: {built}")
     return 0
 
 
@@ -96,7 +108,8 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     if args.force and runs_dir.exists():
         shutil.rmtree(runs_dir)
     grid = Grid.of(("medium",), ("dense", "sparse"), (None,), (1,),
-                   {"frames": args.frames, "stop_when_solved": 10})  # fmt: skip
+                   {"preset": args.preset, "frames": args.frames,
+                    "stop_when_solved": 10})  # fmt: skip
     print(
         "training PPO + LSTM with the dense and the sparse reward, "
         f"{args.frames:,} frames at most each"
@@ -148,7 +161,9 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
             continue
         keys = {identity_key(c) for c in configs}
         print(f"copied {compact_copy(runs_dir, logs, keys)} runs' logs to {logs}")
-        print(f"report: {build_report(logs, publish / 'report', grids[names[0]].title)}")
+        with working(f"building the report of {logs}"):
+            built = build_report(logs, publish / "report", grids[names[0]].title)
+        print(f"report: {built}")
     return 0
 
 
@@ -165,6 +180,14 @@ def add_commands(commands) -> None:
     experiment = commands.add_parser("experiment", help="run a grid of runs and report on it")
     experiment.add_argument(
         "--grid", help="a YAML grid file (axes over any setting, variants, settings)"
+    )
+    from taskdecomp.train.presets import ALIASES, DEFAULT_PRESET, PRESETS
+
+    presets = (*PRESETS, *ALIASES)
+    experiment.add_argument(
+        "--preset",
+        choices=presets,
+        help=f"the preset the settings go over (default {DEFAULT_PRESET})",
     )
     experiment.add_argument("--scenes", nargs="+", default=["medium"])
     experiment.add_argument("--rewards", nargs="+", default=["dense", "sparse"])
@@ -192,6 +215,12 @@ def add_commands(commands) -> None:
     demo = commands.add_parser("demo", help="the paper's running example end to end")
     demo.add_argument("--frames", type=bounded_int(2048, 10**10), default=409_600,
                       help="frames at most per run (default 409,600)")  # fmt: skip
+    demo.add_argument(
+        "--preset",
+        choices=presets,
+        default=DEFAULT_PRESET,
+        help=f"the settings both rewards train with (default {DEFAULT_PRESET})",
+    )
     demo.add_argument("--runs-dir", default="runs/demo")
     demo.add_argument("--report", default="out/demo")
     demo.add_argument("--force", action="store_true", help="train again from scratch")

@@ -4,7 +4,9 @@ Holds:
     MAX_BYTES, MAX_CELLS -- the default limits on a file's bytes and a map's cells; the
         environment variables MAX_BYTES_VARIABLE and MAX_CELLS_VARIABLE raise them.
     check_size -- refuse a file over the byte limit, before it is read.
-    SceneLoader -- PyYAML's safe loader reading booleans as YAML 1.2 does.
+    SceneLoader -- the one YAML loader's resolvers (taskdecomp.inputs.YamlLoader): booleans
+        as YAML 1.2 reads them. A scene file is read by taskdecomp.inputs.load_yaml, by
+        libyaml where it can.
 """
 
 from __future__ import annotations

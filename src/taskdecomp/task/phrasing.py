@@ -42,6 +42,7 @@ from taskdecomp.task.rewrites import (
     is_verb,
     parentheses,
     particles,
+    placed_back,
     split_is,
     text_of,
     word_class,
@@ -69,6 +70,8 @@ _FRAMES: list[tuple[str, str]] = [
     (r"i(?:'d| would)(?: really)? (?:love|like) for ", ""),
     (r"i(?:'d| would)(?: really)? be (?:grateful|glad|happy|thankful) if (?:you "
      r"(?:could |would |can )?)?", ""),
+    (r"i (?:was|am|'m) wondering if you (?:could|would|can|might) ", ""),
+    (r"i wonder if you (?:could|would|can|might) ", ""),
     (r"how about ", ""),
     (r"what about ", ""),
     (r"why don't you ", ""),
@@ -109,7 +112,7 @@ _FILLERS = ("uh", "um", "er", "erm", "uhm", "hmm", "ah")
 _SEPARATORS = SEPARATORS
 #: words that carry no meaning wherever they are said ("should really be")
 _ADVERBS = {"really", "just", "definitely", "possibly", "kindly", "quickly", "carefully",
-            "gently", "simply"}  # fmt: skip
+            "gently", "simply", "terribly", "awfully", "ever", "please", "pls", "plz"}  # fmt: skip
 #: the words of "the apple goes on the table": an objective said without a verb
 _PLACED = {"goes", "go", "belongs", "ends", "end"}
 
@@ -303,13 +306,19 @@ class _Rephraser:
         text = re.sub(r"\b(?:and )?(?:after|once|when) (?:you've|you have|you're|you are) "
                       r"(?:done|finished)(?: with)? (?:that|this|it)\b|\b(?:and )?after doing "
                       r"(?:that|this)\b", "then", text)  # fmt: skip
+        if re.search(r"\bfollowed by(?: ,| ;)*$", text):
+            raise self.fail("'followed by' ends the command: say what follows it")
         text = re.sub(r"\bfollowed by\b", "then", text)
         found = re.search(r"(.+?) (?:, but before that|, before that|, but first) (.+)", text)
         if found:
-            text = f"first {found.group(2)} , then {found.group(1)}"
+            later, first = found.group(1).split(), found.group(2).split()
+            text = text_of(["first", *placed_back(first, later), ",", "then", *later])
         words = text.split()
         for i, word in enumerate(words):
-            if word not in ("before", "after", "once") or (word == "once" and i > 0):
+            said_by_you = i + 1 < len(words) and words[i + 1] in ("you've", "you", "you're")
+            if word not in ("before", "after", "once") or (
+                word == "once" and i and not said_by_you
+            ):
                 continue
             if i + 1 < len(words) and words[i + 1] in ("that", "this", "which"):
                 continue  # "after that": a separator

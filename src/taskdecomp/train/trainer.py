@@ -10,6 +10,8 @@ Holds:
         ``keep_best`` makes the run's policy. ``resume=True`` continues a killed run from
         its last checkpoint.
     load_model -- a finished run's config and model.
+    check_run_folder -- what train refuses of a run's folder (nothing to resume, a folder in
+        the way), said before the task is resolved.
     RunError -- a run folder that exists, or has nothing to resume.
 
 The jobs during training are callbacks (:mod:`taskdecomp.train.callbacks`), the checkpoint
@@ -20,6 +22,7 @@ algorithms :mod:`taskdecomp.train.backends`.
 from __future__ import annotations
 
 import csv
+import glob
 import shutil
 from pathlib import Path
 
@@ -40,6 +43,7 @@ __all__ = [
     "EVAL_COLUMNS",
     "GreedyCheck",
     "RunError",
+    "check_run_folder",
     "evaluate",
     "load_model",
     "train",
@@ -79,10 +83,19 @@ def _check_run_dir(config: TrainConfig, run_dir: Path, resume: bool, force: bool
     return None
 
 
+def check_run_folder(config: TrainConfig, run_dir: Path, resume: bool, force: bool) -> None:
+    """RunError for what train would refuse of ``run_dir``, before any work (train checks
+    again once the run is its own)."""
+    if run_dir.exists() and not run_dir.is_dir():
+        raise RunError(f"{run_dir} is a file, not a run folder; choose another --runs-dir")
+    _check_run_dir(config, run_dir, resume, force)
+
+
 def _refuse_changed_scene(config: TrainConfig, run_dir: Path) -> None:
     """A run of these very settings beside ``run_dir`` is the run to resume, but the scene
     file's text changed since (a run's folder is named by its scene's hash): say so."""
-    for other in sorted(run_dir.parent.glob(f"{config.label}__seed{config.seed}__*")):
+    stem = run_dir.name.rsplit("__", 1)[0]  # scene[-task]__label__seedN, without the hash
+    for other in sorted(run_dir.parent.glob(f"{glob.escape(stem)}__*")):
         try:
             same = read_run_config(other).to_dict() == config.to_dict()
         except TaskdecompError:
@@ -212,18 +225,28 @@ def train(
         summary["guard_released"] = run.guard.released
     if config.keep_best:
         summary["kept"] = "last update" if policy is model else "best check"
+
+    def final(title: str) -> str | None:  # a bar per evaluation after training's
+        return f"evaluation of {title}" if progress else None
+
     if config.eval_episodes:
-        summary["evaluation"] = evaluate(config, policy, config.eval_episodes, problem)
+        summary["evaluation"] = evaluate(
+            config, policy, config.eval_episodes, problem, progress=final("model.zip")
+        )
     if run.best is not None:
         summary["best"] = run.best
     if run.best is not None and config.eval_episodes:  # the policy model.zip is not
         if not config.keep_best:
             best = backend.cls.load(run_dir / "best_model.zip", device="cpu")
-            summary["evaluation_best"] = evaluate(config, best, config.eval_episodes, problem)
+            summary["evaluation_best"] = evaluate(
+                config, best, config.eval_episodes, problem, progress=final("best_model.zip")
+            )
         elif policy is model:
             summary["evaluation_last"] = summary["evaluation"]
         else:
-            summary["evaluation_last"] = evaluate(config, model, config.eval_episodes, problem)
+            summary["evaluation_last"] = evaluate(
+                config, model, config.eval_episodes, problem, progress=final("last_model.zip")
+            )
     write_json(run_dir / "summary.json", summary)
     return summary
 
