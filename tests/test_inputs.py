@@ -42,6 +42,36 @@ def test_yaml_nested_thousands_deep_is_refused_at_once_not_by_recursion():
     assert time.perf_counter() - started < 5
 
 
+def test_libyaml_and_pythons_parser_read_alike_and_refuse_alike(monkeypatch):
+    from taskdecomp import inputs
+    from taskdecomp.scene.loader import MULTILINE, scene_text
+
+    if inputs._C_LOADER is None:
+        pytest.skip("this PyYAML has no libyaml")
+    good = [scene_text(name) for name in ("easy", "medium", "hard")]
+    bad = [
+        "a: [1\n",
+        "a: &x 1\nb: *x\n",
+        "a: 1\n" + _nested(MAX_DEPTH + 1),
+        _nested(200_000),  # libyaml's composer, recursing in C, crashes on this
+        "a:\n  b: 1\n c: 2\n",
+        "a: 1\na: 2\n",
+    ]
+    assert all(inputs._read_fast(text) is not None for text in good)
+    assert all(inputs._read_fast(text) is None for text in bad[:4])
+
+    def read(text: str) -> object:
+        try:
+            return load_yaml(text, "f.yaml", multiline=MULTILINE)[0]
+        except InputError as error:
+            return str(error)
+
+    by_libyaml = [read(text) for text in good + bad]
+    monkeypatch.setattr(inputs, "_C_LOADER", None)
+    assert [read(text) for text in good + bad] == by_libyaml
+    assert all(isinstance(said, str) for said in by_libyaml[len(good) :])
+
+
 @pytest.mark.parametrize(
     ("key", "said"),
     [("1", "as a number"), ("2.5", "as a number"), ("~", "as null"), ("null", "as null"),
