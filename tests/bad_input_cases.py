@@ -33,6 +33,7 @@ class Outcome:
     stderr: str
     seconds: float
     files_left: tuple[str, ...]
+    files_lost: tuple[str, ...] = ()  # changed or removed
 
     @property
     def kind(self) -> str:
@@ -56,6 +57,12 @@ def cases() -> list[Case]:
         found.append(
             Case(f"cli{number:03d}:{' '.join(args)[:60]}", args, entry["exit"], entry["says"])
         )
+    # issue 31's output paths and faults (their own file)
+    for number, entry in enumerate(yaml.safe_load((DATA / "bad_outputs.yaml").read_text())):
+        args = tuple(str(a) for a in entry["args"])
+        found.append(
+            Case(f"out{number:03d}:{' '.join(args)[:60]}", args, entry["exit"], entry["says"])
+        )
     return found
 
 
@@ -70,10 +77,54 @@ def make_fixtures(tmp: Path) -> None:
     (broken / "log.csv").write_text("update,frames\n")
     medium = (Path(__file__).parents[1] / "src/taskdecomp/scene/scenes/medium.yaml").read_text()
     (tmp / "blocked.yaml").write_text(medium.replace("#..D.#\n  #.T#.#", "#.TD.#\n  #..#.#"))
+    make_output_fixtures(tmp)
+
+
+LOG = "update,frames,fps,seconds,episodes,return_mean,success_rate\n1,2048,900,2.2,4,50,0.5\n"
+
+
+def _fake_run(run: Path, log: str = LOG) -> None:
+    import json
+
+    from taskdecomp.train.config import TrainConfig
+
+    run.mkdir(parents=True)
+    (run / "config.json").write_text(json.dumps(TrainConfig(scene="medium").to_dict()))
+    (run / "log.csv").write_text(log)
+
+
+def make_output_fixtures(tmp: Path) -> None:
+    """The fixtures of bad_outputs.yaml: runs, a project, a user's folders, a FIFO, a link."""
+    import os
+
+    _fake_run(tmp / "runs" / "run1")
+    _fake_run(tmp / "project" / "runs" / "run1")
+    (tmp / "project" / "notes.txt").write_text("a user's notes\n")
+    (tmp / "docs").mkdir()
+    (tmp / "docs" / "thesis.txt").write_text("a user's thesis\n")
+    (tmp / "pddl").mkdir()
+    (tmp / "pddl" / "domain.pddl").write_text("(define (domain mine))\n")
+    os.mkfifo(tmp / "fifo")
+    (tmp / "dangling").symlink_to("nowhere")
+    medium = (Path(__file__).parents[1] / "src/taskdecomp/scene/scenes/medium.yaml").read_text()
+    (tmp / "scene.yaml").write_text(medium)
+    _fake_run(tmp / "damaged" / "cut")
+    (tmp / "damaged" / "cut" / "summary.json").write_text('{"run": "cut", "fra')
+    _fake_run(tmp / "damaged" / "words", LOG.replace("2048,900", "many,fast"))
+
+
+class _Expired(BaseException):
+    """A case ran past SECONDS."""
 
 
 def _files(tmp: Path) -> set[str]:
     return {str(p.relative_to(tmp)) for p in tmp.rglob("*")}
+
+
+def _contents(tmp: Path) -> dict[str, bytes]:
+    """Every regular file under ``tmp`` with its bytes (a FIFO is never opened)."""
+    return {str(p.relative_to(tmp)): p.read_bytes() for p in tmp.rglob("*")
+            if p.is_file() and not p.is_symlink()}  # fmt: skip
 
 
 def run(case: Case, tmp: Path) -> Outcome:
@@ -82,10 +133,11 @@ def run(case: Case, tmp: Path) -> Outcome:
 
     args = [a.replace("{tmp}", str(tmp)).replace("{bad}", str(BAD)) for a in case.args]
     before = _files(tmp)
+    contents = _contents(tmp)
     stderr = io.StringIO()
 
     def expire(signum, frame):
-        raise TimeoutError
+        raise _Expired  # not an OSError (as TimeoutError is), which main would catch
 
     previous = signal.signal(signal.SIGALRM, expire)
     signal.alarm(SECONDS)
@@ -97,10 +149,12 @@ def run(case: Case, tmp: Path) -> Outcome:
                 status = main(args)
             except SystemExit as done:  # argparse
                 status = done.code if isinstance(done.code, int) else 2
-    except TimeoutError:
+    except _Expired:
         status = None
     finally:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, previous)
     left = tuple(sorted(_files(tmp) - before))
-    return Outcome(status, stderr.getvalue(), time.perf_counter() - started, left)
+    now = _contents(tmp)
+    lost = tuple(sorted(name for name, data in contents.items() if now.get(name) != data))
+    return Outcome(status, stderr.getvalue(), time.perf_counter() - started, left, lost)

@@ -10,7 +10,7 @@ import pytest
 SRC = Path(__file__).parents[1] / "src" / "taskdecomp"
 #: lowest first; a module may import its own layer and the ones below it
 LAYERS = [
-    {"errors", "files", "reward_names"},
+    {"errors", "files", "outputs", "cachefile", "reward_names"},
     {"scene"},
     {"task", "spec", "registry"},
     {"simulator"},

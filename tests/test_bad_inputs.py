@@ -21,7 +21,9 @@ def test_a_bad_input_is_refused_in_one_line_leaving_nothing(case, tmp_path, monk
     outcome = corpus.run(case, tmp_path)
     assert outcome.kind == "refused", (outcome.kind, outcome.stderr)
     assert outcome.status == case.exit, outcome.stderr
-    assert case.says and case.says in outcome.stderr, outcome.stderr
+    says = case.says.replace("{tmp}", str(tmp_path))
+    assert says and says in outcome.stderr, outcome.stderr
     assert outcome.files_left == ()
+    assert outcome.files_lost == ()
     ours = [line for line in outcome.stderr.splitlines() if line.startswith("taskdecomp: error:")]
     assert len(ours) == 1 or "usage:" in outcome.stderr  # argparse prints its usage first

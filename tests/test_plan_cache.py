@@ -54,6 +54,11 @@ def _entry(cache):
     return path
 
 
+def _payload(path):
+    """An entry's JSON (after its header line: format, key, digest)."""
+    return json.loads(path.read_bytes().split(b"\n", 1)[1])
+
+
 @pytest.mark.parametrize(
     "damage",
     [
@@ -62,18 +67,39 @@ def _entry(cache):
         json.dumps({"format": "taskdecomp-plan/1"}),
         "subtasks-naming-a-missing-thing",
         "plan-not-a-list",
+        "no-optimal",
+        "another-scenes-plan",
+        "header-only",
+        "cut-in-half",
+        "body-changed",
         b"\xff\xfe",
     ],
 )
 def test_a_damaged_entry_is_planned_again_and_replaced(damage, tmp_path, monkeypatch, capsys):
+    from taskdecomp.cachefile import write_entry
+
     monkeypatch.setenv("TASKDECOMP_CACHE", str(tmp_path))
     assert main(["plan", "medium", "--json", str(tmp_path / "a.json")]) == 0
     path = _entry(tmp_path)
-    good = json.loads(path.read_text())
+    good, raw = _payload(path), path.read_bytes()
+
+    def forged(data: dict) -> None:  # a whole entry of this key (header and digest right)
+        write_entry(path, path.stem, json.dumps(data).encode())
+
     if damage == "subtasks-naming-a-missing-thing":
-        path.write_text(json.dumps({**good, "subtasks": [{"verb": "take", "object": "piano"}]}))
+        forged({**good, "subtasks": [{"verb": "take", "object": "piano"}]})
     elif damage == "plan-not-a-list":
-        path.write_text(json.dumps({**good, "plan": "go east"}))
+        forged({**good, "plan": "go east"})
+    elif damage == "no-optimal":  # a KeyError in the trainer's resolve before
+        forged({key: value for key, value in good.items() if key != "optimal"})
+    elif damage == "another-scenes-plan":
+        forged({**good, "scene": "easy"})
+    elif damage == "header-only":
+        path.write_bytes(raw.split(b"\n", 1)[0] + b"\n")
+    elif damage == "cut-in-half":
+        path.write_bytes(raw[: len(raw) // 2])
+    elif damage == "body-changed":
+        path.write_bytes(raw.replace(b"open fridge", b"open drawer", 1))
     elif isinstance(damage, bytes):
         path.write_bytes(damage)
     else:
@@ -82,9 +108,27 @@ def test_a_damaged_entry_is_planned_again_and_replaced(damage, tmp_path, monkeyp
     assert main(["plan", "medium", "--json", str(tmp_path / "b.json")]) == 0
     out = capsys.readouterr().out
     assert "read from the plan cache" not in out and "plan from optimal search: 6 commands" in out
-    assert json.loads(path.read_text()) == json.loads((tmp_path / "b.json").read_text())
+    assert _payload(path) == json.loads((tmp_path / "b.json").read_text())
     assert main(["plan", "medium"]) == 0
     assert "read from the plan cache" in capsys.readouterr().out
+
+
+def test_another_scenes_valid_entry_under_this_key_is_planned_again(tmp_path, monkeypatch):
+    from taskdecomp.planner.cache import cached_plan
+    from taskdecomp.scene import load_scene
+    from taskdecomp.task import default_task
+
+    monkeypatch.setenv("TASKDECOMP_CACHE", str(tmp_path))
+    medium, easy = load_scene("medium"), load_scene("easy")
+    cached_plan(medium, (default_task(medium),))
+    cached_plan(easy, (default_task(easy),))
+    plans = sorted((tmp_path / "plans").iterdir())
+    (medium_entry,) = [p for p in plans if p.name.startswith("medium-")]
+    (easy_entry,) = [p for p in plans if p.name.startswith("easy-")]
+    medium_entry.write_bytes(easy_entry.read_bytes())  # easy's whole entry, under medium's key
+    data = cached_plan(medium, (default_task(medium),))
+    assert data["scene"] == "medium" and data["plan"][0] == "open door"
+    assert _payload(medium_entry)["scene"] == "medium"
 
 
 def test_the_cached_plan_is_the_plan_and_a_smaller_budget_plans_again(tmp_path, monkeypatch):

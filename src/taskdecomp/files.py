@@ -2,6 +2,8 @@
 
 Holds:
     write_atomically -- ``write(tmp)`` into a temporary file beside ``path``, then rename.
+    RunLock -- the lock of a run folder: one process at a time trains in it.
+    named -- an operating-system error that names the file it was about.
     write_json -- the same for a JSON document.
     source_digest -- a hash of the source files of some of taskdecomp's packages, for cache
         keys that must change when the code that made an entry does.
@@ -14,16 +16,21 @@ Holds:
 
 from __future__ import annotations
 
+import contextlib
+import errno
 import functools
 import hashlib
 import json
 import os
 import re
 import tempfile
+import time
 from collections.abc import Callable
 from pathlib import Path
 
 __all__ = [
+    "RunLock",
+    "named",
     "read_document",
     "safe_slug",
     "size_limit",
@@ -34,23 +41,50 @@ __all__ = [
 ]
 
 
-def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
-    """Call ``write(tmp_path)`` and move the result to ``path`` only if it succeeded."""
+def write_atomically(path: Path, write: Callable[[Path], object], overwrite: bool = True) -> None:
+    """Call ``write(tmp_path)`` and move the result to ``path`` only if it succeeded.
+
+    A link is followed (its target is written); a device or other special file is never
+    replaced; without ``overwrite`` an existing file is not replaced either (FileExistsError).
+    An operating-system error names ``path``.
+    """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
-    os.close(handle)
+    if path.is_symlink():
+        path = Path(os.path.realpath(path))
+    if path.exists() and not path.is_file():
+        raise IsADirectoryError(errno.EISDIR, "not a regular file, never replaced", str(path))
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        handle, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=path.suffix)
+        os.close(handle)
+    except OSError as error:
+        raise named(error, path) from error
     try:
         write(Path(tmp))
         os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes it private; results are for reading
-        os.replace(tmp, path)
+        if overwrite:
+            os.replace(tmp, path)
+        else:
+            os.link(tmp, path)  # fails if the path appeared meanwhile: nothing replaced
+            os.unlink(tmp)
+    except OSError as error:
+        Path(tmp).unlink(missing_ok=True)
+        raise named(error, path) from error
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
 
 
-def write_json(path: Path, data, indent: int = 2) -> None:
-    write_atomically(path, lambda tmp: tmp.write_text(json.dumps(data, indent=indent) + "\n"))
+def named(error: OSError, path: Path | str) -> OSError:
+    """``error`` naming ``path`` if it names no file (a write's EFBIG, ENOSPC)."""
+    if error.filename is not None:
+        return error
+    return type(error)(error.errno, error.strerror or str(error), str(path))
+
+
+def write_json(path: Path, data, indent: int = 2, overwrite: bool = True) -> None:
+    text = json.dumps(data, indent=indent) + "\n"
+    write_atomically(path, lambda tmp: tmp.write_text(text), overwrite)
 
 
 @functools.cache
@@ -111,3 +145,66 @@ def read_document(path: Path, fmt: str, error: type[Exception], what: str, fix: 
     if not isinstance(data, dict) or data.get("format") != fmt:
         raise error(f"{path}: field 'format' must be '{fmt}'" + (f"; {fix}" if fix else ""))
     return data
+
+
+class RunLock:
+    """An exclusive lock on a run folder (``.lock`` in it, holding the holder's pid),
+    released when the process ends however it ends (a kill included): flock's."""
+
+    NAME = ".lock"
+
+    def __init__(self, folder: Path):
+        self.folder = Path(folder)
+        self.path = self.folder / self.NAME
+        self.handle: int | None = None
+
+    def acquire(self, wait: float = 2.0) -> bool:
+        """Take the lock (making the folder if needed), waiting up to ``wait`` seconds (the
+        worker processes of a killed holder end meanwhile); False if another holds it."""
+        import fcntl
+
+        self.folder.mkdir(parents=True, exist_ok=True)
+        handle = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        deadline = time.monotonic() + wait
+        while True:
+            try:
+                fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except BlockingIOError:
+                if time.monotonic() > deadline:
+                    os.close(handle)
+                    return False
+                time.sleep(0.1)
+        os.ftruncate(handle, 0)
+        os.write(handle, f"{os.getpid()}\n".encode())
+        self.handle = handle
+        _HELD.add(handle)
+        return True
+
+    def holder(self) -> str:
+        """The pid written by the holder ('?' if unreadable)."""
+        try:
+            return self.path.read_text().strip() or "?"
+        except OSError:
+            return "?"
+
+    def release(self) -> None:
+        if self.handle is not None:
+            _HELD.discard(self.handle)
+            os.close(self.handle)  # closing the last descriptor releases the lock
+            self.handle = None
+
+
+#: the descriptors of the locks this process holds: a forked child (a rollout worker)
+#: closes its copies, so that the lock ends with its holder
+_HELD: set[int] = set()
+
+
+def _close_held_in_child() -> None:
+    for handle in list(_HELD):
+        with contextlib.suppress(OSError):
+            os.close(handle)
+    _HELD.clear()
+
+
+os.register_at_fork(after_in_child=_close_held_in_child)

@@ -32,8 +32,9 @@ from textworld.generator.game import Event, Game, GameOptions, Quest
 from textworld.generator.text_grammar import Grammar
 
 from taskdecomp.abstraction.knowledge import knowledge_base, logic_digest
+from taskdecomp.cachefile import cache_root, read_entry, read_files, write_entry, write_files
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.files import safe_slug, source_digest, write_atomically
+from taskdecomp.files import named, safe_slug, source_digest
 from taskdecomp.scene.model import Scene
 from taskdecomp.task.model import Task
 
@@ -142,39 +143,50 @@ def _grammar_files(options: GameOptions) -> list[str]:
     return sorted(files + glob.glob(os.path.join(options.kb.text_grammars_path, theme)))
 
 
-def _grammar_cache(files: list[str]) -> Path:
+def _grammar_cache(files: list[str]) -> tuple[Path, str]:
     digest = hashlib.sha256(textworld.__version__.encode())
     for name in files:
         digest.update(name.encode() + b"\0" + Path(name).read_bytes())
-    return cache_dir() / "grammar" / f"text-grammar-{digest.hexdigest()[:16]}.pickle"
+    key = f"text-grammar-{digest.hexdigest()[:16]}"
+    return cache_dir() / "grammar" / f"{key}.pickle", key
+
+
+def _parse_grammar(files: list[str]):
+    def parse(payload: bytes) -> dict:
+        from textworld.textgen import TextGrammar
+
+        parsed = pickle.loads(payload)  # our own cache's file, its digest checked
+        if not isinstance(parsed, dict) or not set(files) <= set(parsed):
+            raise ValueError("not the grammar of these files")
+        if not all(isinstance(parsed[name], TextGrammar) for name in files):
+            raise ValueError("not TextWorld's parsed grammars")
+        return parsed
+
+    return parse
 
 
 def _load_grammar(files: list[str]) -> None:
     """TextWorld parses its text grammar (names and descriptions) once per process, about
     two seconds: the parsed grammar is kept in the cache, by its files' content, and read
-    back here; a damaged entry is parsed again."""
+    back here through the checked loader; a damaged entry is parsed again."""
     if all(name in Grammar._cache for name in files):
         return
-    try:
-        parsed = pickle.loads(_grammar_cache(files).read_bytes())  # our own cache's file
-    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError):
-        return
-    if isinstance(parsed, dict) and set(files) <= set(parsed):
+    path, key = _grammar_cache(files)
+    parsed = read_entry(path, key, _parse_grammar(files))
+    if parsed is not None:
         Grammar._cache.update({name: parsed[name] for name in files})
 
 
 def _keep_grammar(files: list[str]) -> None:
-    path = _grammar_cache(files)
+    path, key = _grammar_cache(files)
     if path.exists() or not all(name in Grammar._cache for name in files):
         return
-    parsed = pickle.dumps({name: Grammar._cache[name] for name in files})
-    write_atomically(path, lambda tmp: tmp.write_bytes(parsed))
+    write_entry(path, key, pickle.dumps({name: Grammar._cache[name] for name in files}))
 
 
 def cache_dir() -> Path:
     """Where compiled games are kept: $TASKDECOMP_CACHE, else ~/.cache/taskdecomp."""
-    root = os.environ.get("TASKDECOMP_CACHE") or Path.home() / ".cache" / "taskdecomp"
-    return Path(root)
+    return cache_root()
 
 
 def content_key(scene: Scene, tasks: tuple[Task, ...]) -> str:
@@ -221,14 +233,23 @@ def compile_game(
     folder = Path(folder) if folder is not None else cache_dir() / "games"
     stem = f"{safe_slug(scene.name)}-{content_key(scene, tasks)}"
     json_path, z8_path = folder / f"{stem}.json", folder / f"{stem}.z8"
-    if not (json_path.is_file() and z8_path.is_file()):
-        folder.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryDirectory(dir=folder, prefix=".compile-") as tmp:
-            assert text_game.maker is not None  # build_game keeps it
-            with _home(Path(tmp)):  # the Inform7 compiler writes $HOME/Inform: keep it here
-                tmp_z8 = text_game.maker.compile(str(Path(tmp) / f"{stem}.z8"))
-            text_game.game.save(str(Path(tmp) / f"{stem}.json"))
-            os.replace(Path(tmp) / f"{stem}.json", json_path)
-            os.replace(tmp_z8, z8_path)
+    manifest = folder / f"{stem}.sha256"
+    if not read_files(manifest, stem, [json_path, z8_path]):  # missing, cut or changed
+        try:
+            folder.mkdir(parents=True, exist_ok=True)
+            _compile(text_game, folder, stem, json_path, z8_path)
+        except OSError as error:
+            raise named(error, folder) from error
+        write_files(manifest, stem, [json_path, z8_path])
     text_game.json_path, text_game.z8_path = json_path, z8_path
     return text_game
+
+
+def _compile(text_game: TextGame, folder: Path, stem: str, json_path: Path, z8_path: Path):
+    with tempfile.TemporaryDirectory(dir=folder, prefix=".compile-") as tmp:
+        assert text_game.maker is not None  # build_game keeps it
+        with _home(Path(tmp)):  # the Inform7 compiler writes $HOME/Inform: keep it here
+            tmp_z8 = text_game.maker.compile(str(Path(tmp) / f"{stem}.z8"))
+        text_game.game.save(str(Path(tmp) / f"{stem}.json"))
+        os.replace(Path(tmp) / f"{stem}.json", json_path)
+        os.replace(tmp_z8, z8_path)

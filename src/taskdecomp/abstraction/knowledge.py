@@ -56,17 +56,13 @@ def knowledge_base() -> KnowledgeBase:
     """TextWorld's knowledge base with one-object hands (cached for the process, and parsed
     once per content of its logic files: the parsed base is kept in the cache folder, read
     back with checks, and parsed again when the entry is missing or damaged)."""
-    from taskdecomp.abstraction.game import cache_dir
-    from taskdecomp.files import write_atomically
+    from taskdecomp.cachefile import cache_root, read_entry, write_entry
 
-    kept = cache_dir() / "logic" / f"kb-{textworld.__version__}-{logic_digest()}.pickle"
-    try:
-        found = pickle.loads(kept.read_bytes())  # our own cache's file, checked below
-        if isinstance(found, KnowledgeBase) and set(RULES) <= set(found.rules):
-            return found
-    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError,
-            ValueError, IndexError):  # fmt: skip
-        pass
+    key = f"kb-{textworld.__version__}-{logic_digest()}"
+    kept = cache_root() / "logic" / f"{key}.pickle"
+    found = read_entry(kept, key, _parse_base)
+    if found is not None:
+        return found
     folder = Path(tempfile.mkdtemp(prefix="taskdecomp-logic-"))
     try:
         for path in _logic_files():
@@ -74,12 +70,15 @@ def knowledge_base() -> KnowledgeBase:
         built = KnowledgeBase.load(logic_path=str(folder))
     finally:
         shutil.rmtree(folder, ignore_errors=True)
-    try:
-        data = pickle.dumps(built)
-        write_atomically(kept, lambda tmp: tmp.write_bytes(data))
-    except OSError:
-        pass  # a cache that cannot be written is skipped
+    write_entry(kept, key, pickle.dumps(built))  # a cache that cannot be written is skipped
     return built
+
+
+def _parse_base(payload: bytes) -> KnowledgeBase:
+    found = pickle.loads(payload)  # our own cache's file, its digest checked
+    if not isinstance(found, KnowledgeBase) or not set(RULES) <= set(found.rules):
+        raise ValueError("not our knowledge base")
+    return found
 
 
 #: rules the one-hand inventory defines, which a kept base must have

@@ -39,6 +39,13 @@ def play(
             command = ask("> ").strip()
         except EOFError:
             break
+        except UnicodeDecodeError:
+            say("(that line is not UTF-8 text; type the command again)")
+            continue
+        if not command.isprintable() or "\ufffd" in command:
+            say("(a command is printable text: that line holds control characters, a NUL or "
+                "bytes that are not UTF-8; type it again)")  # fmt: skip
+            continue
         if command in ("quit", "exit", "q"):
             break
         if command == "help":

@@ -97,7 +97,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"taskdecomp: error: {error}", file=sys.stderr)
         return 2
     except OSError as error:  # the disk, not the input: full, read-only, gone
-        print(f"taskdecomp: error: {error}", file=sys.stderr)
+        from taskdecomp.cachefile import describe_os_error
+
+        print(f"taskdecomp: error: {describe_os_error(error)}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("taskdecomp: interrupted", file=sys.stderr)

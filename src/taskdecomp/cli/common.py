@@ -3,23 +3,19 @@
 Holds:
     add_task_arguments, tasks_from -- SCENE [TEXT] or --object/--support/--room -> tasks.
     read_command -- a command in words -> its Reading, printed, near misses confirmed.
-    refuse_existing -- an output path that exists, without --force.
     add_config_arguments, config_from -- one flag per TrainConfig field, and back.
     add_backend_arguments -- where a grid's runs go (local workers or Ray).
     bounded_int, SEED -- argparse types for whole numbers in a range.
-    output_file, output_folder -- output paths checked before any work starts.
+    output_file, output_folder, reads_of -- output paths checked before any work starts.
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
-import os
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
-
-from taskdecomp.errors import TaskdecompError
 
 if TYPE_CHECKING:  # the command modules import what they use when they run (`--help` is fast)
     from taskdecomp.scene import Scene
@@ -34,8 +30,8 @@ __all__ = [
     "add_task_arguments",
     "add_yes_argument",
     "read_command",
+    "reads_of",
     "config_from",
-    "refuse_existing",
     "tasks_from",
 ]
 
@@ -143,11 +139,6 @@ def tasks_from(args: argparse.Namespace, scene: Scene, menu: bool = False, every
     return default_tasks(scene) if every else [default_task(scene)]
 
 
-def refuse_existing(path: Path | None, force: bool) -> None:
-    if path is not None and path.exists() and not force:
-        raise TaskdecompError(f"{path} exists; choose another path or pass --force to replace it")
-
-
 def add_config_arguments(parser: argparse.ArgumentParser, skip=()) -> None:
     """One flag per TrainConfig field, its help from the field's description."""
     from taskdecomp.train.config import TrainConfig
@@ -214,43 +205,23 @@ def bounded_int(low: int, high: int):
 SEED = bounded_int(0, 2**32 - 1)
 
 
-def _nearest_existing(path: Path) -> Path:
-    path = path.absolute()
-    while not path.exists():
-        path = path.parent
-    return path
+def reads_of(**paths: str | None) -> list[tuple[str, str]]:
+    """The files and folders a command reads, by flag (a bundled scene's name is none)."""
+    return [(flag, text) for flag, text in paths.items() if text and Path(text).exists()]
 
 
-def _check_writable_parent(path: Path, what: str) -> None:
-    base = _nearest_existing(path.parent)
-    if not base.is_dir():
-        raise TaskdecompError(f"{what} {path}: {base} is a file, not a folder; choose another path")
-    if not os.access(base, os.W_OK):
-        raise TaskdecompError(f"{what} {path}: cannot write in {base}; choose another path")
+def output_file(text: str | None, force: bool, what: str = "output", reads=()) -> Path | None:
+    """An output file path checked before any work (:class:`taskdecomp.outputs.Outputs`):
+    not a folder or a device, not an existing file unless ``force``, not a file the
+    command reads, in a folder that can be written."""
+    from taskdecomp.outputs import Outputs
+
+    return Outputs(force, reads).file(text, what)
 
 
-def output_file(text: str | None, force: bool, what: str = "output") -> Path | None:
-    """An output file path checked before any work: not a folder, not an existing file unless
-    ``force``, in a folder that can be written."""
-    if text is None:
-        return None
-    path = Path(text)
-    if path.is_dir():
-        raise TaskdecompError(f"{what} {path} is a folder; give the path of a file")
-    refuse_existing(path, force)
-    _check_writable_parent(path, what)
-    return path
-
-
-def output_folder(text: str, what: str = "output folder") -> Path:
+def output_folder(text: str, what: str = "output folder", reads=()) -> Path:
     """A folder to write into, checked before any work: a folder if it exists, else one that
-    can be made."""
-    path = Path(text)
-    if path.exists() and not path.is_dir():
-        raise TaskdecompError(f"{what} {path} is a file, not a folder; choose another path")
-    if path.exists():
-        if not os.access(path, os.W_OK):
-            raise TaskdecompError(f"{what} {path}: cannot write in it; choose another path")
-    else:
-        _check_writable_parent(path, what)
-    return path
+    can be made; not a folder the command reads or one above it."""
+    from taskdecomp.outputs import Outputs
+
+    return Outputs(False, reads).folder(text, what, claim=False)

@@ -5,10 +5,17 @@ from __future__ import annotations
 
 import argparse
 import shutil
+import sys
 from importlib import resources
 from pathlib import Path
 
-from taskdecomp.cli.common import SEED, add_backend_arguments, bounded_int, output_folder
+from taskdecomp.cli.common import (
+    SEED,
+    add_backend_arguments,
+    bounded_int,
+    output_folder,
+    reads_of,
+)
 from taskdecomp.errors import TaskdecompError
 
 __all__ = ["add_commands", "reproduction_configs"]
@@ -49,14 +56,26 @@ def _run_experiment(configs, runs_dir: Path, args, report_dir: Path | None, titl
         return 0
     run_grid(configs, runs_dir, backend=args.backend, workers=args.workers, address=args.address)
     if report_dir is not None:
-        print(f"report: {build_report(runs_dir, report_dir, title)}")
+        force = getattr(args, "report_force", False)
+        print(f"report: {build_report(runs_dir, report_dir, title, force=force, say=_note)}")
     return 0
+
+
+def _report_folder(text: str, flag: str, runs_dir: Path, force: bool, grid=None) -> Path:
+    """A report's folder checked before any work: not the runs folder or one above it
+    (nor the grid file's), and another folder than a report's only with ``force``."""
+    from taskdecomp.outputs import Outputs
+
+    reads = reads_of(RUNS_DIR=str(runs_dir), grid=grid) or [("RUNS_DIR", str(runs_dir))]
+    return Outputs(force, reads).report_folder(text, flag)
 
 
 def _cmd_experiment(args: argparse.Namespace) -> int:
     grid = _grid_from(args)
     runs_dir = output_folder(args.runs_dir, "--runs-dir")
-    report = output_folder(args.report, "--report") if args.report else runs_dir / "report"
+    report = _report_folder(args.report or str(runs_dir / "report"), "--report", runs_dir,
+                            args.force, args.grid)  # fmt: skip
+    args.report_force = args.force
     return _run_experiment(grid.configs(), runs_dir, args, report, grid.title)
 
 
@@ -66,9 +85,13 @@ def _cmd_report(args: argparse.Namespace) -> int:
     runs_dir = Path(args.runs_dir)
     if not runs_dir.is_dir():
         raise TaskdecompError(f"{runs_dir}: not a folder of runs; give the --runs-dir of a run")
-    out = output_folder(args.out, "--out")
-    print(f"report: {build_report(runs_dir, out, args.title)}")
+    out = _report_folder(args.out, "--out", runs_dir, args.force)
+    print(f"report: {build_report(runs_dir, out, args.title, force=args.force, say=_note)}")
     return 0
+
+
+def _note(line: str) -> None:
+    print(f"taskdecomp: note: {line}", file=sys.stderr)
 
 
 def _cmd_demo(args: argparse.Namespace) -> int:
@@ -88,11 +111,16 @@ def _cmd_demo(args: argparse.Namespace) -> int:
     for check in report.checks:
         print(check.line())
     runs_dir = output_folder(args.runs_dir, "--runs-dir")
-    report_dir = output_folder(args.report, "--report")
-    if args.force and runs_dir.exists():
-        shutil.rmtree(runs_dir)
+    report_dir = _report_folder(args.report, "--report", runs_dir, False)
+    args.report_force = False
     grid = Grid.of(("medium",), ("dense", "sparse"), (None,), (1,),
                    {"frames": args.frames, "stop_when_solved": 10})  # fmt: skip
+    if args.force:  # the demo's own runs, nothing else of the runs folder
+        from taskdecomp.experiments.runner import plan_runs
+
+        for _, run_dir, _ in plan_runs(grid.configs(), runs_dir):
+            if (run_dir / "config.json").is_file():
+                shutil.rmtree(run_dir)
     print(
         "training PPO + LSTM with the dense and the sparse reward, "
         f"{args.frames:,} frames at most each"
@@ -123,6 +151,7 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
             folders.setdefault(grid.publish, []).append(name)
     output_folder(args.runs_dir, "--runs-dir")
     output_folder(args.publish, "--publish")
+    args.report_force = False
     for folder, names in folders.items():
         configs = [c for name in names for c in reproduction_configs(tuple(args.seeds), name)]
         publish = Path(args.publish) / folder
@@ -144,7 +173,8 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
             continue
         keys = {identity_key(c) for c in configs}
         print(f"copied {compact_copy(runs_dir, logs, keys)} runs' logs to {logs}")
-        print(f"report: {build_report(logs, publish / 'report', grids[names[0]].title)}")
+        report = build_report(logs, publish / "report", grids[names[0]].title, say=_note)
+        print(f"report: {report}")
     return 0
 
 
@@ -176,13 +206,21 @@ def add_commands(commands) -> None:
     experiment.add_argument("--runs-dir", default="runs/experiment")
     experiment.add_argument("--report", help="report folder (default RUNS_DIR/report)")
     experiment.add_argument("--dry-run", action="store_true", help="list the runs and stop")
+    experiment.add_argument("--force", action="store_true",
+                            help="write the report into a folder that holds other files (only "
+                            "the report's files are replaced)")  # fmt: skip
     add_backend_arguments(experiment)
     experiment.set_defaults(run=_cmd_experiment)
 
     report = commands.add_parser("report", help="rebuild table, plots and report from run logs")
     report.add_argument("runs_dir", metavar="RUNS_DIR")
-    report.add_argument("--out", required=True, help="the report folder (replaced when whole)")
+    report.add_argument("--out", required=True,
+                        help="the report folder: new, empty or a report's, whose files are "
+                        "replaced once the new report is whole")  # fmt: skip
     report.add_argument("--title", default="taskdecomp experiment")
+    report.add_argument("--force", action="store_true",
+                        help="write into a folder that holds other files (only the report's "
+                        "files are replaced, nothing else is touched)")  # fmt: skip
     report.set_defaults(run=_cmd_report)
 
     demo = commands.add_parser("demo", help="the paper's running example end to end")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import TYPE_CHECKING
 
-from taskdecomp.cli.common import SEED, bounded_int, output_file
+from taskdecomp.cli.common import SEED, bounded_int, output_file, reads_of
 from taskdecomp.errors import TaskdecompError
 
 if TYPE_CHECKING:
@@ -40,14 +40,14 @@ def _cmd_show(args: argparse.Namespace) -> int:
     from taskdecomp.scene import load_scene
     from taskdecomp.simulator import make_env
 
-    out = output_file(args.out, args.force, "--out")
+    out = output_file(args.out, args.force, "--out", reads_of(SCENE_OR_PATH=args.scene))
     assert out is not None
     scene = load_scene(args.scene)
     env = make_env(scene, render_mode="rgb_array")
     env.reset(seed=args.seed)
     frame = env.get_full_render(highlight=False, tile_size=args.tile_size)
     env.close()
-    write_atomically(out, lambda tmp: Image.fromarray(frame).save(tmp, format="PNG"))
+    write_atomically(out, lambda tmp: Image.fromarray(frame).save(tmp, format="PNG"), args.force)
     print(f"{scene.name}: wrote {out} ({frame.shape[1]}x{frame.shape[0]} pixels)")
     print(env.pprint_grid())
     return 0
@@ -68,7 +68,7 @@ def _cmd_generate(args: argparse.Namespace) -> int:
         raise TaskdecompError(f"generate: {error}") from None
     scene = parse_scene(text)  # the loader's checks, as for any file
     require_structure(scene)
-    write_atomically(out, lambda tmp: tmp.write_text(text))
+    write_atomically(out, lambda tmp: tmp.write_text(text), args.force)
     print(_describe(scene))
     print(f"wrote {out}")
     return 0

@@ -12,7 +12,7 @@ from taskdecomp.cli.common import (
     add_task_arguments,
     bounded_int,
     output_file,
-    output_folder,
+    reads_of,
     spec_from,
     tasks_from,
 )
@@ -24,7 +24,7 @@ def _cmd_task(args: argparse.Namespace) -> int:
     from taskdecomp.files import write_json
     from taskdecomp.scene import load_scene
 
-    out = output_file(args.json, args.force, "--json")
+    out = output_file(args.json, args.force, "--json", reads_of(SCENE=args.scene))
     scene = load_scene(args.scene)
     tasks = tasks_from(args, scene, menu=True)
     for number, task in enumerate(tasks, start=1):
@@ -33,24 +33,31 @@ def _cmd_task(args: argparse.Namespace) -> int:
         print(f"spec: {args.reading.spec_text}")
     if out is not None:
         command = args.reading.to_dict() if args.reading is not None else None
-        write_json(out, {"tasks": [vars(task) for task in tasks], "command": command})
+        write_json(out, {"tasks": [vars(task) for task in tasks], "command": command},
+                   overwrite=args.force)  # fmt: skip
         print(f"wrote {out}")
     return 0
 
 
 def _cmd_plan(args: argparse.Namespace) -> int:
     from taskdecomp.files import write_atomically, write_json
+    from taskdecomp.outputs import Outputs
     from taskdecomp.scene import load_scene
     from taskdecomp.scene.structure import require_structure
     from taskdecomp.task.model import TaskError
 
-    out_json = output_file(args.json, args.force, "--json")
-    out_plot = output_file(args.plot, args.force, "--plot")
-    pddl = output_folder(args.pddl, "--pddl") if args.pddl else None
+    outputs = Outputs(args.force, reads_of(SCENE=args.scene))
+    out_json = outputs.file(args.json, "--json")
+    out_plot = outputs.file(args.plot, "--plot")
+    pddl = None
+    if args.pddl:
+        from taskdecomp.planner.pddl import PDDL_FILES  # loads TextWorld: only when asked
+
+        pddl = outputs.files_in(args.pddl, PDDL_FILES, "--pddl")
     planner = "compare" if args.compare else args.planner
     if out_plot is not None and planner == "optimal":
         raise TaskError("--plot draws Q-learning's episodes: add --planner q-learning or --compare")
-    out_rm = output_file(args.reward_machine, args.force, "--reward-machine")
+    out_rm = outputs.file(args.reward_machine, "--reward-machine")
     scene = load_scene(args.scene)
     spec = spec_from(args, scene)
     tasks = tasks_from(args, scene, every=True) if spec is None else list(spec.objectives)
@@ -106,24 +113,24 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if pddl is not None:
         from taskdecomp.planner.pddl import write_pddl
 
-        domain, problem = write_pddl(scene, tasks, pddl)
+        domain, problem = write_pddl(scene, tasks, pddl, overwrite=args.force)
         print(f"wrote {domain} and {problem}")
     if out_rm is not None:
         from taskdecomp.reward.machine import RewardMachine
 
         text = RewardMachine.of(plan.subtasks).to_text()
-        write_atomically(out_rm, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+        write_atomically(out_rm, lambda tmp: tmp.write_text(text, encoding="utf-8"), args.force)
         print(f"wrote {out_rm} (a reward machine of {len(plan.subtasks) + 3} states)")
     if out_json is not None:
         data = plan.to_dict()
         if getattr(args, "reading", None) is not None:
             data["command"] = args.reading.to_dict()
-        write_json(out_json, data)
+        write_json(out_json, data, overwrite=args.force)
         print(f"wrote {out_json}")
     if out_plot is not None:
         from taskdecomp.planner.plots import plot_learning
 
-        write_atomically(out_plot, lambda tmp: plot_learning(plan, tmp))
+        write_atomically(out_plot, lambda tmp: plot_learning(plan, tmp), args.force)
         print(f"wrote {out_plot}")
     return 0
 
@@ -147,7 +154,10 @@ def _cmd_play(args: argparse.Namespace) -> int:
     from taskdecomp.scene import load_scene
 
     scene = load_scene(args.scene)
-    return play(scene, tasks_from(args, scene))
+    tasks = tasks_from(args, scene)
+    if hasattr(sys.stdin, "reconfigure"):  # bytes that are not UTF-8 read as U+FFFD, refused
+        sys.stdin.reconfigure(errors="replace")
+    return play(scene, tasks)
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
@@ -158,7 +168,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     from taskdecomp.task.model import TaskError
     from taskdecomp.verify import verify
 
-    out = output_file(args.json, args.force, "--json")
+    out = output_file(args.json, args.force, "--json", reads_of(SCENE=args.scene, plan=args.plan))
     scene = load_scene(args.scene)
     spec = spec_from(args, scene)
     if spec is not None:
@@ -182,7 +192,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
             print(f"FAIL  plan: {error}")
             plan = make_plan(scene, tasks, check=False)
         subtasks, commands = plan.subtasks, plan.commands
-    return _report(verify(scene, task, subtasks, commands, budget=args.budget), out)
+    return _report(verify(scene, task, subtasks, commands, budget=args.budget), out, args.force)
 
 
 def _verify_spec(args: argparse.Namespace, scene, spec, out) -> int:
@@ -208,10 +218,12 @@ def _verify_spec(args: argparse.Namespace, scene, spec, out) -> int:
             print(f"FAIL  plan: {error}")
             plan = make_plan(scene, [], spec=spec, budget=min(args.budget, 10**6), check=False)
         subtasks, commands = plan.subtasks, plan.commands
-    return _report(verify(scene, task, subtasks, commands, budget=args.budget, spec=spec), out)
+    return _report(
+        verify(scene, task, subtasks, commands, budget=args.budget, spec=spec), out, args.force
+    )
 
 
-def _report(report, out) -> int:
+def _report(report, out, force: bool) -> int:
     from taskdecomp.files import write_json
 
     print("sub-tasks: " + "; ".join(s.text for s in report.subtasks))
@@ -228,7 +240,7 @@ def _report(report, out) -> int:
             f"goal alone: {goal_only}"
         )
     if out is not None:
-        write_json(out, report.to_dict())
+        write_json(out, report.to_dict(), overwrite=force)
         print(f"wrote {out}")
     return 0 if report.passed else 1
 

@@ -11,13 +11,14 @@ Holds:
 
 from __future__ import annotations
 
+import csv
 import json
 import math
 import statistics
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from taskdecomp.experiments.runs import identity_key, read_config
+from taskdecomp.experiments.runs import RunsError, identity_key, read_config
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.metrics import frames_to_solve, read_log
 
@@ -57,17 +58,55 @@ class RunRecord:
         return frames_to_solve(self.rows)
 
 
-def collect(runs_dir: str | Path) -> list[RunRecord]:
+def collect(runs_dir: str | Path, skipped: list[str] | None = None) -> list[RunRecord]:
+    """The runs under ``runs_dir``. A run with a damaged file (config.json, summary.json,
+    log.csv, eval.csv) raises RunsError naming it, or with ``skipped`` is
+    left out and named there."""
     records = []
     for path in sorted(Path(runs_dir).iterdir()):
         if not (path / "config.json").is_file() or not (path / "log.csv").is_file():
             continue
-        config = read_config(path)
-        summary_path = path / "summary.json"
-        summary = json.loads(summary_path.read_text()) if summary_path.is_file() else None
-        checks = read_log(path / "eval.csv") if (path / "eval.csv").is_file() else []
-        records.append(RunRecord(path, config, read_log(path / "log.csv"), summary, checks))
+        try:
+            records.append(_record(path))
+        except RunsError as error:
+            if skipped is None:
+                raise
+            skipped.append(str(error))
     return records
+
+
+def _record(path: Path) -> RunRecord:
+    config = read_config(path)
+    summary_path = path / "summary.json"
+    summary = None
+    if summary_path.is_file():
+        try:
+            summary = json.loads(summary_path.read_text(encoding="utf-8"))
+        except (OSError, UnicodeDecodeError, ValueError) as error:
+            raise RunsError(f"{summary_path}: not a readable summary JSON ({error})") from error
+        if not isinstance(summary, dict):
+            raise RunsError(f"{summary_path}: not a summary (a JSON object)")
+    checks = _log(path / "eval.csv", EVAL_READ) if (path / "eval.csv").is_file() else []
+    return RunRecord(path, config, _log(path / "log.csv", LOG_READ), summary, checks)
+
+
+#: the columns of log.csv and eval.csv that reports read
+LOG_READ = ("update", "frames", "return_mean", "success_rate")
+EVAL_READ = ("update", "frames", "success_rate")
+
+
+def _log(path: Path, columns: tuple[str, ...]) -> list[dict]:
+    """A run's CSV log, every value a number (or empty), with ``columns``."""
+    try:
+        rows = read_log(path)
+        with open(path, newline="", encoding="utf-8") as handle:
+            header = next(csv.reader(handle), [])
+    except (OSError, UnicodeDecodeError, ValueError, TypeError, csv.Error) as error:
+        raise RunsError(f"{path}: not a readable log ({error})") from error
+    missing = [c for c in columns if c not in header]
+    if missing:
+        raise RunsError(f"{path}: not a run's log (no column {', '.join(missing)})")
+    return rows
 
 
 def _frames(value: float) -> str:

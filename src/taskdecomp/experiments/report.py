@@ -2,7 +2,8 @@
 
 Holds:
     build_report -- from a runs folder to ``report.md`` with its pictures, written to a new
-        folder that replaces the old one only when whole.
+        folder whose files replace an old report's only when whole; runs with a damaged
+        file are left out, named.
 """
 
 from __future__ import annotations
@@ -11,6 +12,8 @@ import json
 import os
 import shutil
 import tempfile
+import zipfile
+from collections.abc import Callable
 from pathlib import Path
 
 from taskdecomp.experiments.aggregate import collect, markdown_table, summarize
@@ -30,6 +33,7 @@ from taskdecomp.experiments.scaling import (
     spans_sizes,
 )
 from taskdecomp.experiments.stability import HOLD, stability_markdown, undone_markdown
+from taskdecomp.outputs import REPORT_FILES, Outputs, report_folder_state
 from taskdecomp.problem import Problem, problem_of_run
 
 __all__ = ["REPORT_VERIFY_BUDGET", "build_report"]
@@ -85,16 +89,43 @@ def _unproven(report) -> str:
     return text
 
 
+def _gif(records, path: Path, skipped: list[str]) -> Path | None:
+    """The GIF of a dense run's policy (the running example first, the paper's dense
+    reward before our variants); a model that cannot be read is noted and passed over."""
+    dense = [r for r in records if r.config.reward == "dense" and (r.path / "model.zip").is_file()]
+    dense.sort(key=lambda r: (r.config.scene_label != "medium", r.config.reward_label != "dense"))
+    for record in dense:
+        try:
+            rollout_gif(record.path, path)
+        except (OSError, ValueError, KeyError, RuntimeError, zipfile.BadZipFile) as error:
+            path.unlink(missing_ok=True)
+            skipped.append(f"{record.path / 'model.zip'}: not a readable model ({error})")
+            continue
+        return record.path
+    return None
+
+
 def build_report(
-    runs_dir: str | Path, out_dir: str | Path, title: str = "taskdecomp experiment"
+    runs_dir: str | Path,
+    out_dir: str | Path,
+    title: str = "taskdecomp experiment",
+    force: bool = False,
+    say: Callable[[str], None] = print,
 ) -> Path:
+    """Write the report of the runs in ``runs_dir`` into ``out_dir``: a new folder, an
+    empty one or a report's (its report files replaced once the new ones are whole, stale
+    ones removed); any other folder only with ``force`` (the report's files written into
+    it, nothing else touched). A run with a damaged file is left out, ``say`` naming it."""
     runs_dir, out_dir = Path(runs_dir), Path(out_dir)
-    records = collect(runs_dir)
+    Outputs(force, [("RUNS_DIR", runs_dir)]).report_folder(out_dir, "report folder")
+    skipped: list[str] = []
+    records = collect(runs_dir, skipped)
     if not records:
         from taskdecomp.errors import TaskdecompError
 
         raise TaskdecompError(
             f"{runs_dir}: no runs (folders with config.json and log.csv) to report on"
+            + (f" ({len(skipped)} left out: damaged)" if skipped else "")
         )
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=out_dir.parent, prefix=f".{out_dir.name}."))
@@ -196,21 +227,9 @@ def build_report(
                 f"policy succeeds from every start with the mean within {NEAR}x.", "",
                 kept, "",
             ]  # fmt: skip
-        dense = [
-            r for r in records if r.config.reward == "dense" and (r.path / "model.zip").is_file()
-        ]
-        # the running example first, the paper's dense reward before our variants
-        dense.sort(
-            key=lambda r: (r.config.scene_label != "medium", r.config.reward_label != "dense")
-        )
-        if dense:
-            rollout_gif(dense[0].path, tmp / "agent.gif")
-            lines += [
-                f"A sampled episode of `{dense[0].path.name}`:",
-                "",
-                "![agent](agent.gif)",
-                "",
-            ]
+        shown = _gif(records, tmp / "agent.gif", skipped)
+        if shown is not None:
+            lines += [f"A sampled episode of `{shown.name}`:", "", "![agent](agent.gif)", ""]
         lines += ["## Task, plan, sub-tasks and verify", ""]
         problems: dict[tuple, Problem] = {}
         for problem in problems_of_runs:
@@ -219,12 +238,29 @@ def build_report(
             problems.setdefault(key, problem)
         for key in sorted(problems, key=lambda k: (k[0], k[1])):
             lines += _scene_section(problems[key])
+        if skipped:
+            lines += ["## Left out", ""] + [f"- {note}" for note in skipped] + [""]
         (tmp / "report.md").write_text("\n".join(lines) + "\n")
         tmp.chmod(0o755)  # mkdtemp makes it private; a report is for reading
-        if out_dir.exists():
-            shutil.rmtree(out_dir)
-        os.replace(tmp, out_dir)
-    except BaseException:
+        _put_in_place(tmp, out_dir)
+    finally:
         shutil.rmtree(tmp, ignore_errors=True)
-        raise
+    for note in skipped:
+        say(f"left out of the report: {note}")
     return out_dir / "report.md"
+
+
+def _put_in_place(tmp: Path, out_dir: Path) -> None:
+    """The whole new report in ``tmp`` becomes ``out_dir``: renamed there if there is no
+    such folder, else file by file (each rename atomic), report.md last; an old report's
+    files the new one lacks are removed, nothing else."""
+    state = report_folder_state(out_dir)
+    if state == "new":
+        os.replace(tmp, out_dir)
+        return
+    made = {p.name for p in tmp.iterdir()}
+    for name in sorted(made - {"report.md"}) + ["report.md"]:
+        os.replace(tmp / name, out_dir / name)
+    if state == "report":
+        for name in REPORT_FILES - made:
+            (out_dir / name).unlink(missing_ok=True)

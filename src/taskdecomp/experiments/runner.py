@@ -19,7 +19,7 @@ from pathlib import Path
 from taskdecomp.experiments.runs import RunsError, identity_key, index_runs
 from taskdecomp.train.config import TrainConfig
 
-__all__ = ["BACKENDS", "plan_runs", "run_grid", "run_one"]
+__all__ = ["BACKENDS", "check_ray_address", "plan_runs", "run_grid", "run_one"]
 
 BACKENDS = ("local", "ray")
 
@@ -94,7 +94,33 @@ def _announce(summary: dict, say) -> dict:
     return summary
 
 
+#: seconds to wait for a Ray cluster's address to answer
+RAY_CONNECT_SECONDS = 10.0
+
+
+def check_ray_address(address: str | None, seconds: float = RAY_CONNECT_SECONDS) -> None:
+    """Refuse (RunsError) an address of a Ray cluster that does not answer within
+    ``seconds``: Ray itself retries for minutes. None and 'auto' are left to Ray."""
+    import socket
+
+    if address is None or address in ("auto", "local"):
+        return
+    where = address.split("://", 1)[-1].rsplit("/", 1)[0]
+    host, sign, port = where.rpartition(":")
+    if not sign or not port.isdigit() or not host:
+        raise RunsError(f"--address {address!r}: write HOST:PORT of a Ray cluster's head node")
+    try:
+        socket.create_connection((host.strip("[]"), int(port)), timeout=seconds).close()
+    except (OSError, OverflowError, UnicodeError) as error:
+        raise RunsError(
+            f"--address {address}: no Ray cluster answers there within {seconds:.0f} s "
+            f"({error}); check the head node's address, or leave --address out to start Ray "
+            "on this machine"
+        ) from None
+
+
 def _run_ray(jobs, address: str | None, say) -> list[dict]:
+    check_ray_address(address)
     import ray
 
     ray.init(

@@ -11,7 +11,8 @@ Holds:
     optimal_plan_cached -- the CLI's: A*'s Plan read from the cache (TextWorld not loaded, no
         game built) or made now and written there.
 
-Entries are read with checks (the format, the commands, the sub-tasks against the scene): a
+Entries are read through :func:`taskdecomp.cachefile.read_entry` (their key and digest) with
+checks (the format, the scene and tasks, the commands, the sub-tasks against the scene): a
 damaged or foreign entry is planned again and replaced, never trusted. A cache that cannot
 be written is skipped: the plan is still returned.
 """
@@ -23,12 +24,13 @@ import dataclasses
 import hashlib
 import importlib.util
 import json
-import os
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from taskdecomp.cachefile import cache_root, read_entry, write_entry
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.files import safe_slug, source_digest, write_json
+from taskdecomp.files import safe_slug, source_digest
 from taskdecomp.planner.plan import PLAN_FORMAT, Plan, make_plan, planned_tasks
 from taskdecomp.planner.search import DEFAULT_BUDGET
 from taskdecomp.planner.subtasks import PlanError, SubTask, check_subtasks
@@ -42,13 +44,6 @@ __all__ = ["cached_plan", "cached_subtasks", "optimal_plan_cached", "plan_key"]
 
 #: the packages whose source a plan depends on
 CODE = ("abstraction", "planner", "scene", "simulator", "spec")
-
-
-def cache_root() -> Path:
-    """$TASKDECOMP_CACHE, else ~/.cache/taskdecomp (as ``abstraction.game.cache_dir``, which
-    is not imported here: it loads TextWorld)."""
-    root = os.environ.get("TASKDECOMP_CACHE") or Path.home() / ".cache" / "taskdecomp"
-    return Path(root)
 
 
 def _canonical(value: Any) -> Any:
@@ -103,28 +98,38 @@ def _path(scene: Scene, key: str) -> Path:
     return cache_root() / "plans" / f"{safe_slug(scene.name)}-{key}.json"
 
 
-def _read(path: Path, scene: Scene) -> dict | None:
-    """The entry at ``path`` if it is a plan whose sub-tasks fit the scene, else None."""
-    try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError):  # missing, unreadable, not UTF-8, not JSON
-        return None
-    if not isinstance(data, dict) or data.get("format") != PLAN_FORMAT:
-        return None
-    items, plan = data.get("subtasks"), data.get("plan")
-    if not isinstance(items, list) or not isinstance(plan, list):
-        return None
-    try:
-        subtasks = tuple(SubTask.from_dict(item) for item in items)
+def _parse(scene: Scene, tasks) -> Callable[[bytes], dict]:
+    """The checks of an entry's JSON: a plan of this scene and these tasks, its commands,
+    sub-tasks (against the scene) and the fields its readers use."""
+    asked = [dataclasses.asdict(t) for t in tasks]
+
+    def parse(payload: bytes) -> dict:
+        data = json.loads(payload.decode("utf-8"))
+        if not isinstance(data, dict) or data.get("format") != PLAN_FORMAT:
+            raise ValueError("not a plan")
+        if data.get("scene") != scene.name or data.get("tasks") != asked:
+            raise ValueError("a plan of another scene or other tasks")
+        for name in ("plan", "shortest_plan"):
+            commands = data.get(name)
+            if not isinstance(commands, list) or not all(isinstance(c, str) for c in commands):
+                raise ValueError(f"'{name}' is not a list of commands")
+        if not isinstance(data.get("optimal"), bool) or not isinstance(data.get("subtasks"), list):
+            raise ValueError("no 'optimal' or 'subtasks'")
+        subtasks = tuple(SubTask.from_dict(item) for item in data["subtasks"])
         check_subtasks(scene, subtasks)
-    except (PlanError, TypeError, KeyError, AttributeError):
-        return None
-    return data
+        return data
+
+    return parse
+
+
+def _read(path: Path, scene: Scene, tasks) -> dict | None:
+    """The entry at ``path`` if it is whole and a plan of the scene and tasks, else None."""
+    return read_entry(path, path.stem, _parse(scene, tasks))
 
 
 def _keep(path: Path, data: dict) -> None:
-    with contextlib.suppress(OSError, TaskdecompError):  # an unwritable cache: only slower
-        write_json(path, data, indent=1)
+    with contextlib.suppress(TaskdecompError):  # an unwritable cache: only slower
+        write_entry(path, path.stem, json.dumps(data, indent=1).encode())
 
 
 def cached_plan(
@@ -136,8 +141,9 @@ def cached_plan(
 ) -> dict:
     """The plan JSON (``taskdecomp-plan/1``) of the tasks (or of a task with time), planned
     once per key (the Q-learning seed matters only to the planner 'q-learning')."""
-    path = _path(scene, plan_key(scene, planned_tasks(tasks, spec), seed, planner, spec))
-    data = _read(path, scene)
+    planned = planned_tasks(tasks, spec)
+    path = _path(scene, plan_key(scene, planned, seed, planner, spec))
+    data = _read(path, scene, planned)
     if data is None:
         data = make_plan(scene, tasks, seed=seed, planner=planner, spec=spec).to_dict()
         _keep(path, data)
@@ -172,7 +178,7 @@ def optimal_plan_cached(
     would have)."""
     planned = planned_tasks(tasks, spec)
     path = _path(scene, plan_key(scene, planned, seed, "optimal", spec))
-    data = _read(path, scene)
+    data = _read(path, scene, planned)
     if data is not None:
         try:
             plan = Plan.from_dict(data, scene, planned, spec)

@@ -14,6 +14,7 @@ that were not preconditions are added. Names become PDDL names: ``go/east`` -> `
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 from taskdecomp.abstraction.game import build_game
@@ -22,7 +23,7 @@ from taskdecomp.planner.grounded import SKIPPED_VERBS
 from taskdecomp.scene.model import Scene
 from taskdecomp.task.model import Task
 
-__all__ = ["domain_text", "problem_text", "write_pddl"]
+__all__ = ["PDDL_FILES", "domain_text", "problem_text", "write_pddl"]
 
 CONSTANTS = ("P", "I")
 
@@ -123,12 +124,21 @@ def problem_text(game, name: str) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_pddl(scene: Scene, tasks, folder: Path) -> tuple[Path, Path]:
-    """domain.pddl and problem.pddl of the scene's game for ``tasks`` in ``folder``."""
+#: the files write_pddl writes in its folder
+PDDL_FILES = ("domain.pddl", "problem.pddl")
+
+
+def _write_text(path: Path, text: str) -> None:
+    path.write_text(text)
+
+
+def write_pddl(scene: Scene, tasks, folder: Path, overwrite: bool = True) -> tuple[Path, Path]:
+    """domain.pddl and problem.pddl of the scene's game for ``tasks`` in ``folder`` (without
+    ``overwrite``, neither replaces an existing file)."""
     game = build_game(scene, tuple(tasks)).game
     tasks_text = "; ".join(t.mission for t in tasks if isinstance(t, Task))
-    domain, problem = Path(folder) / "domain.pddl", Path(folder) / "problem.pddl"
-    write_atomically(domain, lambda tmp: tmp.write_text(domain_text(game)))
-    text = problem_text(game, f"{scene.label}, {tasks_text}")
-    write_atomically(problem, lambda tmp: tmp.write_text(text))
+    domain, problem = (Path(folder) / name for name in PDDL_FILES)
+    texts = domain_text(game), problem_text(game, f"{scene.label}, {tasks_text}")
+    for path, text in zip((domain, problem), texts, strict=True):
+        write_atomically(path, functools.partial(_write_text, text=text), overwrite)
     return domain, problem

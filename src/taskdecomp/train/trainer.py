@@ -27,7 +27,7 @@ import torch
 from stable_baselines3.common.logger import configure
 
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.files import write_atomically, write_json
+from taskdecomp.files import RunLock, named, write_atomically, write_json
 from taskdecomp.train.backends import backend_of
 from taskdecomp.train.callbacks import EVAL_COLUMNS, RunState, callbacks_for
 from taskdecomp.train.checkpoint import read_pointer, restore, truncate_log
@@ -69,21 +69,50 @@ def _check_run_dir(config: TrainConfig, run_dir: Path, resume: bool, force: bool
             raise RunError(f"{run_dir}: the run is finished; nothing to resume")
         # no checkpoint yet: the run starts over in its folder, which gives the same log
         return read_pointer(run_dir)
-    if run_dir.exists() and not run_dir.is_dir():
-        raise RunError(f"{run_dir} is a file, not a run folder; choose another --runs-dir")
-    if run_dir.exists() and any(run_dir.iterdir()) and not force:
+    held = _contents(run_dir)
+    if held and not force:
         raise RunError(
             f"{run_dir} exists; pass --resume to continue it or --force to start it again"
+        )
+    if held and not (run_dir / "config.json").is_file() and not (run_dir / "log.csv").is_file():
+        raise RunError(
+            f"{run_dir} holds files that are not a run's ({', '.join(sorted(held)[:3])}); "
+            "--force deletes only a run: move them away or choose another --runs-dir"
         )
     return None
 
 
+def _contents(run_dir: Path) -> list[str]:
+    """The names in a run folder, its lock left out."""
+    if not run_dir.is_dir():
+        return []
+    return [p.name for p in run_dir.iterdir() if p.name != RunLock.NAME]
+
+
 def _start_run_dir(config: TrainConfig, run_dir: Path) -> None:
-    """A new run's folder, any old one removed: only once the new run can start."""
-    if run_dir.exists():
-        shutil.rmtree(run_dir)
+    """A new run's folder, an old run's files removed (its lock kept: it is this
+    process's): only once the new run can start."""
     run_dir.mkdir(parents=True, exist_ok=True)
+    for name in _contents(run_dir):
+        path = run_dir / name
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path)
+        else:
+            path.unlink()
     write_json(run_dir / "config.json", config.to_dict())
+
+
+def _locked(run_dir: Path) -> RunLock:
+    """The run folder's lock, taken; refused when another process trains in it."""
+    if run_dir.exists() and not run_dir.is_dir():
+        raise RunError(f"{run_dir} is a file, not a run folder; choose another --runs-dir")
+    lock = RunLock(run_dir)
+    if not lock.acquire():
+        raise RunError(
+            f"{run_dir} is being trained by process {lock.holder()} (its lock "
+            f"{lock.path}); wait for it to end or stop it, then --resume"
+        )
+    return lock
 
 
 def _hyperparameters(config: TrainConfig) -> dict:
@@ -152,7 +181,23 @@ def train(
     config.check()
     run_dir = Path(run_dir)
     problem = problem if problem is not None else resolve(config)
-    pointer = _check_run_dir(config, run_dir, resume, force)
+    first = run_dir.absolute()
+    while not first.parent.exists():
+        first = first.parent
+    made = first if not first.exists() else None  # the first folder the lock makes
+    lock = _locked(run_dir)
+    try:
+        pointer = _check_run_dir(config, run_dir, resume, force)
+        return _train(config, run_dir, pointer, problem, progress)
+    except OSError as error:  # SB3's and the logs' writes name no file: the run's folder
+        raise named(error, run_dir) from error
+    finally:
+        lock.release()
+        if made is not None and not _contents(run_dir):  # refused: nothing left behind
+            shutil.rmtree(made, ignore_errors=True)
+
+
+def _train(config: TrainConfig, run_dir: Path, pointer: dict | None, problem, progress) -> dict:
     if config.torch_threads:
         torch.set_num_threads(config.torch_threads)
     backend = backend_of(config)
