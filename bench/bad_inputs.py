@@ -33,10 +33,13 @@ def main() -> None:
             finally:
                 os.chdir(cwd)
         kind = outcome.kind
-        if kind == "refused" and (outcome.status != case.exit or case.says not in outcome.stderr):
+        says = case.says.replace("{tmp}", str(tmp))
+        if kind == "refused" and (outcome.status != case.exit or says not in outcome.stderr):
             kind = "refused, other message"
         if kind == "refused" and outcome.files_left:
             kind = "refused, left files"
+        if outcome.files_lost:
+            kind = "lost or changed files"
         counts[kind] += 1
         slowest.append((outcome.seconds, case.name))
         if kind != "refused":
@@ -44,7 +47,7 @@ def main() -> None:
     total = sum(counts.values())
     print(f"bad-input corpus: {total} cases (scene files and command lines), run in-process")
     for kind in ("refused", "refused, other message", "refused, left files", "accepted",
-                 "traceback", "hang"):  # fmt: skip
+                 "traceback", "hang", "lost or changed files"):  # fmt: skip
         print(f"  {kind:<24} {counts[kind]:>4}")
     print(*wrong, sep="\n") if wrong else None
     slowest.sort(reverse=True)

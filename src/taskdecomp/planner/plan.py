@@ -276,9 +276,14 @@ def load_plan(path: str | Path, scene: Scene | None = None) -> tuple[SubTask, ..
     """
     path = Path(path)
     data = read_document(path, PLAN_FORMAT, PlanError, "plan", "write it with `plan --json`")
+    items = data.get("subtasks", [])
+    if not isinstance(items, list):
+        raise PlanError(
+            f"{path}: field 'subtasks' must be a list of sub-tasks, got {type(items).__name__}; "
+            "write it with `plan --json`"
+        )
     subtasks = tuple(
-        SubTask.from_dict(item, f"{path}: subtasks[{i}]")
-        for i, item in enumerate(data.get("subtasks", []))
+        SubTask.from_dict(item, f"{path}: subtasks[{i}]") for i, item in enumerate(items)
     )
     if not subtasks:
         raise PlanError(f"{path}: the plan has no sub-tasks; write it with `plan --json`")
