@@ -69,10 +69,11 @@ def cache_root() -> Path:
 
 
 def under_cache(path: str | Path) -> bool:
-    """Whether ``path`` lies in the cache folder."""
+    """Whether ``path`` is the cache folder or lies in it."""
     try:
         root = Path(os.environ.get(CACHE_VARIABLE) or Path.home() / ".cache" / "taskdecomp")
-        return root.resolve() in Path(path).resolve().parents
+        root, path = root.resolve(), Path(path).resolve()
+        return path == root or root in path.parents
     except (OSError, RuntimeError):
         return False
 

@@ -121,3 +121,27 @@ def test_a_damaged_compiled_game_is_compiled_again_and_plays(cache, damage):
     lines = iter(["look\x00", "\udcff look", "look", "quit"])
     assert play(scene, tasks, ask=lambda prompt: next(lines), say=said.append) == 0
     assert sum("holds control characters, a NUL or bytes" in line for line in said) == 2
+
+
+def test_a_kept_knowledge_base_works_in_a_process_of_another_hash_seed(cache):
+    """A base pickled as it is keeps its names' hashes of the process that wrote it: read in
+    another, no Inform7 predicate was found and the compiled game lost its goal (`plan`,
+    then `play`: Inform 7 refused the source)."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    code = (
+        "from taskdecomp.abstraction.knowledge import knowledge_base; "
+        "from textworld.logic import Signature; "
+        "kb = knowledge_base(); print(kb.inform7_predicates.get(Signature('at', ['o', 'r'])) "
+        "is not None, kb.inform7_predicates.get(Signature('on', ['o', 's'])) is not None)"
+    )
+    src = str(Path(__file__).parents[2] / "src")
+    for seed in ("1", "2"):  # the first writes the entry, the second reads it
+        env = {**os.environ, "PYTHONPATH": src, "PYTHONHASHSEED": seed}
+        done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                              text=True, timeout=300)  # fmt: skip
+        assert done.stdout.split() == ["True", "True"], done.stderr
+    assert list((cache / "logic").glob("kb2-*.pickle"))

@@ -130,3 +130,18 @@ def test_an_injected_write_error_without_a_file_name_is_named(tmp_path, monkeypa
     assert main(["generate", "--out", str(tmp_path / "house.yaml")]) == 2
     assert f"{tmp_path / 'house.yaml'}: File too large" in _one_line(capsys.readouterr().err)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_an_immutable_cache_folder_is_named_with_its_setting(tmp_path):
+    folder = tmp_path / "cache"
+    folder.mkdir()
+    if subprocess.run(["chattr", "+i", str(folder)], capture_output=True).returncode != 0:
+        pytest.skip("chattr +i is not available here")
+    try:
+        done = _taskdecomp("play", "easy", cwd=tmp_path,
+                           env={"TASKDECOMP_CACHE": str(folder / "inner")})  # fmt: skip
+        assert done.returncode == 2
+        line = _one_line(done.stderr)
+        assert str(folder / "inner") in line and "set TASKDECOMP_CACHE" in line
+    finally:
+        subprocess.run(["chattr", "-i", str(folder)], check=False)

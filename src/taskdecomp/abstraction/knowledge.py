@@ -10,8 +10,10 @@ wheel into a folder beside ours, so a change of either shows in the cache key.
 
 from __future__ import annotations
 
+import copyreg
 import functools
 import hashlib
+import io
 import pickle
 import shutil
 import tempfile
@@ -58,7 +60,7 @@ def knowledge_base() -> KnowledgeBase:
     back with checks, and parsed again when the entry is missing or damaged)."""
     from taskdecomp.cachefile import cache_root, read_entry, write_entry
 
-    key = f"kb-{textworld.__version__}-{logic_digest()}"
+    key = f"kb2-{textworld.__version__}-{logic_digest()}"
     kept = cache_root() / "logic" / f"{key}.pickle"
     found = read_entry(kept, key, _parse_base)
     if found is not None:
@@ -70,14 +72,36 @@ def knowledge_base() -> KnowledgeBase:
         built = KnowledgeBase.load(logic_path=str(folder))
     finally:
         shutil.rmtree(folder, ignore_errors=True)
-    write_entry(kept, key, pickle.dumps(built))  # a cache that cannot be written is skipped
+    write_entry(kept, key, _dumps(built))  # a cache that cannot be written is skipped
     return built
+
+
+def _dumps(base: KnowledgeBase) -> bytes:
+    """The base pickled so that the hashes of its names are computed again when it is read:
+    TextWorld's Variable, Placeholder, Signature and Proposition keep the hash of their
+    strings, which differs from process to process (Python's hash randomisation); read back
+    as they were, a new process finds no Inform7 predicate for its own signatures."""
+    from textworld.logic import Placeholder, Proposition, Signature, Variable
+
+    buffer = io.BytesIO()
+    pickler = pickle.Pickler(buffer, protocol=pickle.HIGHEST_PROTOCOL)
+    pickler.dispatch_table = {
+        **copyreg.dispatch_table,
+        Variable: lambda v: (Variable, (v.name, v.type)),
+        Placeholder: lambda p: (Placeholder, (p.name, p.type)),
+        Signature: lambda s: (Signature, (s.name, s.types)),
+        Proposition: lambda p: (Proposition, (p.name, p.arguments)),
+    }
+    pickler.dump(base)
+    return buffer.getvalue()
 
 
 def _parse_base(payload: bytes) -> KnowledgeBase:
     found = pickle.loads(payload)  # our own cache's file, its digest checked
     if not isinstance(found, KnowledgeBase) or not set(RULES) <= set(found.rules):
         raise ValueError("not our knowledge base")
+    if any(hash(s) != hash((s.name, s.types)) for s in found.inform7_predicates):
+        raise ValueError("hashes of another process")  # an entry pickled as it was
     return found
 
 
