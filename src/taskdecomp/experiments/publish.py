@@ -15,11 +15,17 @@ from pathlib import Path
 
 from taskdecomp.experiments.aggregate import collect
 from taskdecomp.experiments.runs import identity_key
+from taskdecomp.files import write_atomically
 
 __all__ = ["compact_copy"]
 
 FILES = ("config.json", "log.csv", "summary.json")
 OPTIONAL_FILES = ("eval.csv", "problem.json")
+
+
+def _copy(source: Path, target: Path) -> None:
+    """A whole copy or none (a kill midway leaves the old file)."""
+    write_atomically(target, lambda tmp: shutil.copy2(source, tmp))
 
 
 def compact_copy(
@@ -37,16 +43,16 @@ def compact_copy(
         target = dest / record.path.name
         target.mkdir(parents=True, exist_ok=True)
         for name in FILES:
-            shutil.copy2(record.path / name, target / name)
+            _copy(record.path / name, target / name)
         for name in OPTIONAL_FILES:
             if (record.path / name).is_file():
-                shutil.copy2(record.path / name, target / name)
+                _copy(record.path / name, target / name)
         config = record.config
         if (
             config.reward_label in ("dense", "dense-nav")
             and config.seed == 1
             and (record.path / "model.zip").is_file()
         ):
-            shutil.copy2(record.path / "model.zip", target / "model.zip")
+            _copy(record.path / "model.zip", target / "model.zip")
         count += 1
     return count

@@ -262,9 +262,9 @@ def _deliver(config: TrainConfig, model, run: RunState, run_dir: Path, backend):
     did tells no policy from another; the last update's is then kept), the last update's
     being last_model.zip."""
     if config.keep_best:
-        model.save(run_dir / "last_model.zip")
+        write_atomically(run_dir / "last_model.zip", model.save)
     if not (config.keep_best and run.best is not None and run.best["success_rate"] > 0):
-        model.save(run_dir / "model.zip")
+        write_atomically(run_dir / "model.zip", model.save)
         return model
     write_atomically(
         run_dir / "model.zip", lambda path: shutil.copyfile(run_dir / "best_model.zip", path)
