@@ -218,7 +218,7 @@ def test_the_parsed_knowledge_base_is_kept_in_the_cache_and_a_damaged_one_parsed
     monkeypatch.setenv("TASKDECOMP_CACHE", str(tmp_path))
     knowledge.knowledge_base.cache_clear()
     first = knowledge.knowledge_base()
-    (kept,) = (tmp_path / "logic").glob("kb-*.pickle")
+    (kept,) = (tmp_path / "logic").glob("kb2-*.pickle")
     knowledge.knowledge_base.cache_clear()
 
     def no_parsing(*args, **kwargs):

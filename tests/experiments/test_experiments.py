@@ -111,7 +111,10 @@ def test_publishing_copies_the_compact_logs_of_the_finished_runs_asked_for(fixtu
 
     fake_run(fixture_runs, TrainConfig(scene="hard", seed=1), [0.5], finished=False)
     checked = fixture_runs / "medium__dense__seed2"
-    (checked / "eval.csv").write_text("update,frames\n5,10240\n")
+    (checked / "eval.csv").write_text(
+        "update,frames,success_rate,length_over_optimum,longest_over_optimum,best\n"
+        "5,10240,1.0,1.1,1.2,1\n"
+    )
     (checked / "model.zip").write_bytes(b"not copied: only seed 1's model goes")
     dest = tmp_path / "published"
     keys = {identity_key(TrainConfig(scene=s, reward=r, seed=n))

@@ -21,7 +21,8 @@ DAMAGES = {
     "log.csv binary": ("log.csv", lambda b: b"\xff\xfe\x00garbage"),
     "log.csv no header": ("log.csv", lambda b: b"1,2,3\n"),
     "log.csv extra values": ("log.csv", lambda b: b + b"2,4096,1,2,3,4,5,6,7,8\n"),
-    "eval.csv words": ("eval.csv", lambda b: b"update,frames,success_rate\n1,x,y\n"),
+    "eval.csv words": ("eval.csv", lambda b: b.replace(b"2048,0.5", b"x,y")),
+    "eval.csv no columns": ("eval.csv", lambda b: b"update,frames\n1,2048\n"),
 }
 
 
@@ -32,7 +33,10 @@ def test_a_report_leaves_out_a_run_with_a_damaged_file_naming_it(tmp_path, damag
     _fake_run(runs / "good")
     _fake_run(runs / "bad")
     (runs / "bad" / "summary.json").write_text(json.dumps({"run": "bad"}))
-    (runs / "bad" / "eval.csv").write_text("update,frames,success_rate\n1,2048,0.5\n")
+    (runs / "bad" / "eval.csv").write_text(
+        "update,frames,success_rate,length_over_optimum,longest_over_optimum,best\n"
+        "1,2048,0.5,1.2,1.4,1\n"
+    )
     path = runs / "bad" / name
     path.write_bytes(change(path.read_bytes()))
     skipped: list[str] = []

@@ -92,7 +92,7 @@ def _record(path: Path) -> RunRecord:
 
 #: the columns of log.csv and eval.csv that reports read
 LOG_READ = ("update", "frames", "return_mean", "success_rate")
-EVAL_READ = ("update", "frames", "success_rate")
+EVAL_READ = ("update", "frames", "success_rate", "length_over_optimum", "longest_over_optimum")
 
 
 def _log(path: Path, columns: tuple[str, ...]) -> list[dict]:

@@ -102,6 +102,21 @@ def _start_run_dir(config: TrainConfig, run_dir: Path) -> None:
     write_json(run_dir / "config.json", config.to_dict())
 
 
+def _remove_empty(run_dir: Path, made: Path) -> None:
+    """The lock and the folders made for it, from ``run_dir`` up to ``made``, each only while
+    empty (another run may have started in a runs folder made here)."""
+    (run_dir / RunLock.NAME).unlink(missing_ok=True)
+    folder = run_dir.absolute()
+    while True:
+        try:
+            folder.rmdir()
+        except OSError:
+            return
+        if folder == made:
+            return
+        folder = folder.parent
+
+
 def _locked(run_dir: Path) -> RunLock:
     """The run folder's lock, taken; refused when another process trains in it."""
     if run_dir.exists() and not run_dir.is_dir():
@@ -194,7 +209,7 @@ def train(
     finally:
         lock.release()
         if made is not None and not _contents(run_dir):  # refused: nothing left behind
-            shutil.rmtree(made, ignore_errors=True)
+            _remove_empty(run_dir, made)
 
 
 def _train(config: TrainConfig, run_dir: Path, pointer: dict | None, problem, progress) -> dict:
