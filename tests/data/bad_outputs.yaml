@@ -43,4 +43,4 @@
 - {args: [experiment, --backend, ray, --address, "nohost", --runs-dir, "{tmp}/exp", --frames, "256"], exit: 2, says: "write HOST:PORT of a Ray cluster's head node"}
 - {args: [demo, --runs-dir, "{tmp}/runs", --report, "{tmp}/runs"], exit: 2, says: "--report {tmp}/runs is RUNS_DIR"}
 - {args: [demo, --runs-dir, "{tmp}/exp", --report, "{tmp}/docs"], exit: 2, says: "holds files that are not a report's (thesis.txt)"}
-- {args: [verify, medium, --plan, "{bad}/plans/damaged_subtasks_null.json"], exit: 2, says: "field 'subtasks' must be a list of sub-tasks, got NoneType"}
+- {args: [verify, medium, --plan, "{bad}/plans/damaged_subtasks_null.json"], exit: 2, says: "field 'subtasks' must be a list of sub-tasks (a sub-task is {verb, object[, target, key]}), got NoneType"}

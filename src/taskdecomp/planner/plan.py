@@ -279,8 +279,8 @@ def load_plan(path: str | Path, scene: Scene | None = None) -> tuple[SubTask, ..
     items = data.get("subtasks", [])
     if not isinstance(items, list):
         raise PlanError(
-            f"{path}: field 'subtasks' must be a list of sub-tasks, got {type(items).__name__}; "
-            "write it with `plan --json`"
+            f"{path}: field 'subtasks' must be a list of sub-tasks (a sub-task is {{verb, "
+            f"object[, target, key]}}), got {type(items).__name__}; write it with `plan --json`"
         )
     subtasks = tuple(
         SubTask.from_dict(item, f"{path}: subtasks[{i}]") for i, item in enumerate(items)
