@@ -89,11 +89,11 @@ def test_force_deletes_a_run_never_a_folder_of_other_files(tmp_path):
 def _command(runs: Path) -> list[str]:
     return [sys.executable, "-m", "taskdecomp.cli", "train", "--scene", "easy", "--algorithm",
             "ppo", "--procs", "2", "--frames-per-proc", "64", "--batch-size", "64", "--frames",
-            str(10 * 128), "--no-progress", "--eval-episodes", "0", "--runs-dir", str(runs)]  # fmt: skip
+            str(2000 * 128), "--no-progress", "--eval-episodes", "0", "--runs-dir", str(runs)]  # fmt: skip
 
 
 @pytest.mark.slow
-def test_the_same_train_started_twice_at_once_trains_once(tmp_path):
+def test_the_same_train_started_twice_at_once_is_refused_while_the_first_trains(tmp_path):
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
     runs = tmp_path / "runs"
     first = subprocess.Popen(_command(runs), env=env, stdout=subprocess.DEVNULL,
@@ -102,9 +102,14 @@ def test_the_same_train_started_twice_at_once_trains_once(tmp_path):
     while not list(runs.glob("*/log.csv")):
         assert time.monotonic() < deadline and first.poll() is None
         time.sleep(0.05)
-    second = subprocess.run(_command(runs), env=env, capture_output=True, text=True)
-    assert second.returncode == 2
-    assert f"is being trained by process {first.pid}" in second.stderr
-    assert first.wait() == 0
+    for extra in ((), ("--resume",), ("--force",)):  # none of them may touch the run
+        second = subprocess.run([*_command(runs), *extra], env=env, capture_output=True,
+                                text=True)  # fmt: skip
+        assert first.poll() is None  # the first still trains (2,000 updates)
+        assert second.returncode == 2
+        assert f"is being trained by process {first.pid}" in second.stderr
+    first.send_signal(signal.SIGKILL)
+    first.wait()
     (log,) = runs.glob("*/log.csv")
-    assert [int(r["update"]) for r in seed_columns(log)] == list(range(1, 11))
+    updates = [int(r["update"]) for r in seed_columns(log)]
+    assert updates == list(range(1, len(updates) + 1))  # one writer: no update twice
