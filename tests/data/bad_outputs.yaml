@@ -13,7 +13,7 @@
 - {args: [report, "{tmp}/runs", --out, "{tmp}/fifo"], exit: 2, says: "is a device or another special file"}
 - {args: [report, "{tmp}/runs", --out, "{tmp}/dangling"], exit: 2, says: "is a link to nowhere, which does not exist"}
 - {args: [report, "{tmp}/runs", --out, "{tmp}/dangling/report"], exit: 2, says: "is a link to nowhere, which does not exist"}
-- {args: [report, "{tmp}/damaged", --out, "{tmp}/report"], exit: 2, says: "no runs (folders with config.json and log.csv) to report on (2 left out: damaged)"}
+- {args: [report, "{tmp}/damaged", --out, "{tmp}/report"], exit: 2, says: "no runs (folders with config.json and log.csv) to report on (2 left out: damaged; {tmp}/damaged/cut/summary.json: not a readable summary JSON"}
 - {args: [report, "{tmp}/runs", --out, ""], exit: 2, says: "--out is empty; give a folder"}
 - {args: [plan, medium, --pddl, "{tmp}/pddl"], exit: 2, says: "pddl/domain.pddl exists; choose another path or pass --force"}
 - {args: [plan, medium, --pddl, "{tmp}/fifo"], exit: 2, says: "is a device or another special file"}

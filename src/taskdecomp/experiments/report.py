@@ -125,7 +125,7 @@ def build_report(
 
         raise TaskdecompError(
             f"{runs_dir}: no runs (folders with config.json and log.csv) to report on"
-            + (f" ({len(skipped)} left out: damaged)" if skipped else "")
+            + (f" ({len(skipped)} left out: damaged; {skipped[0]})" if skipped else "")
         )
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=out_dir.parent, prefix=f".{out_dir.name}."))
