@@ -1,8 +1,9 @@
-"""The bad-input corpus (tests/data/bad/, tests/data/bad_commands*.yaml) run through the
-command line in this process: how many cases end in each outcome, and the slowest. The goal:
-every bad input refused cleanly (one line naming the fault and the fix, exit 2, nothing
-written) and every good one accepted: 0 tracebacks, 0 internal errors, 0 hangs, 0 multi-line
-refusals, 0 silent accepts, 0 false refusals.
+"""The bad-input corpus (tests/data/bad/, tests/data/bad_commands*.yaml and
+tests/data/bad_outputs.yaml) run through the command line in this process: how many cases end
+in each outcome, and the slowest. The goal: every bad input refused cleanly (one line naming
+the fault and the fix, exit 2, nothing written, changed or removed) and every good one
+accepted: 0 tracebacks, 0 internal errors, 0 hangs, 0 multi-line refusals, 0 silent accepts,
+0 false refusals.
 
     python bench/bad_inputs.py
 """
@@ -22,7 +23,7 @@ import bad_input_cases as corpus  # noqa: E402
 VERDICTS = (
     "refused cleanly", "accepted rightly", "traceback", "internal error", "hang",
     "multi-line refusal", "silent accept", "false refusal", "refused, other message",
-    "refused, left files", "accepted, other output",
+    "refused, left files", "refused, lost files", "accepted, other output",
 )  # fmt: skip
 
 

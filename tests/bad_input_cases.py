@@ -1,7 +1,8 @@
 """The bad-input corpus: bad scene files (tests/data/bad/*.yaml and tests/data/bad/*/*.yaml
 beside grids/ and plans/, each saying on its first line what its error must say, or, after
 ``# accept:``, what a rightly accepted file prints) and command lines
-(tests/data/bad_commands*.yaml; exit 0 for a case that must be accepted), run in this process
+(tests/data/bad_commands*.yaml; exit 0 for a case that must be accepted) and output paths
+(tests/data/bad_outputs.yaml, issue 31's), run in this process
 through ``taskdecomp.cli.main`` with a time limit. Used by tests/test_bad_inputs.py and
 bench/bad_inputs.py."""
 
@@ -36,6 +37,8 @@ class Outcome:
     seconds: float
     files_left: tuple[str, ...]
     stdout: str = ""
+    files_lost: tuple[str, ...] = ()  # changed or removed
+    tmp: str = ""  # the folder it ran in: a case's {tmp}
 
     @property
     def kind(self) -> str:
@@ -54,8 +57,9 @@ class Outcome:
         kind = self.kind
         if kind in ("hang", "traceback", "internal error"):
             return kind
+        says = case.says.replace("{tmp}", self.tmp)
         if case.exit == 0 and kind == "accepted":
-            said = case.says in self.stdout + self.stderr
+            said = says in self.stdout + self.stderr
             return "accepted rightly" if said else "accepted, other output"
         if case.exit == 0:
             return "false refusal"
@@ -63,8 +67,10 @@ class Outcome:
             return "silent accept"
         if len(self.stderr.strip().splitlines()) != 1:
             return "multi-line refusal"
-        if self.status != case.exit or case.says not in self.stderr:
+        if self.status != case.exit or says not in self.stderr:
             return "refused, other message"
+        if self.files_lost:
+            return "refused, lost files"
         return "refused, left files" if self.files_left else "refused cleanly"
 
 
@@ -93,6 +99,12 @@ def cases() -> list[Case]:
             args = tuple(str(a) for a in entry["args"])
             name = f"cli{tag}{number:03d}:{' '.join(args)[:60]}"
             found.append(Case(name, args, entry["exit"], entry["says"]))
+    # issue 31's output paths and faults (their own file)
+    for number, entry in enumerate(yaml.safe_load((DATA / "bad_outputs.yaml").read_text())):
+        args = tuple(str(a) for a in entry["args"])
+        found.append(
+            Case(f"out{number:03d}:{' '.join(args)[:60]}", args, entry["exit"], entry["says"])
+        )
     return found
 
 
@@ -107,6 +119,40 @@ def make_fixtures(tmp: Path) -> None:
     (broken / "log.csv").write_text("update,frames\n")
     medium = (Path(__file__).parents[1] / "src/taskdecomp/scene/scenes/medium.yaml").read_text()
     (tmp / "blocked.yaml").write_text(medium.replace("#..D.#\n  #.T#.#", "#.TD.#\n  #..#.#"))
+    make_output_fixtures(tmp)
+
+
+LOG = "update,frames,fps,seconds,episodes,return_mean,success_rate\n1,2048,900,2.2,4,50,0.5\n"
+
+
+def _fake_run(run: Path, log: str = LOG) -> None:
+    import json
+
+    from taskdecomp.train.config import TrainConfig
+
+    run.mkdir(parents=True)
+    (run / "config.json").write_text(json.dumps(TrainConfig(scene="medium").to_dict()))
+    (run / "log.csv").write_text(log)
+
+
+def make_output_fixtures(tmp: Path) -> None:
+    """The fixtures of bad_outputs.yaml: runs, a project, a user's folders, a FIFO, a link."""
+    import os
+
+    _fake_run(tmp / "runs" / "run1")
+    _fake_run(tmp / "project" / "runs" / "run1")
+    (tmp / "project" / "notes.txt").write_text("a user's notes\n")
+    (tmp / "docs").mkdir()
+    (tmp / "docs" / "thesis.txt").write_text("a user's thesis\n")
+    (tmp / "pddl").mkdir()
+    (tmp / "pddl" / "domain.pddl").write_text("(define (domain mine))\n")
+    os.mkfifo(tmp / "fifo")
+    (tmp / "dangling").symlink_to("nowhere")
+    medium = (Path(__file__).parents[1] / "src/taskdecomp/scene/scenes/medium.yaml").read_text()
+    (tmp / "scene.yaml").write_text(medium)
+    _fake_run(tmp / "damaged" / "cut")
+    (tmp / "damaged" / "cut" / "summary.json").write_text('{"run": "cut", "fra')
+    _fake_run(tmp / "damaged" / "words", LOG.replace("2048,900", "many,fast"))
 
 
 class _Expired(BaseException):
@@ -124,12 +170,19 @@ def _files(tmp: Path) -> set[str]:
     return {str(p.relative_to(tmp)) for p in tmp.rglob("*")}
 
 
+def _contents(tmp: Path) -> dict[str, bytes]:
+    """Every regular file under ``tmp`` with its bytes (a FIFO is never opened)."""
+    return {str(p.relative_to(tmp)): p.read_bytes() for p in tmp.rglob("*")
+            if p.is_file() and not p.is_symlink()}  # fmt: skip
+
+
 def run(case: Case, tmp: Path) -> Outcome:
     """Run one case in ``tmp`` (its fixtures made); what it printed and left behind."""
     from taskdecomp.cli import main
 
     args = [_fill(a, tmp) for a in case.args]
     before = _files(tmp)
+    contents = _contents(tmp)
     stderr, stdout = io.StringIO(), io.StringIO()
 
     def expire(signum, frame):
@@ -152,4 +205,6 @@ def run(case: Case, tmp: Path) -> Outcome:
         signal.signal(signal.SIGALRM, previous)
     left = tuple(sorted(_files(tmp) - before))
     seconds = time.perf_counter() - started
-    return Outcome(status, stderr.getvalue(), seconds, left, stdout.getvalue())
+    now = _contents(tmp)
+    lost = tuple(sorted(name for name, data in contents.items() if now.get(name) != data))
+    return Outcome(status, stderr.getvalue(), seconds, left, stdout.getvalue(), lost, str(tmp))

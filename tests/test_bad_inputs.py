@@ -1,6 +1,6 @@
 """Every case of the bad-input corpus: a bad input refused with its exit status and a message
 naming the fault and the fix, in one line, within the time limit, no traceback, nothing
-written; a rightly accepted input (exit 0 in its case) accepted."""
+written, changed or removed; a rightly accepted input (exit 0 in its case) accepted."""
 
 from __future__ import annotations
 
@@ -23,9 +23,13 @@ def test_a_bad_input_is_refused_in_one_line_leaving_nothing(case, tmp_path, monk
     outcome = corpus.run(case, tmp_path)
     verdict = outcome.verdict(case)
     if case.exit == 0:
-        assert verdict == "accepted rightly", (verdict, outcome.stderr)
-        assert case.says in outcome.stdout + outcome.stderr, outcome.stdout
+        assert verdict == "accepted rightly", (verdict, outcome.stderr, outcome.stdout)
         return
-    assert verdict == "refused cleanly", (verdict, outcome.stderr, outcome.files_left)
+    assert verdict == "refused cleanly", (
+        verdict,
+        outcome.stderr,
+        outcome.files_left,
+        outcome.files_lost,
+    )
     assert case.says, "a case says what its refusal must say"
     assert outcome.stderr.startswith("taskdecomp"), outcome.stderr

@@ -87,7 +87,7 @@
 - {args: [verify, medium, --plan, "{bad}/plans/insert_into_support.json"], exit: 2, says: "'insert' needs a container"}
 - {args: [verify, medium, --plan, "{bad}/plans/open_with_apple.json"], exit: 2, says: "'apple' cannot unlock"}
 - {args: [verify, medium, --plan, "{bad}/plans/a_list.json"], exit: 2, says: "field 'format' must be"}
-- {args: [verify, medium, --plan, "{bad}/plans/subtasks_text.json"], exit: 2, says: "field 'subtasks' must be a list of sub-tasks, got str"}
+- {args: [verify, medium, --plan, "{bad}/plans/subtasks_text.json"], exit: 2, says: "field 'subtasks' must be a list of sub-tasks (a sub-task is {verb, object[, target, key]}), got str"}
 - {args: [verify, medium, --plan, "{tmp}/missing.json"], exit: 2, says: "not a readable plan JSON"}
 - {args: [verify, medium, --budget, "-1"], exit: 2, says: "argument --budget: must be from 1"}
 - {args: [verify, medium, --json, "{tmp}/empty"], exit: 2, says: "is a folder"}

@@ -152,17 +152,17 @@
 - {args: [experiment, --set, "task=wash the apple", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "'wash' is not a task"}
 - {args: [experiment, --set, "title=x", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "title: not a training setting"}
 # -- plan JSON files
-- {args: [verify, medium, --plan, "{gen}/null_plan.json"], exit: 2, says: "field 'subtasks' must be a list of sub-tasks, got null"}
+- {args: [verify, medium, --plan, "{gen}/null_plan.json"], exit: 2, says: "field 'subtasks' must be a list of sub-tasks (a sub-task is {verb, object[, target, key]}), got null"}
 - {args: [verify, medium, --plan, "{gen}/deep_plan.json"], exit: 2, says: "not a readable plan JSON (nested more than 32 levels deep)"}
 - {args: [verify, medium, --plan, "{gen}/deep_object_plan.json"], exit: 2, says: "nested more than 32 levels deep"}
-- {args: [verify, medium, --plan, "{bad}/plans/h31b/subtasks_mapping.json"], exit: 2, says: "must be a list of sub-tasks, got dict"}
-- {args: [verify, medium, --plan, "{bad}/plans/h31b/subtasks_number.json"], exit: 2, says: "must be a list of sub-tasks, got int"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/subtasks_mapping.json"], exit: 2, says: "must be a list of sub-tasks (a sub-task is {verb, object[, target, key]}), got dict"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/subtasks_number.json"], exit: 2, says: "must be a list of sub-tasks (a sub-task is {verb, object[, target, key]}), got int"}
 - {args: [verify, medium, --plan, "{bad}/plans/h31b/subtask_null.json"], exit: 2, says: "subtasks[0]"}
 - {args: [verify, medium, --plan, "{bad}/plans/h31b/object_list.json"], exit: 2, says: "subtasks[0]: field 'object' must be the name of an object"}
 - {args: [verify, medium, --plan, "{bad}/plans/h31b/verb_empty.json"], exit: 2, says: "subtasks[0]"}
 - {args: [verify, medium, --plan, "{bad}/plans/h31b/object_nul.json"], exit: 2, says: "is not an object of"}
 - {args: [verify, medium, --plan, "{bad}/plans/h31b/format_number.json"], exit: 2, says: "field 'format' must be 'taskdecomp-plan/1'"}
-- {args: [verify, medium, --plan, "{bad}/plans/h31b/subtasks_nan.json"], exit: 2, says: "must be a list of sub-tasks, got float"}
+- {args: [verify, medium, --plan, "{bad}/plans/h31b/subtasks_nan.json"], exit: 2, says: "must be a list of sub-tasks (a sub-task is {verb, object[, target, key]}), got float"}
 - {args: [verify, medium, --plan, "{bad}/plans/h31b/a_string.json"], exit: 2, says: "field 'format' must be"}
 - {args: [verify, medium, --plan, "{bad}/plans/h31b/bom.json"], exit: 2, says: "not a readable plan JSON"}
 - {args: [verify, medium, --plan, "{bad}/plans/h31b/cut_short.json"], exit: 2, says: "not a readable plan JSON"}
