@@ -47,7 +47,7 @@ def main() -> None:
         if verdict not in ("refused cleanly", "accepted rightly"):
             wrong.append(f"  {verdict}: {case.name}: {outcome.stderr.strip()[:150]}")
     total = sum(counts.values())
-    print(f"bad-input corpus: {total} cases (scene files and command lines), run in-process")
+    print(f"bad-input corpus: {total} cases (scene files, command lines, output paths), in-process")
     for verdict in VERDICTS:
         print(f"  {verdict:<24} {counts[verdict]:>4}")
     print(*wrong, sep="\n") if wrong else None

@@ -51,11 +51,17 @@ def test_the_default_logic_is_parsed_once_and_read_back_the_same(tmp_path):
 
 
 @pytest.mark.parametrize("damage", [b"not a pickle", b"\x80\x04K\x01."])  # the last: 1
-def test_a_damaged_entry_is_parsed_again_and_replaced(tmp_path, damage):
+@pytest.mark.parametrize("headed", [False, True])  # True: a sound header, a payload of no logic
+def test_a_damaged_entry_is_parsed_again_and_replaced(tmp_path, damage, headed):
+    from taskdecomp.cachefile import write_entry
+
     _import(tmp_path)
     (entry,) = (tmp_path / "logic").glob("default-*.pickle")
     entry.write_bytes(damage)
+    if headed:
+        write_entry(entry, entry.stem, damage)
+    written = entry.read_bytes()
     again = _import(tmp_path)
     assert int(again[0]) > 0 and again[1].endswith("True")
-    assert entry.read_bytes() != damage  # replaced: the next import reads it back
+    assert entry.read_bytes() != written  # replaced: the next import reads it back
     assert int(_import(tmp_path)[0]) == 0

@@ -63,7 +63,9 @@ def test_the_grounding_is_the_plain_fixpoint_and_is_kept_for_every_task(tmp_path
     found = ground(game, SKIPPED_VERBS)
     assert _named(found) == _rounds(game)
     (entry,) = _entries(tmp_path)
-    kept = pickle.loads(entry.read_bytes())
+    header, _, payload = entry.read_bytes().partition(b"\n")  # the checked loader's header
+    assert header.split()[1] == entry.stem.encode()
+    kept = pickle.loads(payload)
     assert _named(kept) == _named(found)
     # another task on the same home reads the same entry: its facts are found in it
     scene = game.scene
@@ -77,11 +79,17 @@ def test_the_grounding_is_the_plain_fixpoint_and_is_kept_for_every_task(tmp_path
 
 
 @pytest.mark.parametrize("damage", [b"not a pickle", pickle.dumps(([1], [("go", (0,), (9,))]))])
-def test_a_damaged_grounding_is_grounded_again_and_replaced(tmp_path, monkeypatch, damage):
+@pytest.mark.parametrize("headed", [False, True])  # True: a sound header, a payload of no grounding
+def test_a_damaged_grounding_is_grounded_again_and_replaced(tmp_path, monkeypatch, damage, headed):
+    from taskdecomp.cachefile import write_entry
+
     monkeypatch.setenv("TASKDECOMP_CACHE", str(tmp_path))
     game = _game()
     found = _named(ground(game, SKIPPED_VERBS))
     (entry,) = _entries(tmp_path)
     entry.write_bytes(damage)
+    if headed:
+        write_entry(entry, entry.stem, damage)
+    written = entry.read_bytes()
     assert _named(ground(game, SKIPPED_VERBS)) == found
-    assert entry.read_bytes() != damage
+    assert entry.read_bytes() != written

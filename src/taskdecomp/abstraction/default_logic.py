@@ -14,7 +14,8 @@ own (:mod:`taskdecomp.abstraction.knowledge`). ``import taskdecomp`` puts a find
 ``sys.meta_path`` that runs that module with ``GameLogic.load`` read through
 :func:`load_kept`; nothing here imports TextWorld (it is being imported when this runs). The
 key is TextWorld's version and the files' names and bytes: a changed file is parsed again; a
-damaged or foreign entry is parsed again and replaced, and a cache that cannot be written is
+damaged or foreign entry (read through taskdecomp.cachefile's checked loader: its key and
+sha256) is parsed again and replaced, and a cache that cannot be written is
 skipped.
 """
 
@@ -76,7 +77,7 @@ def _folder() -> Path:
 def load_kept(logic_class: type, parse: Callable[[list[str]], Any], paths: Iterable[str]) -> Any:
     """The ``logic_class`` (TextWorld's GameLogic) of ``paths``: read from the cache when an
     entry of the same files' content is there and holds one, else ``parse(paths)`` kept."""
-    from taskdecomp.files import write_atomically
+    from taskdecomp.cachefile import read_entry, write_entry
 
     paths = list(paths)
     digest = hashlib.sha256()
@@ -86,18 +87,22 @@ def load_kept(logic_class: type, parse: Callable[[list[str]], Any], paths: Itera
     except OSError:
         return parse(paths)  # TextWorld's own load says what is wrong with the file
     version = getattr(sys.modules.get("textworld.version"), "__version__", "unknown")
-    kept = _folder() / f"default-{version}-{digest.hexdigest()[:16]}.pickle"
-    try:
-        found = pickle.loads(kept.read_bytes())  # our own cache's file, checked below
-        if isinstance(found, logic_class) and getattr(found, "rules", None):
-            return found
-    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError,
-            ValueError, IndexError):  # fmt: skip
-        pass
+    key = f"default-{version}-{digest.hexdigest()[:16]}"
+    kept = _folder() / f"{key}.pickle"
+
+    def checked(payload: bytes) -> Any:
+        found = pickle.loads(payload)  # our own cache's file, its digest checked
+        if not (isinstance(found, logic_class) and getattr(found, "rules", None)):
+            raise ValueError("not TextWorld's default logic")
+        return found
+
+    found = read_entry(kept, key, checked)  # the checked loader of every cache entry
+    if found is not None:
+        return found
     built = parse(paths)
     try:
         data = dumps(built)
-        write_atomically(kept, lambda tmp: tmp.write_bytes(data))
-    except (OSError, pickle.PicklingError):
-        pass
+    except pickle.PicklingError:
+        return built
+    write_entry(kept, key, data)  # a cache that cannot be written is skipped
     return built

@@ -9,7 +9,8 @@ Holds:
 The grounding depends on the world's start facts, the rules grounded and the names of the
 game's entities (the commands' words), not on the quest: every task on one home shares it.
 The key holds those, TextWorld's version and logic files, and the source of the planner and
-the abstraction; an entry is read with checks (its facts' names, its actions' fact ids), and
+the abstraction; an entry is read through the checked loader (taskdecomp.cachefile: its key and
+sha256) and its shape checked (its facts' names, its actions' fact ids), and
 a damaged or foreign one is grounded again and replaced. A cache that cannot be written is
 skipped.
 """
@@ -27,7 +28,8 @@ from textworld.logic import Proposition, State
 from taskdecomp.abstraction.default_logic import dumps
 from taskdecomp.abstraction.game import TextGame, cache_dir
 from taskdecomp.abstraction.knowledge import logic_digest
-from taskdecomp.files import source_digest, write_atomically
+from taskdecomp.cachefile import read_entry, write_entry
+from taskdecomp.files import source_digest
 
 __all__ = ["ground"]
 
@@ -51,19 +53,22 @@ def ground(text_game: TextGame, leave_out) -> Grounding:
     ]
     key = hashlib.sha256(repr(content).encode()).hexdigest()[:24]
     path = cache_dir() / "grounded" / f"{key}.pickle"
-    try:
-        kept = _checked(pickle.loads(path.read_bytes()))  # our own cache's file, checked
-        if kept is not None:
-            return kept
-    except (OSError, pickle.UnpicklingError, EOFError, AttributeError, ImportError, TypeError,
-            ValueError, IndexError):  # fmt: skip
-        pass
+    kept = read_entry(path, key, _parse_grounding)  # the checked loader of every entry
+    if kept is not None:
+        return kept
     found = _ground(text_game, [game.kb.rules[r] for r in rules])
     try:
         data = dumps(found)
-        write_atomically(path, lambda tmp: tmp.write_bytes(data))
-    except (OSError, pickle.PicklingError):
-        pass
+    except pickle.PicklingError:
+        return found
+    write_entry(path, key, data)  # a cache that cannot be written is skipped
+    return found
+
+
+def _parse_grounding(payload: bytes) -> Grounding:
+    found = _checked(pickle.loads(payload))  # our own cache's file, its digest checked
+    if found is None:
+        raise ValueError("not a grounding")
     return found
 
 
