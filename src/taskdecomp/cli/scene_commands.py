@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import TYPE_CHECKING
 
-from taskdecomp.cli.common import SEED, add_yes_argument, bounded_int, output_file
+from taskdecomp.cli.common import SEED, add_yes_argument, bounded_int, output_file, reads_of
 from taskdecomp.errors import TaskdecompError
 
 if TYPE_CHECKING:
@@ -26,8 +26,11 @@ def _describe(scene: Scene) -> str:
 
 def _cmd_scenes(args: argparse.Namespace) -> int:
     from taskdecomp.scene import bundled_scenes, load_scene
+    from taskdecomp.spec import scene_spec
 
     scenes = [load_scene(name) for name in bundled_scenes()] + [load_scene(p) for p in args.paths]
+    for scene in scenes:
+        scene_spec(scene)  # a scene file's default spec, checked as its plan would check it
     for scene in scenes:
         print(_describe(scene))
     return 0
@@ -38,7 +41,7 @@ def _cmd_show(args: argparse.Namespace) -> int:
     from taskdecomp.scene import load_scene
     from taskdecomp.simulator import make_env
 
-    out = output_file(args.out, args.force, "--out")
+    out = output_file(args.out, args.force, "--out", reads_of(SCENE_OR_PATH=args.scene))
     assert out is not None
     scene = load_scene(args.scene)
     if args.minigrid and args.plan is not None:
@@ -49,7 +52,9 @@ def _cmd_show(args: argparse.Namespace) -> int:
         from PIL import Image
 
         frame = env.get_full_render(highlight=False, tile_size=args.tile_size)
-        write_atomically(out, lambda tmp: Image.fromarray(frame).save(tmp, format="PNG"))
+        write_atomically(
+            out, lambda tmp: Image.fromarray(frame).save(tmp, format="PNG"), args.force
+        )
         size = (frame.shape[1], frame.shape[0])
     else:
         size = _draw(args, scene, int(env.agent_dir), out)
@@ -90,7 +95,7 @@ def _draw(args: argparse.Namespace, scene: Scene, direction: int, out) -> tuple[
     figure = draw_scene(scene, direction, route, title)
     figure.canvas.draw()
     width, height = figure.canvas.get_width_height()
-    write_atomically(out, lambda tmp: figure.savefig(tmp, format="png", dpi=100))
+    write_atomically(out, lambda tmp: figure.savefig(tmp, format="png", dpi=100), args.force)
     plt.close(figure)
     return width, height
 
@@ -110,7 +115,7 @@ def _cmd_generate(args: argparse.Namespace) -> int:
         raise TaskdecompError(f"generate: {error}") from None
     scene = parse_scene(text)  # the loader's checks, as for any file
     require_structure(scene)
-    write_atomically(out, lambda tmp: tmp.write_text(text))
+    write_atomically(out, lambda tmp: tmp.write_text(text), args.force)
     print(_describe(scene))
     print(f"wrote {out}")
     return 0

@@ -10,9 +10,10 @@ from taskdecomp.cli.common import (
     SEED,
     add_spec_argument,
     add_task_arguments,
+    bounded_float,
     bounded_int,
     output_file,
-    output_folder,
+    reads_of,
     spec_from,
     tasks_from,
     working,
@@ -25,7 +26,7 @@ def _cmd_task(args: argparse.Namespace) -> int:
     from taskdecomp.files import write_json
     from taskdecomp.scene import load_scene
 
-    out = output_file(args.json, args.force, "--json")
+    out = output_file(args.json, args.force, "--json", reads_of(SCENE=args.scene))
     scene = load_scene(args.scene)
     tasks = tasks_from(args, scene, menu=True)
     for number, task in enumerate(tasks, start=1):
@@ -34,24 +35,31 @@ def _cmd_task(args: argparse.Namespace) -> int:
         print(f"spec: {args.reading.spec_text}")
     if out is not None:
         command = args.reading.to_dict() if args.reading is not None else None
-        write_json(out, {"tasks": [vars(task) for task in tasks], "command": command})
+        write_json(out, {"tasks": [vars(task) for task in tasks], "command": command},
+                   overwrite=args.force)  # fmt: skip
         print(f"wrote {out}")
     return 0
 
 
 def _cmd_plan(args: argparse.Namespace) -> int:
     from taskdecomp.files import write_atomically, write_json
+    from taskdecomp.outputs import Outputs
     from taskdecomp.scene import load_scene
     from taskdecomp.scene.structure import require_structure
     from taskdecomp.task.model import TaskError
 
-    out_json = output_file(args.json, args.force, "--json")
-    out_plot = output_file(args.plot, args.force, "--plot")
-    pddl = output_folder(args.pddl, "--pddl") if args.pddl else None
+    outputs = Outputs(args.force, reads_of(SCENE=args.scene))
+    out_json = outputs.file(args.json, "--json")
+    out_plot = outputs.file(args.plot, "--plot")
+    pddl = None
+    if args.pddl:
+        from taskdecomp.planner.pddl import PDDL_FILES  # loads TextWorld: only when asked
+
+        pddl = outputs.files_in(args.pddl, PDDL_FILES, "--pddl")
     planner = "compare" if args.compare else args.planner
     if out_plot is not None and planner == "optimal":
         raise TaskError("--plot draws Q-learning's episodes: add --planner q-learning or --compare")
-    out_rm = output_file(args.reward_machine, args.force, "--reward-machine")
+    out_rm = outputs.file(args.reward_machine, "--reward-machine")
     scene = load_scene(args.scene)
     spec = spec_from(args, scene)
     tasks = tasks_from(args, scene, every=True) if spec is None else list(spec.objectives)
@@ -108,24 +116,24 @@ def _cmd_plan(args: argparse.Namespace) -> int:
     if pddl is not None:
         from taskdecomp.planner.pddl import write_pddl
 
-        domain, problem = write_pddl(scene, tasks, pddl)
+        domain, problem = write_pddl(scene, tasks, pddl, overwrite=args.force)
         print(f"wrote {domain} and {problem}")
     if out_rm is not None:
         from taskdecomp.reward.machine import RewardMachine
 
         text = RewardMachine.of(plan.subtasks).to_text()
-        write_atomically(out_rm, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+        write_atomically(out_rm, lambda tmp: tmp.write_text(text, encoding="utf-8"), args.force)
         print(f"wrote {out_rm} (a reward machine of {len(plan.subtasks) + 3} states)")
     if out_json is not None:
         data = plan.to_dict()
         if getattr(args, "reading", None) is not None:
             data["command"] = args.reading.to_dict()
-        write_json(out_json, data)
+        write_json(out_json, data, overwrite=args.force)
         print(f"wrote {out_json}")
     if out_plot is not None:
         from taskdecomp.planner.plots import plot_learning
 
-        write_atomically(out_plot, lambda tmp: plot_learning(plan, tmp))
+        write_atomically(out_plot, lambda tmp: plot_learning(plan, tmp), args.force)
         print(f"wrote {out_plot}")
     return 0
 
@@ -149,7 +157,10 @@ def _cmd_play(args: argparse.Namespace) -> int:
     from taskdecomp.scene import load_scene
 
     scene = load_scene(args.scene)
-    return play(scene, tasks_from(args, scene))
+    tasks = tasks_from(args, scene)
+    if hasattr(sys.stdin, "reconfigure"):  # bytes that are not UTF-8 read as U+FFFD, refused
+        sys.stdin.reconfigure(errors="replace")
+    return play(scene, tasks)
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
@@ -160,7 +171,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     from taskdecomp.task.model import TaskError
     from taskdecomp.verify import verify
 
-    out = output_file(args.json, args.force, "--json")
+    out = output_file(args.json, args.force, "--json", reads_of(SCENE=args.scene, plan=args.plan))
     scene = load_scene(args.scene)
     spec = spec_from(args, scene)
     if spec is not None:
@@ -187,7 +198,7 @@ def _cmd_verify(args: argparse.Namespace) -> int:
         subtasks, commands = plan.subtasks, plan.commands
     with working("verifying (A1-A4, Theorem 1's search, the abstraction)"):
         report = verify(scene, task, subtasks, commands, budget=args.budget)
-    return _report(report, out)
+    return _report(report, out, args.force)
 
 
 def _verify_spec(args: argparse.Namespace, scene, spec, out) -> int:
@@ -213,10 +224,12 @@ def _verify_spec(args: argparse.Namespace, scene, spec, out) -> int:
             print(f"FAIL  plan: {error}")
             plan = make_plan(scene, [], spec=spec, budget=min(args.budget, 10**6), check=False)
         subtasks, commands = plan.subtasks, plan.commands
-    return _report(verify(scene, task, subtasks, commands, budget=args.budget, spec=spec), out)
+    return _report(
+        verify(scene, task, subtasks, commands, budget=args.budget, spec=spec), out, args.force
+    )
 
 
-def _report(report, out) -> int:
+def _report(report, out, force: bool) -> int:
     from taskdecomp.files import write_json
 
     print("sub-tasks: " + "; ".join(s.text for s in report.subtasks))
@@ -233,7 +246,7 @@ def _report(report, out) -> int:
             f"goal alone: {goal_only}"
         )
     if out is not None:
-        write_json(out, report.to_dict())
+        write_json(out, report.to_dict(), overwrite=force)
         print(f"wrote {out}")
     return 0 if report.passed else 1
 
@@ -259,7 +272,7 @@ def add_commands(commands) -> None:
         action="store_true",
         help="run Q-learning beside A* and report both (A*'s plan is used)",
     )
-    plan.add_argument("--q-seconds", type=float, default=120.0,
+    plan.add_argument("--q-seconds", type=bounded_float(0, 86_400), default=120.0,
                       help="Q-learning's wall-clock budget in seconds (default 120)")  # fmt: skip
     plan.add_argument(
         "--pddl", metavar="DIR", help="also write the game as PDDL (domain.pddl, problem.pddl)"

@@ -21,7 +21,7 @@ __all__ = ["add_commands", "print_summary"]
 
 def _cmd_train(args: argparse.Namespace) -> int:
     from taskdecomp.scene import load_scene as check_scene
-    from taskdecomp.train.trainer import train
+    from taskdecomp.train.trainer import check_run_folder, train
 
     config = config_from(args)
     scene = check_scene(config.scene)
@@ -32,6 +32,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
     from taskdecomp.problem import resolve
 
     run_dir = output_folder(args.runs_dir, "--runs-dir") / config.run_name
+    check_run_folder(config, run_dir, args.resume, args.force)  # before the task's work
     print(f"run {config.run_name} in {run_dir}")
     with working("resolving the task (its plan, sub-tasks and verify's optimum)"):
         problem = resolve(config)

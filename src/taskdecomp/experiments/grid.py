@@ -31,10 +31,8 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.files import yaml_anchor_line
+from taskdecomp.inputs import InputError, load_yaml, read_text
 from taskdecomp.scene.errors import did_you_mean
 from taskdecomp.train.config import TrainConfig
 
@@ -122,6 +120,8 @@ def parse_grid(data: Any, where: str) -> Grid:
     raw_axes = _check_settings(data.get("axes") or {}, f"{where}: axes")
     for short, name in SHORT_AXES.items():
         if short in data:
+            if name in raw_axes:
+                raise GridError(f"{where}: '{short}' and axes.{name} both sweep {name}; give one")
             raw_axes[name] = data[short]
     for name, values in raw_axes.items():
         items = values if isinstance(values, list) else [values]
@@ -139,6 +139,20 @@ def parse_grid(data: Any, where: str) -> Grid:
     variants = tuple(
         _check_settings(v or {}, f"{where}: variants[{i}]") for i, v in enumerate(variants)
     )
+    for place, given in [("settings", settings)] + [
+        (f"variants[{i}]", v) for i, v in enumerate(variants)
+    ]:
+        for name in sorted(set(given) & set(axes)):
+            flag = {v: k for k, v in SHORT_AXES.items()}.get(name, name)
+            if where == "--set":  # the command line's own axes: --scenes, --seeds, ...
+                raise GridError(f"--set {name}: {name} is swept by --{flag}; give --{flag}")
+            raise GridError(
+                f"{where}: {place}.{name} is also an axis, whose values would replace it in every "
+                f"run; sweep {name} on the axis or set it in {place}, not both"
+            )
+    for key in ("title", "publish"):
+        if key in data and not isinstance(data[key], str):
+            raise GridError(f"{where}: {key} must be text, got {data[key]!r}")
     grid = Grid(
         axes=axes, settings=settings, variants=variants,
         title=str(data.get("title", Grid.title)), publish=str(data.get("publish", ".")),
@@ -156,21 +170,13 @@ def load_grid(path: str | Path) -> Grid:
     try:
         if path.is_dir():
             raise GridError(f"{path}: a folder, not a grid file")
-        if path.stat().st_size > MAX_GRID_BYTES:
-            raise GridError(
-                f"{path}: {path.stat().st_size:,} bytes, more than the {MAX_GRID_BYTES:,} a grid "
-                "file may have; a grid lists axes and settings, not runs"
-            )
-        text = path.read_text(encoding="utf-8")
-        anchor = yaml_anchor_line(text)
-        if anchor is not None:
-            raise GridError(
-                f"{path}:{anchor}: YAML anchors and aliases (&name, *name) are not allowed in a "
-                "grid file; write the value out where it is used"
-            )
-        data = yaml.safe_load(text)
-    except (OSError, UnicodeDecodeError, yaml.YAMLError) as error:
-        raise GridError(f"{path}: not a readable YAML grid ({error})") from error
+        text = read_text(path, "YAML grid", MAX_GRID_BYTES)
+    except InputError as error:
+        raise GridError(str(error)) from None
+    try:
+        data, _ = load_yaml(text, str(path), what="grid file")
+    except InputError as error:
+        raise GridError(str(error)) from None
     return parse_grid(data, str(path))
 
 
@@ -181,5 +187,7 @@ def bundled_grids() -> dict[str, Grid]:
     for item in sorted(folder.iterdir(), key=lambda p: p.name):
         if item.name.endswith(".yaml"):
             where = f"grids/{item.name}"
-            grids[item.name[: -len(".yaml")]] = parse_grid(yaml.safe_load(item.read_text()), where)
+            grids[item.name[: -len(".yaml")]] = parse_grid(
+                load_yaml(item.read_text(), where)[0], where
+            )
     return grids

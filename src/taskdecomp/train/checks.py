@@ -1,8 +1,11 @@
 """The checks of a run's settings together: what no run can use, said with the fix.
 
 Holds:
+    MAX_UPDATE_FRAMES -- the most frames one update may gather.
     check_config -- ConfigError for a setting out of range, or settings that cannot go
         together (each message names the flag).
+    check_update_frames -- ConfigError for an update too large to allocate, or frames that are
+        not a whole number of updates.
 """
 
 from __future__ import annotations
@@ -17,11 +20,13 @@ from taskdecomp.train.settings import ConfigError, check_value
 if TYPE_CHECKING:
     from taskdecomp.train.config import TrainConfig
 
-__all__ = ["check_config"]
+__all__ = ["MAX_UPDATE_FRAMES", "check_config", "check_update_frames"]
 
 ALGORITHMS = tuple(BACKENDS)
 #: what stop_when_optimal bounds -> the greedy check's column (eval.csv) holding it
 OPTIMAL_MEASURES = {"longest": "longest_over_optimum", "mean": "length_over_optimum"}
+#: the most frames one update may gather (its buffers are allocated at once)
+MAX_UPDATE_FRAMES = 2**18
 
 
 def check_config(config: TrainConfig) -> None:
@@ -64,6 +69,7 @@ def check_config(config: TrainConfig) -> None:
             f"an update of procs x frames_per_proc = {config.frames_per_update} frame is "
             "too few for PPO; use at least 2"
         )
+    check_update_frames(config)
     if config.frames_per_update % config.batch_size:
         raise ConfigError(
             f"batch_size {config.batch_size} must divide the {config.frames_per_update} "
@@ -98,4 +104,23 @@ def check_config(config: TrainConfig) -> None:
         raise ConfigError(
             f"unknown optimal_measure '{config.optimal_measure}'; choose one of: "
             f"{', '.join(OPTIMAL_MEASURES)}"
+        )
+
+
+def check_update_frames(config: TrainConfig) -> None:
+    """An update's frames fit in memory, and the frames are a whole number of updates (PPO
+    trains whole updates: 2,048 frames at 32 x 128 a update would train 4,096)."""
+    per, size = config.frames_per_update, f"procs {config.procs} x frames_per_proc "
+    size += f"{config.frames_per_proc} = {config.frames_per_update:,} frames"
+    if per > MAX_UPDATE_FRAMES:
+        raise ConfigError(
+            f"an update of {size} is more than the {MAX_UPDATE_FRAMES:,} one update "
+            "may gather; lower --procs or --frames-per-proc"
+        )
+    if config.frames % per:
+        low, high = config.frames // per * per, (config.frames // per + 1) * per
+        raise ConfigError(
+            f"frames (--frames) {config.frames:,} is not a whole number of updates "
+            f"of {size}: PPO trains whole updates, so it would train {high:,}; give "
+            + (f"--frames {low} or {high}" if low else f"--frames {high}")
         )

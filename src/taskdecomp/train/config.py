@@ -131,7 +131,7 @@ class TrainConfig:
     )
     procs: int = _doc("parallel environments (Table A2: 16)", Range(1, 1024), default=16)
     frames_per_proc: int = _doc(
-        "frames per environment per update (Table A2: 128)", Range(1, 10**6), default=128
+        "frames per environment per update (Table A2: 128)", Range(1, 2**16), default=128
     )
     learning_rate: float = _doc("Adam's learning rate", Range(0, 1, low_open=True), default=0.001)
     anneal_lr: bool = _doc(

@@ -10,6 +10,8 @@ Holds:
         ``keep_best`` makes the run's policy. ``resume=True`` continues a killed run from
         its last checkpoint.
     load_model -- a finished run's config and model.
+    check_run_folder -- what train refuses of a run's folder (nothing to resume, a folder in
+        the way), said before the task is resolved.
     RunError -- a run folder that exists, or has nothing to resume.
 
 The jobs during training are callbacks (:mod:`taskdecomp.train.callbacks`), the checkpoint
@@ -20,6 +22,7 @@ algorithms :mod:`taskdecomp.train.backends`.
 from __future__ import annotations
 
 import csv
+import glob
 import shutil
 from pathlib import Path
 
@@ -27,7 +30,7 @@ import torch
 from stable_baselines3.common.logger import configure
 
 from taskdecomp.errors import TaskdecompError
-from taskdecomp.files import write_atomically, write_json
+from taskdecomp.files import RunLock, named, write_atomically, write_json
 from taskdecomp.train.backends import backend_of
 from taskdecomp.train.callbacks import EVAL_COLUMNS, RunState, callbacks_for
 from taskdecomp.train.checkpoint import read_pointer, restore, truncate_log
@@ -40,6 +43,7 @@ __all__ = [
     "EVAL_COLUMNS",
     "GreedyCheck",
     "RunError",
+    "check_run_folder",
     "evaluate",
     "load_model",
     "train",
@@ -56,6 +60,7 @@ def _check_run_dir(config: TrainConfig, run_dir: Path, resume: bool, force: bool
     if resume:
         stored = run_dir / "config.json"
         if not stored.is_file():
+            _refuse_changed_scene(config, run_dir)
             raise RunError(
                 f"{run_dir}: nothing to resume (no config.json); start it without --resume"
             )
@@ -69,21 +74,90 @@ def _check_run_dir(config: TrainConfig, run_dir: Path, resume: bool, force: bool
             raise RunError(f"{run_dir}: the run is finished; nothing to resume")
         # no checkpoint yet: the run starts over in its folder, which gives the same log
         return read_pointer(run_dir)
-    if run_dir.exists() and not run_dir.is_dir():
-        raise RunError(f"{run_dir} is a file, not a run folder; choose another --runs-dir")
-    if run_dir.exists() and any(run_dir.iterdir()) and not force:
+    held = _contents(run_dir)
+    if held and not force:
         raise RunError(
             f"{run_dir} exists; pass --resume to continue it or --force to start it again"
+        )
+    if held and not (run_dir / "config.json").is_file() and not (run_dir / "log.csv").is_file():
+        raise RunError(
+            f"{run_dir} holds files that are not a run's ({', '.join(sorted(held)[:3])}); "
+            "--force deletes only a run: move them away or choose another --runs-dir"
         )
     return None
 
 
+def check_run_folder(config: TrainConfig, run_dir: Path, resume: bool, force: bool) -> None:
+    """RunError for what train would refuse of ``run_dir``, before any work (train checks
+    again once the run is its own)."""
+    if run_dir.exists() and not run_dir.is_dir():
+        raise RunError(f"{run_dir} is a file, not a run folder; choose another --runs-dir")
+    _check_run_dir(config, run_dir, resume, force)
+
+
+def _refuse_changed_scene(config: TrainConfig, run_dir: Path) -> None:
+    """A run of these very settings beside ``run_dir`` is the run to resume, but the scene
+    file's text changed since (a run's folder is named by its scene's hash): say so."""
+    stem = run_dir.name.rsplit("__", 1)[0]  # scene[-task]__label__seedN, without the hash
+    for other in sorted(run_dir.parent.glob(f"{glob.escape(stem)}__*")):
+        try:
+            same = read_run_config(other).to_dict() == config.to_dict()
+        except TaskdecompError:
+            continue
+        if same:
+            raise RunError(
+                f"{other}: the scene file {config.scene} changed since this run started, so "
+                "it is another run; put the scene back as it was to resume, or start anew "
+                "without --resume"
+            )
+
+
+def _contents(run_dir: Path) -> list[str]:
+    """The names in a run folder, its lock left out."""
+    if not run_dir.is_dir():
+        return []
+    return [p.name for p in run_dir.iterdir() if p.name != RunLock.NAME]
+
+
 def _start_run_dir(config: TrainConfig, run_dir: Path) -> None:
-    """A new run's folder, any old one removed: only once the new run can start."""
-    if run_dir.exists():
-        shutil.rmtree(run_dir)
+    """A new run's folder, an old run's files removed (its lock kept: it is this
+    process's): only once the new run can start."""
     run_dir.mkdir(parents=True, exist_ok=True)
+    for name in _contents(run_dir):
+        path = run_dir / name
+        if path.is_dir() and not path.is_symlink():
+            shutil.rmtree(path)
+        else:
+            path.unlink()
     write_json(run_dir / "config.json", config.to_dict())
+
+
+def _remove_empty(run_dir: Path, made: Path) -> None:
+    """The lock and the folders made for it, from ``run_dir`` up to ``made``, each only while
+    empty (another run may have started in a runs folder made here)."""
+    (run_dir / RunLock.NAME).unlink(missing_ok=True)
+    folder = run_dir.absolute()
+    while True:
+        try:
+            folder.rmdir()
+        except OSError:
+            return
+        if folder == made:
+            return
+        folder = folder.parent
+
+
+def _locked(run_dir: Path) -> RunLock:
+    """The run folder's lock, taken; refused when another process trains in it."""
+    if run_dir.exists() and not run_dir.is_dir():
+        raise RunError(f"{run_dir} is a file, not a run folder; choose another --runs-dir")
+    lock = RunLock(run_dir)
+    if not lock.acquire():
+        raise RunError(
+            f"{run_dir} is being trained by process {lock.holder()} (its lock "
+            f"{lock.path}); wait for it to end or stop it, then --resume"
+        )
+    return lock
 
 
 def _hyperparameters(config: TrainConfig) -> dict:
@@ -152,7 +226,23 @@ def train(
     config.check()
     run_dir = Path(run_dir)
     problem = problem if problem is not None else resolve(config)
-    pointer = _check_run_dir(config, run_dir, resume, force)
+    first = run_dir.absolute()
+    while not first.parent.exists():
+        first = first.parent
+    made = first if not first.exists() else None  # the first folder the lock makes
+    lock = _locked(run_dir)
+    try:
+        pointer = _check_run_dir(config, run_dir, resume, force)
+        return _train(config, run_dir, pointer, problem, progress)
+    except OSError as error:  # SB3's and the logs' writes name no file: the run's folder
+        raise named(error, run_dir) from error
+    finally:
+        lock.release()
+        if made is not None and not _contents(run_dir):  # refused: nothing left behind
+            _remove_empty(run_dir, made)
+
+
+def _train(config: TrainConfig, run_dir: Path, pointer: dict | None, problem, progress) -> dict:
     if config.torch_threads:
         torch.set_num_threads(config.torch_threads)
     backend = backend_of(config)
@@ -227,9 +317,9 @@ def _deliver(config: TrainConfig, model, run: RunState, run_dir: Path, backend):
     did tells no policy from another; the last update's is then kept), the last update's
     being last_model.zip."""
     if config.keep_best:
-        model.save(run_dir / "last_model.zip")
+        write_atomically(run_dir / "last_model.zip", model.save)
     if not (config.keep_best and run.best is not None and run.best["success_rate"] > 0):
-        model.save(run_dir / "model.zip")
+        write_atomically(run_dir / "model.zip", model.save)
         return model
     write_atomically(
         run_dir / "model.zip", lambda path: shutil.copyfile(run_dir / "best_model.zip", path)
