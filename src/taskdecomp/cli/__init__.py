@@ -81,6 +81,8 @@ def _refuse_empty_flags(parser: argparse.ArgumentParser, args: argparse.Namespac
     command = commands.choices[args.command]
     for action in command._actions:
         value = getattr(args, action.dest, None) if action.option_strings else None
+        if action.nargs == "?" and value == action.const:
+            continue  # the flag given without a value: its own meaning ('show --plan')
         values = value if isinstance(value, list) else [value]
         if any(isinstance(v, str) and not v.strip() for v in values):
             command.error(f"argument {action.option_strings[-1]}: is empty; give a value")
