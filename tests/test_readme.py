@@ -64,6 +64,8 @@ NOT_RUN = {
     # a run killed before (tests/train/test_train.py kills and resumes); here it has finished
     "train --scene hard --seed 1 --resume": "a killed run",
     "train --preset paper --scene medium --seed 1 --resume": "a killed run",
+    # a server that runs until Ctrl-C; tests/web/test_serve.py starts it and stops it
+    "serve": "a server that runs until it is stopped",
 }
 
 
