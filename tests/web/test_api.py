@@ -83,6 +83,9 @@ def test_a_map_error_names_the_row_and_column(client):
     model["rows"][2] = model["rows"][2][:-1]  # a ragged row
     error = client.post(f"/api/s/{A}/validate", json=model).json()["error"]
     assert error["field"] == "map" and error["line"] is not None
+    # the page's own text has no file name: "line N:", never "<text>:N:"
+    assert error["message"].startswith(f"line {error['line']}: map:"), error["message"]
+    assert "<text>" not in error["message"]
 
 
 def test_uploads_are_checked_by_the_loader_size_limited_and_never_written(client):
@@ -134,6 +137,8 @@ def test_a_command_is_read_with_its_near_misses_offered(client):
     ).json()
     assert not answer["ok"] and answer["suggestions"] == {"appel": "apple"}
     assert "unknown word 'appel'" in answer["message"]
+    # the command line's flag is no use in the page: the page offers its suggestions to click
+    assert "--yes" not in answer["message"] and "Click a suggestion" in answer["message"]
     answer = client.post(
         f"/api/s/{A}/read", json={"model": model, "command": "put the apple on the table"}
     ).json()

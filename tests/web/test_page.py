@@ -96,9 +96,9 @@ def test_a_bad_upload_a_bad_edit_and_a_bad_command_are_shown_inline_nothing_writ
     _wait(page, lambda: "fridge" in _text(page, "scene-error"))
     beside = page.find_element("css selector", '[data-field="objects.T.name"] + .field-error')
     assert "twice" in beside.text or "fridge" in beside.text
-    page.find_element("id", "save").click()
-    time.sleep(0.5)
-    assert _text(page, "save-status") == ""
+    page.find_element("id", "save").click()  # the loader's refusal shown, no file written
+    _wait(page, lambda: _text(page, "save-status").startswith("not saved: line "))
+    assert "<text>" not in _text(page, "save-status") + _text(page, "scene-error")
     browser.screenshot(page, "web-bad-edit")
     name.clear()
     name.send_keys("table")
@@ -110,6 +110,47 @@ def test_a_bad_upload_a_bad_edit_and_a_bad_command_are_shown_inline_nothing_writ
     assert suggestions == ["apple (for 'appel')", "table (for 'tabel')"]
     browser.screenshot(page, "web-bad-command")
     assert _written(page.session_folder) == []
+
+
+def test_unsaved_work_is_kept_unless_the_user_agrees_to_discard_it(page):
+    from selenium.webdriver.common.action_chains import ActionChains
+
+    def rows():
+        return page.execute_script("return state.model.rows.join('\\n')")
+
+    def confirm(accept):
+        alert = _wait(page, lambda: page.switch_to.alert, 5)
+        assert "unsaved" in alert.text.lower()
+        alert.accept() if accept else alert.dismiss()
+
+    page.find_element("id", "command").send_keys("put the apple on the table")
+    _wait(page, lambda: _text(page, "understood").startswith("understood:"))
+    page.find_element("id", "save").click()  # saved: New asks nothing
+    _wait(page, lambda: "saved scenes/medium.yaml" in _text(page, "save-status"))
+    canvas = page.find_element("id", "map")
+    offset = (T + T // 2 - canvas.size["width"] // 2, 2 * T + T // 2 - canvas.size["height"] // 2)
+    page.find_element("css selector", '.tool[data-tool="wall"]').click()
+    ActionChains(page).move_to_element_with_offset(canvas, *offset).click().perform()
+    _wait(page, lambda: _text(page, "save-status") == "unsaved changes")
+    painted = rows()
+    page.find_element("id", "new-scene").click()
+    confirm(accept=False)
+    page.find_element("id", "load-scene").click()
+    confirm(accept=False)
+    time.sleep(0.5)
+    assert rows() == painted and "my-home" not in _text(page, "scene-status")
+    page.find_element("id", "new-scene").click()
+    confirm(accept=True)
+    _wait(page, lambda: "my-home" in _text(page, "scene-status"))
+    assert rows() != painted
+    # the command is read again in the new home: the old reading does not stay
+    _wait(page, lambda: "apple" in _text(page, "command-error"))
+    assert _text(page, "understood") == ""
+    page.find_element("id", "command").clear()
+    page.find_element("id", "command").send_keys(" ")
+    page.find_element("id", "command").clear()
+    page.execute_script("document.getElementById('command').dispatchEvent(new Event('input'))")
+    _wait(page, lambda: not page.find_element("id", "command-error").is_displayed())
 
 
 def test_two_tabs_keep_their_own_work(page):

@@ -22,7 +22,7 @@ from sse_starlette.sse import EventSourceResponse
 
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.task import CommandError, parse_command
-from taskdecomp.web.scene_text import ModelError, check_model
+from taskdecomp.web.scene_text import ModelError, check_model, page_message
 
 __all__ = ["router"]
 
@@ -44,7 +44,12 @@ def _checked(request: Request, session: str, body: Any):
 
 
 def _refusal(message: str, suggestions: dict | None = None, where: str = "command") -> dict:
-    return {"ok": False, "where": where, "message": message, "suggestions": suggestions or {}}
+    return {
+        "ok": False,
+        "where": where,
+        "message": page_message(message),
+        "suggestions": suggestions or {},
+    }
 
 
 @router.post("/api/s/{session}/read")
@@ -103,6 +108,8 @@ async def plan_events(request: Request, session: str, ticket: str):
                 if not line:
                     break
                 data = json.loads(line)
+                if isinstance(data.get("message"), str):
+                    data["message"] = page_message(data["message"])
                 yield {"event": data.pop("event"), "data": json.dumps(data)}
             code = await process.wait()
             if code not in (0, 2):

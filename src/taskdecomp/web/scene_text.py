@@ -16,6 +16,7 @@ loader as ``taskdecomp scenes``, so what the page shows as valid loads from the 
 from __future__ import annotations
 
 import hashlib
+import re
 from collections import OrderedDict
 from pathlib import Path
 from typing import Any
@@ -30,6 +31,7 @@ __all__ = [
     "check_model",
     "error_dict",
     "model_of_text",
+    "page_message",
     "scene_of_text",
     "text_of_model",
 ]
@@ -147,6 +149,15 @@ def scene_of_text(text: str, file: str = "<text>") -> Scene:
     return scene
 
 
+def page_message(message: str) -> str:
+    """A message as the page says it: "line 18:" for the page's own text (no "<text>:18:"),
+    and a click on a suggestion instead of the command line's --yes."""
+    message = re.sub(r"<text>:(\d+):", r"line \1:", message).replace("<text>: ", "")
+    return message.replace(
+        "Pass --yes to accept the suggestions.", "Click a suggestion to accept it."
+    )
+
+
 def error_dict(error: SceneError) -> dict[str, Any]:
     return {
         "file": error.file,
@@ -154,7 +165,7 @@ def error_dict(error: SceneError) -> dict[str, Any]:
         "field": error.field,
         "problem": error.problem,
         "fix": error.fix,
-        "message": str(error),
+        "message": page_message(str(error)),
     }
 
 

@@ -5,11 +5,26 @@ let planEvents = null;
 
 const readCommand = latest(async () => {
   const command = $("command").value.trim();
-  if (!command || !state.valid) { $("understood").textContent = ""; return; }
+  if (!command || !state.valid) {
+    $("understood").textContent = ""; $("suggestions").replaceChildren();
+    if (!command) showError("command-error", null);
+    return;
+  }
+  const version = state.version;
   const answer = await postJSON(api("read"), { model: state.model, command });
-  if (command !== $("command").value.trim()) return;
+  if (command !== $("command").value.trim() || version !== state.version) return;
   showReading(answer);
 });
+
+// the plan shown is of another command or home: its steps, verdicts and labels go
+function clearPlan(note = "") {
+  if (planEvents) { planEvents.close(); planEvents = null; }
+  state.plan = null; state.step = null;
+  $("subtasks").replaceChildren(); $("commands").replaceChildren(); $("verdicts").replaceChildren();
+  $("step-label").textContent = "";
+  $("plan-status").textContent = note;
+  drawMap();
+}
 
 function showReading(answer) {
   $("understood").textContent = answer.ok ? `understood: ${answer.understood}` : "";
@@ -25,12 +40,10 @@ function showReading(answer) {
 async function plan() {
   const command = $("command").value.trim();
   if (!command) return;
-  if (planEvents) planEvents.close();
-  state.plan = null; state.step = null;
-  $("subtasks").replaceChildren(); $("commands").replaceChildren(); $("verdicts").replaceChildren();
+  clearPlan();
   const answer = await postJSON(api("plan"), { model: state.model, command });
   showReading(answer);
-  if (!answer.ok) { drawMap(); return; }
+  if (!answer.ok) return;
   $("plan-status").textContent = "planning...";
   const source = new EventSource(api(`plan/${answer.ticket}`));
   planEvents = source;
@@ -97,6 +110,7 @@ function setupCommand() {
   $("command").value = sessionStorage.getItem("taskdecomp-command") || "";
   $("command").addEventListener("input", () => {
     sessionStorage.setItem("taskdecomp-command", $("command").value); // kept over a reload
+    if (state.plan || planEvents) clearPlan("the command changed: plan again");
     readCommand();
   });
   $("command").addEventListener("keydown", (e) => { if (e.key === "Enter") plan(); });

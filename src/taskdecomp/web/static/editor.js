@@ -129,6 +129,7 @@ const validate = latest(async () => {
   showYaml(answer.error);
   if (answer.ok) await render(version);
   drawMap();
+  if (typeof readCommand === "function") readCommand(); // read again in the changed home
 });
 
 async function render(version) {
@@ -170,11 +171,14 @@ function showFieldError(error) {
   }
 }
 
-function changed(redrawPanel = true) {
+function changed(redrawPanel = true, edited = true) {
   state.version += 1;
+  if (edited) { // an edit: the save note and the command's reading are out of date
+    state.dirty = true;
+    if ($("save-status").textContent) $("save-status").textContent = "unsaved changes";
+  }
+  if (typeof clearPlan === "function" && state.plan) clearPlan("the home changed: plan again");
   sessionStorage.setItem("taskdecomp-model", JSON.stringify(state.model)); // kept over a reload
-  if (state.plan) $("plan-status").textContent = "the home changed: plan again";
-  state.plan = null;
   if (redrawPanel && typeof drawPanel === "function") drawPanel();
   drawMap();
   validate();
@@ -184,7 +188,10 @@ function setModel(model) {
   state.model = model;
   state.render = null;
   $("save-name").value = model.name || "my-home";
-  changed();
+  state.dirty = false;
+  $("save-status").textContent = "";
+  showError("upload-error", null); // the scene before's messages go with it
+  changed(true, false);
 }
 
 function newModel(width, height) {

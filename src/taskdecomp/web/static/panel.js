@@ -102,7 +102,13 @@ async function listScenes() {
   options($("saved-pick"), scenes.saved);
 }
 
+// asked before a scene replaces the painted one that is not saved; false keeps the work
+function mayDiscard() {
+  return !state.dirty || window.confirm("Discard unsaved changes to this home?");
+}
+
 async function openScene(name, source) {
+  if (!mayDiscard()) return;
   const answer = await getJSON(api(`scene?name=${encodeURIComponent(name)}&source=${source}`));
   showError("upload-error", answer.ok ? null : answer.error.message);
   if (answer.ok) setModel(answer.model);
@@ -119,9 +125,10 @@ async function upload(file) {
 
 async function save() {
   const answer = await postJSON(api("save"), { name: $("save-name").value, model: state.model });
-  $("save-status").textContent = answer.ok ? `saved ${answer.file} (${answer.bytes} bytes)` : "";
+  $("save-status").textContent = answer.ok ? `saved ${answer.file} (${answer.bytes} bytes)`
+    : `not saved: ${answer.error ? answer.error.message : "the loader refuses the scene"}`;
   if (!answer.ok) showFieldError(answer.error);
-  else listScenes();
+  else { state.dirty = false; listScenes(); }
 }
 
 function setupPanel() {
@@ -131,13 +138,16 @@ function setupPanel() {
   $("add-thing").addEventListener("click", () => {
     const inside = holders()[0];
     const name = uniqueName("thing");
-    state.model.objects[name] = { kind: "movable", color: "green", ...(inside ? { in: inside } : {}) };
+    // on a support, in a container (a support holds nothing "in" it)
+    const holder = Object.entries(state.model.objects).find(([k, o]) => (o.name || k) === inside);
+    const relation = holder && holder[1].kind === "support" ? "on" : "in";
+    state.model.objects[name] = { kind: "movable", color: "green", ...(inside ? { [relation]: inside } : {}) };
     changed();
   });
   $("load-scene").addEventListener("click", () => openScene($("scene-pick").value, "bundled"));
   $("load-saved").addEventListener("click", () => $("saved-pick").value && openScene($("saved-pick").value, "saved"));
   $("upload").addEventListener("change", (e) => e.target.files[0] && upload(e.target.files[0]));
-  $("new-scene").addEventListener("click", () => setModel(newModel(Number($("new-width").value), Number($("new-height").value))));
+  $("new-scene").addEventListener("click", () => mayDiscard() && setModel(newModel(Number($("new-width").value), Number($("new-height").value))));
   $("save").addEventListener("click", save);
 }
 
@@ -148,7 +158,12 @@ async function start() {
   setupEditor(); setupPanel(); setupCommand(); await setupRuns();
   await listScenes();
   const kept = sessionStorage.getItem("taskdecomp-model");
-  if (kept) setModel(JSON.parse(kept)); // the scene this tab was drawing before a reload
+  if (kept) { // the scene this tab was drawing before a reload, unsaved as it was
+    const dirty = sessionStorage.getItem("taskdecomp-dirty") === "1";
+    setModel(JSON.parse(kept));
+    state.dirty = dirty;
+    sessionStorage.setItem("taskdecomp-dirty", dirty ? "1" : "");
+  }
   else await openScene("medium", "bundled");
   document.body.dataset.ready = "1";
 }

@@ -2,6 +2,7 @@
 // events), stop and resume, a report in the page; watching an episode of a run's policy.
 "use strict";
 const opened = new Set(); // episodes and reports this page opened already
+let queuedJob = null; // the run the "queued" note is about, until it leaves the queue
 
 function curve(points, total) {
   const canvas = el("canvas", { width: 260, height: 80, class: "curve" });
@@ -49,6 +50,8 @@ function drawJobs(jobs) {
   const others = jobs.filter((j) => j.kind !== "train").map((job) =>
     el("div", { class: "job small", "data-job": job.id, "data-state": job.state, text: `${job.state}: ${job.label}${job.error ? " - " + job.error : ""}` }));
   $("jobs").replaceChildren(...items, ...others);
+  const queued = queuedJob && jobs.find((j) => j.id === queuedJob);
+  if (queued && queued.state !== "queued") { queuedJob = null; $("train-status").textContent = ""; }
   for (const job of jobs) {
     if (job.state !== "finished" || opened.has(job.id)) continue;
     if (job.kind === "episode" && job.created * 1000 > state.loaded - 5000) { opened.add(job.id); loadEpisode(job.id); }
@@ -93,6 +96,7 @@ function showFrame() {
   if (!ep) return;
   const f = ep.frames[state.frame];
   $("ep-frame").src = f.image;
+  $("ep-frame").hidden = false; // hidden until there is a frame (no broken image)
   $("ep-slider").value = state.frame;
   $("ep-status").textContent = `${ep.run}: step ${state.frame} of ${ep.steps}${ep.success ? " (success)" : ""}`;
   const rows = [["sub-task", `${f.subtask + 1 > ep.subtasks.length ? "-" : f.subtask + 1}. ${f.subtask_text}`],
@@ -124,6 +128,7 @@ async function setupRuns() {
       command: $("command").value.trim() || null,
     });
     $("train-status").textContent = answer.ok ? "queued" : answer.message;
+    queuedJob = answer.ok ? answer.job.id : null;
   });
   $("ep-play").addEventListener("click", play);
   $("ep-prev").addEventListener("click", () => { if (state.episode && state.frame > 0) { state.frame -= 1; showFrame(); } });
