@@ -146,11 +146,39 @@ def test_unsaved_work_is_kept_unless_the_user_agrees_to_discard_it(page):
     # the command is read again in the new home: the old reading does not stay
     _wait(page, lambda: "apple" in _text(page, "command-error"))
     assert _text(page, "understood") == ""
+    page.find_element("css selector", '.tool[data-tool="support"]').click()
+    ActionChains(page).move_to_element_with_offset(canvas, *offset).click().perform()
+    _wait(page, lambda: page.execute_script("return state.valid && state.valid.label"))
+    page.find_element("id", "add-thing").click()
+    thing = page.execute_script("return state.model.objects.thing")
+    assert thing.get("on") == "table" and "in" not in thing  # on a support, not in it
+    _wait(page, lambda: "accepts" in _text(page, "scene-status"))
     page.find_element("id", "command").clear()
     page.find_element("id", "command").send_keys(" ")
     page.find_element("id", "command").clear()
     page.execute_script("document.getElementById('command').dispatchEvent(new Event('input'))")
     _wait(page, lambda: not page.find_element("id", "command-error").is_displayed())
+
+
+def test_a_report_is_shown_as_tables_and_text_and_no_broken_frame_before_an_episode(page):
+    assert not page.find_element("id", "ep-frame").is_displayed()  # no frame yet: no icon
+    markdown = (
+        "# taskdecomp experiment\n\nRuns: `logs` (2 runs), **seeded**.\n\n"
+        "| scene | solved |\n|---|---|\n| easy | 3/3 |\n| <b>x</b> | 0/3 |\n"
+    )
+    page.execute_script(
+        "document.getElementById('report').replaceChildren(...reportNodes('r1', arguments[0], []));"
+        "document.getElementById('report').hidden = false;",
+        markdown,
+    )
+    cells = [c.text for c in page.find_elements("css selector", "#report table td")]
+    assert [h.text for h in page.find_elements("css selector", "#report table th")] == [
+        "scene",
+        "solved",
+    ]
+    assert cells == ["easy", "3/3", "<b>x</b>", "0/3"]  # text, never read as HTML
+    assert page.find_element("css selector", "#report p code").text == "logs"
+    assert "|" not in _text(page, "report") and "`" not in _text(page, "report")
 
 
 def test_two_tabs_keep_their_own_work(page):
@@ -201,6 +229,14 @@ def test_a_bundled_scene_from_the_command_to_the_verified_plan(page):
     assert _text(page, "step-label") == f"sub-task {len(subtasks) - 1} of {len(subtasks)}"
     page.find_element("css selector", "#subtasks li.current")
     browser.screenshot(page, "web-3-plan-step")
+    page.find_element("id", "command").send_keys(" now")  # another command: the plan goes
+    _wait(page, lambda: "plan again" in _text(page, "plan-status"))
+    assert page.find_elements("css selector", "#verdicts li, #subtasks li") == []
+    assert _text(page, "step-label") == ""
+    page.find_element("id", "command").send_keys(" to the moon")
+    page.find_element("id", "plan-button").click()  # refused: no label of a plan stays
+    _wait(page, lambda: _text(page, "command-error"))
+    assert _text(page, "plan-status") == "" and _text(page, "step-label") == ""
 
 
 def _paint(page):

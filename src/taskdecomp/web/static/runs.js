@@ -59,17 +59,34 @@ function drawJobs(jobs) {
   }
 }
 
-// the report's markdown as the page shows it: headings, its figures, tables and the rest as text
+// `code` and **bold** of a line of the report, as nodes (text only: nothing read as HTML)
+function inline(text) {
+  return text.split(/(`[^`]+`|\*\*[^*]+\*\*)/).filter(Boolean).map((part) =>
+    part.startsWith("`") && part.length > 2 ? el("code", { text: part.slice(1, -1) })
+      : part.startsWith("**") && part.length > 4 ? el("b", { text: part.slice(2, -2) })
+        : document.createTextNode(part));
+}
+
+function reportTable(lines) {
+  const cells = (line) => line.replace(/^\|/, "").replace(/\|\s*$/, "").split("|").map((c) => c.trim());
+  const rows = lines.filter((line) => !/^\|[\s:|-]+\|?\s*$/.test(line)).map(cells); // no |---| rule
+  const [head, ...body] = rows;
+  return el("table", { class: "report-table" },
+    el("thead", {}, el("tr", {}, ...head.map((c) => el("th", {}, ...inline(c))))),
+    el("tbody", {}, ...body.map((r) => el("tr", {}, ...r.map((c) => el("td", {}, ...inline(c)))))));
+}
+
+// the report's markdown as the page shows it: headings, its figures, tables and paragraphs
 function reportNodes(id, markdown, files) {
   const nodes = [], table = [];
-  const flush = () => { if (table.length) nodes.push(el("pre", { text: table.splice(0).join("\n") })); };
+  const flush = () => { if (table.length) nodes.push(reportTable(table.splice(0))); };
   for (const line of markdown.split("\n")) {
     const heading = line.match(/^(#+) (.*)/), image = line.match(/^!\[(.*)\]\((.*)\)$/);
     if (line.startsWith("|")) { table.push(line); continue; }
     flush();
     if (heading) nodes.push(el(`h${Math.min(heading[1].length + 2, 6)}`, { text: heading[2] }));
     else if (image && files.includes(image[2])) nodes.push(el("img", { src: api(`reports/${id}/${image[2]}`), alt: image[1] }));
-    else if (line.trim()) nodes.push(el("p", { class: "small", text: line }));
+    else if (line.trim()) nodes.push(el("p", { class: "small" }, ...inline(line.replace(/^[-*] /, "• "))));
   }
   flush();
   return nodes;
