@@ -159,6 +159,18 @@ def test_unsaved_work_is_kept_unless_the_user_agrees_to_discard_it(page):
     page.execute_script("document.getElementById('command').dispatchEvent(new Event('input'))")
     _wait(page, lambda: not page.find_element("id", "command-error").is_displayed())
 
+    page.find_element("id", "load-scene").click()  # medium again; the table taken away
+    confirm(accept=True)
+    _wait(page, lambda: "medium" in _text(page, "scene-status"))
+    page.find_element("id", "command").send_keys("put the apple on the table")
+    _wait(page, lambda: _text(page, "understood").startswith("understood:"))
+    page.execute_script(
+        "[...document.querySelectorAll('#objects tr')].find((tr) =>"
+        " tr.querySelector('[data-field=\"objects.T.name\"]'))"
+        ".querySelector('button[title=remove]').click()"
+    )
+    _wait(page, lambda: _text(page, "understood") == "")
+
 
 def test_a_report_is_shown_as_tables_and_text_and_no_broken_frame_before_an_episode(page):
     assert not page.find_element("id", "ep-frame").is_displayed()  # no frame yet: no icon
@@ -296,6 +308,7 @@ def test_a_home_painted_in_the_page_planned_trained_and_watched(page):
         field.send_keys(value)
     page.find_element("id", "train-button").click()
     _wait(page, lambda: page.find_element("css selector", ".job[data-state='running']"), 60)
+    _wait(page, lambda: _text(page, "train-status") == "")  # "queued" goes when it runs
     page.find_element("css selector", ".job button.stop").click()
     _wait(page, lambda: page.find_element("css selector", ".job[data-state='stopped']"))
     page.find_element("css selector", ".job button.resume").click()
@@ -309,6 +322,7 @@ def test_a_home_painted_in_the_page_planned_trained_and_watched(page):
 
     page.find_element("css selector", ".job button.episode").click()
     _wait(page, lambda: page.find_element("id", "ep-frame").get_attribute("src"), 300)
+    assert page.find_element("id", "ep-frame").is_displayed()
     page.find_element("id", "ep-next").click()
     assert "step 1 of" in _text(page, "ep-status")
     info = _text(page, "ep-info")
