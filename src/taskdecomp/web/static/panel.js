@@ -146,7 +146,10 @@ function setupPanel() {
   });
   $("load-scene").addEventListener("click", () => openScene($("scene-pick").value, "bundled"));
   $("load-saved").addEventListener("click", () => $("saved-pick").value && openScene($("saved-pick").value, "saved"));
-  $("upload").addEventListener("change", (e) => e.target.files[0] && upload(e.target.files[0]));
+  $("upload").addEventListener("change", (e) => {
+    if (e.target.files[0] && mayDiscard()) upload(e.target.files[0]);
+    e.target.value = ""; // the same file may be chosen again
+  });
   $("new-scene").addEventListener("click", () => mayDiscard() && setModel(newModel(Number($("new-width").value), Number($("new-height").value))));
   $("save").addEventListener("click", save);
 }
