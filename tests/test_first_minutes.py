@@ -33,7 +33,7 @@ def test_python_dash_m_taskdecomp_and_its_version():
     assert done.stdout.strip() == f"taskdecomp {taskdecomp.__version__}"
     assert taskdecomp.__version__ == PYPROJECT["project"]["version"]
     usage = _run("-m", "taskdecomp")
-    assert usage.returncode == 2 and "usage: taskdecomp" in usage.stderr
+    assert usage.returncode == 2 and "(see 'taskdecomp --help')" in usage.stderr
 
 
 def test_help_loads_no_heavy_library():

@@ -120,7 +120,7 @@ def test_demo_force_removes_its_own_runs_and_nothing_else_of_the_runs_folder(tmp
     import taskdecomp.cli.experiment_commands as commands
 
     ran = []
-    monkeypatch.setattr(commands, "_run_experiment", lambda *args: ran.append(args) or 0)
+    monkeypatch.setattr(commands, "_run_experiment", lambda *args, **kw: ran.append(args) or 0)
     (tmp / "runs" / "notes.txt").write_text("mine\n")
     assert main(["demo", "--runs-dir", "runs", "--report", "demo-report", "--force"]) == 0
     assert ran and (tmp / "runs" / "notes.txt").is_file() and (tmp / "runs" / "run1").is_dir()
