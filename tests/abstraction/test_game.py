@@ -245,8 +245,10 @@ def test_the_inform7_compiler_writes_nothing_in_the_users_home(tmp_path, monkeyp
     scene = load_scene("easy")
     game = compile_game(scene, [default_task(scene)], folder=tmp_path / "games")
     assert game.z8_path.is_file() and list(home.iterdir()) == []
+    # the game's two files and the manifest the checked cache writes last
+    manifest = game.json_path.with_suffix(".sha256").name
     assert sorted(p.name for p in (tmp_path / "games").iterdir()) == sorted(
-        [game.json_path.name, game.z8_path.name]
+        [game.json_path.name, game.z8_path.name, manifest]
     )
 
 
