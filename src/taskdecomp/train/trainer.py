@@ -92,6 +92,8 @@ def check_run_folder(config: TrainConfig, run_dir: Path, resume: bool, force: bo
     again once the run is its own)."""
     if run_dir.exists() and not run_dir.is_dir():
         raise RunError(f"{run_dir} is a file, not a run folder; choose another --runs-dir")
+    if (run_dir / RunLock.NAME).is_file():  # another process training it is said first
+        _locked(run_dir, wait=0.0).release()
     _check_run_dir(config, run_dir, resume, force)
 
 
@@ -147,12 +149,12 @@ def _remove_empty(run_dir: Path, made: Path) -> None:
         folder = folder.parent
 
 
-def _locked(run_dir: Path) -> RunLock:
+def _locked(run_dir: Path, wait: float = 2.0) -> RunLock:
     """The run folder's lock, taken; refused when another process trains in it."""
     if run_dir.exists() and not run_dir.is_dir():
         raise RunError(f"{run_dir} is a file, not a run folder; choose another --runs-dir")
     lock = RunLock(run_dir)
-    if not lock.acquire():
+    if not lock.acquire(wait):
         raise RunError(
             f"{run_dir} is being trained by process {lock.holder()} (its lock "
             f"{lock.path}); wait for it to end or stop it, then --resume"
