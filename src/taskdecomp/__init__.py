@@ -39,63 +39,64 @@ def _spec_of(hook, name, path, target) -> ModuleSpec | None:
     return None
 
 
-class _RegisterWithGymnasium:
+class _OnImport:
     """A finder of ``sys.meta_path`` (importlib.abc's protocol; not its class, whose import
-    costs more than the rest of this module) that finds nothing itself: it hands on
-    Gymnasium's spec with a loader that registers our ids once the module has run, then
-    leaves ``sys.meta_path``."""
+    costs more than the rest of this module) that finds nothing itself: for the module
+    ``NAME`` it hands on the spec the other finders give, its loader's ``exec_module``
+    wrapped by :meth:`run`."""
+
+    NAME = ""
 
     def find_spec(self, name, path=None, target=None) -> ModuleSpec | None:
-        if name != "gymnasium":
+        if name != self.NAME:
             return None
         spec = _spec_of(self, name, path, target)
         loader = spec.loader if spec is not None else None
         if loader is None or not hasattr(loader, "exec_module"):
             return spec
-        run = loader.exec_module
-
-        def exec_module(module) -> None:
-            run(module)
-            if self in sys.meta_path:
-                sys.meta_path.remove(self)
-            _register()
-
-        loader.exec_module = exec_module  # type: ignore[method-assign]
+        execute = loader.exec_module
+        loader.exec_module = lambda module: self.run(execute, module)  # type: ignore[method-assign]
         return spec
 
+    def leave(self) -> None:
+        if self in sys.meta_path:
+            sys.meta_path.remove(self)
 
-class _DefaultLogicFromCache:
-    """A finder like the one above for ``textworld.generator.data``, whose import parses
-    TextWorld's default knowledge base: its loader runs the module with ``GameLogic.load``
-    reading the parsed logic from the cache folder
-    (:func:`taskdecomp.abstraction.default_logic.load_kept`), and restores it after."""
+    def run(self, execute, module) -> None:
+        raise NotImplementedError
 
-    def find_spec(self, name, path=None, target=None) -> ModuleSpec | None:
-        if name != "textworld.generator.data":
-            return None
-        spec = _spec_of(self, name, path, target)
-        loader = spec.loader if spec is not None else None
-        if loader is None or not hasattr(loader, "exec_module"):
-            return spec
-        run = loader.exec_module
 
-        def exec_module(module) -> None:
-            if self in sys.meta_path:
-                sys.meta_path.remove(self)
-            from textworld.logic import GameLogic
+class _RegisterWithGymnasium(_OnImport):
+    """Registers our ids once Gymnasium's module has run, then leaves ``sys.meta_path``."""
 
-            from taskdecomp.abstraction.default_logic import load_kept
+    NAME = "gymnasium"
 
-            own = GameLogic.__dict__["load"]
-            parse = GameLogic.load
-            GameLogic.load = classmethod(lambda cls, paths: load_kept(GameLogic, parse, paths))
-            try:
-                run(module)
-            finally:
-                GameLogic.load = own
+    def run(self, execute, module) -> None:
+        execute(module)
+        self.leave()
+        _register()
 
-        loader.exec_module = exec_module  # type: ignore[method-assign]
-        return spec
+
+class _DefaultLogicFromCache(_OnImport):
+    """For ``textworld.generator.data``, whose import parses TextWorld's default knowledge
+    base: runs the module with ``GameLogic.load`` reading the parsed logic from the cache
+    folder (:func:`taskdecomp.abstraction.default_logic.load_kept`), and restores it after."""
+
+    NAME = "textworld.generator.data"
+
+    def run(self, execute, module) -> None:
+        self.leave()
+        from textworld.logic import GameLogic
+
+        from taskdecomp.abstraction.default_logic import load_kept
+
+        own = GameLogic.__dict__["load"]
+        parse = GameLogic.load
+        GameLogic.load = classmethod(lambda cls, paths: load_kept(GameLogic, parse, paths))
+        try:
+            execute(module)
+        finally:
+            GameLogic.load = own
 
 
 if "gymnasium" in sys.modules:
