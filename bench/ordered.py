@@ -17,10 +17,10 @@ import time
 from pathlib import Path
 
 from taskdecomp.abstraction.game import build_game
+from taskdecomp.ltl.task_spec import resolve_task, spec_of_tasks
 from taskdecomp.planner.grounded import GroundedGame, optimal_plan
 from taskdecomp.planner.temporal import product_plan
 from taskdecomp.scene import load_scene
-from taskdecomp.spec.task_spec import resolve_task, spec_of_tasks
 
 SCENES = Path(__file__).parent / "scenes"
 

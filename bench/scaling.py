@@ -33,13 +33,13 @@ import time
 from pathlib import Path
 
 from taskdecomp.abstraction.game import build_game
+from taskdecomp.ltl import spec_of_tasks
 from taskdecomp.planner import QLearningConfig, TextWorldModel, q_learning, shortest_plan
 from taskdecomp.planner.execute import CarryOutError, carry_out
 from taskdecomp.planner.grounded import GroundedGame, optimal_plan
 from taskdecomp.planner.subtasks import merge
 from taskdecomp.scene import Scene, load_scene, parse_scene
 from taskdecomp.scene.generate import GenerateError, generate_house
-from taskdecomp.spec import spec_of_tasks
 from taskdecomp.task import make_task
 from taskdecomp.verify import SceneDFA, VerifyReport
 from taskdecomp.verify.checks import check_theorem

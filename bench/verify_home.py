@@ -22,10 +22,10 @@ import tempfile
 import time
 from pathlib import Path
 
+from taskdecomp.ltl import resolve_task
 from taskdecomp.planner import make_plan
 from taskdecomp.scene import load_scene
 from taskdecomp.scene.model import DIRECTIONS
-from taskdecomp.spec import resolve_task
 from taskdecomp.verify import SceneDFA, Solution, solve
 from taskdecomp.verify.search import DEFAULT_STATE_BUDGET
 

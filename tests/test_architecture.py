@@ -12,7 +12,7 @@ SRC = Path(__file__).parents[1] / "src" / "taskdecomp"
 LAYERS = [
     {"errors", "files", "inputs", "outputs", "cachefile", "reward_names"},
     {"scene"},
-    {"task", "spec", "registry"},
+    {"task", "ltl", "registry"},
     {"simulator"},
     {"abstraction"},
     {"planner"},

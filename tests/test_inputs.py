@@ -19,8 +19,8 @@ from taskdecomp.inputs import (
     load_yaml,
     text_fault,
 )
-from taskdecomp.spec import SpecError, parse_formula
-from taskdecomp.spec.formula import MAX_SPEC_ATOMS, MAX_SPEC_DEPTH
+from taskdecomp.ltl import SpecError, parse_formula
+from taskdecomp.ltl.formula import MAX_SPEC_ATOMS, MAX_SPEC_DEPTH
 
 
 def _nested(depth: int) -> str:

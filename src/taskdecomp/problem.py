@@ -24,10 +24,10 @@ from pathlib import Path
 
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.files import read_document
+from taskdecomp.ltl import TaskSpec
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.scene import DIRECTIONS, Scene, load_scene
 from taskdecomp.scene.loader import scene_text
-from taskdecomp.spec import TaskSpec
 from taskdecomp.task import Task
 
 __all__ = [
@@ -159,7 +159,7 @@ def read_problem(path: str | Path) -> Problem:
     Raises:
         ProblemError: the file is not a problem, or its scene changed since the run.
     """
-    from taskdecomp.spec import make_spec
+    from taskdecomp.ltl import make_spec
     from taskdecomp.task import make_task
 
     path = Path(path)

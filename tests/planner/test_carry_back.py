@@ -12,8 +12,8 @@ HOMES = Path(__file__).parents[1] / "data" / "homes"
 
 
 def _plan(home: str, words: str):
+    from taskdecomp.ltl import make_spec
     from taskdecomp.planner import make_plan
-    from taskdecomp.spec import make_spec
     from taskdecomp.task import parse_command
 
     scene = load_scene(HOMES / home)

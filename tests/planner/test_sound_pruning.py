@@ -33,6 +33,7 @@ from hypothesis import HealthCheck, assume, event, given, note, settings
 from hypothesis import strategies as st
 
 from taskdecomp.abstraction.game import build_game
+from taskdecomp.ltl import spec_of_tasks
 from taskdecomp.planner import TextWorldModel, make_plan, shortest_plan
 from taskdecomp.planner.execute import CarryOutError
 from taskdecomp.planner.grounded import SKIPPED_VERBS, GroundedGame, optimal_plan
@@ -40,7 +41,6 @@ from taskdecomp.planner.qlearning import QLearningConfig
 from taskdecomp.planner.search import ImpossibleTaskError
 from taskdecomp.planner.stacks import Stacks
 from taskdecomp.scene import parse_scene
-from taskdecomp.spec import spec_of_tasks
 from taskdecomp.task import default_tasks
 from taskdecomp.verify.dfa import SceneDFA
 from taskdecomp.verify.search import SearchFailure, Solution, _breadth_first, solve

@@ -12,12 +12,12 @@ from hypothesis import HealthCheck, assume, event, given, settings
 from hypothesis import strategies as st
 
 from taskdecomp.abstraction.game import build_game
+from taskdecomp.ltl import make_spec
+from taskdecomp.ltl.formula import SpecError
 from taskdecomp.planner.grounded import GroundedGame
 from taskdecomp.planner.product import ProductRules, fact_letters
 from taskdecomp.planner.temporal import TEMPORAL_SKIPPED, product_plan
 from taskdecomp.scene import parse_scene
-from taskdecomp.spec import make_spec
-from taskdecomp.spec.formula import SpecError
 
 SUPPORTS = ("table", "shelf", "desk")
 CONTAINERS = ("box", "drawer", "fridge")

@@ -10,14 +10,14 @@ from pathlib import Path
 import pytest
 
 from taskdecomp.abstraction.game import build_game
+from taskdecomp.ltl import make_spec
+from taskdecomp.ltl.automaton import TaskAutomaton
+from taskdecomp.ltl.formula import Atom
+from taskdecomp.ltl.task_spec import resolve_task, spec_of_tasks
 from taskdecomp.planner.grounded import SKIPPED_VERBS, GroundedGame, optimal_plan
 from taskdecomp.planner.product import ProductRules, stutter_invariant
 from taskdecomp.planner.temporal import product_plan
 from taskdecomp.scene import load_scene, parse_scene
-from taskdecomp.spec import make_spec
-from taskdecomp.spec.automaton import TaskAutomaton
-from taskdecomp.spec.formula import Atom
-from taskdecomp.spec.task_spec import resolve_task, spec_of_tasks
 
 APARTMENT = load_scene(Path(__file__).parents[2] / "bench" / "scenes" / "apartment.yaml")
 

@@ -6,13 +6,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from taskdecomp.ltl import make_spec
 from taskdecomp.planner.cache import cached_subtasks
 from taskdecomp.planner.plan import make_plan
 from taskdecomp.reward.machine import RewardMachine, RewardMachineEnv, read_reward_machine
 from taskdecomp.reward.wrapper import SubTaskReward
 from taskdecomp.scene import load_scene
 from taskdecomp.simulator.env import SceneEnv
-from taskdecomp.spec import make_spec
 from taskdecomp.task import default_task
 
 CASES = [

@@ -48,10 +48,10 @@ def test_the_image_is_minigrids(scene):
 def test_the_image_stays_minigrids_through_the_shields_undo(name, text):
     """The shield undoes a manipulation (Algorithm 1) or a step that breaks the spec's
     constraint behind the env's back: the next observation still sees the undone cell."""
+    from taskdecomp.ltl import make_spec
     from taskdecomp.planner.cache import cached_subtasks
     from taskdecomp.planner.plan import make_plan
     from taskdecomp.reward.wrapper import SubTaskReward
-    from taskdecomp.spec import make_spec
     from taskdecomp.task import default_task
 
     scene = load_scene(name)

@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
+from taskdecomp.ltl.automaton import holds_on
+from taskdecomp.ltl.formula import Atom, parse_formula
 from taskdecomp.scene import load_scene
-from taskdecomp.spec.automaton import holds_on
-from taskdecomp.spec.formula import Atom, parse_formula
 from taskdecomp.task import CommandError, TaskError, parse_command, temporal
 from taskdecomp.task.lexicon import PHRASES, REFUSED
 from taskdecomp.task.verbs import PLACE_VERBS, STEP_VERBS, TAKE_VERBS, gerund

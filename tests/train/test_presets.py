@@ -15,8 +15,8 @@ from taskdecomp.experiments.grid import parse_grid
 from taskdecomp.experiments.migrate import migrate_runs
 from taskdecomp.files import write_json
 from taskdecomp.train.config import ConfigError, TrainConfig, read_run_config
-from taskdecomp.train.labels import MAX_RUN_NAME
 from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS, preset_config
+from taskdecomp.train.run_names import MAX_RUN_NAME
 
 ROOT = Path(__file__).resolve().parents[2]
 PUBLISHED = sorted((ROOT / "docs" / "results").rglob("config.json"))

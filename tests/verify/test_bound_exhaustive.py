@@ -22,8 +22,8 @@ from __future__ import annotations
 import pytest
 from hypothesis import HealthCheck, event, given, note, settings
 
+from taskdecomp.ltl import spec_of_tasks
 from taskdecomp.simulator.env import HomeActions
-from taskdecomp.spec import spec_of_tasks
 from taskdecomp.task import make_task
 from taskdecomp.verify import SceneDFA, Solution, solve
 from taskdecomp.verify.bound import Bound

@@ -162,7 +162,7 @@ def test_a_known_solution_ends_the_search_only_when_nothing_shorter_is_left():
 
     for scene, optimum in ((load_scene("hard"), 29),
                            (parse_scene(generate_house(2, 3, 1, 1, 2)), 40)):  # fmt: skip
-        from taskdecomp.spec import spec_of_tasks
+        from taskdecomp.ltl import spec_of_tasks
 
         tasks = [make_task(scene, **o) for o in scene.objectives]
         spec = spec_of_tasks(scene, tasks) if len(tasks) > 1 else None
@@ -273,8 +273,8 @@ def test_the_goal_alone_search_finds_the_plain_breadth_first_optimum(scene):
 def test_the_search_of_two_objectives_behind_a_locked_door_finds_the_plain_optimum():
     # the carrying intervals with a key to fetch first (its door between a thing and its
     # support) must not overestimate either
+    from taskdecomp.ltl import spec_of_tasks
     from taskdecomp.scene.generate import generate_house
-    from taskdecomp.spec import spec_of_tasks
     from taskdecomp.verify.search import _breadth_first
 
     scene = parse_scene(generate_house(rooms=2, movables=2, locked=1, seed=1, objectives=2))

@@ -70,7 +70,7 @@ def spec_from(args: argparse.Namespace, scene: Scene):
     if text is None:
         if args.text is None:
             if args.object is None and args.support is None:
-                from taskdecomp.spec import scene_spec, spec_of_tasks
+                from taskdecomp.ltl import scene_spec, spec_of_tasks
                 from taskdecomp.task import default_tasks
 
                 if scene.spec is not None:
@@ -81,10 +81,10 @@ def spec_from(args: argparse.Namespace, scene: Scene):
         args.reading = read_command(scene, args.text, args.yes)
         if not args.reading.spec_text:
             return None
-        from taskdecomp.spec import make_spec
+        from taskdecomp.ltl import make_spec
 
         return make_spec(scene, args.reading.spec_text)
-    from taskdecomp.spec import make_spec
+    from taskdecomp.ltl import make_spec
     from taskdecomp.task.model import TaskError
 
     if args.text is not None or args.object is not None:

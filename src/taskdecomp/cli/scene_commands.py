@@ -25,8 +25,8 @@ def _describe(scene: Scene) -> str:
 
 
 def _cmd_scenes(args: argparse.Namespace) -> int:
+    from taskdecomp.ltl import scene_spec
     from taskdecomp.scene import bundled_scenes, load_scene
-    from taskdecomp.spec import scene_spec
 
     scenes = [load_scene(name) for name in bundled_scenes()] + [load_scene(p) for p in args.paths]
     for scene in scenes:

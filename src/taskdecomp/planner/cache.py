@@ -38,7 +38,7 @@ from taskdecomp.scene.model import Scene
 from taskdecomp.task.model import Task
 
 if TYPE_CHECKING:
-    from taskdecomp.spec.task_spec import TaskSpec
+    from taskdecomp.ltl.task_spec import TaskSpec
 
 __all__ = ["cached_plan", "cached_subtasks", "optimal_plan_cached", "plan_key"]
 

@@ -127,7 +127,3 @@ class TextWorldModel:
         return frozenset(
             (f.name, *(self.text_game.name_of(v.name) for v in f.arguments)) for f in facts
         )
-
-    @property
-    def states_known(self) -> int:
-        return len(self._transitions)

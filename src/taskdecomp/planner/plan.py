@@ -24,8 +24,8 @@ from taskdecomp.scene.model import Scene
 from taskdecomp.task.model import Task
 
 if TYPE_CHECKING:  # TextWorld and the spec's parser load only when a plan is made
+    from taskdecomp.ltl.task_spec import TaskSpec
     from taskdecomp.planner.qlearning import QLearningResult
-    from taskdecomp.spec.task_spec import TaskSpec
 
 __all__ = ["PLANNERS", "PLAN_FORMAT", "Plan", "load_plan", "make_plan", "planned_tasks"]
 

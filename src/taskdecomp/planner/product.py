@@ -18,9 +18,9 @@ from __future__ import annotations
 import copy
 from dataclasses import dataclass
 
+from taskdecomp.ltl.automaton import TaskAutomaton
+from taskdecomp.ltl.formula import Atom
 from taskdecomp.planner.grounded import GroundedAction, GroundedGame
-from taskdecomp.spec.automaton import TaskAutomaton
-from taskdecomp.spec.formula import Atom
 
 __all__ = ["ProductRules", "fact_letters", "stutter_invariant"]
 

@@ -74,11 +74,11 @@ import itertools
 import time
 
 from taskdecomp.abstraction.game import TextGame
+from taskdecomp.ltl.task_spec import TaskSpec
 from taskdecomp.planner.grounded import SKIPPED_VERBS, GroundedGame
 from taskdecomp.planner.product import ProductRules, stutter_invariant
 from taskdecomp.planner.product import fact_letters as _letters_of
 from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult
-from taskdecomp.spec.task_spec import TaskSpec
 
 __all__ = ["fact_letters", "product_plan"]
 

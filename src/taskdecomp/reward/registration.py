@@ -16,13 +16,13 @@ from typing import Any
 
 import gymnasium as gym
 
+from taskdecomp.ltl import TaskSpec, resolve_task
 from taskdecomp.planner.cache import cached_subtasks
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.addons import apply_addons, split_addons
 from taskdecomp.reward.wrapper import SubTaskReward
 from taskdecomp.scene import Scene, load_scene
 from taskdecomp.scene.structure import require_structure
-from taskdecomp.spec import TaskSpec, resolve_task
 from taskdecomp.task import Task
 
 __all__ = ["make_reward_env"]

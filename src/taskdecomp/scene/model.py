@@ -151,7 +151,7 @@ class Scene:
     objectives: tuple[dict[str, str], ...] = ()
     source: Path | None = None
     #: the default task with time, an LTLf formula as the file wrote it (checked where used:
-    #: :func:`taskdecomp.spec.scene_spec`), and its line in the file
+    #: :func:`taskdecomp.ltl.scene_spec`), and its line in the file
     spec: str | None = None
     spec_line: int | None = None
     #: the places of the text game: each room whole, or cut into zones (scene.zones)

@@ -20,12 +20,12 @@ from minigrid.core.world_object import Door, Wall, WorldObj
 from minigrid.minigrid_env import MiniGridEnv
 
 from taskdecomp.errors import TaskdecompError
+from taskdecomp.ltl.task_spec import TaskSpec, resolve_task
 from taskdecomp.scene import Scene, load_scene
 from taskdecomp.scene.geometry import as_cell
 from taskdecomp.simulator.objects import Container, Holder, build_object
 from taskdecomp.simulator.observation import GridCodes, view_image
 from taskdecomp.simulator.state import ObjectState, ObjectView, SimState
-from taskdecomp.spec.task_spec import TaskSpec, resolve_task
 from taskdecomp.task import Task
 
 __all__ = ["MANIPULATION", "NAVIGATION", "HomeActions", "SceneEnv", "SceneEnvError"]
@@ -93,7 +93,7 @@ class SceneEnv(MiniGridEnv):
     ## Termination
     Terminated when the object is on (in) the support and the agent is in the task's room;
     truncated after ``max_steps`` (1000 by default, the seed code's value). With a task
-    with time (``spec=``, an LTLf formula: :mod:`taskdecomp.spec`): terminated when the
+    with time (``spec=``, an LTLf formula: :mod:`taskdecomp.ltl`): terminated when the
     spec's automaton accepts the states so far (the reward as above), or when it is violated
     (reward 0, ``violated()`` true).
 

@@ -10,8 +10,8 @@ Holds:
 
 from __future__ import annotations
 
+from taskdecomp.ltl.formula import Atom
 from taskdecomp.simulator.env import SceneEnv, _status
-from taskdecomp.spec.formula import Atom
 
 __all__ = ["EnvLabeller"]
 

@@ -40,7 +40,7 @@ def check_config(config: TrainConfig) -> None:
     if config.reward not in REWARDS:
         raise ConfigError(f"unknown reward '{config.reward}'; choose one of: {', '.join(REWARDS)}")
     if config.spec is not None:
-        from taskdecomp.spec import SpecError, parse_formula
+        from taskdecomp.ltl import SpecError, parse_formula
 
         try:
             parse_formula(config.spec)

@@ -25,14 +25,14 @@ from typing import Any
 from taskdecomp.files import safe_slug
 from taskdecomp.reward_names import REWARDS
 from taskdecomp.train.checks import ALGORITHMS, OPTIMAL_MEASURES
-from taskdecomp.train.labels import (
+from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS, SCHEMA, resolve_settings
+from taskdecomp.train.run_names import (
     MAX_RUN_NAME,
     label_parts,
     reward_label,
     run_label,
     task_label,
 )
-from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS, SCHEMA, resolve_settings
 from taskdecomp.train.settings import (
     NONNEGATIVE,
     POSITIVE,
@@ -251,19 +251,19 @@ class TrainConfig:
 
     @property
     def reward_label(self) -> str:
-        """The variant's readable label ('dense-nav-slr0.0001'; :func:`labels.reward_label`)."""
+        """The variant's readable label ('dense-nav-slr0.0001'; :func:`run_names.reward_label`)."""
         return reward_label(self)
 
     @property
     def task_label(self) -> str:
-        """'' for the scene's task, else its words or a spec's hash (:func:`labels.task_label`)."""
+        """'' for the scene's task, else its words or a spec's hash (`run_names.task_label`)."""
         return task_label(self)
 
     def scene_task_spec(self):
         """The loaded scene, the Task and the TaskSpec of this run (None without ``spec`` or
         words with order or constraints); with a spec the Task is its last placement."""
+        from taskdecomp.ltl import resolve_task
         from taskdecomp.scene import load_scene
-        from taskdecomp.spec import resolve_task
 
         scene = load_scene(self.scene)
         task, spec = resolve_task(scene, self.task, self.spec)

@@ -11,11 +11,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from taskdecomp.errors import TaskdecompError
+from taskdecomp.ltl.task_spec import TaskSpec
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.rules import time_factor
 from taskdecomp.scene.model import DIRECTIONS, Scene
 from taskdecomp.scene.structure import door_blocked, rooms_disconnected
-from taskdecomp.spec.task_spec import TaskSpec
 from taskdecomp.task.model import Task
 from taskdecomp.verify.dfa import SceneDFA
 from taskdecomp.verify.search import (

@@ -15,11 +15,11 @@ from __future__ import annotations
 
 from typing import NamedTuple
 
+from taskdecomp.ltl.task_spec import TaskSpec
 from taskdecomp.scene.geometry import STEPS
 from taskdecomp.scene.model import DIRECTIONS, Cell, Scene
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 from taskdecomp.simulator.state import ObjectState
-from taskdecomp.spec.task_spec import TaskSpec
 from taskdecomp.task.model import Task
 
 __all__ = ["DFAState", "SceneDFA"]

@@ -94,7 +94,7 @@ def stream(text: str, command: str) -> Iterator[dict]:
     yield {"event": "reading", "understood": reading.understood}
     spec = None
     if reading.spec_text:
-        from taskdecomp.spec import make_spec
+        from taskdecomp.ltl import make_spec
 
         spec = make_spec(scene, reading.spec_text)
     tasks = list(reading.tasks) if spec is None else []

@@ -7,9 +7,9 @@ import random
 
 import pytest
 
+from taskdecomp.ltl import SpecError, compile_formula, holds_on, make_spec, parse_formula
+from taskdecomp.ltl.formula import And, Atom, Const, Implies, Not, Or, Temporal
 from taskdecomp.scene import load_scene
-from taskdecomp.spec import SpecError, compile_formula, holds_on, make_spec, parse_formula
-from taskdecomp.spec.formula import And, Atom, Const, Implies, Not, Or, Temporal
 from taskdecomp.task import default_task
 
 ATOMS = [Atom("on", ("a", "b")), Atom("open", ("c",)), Atom("at", ("r",))]

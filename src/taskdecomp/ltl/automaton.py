@@ -25,7 +25,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from taskdecomp.spec.formula import (
+from taskdecomp.ltl.formula import (
     And,
     Atom,
     Const,

@@ -1,8 +1,8 @@
 """Task specs with time: LTLf formulas over a scene's propositions and their automata."""
 
-from taskdecomp.spec.automaton import TaskAutomaton, compile_formula, holds_on
-from taskdecomp.spec.formula import Atom, Formula, SpecError, check_formula, parse_formula
-from taskdecomp.spec.task_spec import (
+from taskdecomp.ltl.automaton import TaskAutomaton, compile_formula, holds_on
+from taskdecomp.ltl.formula import Atom, Formula, SpecError, check_formula, parse_formula
+from taskdecomp.ltl.task_spec import (
     TaskSpec,
     make_spec,
     resolve_task,

@@ -6,13 +6,13 @@ from __future__ import annotations
 import pytest
 
 from taskdecomp.abstraction.game import build_game
+from taskdecomp.ltl import make_spec, spec_of_tasks
 from taskdecomp.planner.plan import make_plan
 from taskdecomp.planner.search import ImpossibleTaskError
 from taskdecomp.planner.temporal import product_plan
 from taskdecomp.reward.wrapper import SubTaskReward
 from taskdecomp.scene import load_scene
 from taskdecomp.simulator.env import HomeActions, SceneEnv
-from taskdecomp.spec import make_spec, spec_of_tasks
 from taskdecomp.task import default_task
 from taskdecomp.verify import SceneDFA, Solution, solve
 from taskdecomp.verify.search import returns_of

@@ -11,9 +11,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from taskdecomp.scene.model import Scene
-from taskdecomp.spec.automaton import TaskAutomaton, compile_formula
-from taskdecomp.spec.formula import (
+from taskdecomp.ltl.automaton import TaskAutomaton, compile_formula
+from taskdecomp.ltl.formula import (
     And,
     Atom,
     Formula,
@@ -23,6 +22,7 @@ from taskdecomp.spec.formula import (
     parse_formula,
     signed_atoms,
 )
+from taskdecomp.scene.model import Scene
 from taskdecomp.task.model import Task, TaskError, make_task
 
 __all__ = ["TaskSpec", "make_spec", "resolve_task", "scene_spec", "spec_of_tasks"]
