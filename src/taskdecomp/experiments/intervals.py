@@ -160,7 +160,9 @@ def profiles(scores: dict[str, tuple[list[str], np.ndarray]]) -> tuple[dict, dic
 
 def plot_profiles(scores: dict[str, tuple[list[str], np.ndarray]], path: Path) -> None:
     """A panel per variant (rows of three): its profile and 95% band (within [0, 1]) in
-    colour, every other variant's profile thin and grey behind it."""
+    colour, every other variant's profile thin and grey behind it. A variant's colour and
+    line style are those of its place among the names sorted, as in the report's other
+    pictures."""
     from taskdecomp.experiments.figures import (
         label_bottom,
         line_style,
@@ -171,11 +173,12 @@ def plot_profiles(scores: dict[str, tuple[list[str], np.ndarray]], path: Path) -
 
     point, band = profiles(scores)
     figure, axes = panel_grid(len(scores), row_height=2.0, sharey=True)
-    for index, (axis, variant) in enumerate(zip(axes, scores, strict=True)):
+    names = sorted(scores)
+    for axis, variant in zip(axes, scores, strict=True):
         for other in scores:
             if other != variant:
                 axis.plot(THRESHOLDS, point[other], color="0.75", linewidth=0.7)
-        style = line_style(index)
+        style = line_style(names.index(variant))
         axis.plot(THRESHOLDS, point[variant], linewidth=1.4, **style)
         low, high = np.clip(band[variant][0], 0, 1), np.clip(band[variant][1], 0, 1)
         axis.fill_between(THRESHOLDS, low, high, alpha=0.2, color=style["color"], linewidth=0)

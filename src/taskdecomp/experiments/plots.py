@@ -155,6 +155,7 @@ def checks_figure(records: list[RunRecord], factor: float | None = 1.1):
         return None
     scenes = sorted({r.config.scene_label for r in checked}, key=_scene_order)
     labels = sorted({name[id(r)] for r in checked})
+    everyone = sorted(set(name.values()))  # a variant's style is the one it has in the curves
     seeds = sorted({r.config.seed for r in checked})
     one = len(labels) == 1  # then the seeds take the colours and styles
     figure, axes = panel_grid(len(scenes) * len(measures), 2.3, columns=len(measures))
@@ -168,7 +169,7 @@ def checks_figure(records: list[RunRecord], factor: float | None = 1.1):
                 frames = np.array([c["frames"] for c in record.checks]) / 1000
                 ratio = _ratios(record, OPTIMAL_MEASURES[measure])
                 seed = seeds.index(record.config.seed)
-                style = line_style(seed if one else labels.index(name[id(record)]))
+                style = line_style(seed if one else everyone.index(name[id(record)]))
                 marker = MARKERS[seed % len(MARKERS)]
                 drawn = axis.plot(frames, ratio, marker=marker, markersize=3.5, linewidth=1.1,
                                   **style)[0]  # fmt: skip

@@ -8,7 +8,6 @@ Holds:
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import tempfile
@@ -16,26 +15,21 @@ import zipfile
 from collections.abc import Callable
 from pathlib import Path
 
-from taskdecomp.experiments.aggregate import collect, markdown_table, summarize
+from taskdecomp.experiments.aggregate import collect
 from taskdecomp.experiments.gif import rollout_gif
 from taskdecomp.experiments.headline import headline_markdown, near_optimal_runs
 from taskdecomp.experiments.intervals import (
     PAIR_REPS,
     REPS,
-    aggregate_markdown,
     plot_profiles,
     score_table,
 )
-from taskdecomp.experiments.kept import NEAR, kept_markdown
+from taskdecomp.experiments.kept import NEAR
 from taskdecomp.experiments.plots import plot_checks, plot_curves
 from taskdecomp.experiments.runs import identity_key
-from taskdecomp.experiments.scaling import (
-    plot_scaling,
-    scale_points,
-    scaling_markdown,
-    spans_sizes,
-)
-from taskdecomp.experiments.stability import HOLD, stability_markdown, undone_markdown
+from taskdecomp.experiments.scaling import plot_scaling
+from taskdecomp.experiments.stability import HOLD
+from taskdecomp.experiments.tables import report_tables
 from taskdecomp.outputs import REPORT_FILES, Outputs, report_folder_state
 from taskdecomp.problem import Problem, problem_of_run
 
@@ -140,9 +134,10 @@ def build_report(
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=out_dir.parent, prefix=f".{out_dir.name}."))
     try:
-        table = summarize(records)
-        (tmp / "table.md").write_text(markdown_table(table) + "\n")
-        (tmp / "table.json").write_text(json.dumps(table, indent=2, default=str))
+        problems_of_runs = [problem_of_run(r.path, r.config) for r in records]
+        tables = report_tables(records, problems_of_runs)
+        for name, text in tables.files.items():
+            (tmp / name).write_text(text)
         lines = [f"# {title}", "", f"Runs: `{runs_dir}` ({len(records)} runs).", ""]
         headline = headline_markdown(records)
         if headline:
@@ -155,7 +150,7 @@ def build_report(
                 "episodes: a run reaches it even where its greedy policy fails.", "",
                 headline, "",
             ]  # fmt: skip
-        lines += ["## Frames to solve", "", markdown_table(table), ""]
+        lines += ["## Frames to solve", "", tables.text("table.md"), ""]
         lines += [
             "Frames to solve: the frames of the first update after which the success rate of the "
             "episodes ending in every later update stays at or above 0.9 (never: not within the "
@@ -171,10 +166,8 @@ def build_report(
                 lines += [f"![{label}]({name}.png)", ""]
             else:
                 lines += [f"No run logged a {label} yet: no plot of it.", ""]
-        aggregates = aggregate_markdown(table)
-        if aggregates:
-            (tmp / "aggregate.md").write_text(aggregates + "\n")
-            plot_profiles(score_table(table), tmp / "profile.png")
+        if "aggregate.md" in tables.files:
+            plot_profiles(score_table(tables.table), tmp / "profile.png")
             lines += [
                 "## Aggregates with their uncertainty", "",
                 "Each run's score is its solve speed, 1 - frames to solve / frames budget (0: "
@@ -183,16 +176,13 @@ def build_report(
                 f"({REPS:,} resamples, seeded), and the probability that a run of each variant "
                 f"beats one of the first ({PAIR_REPS} resamples). Variants that ran on other "
                 "scenes are not comparable by these numbers.", "",
-                aggregates, "",
+                tables.text("aggregate.md"), "",
                 "Performance profiles: the fraction of a variant's runs whose score passes "
                 "each threshold (band: 95% bootstrap interval).", "",
                 "![performance profiles](profile.png)", "",
             ]  # fmt: skip
-        problems_of_runs = [problem_of_run(r.path, r.config) for r in records]
-        points = scale_points(records, problems_of_runs)
-        if spans_sizes(points):
-            (tmp / "scaling.md").write_text(scaling_markdown(points) + "\n")
-            plot_scaling(points, tmp / "scaling.png")
+        if "scaling.md" in tables.files:
+            plot_scaling(tables.points, tmp / "scaling.png")
             lines += [
                 "## Frames to solve as the task grows", "",
                 "Per scene and variant: the rooms, the plan (commands) and verify's optimum "
@@ -204,28 +194,24 @@ def build_report(
                 "exponent (the slope of log frames against log optimum; 1 is linear). Runs "
                 "that never solved are left out of the fits: with them the growth is "
                 "steeper.", "",
-                scaling_markdown(points), "",
+                tables.text("scaling.md"), "",
                 "![frames to solve as the task grows](scaling.png)", "",
             ]  # fmt: skip
-        if any(not r.config.stop_when_solved for r in records):
-            stability = stability_markdown(records)
-            (tmp / "stability.md").write_text(stability + "\n")
+        if "stability.md" in tables.files:
             lines += [
                 "## Stable once solved", "",
                 f"The solve: the first update from which success held 0.9 for {HOLD} updates "
                 "(the studies' stop rule); then how many of the later updates with episodes "
                 "fell below 0.9, the lowest success among them, the first fall, and the "
                 "frames the run trained (a run stopped at its hold has no later updates).", "",
-                stability, "",
+                tables.text("stability.md"), "",
             ]  # fmt: skip
-            undone = undone_markdown(records)
-            if undone:
-                (tmp / "undone.md").write_text(undone + "\n")
+            if "undone.md" in tables.files:
                 lines += [
                     "The solved guard's runs (`undone.md`): the updates it undid, the longest "
                     "run of them one after another, and the updates at which a policy put "
                     "back was trained on again (released).", "",
-                    undone, "",
+                    tables.text("undone.md"), "",
                 ]  # fmt: skip
         if any(r.checks for r in records):
             if plot_checks(records, tmp / "greedy.png"):
@@ -243,9 +229,7 @@ def build_report(
                     "No greedy check (eval.csv) succeeded from every start: no plot of the "
                     "checks (it would be empty).", "",
                 ]  # fmt: skip
-        kept = kept_markdown(records)
-        if kept:
-            (tmp / "kept.md").write_text(kept + "\n")
+        if "kept.md" in tables.files:
             lines += [
                 "## The policy kept: the best greedy check", "",
                 "Runs that keep their best greedy check as their policy (keep_best): the "
@@ -253,7 +237,7 @@ def build_report(
                 "the last update's (last_model.zip): the success rate and the mean greedy "
                 "episode over verify's optimum; then per variant, the runs whose greedy "
                 f"policy succeeds from every start with the mean within {NEAR}x.", "",
-                kept, "",
+                tables.text("kept.md"), "",
             ]  # fmt: skip
         shown, episode = _gif(records, tmp / "agent.gif", skipped, agent)
         if shown is not None:
