@@ -5,7 +5,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install browser demo test test-quick lint format bench docs
+.PHONY: install browser demo test test-quick lint format bench docs results
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -31,6 +31,10 @@ test-quick: install browser
 
 docs: install
 	DISABLE_MKDOCS_2_WARNING=true NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet
+
+# every published report under docs/results rebuilt from its logs (its tables as committed)
+results: install
+	$(BIN)/python -m taskdecomp.experiments.republish
 
 lint: install
 	$(BIN)/ruff check src tests bench
