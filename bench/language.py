@@ -3,7 +3,11 @@ right, misread (another task, or another order or constraint), wrongly refused, 
 refused; the time per command with the scene loaded; and what a user waits for, each a fresh
 process: ``taskdecomp task SCENE "TEXT"`` and ``taskdecomp --help``.
 
-    python bench/language.py [--rounds 20] [--cold 15]
+    python bench/language.py [--rounds 20] [--cold 15] [--corpus FILE] [--show]
+
+``--corpus`` runs another file of that format (its own scenes): the held-out phrasings,
+``tests/data/heldout/commands.yaml``, kept apart from the grammar's corpus; ``--show`` lists
+each phrasing not read or refused as expected, with what it got.
 
 The fresh processes run with their bytecode cached (in a temporary folder, as an installed
 package has it) after one run to write it; wall and CPU seconds (user + system) are the
@@ -28,8 +32,10 @@ from pathlib import Path
 ROOT = Path(__file__).parents[1]
 sys.path.insert(0, str(ROOT / "tests" / "task"))
 
-from test_commands import CORPUS, REFUSALS, _expected, scene  # noqa: E402
+import yaml  # noqa: E402
+from test_commands import CORPUS, REFUSALS  # noqa: E402
 
+from taskdecomp.scene import load_scene  # noqa: E402
 from taskdecomp.task import TaskError, parse_command  # noqa: E402
 
 OUTCOMES = ("read right", "MISREAD (another task, order or constraint)", "wrongly refused",
@@ -44,21 +50,41 @@ COLD = [
 ]  # fmt: skip
 
 
-def outcome(entry) -> str:
-    confirm = (lambda written, meant: True) if entry.get("accept") else None
-    try:
-        reading = parse_command(scene(entry["scene"]), entry["say"], confirm)
-    except TaskError as error:
-        if "refused" not in entry:
-            return "wrongly refused"
-        pattern = REFUSALS[entry["refused"]]
-        return "rightly refused" if re.search(pattern, str(error)) else OUTCOMES[-1]
-    if "refused" in entry:
-        return "read, though it should be refused"
-    got = [(t.object, t.support, t.room) for t in reading.tasks]
-    if got != _expected(entry) or reading.spec_text != entry.get("spec"):
-        return OUTCOMES[1]
-    return "read right"
+class Corpus:
+    """A corpus file: its scenes (loaded once each) and its commands."""
+
+    def __init__(self, data: dict) -> None:
+        self.commands, self.sources, self.loaded = data["commands"], data["scenes"], {}
+
+    def scene(self, name: str):
+        if name not in self.loaded:
+            source = self.sources[name]
+            self.loaded[name] = load_scene(ROOT / source if source.endswith(".yaml") else source)
+        return self.loaded[name]
+
+    def expected(self, entry) -> list[tuple[str, str, str]]:
+        found = self.scene(entry["scene"])
+        pairs = [(part.strip() for part in text.split("->")) for text in entry["tasks"]]
+        return [(o, s, found.room_of(found.object(s).cell)) for o, s in pairs]
+
+    def outcome(self, entry) -> tuple[str, str]:
+        """(the outcome, what the parser gave: the error, or the tasks and formula)."""
+        confirm = (lambda written, meant: True) if entry.get("accept") else None
+        try:
+            reading = parse_command(self.scene(entry["scene"]), entry["say"], confirm)
+        except TaskError as error:
+            if "refused" not in entry:
+                return "wrongly refused", str(error)
+            pattern = REFUSALS[entry["refused"]]
+            return ("rightly refused" if re.search(pattern, str(error)) else OUTCOMES[-1],
+                    str(error))  # fmt: skip
+        got = [(t.object, t.support, t.room) for t in reading.tasks]
+        said = f"{[f'{o} -> {s}' for o, s, _ in got]} {reading.spec_text or ''}"
+        if "refused" in entry:
+            return "read, though it should be refused", said
+        if got != self.expected(entry) or reading.spec_text != entry.get("spec"):
+            return OUTCOMES[1], said
+        return "read right", said
 
 
 def cold(args: list[str], runs: int, env: dict) -> tuple[float, float]:
@@ -81,15 +107,21 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--rounds", type=int, default=20, help="timed passes over the corpus")
     parser.add_argument("--cold", type=int, default=15, help="fresh processes per command")
+    parser.add_argument("--corpus", type=Path, help="a corpus file of that format")
+    parser.add_argument("--show", action="store_true", help="list the phrasings not right")
     args = parser.parse_args()
-    entries = CORPUS["commands"]
+    corpus = Corpus(yaml.safe_load(args.corpus.read_text()) if args.corpus else CORPUS)
+    entries = corpus.commands
     counts: dict[str, int] = {}
     for entry in entries:
-        result = outcome(entry)
+        result, said = corpus.outcome(entry)
         counts[result] = counts.get(result, 0) + 1
+        if args.show and result not in ("read right", "rightly refused"):
+            print(f"{result}: {entry['scene']}: {entry['say']!r}\n    {said}")
     scenes = sorted({e["scene"] for e in entries})
     refusals = sum("refused" in e for e in entries)
-    print(f"corpus: {len(entries)} commands ({len(entries) - refusals} meant, {refusals} to "
+    name = args.corpus or "tests/data/commands.yaml"
+    print(f"corpus {name}: {len(entries)} commands ({len(entries) - refusals} meant, {refusals} to "
           f"refuse) over {len(scenes)} scenes ({', '.join(scenes)})")  # fmt: skip
     for result in OUTCOMES:
         print(f"  {result:<44} {counts.get(result, 0):>4}")
@@ -103,7 +135,7 @@ def main() -> None:
             confirm = (lambda written, meant: True) if entry.get("accept") else None
             started = time.perf_counter()
             with contextlib.suppress(TaskError):
-                parse_command(scene(entry["scene"]), entry["say"], confirm)
+                parse_command(corpus.scene(entry["scene"]), entry["say"], confirm)
             times.append((time.perf_counter() - started) * 1000)
     times.sort()
     print(
