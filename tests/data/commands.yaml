@@ -14,6 +14,7 @@ scenes:
   apartment: tests/data/homes/apartment.yaml
   house14: tests/data/homes/house14.yaml
   twodoors: tests/data/homes/two_doors_one_side.yaml
+  studio: tests/data/language/studio.yaml
 commands:
   # -- one objective, many ways of saying it --------------------------------------------
   - {scene: medium, say: "put the apple on the table", tasks: [apple -> table]}
@@ -252,7 +253,7 @@ commands:
   - {scene: cottage, say: "put the mugs in the drawer", refused: near-miss}
   - {scene: cottage, say: "move the mug from the bedroom to the desk", refused: source}
   # -- order and constraints: tasks with time ----------------------------------------------
-  - {scene: medium, say: "put the apple on the table without opening the fridge", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(fridge)"}
+  - {scene: medium, say: "put the apple on the table without opening the fridge", refused: broken-constraint}
   - {scene: medium, say: "put the apple on the table but do not close the door", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"}
   - {scene: medium, say: "Please put the apple on the table, and don't close the fridge.", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(fridge) -> G open(fridge))"}
   - {scene: medium, say: "put the apple on the table and leave the door open", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"}
@@ -265,7 +266,7 @@ commands:
   - {scene: hard, say: "put the key on the table and never enter the kitchen", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !at(kitchen)"}
   - {scene: hard, say: "avoid the kitchen and put the key on the table", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !at(kitchen)"}
   - {scene: hard, say: "put the key on the table, keep the door closed", tasks: [key -> table], spec: "F(on(key, table) & at(living room)) & G !open(door)"}
-  - {scene: pear, say: "first put the pear in the fridge, then put the apple on the table, and don't touch the pear again", tasks: [pear -> fridge, apple -> table], spec: "F(in(pear, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(pear, fridge)) & G !holding(pear)"}
+  - {scene: pear, say: "first put the pear in the fridge, then put the apple on the table, and don't touch the pear again", refused: broken-constraint}
   - {scene: pear, say: "put the apple on the table without taking the pear", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !holding(pear)"}
   - {scene: flat, say: "put the red ball in the box without entering the kitchen", tasks: [red ball -> box], spec: "F(in(red ball, box) & at(living room)) & G !at(kitchen)"}
   - {scene: cottage, say: "put the book on the desk and stay out of the office", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !at(study)"}
@@ -558,14 +559,14 @@ commands:
   - {scene: cottage, say: "put the book on the desk but stay out of the study", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !at(study)"}
   - {scene: cottage, say: "put the book on the desk and don't set foot in the study", tasks: [book -> desk], spec: "F(on(book, desk) & at(hall)) & G !at(study)"}
   - {scene: medium, say: "put the apple on the table and leave the door closed", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
-  - {scene: medium, say: "put the apple on the table, keep the fridge closed", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(fridge)"}
+  - {scene: medium, say: "put the apple on the table, keep the fridge closed", refused: broken-constraint}
   - {scene: medium, say: "put the apple on the table and keep the door locked", refused: constraint-target}
   - {scene: hard, say: "put the apple on the table and keep the door locked", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
   - {scene: medium, say: "do not set foot in the kitchen", refused: constraint-alone}
   - {scene: medium, say: "stay away from the table and put the apple on it", refused: constraint-target}
-  - {scene: flat, say: "put the milk on the coffee table and keep the fridge closed", tasks: [milk -> coffee table], spec: "F(on(milk, coffee table) & at(living room)) & G !open(fridge)"}
-  - {scene: flat, say: "put the milk on the coffee table avoiding the kitchen", tasks: [milk -> coffee table], spec: "F(on(milk, coffee table) & at(living room)) & G !at(kitchen)"}
-  - {scene: medium, say: "never open the fridge and put the apple on the table", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(fridge)"}
+  - {scene: flat, say: "put the milk on the coffee table and keep the fridge closed", refused: broken-constraint}
+  - {scene: flat, say: "put the milk on the coffee table avoiding the kitchen", refused: broken-constraint}
+  - {scene: medium, say: "never open the fridge and put the apple on the table", refused: broken-constraint}
   - {scene: house14, say: "stay away from the sofa", refused: constraint-target}
   # others
   - {scene: hard, say: "put away the key in the fridge", tasks: [key -> fridge]}
@@ -590,7 +591,7 @@ commands:
   - {scene: medium, say: "moev the apple to the table", refused: near-miss}
   - {scene: medium, say: "moev the apple to the table", accept: true, tasks: [apple -> table]}
   - {scene: medium, say: "put the apple on the table withuot opening the fridge", refused: near-miss}
-  - {scene: medium, say: "put the apple on the table withuot opening the fridge", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(fridge)"}
+  - {scene: medium, say: "put the apple on the table withuot opening the fridge", accept: true, refused: broken-constraint}
   - {scene: hard, say: "put the apple on the table and keep the door lokced", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
   - {scene: medium, say: "put the appel on the tabel", accept: true, tasks: [apple -> table]}
   - {scene: cottage, say: "put the book on the dsek", accept: true, tasks: [book -> desk]}
@@ -682,7 +683,7 @@ commands:
   - {scene: medium, say: "don't bother putting the apple on the table", refused: negation}
   - {scene: medium, say: "I'd rather you didn't put the apple on the table", refused: negation}
   - {scene: medium, say: "put the apple on the table, but don't open the door", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
-  - {scene: medium, say: "put the apple on the table and stay out of the kitchen", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !at(kitchen)"}
+  - {scene: medium, say: "put the apple on the table and stay out of the kitchen", refused: broken-constraint}
   - {scene: medium, say: "put the apple on the table while keeping the door closed", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
   - {scene: medium, say: "put any apple on the table", refused: quantity}
   - {scene: medium, say: "put an apple or two on the table", refused: choice}
@@ -718,7 +719,7 @@ commands:
   - {scene: flat, say: "grab both balls", refused: quantity}
   - {scene: flat, say: "put the ball on the coffee table", refused: ambiguous}
   - {scene: flat, say: "where's the milk?", refused: question}
-  - {scene: flat, say: "put the blue ball on the dining table without going into the kitchen", tasks: [blue ball -> dining table], spec: "F(on(blue ball, dining table) & at(kitchen)) & G !at(kitchen)"}
+  - {scene: flat, say: "put the blue ball on the dining table without going into the kitchen", refused: broken-constraint}
   - {scene: flat, say: "put the milk on the coffee table, sorry, the dining table", tasks: [milk -> dining table]}
   - {scene: flat, say: "put the red ball in the fridge, then put the milk in it too", refused: already-true}
   - {scene: cottage, say: "could you stick the book on the desk for me?", tasks: [book -> desk]}
@@ -863,7 +864,7 @@ commands:
   - {scene: flat, say: "take the blue ball out of the box and put it on the coffee table", tasks: [blue ball -> coffee table]}
   - {scene: flat, say: "put the red ball in the box, then put the milk on the coffee table", tasks: [red ball -> box, milk -> coffee table], spec: "F(in(red ball, box) & on(milk, coffee table) & at(living room)) & (!on(milk, coffee table) U in(red ball, box))"}
   - {scene: flat, say: "the red ball is on the coffee table, the blue ball is in the box; swap them", refused: verb}
-  - {scene: flat, say: "move the milk to the coffee table without going in the kitchen", tasks: [milk -> coffee table], spec: "F(on(milk, coffee table) & at(living room)) & G !at(kitchen)"}
+  - {scene: flat, say: "move the milk to the coffee table without going in the kitchen", refused: broken-constraint}
   - {scene: cottage, say: "can the yellow mug go on the shelf please", tasks: [yellow mug -> shelf]}
   - {scene: cottage, say: "the book should go on the desk and the key in the drawer", refused: already-true}
   - {scene: cottage, say: "get the key out of the drawer, then stick it on the desk", tasks: [key -> desk]}
@@ -933,7 +934,7 @@ commands:
   - {scene: cottage, say: "put the book on the desk, I mean the shelf", refused: already-true}
   - {scene: cottage, say: "put the key in the drawer, er, on the desk", tasks: [key -> desk]}
   - {scene: cottage, say: "leave the drawer open and put the key on the desk", tasks: [key -> desk], spec: "F(on(key, desk) & at(hall)) & G(open(drawer) -> G open(drawer))"}
-  - {scene: cottage, say: "keep the drawer closed and put the key on the desk", tasks: [key -> desk], spec: "F(on(key, desk) & at(hall)) & G !open(drawer)"}
+  - {scene: cottage, say: "keep the drawer closed and put the key on the desk", refused: broken-constraint}
   - {scene: apartment, say: "put the book on the bed tonight or tomorrow", refused: time}
   - {scene: apartment, say: "put the remote on the sofa's cushion", refused: unknown-word}
   - {scene: house14, say: "put the hammer in the toolbox, then take it out again", refused: no-destination}
@@ -956,7 +957,7 @@ commands:
   - {scene: hard, say: "After you've put the key in the fridge, bring the apple to the table.", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room)) & (!on(apple, table) U in(key, fridge))"}
   - {scene: hard, say: "the key belongs in the fridge, the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}
   - {scene: hard, say: "put the key on the table, the apple too", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
-  - {scene: hard, say: "set the apple on the table and do not go into the kitchen again", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !at(kitchen)"}
+  - {scene: hard, say: "set the apple on the table and do not go into the kitchen again", refused: broken-constraint}
   - {scene: hard, say: "is the apple in the fridge? if so, put it on the table", refused: question}
   - {scene: flat, say: "would you mind moving the milk over to the coffee table?", tasks: [milk -> coffee table]}
   - {scene: flat, say: "the milk is in the fridge, could you put it in the box?", tasks: [milk -> box]}
@@ -986,7 +987,7 @@ commands:
   - {scene: medium, say: "plz put teh apple on the tabel", accept: true, tasks: [apple -> table]}
   - {scene: medium, say: "could you move the aple to the table without opening the dor", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(door)"}
   - {scene: medium, say: "put the apple on the table wihtout closing the door", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"}
-  - {scene: medium, say: "put the apple on the table and avodi the kitchen", accept: true, tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !at(kitchen)"}
+  - {scene: medium, say: "put the apple on the table and avodi the kitchen", accept: true, refused: broken-constraint}
   - {scene: hard, say: "Would you mind puttting the key in the fridge?", accept: true, tasks: [key -> fridge]}
   - {scene: hard, say: "shvoe the key in the fridge", accept: true, tasks: [key -> fridge]}
   - {scene: cottage, say: "put the book on the deks, then the key on the bookcsae", accept: true, tasks: [book -> desk, key -> bookcase], spec: "F(on(book, desk) & on(key, bookcase) & at(study)) & (!on(key, bookcase) U on(book, desk))"}
@@ -1035,7 +1036,7 @@ commands:
   - {scene: flat, say: "put the blue ball on the dining table, then bring the milk there as well", tasks: [blue ball -> dining table, milk -> dining table], spec: "F(on(blue ball, dining table) & on(milk, dining table) & at(kitchen)) & (!on(milk, dining table) U on(blue ball, dining table))"}
   - {scene: cottage, say: "can you put the book on the desk and then the green mug on it?", tasks: [book -> desk, green mug -> desk], spec: "F(on(book, desk) & on(green mug, desk) & at(hall)) & (!on(green mug, desk) U on(book, desk))"}
   - {scene: cottage, say: "the drawer is closed; get the key out of it and put it on the desk", tasks: [key -> desk]}
-  - {scene: cottage, say: "put the book on the bookcase but stay out of the hall", tasks: [book -> bookcase], spec: "F(on(book, bookcase) & at(study)) & G !at(hall)"}
+  - {scene: cottage, say: "put the book on the bookcase but stay out of the hall", refused: broken-constraint}
   - {scene: medium, say: "open the fridge and take the apple out of it, then put it on the table", tasks: [apple -> table], note: "a step the plan takes"}
   - {scene: flat, say: "open the fridge, take the milk out of it and put it on the coffee table", tasks: [milk -> coffee table]}
   # -- order in groups: "A and B, then C" puts C after both, A and B in no order (a newcomer test)
@@ -1055,7 +1056,7 @@ commands:
   - {scene: hard, say: "can u put the apple on the table", tasks: [apple -> table]}
   - {scene: medium, say: "Please don't forget to put the apple on the table", tasks: [apple -> table]}
   - {scene: hard, say: "put the key in the fridge and don't forget to put the apple on the table", tasks: [key -> fridge, apple -> table], spec: "F(in(key, fridge) & on(apple, table) & at(living room))"}
-  - {scene: medium, say: "remember to put the apple on the table without opening the fridge", tasks: [apple -> table], spec: "F(on(apple, table) & at(living room)) & G !open(fridge)"}
+  - {scene: medium, say: "remember to put the apple on the table without opening the fridge", refused: broken-constraint}
   - {scene: medium, say: "don't forget to open the fridge", refused: no-objective}
   - {scene: hard, say: "put the key on the table, I mean the apple", tasks: [apple -> table]}
   - {scene: flat, say: "put the milk in the box, I mean the red ball", tasks: [red ball -> box]}
@@ -1073,3 +1074,33 @@ commands:
   - {scene: apartment, say: "if you took the remote, put it on the bed", refused: condition}
   - {scene: apartment, say: "if you see the remote, put it on the bed", refused: condition}
   - {scene: apartment, say: "you took the remote off the sofa and put it on the bed", refused: unknown-word}
+  # -- the holder said first, no clock, things left where they are, "instead", a room skipped
+  - {scene: medium, say: "the table needs the apple on it", tasks: [apple -> table]}
+  - {scene: studio, say: "the sofa needs the socks on it", tasks: [socks -> sofa]}
+  - {scene: studio, say: "the drawer could do with the key in it", tasks: [key -> drawer]}
+  - {scene: studio, say: "the bed needs the socks on it and the sofa needs the key on it", tasks: [socks -> bed, key -> sofa], spec: "F(on(socks, bed) & on(key, sofa) & at(living room))"}
+  - {scene: medium, say: "when you get a chance, put the apple on the table", tasks: [apple -> table], note: "read as now"}
+  - {scene: studio, say: "put the remote on the bed when you get a chance", tasks: [remote -> bed], note: "read as now"}
+  - {scene: hard, say: "whenever you're ready, put the key in the fridge", tasks: [key -> fridge]}
+  - {scene: studio, say: "no hurry, put the book on the bed", tasks: [book -> bed]}
+  - {scene: studio, say: "when you get a chance", refused: nothing}
+  - {scene: studio, say: "when you get the socks, put them on the bed", refused: condition}
+  - {scene: studio, say: "put the book on the bed and leave the socks where they are", tasks: [book -> bed], spec: "F(on(book, bed) & at(bedroom)) & G !holding(socks)"}
+  - {scene: studio, say: "leave the remote where it is and put the key on the bed", tasks: [key -> bed], spec: "F(on(key, bed) & at(bedroom)) & G !holding(remote)"}
+  - {scene: studio, say: "put the key on the bed, but leave the book untouched", tasks: [key -> bed], spec: "F(on(key, bed) & at(bedroom)) & G !holding(book)"}
+  - {scene: studio, say: "put the socks on the bed and leave the socks where they are", refused: broken-constraint}
+  - {scene: studio, say: "leave the sofa where it is and put the socks on the bed", refused: not-movable}
+  - {scene: studio, say: "put the socks in the drawer, actually put the socks on the bed instead", tasks: [socks -> bed]}
+  - {scene: studio, say: "put the socks on the sofa and the book on the bed, actually put the socks in the drawer instead", tasks: [socks -> drawer, book -> bed], spec: "F(in(socks, drawer) & on(book, bed) & at(bedroom))"}
+  - {scene: studio, say: "put the socks on the sofa, put them on the bed instead", tasks: [socks -> bed]}
+  - {scene: studio, say: "put the key on the sofa instead", tasks: [key -> sofa], note: "nothing said before it to replace"}
+  - {scene: studio, say: "put the socks on the sofa, then put the key on the bed instead", refused: instead}
+  - {scene: studio, say: "put the socks on the sofa and the book on the bed, put it in the drawer instead", refused: instead}
+  - {scene: studio, say: "put the remote on the table, no, put it on the bed", tasks: [remote -> bed]}
+  - {scene: studio, say: "keep away from the kitchen while you put the socks on the bed", tasks: [socks -> bed], spec: "F(on(socks, bed) & at(bedroom)) & G !at(kitchen)"}
+  - {scene: studio, say: "put the milk where the book is, and the key where the remote is", tasks: [milk -> table, key -> sofa], spec: "F(on(milk, table) & on(key, sofa) & at(living room))"}
+  - {scene: studio, say: "put the book on the bed but skip the kitchen", tasks: [book -> bed], spec: "F(on(book, bed) & at(bedroom)) & G !at(kitchen)"}
+  - {scene: studio, say: "put the socks on the bed, but skip the living room", refused: broken-constraint}
+  - {scene: studio, say: "avoid the living room and put the socks on the bed", refused: broken-constraint}
+  - {scene: medium, say: "avoid the kitchen and put the apple on the table", refused: broken-constraint}
+  - {scene: studio, say: "put the socks on the bed, skip the bedroom", refused: broken-constraint}

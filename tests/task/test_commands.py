@@ -56,6 +56,8 @@ REFUSALS = {
     "time": r"times .* are not read",
     "empty-room": r"has no support or container",
     "order-step": r"orders a step",
+    "broken-constraint": r"\) cannot hold: .*; drop the constraint|is broken before anything",
+    "instead": r"instead': it is not clear what it replaces",
 }
 
 

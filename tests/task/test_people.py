@@ -47,10 +47,12 @@ def test_swapped_letters_are_one_edit_and_get_a_suggestion(scene, text, suggeste
 
 
 def test_a_correction_inside_a_constraint_is_applied_before_the_constraint_is_read():
-    text = "put the apple on the table withuot opening the fridge"
+    text = "put the apple on the table withuot closing the door"
     assert getattr(_refused("medium", text), "suggestions", None) == {"withuot": "without"}
     reading = parse_command(_scene("medium"), text, lambda written, meant: True)
-    assert reading.spec_text == "F(on(apple, table) & at(living room)) & G !open(fridge)"
+    assert (
+        reading.spec_text == "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"
+    )
     locked = parse_command(_scene("hard"), "put the apple on the table and keep the door lokced",
                            lambda written, meant: True)  # fmt: skip
     assert locked.corrections == {"lokced": "locked"} and locked.spec_text.endswith("G !open(door)")

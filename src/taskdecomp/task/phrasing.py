@@ -32,6 +32,12 @@ from __future__ import annotations
 
 import re
 
+from taskdecomp.task.frames import END_FRAMES as _END_FRAMES
+from taskdecomp.task.frames import FRAMES as _FRAMES
+from taskdecomp.task.frames import LEISURE, NEEDS
+from taskdecomp.task.frames import MODAL_GO as _MODAL_GO
+from taskdecomp.task.frames import goes as _goes
+from taskdecomp.task.instead import instead, named_back, same_thing
 from taskdecomp.task.rewrites import (
     NP_START,
     PAST,
@@ -54,47 +60,6 @@ from taskdecomp.task.words import CommandError, Vocabulary
 
 __all__ = ["WORDS", "rephrase"]
 
-#: request frames -> what is left of them ("" drops the frame)
-_FRAMES: list[tuple[str, str]] = [
-    (r"(?:would|could|will|can) it be (?:possible|ok|okay) (?:for you )?(?:for (.+?) )?to "
-     r"(?:be )?", r"\1 "),
-    (r"is it (?:possible|ok|okay) (?:for you )?(?:for (.+?) )?to (?:be )?", r"\1 "),
-    (r"do you think (?:that )?you (?:could|can|would|might) ", ""),
-    (r"(?:would|could|will) you be (?:able|so kind as|kind enough) to ", ""),
-    (r"are you able to ", ""),
-    (r"(?:would|do|will) you mind ", ""),
-    (r"mind ", ""),
-    (r"any chance (?:that )?you (?:could|can|would|might) ", ""),
-    (r"(?:it would|it'd|that would|that'd) be (?:great|nice|lovely|helpful|wonderful|good|"
-     r"ideal|perfect|amazing) if (?:you (?:could|would|can) )?", ""),
-    (r"i(?:'d| would)(?: really| so| very much)? (?:love|like|appreciate|prefer)(?: it)? if "
-     r"(?:you (?:could |would |can )?)?", ""),
-    (r"i(?:'d| would)(?: really)? (?:love|like) for ", ""),
-    (r"i(?:'d| would)(?: really)? be (?:grateful|glad|happy|thankful) if (?:you "
-     r"(?:could |would |can )?)?", ""),
-    (r"i (?:was|am|'m) wondering if you (?:could|would|can|might) ", ""),
-    (r"i wonder if you (?:could|would|can|might) ", ""),
-    (r"how about ", ""),
-    (r"what about ", ""),
-    (r"why don't you ", ""),
-    (r"why not ", ""),
-    (r"maybe you could ", ""),
-    (r"(?:start|begin) (?:off )?(?:by|with) ", "first "),
-    (r"(?:(?:can|could|would|will) you )?be a (?:dear|love|star|darling) and ", ""),
-    (r"to (?:start|begin) with ", "first "),
-    (r"(?:(?:don't|do not) forget|remember) to ", ""),  # a request, not a negation
-]  # fmt: skip
-#: frames said after the command
-_END_FRAMES = [
-    r"(?:would|'d) be (?:great|nice|lovely|helpful|wonderful|appreciated|good|ideal|perfect)",
-    r"if you (?:want|like|wish|please|don't mind|do not mind|would|could)",
-    r"in that order",
-]
-#: "could the apple go on the table?": a question that asks for the thing to go there
-_MODAL_GO = re.compile(
-    rf"^(?:can|could|should|would|will|may|might|shall) ({NP_START} .+?) (go|end up)"
-    r"(?= )"
-)
 _QUESTION = {"is", "are", "was", "were", "does", "did", "where", "what", "which", "who", "whose",
              "how", "why", "has", "have", "am"}  # fmt: skip
 _DEADLINE = re.compile(
@@ -132,6 +97,12 @@ class _Rephraser:
     # -- the whole command as text ----------------------------------------------------------
 
     def frames(self, text: str) -> str:
+        leisure = LEISURE.search(text)
+        if leisure:
+            said = leisure.group(0).strip(", ")
+            self.notes.append(f"'{said}' read as now: a task has no clock, the plan starts at once")
+            text = re.sub(r"^(?:but|so|and) ", "", LEISURE.sub("", text).strip(" ,"))
+        text = NEEDS.sub(r"\1\3 goes \4 \2", text)
         deadline = _DEADLINE.search(text)
         if deadline:
             said = deadline.group(0).strip(", ").replace(" i ", " I ").replace(" i'm", " I'm")
@@ -171,6 +142,7 @@ class _Rephraser:
     # -- word lists -------------------------------------------------------------------------
 
     def corrections(self, words: list[str]) -> list[str]:
+        words = instead(words, lambda w, k: self._marker(w, k)[1], self.fail, self.notes)
         i = 0
         while i < len(words):
             size, correcting = self._marker(words, i)
@@ -207,6 +179,14 @@ class _Rephraser:
             if start is None:
                 i += 1  # not a correction: the word stays (and is read, or refused)
                 continue
+            span = same_thing(before, after) if is_verb(head) else None
+            if span is not None:  # the clause of the thing corrected, where it was said
+                end = next((k for k, w in enumerate(after) if w in _SEPARATORS), len(after))
+                self.notes.append(f"'{text_of(after[:end])}' replaces "
+                                  f"'{text_of(before[span[0] : span[1]])}'")  # fmt: skip
+                words = [*before[: span[0]], *after[:end], *before[span[1] :], *after[end:]]
+                i = span[0] + end
+                continue
             thing = thing_corrected(self.vocabulary, before, start, after) if det else None
             if thing is not None:  # "put the milk on the counter, I mean the socks"
                 words, i = thing
@@ -215,6 +195,8 @@ class _Rephraser:
                 cut = after.index(",", 1)
                 if cut + 1 < len(after) and is_prep(after[cut + 1]):
                     after = after[:cut] + after[cut + 1 :]  # "I mean the yellow mug, on the"
+            if is_verb(head):  # "..., no, put them on the bed": them, the thing corrected
+                after = named_back(before[start:], after)
             words = before[:start] + after
             i = start
         return words
@@ -274,7 +256,15 @@ class _Rephraser:
         return words
 
     def where(self, words: list[str]) -> list[str]:
-        """', where the book is': a check after a place; the book's holder where none is."""
+        """', where the book is': a check after a place; the book's holder where none is
+        (each "where" in turn: "the milk where the book is, and the key where the remote is")."""
+        while True:
+            rewritten = self._where(words)
+            if rewritten is None:
+                return words
+            words = rewritten
+
+    def _where(self, words: list[str]) -> list[str] | None:
         for i, word in enumerate(words):
             if word != "where" or i + 2 >= len(words) or word_class(words[i + 1]) != "DET":
                 continue
@@ -294,7 +284,7 @@ class _Rephraser:
                 return [*lead, ";", *words[i + 1 : end + 1], *place, *tail]
             holder = self._holder(np, " ".join(words[i : end + 1]))
             return [*lead, "to", "the", *holder.split(), *tail]
-        return words
+        return None
 
     def _holder(self, np: list[str], said: str) -> str:
         found = [e for e in self.vocabulary.entities if np and e.matches(np)]
@@ -371,10 +361,6 @@ def _is_det(word: str) -> bool:
     return word_class(word) == "DET"
 
 
-def _goes(verb: str) -> str:
-    return {"go": "goes", "end up": "ends up"}[verb]
-
-
 def rephrase(vocabulary: Vocabulary, command: str, words: list[str]) -> tuple[list[str], list]:
     """(the words in the grammar's forms, notes); see the module's docstring."""
     rephraser = _Rephraser(vocabulary, command)
@@ -396,5 +382,6 @@ def _words_of(patterns) -> set[str]:
 
 #: the words the rewrites read (never taken for near misses of others)
 WORDS = _words_of([p for p, _ in _FRAMES] + _END_FRAMES + list(_CORRECTIONS) + list(_FILLERS)
+                  + [LEISURE.pattern, NEEDS.pattern, "instead"]
                   + [_DEADLINE.pattern, _TIMES.pattern] + list(_QUESTION) + list(PAST)
                   + ["where", "followed", "having", "you've", "finished", "doing"])  # fmt: skip

@@ -102,8 +102,8 @@ def away(words: list[str]) -> list[str]:
     a place after it in the clause is no place ("put the apple away" alone is refused)."""
     out = list(words)
     for i in range(len(out) - 1, 0, -1):
-        if out[i] != "away":
-            continue
+        if out[i] != "away" or out[i + 1 : i + 2] == ["from"]:
+            continue  # "keep away from the kitchen": a constraint
         end = next((k for k in range(i, len(out)) if out[k] in _SEPARATORS), len(out))
         verb = next((k for k in range(i - 1, -1, -1) if is_verb(out[k]) or out[k] in
                      _SEPARATORS), None)  # fmt: skip

@@ -28,6 +28,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from taskdecomp.scene.model import Scene
 from taskdecomp.task.lexicon import PHRASES, orders
 from taskdecomp.task.model import Task
 from taskdecomp.task.words import (
@@ -39,7 +40,14 @@ from taskdecomp.task.words import (
     exact_first,
 )
 
-__all__ = ["WORDS", "Constraint", "says_order", "spec_text", "split_constraints"]
+__all__ = [
+    "WORDS",
+    "Constraint",
+    "check_constraints",
+    "says_order",
+    "spec_text",
+    "split_constraints",
+]
 
 #: the words that start a constraint and the verb form after them
 _NEGATIONS = {("without",): "gerund", ("don't",): "verb", ("dont",): "verb",
@@ -51,7 +59,8 @@ _NEGATIONS = {("without",): "gerund", ("don't",): "verb", ("dont",): "verb",
               ("keeping", "away", "from"): "room", ("steer", "clear", "of"): "room",
               ("steering", "clear", "of"): "room", ("stay", "clear", "of"): "room",
               ("keep", "clear", "of"): "room", ("keep",): "keep", ("keeping",): "keep",
-              ("leave",): "leave", ("leaving",): "leave"}  # fmt: skip
+              ("leave",): "leave", ("leaving",): "leave", ("skip",): "room",
+              ("skipping",): "room", ("bypass",): "room", ("bypassing",): "room"}  # fmt: skip
 #: verb phrase -> what it does to its object
 _VERBS = {
     "open": "open", "opening": "open", "close": "close", "closing": "close", "shut": "close",
@@ -69,6 +78,10 @@ _VERBS = {
 }  # fmt: skip
 #: the states "keep X ..." and "leave X ..." keep
 _STATES = {"open": "close", "closed": "open", "shut": "open", "locked": "open"}
+#: what "keep X ..." and "leave X ..." also say of a thing left as it is: it is never taken
+_STILL = [("where", "it", "is"), ("where", "they", "are"), ("where", "they're"),
+          ("as", "it", "is"), ("as", "they", "are"), ("alone",), ("untouched",), ("be",),
+          ("in", "place")]  # fmt: skip
 _DETERMINERS = {"the", "a", "an", "my", "your", "our", "this", "that"}
 _ENDS = {",", ";", "and", "or", "nor", "then", "but", "please", "also", "so", "while", "first"}
 #: words that may end a constraint without naming anything ("don't touch the pear again")
@@ -81,6 +94,8 @@ _FILLERS = {w for phrase, (cls, _) in PHRASES.items() if cls == "WRAP" for w in 
 class Constraint:
     said: str  # the words, as said
     formula: str
+    #: (effect, name) of each part: ("enter", "kitchen"), ("open", "fridge"), ("take", ...)
+    effects: tuple[tuple[str, str], ...] = ()
 
 
 def _formula(effect: str, name: str) -> str:
@@ -106,16 +121,22 @@ def _noun(words: list[str], i: int) -> tuple[list[str], int]:
         j += 1
     k = j
     while k < len(words) and words[k] not in _ENDS and tuple(words[k : k + 1]) not in _NEGATIONS:
-        if words[k] in _STATES and k > j:
+        if k > j and (words[k] in _STATES or _still(words, k)):
             break
         k += 1
     return words[j:k], k
+
+
+def _still(words: list[str], k: int) -> int:
+    """How many words at ``k`` say a thing is left as it is ("where they are"), or 0."""
+    return next((len(p) for p in _STILL if tuple(words[k : k + len(p)]) == p), 0)
 
 
 class _Splitter:
     def __init__(self, vocabulary: Vocabulary, command: str) -> None:
         self.vocabulary, self.command = vocabulary, command
         self.label = vocabulary.scene.label
+        self.effects: list[tuple[str, str]] = []
 
     def fail(self, problem: str) -> CommandError:
         return CommandError(f"{self.label}: {self.command!r}: {problem}")
@@ -148,7 +169,8 @@ class _Splitter:
         )
 
     def effect_on(self, effect: str, entity: Entity, said: str) -> str:
-        """The constraint's formula, checked against what the entity is."""
+        """The constraint's formula, checked against what the entity is (and the effect kept
+        in ``self.effects``, for the checks against the objectives)."""
         scene = self.vocabulary.scene
         opens = (
             entity.role != "room"
@@ -163,6 +185,16 @@ class _Splitter:
             raise self.fail(f"'{said}': the {entity.name} does not open or close")
         if effect == "take" and entity.role != "movable":
             raise self.fail(f"'{said}': the {entity.name} cannot be moved")
+        if effect == "enter" and scene.room_of(scene.agent_cell) == entity.name:
+            others = ", ".join(r.name for r in scene.rooms if r.name != entity.name)
+            raise self.fail(
+                f"'{said}': the robot starts in the {entity.name}, so it is there from the "
+                f"start and the constraint {_formula(effect, entity.name)} is broken before "
+                f"anything is done; keep out of a room it does not start in ({others}), or "
+                f"give another formula with --spec (G(!at({entity.name}) -> G "
+                f"!at({entity.name})): once out of it, never back)"
+            )
+        self.effects.append((effect, entity.name))
         return _formula(effect, entity.name)
 
     def check_state(self, entity: Entity, state: str, said: str) -> None:
@@ -188,63 +220,117 @@ class _Splitter:
                 kept.append(words[i])
                 i += 1
                 continue
-            form = _NEGATIONS[tuple(words[i : i + start])]
-            j = i + start
-            if form in ("keep", "leave"):
-                noun, k = _noun(words, j)
-                state = words[k] if k < len(words) else None
-                if state not in _STATES:
-                    kept.append(words[i])  # "keep the apple on the table": a placement verb
-                    i += 1
-                    continue
-                said = " ".join(words[i : k + 1])
-                entity = self.entity(noun, said)
-                formula = self.effect_on(_STATES[state], entity, said)
-                self.check_state(entity, state, said)
-                end = k + 1
-            else:
-                if form in ("room", "avoid"):
-                    verb = _verb(words, j) if form == "avoid" else None
-                    effect, size = verb if verb else ("enter" if form == "room" else "avoid", 0)
-                else:
-                    verb = _verb(words, j)
-                    if verb is None:
-                        said = " ".join(words[i : j + 2])
-                        raise self.fail(
-                            f"'{said}': this negation is not one the parser reads; say "
-                            "'without opening the fridge', 'don't enter the kitchen', 'keep "
-                            "the door open', or give the formula with --spec"
-                        )
-                    effect, size = verb
-                noun, end = _noun(words, j + size)
-                said = " ".join(words[i:end])
-                placed = any(PHRASES.get((w,), ("",))[0].startswith("PREP_") for w in noun)
-                if noun and (placed or noun[0] in ("it", "them", "that", "this", "one", "there")):
-                    raise self.fail(
-                        f"'{said}': this negation is not one the parser reads: a constraint "
-                        "names its thing ('don't touch the apple'); give other formulas with "
-                        "--spec"
-                    )
-                formula = self.effect_on(effect, self.entity(noun, said), said)
-                # "without opening the fridge or the box": one constraint per thing named
-                while end < len(words) and words[end] in ("or", "nor", "and"):
-                    more, after = _noun(words, end + 1)
-                    found = self.named(more)
-                    if len(found) != 1 or (after < len(words) and words[after] not in _ENDS):
-                        break
-                    said = " ".join(words[i:after])
-                    formula += " & " + self.effect_on(effect, found[0], said)
-                    end = after
-            constraints.append(Constraint(said, formula))
+            self.effects = []
+            found = self.constraint(words, i, start)
+            if found is None:
+                kept.append(words[i])  # "keep the apple on the table": a placement verb
+                i += 1
+                continue
+            said, formula, end = found
+            constraints.append(Constraint(said, formula, tuple(self.effects)))
             while kept and kept[-1] in (",", ";", "and", "but", "please", "while", "so"):
                 kept.pop()  # the connective before the constraint
+            if end < len(words) and words[end] in ("while", "as"):
+                # "keep away from the kitchen while you put the socks on the bed": "while"
+                # joins the constraint to the objective, it is no condition
+                end += 1
+                while end < len(words) and words[end] in ("you", "you're", "you've"):
+                    end += 1
+                if kept:
+                    kept.append(",")
             i = end
         return kept, constraints
+
+    def constraint(self, words: list[str], i: int, start: int) -> tuple[str, str, int] | None:
+        """(said, formula, where the words after it start) of the constraint at ``i`` (its
+        first ``start`` words a key of ``_NEGATIONS``), or None for "keep" and "leave" that
+        place a thing ("leave the apple on the table")."""
+        form = _NEGATIONS[tuple(words[i : i + start])]
+        j = i + start
+        if form in ("keep", "leave"):
+            noun, k = _noun(words, j)
+            state = words[k] if k < len(words) else None
+            still = _still(words, k)
+            if still:  # "leave the socks where they are": never taken
+                said = " ".join(words[i : k + still])
+                return said, self.effect_on("take", self.entity(noun, said), said), k + still
+            if state not in _STATES:
+                return None
+            said = " ".join(words[i : k + 1])
+            entity = self.entity(noun, said)
+            formula = self.effect_on(_STATES[state], entity, said)
+            self.check_state(entity, state, said)
+            return said, formula, k + 1
+        if form in ("room", "avoid"):
+            verb = _verb(words, j) if form == "avoid" else None
+            effect, size = verb if verb else ("enter" if form == "room" else "avoid", 0)
+        else:
+            verb = _verb(words, j)
+            if verb is None:
+                said = " ".join(words[i : j + 2])
+                raise self.fail(
+                    f"'{said}': this negation is not one the parser reads; say "
+                    "'without opening the fridge', 'don't enter the kitchen', 'keep "
+                    "the door open', or give the formula with --spec"
+                )
+            effect, size = verb
+        noun, end = _noun(words, j + size)
+        said = " ".join(words[i:end])
+        placed = any(PHRASES.get((w,), ("",))[0].startswith("PREP_") for w in noun)
+        if noun and (placed or noun[0] in ("it", "them", "that", "this", "one", "there")):
+            raise self.fail(
+                f"'{said}': this negation is not one the parser reads: a constraint "
+                "names its thing ('don't touch the apple'); give other formulas with "
+                "--spec"
+            )
+        formula = self.effect_on(effect, self.entity(noun, said), said)
+        # "without opening the fridge or the box": one constraint per thing named
+        while end < len(words) and words[end] in ("or", "nor", "and"):
+            more, after = _noun(words, end + 1)
+            found = self.named(more)
+            if len(found) != 1 or (after < len(words) and words[after] not in _ENDS):
+                break
+            said = " ".join(words[i:after])
+            formula += " & " + self.effect_on(effect, found[0], said)
+            end = after
+        return said, formula, end
 
 
 def split_constraints(vocabulary: Vocabulary, command: str, words: list[str]):
     """(the words without the constraints, [Constraint]) of a command's lowercased words."""
     return _Splitter(vocabulary, command).split(words)
+
+
+def check_constraints(scene: Scene, command: str, tasks, constraints) -> None:
+    """Refuse a constraint the objectives or the start break: a room kept out of that holds
+    a thing to move or its destination, a container never to be opened that holds one or
+    is open already, a thing never to be taken that is to be moved."""
+    things = {t.object: t for t in tasks}
+    for constraint in constraints:
+        for effect, name in constraint.effects:
+            problem = None
+            if effect == "enter":
+                inside = [f"the {t.object}" for t in tasks
+                          if scene.room_of(scene.object(t.object).cell) == name]  # fmt: skip
+                inside += [f"the {t.support} (the destination of the {t.object})" for t in tasks
+                           if t.room == name]  # fmt: skip
+                if inside:
+                    problem = f"the {name} holds {' and '.join(inside)}"
+            elif effect == "open":
+                obj = scene.object(name)
+                held = [t.object for t in tasks if scene.object(t.object).holder == name]
+                if obj.state == "open":
+                    problem = f"the {name} is open at the start"
+                elif held or any(t.support == name for t in tasks):
+                    what = f"the {held[0]} is in it" if held else "a thing goes in it"
+                    problem = f"the {name} is closed and {what}"
+            elif effect == "take" and name in things:
+                problem = f"the objective moves the {name}"
+            if problem:
+                raise CommandError(
+                    f"{scene.label}: {command!r}: '{constraint.said}' ({constraint.formula}) "
+                    f"cannot hold: {problem}; drop the constraint or change the objective"
+                )
 
 
 def says_order(words: list[str]) -> bool:

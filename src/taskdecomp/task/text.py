@@ -28,7 +28,13 @@ from taskdecomp.task import phrasing, temporal
 from taskdecomp.task.grammar import parse_clauses
 from taskdecomp.task.model import Task, TaskError, default_task
 from taskdecomp.task.reading import read_clauses
-from taskdecomp.task.temporal import Constraint, says_order, spec_text, split_constraints
+from taskdecomp.task.temporal import (
+    Constraint,
+    check_constraints,
+    says_order,
+    spec_text,
+    split_constraints,
+)
 from taskdecomp.task.words import CommandError, Vocabulary
 from taskdecomp.task.words import _split as split_words
 
@@ -168,6 +174,7 @@ def parse_command(
         notes.append("in the order said: " + ", then ".join(
             " and ".join(f"the {t.object}" for t, g in zip(tasks, groups, strict=True) if g == k)
             for k in range(len(rank))))  # fmt: skip
+    check_constraints(scene, text, tasks, constraints)
     notes += [f"'{c.said}' read as the constraint {c.formula}" for c in constraints]
     return Reading(text, tuple(tasks), tuple(roles), tuple(notes), corrections, ordered,
                    tuple(constraints), tuple(groups))  # fmt: skip
