@@ -1104,3 +1104,19 @@ commands:
   - {scene: studio, say: "avoid the living room and put the socks on the bed", refused: broken-constraint}
   - {scene: medium, say: "avoid the kitchen and put the apple on the table", refused: broken-constraint}
   - {scene: studio, say: "put the socks on the bed, skip the bedroom", refused: broken-constraint}
+  # -- a near miss is said first, whatever a later step would say of the word as written
+  - {scene: studio, say: "put the book on the bed and keep teh fridge closed", refused: near-miss}
+  - {scene: studio, say: "put the book on the bed and keep teh fridge closed", accept: true, tasks: [book -> bed], spec: "F(on(book, bed) & at(bedroom)) & G !open(fridge)"}
+  - {scene: studio, say: "put the book on the bed, skip the ktichen", refused: near-miss}
+  - {scene: studio, say: "put the book on the bed, skip the ktichen", accept: true, tasks: [book -> bed], spec: "F(on(book, bed) & at(bedroom)) & G !at(kitchen)"}
+  - {scene: studio, say: "put the book on the bed without opneing the fridge", refused: near-miss}
+  - {scene: studio, say: "put the book on the bed without opneing the fridge", accept: true, tasks: [book -> bed], spec: "F(on(book, bed) & at(bedroom)) & G !open(fridge)"}
+  - {scene: studio, say: "put the book on the bed and leave the socks wehre they are", accept: true, tasks: [book -> bed], spec: "F(on(book, bed) & at(bedroom)) & G !holding(socks)"}
+  # -- "at all" in a frame; "X is where Y belongs / needs to go / ought to be"
+  - {scene: studio, say: "would it be at all possible to put the remote on the bed?", tasks: [remote -> bed]}
+  - {scene: studio, say: "is it at all possible to put the socks in the drawer", tasks: [socks -> drawer]}
+  - {scene: studio, say: "the counter is where the socks belong", tasks: [socks -> counter]}
+  - {scene: studio, say: "the bed is where the socks need to go", tasks: [socks -> bed]}
+  - {scene: studio, say: "the drawer is where the key ought to be", tasks: [key -> drawer]}
+  - {scene: studio, say: "the bed is where all the socks go", refused: quantity}
+  - {scene: studio, say: "would it be at all possible to put all the socks on the bed", refused: quantity}

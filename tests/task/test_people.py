@@ -58,6 +58,17 @@ def test_a_correction_inside_a_constraint_is_applied_before_the_constraint_is_re
     assert locked.corrections == {"lokced": "locked"} and locked.spec_text.endswith("G !open(door)")
 
 
+def test_a_typo_that_a_constraint_trips_on_is_refused_as_the_typo():
+    studio = load_scene(Path(__file__).parents[1] / "data" / "language" / "studio.yaml")
+    text = "put the book on the bed and keep teh fridge closed"
+    with pytest.raises(CommandError) as caught:
+        parse_command(studio, text)
+    assert caught.value.suggestions == {"teh": "the"}, str(caught.value)
+    # where the command is not read with the suggestion either, the later step says why
+    refused = _refused("medium", "put the apple on the table for an hour")
+    assert "times" in str(refused) and not getattr(refused, "suggestions", None)
+
+
 def test_no_suggestion_is_a_word_the_parser_would_refuse():
     refused_only = {p[0] for p, (cls, _) in PHRASES.items() if cls in REFUSED and len(p) == 1}
     refused_only -= {p[0] for p, (cls, _) in PHRASES.items() if cls not in REFUSED}

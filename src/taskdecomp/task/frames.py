@@ -23,9 +23,10 @@ __all__ = ["END_FRAMES", "FRAMES", "LEISURE", "MODAL_GO", "NEEDS", "goes"]
 
 #: request frames -> what is left of them ("" drops the frame)
 FRAMES: list[tuple[str, str]] = [
-    (r"(?:would|could|will|can) it be (?:possible|ok|okay) (?:for you )?(?:for (.+?) )?to "
+    (r"(?:would|could|will|can) it (?:at all )?be (?:at all )?(?:possible|ok|okay) (?:at all )?"
+     r"(?:for you )?(?:for (.+?) )?to (?:be )?", r"\1 "),
+    (r"is it (?:at all )?(?:possible|ok|okay) (?:at all )?(?:for you )?(?:for (.+?) )?to "
      r"(?:be )?", r"\1 "),
-    (r"is it (?:possible|ok|okay) (?:for you )?(?:for (.+?) )?to (?:be )?", r"\1 "),
     (r"do you think (?:that )?you (?:could|can|would|might) ", ""),
     (r"(?:would|could|will) you be (?:able|so kind as|kind enough) to ", ""),
     (r"are you able to ", ""),

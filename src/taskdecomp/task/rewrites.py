@@ -81,7 +81,8 @@ def fronted(text: str) -> str:
                   rf"(?:goes|go|belongs|should go) ({_NP_START} [^,;]+?)(?=$| ,| ;| and )",
                   r"\1\4 goes \2 \3", text)  # fmt: skip
     text = re.sub(rf"(^|, |; )({_NP_START} [^,;]+?) (?:is|are) where ({_NP_START} [^,;]+?) "
-                  r"(?:should go|goes|belongs|should be|must go|needs to go|go|has to go)"
+                  r"(?:(?:should|must|needs to|need to|has to|have to|ought to) (?:go|be|belong|"
+                  r"end up|stay)|goes|go|belongs|belong|ends up|end up|lives|live)"
                   r"(?=$| ,| ;| and )", r"\1\3 goes to \2", text)  # fmt: skip
     found = re.match(rf"^({preps} {_NP_START} [^,;]+?) , ((?:[^,;]+))(.*)$", text)
     if found and is_verb(found.group(2).split()[0]):

@@ -360,4 +360,6 @@ def spec_text(tasks: tuple[Task, ...], groups: tuple[int, ...], constraints) -> 
 
 
 #: the words the constraints read
-WORDS = {w for phrase in [*_NEGATIONS, *(v.split() for v in _VERBS)] for w in phrase} | set(_STATES)
+WORDS = {
+    w for phrase in [*_NEGATIONS, *(v.split() for v in _VERBS), *_STILL] for w in phrase
+} | set(_STATES)

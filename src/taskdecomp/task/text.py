@@ -128,6 +128,22 @@ def _vocabulary(scene: Scene) -> Vocabulary:
 MAX_COMMAND = 1000
 
 
+def _rewritten(vocabulary: Vocabulary, text: str, words: list[str]):
+    """(the words without the constraints, the constraints, the notes of the rewrites)."""
+    words, rewritten = phrasing.rephrase(vocabulary, text, words)
+    kept, constraints = split_constraints(vocabulary, text, words)
+    return kept, constraints, rewritten
+
+
+def _reads(scene: Scene, text: str) -> bool:
+    """Whether the command is read with every near miss applied."""
+    try:
+        parse_command(scene, text, lambda written, meant: True)
+    except CommandError:
+        return False
+    return True
+
+
 def parse_command(
     scene: Scene, text: str, confirm: Callable[[str, str], bool] | None = None
 ) -> Reading:
@@ -150,8 +166,12 @@ def parse_command(
         raise CommandError(f"{scene.label}: the command {fault}; retype it as plain text")
     vocabulary = _vocabulary(scene)
     words, corrections, suggestions = vocabulary.correct(split_words(text), _READ, confirm)
-    words, rewritten = phrasing.rephrase(vocabulary, text, words)
-    kept, constraints = split_constraints(vocabulary, text, words)
+    try:
+        kept, constraints, rewritten = _rewritten(vocabulary, text, words)
+    except CommandError:
+        if suggestions and _reads(scene, text):
+            vocabulary.refuse_near_misses(text, suggestions)  # the typo is the fault
+        raise
     if constraints and not [w for w in kept if w not in (",", ";")]:
         said = "; ".join(c.said for c in constraints)
         raise CommandError(

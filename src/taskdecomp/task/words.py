@@ -191,7 +191,8 @@ class Vocabulary:
         applied). ``read`` is (the words the rewrites and the constraints read, known as they
         are; those of them a near miss may be taken for: the constraints'). A suggestion is
         never a word the parser refuses ("lokc" is not "lock"); of the nearest, a name of the
-        scene first, then the closest by rapidfuzz's ratio."""
+        scene first, then a word of the constraints ("wehre they are": "where", not "were"),
+        then the closest by rapidfuzz's ratio."""
         if self._read is not read:
             self._read = read
             self._known = self.grammar_words | self.name_words | set(COLORS) | read[0] | {"one"}
@@ -213,6 +214,7 @@ class Vocabulary:
                 out.append(word)
                 continue
             best = min(near, key=lambda m: (m[1], m[0] not in self.name_words,
+                                            m[0] not in read[1],
                                             -fuzz.ratio(word, m[0]), m[0]))[0]  # fmt: skip
             if confirm is not None and confirm(word, best):
                 corrections[word] = best
@@ -274,6 +276,13 @@ class Vocabulary:
     def _why(cls: str) -> str:
         reason = REFUSED[cls]
         return reason if cls in ("BADVERB", "BADREL", "CHOICE") else f"cannot be read: {reason}"
+
+    def refuse_near_misses(self, command: str, suggestions: dict[str, str]) -> None:
+        """Raise the refusal of the near misses not applied ("'teh' (did you mean 'the'?)"):
+        where the command is read once they are applied, the typos are the fault ("keep teh
+        fridge closed" is not "'teh fridge' names nothing")."""
+        if suggestions:
+            self._refuse_unknown(command, dict(suggestions))
 
     def _refuse_unknown(self, command: str, unknown: dict[str, str | None]) -> None:
         parts = [f"'{w}' (did you mean '{s}'?)" if s else f"'{w}'" for w, s in unknown.items()]
