@@ -6,7 +6,6 @@ from __future__ import annotations
 import argparse
 import shutil
 import sys
-from importlib import resources
 from pathlib import Path
 
 from taskdecomp.cli.common import (
@@ -226,6 +225,8 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
 def _grid_names() -> tuple[str, ...]:
     """The bundled grids' names (``reproduce`` reads and checks the files when it runs;
     reading them here would load the trainer's settings and TextWorld for every command)."""
+    from importlib import resources  # here: the other commands need no importlib.resources
+
     folder = resources.files("taskdecomp.experiments") / "grids"
     return tuple(
         sorted(p.name[: -len(".yaml")] for p in folder.iterdir() if p.name.endswith(".yaml"))

@@ -6,7 +6,6 @@ from __future__ import annotations
 import argparse
 import sys
 import threading
-import webbrowser
 
 from taskdecomp.cli.common import bounded_int, output_folder
 from taskdecomp.errors import TaskdecompError
@@ -36,6 +35,8 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     url = f"http://{'127.0.0.1' if args.host in ('0.0.0.0', '::') else args.host}:{args.port}/"
     print(f"taskdecomp serve: {url} (the pages' work in {folder}; Ctrl-C stops)", flush=True)
     if not args.no_browser:
+        import webbrowser  # here: it loads subprocess, which no other command's start needs
+
         threading.Timer(1.0, lambda: webbrowser.open(url)).start()
     uvicorn.run(create_app(folder), host=args.host, port=args.port, log_level="warning")
     return 0
