@@ -34,7 +34,7 @@ REFUSALS = {
     "quantity": r"quantities",
     "verb": r"is not a task this version can plan",
     "relation": r"is not a place this version can plan for",
-    "choice": r"alternatives \('or', 'either'\) are not supported",
+    "choice": r"alternatives \('or', 'either', 'somewhere'\) are not supported",
     "no-objective": r"names no objective",
     "no-antecedent": r"names nothing said before",
     "not-movable": r"cannot be moved",

@@ -109,7 +109,8 @@ REFUSED: dict[str, str] = {
     "QUANT": "quantities ('all', 'every', 'two', 'some') are not supported: name each object",
     "BADVERB": "is not a task this version can plan: a task puts a movable object on a support "
     "or in a container",
-    "CHOICE": "cannot be read: alternatives ('or', 'either') are not supported: say one",
+    "CHOICE": "cannot be read: alternatives ('or', 'either', 'somewhere') are not supported: say "
+    "which one",
     "BADREL": "is not a place this version can plan for: a thing goes on a support or in a "
     "container",
 }
