@@ -1120,3 +1120,11 @@ commands:
   - {scene: studio, say: "the drawer is where the key ought to be", tasks: [key -> drawer]}
   - {scene: studio, say: "the bed is where all the socks go", refused: quantity}
   - {scene: studio, say: "would it be at all possible to put all the socks on the bed", refused: quantity}
+  # -- a "while" that is a condition, after a constraint or "when you get a chance", is refused
+  - {scene: studio, say: "keep away from the kitchen while the kitchen door is open, and put the socks on the bed", refused: condition}
+  - {scene: studio, say: "put the socks on the bed and stay out of the kitchen while the fridge is closed", refused: condition}
+  - {scene: studio, say: "keep away from the kitchen while putting the socks on the bed", tasks: [socks -> bed], spec: "F(on(socks, bed) & at(bedroom)) & G !at(kitchen)"}
+  - {scene: studio, say: "when you get a chance and the kitchen door is open, put the socks on the bed", refused: condition}
+  - {scene: studio, say: "when you get a chance, if the fridge is closed, put the socks on the bed", refused: condition}
+  - {scene: studio, say: "put the socks on the bed when you get a chance and put the key on the sofa", tasks: [socks -> bed, key -> sofa], spec: "F(on(socks, bed) & on(key, sofa) & at(living room))"}
+  - {scene: studio, say: "put the socks on the bed, not the sofa, instead", refused: instead}

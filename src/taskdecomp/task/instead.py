@@ -99,7 +99,7 @@ def instead(
             back = False
         if not back and (not thing or not _names(words[:start], thing)):
             raise fail(
-                f"'{text_of(clause)} instead': it is not clear what it replaces; say the "
+                f"'{text_of([*clause, 'instead'])}': it is not clear what it replaces; say the "
                 "correction right after what it corrects, with 'actually' or 'I mean' ('put "
                 "the socks in the drawer, actually put them on the bed')"
             )

@@ -98,7 +98,7 @@ class _Rephraser:
 
     def frames(self, text: str) -> str:
         leisure = LEISURE.search(text)
-        if leisure:
+        if leisure and not _goes_on(text[leisure.end() :]):
             said = leisure.group(0).strip(", ")
             self.notes.append(f"'{said}' read as now: a task has no clock, the plan starts at once")
             text = re.sub(r"^(?:but|so|and) ", "", LEISURE.sub("", text).strip(" ,"))
@@ -359,6 +359,16 @@ class _Rephraser:
 
 def _is_det(word: str) -> bool:
     return word_class(word) == "DET"
+
+
+def _goes_on(rest: str) -> bool:
+    """Whether the words after "when you get a chance" go on with its condition ("... and the
+    door is open", "..., if ...", not "... and put the key on the sofa")."""
+    found = re.match(r"[ ,]*(?:(if|while|unless|once|and|or) (\S+))?", rest)
+    word, after = found.groups() if found else (None, None)
+    if word in ("and", "or"):
+        return not (is_verb(after or "") or after in ("then", "also", "please"))
+    return word is not None
 
 
 def rephrase(vocabulary: Vocabulary, command: str, words: list[str]) -> tuple[list[str], list]:

@@ -31,6 +31,7 @@ from dataclasses import dataclass
 from taskdecomp.scene.model import Scene
 from taskdecomp.task.lexicon import PHRASES, orders
 from taskdecomp.task.model import Task
+from taskdecomp.task.rewrites import is_verb
 from taskdecomp.task.words import (
     CommandError,
     Entity,
@@ -132,6 +133,17 @@ def _still(words: list[str], k: int) -> int:
     return next((len(p) for p in _STILL if tuple(words[k : k + len(p)]) == p), 0)
 
 
+def _joined(words: list[str], end: int) -> int:
+    """Where the objective starts after a "while" or "as" at ``end`` that joins a constraint
+    to it ("while you put ...", "as you put ...", "while putting ..."), or 0."""
+    if end >= len(words) or words[end] not in ("while", "as"):
+        return 0
+    k = end + 1
+    while k < len(words) and words[k] in ("you", "you're"):
+        k += 1
+    return k if k < len(words) and is_verb(words[k]) else 0
+
+
 class _Splitter:
     def __init__(self, vocabulary: Vocabulary, command: str) -> None:
         self.vocabulary, self.command = vocabulary, command
@@ -230,12 +242,12 @@ class _Splitter:
             constraints.append(Constraint(said, formula, tuple(self.effects)))
             while kept and kept[-1] in (",", ";", "and", "but", "please", "while", "so"):
                 kept.pop()  # the connective before the constraint
-            if end < len(words) and words[end] in ("while", "as"):
+            joined = _joined(words, end)
+            if joined:
                 # "keep away from the kitchen while you put the socks on the bed": "while"
-                # joins the constraint to the objective, it is no condition
-                end += 1
-                while end < len(words) and words[end] in ("you", "you're", "you've"):
-                    end += 1
+                # joins the constraint to the objective, it is no condition ("while the door
+                # is open" is one: left in place, and refused)
+                end = joined
                 if kept:
                     kept.append(",")
             i = end
