@@ -1128,3 +1128,6 @@ commands:
   - {scene: studio, say: "when you get a chance, if the fridge is closed, put the socks on the bed", refused: condition}
   - {scene: studio, say: "put the socks on the bed when you get a chance and put the key on the sofa", tasks: [socks -> bed, key -> sofa], spec: "F(on(socks, bed) & on(key, sofa) & at(living room))"}
   - {scene: studio, say: "put the socks on the bed, not the sofa, instead", refused: instead}
+  - {scene: studio, say: "put the key on the sofa and avoid the kitchen if the kitchen door is open", refused: condition}
+  - {scene: studio, say: "put the key on the sofa without opening the fridge unless you must", refused: condition}
+  - {scene: studio, say: "put the key on the sofa and avoid the kitchen when the door is open", refused: condition}

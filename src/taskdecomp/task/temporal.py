@@ -84,7 +84,8 @@ _STILL = [("where", "it", "is"), ("where", "they", "are"), ("where", "they're"),
           ("as", "it", "is"), ("as", "they", "are"), ("alone",), ("untouched",), ("be",),
           ("in", "place")]  # fmt: skip
 _DETERMINERS = {"the", "a", "an", "my", "your", "our", "this", "that"}
-_ENDS = {",", ";", "and", "or", "nor", "then", "but", "please", "also", "so", "while", "first"}
+_ENDS = {",", ";", "and", "or", "nor", "then", "but", "please", "also", "so", "while", "first",
+         "if", "unless", "until", "when", "whenever", "once", "before", "after"}  # fmt: skip
 #: words that may end a constraint without naming anything ("don't touch the pear again")
 _FILLERS = {w for phrase, (cls, _) in PHRASES.items() if cls == "WRAP" for w in phrase} | {
     "ever", "at", "all", "either", "anymore", "any", "more", "time", "times",
