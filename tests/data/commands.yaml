@@ -1131,3 +1131,5 @@ commands:
   - {scene: studio, say: "put the key on the sofa and avoid the kitchen if the kitchen door is open", refused: condition}
   - {scene: studio, say: "put the key on the sofa without opening the fridge unless you must", refused: condition}
   - {scene: studio, say: "put the key on the sofa and avoid the kitchen when the door is open", refused: condition}
+  - {scene: cottage, say: "the desk needs the book on it, then the shelf needs the green mug on it", tasks: [book -> desk, green mug -> shelf], spec: "F(on(book, desk) & on(green mug, shelf) & at(bedroom)) & (!on(green mug, shelf) U on(book, desk))"}
+  - {scene: cottage, say: "the desk needs the book and the green mug on it", refused: no-destination}

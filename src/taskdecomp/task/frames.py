@@ -65,7 +65,7 @@ LEISURE = re.compile(
     r"no hurry|there's no rush|there is no rush|no pressure)(?: ,)?(?= |$)"
 )
 NEEDS = re.compile(
-    rf"(^|, |; |and )({NP_START} [^,;]+?) (?:needs|should have|must have|has to have|"
+    rf"(^|, |; |and |then )({NP_START} [^,;]+?) (?:needs|should have|must have|has to have|"
     rf"ought to have|needs to have|wants|could use|could do with) ({NP_START} [^,;]+?) "
     r"(on|in|inside|on top of) (?:it|them)(?=$| ,| ;| and )"
 )
