@@ -20,7 +20,7 @@ LAYERS = [
     {"verify"},
     {"problem"},
     {"train"},
-    {"experiments"},
+    {"experiments", "executor"},
     {"web"},
     {"cli", "__main__"},
 ]

@@ -19,7 +19,16 @@ __version__ = "0.1.0"
 
 from taskdecomp.errors import TaskdecompError  # noqa: E402
 
-__all__ = ["TaskdecompError", "__version__"]
+__all__ = ["RunResult", "TaskdecompError", "__version__", "run"]
+
+
+def __getattr__(name: str):
+    """``run`` and ``RunResult`` (:mod:`taskdecomp.executor`), imported when first used."""
+    if name in ("run", "RunResult"):
+        from taskdecomp import executor
+
+        return getattr(executor, name)
+    raise AttributeError(f"module 'taskdecomp' has no attribute {name!r}")
 
 
 def _register() -> None:

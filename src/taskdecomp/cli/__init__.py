@@ -39,6 +39,7 @@ from pathlib import Path
 from taskdecomp import __version__
 from taskdecomp.cli import (
     experiment_commands,
+    run_commands,
     scene_commands,
     serve_commands,
     task_commands,
@@ -68,8 +69,8 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument("--version", action="version", version=f"taskdecomp {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    for family in (scene_commands, task_commands, train_commands, experiment_commands,
-                   serve_commands):  # fmt: skip
+    for family in (scene_commands, task_commands, train_commands, run_commands,
+                   experiment_commands, serve_commands):  # fmt: skip
         family.add_commands(commands)
     return parser
 

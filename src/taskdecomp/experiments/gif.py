@@ -6,6 +6,7 @@ Holds:
     episode_gif -- step an env with a policy to the episode's end (at most ``max_frames``
         frames), caption every frame, write the GIF; returns what it wrote.
     rollout_gif -- :func:`episode_gif` of a trained run's policy (greedy by default).
+    write_gif -- captioned frames as a GIF (the executor's, :mod:`taskdecomp.executor`).
     GifEpisode -- the frames written, the steps, how the episode ended, the captions.
 """
 
@@ -19,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["GifEpisode", "episode_gif", "rollout_gif"]
+__all__ = ["GifEpisode", "episode_gif", "rollout_gif", "write_gif"]
 
 #: frames at most in a GIF (about 75 s at 150 ms a frame)
 MAX_FRAMES = 500
@@ -92,7 +93,7 @@ def episode_gif(
     scene_env: Any = env.unwrapped
     tile = int(np.clip(GRID_WIDTH // scene_env.width, 8, 32))
     obs, info = env.reset(seed=seed)
-    mission, font = scene_env.mission, _font()
+    mission = scene_env.mission
     images = [scene_env.get_frame(highlight=True, tile_size=tile)]
     infos, rewards = [info], [0.0]
     ended, first = "", True
@@ -117,6 +118,16 @@ def episode_gif(
                  last if step == steps else "")
         for step in range(len(images))
     ]  # fmt: skip
+    write_gif(path, images, captions, f"{mission}; {steps} steps; {ended}", duration)
+    return GifEpisode(len(images), steps, ended, captions)
+
+
+def write_gif(
+    path: Path, images: list[np.ndarray], captions: list[str], comment: str, duration: int = 150
+) -> None:
+    """The frames, each over its caption (every frame one size), as an animated GIF at
+    ``path`` that dwells on its last frame; ``comment`` in the file."""
+    font = _font()
     width = max(images[0].shape[1], CAPTION_WIDTH)
     wrapped = [_lines(text, width) for text in captions]
     rows = max(len(lines) for lines in wrapped)
@@ -125,9 +136,7 @@ def episode_gif(
     ]
     durations = [duration] * (len(frames) - 1) + [max(duration, 2000)]  # dwell on the end
     frames[0].save(path, format="GIF", save_all=True, append_images=frames[1:],
-                   duration=durations, loop=0,
-                   comment=f"{mission}; {steps} steps; {ended}")  # fmt: skip
-    return GifEpisode(len(frames), steps, ended, captions)
+                   duration=durations, loop=0, comment=comment)  # fmt: skip
 
 
 def rollout_gif(

@@ -38,6 +38,7 @@ __all__ = [
     "ObserveSubtask",
     "ObserveTarget",
     "RouteDrops",
+    "observation_now",
 ]
 
 
@@ -189,6 +190,10 @@ class ObserveRoute(_Observed):
         self._fields = {}
         return super().reset(seed=seed, options=options)
 
+    def redraw(self) -> None:
+        """Forget the distance fields: the grid changed other than by the agent's step."""
+        self._fields = {}
+
     def step(self, action):
         if action in (HomeActions.pickup, HomeActions.drop, HomeActions.toggle):
             self._fields = {}  # a door or a thing may have moved: the fields are redrawn
@@ -283,3 +288,26 @@ class RouteDrops(gym.Wrapper):
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
         return self._observe(obs), reward, terminated, truncated, info
+
+
+def observation_now(env: gym.Env) -> dict:
+    """The observation the stack of wrappers ``env`` would give in the state it is in now,
+    without a step: the scene env's, each observing add-on's entry, each observation
+    wrapper's change, innermost first (after the world or the plan changed between steps);
+    the route's fields redrawn."""
+    stack = []
+    inner = env
+    while isinstance(inner, gym.Wrapper):
+        stack.append(inner)
+        inner = inner.env
+    obs = inner.gen_obs()  # type: ignore[attr-defined]  # a SceneEnv, under SubTaskReward
+    for wrapper in reversed(stack):
+        if isinstance(wrapper, ObserveRoute):
+            wrapper.redraw()
+        if isinstance(wrapper, _Observed):
+            obs = {**obs, wrapper.key: wrapper.value()}
+        elif isinstance(wrapper, RouteDrops):
+            obs = wrapper._observe(obs)
+        elif isinstance(wrapper, gym.ObservationWrapper):
+            obs = wrapper.observation(obs)
+    return obs

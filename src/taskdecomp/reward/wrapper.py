@@ -92,18 +92,36 @@ class SubTaskReward(gym.Wrapper):
             raise RewardError(f"shield must be true, false or None (the reward's), got {shield!r}")
         if isinstance(gamma, bool) or not isinstance(gamma, int | float) or not 0.0 < gamma <= 1.0:
             raise RewardError(f"gamma must be in (0, 1], got {gamma}")
-        self.subtasks = subtasks
         self.reward_name = reward
         self.shield = REWARDS[reward] if shield is None else bool(shield)
         self.gamma = gamma
+        self._follow(subtasks)
+        #: more rules of the shield's kind (add-ons): ``block(scene_env, action)`` True
+        #: blocks the action before it is taken, as the shield blocks a manipulation
+        self.blockers: list[Callable[[SceneEnv, int], bool]] = []
+
+    def _follow(self, subtasks: tuple[SubTask, ...]) -> None:
+        self.subtasks = subtasks
         self.done = 0
         n = len(subtasks)
         self._dense = [0.0] + [subtask_reward(t, n) for t in range(1, n + 1)]
         self._potential = [potential(done, n) for done in range(n + 1)]
         self._texts = [sub.text for sub in subtasks] + [None]
-        #: more rules of the shield's kind (add-ons): ``block(scene_env, action)`` True
-        #: blocks the action before it is taken, as the shield blocks a manipulation
-        self.blockers: list[Callable[[SceneEnv, int], bool]] = []
+
+    def replan(self, subtasks: Sequence[SubTask]) -> None:
+        """Follow ``subtasks`` from the state the episode is in, the first one due (a
+        closed-loop executor's new plan); none left: every sub-task done, the goal's room
+        alone to reach. The rewards after it are those of the new list."""
+        subtasks = tuple(subtasks)
+        if subtasks:
+            try:
+                check_subtasks(self.scene_env.scene, subtasks)
+            except PlanError as error:
+                raise RewardError(str(error)) from None
+            self._follow(subtasks)
+        else:
+            self.done = len(self.subtasks)
+        self._last_obs = self.scene_env.gen_obs()
 
     def __setstate__(self, state: dict) -> None:
         # an env pickled in a checkpoint written before the blockers existed has none
