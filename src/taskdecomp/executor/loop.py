@@ -115,8 +115,9 @@ class RunResult:
 @dataclass(frozen=True)
 class Perturbation:
     """One change of the world (:func:`taskdecomp.executor.world.perturb`), drawn by
-    ``random.Random(seed)``, made before step ``at`` (unless given, drawn first by the same
-    generator, uniformly from 1 to the first plan's optimum)."""
+    ``random.Random(seed)`` among those after which the command can still be planned, made
+    before step ``at`` (unless given, drawn first by the same generator, uniformly from 1
+    to the first plan's optimum)."""
 
     seed: int
     #: the step before which the change is made (None: drawn)
@@ -134,6 +135,15 @@ def _stages(subtasks: tuple[SubTask, ...], optimum: Optimum, room: str | None, p
         stages.append(StageTrace(f"reach the {room or 'goal'}", plan, optimum.tail,
                                  budget_of(optimum.tail)))  # fmt: skip
     return stages
+
+
+def _plannable(env: SceneEnv, command: Command) -> bool:
+    """Whether the command can still be planned from the env's state."""
+    try:
+        plan_now(env, command)
+    except (ImpossibleTaskError, SearchBudgetError):
+        return False
+    return True
 
 
 def execute(
@@ -206,7 +216,8 @@ def execute(
         event = None
         if when is not None and rng is not None and result.steps + 1 == when:
             when = None
-            event = perturb(scene_env, rng, perturbation.kind if perturbation else None)
+            event = perturb(scene_env, rng, perturbation.kind if perturbation else None,
+                            lambda: _plannable(scene_env, command))  # fmt: skip
             result.events.append(f"before step {result.steps + 1}: "
                                  f"{event or 'nothing could be changed'}")  # fmt: skip
         before = dfa.from_env(scene_env)

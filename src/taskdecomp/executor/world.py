@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import dataclasses
 import random
+from collections.abc import Callable
 from typing import Any
 
 from minigrid.core.world_object import Door
@@ -183,25 +184,57 @@ def move_thing(env: SceneEnv, name: str, holder_name: str) -> None:
     env._changed += list(env.scene.object(holder_name).covers)
 
 
-def perturb(env: SceneEnv, rng: random.Random, kind: str | None = None) -> str | None:
+def _to_floor(env: SceneEnv, name: str, cell: Cell) -> None:
+    """The thing ``name``, in or on a holder, put back on the floor at ``cell``."""
+    world = env.objects[name]
+    view = env.object_view(name)
+    assert view.holder is not None
+    env._holder(view.holder).items.remove(world)
+    env._changed += list(env.scene.object(view.holder).covers)
+    env.grid.set(cell[0], cell[1], world)
+    world.cur_pos = cell
+    env._changed.append(cell)
+
+
+def _change(env: SceneEnv, what: str, name: str, value: str) -> tuple[str, Callable[[], None]]:
+    """Make one change; (its description, the change that undoes it)."""
+    if what == "move":
+        was = env.object_view(name).holder
+        cell = as_cell(env.objects[name].cur_pos)
+        move_thing(env, name, value)
+        onto = "into" if env.scene.object(value).spec.holds == "in" else "onto"
+        source = f"the {was}" if was else "the floor"
+        if was is None:
+            return f"the {name} was moved from {source} {onto} the {value}", lambda: _to_floor(
+                env, name, cell
+            )
+        return f"the {name} was moved from {source} {onto} the {value}", lambda: move_thing(
+            env, name, was
+        )
+    status = env.object_view(name).status
+    set_door(env, name, value)
+    return f"the {name} was {status} and is now {value}", lambda: set_door(env, name, status)
+
+
+def perturb(
+    env: SceneEnv,
+    rng: random.Random,
+    kind: str | None = None,
+    keeps: Callable[[], bool] | None = None,
+) -> str | None:
     """One change, drawn by ``rng`` from every thing move and door change possible now
-    (:func:`_thing_moves`, :func:`_door_changes`; ``kind`` "move" or "door": those only);
-    its description, or None if none is."""
+    (:func:`_thing_moves`, :func:`_door_changes`; ``kind`` "move" or "door": those only),
+    the first in a shuffled order after which ``keeps()`` holds (the task can still be
+    done: the others are undone); its description, or None if none is."""
     options: list[tuple[str, str, str]] = []
     if kind in (None, "move"):
         options += [("move", t, h) for t, h in _thing_moves(env)]
     if kind in (None, "door"):
         options += [("door", d, s) for d, s in _door_changes(env)]
-    if not options:
-        return None
-    what, name, value = rng.choice(options)
-    if what == "move":
-        was = env.object_view(name).holder
-        move_thing(env, name, value)
-        onto = "into" if env.scene.object(value).spec.holds == "in" else "onto"
-        return (
-            f"the {name} was moved from {f'the {was}' if was else 'the floor'} {onto} the {value}"
-        )
-    was = env.object_view(name).status
-    set_door(env, name, value)
-    return f"the {name} was {was} and is now {value}"
+    rng.shuffle(options)
+    for what, name, value in options:
+        text, undo = _change(env, what, name, value)
+        if keeps is None or keeps():
+            return text
+        undo()
+    return None
