@@ -212,6 +212,7 @@ def _change(env: SceneEnv, what: str, name: str, value: str) -> tuple[str, Calla
             env, name, was
         )
     status = env.object_view(name).status
+    assert status is not None  # a door's: open, closed or locked
     set_door(env, name, value)
     return f"the {name} was {status} and is now {value}", lambda: set_door(env, name, status)
 
