@@ -137,13 +137,13 @@ def _stages(subtasks: tuple[SubTask, ...], optimum: Optimum, room: str | None, p
     return stages
 
 
-def _plannable(env: SceneEnv, command: Command) -> bool:
-    """Whether the command can still be planned from the env's state."""
+def _plannable(env: SceneEnv, command: Command, dfa: SceneDFA) -> bool:
+    """Whether a re-plan from the env's state would find a plan verify can carry out."""
     try:
-        plan_now(env, command)
+        _, subtasks = plan_now(env, command)
     except (ImpossibleTaskError, SearchBudgetError):
         return False
-    return True
+    return not isinstance(optimum_now(env, dfa, subtasks, VERIFY_BUDGET), str)
 
 
 def execute(
@@ -217,7 +217,7 @@ def execute(
         if when is not None and rng is not None and result.steps + 1 == when:
             when = None
             event = perturb(scene_env, rng, perturbation.kind if perturbation else None,
-                            lambda: _plannable(scene_env, command))  # fmt: skip
+                            lambda: _plannable(scene_env, command, dfa))  # fmt: skip
             result.events.append(f"before step {result.steps + 1}: "
                                  f"{event or 'nothing could be changed'}")  # fmt: skip
         before = dfa.from_env(scene_env)

@@ -200,17 +200,17 @@ def _change(env: SceneEnv, what: str, name: str, value: str) -> tuple[str, Calla
     """Make one change; (its description, the change that undoes it)."""
     if what == "move":
         was = env.object_view(name).holder
-        cell = as_cell(env.objects[name].cur_pos)
+        cell = as_cell(env.objects[name].cur_pos) if was is None else None
         move_thing(env, name, value)
         onto = "into" if env.scene.object(value).spec.holds == "in" else "onto"
-        source = f"the {was}" if was else "the floor"
+        text = f"the {name} was moved from {f'the {was}' if was else 'the floor'} {onto} "
+        text += f"the {value}"
         if was is None:
-            return f"the {name} was moved from {source} {onto} the {value}", lambda: _to_floor(
-                env, name, cell
-            )
-        return f"the {name} was moved from {source} {onto} the {value}", lambda: move_thing(
-            env, name, was
-        )
+            assert cell is not None
+            floor: Cell = cell
+            return text, lambda: _to_floor(env, name, floor)
+        holder: str = was
+        return text, lambda: move_thing(env, name, holder)
     status = env.object_view(name).status
     assert status is not None  # a door's: open, closed or locked
     set_door(env, name, value)
