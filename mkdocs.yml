@@ -42,6 +42,7 @@ nav:
   - Verify: verify.md
   - "Tasks with time": tasks-with-time.md
   - Training: training.md
+  - Carrying out a command: run.md
   - Experiments and reports: experiments.md
   - The web page: web.md
   - Architecture: architecture.md

@@ -142,10 +142,12 @@ class Untouched:
     [
         ("medium", "put the pear on the table", "unknown word 'pear'"),
         ("medium", "dance with the fridge", "refused before moving"),
+        (str(ROOT / "tests/data/medium_with_pear.yaml"), "put the pear on the table",
+         "already on the table"),
         (str(ROOT / "tests/data/key_locked_in_kitchen.yaml"), "put the apple on the table",
          "cannot be done"),
     ],
-    ids=["a-thing-not-in-the-home", "not-a-command", "impossible"],
+    ids=["a-thing-not-in-the-home", "not-a-command", "done-already", "impossible"],
 )  # fmt: skip
 def test_a_command_that_cannot_be_done_is_refused_before_moving(scene, command, reason, tmp_path,
                                                                 capsys):  # fmt: skip

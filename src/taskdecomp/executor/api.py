@@ -96,8 +96,11 @@ def prepare(config: Any, scene: Scene, text: str, seed: int = 0, **env_kwargs: A
 
 
 def _recorder(env: gym.Env, images: list, captions: list):
+    """``on_step`` of the loop keeping each frame and its caption (the GIF's)."""
+    from taskdecomp.experiments.gif import GRID_WIDTH
+
     scene_env: Any = env.unwrapped
-    tile = int(np.clip(640 // scene_env.width, 8, 32))
+    tile = int(np.clip(GRID_WIDTH // scene_env.width, 8, 32))
 
     def record(result: RunResult, note: str) -> None:
         images.append(scene_env.get_frame(highlight=True, tile_size=tile))
