@@ -188,6 +188,7 @@ def test_a_run_folder_is_needed_for_the_trained_policy(tmp_path, capsys):
     assert "not a run folder" in capsys.readouterr().err
 
 
+@pytest.mark.slow
 def test_a_trained_runs_policy_is_loaded_and_driven(tmp_path):
     from taskdecomp.train.config import TrainConfig
     from taskdecomp.train.trainer import train

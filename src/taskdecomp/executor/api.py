@@ -45,16 +45,20 @@ class RunRefusedError(TaskdecompError):
 
 def run_env(config: Any, scene: Scene, command: Command, subtasks: tuple[SubTask, ...],
             **env_kwargs: Any) -> gym.Env:  # fmt: skip
-    """The run's wrapper stack (reward, its add-ons, the policy's observation) over the
-    scene, its reward core following ``subtasks`` for the command (no plan starts)."""
-    from taskdecomp.reward import make_reward_env
-    from taskdecomp.train.envs import PolicyObservation
+    """The env a run's policy acts in, as training's evaluation makes it (the reward, its
+    add-ons, the policy's observation, the monitor: :func:`taskdecomp.train.envs.env_factory`)
+    over ``scene``, its reward core following ``subtasks`` for the command, the env's own
+    step limit far past any budget (the loop stops the run)."""
+    import dataclasses
 
-    addons = {**config.addon_values(), "plan_starts": 0.0}
-    env = make_reward_env(scene, task=command.task, spec=command.spec, reward=config.reward,
-                          shield=config.shield, gamma=config.discount, subtasks=subtasks,
-                          max_steps=ENV_STEPS, **addons, **env_kwargs)  # fmt: skip
-    return PolicyObservation(env)
+    from taskdecomp.problem import Problem
+    from taskdecomp.train.envs import env_factory
+
+    problem = Problem(scene=scene, scene_ref=scene.name, scene_sha256="", task=command.task,
+                      commands=(), subtasks=subtasks, shield=config.shield_on, optimum={},
+                      spec=command.spec)  # fmt: skip
+    limited = dataclasses.replace(config, max_steps=ENV_STEPS)
+    return env_factory(limited, problem, evaluation=True, **env_kwargs)()
 
 
 @dataclass
