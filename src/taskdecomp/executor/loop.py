@@ -247,10 +247,11 @@ def execute(
         seen = dfa.from_env(scene_env)
         if surprised(dfa, before, action, seen):
             stop = replan("world changed")
-        elif core.done > done:
-            stages[index].outcome = "done"
-            result.trace.append(stages[index])
-            index, spent = index + 1, 0
+        elif core.done > done:  # stage k is sub-task k: a step may complete more than one
+            for finished in stages[index : core.done]:
+                finished.outcome = "done"
+                result.trace.append(finished)
+            index, spent = core.done, 0
             policy.reset(env, False)
     if stop is not None:
         result.events.append(stop)
