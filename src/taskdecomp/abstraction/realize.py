@@ -121,7 +121,7 @@ def drop_cell(env: SceneEnv) -> Cell | None:
     door and neighbouring zone beside them still beside them."""
     room = env.scene.zone(env.scene.zone_of(env.agent_pos) or "")
     agent = as_cell(env.agent_pos)
-    free = {c for c in room.cells if walkable(env, c)} | {agent}
+    free = set(filter(walkable(env), room.cells)) | {agent}
     reached = next((part for part in components(free) if agent in part), frozenset())
 
     def beside(cell: Cell):

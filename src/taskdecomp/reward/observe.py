@@ -26,10 +26,10 @@ from minigrid.core.constants import DIR_TO_VEC
 from taskdecomp.reward.navigation import target_cell
 from taskdecomp.reward.paths import cuts_off
 from taskdecomp.reward.wrapper import core_of, wrapper_of
-from taskdecomp.scene.geometry import STEPS, as_cell, cheapest
+from taskdecomp.scene.geometry import as_cell
 from taskdecomp.scene.model import Cell
 from taskdecomp.simulator.env import HomeActions
-from taskdecomp.simulator.navigation import walkable
+from taskdecomp.simulator.navigation import distances, neighbours
 
 __all__ = [
     "KINDS",
@@ -195,32 +195,17 @@ class ObserveRoute(_Observed):
         return super().step(action)
 
     def _field(self, env, target: Cell | str) -> dict:
-        """cell -> the fewest moves to a side of ``target`` (a cell), or into it (a room)."""
+        """cell -> the fewest moves to a side of ``target`` (a cell), or into it (a room), over
+        the grid as it is now (:func:`~taskdecomp.simulator.navigation.distances`, open
+        doors only)."""
         if target in self._fields:
             return self._fields[target]
         if isinstance(target, str):
-            starts = [
-                cell
-                for cell in np.ndindex(env.width, env.height)
-                if env.scene.room_of(cell) == target and walkable(env, cell)
-            ]
+            starts = [cell for cell in np.ndindex(env.width, env.height)
+                      if env.scene.room_of(cell) == target]  # fmt: skip
+            self._fields[target] = distances(env, starts)
         else:
-            starts = [
-                side
-                for dx, dy in STEPS.values()
-                if walkable(env, side := (target[0] + dx, target[1] + dy))
-            ]
-
-        def edges(cell):
-            if cell is None:  # the start: the target's sides (or the room), at distance 0
-                return [(start, 0) for start in starts]
-            return [
-                (side, 1)
-                for dx, dy in STEPS.values()
-                if walkable(env, side := (cell[0] + dx, cell[1] + dy)) and side != target
-            ]
-
-        self._fields[target] = cheapest(None, edges)
+            self._fields[target] = distances(env, neighbours(target), avoid=(target,))
         return self._fields[target]
 
     def _target(self, env) -> Cell | str | None:

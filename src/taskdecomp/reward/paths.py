@@ -19,37 +19,23 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import gymnasium as gym
-from minigrid.core.world_object import Door
 
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.navigation import target_cell
 from taskdecomp.reward.wrapper import core_of
-from taskdecomp.scene.geometry import STEPS, as_cell, cheapest
+from taskdecomp.scene.geometry import as_cell
 from taskdecomp.scene.model import Cell
 from taskdecomp.simulator.env import HomeActions, SceneEnv
+from taskdecomp.simulator.navigation import Doors, distances, neighbours
 
 __all__ = ["KeepPaths", "cuts_off"]
 
 
-def _neighbours(cell: Cell) -> list[Cell]:
-    return [(cell[0] + dx, cell[1] + dy) for dx, dy in STEPS.values()]
-
-
 def _reach(env: SceneEnv, blocked: Cell | None) -> set[Cell]:
-    """The cells the agent can walk to from where it stands: empty floor and doors of any
-    state (a closed or locked one opens on the way); ``blocked`` counts as a wall."""
-    grid = env.grid
-
-    def passable(cell: Cell) -> bool:
-        x, y = cell
-        if cell == blocked or not (0 <= x < grid.width and 0 <= y < grid.height):
-            return False
-        content = grid.get(x, y)
-        return content is None or isinstance(content, Door)
-
-    return set(
-        cheapest(as_cell(env.agent_pos), lambda c: [(n, 1) for n in _neighbours(c) if passable(n)])
-    )
+    """The cells the agent can walk to from where it stands, a door of any state crossed (a
+    closed or locked one opens on the way); ``blocked`` counts as a wall."""
+    avoid = () if blocked is None else (blocked,)
+    return set(distances(env, [as_cell(env.agent_pos)], Doors.ANY, avoid))
 
 
 def cuts_off(env: SceneEnv, action: int, subtasks: Sequence[SubTask]) -> bool:
@@ -69,7 +55,7 @@ def cuts_off(env: SceneEnv, action: int, subtasks: Sequence[SubTask]) -> bool:
     if len(after) == len(before) - 1:
         return False  # nothing but the cell it lands on is lost
     for target in targets:
-        spots = {target, *_neighbours(target)}
+        spots = {target, *neighbours(target)}
         if spots & before and not spots & after:
             return True
     return False

@@ -1,32 +1,123 @@
-"""Shortest navigation in a SceneEnv's current grid.
+"""Reachability and shortest navigation: one rule for where the agent may walk, over a
+SceneEnv's current grid or over a scene file's layout, with which doors it crosses a
+parameter.
 
 Holds:
-    path_to_face -- the fewest left/right/forward actions that leave the agent facing a cell.
-    walkable -- whether the agent may stand on a cell now.
+    Doors -- which doors a walk crosses: the open ones (the grid as it is now) or any (a
+        closed or locked one is opened on the way).
+    walkable -- the rule: whether the agent may stand on a cell of an env (empty floor or a
+        door it crosses; a thing on the floor blocks) or of a scene (no wall, no furniture;
+        things move, so none blocks).
+    neighbours -- the four cells beside a cell.
+    distances -- breadth-first over the walkable cells: cell -> the fewest steps from the
+        nearest of some start cells.
+    path_to_face -- the fewest left/right/forward actions that leave the agent facing a cell
+        (the grid as it is now, open doors only).
     distances_to_face -- for every cell of a scene, the fewest forward moves to a cell next
-        to a target (doors counted open, movables not in the way): the navigation shaping's
-        distance.
+        to a target (any door, things not in the way): the navigation shaping's distance.
+    actions_to_face -- the same counted in turns and forward moves, per pose: verify's bound.
 """
 
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Callable, Collection, Iterable
+from enum import Enum
 
 from minigrid.core.constants import DIR_TO_VEC
+from minigrid.core.world_object import Door
 
 from taskdecomp.scene.geometry import STEPS, as_cell
 from taskdecomp.scene.model import Cell, Scene
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 
-__all__ = ["actions_to_face", "distances_to_face", "path_to_face", "walkable"]
+__all__ = [
+    "Doors",
+    "actions_to_face",
+    "distances",
+    "distances_to_face",
+    "neighbours",
+    "path_to_face",
+    "walkable",
+]
 
 
-def walkable(env: SceneEnv, cell: Cell) -> bool:
-    x, y = cell
-    if not (0 <= x < env.width and 0 <= y < env.height):
-        return False
-    content = env.grid.get(x, y)
-    return content is None or content.can_overlap()
+class Doors(Enum):
+    """Which doors a walk crosses."""
+
+    #: the open ones only: the grid as it is now (the walk to a target, the route observed)
+    OPEN = "open"
+    #: closed and locked ones too, opened on the way: where the agent can still get to (the
+    #: keep-paths rule), or a field that holds for every episode (the navigation potential)
+    ANY = "any"
+
+
+def walkable(
+    world: SceneEnv | Scene, doors: Doors = Doors.OPEN, avoid: Collection[Cell] = ()
+) -> Callable[[Cell], bool]:
+    """The rule of where the agent may stand, as a test of a cell: inside ``world``, not in
+    ``avoid``, and, in an env, empty floor or a door that ``doors`` crosses, read from the
+    grid at each call (a thing on the floor, a holder, a wall block); in a scene, neither
+    wall nor furniture, with its doors' states as the file gives them (the things move,
+    so none blocks: what is walkable in every episode).
+
+    >>> from taskdecomp.scene import load_scene
+    >>> scene = load_scene("hard")  # its door, at (4, 4), locked
+    >>> walkable(scene)((4, 4)), walkable(scene, Doors.ANY)((4, 4))
+    (False, True)
+    """
+    width, height, avoid = world.width, world.height, frozenset(avoid)
+    if isinstance(world, Scene):
+        blocked = {*avoid, *world.walls, *(c for obj in world.holders for c in obj.covers)}
+        if doors is Doors.OPEN:
+            blocked |= {obj.cell for obj in world.door_objects if obj.state != "open"}
+        return lambda cell: 0 <= cell[0] < width and 0 <= cell[1] < height and cell not in blocked
+    grid = world.grid
+
+    def free(cell: Cell) -> bool:
+        x, y = cell
+        if not (0 <= x < width and 0 <= y < height) or cell in avoid:
+            return False
+        content = grid.get(x, y)
+        return (
+            content is None
+            or content.can_overlap()
+            or (doors is Doors.ANY and isinstance(content, Door))
+        )
+
+    return free
+
+
+def neighbours(cell: Cell) -> list[Cell]:
+    """The four cells beside ``cell``."""
+    return [(cell[0] + dx, cell[1] + dy) for dx, dy in STEPS.values()]
+
+
+def distances(
+    world: SceneEnv | Scene,
+    starts: Iterable[Cell],
+    doors: Doors = Doors.OPEN,
+    avoid: Collection[Cell] = (),
+) -> dict[Cell, int]:
+    """Breadth-first over the cells :func:`walkable` (with ``doors`` and ``avoid``): cell ->
+    the fewest steps to it from the nearest of ``starts`` that may be walked on, the cells
+    out of reach absent.
+
+    >>> from taskdecomp.scene import load_scene
+    >>> scene = load_scene("hard")
+    >>> len(distances(scene, [(1, 1)])), len(distances(scene, [(1, 1)], Doors.ANY))
+    (14, 19)
+    """
+    free = walkable(world, doors, avoid)
+    field = dict.fromkeys((as_cell(start) for start in starts if free(as_cell(start))), 0)
+    frontier = deque(field)
+    while frontier:
+        cell = frontier.popleft()
+        for nxt in neighbours(cell):
+            if nxt not in field and free(nxt):
+                field[nxt] = field[cell] + 1
+                frontier.append(nxt)
+    return field
 
 
 def _ahead(cell: Cell, direction: int) -> Cell:
@@ -42,8 +133,9 @@ def path_to_face(
 ) -> list[HomeActions] | None:
     """Breadth-first over (cell, direction): actions to end facing ``target`` (a cell, or
     any cell of a set: a piece of furniture over several); with ``into``, to end standing on
-    one of them. None if no walkable path exists. ``allowed`` limits the cells the agent may
-    cross."""
+    one of them. None if no walkable path exists (:func:`walkable`: the grid as it is now,
+    open doors only). ``allowed`` limits the cells the agent may cross."""
+    free = walkable(env)
     targets = {tuple(target)} if isinstance(target, tuple) else set(target)
     start = (as_cell(env.agent_pos), int(env.agent_dir))
     parent: dict[tuple[Cell, int], tuple[tuple[Cell, int], HomeActions] | None] = {start: None}
@@ -62,17 +154,13 @@ def path_to_face(
             ((cell, (direction + 1) % 4), HomeActions.right),
         ]
         ahead = _ahead(cell, direction)
-        if walkable(env, ahead) and (allowed is None or ahead in allowed):
+        if free(ahead) and (allowed is None or ahead in allowed):
             moves.append(((ahead, direction), HomeActions.forward))
         for nxt, action in moves:
             if nxt not in parent:
                 parent[nxt] = (pose, action)
                 frontier.append(nxt)
     return None
-
-
-def _furniture(scene: Scene) -> set[Cell]:
-    return {cell for obj in scene.holders for cell in obj.covers}
 
 
 def _piece(scene: Scene, target: Cell) -> list[Cell]:
@@ -100,23 +188,7 @@ def distances_to_face(scene: Scene, target: Cell) -> dict[Cell, int]:
     (0, 6)
     """
     piece = _piece(scene, target)
-    blocked = {*piece, *scene.walls} | _furniture(scene)
-
-    def open_neighbours(cell: Cell):
-        for dx, dy in STEPS.values():
-            nxt = (cell[0] + dx, cell[1] + dy)
-            if 0 <= nxt[0] < scene.width and 0 <= nxt[1] < scene.height and nxt not in blocked:
-                yield nxt
-
-    field = dict.fromkeys((n for cell in sorted(piece) for n in open_neighbours(cell)), 0)
-    frontier = deque(field)
-    while frontier:
-        cell = frontier.popleft()
-        for nxt in open_neighbours(cell):
-            if nxt not in field:
-                field[nxt] = field[cell] + 1
-                frontier.append(nxt)
-    return field
+    return distances(scene, (side for cell in piece for side in neighbours(cell)), Doors.ANY, piece)
 
 
 def actions_to_face(scene: Scene, target: Cell) -> dict[tuple[Cell, int], int]:
@@ -124,14 +196,9 @@ def actions_to_face(scene: Scene, target: Cell) -> dict[tuple[Cell, int], int]:
     moves (turns and forward moves) from that pose to one facing ``target``, with what
     blocks and what does not as in :func:`distances_to_face`, so never more than the moves
     in any episode. Directions are MiniGrid's (0 east, 1 south, 2 west, 3 north)."""
-    piece = _piece(scene, target)
-    blocked = {*piece, *scene.walls} | _furniture(scene)
-
-    def free(cell) -> bool:
-        return 0 <= cell[0] < scene.width and 0 <= cell[1] < scene.height and cell not in blocked
-
+    free = walkable(scene, Doors.ANY, _piece(scene, target))
     field: dict[tuple[Cell, int], int] = {}
-    for x, y in sorted(piece):
+    for x, y in sorted(_piece(scene, target)):
         for direction, (dx, dy) in enumerate(DIR_TO_VEC):
             cell = (x - int(dx), y - int(dy))
             if free(cell):
