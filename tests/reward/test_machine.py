@@ -1,5 +1,6 @@
-"""Reward machines: Algorithm 1's dense reward is the machine with the sub-task rewards on its
-edges, over any scene env; the export reads back."""
+"""Reward machines: Algorithm 1's dense reward (SubTaskReward without the shield) is the
+machine with the sub-task rewards on its edges, run on a labelling read from the simulator;
+the export reads back."""
 
 from __future__ import annotations
 
@@ -9,7 +10,8 @@ import pytest
 from taskdecomp.ltl import make_spec
 from taskdecomp.planner.cache import cached_subtasks
 from taskdecomp.planner.plan import make_plan
-from taskdecomp.reward.machine import RewardMachine, RewardMachineEnv, read_reward_machine
+from taskdecomp.reward.machine import RewardMachine, read_reward_machine
+from taskdecomp.reward.rules import completes, time_factor
 from taskdecomp.reward.wrapper import SubTaskReward
 from taskdecomp.scene import load_scene
 from taskdecomp.simulator.env import SceneEnv
@@ -32,26 +34,46 @@ def _setup(name, text):
     return scene, spec, make_plan(scene, [], spec=spec).subtasks
 
 
+def _letters(machine, scene_env, before, after) -> set[str]:
+    """L(s, a, s'), read from the simulator: the letters of the sub-task rules the step
+    satisfies, 'g' when the task is accepted, 'v' when its constraint is broken."""
+    true = {
+        letter
+        for sub, letter in zip(machine.subtasks, machine.letter_of, strict=True)
+        if completes(sub, before[sub.object], after[sub.object])
+    }
+    if scene_env.goal_reached():
+        true.add("g")
+    if scene_env.violated():
+        true.add("v")
+    return true
+
+
 @pytest.mark.parametrize(("name", "text"), CASES)
 def test_the_machine_pays_what_algorithm_1_pays_step_for_step(name, text):
     scene, spec, subtasks = _setup(name, text)
     machine = RewardMachine.of(subtasks)
+    objects = sorted({sub.object for sub in subtasks})
     rng = np.random.default_rng(0)
     progressed = 0
     for episode in range(12):
-        ours = RewardMachineEnv(SceneEnv(scene, spec=spec, max_steps=400), machine)
-        theirs = SubTaskReward(SceneEnv(scene, spec=spec, max_steps=400), subtasks, "dense",
-                               shield=False)  # fmt: skip
-        ours.reset(seed=episode)
-        _, info = theirs.reset(seed=episode)
+        env = SubTaskReward(SceneEnv(scene, spec=spec, max_steps=400), subtasks, "dense",
+                            shield=False)  # fmt: skip
+        scene_env = env.scene_env
+        env.reset(seed=episode)
+        state = 0
         # a random walk biased to manipulations, so sub-tasks get done (and undone)
         for action in rng.choice(6, size=400, p=[0.15, 0.15, 0.3, 0.14, 0.13, 0.13]):
-            _, r1, t1, u1, i1 = ours.step(action)
-            _, r2, t2, u2, i2 = theirs.step(action)
-            assert (r1, t1, u1) == pytest.approx((r2, t2, u2))
-            assert i1["rm_state"] in (i2["subtasks_done"], machine.accept, machine.violate)
-            progressed = max(progressed, i2["subtasks_done"])
-            if t1 or u1:
+            before = {name: scene_env.object_view(name) for name in objects}
+            _, paid, terminated, truncated, info = env.step(action)
+            after = {name: scene_env.object_view(name) for name in objects}
+            state, reward = machine.step(state, _letters(machine, scene_env, before, after))
+            factor = time_factor(scene_env.step_count, scene_env.max_steps)
+            assert reward * factor == pytest.approx(paid)
+            assert state in (info["subtasks_done"], machine.accept, machine.violate)
+            assert terminated == (state in (machine.accept, machine.violate))
+            progressed = max(progressed, info["subtasks_done"])
+            if terminated or truncated:
                 break
     assert progressed >= 1  # the walks did earn sub-task rewards
 

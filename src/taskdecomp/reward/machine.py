@@ -5,17 +5,17 @@ Holds:
     RewardMachine -- states 0..n (sub-tasks done), ``n + 1`` (the task accepted) and ``n + 2``
         (its constraint broken); events are letters: one per distinct sub-task rule (its
         completion), ``accept`` and ``violate``; edges carry Algorithm 1's reward.
-    RewardMachineEnv -- the Gymnasium wrapper: any scene env, the labelling function from
-        the simulator's state before and after each step, the machine's reward (times
-        MiniGrid's time factor, as every reward here), ``info['rm_state']``.
     read_reward_machine -- the text format back (edges and terminal states), for checking.
 
 The machine's edges from state t (t sub-tasks done): the task accepted -> n + 1 with 100;
 its constraint broken -> n + 2 with 0; sub-task t + 1 completed -> t + 1 with
 ``10 / (n - t)`` (Algorithm 1's reward for it, 0 for the last, whose 100 is the goal's);
-else a loop with 0. Over a scene env with no shield this machine pays exactly what
-``SubTaskReward(env, subtasks, "dense", shield=False)`` pays, step for step (tested on every
-bundled scene): Algorithm 1's dense reward is this reward machine.
+else a loop with 0. Run on the labelling read from the simulator before and after each step
+(the letters of the sub-task rules the step satisfies, ``g`` and ``v``), times MiniGrid's time
+factor, this machine pays exactly what ``SubTaskReward(env, subtasks, "dense", shield=False)``
+pays, step for step, its state the wrapper's ``subtasks_done`` until the task ends (tested
+on every bundled scene): Algorithm 1's dense reward is this reward machine, and
+:class:`~taskdecomp.reward.wrapper.SubTaskReward` is the one wrapper that pays it.
 
 ``to_text`` writes the format of the authors' public code (``reward_machines/*.txt``): the
 initial state, the list of terminal states, then one ``(u1, u2, 'dnf', ConstantRewardFunction(r))``
@@ -29,14 +29,11 @@ import re
 import string
 from dataclasses import dataclass
 
-import gymnasium as gym
-
 from taskdecomp.planner.subtasks import SubTask
-from taskdecomp.reward.rules import completes, subtask_reward, time_factor
+from taskdecomp.reward.rules import subtask_reward
 from taskdecomp.reward.wrapper import RewardError
-from taskdecomp.simulator.env import SceneEnv
 
-__all__ = ["RewardMachine", "RewardMachineEnv", "read_reward_machine"]
+__all__ = ["RewardMachine", "read_reward_machine"]
 
 
 @dataclass(frozen=True)
@@ -131,63 +128,3 @@ def read_reward_machine(text: str) -> tuple[int, list[int], list[tuple[int, int,
         u1, u2, dnf, reward = match.groups()
         edges.append((int(u1), int(u2), dnf, float(reward)))
     return initial, terminal, edges
-
-
-class RewardMachineEnv(gym.Wrapper):
-    """A scene env paid by a reward machine (the labelling function reads the simulator).
-
-    Example:
-        >>> from taskdecomp.simulator import make_env
-        >>> from taskdecomp.planner import SubTask
-        >>> subtasks = [SubTask("take", "apple"), SubTask("put", "apple", "table")]
-        >>> env = RewardMachineEnv(make_env("easy"), RewardMachine.of(subtasks))
-        >>> _, info = env.reset(seed=1)
-        >>> info["rm_state"]
-        0
-    """
-
-    def __init__(self, env: gym.Env, machine: RewardMachine, time_discount: bool = True) -> None:
-        super().__init__(env)
-        if not isinstance(env.unwrapped, SceneEnv):
-            raise RewardError(
-                f"RewardMachineEnv wraps a SceneEnv, got {type(env.unwrapped).__name__}"
-            )
-        self.machine, self.time_discount = machine, time_discount
-        self.rm_state = 0
-        self._objects = sorted({s.object for s in machine.subtasks})
-
-    def _views(self) -> dict:
-        scene_env = self.env.unwrapped
-        assert isinstance(scene_env, SceneEnv)
-        return {name: scene_env.object_view(name) for name in self._objects}
-
-    def labels(self, before: dict, after: dict) -> set[str]:
-        """L(s, a, s'): the letters of the sub-task rules the step satisfies, 'g' when the
-        task is accepted, 'v' when its constraint is broken."""
-        scene_env = self.env.unwrapped
-        assert isinstance(scene_env, SceneEnv)
-        true = {
-            letter
-            for sub, letter in zip(self.machine.subtasks, self.machine.letter_of, strict=True)
-            if completes(sub, before[sub.object], after[sub.object])
-        }
-        if scene_env.goal_reached():
-            true.add("g")
-        if scene_env.violated():
-            true.add("v")
-        return true
-
-    def reset(self, *, seed=None, options=None):
-        self.rm_state = 0
-        obs, info = self.env.reset(seed=seed, options=options)
-        return obs, {**info, "rm_state": 0}
-
-    def step(self, action):
-        before = self._views()
-        obs, _, terminated, truncated, info = self.env.step(action)
-        self.rm_state, reward = self.machine.step(self.rm_state, self.labels(before, self._views()))
-        if self.time_discount:
-            scene_env = self.env.unwrapped
-            assert isinstance(scene_env, SceneEnv)
-            reward *= time_factor(scene_env.step_count, scene_env.max_steps)
-        return obs, reward, terminated, truncated, {**info, "rm_state": self.rm_state}
