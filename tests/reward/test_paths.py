@@ -8,38 +8,18 @@ import pytest
 from taskdecomp.planner import SubTask
 from taskdecomp.reward import KeepPaths, core_of, make_reward_env
 from taskdecomp.reward.paths import cuts_off
-from taskdecomp.scene import parse_scene
 from taskdecomp.simulator import HomeActions as A
+from two_rooms import two_rooms
 
 EAST, SOUTH, WEST, NORTH = range(4)
-# two rooms joined by one door at (6, 2); the key on the table, the apple in the kitchen
-HOUSE = """
-name: two rooms
-map: |
-  #############
-  #.@...#.....#
-  #.B...D.....#
-  #.....#...C.#
-  #############
-rooms:
-  living room: [2, 2]
-  kitchen: [9, 2]
-objects:
-  'B': {name: table, kind: support}
-  'C': {name: shelf, kind: support}
-  'D': {name: door, kind: door, state: open, color: red}
-  key: {kind: key, color: red, on: table}
-  apple: {kind: movable, color: red, on: shelf}
-agent: {direction: east}
-task: {object: apple, support: table, room: living room}
-"""
+# the house of tests/two_rooms.py, its door open
 SUBTASKS = (SubTask("take", "key"), SubTask("drop", "key"), SubTask("take", "apple"),
             SubTask("put", "apple", "table"))  # fmt: skip
 LEFT = SUBTASKS[1:]  # the key in hand
 
 
 def _env(keep_paths: bool):
-    env = make_reward_env(parse_scene(HOUSE), reward="dense", subtasks=SUBTASKS,
+    env = make_reward_env(two_rooms(), reward="dense", subtasks=SUBTASKS,
                           keep_paths=keep_paths)  # fmt: skip
     env.reset(seed=0)
     return env

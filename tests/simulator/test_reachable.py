@@ -8,42 +8,20 @@ import pytest
 
 from taskdecomp.planner import SubTask
 from taskdecomp.reward import core_of, make_reward_env
-from taskdecomp.scene import parse_scene
 from taskdecomp.simulator import HomeActions as A
 from taskdecomp.simulator.navigation import actions_to_face, distances_to_face, path_to_face
+from two_rooms import DOOR, PEAR, SHELF, two_rooms
 
 EAST, SOUTH = 0, 1
-# two rooms joined by the door at (6, 2): the key on the table, the apple on the shelf in
-# the kitchen, a pear on the kitchen's floor at (8, 3)
-HOUSE = """
-name: two rooms
-map: |
-  #############
-  #.@...#.....#
-  #.B...D.....#
-  #.....#.P.C.#
-  #############
-rooms:
-  living room: [2, 2]
-  kitchen: [9, 2]
-objects:
-  'B': {name: table, kind: support}
-  'C': {name: shelf, kind: support}
-  'D': {name: door, kind: door, state: STATE, color: red}
-  'P': {name: pear, kind: movable, color: green}
-  key: {kind: key, color: red, on: table}
-  apple: {kind: movable, color: red, on: shelf}
-agent: {direction: south}
-task: {object: apple, support: table, room: living room}
-"""
-DOOR, PEAR, SHELF = (6, 2), (8, 3), (10, 3)
 STATES = ["open", "closed", "locked"]
 TAKE_APPLE = (SubTask("take", "apple"), SubTask("put", "apple", "table"))
 KEY_FIRST = (SubTask("take", "key"), SubTask("drop", "key"), *TAKE_APPLE)
 
 
 def _scene(state: str):
-    return parse_scene(HOUSE.replace("STATE", state))
+    """The house of tests/two_rooms.py, the agent facing the table, a pear on the kitchen's
+    floor at (8, 3)."""
+    return two_rooms(state, pear=True, facing="south")
 
 
 def _env(state: str, subtasks, **addons):
