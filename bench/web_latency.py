@@ -10,35 +10,21 @@ the median, the 95th percentile and the slowest printed in milliseconds.
 
 from __future__ import annotations
 
-import socket
 import statistics
 import sys
 import tempfile
-import threading
 import time
 from pathlib import Path
 
 import httpx
-import uvicorn
 
-from taskdecomp.scene.loader import scene_text
-from taskdecomp.web.app import create_app
+sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
+
+import browser  # noqa: E402
+from taskdecomp.scene.loader import scene_text  # noqa: E402
 
 SID = "0" * 32
 GOAL_MS = 200.0
-
-
-def _server(root: Path) -> tuple[str, uvicorn.Server]:
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        port = probe.getsockname()[1]
-    server = uvicorn.Server(
-        uvicorn.Config(create_app(root), host="127.0.0.1", port=port, log_level="warning")
-    )
-    threading.Thread(target=server.run, daemon=True).start()
-    while not server.started:
-        time.sleep(0.05)
-    return f"http://127.0.0.1:{port}", server
 
 
 def _first_event(client: httpx.Client, url: str) -> None:
@@ -50,9 +36,8 @@ def _first_event(client: httpx.Client, url: str) -> None:
 
 def main(repeats: int = 30) -> int:
     root = Path(tempfile.mkdtemp(prefix="taskdecomp-web-bench-"))
-    base, server = _server(root)
-    api = f"{base}/api/s/{SID}"
-    with httpx.Client(timeout=60) as client:
+    with browser.serving(root) as base, httpx.Client(timeout=60) as client:
+        api = f"{base}/api/s/{SID}"
         model = client.get(f"{api}/scene", params={"name": "medium"}).json()["model"]
         bad = {**model, "objects": {**model["objects"], "T": {"name": "fridge", "kind": "support"}}}
         command = {"model": model, "command": "put the apple on the table"}
@@ -99,7 +84,6 @@ def main(repeats: int = 30) -> int:
         seconds = time.perf_counter() - started
         checks = sum(line == "event: check" for line in lines)
         print(f"  plan and verify to the end (a worker): {seconds:.2f} s, {checks} verdicts")
-    server.should_exit = True
     verdict = "met" if worst < GOAL_MS else "NOT met"
     print(f"slowest p95 {worst:.1f} ms: the {GOAL_MS:.0f} ms goal {verdict}")
     return 0

@@ -11,20 +11,15 @@ median, 95th percentile and slowest in milliseconds.
 
 from __future__ import annotations
 
-import socket
 import statistics
 import sys
 import tempfile
-import threading
 import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parents[1] / "tests"))
 
-import uvicorn  # noqa: E402
-
 import browser  # noqa: E402
-from taskdecomp.web.app import create_app  # noqa: E402
 
 GOAL_MS = 200.0
 
@@ -82,24 +77,18 @@ ASKS = {
 
 
 def main(repeats: int = 20) -> int:
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        port = probe.getsockname()[1]
-    app = create_app(Path(tempfile.mkdtemp(prefix="taskdecomp-web-bench-")))
-    server = uvicorn.Server(uvicorn.Config(app, port=port, log_level="warning"))
-    threading.Thread(target=server.run, daemon=True).start()
-    while not server.started:
-        time.sleep(0.05)
     worst = 0.0
-    with browser.chromium() as page:
+    with (
+        browser.serving(Path(tempfile.mkdtemp(prefix="taskdecomp-web-bench-"))) as address,
+        browser.chromium() as page,
+    ):
         page.set_script_timeout(30)
-        page.get(f"http://127.0.0.1:{port}/")
-        while "accepts" not in page.find_element("id", "scene-status").text:
-            time.sleep(0.1)
+        page.get(f"{address}/")
+        browser.wait(page, lambda: "accepts" in page.find_element("id", "scene-status").text)
         page.find_element("id", "command").send_keys("put the apple on the table")
         page.find_element("id", "plan-button").click()
-        while len(page.find_elements("css selector", "#verdicts li")) < 5:
-            time.sleep(0.2)
+        browser.wait(page, lambda: len(page.find_elements("css selector", "#verdicts li")) >= 5,
+                     every=0.2)  # fmt: skip
         print(f"the page in headless Chromium, {repeats} each after a warm-up (ms): "
               "median / p95 / max")  # fmt: skip
         for name, (act, target) in ASKS.items():
@@ -113,7 +102,6 @@ def main(repeats: int = 20) -> int:
             worst = max(worst, p95)
             print(f"  {name:<36} {statistics.median(times):7.1f} {p95:7.1f} {times[-1]:7.1f}")
         errors = browser.console_errors(page)
-    server.should_exit = True
     verdict = "met" if worst < GOAL_MS else "NOT met"
     print(f"slowest p95 {worst:.1f} ms: the {GOAL_MS:.0f} ms goal {verdict}; "
           f"{len(errors)} console errors")  # fmt: skip

@@ -4,8 +4,6 @@ page planned, trained and watched. Screenshots of each step go to out/artifacts.
 
 from __future__ import annotations
 
-import socket
-import threading
 import time
 
 import pytest
@@ -22,23 +20,9 @@ T = 48  # the page's pixels per cell
 
 @pytest.fixture(scope="module")
 def server(tmp_path_factory):
-    import uvicorn
-
-    from taskdecomp.web.app import create_app
-
     root = tmp_path_factory.mktemp("web")
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        port = probe.getsockname()[1]
-    config = uvicorn.Config(create_app(root), host="127.0.0.1", port=port, log_level="warning")
-    uvicorn_server = uvicorn.Server(config)
-    thread = threading.Thread(target=uvicorn_server.run, daemon=True)
-    thread.start()
-    while not uvicorn_server.started:
-        time.sleep(0.05)
-    yield f"http://127.0.0.1:{port}/", root
-    uvicorn_server.should_exit = True
-    thread.join(timeout=20)
+    with browser.serving(root) as address:
+        yield f"{address}/", root
 
 
 @pytest.fixture
@@ -47,8 +31,10 @@ def page(server):
     with browser.chromium(1300, 1400) as driver:
         driver.get(url)
         driver.session_url = url
-        _wait(driver, lambda: driver.find_element("tag name", "body").get_attribute("data-ready"))
-        _wait(driver, lambda: "accepts" in _text(driver, "scene-status"))
+        browser.wait(
+            driver, lambda: driver.find_element("tag name", "body").get_attribute("data-ready")
+        )
+        browser.wait(driver, lambda: "accepts" in _text(driver, "scene-status"))
         driver.session_folder = (
             root
             / "sessions"
@@ -56,20 +42,6 @@ def page(server):
         )
         yield driver
         assert browser.console_errors(driver) == []
-
-
-def _wait(driver, condition, seconds=30.0):
-    deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline:
-        try:
-            value = condition()
-        except Exception:  # an element not there yet
-            value = None
-        if value:
-            return value
-        time.sleep(0.1)
-    browser.screenshot(driver, "timeout")
-    raise AssertionError("the page did not get there in time (out/artifacts/timeout.png)")
 
 
 def _text(driver, element_id: str) -> str:
@@ -86,26 +58,26 @@ def test_a_bad_upload_a_bad_edit_and_a_bad_command_are_shown_inline_nothing_writ
 
     bad.write_text(scene_text("medium").replace("kind: container", "kind: containr"))
     page.find_element("id", "upload").send_keys(str(bad))
-    _wait(page, lambda: "objects.F.kind" in _text(page, "upload-error"))
+    browser.wait(page, lambda: "objects.F.kind" in _text(page, "upload-error"))
     assert "Did you mean 'container'" in _text(page, "upload-error")
     browser.screenshot(page, "web-bad-upload")
 
     name = page.find_element("css selector", '[data-field="objects.T.name"]')
     name.clear()
     name.send_keys("fridge")  # a name used twice
-    _wait(page, lambda: "fridge" in _text(page, "scene-error"))
+    browser.wait(page, lambda: "fridge" in _text(page, "scene-error"))
     beside = page.find_element("css selector", '[data-field="objects.T.name"] + .field-error')
     assert "twice" in beside.text or "fridge" in beside.text
     page.find_element("id", "save").click()  # the loader's refusal shown, no file written
-    _wait(page, lambda: _text(page, "save-status").startswith("not saved: line "))
+    browser.wait(page, lambda: _text(page, "save-status").startswith("not saved: line "))
     assert "<text>" not in _text(page, "save-status") + _text(page, "scene-error")
     browser.screenshot(page, "web-bad-edit")
     name.clear()
     name.send_keys("table")
-    _wait(page, lambda: "accepts" in _text(page, "scene-status"))
+    browser.wait(page, lambda: "accepts" in _text(page, "scene-status"))
 
     page.find_element("id", "command").send_keys("put the appel on the tabel")
-    _wait(page, lambda: "unknown words 'appel'" in _text(page, "command-error"))
+    browser.wait(page, lambda: "unknown words 'appel'" in _text(page, "command-error"))
     suggestions = [b.text for b in page.find_elements("css selector", "#suggestions button")]
     assert suggestions == ["apple (for 'appel')", "table (for 'tabel')"]
     browser.screenshot(page, "web-bad-command")
@@ -119,19 +91,19 @@ def test_unsaved_work_is_kept_unless_the_user_agrees_to_discard_it(page):
         return page.execute_script("return state.model.rows.join('\\n')")
 
     def confirm(accept):
-        alert = _wait(page, lambda: page.switch_to.alert, 5)
+        alert = browser.wait(page, lambda: page.switch_to.alert, 5)
         assert "unsaved" in alert.text.lower()
         alert.accept() if accept else alert.dismiss()
 
     page.find_element("id", "command").send_keys("put the apple on the table")
-    _wait(page, lambda: _text(page, "understood").startswith("understood:"))
+    browser.wait(page, lambda: _text(page, "understood").startswith("understood:"))
     page.find_element("id", "save").click()  # saved: New asks nothing
-    _wait(page, lambda: "saved scenes/medium.yaml" in _text(page, "save-status"))
+    browser.wait(page, lambda: "saved scenes/medium.yaml" in _text(page, "save-status"))
     canvas = page.find_element("id", "map")
     offset = (T + T // 2 - canvas.size["width"] // 2, 2 * T + T // 2 - canvas.size["height"] // 2)
     page.find_element("css selector", '.tool[data-tool="wall"]').click()
     ActionChains(page).move_to_element_with_offset(canvas, *offset).click().perform()
-    _wait(page, lambda: _text(page, "save-status") == "unsaved changes")
+    browser.wait(page, lambda: _text(page, "save-status") == "unsaved changes")
     painted = rows()
     page.find_element("id", "new-scene").click()
     confirm(accept=False)
@@ -141,35 +113,35 @@ def test_unsaved_work_is_kept_unless_the_user_agrees_to_discard_it(page):
     assert rows() == painted and "my-home" not in _text(page, "scene-status")
     page.find_element("id", "new-scene").click()
     confirm(accept=True)
-    _wait(page, lambda: "my-home" in _text(page, "scene-status"))
+    browser.wait(page, lambda: "my-home" in _text(page, "scene-status"))
     assert rows() != painted
     # the command is read again in the new home: the old reading does not stay
-    _wait(page, lambda: "apple" in _text(page, "command-error"))
+    browser.wait(page, lambda: "apple" in _text(page, "command-error"))
     assert _text(page, "understood") == ""
     page.find_element("css selector", '.tool[data-tool="support"]').click()
     ActionChains(page).move_to_element_with_offset(canvas, *offset).click().perform()
-    _wait(page, lambda: page.execute_script("return state.valid && state.valid.label"))
+    browser.wait(page, lambda: page.execute_script("return state.valid && state.valid.label"))
     page.find_element("id", "add-thing").click()
     thing = page.execute_script("return state.model.objects.thing")
     assert thing.get("on") == "table" and "in" not in thing  # on a support, not in it
-    _wait(page, lambda: "accepts" in _text(page, "scene-status"))
+    browser.wait(page, lambda: "accepts" in _text(page, "scene-status"))
     page.find_element("id", "command").clear()
     page.find_element("id", "command").send_keys(" ")
     page.find_element("id", "command").clear()
     page.execute_script("document.getElementById('command').dispatchEvent(new Event('input'))")
-    _wait(page, lambda: not page.find_element("id", "command-error").is_displayed())
+    browser.wait(page, lambda: not page.find_element("id", "command-error").is_displayed())
 
     page.find_element("id", "load-scene").click()  # medium again; the table taken away
     confirm(accept=True)
-    _wait(page, lambda: "medium" in _text(page, "scene-status"))
+    browser.wait(page, lambda: "medium" in _text(page, "scene-status"))
     page.find_element("id", "command").send_keys("put the apple on the table")
-    _wait(page, lambda: _text(page, "understood").startswith("understood:"))
+    browser.wait(page, lambda: _text(page, "understood").startswith("understood:"))
     page.execute_script(
         "[...document.querySelectorAll('#objects tr')].find((tr) =>"
         " tr.querySelector('[data-field=\"objects.T.name\"]'))"
         ".querySelector('button[title=remove]').click()"
     )
-    _wait(page, lambda: _text(page, "understood") == "")
+    browser.wait(page, lambda: _text(page, "understood") == "")
 
 
 def test_a_report_is_shown_as_tables_and_text_and_no_broken_frame_before_an_episode(page):
@@ -196,10 +168,10 @@ def test_a_report_is_shown_as_tables_and_text_and_no_broken_frame_before_an_epis
 def test_two_tabs_keep_their_own_work(page):
     first = page.current_window_handle
     page.find_element("id", "save").click()
-    _wait(page, lambda: "saved scenes/medium.yaml" in _text(page, "save-status"))
+    browser.wait(page, lambda: "saved scenes/medium.yaml" in _text(page, "save-status"))
     page.switch_to.new_window("tab")  # a tab of its own: its own session storage
     page.get(page.session_url)
-    _wait(page, lambda: "accepts" in _text(page, "scene-status"))
+    browser.wait(page, lambda: "accepts" in _text(page, "scene-status"))
     assert [o.text for o in page.find_elements("css selector", "#saved-pick option")] == []
     other = page.execute_script("return sessionStorage.getItem('taskdecomp-session')")
     assert other != page.session_folder.name
@@ -207,12 +179,12 @@ def test_two_tabs_keep_their_own_work(page):
     page.find_element("id", "save-name").clear()
     page.find_element("id", "save-name").send_keys("theirs")
     page.find_element("id", "save").click()
-    _wait(page, lambda: "saved scenes/theirs.yaml" in _text(page, "save-status"))
+    browser.wait(page, lambda: "saved scenes/theirs.yaml" in _text(page, "save-status"))
     assert _written(page.session_folder) == ["scenes/medium.yaml"]
     assert _written(page.session_folder.parent / other) == ["scenes/theirs.yaml"]
     page.switch_to.window(first)
     page.find_element("id", "save").click()  # the first tab's list, again from its server
-    _wait(
+    browser.wait(
         page,
         lambda: (
             [o.text for o in page.find_elements("css selector", "#saved-pick option")] == ["medium"]
@@ -226,14 +198,16 @@ def test_a_bundled_scene_from_the_command_to_the_verified_plan(page):
 
     Select(page.find_element("id", "scene-pick")).select_by_visible_text("hard")
     page.find_element("id", "load-scene").click()
-    _wait(page, lambda: "hard" in _text(page, "scene-status"))
+    browser.wait(page, lambda: "hard" in _text(page, "scene-status"))
     browser.screenshot(page, "web-1-bundled-scene")
     page.find_element("id", "command").send_keys("put the appel on the table")
-    button = _wait(page, lambda: page.find_element("css selector", "#suggestions button"))
+    button = browser.wait(page, lambda: page.find_element("css selector", "#suggestions button"))
     button.click()
-    _wait(page, lambda: _text(page, "understood").startswith("understood: put the apple"))
+    browser.wait(page, lambda: _text(page, "understood").startswith("understood: put the apple"))
     page.find_element("id", "plan-button").click()
-    _wait(page, lambda: len(page.find_elements("css selector", "#verdicts li.pass")) == 5, 90)
+    browser.wait(
+        page, lambda: len(page.find_elements("css selector", "#verdicts li.pass")) == 5, 90
+    )
     subtasks = [li.text for li in page.find_elements("css selector", "#subtasks li")]
     assert subtasks[0].startswith("take key") and subtasks[-1].startswith("put apple on table")
     browser.screenshot(page, "web-2-plan-verified")
@@ -242,12 +216,12 @@ def test_a_bundled_scene_from_the_command_to_the_verified_plan(page):
     page.find_element("css selector", "#subtasks li.current")
     browser.screenshot(page, "web-3-plan-step")
     page.find_element("id", "command").send_keys(" now")  # another command: the plan goes
-    _wait(page, lambda: "plan again" in _text(page, "plan-status"))
+    browser.wait(page, lambda: "plan again" in _text(page, "plan-status"))
     assert page.find_elements("css selector", "#verdicts li, #subtasks li") == []
     assert _text(page, "step-label") == ""
     page.find_element("id", "command").send_keys(" to the moon")
     page.find_element("id", "plan-button").click()  # refused: no label of a plan stays
-    _wait(page, lambda: _text(page, "command-error"))
+    browser.wait(page, lambda: _text(page, "command-error"))
     assert _text(page, "plan-status") == "" and _text(page, "step-label") == ""
 
 
@@ -255,7 +229,7 @@ def _paint(page):
     from selenium.webdriver.common.action_chains import ActionChains
 
     page.find_element("id", "new-scene").click()
-    _wait(page, lambda: "my-home" in _text(page, "scene-status"))
+    browser.wait(page, lambda: "my-home" in _text(page, "scene-status"))
     canvas = page.find_element("id", "map")
     width, height = canvas.size["width"], canvas.size["height"]
 
@@ -281,7 +255,7 @@ def _paint(page):
     click(6, 2)
     tool("room")
     click(6, 1)
-    _wait(page, lambda: "2 room(s)" in _text(page, "scene-status"))
+    browser.wait(page, lambda: "2 room(s)" in _text(page, "scene-status"))
 
 
 @pytest.mark.slow
@@ -289,7 +263,7 @@ def test_a_home_painted_in_the_page_planned_trained_and_watched(page):
     _paint(page)
     browser.screenshot(page, "web-4-painted-home")
     page.find_element("id", "save").click()
-    _wait(page, lambda: "saved scenes/my-home.yaml" in _text(page, "save-status"))
+    browser.wait(page, lambda: "saved scenes/my-home.yaml" in _text(page, "save-status"))
     from taskdecomp.scene import load_scene
 
     saved = load_scene(page.session_folder / "scenes" / "my-home.yaml")
@@ -297,9 +271,11 @@ def test_a_home_painted_in_the_page_planned_trained_and_watched(page):
     assert len(saved.rooms) == 2 and len(saved.doors) == 1
 
     page.find_element("id", "command").send_keys("put the ball on the table")
-    _wait(page, lambda: "understood: put the ball on the table" in _text(page, "understood"))
+    browser.wait(page, lambda: "understood: put the ball on the table" in _text(page, "understood"))
     page.find_element("id", "plan-button").click()
-    _wait(page, lambda: len(page.find_elements("css selector", "#verdicts li.pass")) == 5, 90)
+    browser.wait(
+        page, lambda: len(page.find_elements("css selector", "#verdicts li.pass")) == 5, 90
+    )
     browser.screenshot(page, "web-5-painted-plan")
 
     for element_id, value in (("frames", "2048"), ("eval-episodes", "1")):
@@ -307,21 +283,23 @@ def test_a_home_painted_in_the_page_planned_trained_and_watched(page):
         field.clear()
         field.send_keys(value)
     page.find_element("id", "train-button").click()
-    _wait(page, lambda: page.find_element("css selector", ".job[data-state='running']"), 60)
-    _wait(page, lambda: _text(page, "train-status") == "")  # "queued" goes when it runs
+    browser.wait(page, lambda: page.find_element("css selector", ".job[data-state='running']"), 60)
+    browser.wait(page, lambda: _text(page, "train-status") == "")  # "queued" goes when it runs
     page.find_element("css selector", ".job button.stop").click()
-    _wait(page, lambda: page.find_element("css selector", ".job[data-state='stopped']"))
+    browser.wait(page, lambda: page.find_element("css selector", ".job[data-state='stopped']"))
     page.find_element("css selector", ".job button.resume").click()
-    _wait(page, lambda: page.find_element("css selector", ".job[data-state='running']"), 60)
+    browser.wait(page, lambda: page.find_element("css selector", ".job[data-state='running']"), 60)
     page.refresh()  # the page finds its run again, and the home it was drawing
-    _wait(page, lambda: page.find_element("css selector", ".job"))
-    _wait(page, lambda: "my-home, 2 room(s)" in _text(page, "scene-status"))
-    _wait(page, lambda: page.find_element("css selector", ".job[data-state='finished']"), 400)
+    browser.wait(page, lambda: page.find_element("css selector", ".job"))
+    browser.wait(page, lambda: "my-home, 2 room(s)" in _text(page, "scene-status"))
+    browser.wait(
+        page, lambda: page.find_element("css selector", ".job[data-state='finished']"), 400
+    )
     browser.screenshot(page, "web-6-trained")
     assert "2,048 of 2,048 frames" in page.find_element("css selector", ".job").text
 
     page.find_element("css selector", ".job button.episode").click()
-    _wait(page, lambda: page.find_element("id", "ep-frame").get_attribute("src"), 300)
+    browser.wait(page, lambda: page.find_element("id", "ep-frame").get_attribute("src"), 300)
     assert page.find_element("id", "ep-frame").is_displayed()
     page.find_element("id", "ep-next").click()
     assert "step 1 of" in _text(page, "ep-status")
@@ -334,6 +312,6 @@ def test_a_home_painted_in_the_page_planned_trained_and_watched(page):
     assert int(page.find_element("id", "ep-slider").get_attribute("value")) > 1
 
     page.find_element("css selector", ".job button.report").click()
-    _wait(page, lambda: page.find_element("css selector", "#report img"), 400)
+    browser.wait(page, lambda: page.find_element("css selector", "#report img"), 400)
     assert "Frames to solve" in _text(page, "report")
     browser.screenshot(page, "web-8-report")

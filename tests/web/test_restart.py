@@ -9,12 +9,13 @@ import signal
 import socket
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
 
 pytest.importorskip("fastapi")
+
+import browser  # noqa: E402
 
 SRC = Path(__file__).parents[2] / "src"
 SID = "d" * 32
@@ -27,19 +28,6 @@ def _serve(folder: Path, port: int) -> subprocess.Popen:
     return subprocess.Popen(command, env=env, stdout=subprocess.DEVNULL)
 
 
-def _until(condition, seconds: float):
-    deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline:
-        try:
-            value = condition()
-        except Exception:  # the server not up yet
-            value = None
-        if value:
-            return value
-        time.sleep(0.5)
-    raise AssertionError("not in time")
-
-
 @pytest.mark.slow
 def test_a_training_resumes_from_its_checkpoint_after_the_server_restarts(tmp_path):
     import httpx
@@ -50,7 +38,9 @@ def test_a_training_resumes_from_its_checkpoint_after_the_server_restarts(tmp_pa
     api = f"http://127.0.0.1:{port}/api/s/{SID}"
     server = _serve(tmp_path, port)
     try:
-        model = _until(lambda: httpx.get(f"{api}/scene", params={"name": "easy"}).json(), 60)
+        model = browser.wait(
+            None, lambda: httpx.get(f"{api}/scene", params={"name": "easy"}).json(), 60, every=0.5
+        )
         started = httpx.post(f"{api}/train", timeout=30, json={
             "model": model["model"], "preset": "paper", "frames": 8 * 2048,
             "save_interval": 1, "eval_episodes": 1,
@@ -61,7 +51,7 @@ def test_a_training_resumes_from_its_checkpoint_after_the_server_restarts(tmp_pa
             (listed,) = httpx.get(f"{api}/jobs").json()["jobs"]
             return len(listed["progress"]["points"])
 
-        _until(lambda: updates() >= 2, 300)
+        browser.wait(None, lambda: updates() >= 2, 300, every=0.5)
     finally:
         server.send_signal(signal.SIGINT)  # the server's end interrupts the training
         server.wait(timeout=60)
@@ -72,7 +62,12 @@ def test_a_training_resumes_from_its_checkpoint_after_the_server_restarts(tmp_pa
 
     server = _serve(tmp_path, port)
     try:
-        _until(lambda: httpx.get(f"{api}/jobs").json()["jobs"][0]["state"] == "finished", 400)
+        browser.wait(
+            None,
+            lambda: httpx.get(f"{api}/jobs").json()["jobs"][0]["state"] == "finished",
+            400,
+            every=0.5,
+        )
         (listed,) = httpx.get(f"{api}/jobs").json()["jobs"]
         assert listed["resume"] and listed["progress"]["finished"]
     finally:
