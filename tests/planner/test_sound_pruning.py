@@ -20,8 +20,8 @@ scene loader, and checks:
   at most the optimum), and no task the simulator can do called impossible by the planner.
 
 The quick run checks a few hundred scenes, the same ones each run; ``-m slow`` thousands of
-new ones (``SLOW_EXAMPLES``). A counterexample becomes an explicit case in
-test_stack_pruning.py.
+new ones (tests/properties.py's ``QUICK`` and ``SLOW``). A counterexample becomes an explicit
+case in test_stack_pruning.py.
 """
 
 from __future__ import annotations
@@ -29,9 +29,10 @@ from __future__ import annotations
 from collections import deque
 
 import pytest
-from hypothesis import HealthCheck, assume, event, given, note, settings
+from hypothesis import assume, event, given, note, settings
 from hypothesis import strategies as st
 
+from properties import QUICK, SLOW
 from taskdecomp.abstraction.game import build_game
 from taskdecomp.ltl import spec_of_tasks
 from taskdecomp.planner import TextWorldModel, make_plan, shortest_plan
@@ -52,15 +53,6 @@ CONTAINERS = ("fridge", "drawer", "wardrobe", "basket")
 THINGS = ("book", "remote", "sweater", "mug", "sock")
 #: the reference search stops here; a scene past it is counted, not checked
 LIMIT = 20_000
-QUICK_EXAMPLES, SLOW_EXAMPLES = 300, 2_500
-QUICK = settings(
-    max_examples=QUICK_EXAMPLES,
-    deadline=None,
-    database=None,
-    derandomize=True,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
-SLOW = settings(QUICK, max_examples=SLOW_EXAMPLES, derandomize=False)
 
 
 @st.composite
@@ -241,14 +233,14 @@ def check_optimal_planner(text: str) -> None:
         event("a thing dropped on the way")
 
 
-@QUICK
+@settings(QUICK, max_examples=300)
 @given(homes())
 def test_a_star_on_the_pruned_game_agrees_with_exhaustive_search(text):
     check_optimal_planner(text)
 
 
 @pytest.mark.slow
-@SLOW
+@settings(SLOW, max_examples=2_500)
 @given(homes())
 def test_a_star_on_the_pruned_game_agrees_with_exhaustive_search_on_thousands(text):
     check_optimal_planner(text)

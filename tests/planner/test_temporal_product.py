@@ -8,9 +8,10 @@ from __future__ import annotations
 from collections import deque
 
 import pytest
-from hypothesis import HealthCheck, assume, event, given, settings
+from hypothesis import assume, event, given, settings
 from hypothesis import strategies as st
 
+from properties import QUICK, SLOW
 from taskdecomp.abstraction.game import build_game
 from taskdecomp.ltl import make_spec
 from taskdecomp.ltl.formula import SpecError
@@ -244,17 +245,14 @@ def _agree(scene, spec) -> None:
             assert bound <= len(found.plan) - done, (spec.text, found.plan, done)
 
 
-SETTINGS = {"deadline": None, "suppress_health_check": [HealthCheck.too_slow]}
-
-
-@settings(max_examples=60, **SETTINGS)
+@settings(QUICK, max_examples=60)
 @given(cases())
 def test_the_pruned_product_agrees_with_the_exhaustive_search(case):
     _agree(*case)
 
 
 @pytest.mark.slow
-@settings(max_examples=600, **SETTINGS)
+@settings(SLOW, max_examples=600)
 @given(cases())
 def test_the_pruned_product_agrees_with_the_exhaustive_search_on_many_scenes(case):
     _agree(*case)

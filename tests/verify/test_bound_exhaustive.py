@@ -20,8 +20,9 @@ The quick run checks ``QUICK_EXAMPLES`` homes, ``-m slow`` ``SLOW_EXAMPLES`` mor
 from __future__ import annotations
 
 import pytest
-from hypothesis import HealthCheck, event, given, note, settings
+from hypothesis import event, given, note, settings
 
+from properties import QUICK, SLOW
 from taskdecomp.ltl import spec_of_tasks
 from taskdecomp.simulator.env import HomeActions
 from taskdecomp.task import make_task
@@ -37,14 +38,6 @@ LIMIT, PATHS_LIMIT = 20_000, 100_000
 #: a home costs about half a second of CPU (the 150 slow ones: 69 s; 1,500 had run past 9
 #: minutes): the slow run fits the suite
 QUICK_EXAMPLES, SLOW_EXAMPLES = 60, 150
-QUICK = settings(
-    max_examples=QUICK_EXAMPLES,
-    deadline=None,
-    database=None,
-    derandomize=True,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much],
-)
-SLOW = settings(QUICK, max_examples=SLOW_EXAMPLES, derandomize=False)
 
 
 def check_against_exhaustive_search(text: str) -> None:
@@ -116,14 +109,14 @@ def _kinds(dfa, start, bound, moved: set[str], tasks) -> None:
         event("two objectives")
 
 
-@QUICK
+@settings(QUICK, max_examples=QUICK_EXAMPLES)
 @given(homes(max_objectives=2))
 def test_the_bound_and_the_search_agree_with_an_exhaustive_search(text):
     check_against_exhaustive_search(text)
 
 
 @pytest.mark.slow
-@SLOW
+@settings(SLOW, max_examples=SLOW_EXAMPLES)
 @given(homes(max_objectives=2))
 def test_the_bound_and_the_search_agree_with_an_exhaustive_search_on_many_homes(text):
     check_against_exhaustive_search(text)
