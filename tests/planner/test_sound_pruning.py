@@ -32,6 +32,7 @@ import pytest
 from hypothesis import assume, event, given, note, settings
 from hypothesis import strategies as st
 
+from planner.carried_out import carry_out
 from properties import QUICK, SLOW
 from taskdecomp.abstraction.game import build_game
 from taskdecomp.ltl import spec_of_tasks
@@ -40,7 +41,6 @@ from taskdecomp.planner.execute import CarryOutError
 from taskdecomp.planner.grounded import SKIPPED_VERBS, GroundedGame, optimal_plan
 from taskdecomp.planner.qlearning import QLearningConfig
 from taskdecomp.planner.search import ImpossibleTaskError
-from taskdecomp.planner.stacks import Stacks
 from taskdecomp.scene import parse_scene
 from taskdecomp.task import default_tasks
 from taskdecomp.verify.dfa import SceneDFA
@@ -194,21 +194,6 @@ def replay(grounded: GroundedGame, plan) -> bool:
             return False
         state, order = grounded.apply(state, actions[0]), grounded.stacks.after(order, command)
     return reached(grounded, state)
-
-
-def carry_out(text_game, plan) -> bool:
-    """Whether every command of ``plan`` is admissible in TextWorld's own model and takes
-    from a holder's top only, and the plan ends in the goal."""
-    model = TextWorldModel(text_game)
-    stacks = Stacks(text_game.scene, [])
-    facts, order = model.start, stacks.start
-    for command in plan:
-        if command not in {t.command for t in model.transitions(facts)}:
-            return False
-        if not stacks.allows(order, command) or model.sets_down_in_the_way(facts, command):
-            return False
-        facts, order = model.step(facts, command), stacks.after(order, command)
-    return model.is_goal(facts)
 
 
 def check_optimal_planner(text: str) -> None:

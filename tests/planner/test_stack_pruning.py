@@ -6,13 +6,13 @@ from __future__ import annotations
 
 import pytest
 
+from planner.carried_out import carry_out
 from taskdecomp.abstraction.game import build_game
 from taskdecomp.planner import TextWorldModel, make_plan, shortest_plan
 from taskdecomp.planner.execute import CarryOutError
 from taskdecomp.planner.grounded import GroundedGame, optimal_plan
 from taskdecomp.planner.qlearning import QLearningConfig
 from taskdecomp.planner.search import ImpossibleTaskError
-from taskdecomp.planner.stacks import Stacks
 from taskdecomp.scene import parse_scene
 from taskdecomp.task import default_tasks
 
@@ -131,19 +131,6 @@ task:
 """
 
 CASES = [BOOK_UNDER_REMOTE, KEY_UNDER_SWEATER, TALL_STACK, KEY_IN_GOAL_BOX, NO_ROOM_TO_DROP]
-
-
-def carry_out(text_game, plan) -> bool:
-    """Whether ``plan`` is admissible in TextWorld's own model, one holder's top at a time,
-    and ends in the goal."""
-    model = TextWorldModel(text_game)
-    stacks = Stacks(text_game.scene, [])
-    facts, order = model.start, stacks.start
-    for command in plan:
-        assert stacks.allows(order, command), f"'{command}' takes from under a stack's top"
-        assert not model.sets_down_in_the_way(facts, command), f"'{command}' blocks the way"
-        facts, order = model.step(facts, command), stacks.after(order, command)
-    return model.is_goal(facts)
 
 
 @pytest.mark.parametrize("text", CASES, ids=lambda t: t.split("\n")[1][6:])
