@@ -4,6 +4,7 @@ Holds:
     dumps -- a pickle of TextWorld's logic objects that recomputes, when read back, the hashes
         they keep in a slot (of strings: they differ from process to process, and a kept one
         would miss every fresh equal object in a dict or set).
+    keep -- an object written as a cache entry in that pickle (unless it cannot be pickled).
     load_kept -- ``GameLogic.load`` for the files TextWorld parses when
         ``textworld.generator.data`` is imported: the parsed logic read back from the cache
         folder (with checks), else parsed and kept there.
@@ -28,7 +29,9 @@ import pickle
 import sys
 from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
+
+T = TypeVar("T")
 
 __all__ = ["dumps", "load_kept"]
 
@@ -68,6 +71,19 @@ def dumps(obj: object) -> bytes:
     return buffer.getvalue()
 
 
+def keep(path: Path, key: str, obj: T) -> T:
+    """``obj``, written as the cache entry ``path`` of ``key`` (:func:`dumps`); one that cannot
+    be pickled, or a cache that cannot be written, is not kept."""
+    from taskdecomp.cachefile import write_entry
+
+    try:
+        data = dumps(obj)
+    except pickle.PicklingError:
+        return obj
+    write_entry(path, key, data)
+    return obj
+
+
 def _folder() -> Path:
     """$TASKDECOMP_CACHE/logic (as ``abstraction.game.cache_dir``, which loads TextWorld)."""
     root = os.environ.get("TASKDECOMP_CACHE") or Path.home() / ".cache" / "taskdecomp"
@@ -77,7 +93,7 @@ def _folder() -> Path:
 def load_kept(logic_class: type, parse: Callable[[list[str]], Any], paths: Iterable[str]) -> Any:
     """The ``logic_class`` (TextWorld's GameLogic) of ``paths``: read from the cache when an
     entry of the same files' content is there and holds one, else ``parse(paths)`` kept."""
-    from taskdecomp.cachefile import read_entry, write_entry
+    from taskdecomp.cachefile import read_entry
 
     paths = list(paths)
     digest = hashlib.sha256()
@@ -99,10 +115,4 @@ def load_kept(logic_class: type, parse: Callable[[list[str]], Any], paths: Itera
     found = read_entry(kept, key, checked)  # the checked loader of every cache entry
     if found is not None:
         return found
-    built = parse(paths)
-    try:
-        data = dumps(built)
-    except pickle.PicklingError:
-        return built
-    write_entry(kept, key, data)  # a cache that cannot be written is skipped
-    return built
+    return keep(kept, key, parse(paths))

@@ -21,7 +21,7 @@ from pathlib import Path
 import textworld
 from textworld.generator.data import KnowledgeBase
 
-from taskdecomp.abstraction.default_logic import dumps
+from taskdecomp.abstraction.default_logic import keep
 
 __all__ = ["KB_FILES", "knowledge_base", "logic_digest"]
 
@@ -58,7 +58,7 @@ def knowledge_base() -> KnowledgeBase:
     """TextWorld's knowledge base with one-object hands (cached for the process, and parsed
     once per content of its logic files: the parsed base is kept in the cache folder, read
     back with checks, and parsed again when the entry is missing or damaged)."""
-    from taskdecomp.cachefile import cache_root, read_entry, write_entry
+    from taskdecomp.cachefile import cache_root, read_entry
 
     key = f"kb2-{textworld.__version__}-{logic_digest()}"
     kept = cache_root() / "logic" / f"{key}.pickle"
@@ -72,8 +72,7 @@ def knowledge_base() -> KnowledgeBase:
         built = KnowledgeBase.load(logic_path=str(folder))
     finally:
         shutil.rmtree(folder, ignore_errors=True)
-    write_entry(kept, key, dumps(built))  # a cache that cannot be written is skipped
-    return built
+    return keep(kept, key, built)
 
 
 def _parse_base(payload: bytes) -> KnowledgeBase:

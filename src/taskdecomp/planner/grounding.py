@@ -25,10 +25,10 @@ import textworld
 from textworld.generator.inform7 import Inform7Game
 from textworld.logic import Proposition, State
 
-from taskdecomp.abstraction.default_logic import dumps
+from taskdecomp.abstraction.default_logic import keep
 from taskdecomp.abstraction.game import TextGame, cache_dir
 from taskdecomp.abstraction.knowledge import logic_digest
-from taskdecomp.cachefile import read_entry, write_entry
+from taskdecomp.cachefile import read_entry
 from taskdecomp.files import source_digest
 
 __all__ = ["ground"]
@@ -56,13 +56,7 @@ def ground(text_game: TextGame, leave_out) -> Grounding:
     kept = read_entry(path, key, _parse_grounding)  # the checked loader of every entry
     if kept is not None:
         return kept
-    found = _ground(text_game, [game.kb.rules[r] for r in rules])
-    try:
-        data = dumps(found)
-    except pickle.PicklingError:
-        return found
-    write_entry(path, key, data)  # a cache that cannot be written is skipped
-    return found
+    return keep(path, key, _ground(text_game, [game.kb.rules[r] for r in rules]))
 
 
 def _parse_grounding(payload: bytes) -> Grounding:
