@@ -260,16 +260,31 @@ def generate_house(
     for name, room in things[:objectives]:
         target = rng.choice([f for f in furniture if f[2] != room] or furniture)
         tasks.append(f"{{object: {name}, support: {target[0]}, room: {names[target[2]]}}}")
+    return scene_file(
+        f"house{rooms}-s{seed}",
+        f"generated, {rooms} rooms, {movables} movables, {locked} locked, seed {seed}",
+        grid,
+        [f"{names[i]}: [{x + 2}, {y + 1}]" for i, (x, y) in enumerate(origin)],
+        objects,
+        tasks,
+    )
+
+
+def scene_file(name: str, description: str, grid, rooms: list[str], objects: list[str],
+               tasks: list[str]) -> str:  # fmt: skip
+    """A generated scene's file: its map drawn by ``grid`` (rows of characters), ``rooms``
+    (``name: [x, y]``), ``objects`` (their lines), the agent's heading random, one task or a
+    list of ``tasks`` (flow mappings)."""
     lines = [
-        f"name: house{rooms}-s{seed}",
-        f"description: generated, {rooms} rooms, {movables} movables, {locked} locked, seed {seed}",
+        f"name: {name}",
+        f"description: {description}",
         "map: |",
         *(f"  {''.join(row)}" for row in grid),
         "rooms:",
-        *(f"  {names[i]}: [{x + 2}, {y + 1}]" for i, (x, y) in enumerate(origin)),
+        *(f"  {room}" for room in rooms),
         "objects:",
         *objects,
         "agent: {direction: random}",
-        f"task: {tasks[0]}" if objectives == 1 else "task: [" + ", ".join(tasks) + "]",
+        f"task: {tasks[0]}" if len(tasks) == 1 else "task: [" + ", ".join(tasks) + "]",
     ]
     return "\n".join(lines) + "\n"

@@ -115,7 +115,7 @@ def generate_home(rooms: int, movables: int, locked: int, seed: int, objectives:
     Raises:
         GenerateError: more locks than the home's doors allow, more things than places.
     """
-    from taskdecomp.scene.generate import LOCK_COLORS, MOVABLES, GenerateError
+    from taskdecomp.scene.generate import LOCK_COLORS, MOVABLES, GenerateError, scene_file
 
     rng = random.Random(seed)
     home = _Home(rng)
@@ -179,20 +179,15 @@ def generate_home(rooms: int, movables: int, locked: int, seed: int, objectives:
             targets = [h for h in targets if h[2] == locks[-1]] or targets
         target, _, room = rng.choice(targets)
         tasks.append(f"{{object: {name}, support: {target}, room: {home.rooms[room].name}}}")
-    lines = [
-        f"name: home{rooms}-s{seed}",
-        f"description: generated home, {rooms} rooms off a hallway, {movables} movables, "
-        f"{locked} locked, seed {seed}",
-        "map: |",
-        *(f"  {''.join(row)}" for row in home.grid),
-        "rooms:",
-        *(f"  {r.name}: [{r.doors[0][0]}, {r.doors[0][1]}]" for r in home.rooms),
-        "objects:",
-        *home.objects,
-        "agent: {direction: random}",
-        f"task: {tasks[0]}" if objectives == 1 else "task: [" + ", ".join(tasks) + "]",
-    ]
-    return "\n".join(lines) + "\n"
+    return scene_file(
+        f"home{rooms}-s{seed}",
+        f"generated home, {rooms} rooms off a hallway, {movables} movables, {locked} locked, "
+        f"seed {seed}",
+        home.grid,
+        [f"{r.name}: [{r.doors[0][0]}, {r.doors[0][1]}]" for r in home.rooms],
+        home.objects,
+        tasks,
+    )
 
 
 def _lay_out(home: _Home, count: int) -> int | None:
