@@ -2,8 +2,10 @@
 
 Holds:
     Command -- one TextWorld command: verb, object, target.
-    parse_command -- 'take apple from fridge' -> Command (names may hold spaces).
-    CommandError -- a command the scene's names cannot read.
+    parse_game_command -- 'take apple from fridge' -> Command (names may hold spaces); a
+        person's command in words is :func:`taskdecomp.task.parse_command`'s.
+    PlanError -- a plan, command or sub-task that does not fit the scene (the planner's
+        error, :mod:`taskdecomp.planner`'s ``PlanError``).
 """
 
 from __future__ import annotations
@@ -14,11 +16,11 @@ from dataclasses import dataclass
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.scene.model import Scene
 
-__all__ = ["Command", "CommandError", "parse_command"]
+__all__ = ["Command", "PlanError", "parse_game_command"]
 
 
-class CommandError(TaskdecompError):
-    """A command that does not fit the scene."""
+class PlanError(TaskdecompError):
+    """A plan, command or sub-task that does not fit the scene."""
 
 
 @dataclass(frozen=True)
@@ -36,8 +38,12 @@ def _names_pattern(names) -> str:
     return "|".join(re.escape(n) for n in sorted(names, key=len, reverse=True))
 
 
-def parse_command(scene: Scene, command: str) -> Command:
-    """Parse a TextWorld command with the scene's names (names may hold spaces)."""
+def parse_game_command(scene: Scene, command: str) -> Command:
+    """Parse a TextWorld command with the scene's names (names may hold spaces).
+
+    Raises:
+        PlanError: the command is none of TextWorld's with the scene's names.
+    """
     names = _names_pattern([o.name for o in scene.objects])
     patterns = [
         (r"go (north|south|east|west)", "go"),
@@ -55,4 +61,4 @@ def parse_command(scene: Scene, command: str) -> Command:
             if verb is None:
                 return Command(groups[0], groups[1])
             return Command(verb, groups[0], groups[1] if len(groups) > 1 else None)
-    raise CommandError(f"{scene.label}: cannot read the command '{command}'")
+    raise PlanError(f"{scene.label}: cannot read the command '{command}'")

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 
-from taskdecomp.abstraction.commands import parse_command
+from taskdecomp.abstraction.commands import parse_game_command
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.scene.geometry import as_cell, components
 from taskdecomp.scene.model import Cell
@@ -165,7 +165,7 @@ def realize(env: SceneEnv, command: str) -> list[HomeActions]:
     Raises:
         RealizationError: the command has no MiniGrid counterpart from this state.
     """
-    parsed = parse_command(env.scene, command)
+    parsed = parse_game_command(env.scene, command)
     scene = env.scene
     if parsed.verb == "go":
         zone = scene.zone_of(env.agent_pos)

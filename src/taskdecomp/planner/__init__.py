@@ -11,7 +11,7 @@ import importlib
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from taskdecomp.abstraction.commands import parse_command
+    from taskdecomp.abstraction.commands import parse_game_command
     from taskdecomp.planner.model import TextWorldModel
     from taskdecomp.planner.plan import Plan, load_plan, make_plan
     from taskdecomp.planner.qlearning import QLearningConfig, QLearningResult, q_learning
@@ -25,7 +25,7 @@ if TYPE_CHECKING:
 
 #: name -> the module that defines it
 _WHERE = {
-    "parse_command": "taskdecomp.abstraction.commands",
+    "parse_game_command": "taskdecomp.abstraction.commands",
     "TextWorldModel": "taskdecomp.planner.model",
     "Plan": "taskdecomp.planner.plan",
     "load_plan": "taskdecomp.planner.plan",
@@ -64,7 +64,7 @@ __all__ = [
     "load_plan",
     "make_plan",
     "merge",
-    "parse_command",
+    "parse_game_command",
     "q_learning",
     "shortest_plan",
 ]

@@ -13,7 +13,7 @@ with at most one thing per holder, as in the bundled scenes, nothing changes.
 
 from __future__ import annotations
 
-from taskdecomp.abstraction.commands import parse_command
+from taskdecomp.abstraction.commands import parse_game_command
 from taskdecomp.scene.model import Scene
 
 __all__ = ["Stacks"]
@@ -38,7 +38,7 @@ class Stacks:
             return self.effect[text]
         effect = None
         if text.split(" ", 1)[0] in ("take", "put", "insert"):
-            command = parse_command(self.scene, text)
+            command = parse_game_command(self.scene, text)
             if command.verb == "take" and command.target in self.index:
                 effect = (-1, self.index[command.target], command.object)
             elif command.verb in ("put", "insert") and command.target in self.index:

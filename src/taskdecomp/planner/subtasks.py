@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 
-from taskdecomp.abstraction.commands import CommandError, parse_command
+from taskdecomp.abstraction.commands import PlanError, parse_game_command
 from taskdecomp.scene.model import Scene
 
 __all__ = ["PlanError", "SubTask", "check_subtasks", "merge"]
@@ -28,10 +28,6 @@ RULES = {
     "insert": "R2.3",
     "drop": "R2.4 (drop on the floor)",
 }
-
-
-class PlanError(CommandError):
-    """A plan, command or sub-task that does not fit the scene."""
 
 
 @dataclass(frozen=True)
@@ -139,7 +135,7 @@ def merge(scene: Scene, commands: tuple[str, ...] | list[str]) -> tuple[SubTask,
     subtasks: list[SubTask] = []
     unlocked: set[str] = set()  # doors whose 'open' was already folded into their unlock
     for text in commands:
-        command = parse_command(scene, text)
+        command = parse_game_command(scene, text)
         if command.verb == "go":
             continue
         if command.verb == "unlock":
