@@ -212,35 +212,31 @@ def add_backend_arguments(parser: argparse.ArgumentParser) -> None:
     )
 
 
-def bounded_int(low: int, high: int):
-    """An argparse type: a whole number from ``low`` to ``high``."""
+def _bounded(convert, kind: str, within, rule: str):
+    """An argparse type: ``convert(text)`` (else "must be ``kind``") that ``within`` accepts
+    (else "must be ``rule``"), the message ending with what was given."""
 
-    def parse(text: str) -> int:
+    def parse(text: str):
         try:
-            value = int(text)
+            value = convert(text)
         except ValueError:
-            raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
-        if not low <= value <= high:
-            raise argparse.ArgumentTypeError(f"must be from {low} to {high}, got {value}")
+            raise argparse.ArgumentTypeError(f"must be {kind}, got {text!r}") from None
+        if not within(value):
+            raise argparse.ArgumentTypeError(f"must be {rule}, got {text.strip()}")
         return value
 
     return parse
+
+
+def bounded_int(low: int, high: int):
+    """An argparse type: a whole number from ``low`` to ``high``."""
+    return _bounded(int, "a whole number", lambda v: low <= v <= high, f"from {low} to {high}")
 
 
 def bounded_float(low: float, high: float):
     """An argparse type: a finite number more than ``low`` and at most ``high``."""
-
-    def parse(text: str) -> float:
-        try:
-            value = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
-        if not low < value <= high:  # also refuses nan
-            raise argparse.ArgumentTypeError(f"must be more than {low:g} and at most {high:g}, "
-                                             f"got {text}")  # fmt: skip
-        return value
-
-    return parse
+    return _bounded(float, "a number", lambda v: low < v <= high,  # also refuses nan
+                    f"more than {low:g} and at most {high:g}")  # fmt: skip
 
 
 #: seeds NumPy takes
