@@ -73,6 +73,15 @@ def test_a_home_loads_with_a_hallway_furniture_over_cells_stacks_and_a_thing_in_
     assert {z.room for z in scene.zones if z.name in zones_without_drop(scene)} <= {"hallway"}
 
 
+@pytest.mark.parametrize("rooms", [3, 4, 5])
+def test_a_home_whose_every_thing_is_an_objective_has_each_on_a_holder(rooms):
+    # the last thing used to go into the gap whether or not the task named it (a KeyError)
+    scene = home(rooms, movables=3, objectives=3)
+    require_structure(scene)
+    assert len(scene.objectives) == 3
+    assert all(scene.object(task["object"]).holder for task in scene.objectives)
+
+
 @pytest.mark.parametrize("rooms", [14, 40, 64])
 def test_large_homes_load_with_many_rooms_off_one_hallway(rooms):
     scene = home(rooms, movables=16, locked=6, seed=rooms, objectives=3)

@@ -151,8 +151,8 @@ def generate_home(rooms: int, movables: int, locked: int, seed: int, objectives:
         free = [n for n, _, _ in home.holders if home.stacks[n] < STACK and n != far]
         if k == 0 and far is not None:
             holder = far
-        elif k == movables - 1 and gap is not None:  # the last distractor: in the gap
-            cell = _gap_cell(home, gap)
+        elif k == movables - 1 and k >= objectives and gap is not None:  # the last distractor
+            cell = _gap_cell(home, gap)  # in the gap (none when every thing is an objective)
             home.draw([cell], f"name: {name}, {entry}")
             things.append((name, ""))
             continue
