@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import random
 
-from taskdecomp.scene.geometry import STEPS, components
+from taskdecomp.scene.geometry import components, neighbours
 from taskdecomp.scene.model import Cell
 
 __all__ = ["ROOM_KINDS", "room_to_drop", "spot"]
@@ -74,7 +74,10 @@ def spot(
             if (
                 len(components(free)) == 1
                 and 2 * len(free) >= len(cells)
-                and all(any(_beside(c) & free for c in p) for p in [cover, *pieces.values()])
+                and all(
+                    any(free.intersection(neighbours(c)) for c in p)
+                    for p in [cover, *pieces.values()]
+                )
                 and room_to_drop(free, furnished | cover, kept, need)
             ):
                 return sorted(cover, key=lambda c: (c[1], c[0]))
@@ -85,16 +88,13 @@ def room_to_drop(free: set[Cell], furniture: set[Cell], kept: set[Cell], things:
     """Whether ``things`` can be set down one after the other, each on a free cell (not
     kept) that leaves the free cells one piece and every faced piece, door or thing beside a
     free one (``zones.zones_without_drop`` asks this of one; the text game counts none)."""
-    free, faced = set(free), {c for c in furniture if _beside(c) & free}
+    free, faced = set(free), {c for c in furniture if free.intersection(neighbours(c))}
     for _ in range(things):
         cell = next((c for c in sorted(free - kept) if len(components(free - {c})) == 1
-                     and all(_beside(f) & (free - {c}) for f in faced)), None)  # fmt: skip
+                     and all((free - {c}).intersection(neighbours(f)) for f in faced)),
+                    None)  # fmt: skip
         if cell is None:
             return False
         free.discard(cell)
         faced.add(cell)
     return True
-
-
-def _beside(cell: Cell) -> set[Cell]:
-    return {(cell[0] + dx, cell[1] + dy) for dx, dy in STEPS.values()}

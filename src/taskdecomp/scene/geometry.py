@@ -3,6 +3,7 @@
 Holds:
     STEPS -- compass direction -> (dx, dy), x to the right and y down.
     OPPOSITE -- each direction's opposite.
+    neighbours -- the four cells beside a cell.
     components -- a set of cells split into its 4-connected parts, in reading order.
     as_cell -- a position (a tuple, a numpy array: MiniGrid's agent_pos) as a Cell of ints.
     cheapest -- Dijkstra from one node over a graph given as a function of its edges.
@@ -16,10 +17,15 @@ from typing import Any
 
 from taskdecomp.scene.model import Cell
 
-__all__ = ["OPPOSITE", "STEPS", "as_cell", "cheapest", "components"]
+__all__ = ["OPPOSITE", "STEPS", "as_cell", "cheapest", "components", "neighbours"]
 
 STEPS = {"east": (1, 0), "south": (0, 1), "west": (-1, 0), "north": (0, -1)}
 OPPOSITE = {"east": "west", "west": "east", "north": "south", "south": "north"}
+
+
+def neighbours(cell: Cell) -> list[Cell]:
+    """The four cells beside ``cell``, in the order of STEPS (some may lie off the grid)."""
+    return [(cell[0] + dx, cell[1] + dy) for dx, dy in STEPS.values()]
 
 
 def components(cells: Iterable[Cell]) -> list[frozenset[Cell]]:
@@ -35,9 +41,7 @@ def components(cells: Iterable[Cell]) -> list[frozenset[Cell]]:
             continue
         part, frontier = {start}, [start]
         while frontier:
-            x, y = frontier.pop()
-            for dx, dy in STEPS.values():
-                nxt = (x + dx, y + dy)
+            for nxt in neighbours(frontier.pop()):
                 if nxt in left and nxt not in part:
                     part.add(nxt)
                     frontier.append(nxt)

@@ -31,7 +31,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from taskdecomp.scene.geometry import OPPOSITE, STEPS, components
+from taskdecomp.scene.geometry import OPPOSITE, STEPS, components, neighbours
 from taskdecomp.scene.model import Cell, Exit, Zone
 
 __all__ = ["Exit", "Zone", "ZoneError", "plan_zones"]
@@ -140,11 +140,6 @@ def _why(room: str, ends: list[_DoorEnd], apart: list[set[str]]) -> str:
     )
 
 
-def _neighbours(cell: Cell):
-    for dx, dy in STEPS.values():
-        yield (cell[0] + dx, cell[1] + dy)
-
-
 def _holder_zones(obstacles, zone_of, free_cells) -> dict[str, str]:
     pieces: dict[str, list[Cell]] = {}
     for cell, name in obstacles.items():
@@ -152,7 +147,7 @@ def _holder_zones(obstacles, zone_of, free_cells) -> dict[str, str]:
     found = {}
     for name, cells in pieces.items():
         cells.sort(key=lambda c: (c[1], c[0]))
-        beside = [zone_of[n] for c in cells for n in _neighbours(c) if n in free_cells]
+        beside = [zone_of[n] for c in cells for n in neighbours(c) if n in free_cells]
         own = zone_of.get(cells[0])
         found[name] = own if own in beside or not beside else beside[0]
     return found
@@ -263,12 +258,12 @@ def _good(part: frozenset[Cell], obstacles, free_cells, things) -> bool:
     if not free or len(components(part)) != 1 or len(components(free)) != 1:
         return False
     return all(
-        any(n in free and n not in things for n in _neighbours(cell)) for cell in part & things
+        any(n in free and n not in things for n in neighbours(cell)) for cell in part & things
     )
 
 
 def _touch(a: frozenset[Cell], b: frozenset[Cell], free_cells) -> bool:
-    return any(n in b and n in free_cells for c in a & free_cells for n in _neighbours(c))
+    return any(n in b and n in free_cells for c in a & free_cells for n in neighbours(c))
 
 
 def _passage_sides(parts, ends, axis) -> list[tuple[str, str]] | None:
@@ -300,13 +295,13 @@ def zones_without_drop(scene) -> frozenset[str]:
         faced = {
             n
             for c in free
-            for n in _neighbours(c)
+            for n in neighbours(c)
             if n not in free
             and (n in furniture or n in doors or scene.zone_of(n) not in (None, zone.name))
         }
         if not any(
             len(components(free - {cell})) == 1
-            and all(any(n in free - {cell} for n in _neighbours(f)) for f in faced)
+            and all(any(n in free - {cell} for n in neighbours(f)) for f in faced)
             for cell in free
         ):
             found.add(zone.name)

@@ -8,7 +8,7 @@ Holds:
     walkable -- the rule: whether the agent may stand on a cell of an env (empty floor or a
         door it crosses; a thing on the floor blocks) or of a scene (no wall, no furniture;
         things move, so none blocks).
-    neighbours -- the four cells beside a cell.
+    neighbours -- the four cells beside a cell (:mod:`taskdecomp.scene.geometry`'s).
     distances -- breadth-first over the walkable cells: cell -> the fewest steps from the
         nearest of some start cells.
     path_to_face -- the fewest left/right/forward actions that leave the agent facing a cell
@@ -27,7 +27,7 @@ from enum import Enum
 from minigrid.core.constants import DIR_TO_VEC
 from minigrid.core.world_object import Door
 
-from taskdecomp.scene.geometry import STEPS, as_cell
+from taskdecomp.scene.geometry import as_cell, neighbours
 from taskdecomp.scene.model import Cell, Scene
 from taskdecomp.simulator.env import HomeActions, SceneEnv
 
@@ -86,11 +86,6 @@ def walkable(
         )
 
     return free
-
-
-def neighbours(cell: Cell) -> list[Cell]:
-    """The four cells beside ``cell``."""
-    return [(cell[0] + dx, cell[1] + dy) for dx, dy in STEPS.values()]
 
 
 def distances(
