@@ -20,8 +20,8 @@ scene loader, and checks:
   at most the optimum), and no task the simulator can do called impossible by the planner.
 
 The quick run checks a few hundred scenes, the same ones each run; ``-m slow`` thousands of
-new ones (``SLOW_EXAMPLES``). A counterexample becomes an explicit case in
-test_stack_pruning.py.
+new ones (tests/properties.py's ``QUICK`` and ``SLOW``). A counterexample becomes an explicit
+case in test_stack_pruning.py.
 """
 
 from __future__ import annotations
@@ -29,9 +29,11 @@ from __future__ import annotations
 from collections import deque
 
 import pytest
-from hypothesis import HealthCheck, assume, event, given, note, settings
+from hypothesis import assume, event, given, note, settings
 from hypothesis import strategies as st
 
+from planner.carried_out import carry_out
+from properties import QUICK, SLOW
 from taskdecomp.abstraction.game import build_game
 from taskdecomp.ltl import spec_of_tasks
 from taskdecomp.planner import TextWorldModel, make_plan, shortest_plan
@@ -39,7 +41,6 @@ from taskdecomp.planner.execute import CarryOutError
 from taskdecomp.planner.grounded import SKIPPED_VERBS, GroundedGame, optimal_plan
 from taskdecomp.planner.qlearning import QLearningConfig
 from taskdecomp.planner.search import ImpossibleTaskError
-from taskdecomp.planner.stacks import Stacks
 from taskdecomp.scene import parse_scene
 from taskdecomp.task import default_tasks
 from taskdecomp.verify.dfa import SceneDFA
@@ -52,15 +53,6 @@ CONTAINERS = ("fridge", "drawer", "wardrobe", "basket")
 THINGS = ("book", "remote", "sweater", "mug", "sock")
 #: the reference search stops here; a scene past it is counted, not checked
 LIMIT = 20_000
-QUICK_EXAMPLES, SLOW_EXAMPLES = 300, 2_500
-QUICK = settings(
-    max_examples=QUICK_EXAMPLES,
-    deadline=None,
-    database=None,
-    derandomize=True,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
-)
-SLOW = settings(QUICK, max_examples=SLOW_EXAMPLES, derandomize=False)
 
 
 @st.composite
@@ -204,21 +196,6 @@ def replay(grounded: GroundedGame, plan) -> bool:
     return reached(grounded, state)
 
 
-def carry_out(text_game, plan) -> bool:
-    """Whether every command of ``plan`` is admissible in TextWorld's own model and takes
-    from a holder's top only, and the plan ends in the goal."""
-    model = TextWorldModel(text_game)
-    stacks = Stacks(text_game.scene, [])
-    facts, order = model.start, stacks.start
-    for command in plan:
-        if command not in {t.command for t in model.transitions(facts)}:
-            return False
-        if not stacks.allows(order, command) or model.sets_down_in_the_way(facts, command):
-            return False
-        facts, order = model.step(facts, command), stacks.after(order, command)
-    return model.is_goal(facts)
-
-
 def check_optimal_planner(text: str) -> None:
     _, game = load(text)
     best, seen, unpruned = exhaustive(game)
@@ -241,14 +218,14 @@ def check_optimal_planner(text: str) -> None:
         event("a thing dropped on the way")
 
 
-@QUICK
+@settings(QUICK, max_examples=300)
 @given(homes())
 def test_a_star_on_the_pruned_game_agrees_with_exhaustive_search(text):
     check_optimal_planner(text)
 
 
 @pytest.mark.slow
-@SLOW
+@settings(SLOW, max_examples=2_500)
 @given(homes())
 def test_a_star_on_the_pruned_game_agrees_with_exhaustive_search_on_thousands(text):
     check_optimal_planner(text)
