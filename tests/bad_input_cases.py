@@ -65,7 +65,9 @@ class Outcome:
             return "false refusal"
         if kind == "accepted":
             return "silent accept"
-        if len(self.stderr.strip().splitlines()) != 1:
+        # a step that ran past a second says so first ("planning (...) ..."): not the refusal
+        said = [line for line in self.stderr.strip().splitlines() if not line.endswith(" ...")]
+        if len(said) != 1:
             return "multi-line refusal"
         if self.status != case.exit or says not in self.stderr:
             return "refused, other message"
