@@ -45,16 +45,17 @@ def train_killed_writing(
     config: TrainConfig, run_dir: Path, stem: str, monkeypatch, torn: bool = False
 ) -> None:
     """``train(config, run_dir)`` killed (KeyboardInterrupt) as it writes checkpoint
-    ``stem``'s pickle, leaving half a file beside it when ``torn``."""
+    ``stem``'s state (its .json, written after its arrays), leaving half a file beside it
+    when ``torn``."""
     import taskdecomp.train.checkpoint as checkpoint
     from taskdecomp.train.trainer import train
 
     real = checkpoint.write_atomically
 
     def dying(path, write):
-        if path.name == f"{stem}.pkl":
+        if path.name == f"{stem}.json":
             if torn:
-                (path.parent / f".{stem}.pkl.torn").write_bytes(b"half a pickle")
+                (path.parent / f".{stem}.json.torn").write_bytes(b'{"format": 2, "upd')
             raise KeyboardInterrupt
         return real(path, write)
 

@@ -400,8 +400,8 @@ def test_the_solved_learning_rate_takes_over_at_the_end_of_the_hold(
     assert summary["run"] == config.run_name and config.reward_label == f"dense-{label}"
     assert rates == [1e-3, 1e-3, 1e-4, 1e-4, 1e-4, 1e-4] and summary["updates"] == 6
     # the checkpoint a resumed run starts from keeps the new rate
-    saved = RecurrentPPO.load(tmp_path / "run" / "checkpoints" / "update00004.zip", device="cpu")
-    assert saved.learning_rate == 1e-4
+    saved = json.loads((tmp_path / "run" / "checkpoints" / "update00004.json").read_text())
+    assert saved["learning_rate"] == 1e-4
     with pytest.raises(ConfigError, match="stop_when_optimal to train on past it"):
         TrainConfig(preset="paper", stop_when_solved=50, solved_learning_rate=1e-4).check()
     with pytest.raises(ConfigError, match="give one of them too"):
@@ -608,22 +608,38 @@ def test_a_damaged_checkpoint_or_log_is_refused_and_nothing_is_touched(tmp_path)
     run = _kill_after(_small_command(runs, "ppo"), runs, 5)
     before = {p: p.read_bytes() for p in run.rglob("*") if p.is_file()}
     pointer = json.loads((run / "checkpoint.json").read_text())
-    pickle = run / "checkpoints" / f"{pointer['stem']}.pkl"
-    pickle.write_bytes(pickle.read_bytes()[:100])  # torn, as a kill mid-write would not leave it
-    done = subprocess.run(_small_command(runs, "ppo", "--resume"), capture_output=True, text=True)
-    assert (
-        done.returncode == 2
-        and "the checkpoint is damaged" in done.stderr
-        and "--force" in done.stderr
+    state, tensors = (
+        run / "checkpoints" / f"{pointer['stem']}{suffix}" for suffix in (".json", ".pt")
     )
-    assert "Traceback" not in done.stderr
-    pickle.write_bytes(before[pickle])
+
+    def refused(*says: str) -> None:  # one line naming the file and what to do, no traceback
+        done = subprocess.run(
+            _small_command(runs, "ppo", "--resume"), capture_output=True, text=True
+        )
+        assert done.returncode == 2 and "Traceback" not in done.stderr, done.stderr
+        assert all(said in done.stderr for said in says), done.stderr
+
+    # torn, as a kill mid-write would not leave them (each part is written whole or not at all)
+    tensors.write_bytes(tensors.read_bytes()[:100])
+    refused(f"{tensors}: the checkpoint is damaged", "start the run again with --force")
+    tensors.write_bytes(before[tensors])
+    state.write_text(state.read_text()[:100])
+    refused(f"{state}: the checkpoint is damaged", "--force")
+    document = json.loads(before[state])
+    state.write_text(json.dumps({**document, "format": 99}))  # a taskdecomp to come
+    refused(f"{state}: a checkpoint of format 99", "this taskdecomp (format 2) does not read")
+    state.write_bytes(before[state])
     (run / "log.csv").write_text("update,frames\n")  # fewer rows than the checkpoint's update
     done = subprocess.run(_small_command(runs, "ppo", "--resume"), capture_output=True, text=True)
     assert done.returncode == 2 and "the log is damaged" in done.stderr
     (run / "checkpoint.json").write_text("{not json")
     done = subprocess.run(_small_command(runs, "ppo", "--resume"), capture_output=True, text=True)
     assert done.returncode == 2 and "checkpoint.json is damaged" in done.stderr
+    # the pointer of a run checkpointed by the taskdecomp that pickled (no format)
+    old = {k: v for k, v in pointer.items() if k != "format"}
+    (run / "checkpoint.json").write_text(json.dumps(old))
+    refused(f"{run / 'checkpoint.json'}: the checkpoint was written by an older taskdecomp")
+    (run / "checkpoint.json").write_bytes(before[run / "checkpoint.json"])
     assert sorted(p for p in run.rglob("*") if p.is_file()) == sorted(before)
 
 

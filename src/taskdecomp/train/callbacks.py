@@ -29,8 +29,12 @@ from pathlib import Path
 
 from stable_baselines3.common.callbacks import BaseCallback, CallbackList
 
-from taskdecomp.files import write_atomically
-from taskdecomp.train.checkpoint import clear_memory, save_checkpoint, set_learning_rate
+from taskdecomp.train.checkpoint import (
+    clear_memory,
+    save_checkpoint,
+    save_policy,
+    set_learning_rate,
+)
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.evaluation import GreedyCheck
 from taskdecomp.train.guard import Guard, GuardRule, guard_hold, judge
@@ -167,7 +171,7 @@ class GreedyChecks(_Job):
         better = run.best is None or GreedyCheck.score(result) > GreedyCheck.score(run.best)
         row = {"update": run.update, "frames": self.num_timesteps, **result, "best": int(better)}
         if better:
-            write_atomically(run.run_dir / "best_model.zip", self.model.save)
+            save_policy(self.model, run.run_dir / "best_model.zip")
             run.best = row
         with open(run.run_dir / "eval.csv", "a", newline="") as handle:
             csv.DictWriter(handle, EVAL_COLUMNS).writerow(row)

@@ -6,7 +6,8 @@ Holds:
     env_factory -- a thunk for a vector env: reward env (+ add-ons) -> PolicyObservation ->
         Monitor.
     make_vec_env -- ``procs`` envs seeded ``seed, seed + 1, ...``, in one process or in
-        rollout worker processes (:mod:`taskdecomp.train.workers`).
+        rollout worker processes (:mod:`taskdecomp.train.workers`), each recorded for the
+        checkpoints (:mod:`taskdecomp.train.replay`).
     InfoCopyVecEnv -- DummyVecEnv without the deep copy of the infos.
     vec_env_of -- env thunks -> InfoCopyVecEnv, or RolloutVecEnv for more than one worker.
 """
@@ -24,6 +25,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 from taskdecomp.reward import make_reward_env
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.network import VECTORS
+from taskdecomp.train.replay import EpisodeRecord
 
 __all__ = ["InfoCopyVecEnv", "PolicyObservation", "env_factory", "make_vec_env", "vec_env_of"]
 
@@ -76,11 +78,16 @@ def env_factory(
 
 def make_vec_env(config: TrainConfig, problem) -> VecEnv:
     """``config.procs`` envs seeded ``seed, seed + 1, ...``, in this process or in
-    ``config.rollout_workers`` worker processes."""
-    fns = [env_factory(config, problem) for _ in range(config.procs)]
+    ``config.rollout_workers`` worker processes; each in an EpisodeRecord (its state in a
+    checkpoint)."""
+    fns = [_recorded(env_factory(config, problem)) for _ in range(config.procs)]
     vec_env = vec_env_of(fns, config.rollout_workers)
     vec_env.seed(config.seed)
     return vec_env
+
+
+def _recorded(thunk: Callable[[], gym.Env]) -> Callable[[], gym.Env]:
+    return lambda: EpisodeRecord(thunk())
 
 
 class InfoCopyVecEnv(DummyVecEnv):

@@ -33,9 +33,15 @@ from taskdecomp.errors import TaskdecompError
 from taskdecomp.files import RunLock, named, write_atomically, write_json
 from taskdecomp.train.backends import backend_of
 from taskdecomp.train.callbacks import EVAL_COLUMNS, RunState, callbacks_for
-from taskdecomp.train.checkpoint import read_pointer, restore, truncate_log
+from taskdecomp.train.checkpoint import (
+    load_policy,
+    read_pointer,
+    restore,
+    save_policy,
+    truncate_log,
+)
 from taskdecomp.train.config import TrainConfig, read_run_config
-from taskdecomp.train.envs import make_vec_env
+from taskdecomp.train.envs import env_factory, make_vec_env, vec_env_of
 from taskdecomp.train.evaluation import GreedyCheck, evaluate
 from taskdecomp.train.metrics import LOG_COLUMNS, frames_to_solve, solved_for
 
@@ -193,13 +199,26 @@ def _hyperparameters(config: TrainConfig) -> dict:
     }
 
 
-def _new_model(config: TrainConfig, problem):
+def _new_model(config: TrainConfig, problem, vec_env=None):
+    """The run's model, on ``vec_env`` (by default the run's new envs)."""
     backend = backend_of(config)
     hyperparameters = _hyperparameters(config)
     if backend.chunked:
         hyperparameters["recurrence"] = config.recurrence
         hyperparameters["update_threads"] = config.update_threads
-    return backend.cls(backend.policy, make_vec_env(config, problem), **hyperparameters)
+    if vec_env is None:
+        vec_env = make_vec_env(config, problem)
+    return backend.cls(backend.policy, vec_env, **hyperparameters)
+
+
+def _load(config: TrainConfig, problem, path: Path):
+    """A policy zip of this run in a model built as the run's, in this process."""
+    return load_policy(
+        path,
+        lambda: _new_model(
+            config, problem, vec_env_of([env_factory(config, problem)] * config.procs)
+        ),
+    )
 
 
 def _write_headers(config: TrainConfig, run_dir: Path) -> None:
@@ -247,17 +266,17 @@ def train(
 def _train(config: TrainConfig, run_dir: Path, pointer: dict | None, problem, progress) -> dict:
     if config.torch_threads:
         torch.set_num_threads(config.torch_threads)
-    backend = backend_of(config)
     run = RunState(config, run_dir)
     if pointer is None:
         model = _new_model(config, problem)  # a model that cannot be built touches no file
         _start_run_dir(config, run_dir)
         _write_headers(config, run_dir)
     else:
-        model, state = restore(run_dir, pointer, backend.cls, config.rollout_workers)
+        model, state = restore(
+            run_dir, pointer, config, problem, lambda envs: _new_model(config, problem, envs)
+        )
         run.update, run.elapsed = state["update"], state["elapsed"]
-        run.rows, run.best = list(state["rows"]), state.get("best")
-        run.guard = state.get("guard") or run.guard
+        run.rows, run.best, run.guard = list(state["rows"]), state["best"], state["guard"]
         truncate_log(run_dir / "log.csv", run.update)
         if config.eval_interval:
             # the checkpoint was written before its update's check: that one runs again
@@ -269,7 +288,7 @@ def _train(config: TrainConfig, run_dir: Path, pointer: dict | None, problem, pr
         model.get_env().close()  # the worker processes end with the run
     if checks is not None:
         checks.run_check()  # the final policy is a candidate too (once per update)
-    policy = _deliver(config, model, run, run_dir, backend)
+    policy = _deliver(config, model, run, run_dir, problem)
     summary = {
         "run": config.run_name,
         "frames": model.num_timesteps,
@@ -299,7 +318,7 @@ def _train(config: TrainConfig, run_dir: Path, pointer: dict | None, problem, pr
         summary["best"] = run.best
     if run.best is not None and config.eval_episodes:  # the policy model.zip is not
         if not config.keep_best:
-            best = backend.cls.load(run_dir / "best_model.zip", device="cpu")
+            best = _load(config, problem, run_dir / "best_model.zip")
             summary["evaluation_best"] = evaluate(
                 config, best, config.eval_episodes, problem, progress=final("best_model.zip")
             )
@@ -313,20 +332,20 @@ def _train(config: TrainConfig, run_dir: Path, pointer: dict | None, problem, pr
     return summary
 
 
-def _deliver(config: TrainConfig, model, run: RunState, run_dir: Path, backend):
+def _deliver(config: TrainConfig, model, run: RunState, run_dir: Path, problem):
     """Write the run's policy, model.zip, and return it: the last update's, or with
     keep_best the best greedy check's if some start of it succeeded (a check in which none
     did tells no policy from another; the last update's is then kept), the last update's
     being last_model.zip."""
     if config.keep_best:
-        write_atomically(run_dir / "last_model.zip", model.save)
+        save_policy(model, run_dir / "last_model.zip")
     if not (config.keep_best and run.best is not None and run.best["success_rate"] > 0):
-        write_atomically(run_dir / "model.zip", model.save)
+        save_policy(model, run_dir / "model.zip")
         return model
     write_atomically(
         run_dir / "model.zip", lambda path: shutil.copyfile(run_dir / "best_model.zip", path)
     )
-    return backend.cls.load(run_dir / "model.zip", device="cpu")
+    return _load(config, problem, run_dir / "model.zip")
 
 
 def _learn(config: TrainConfig, model, run: RunState, run_dir: Path, progress: bool, problem):
@@ -346,6 +365,10 @@ def _learn(config: TrainConfig, model, run: RunState, run_dir: Path, progress: b
 
 
 def load_model(run_dir: str | Path):
+    """A finished run's config and policy (model.zip), the model built from its config.json
+    and problem.json and the zip's tensors loaded into it (nothing unpickled)."""
+    from taskdecomp.problem import problem_of_run
+
     run_dir = Path(run_dir)
     config = read_run_config(run_dir)
-    return config, backend_of(config).cls.load(run_dir / "model.zip", device="cpu")
+    return config, _load(config, problem_of_run(run_dir, config), run_dir / "model.zip")
