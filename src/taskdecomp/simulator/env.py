@@ -185,13 +185,6 @@ class SceneEnv(MiniGridEnv):
             reward, terminated = self._reward(), True
         return obs, reward, terminated, truncated, info
 
-    def __setstate__(self, state: dict) -> None:
-        # an env pickled in a checkpoint from before the encoded grid: encoded at first use
-        state.setdefault("_codes", None)
-        state.setdefault("_changed", [])
-        state.setdefault("_pieces", {})
-        self.__dict__.update(state)
-
     def gen_obs(self) -> dict:
         """MiniGrid's observation, its image computed from the grid directly
         (:func:`taskdecomp.simulator.observation.view_image`, equal cell for cell)."""

@@ -288,9 +288,13 @@ def load_policy(path: Path, build: Callable[[], Any]):
         model.set_parameters(str(path), exact_match=True, device="cpu")
         with zipfile.ZipFile(path) as archive:
             data = json.loads(archive.read("data"))
-    except (OSError, ValueError, KeyError, RuntimeError, zipfile.BadZipFile) as error:
+    except (OSError, EOFError, ValueError, KeyError, RuntimeError, zipfile.BadZipFile,
+            pickle.UnpicklingError) as error:  # fmt: skip
         model.get_env().close()
-        raise CheckpointError(f"{path}: not a readable policy ({error})") from error
+        raise CheckpointError(
+            f"{path}: not a readable policy ({type(error).__name__}: {error}); train the run "
+            "again with --force to write it"
+        ) from error
     for name in ("num_timesteps", "_n_updates"):
         if isinstance(data.get(name), int):
             setattr(model, name, data[name])

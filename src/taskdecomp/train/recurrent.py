@@ -10,7 +10,7 @@ Holds:
     TruncatedRecurrentPPO -- RecurrentPPO with the two above: ``recurrence`` (the chunk
         length; torch-ac's, 8, by default) and ``update_threads`` (torch's threads for the
         update alone; the rollout's forward passes over a few envs stay on one) are its new
-        hyperparameters. Saving, loading, callbacks and checkpoints are SB3's.
+        hyperparameters. Saving, loading and callbacks are SB3's.
 
 Why: sb3-contrib's RecurrentPPO backpropagates through whole rollout segments (128 steps at
 Table A2), cut only at episode starts, and steps its LSTM one time step at a time in Python
