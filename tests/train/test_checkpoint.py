@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import random
 import subprocess
 import sys
 
@@ -16,7 +17,7 @@ import torch
 from gymnasium import spaces
 
 from run_folders import seed_columns, train_killed_writing
-from taskdecomp.train.checkpoint import FORMAT, CheckpointError, read_pointer
+from taskdecomp.train.checkpoint import FORMAT, CheckpointError, _decode, _encode, read_pointer
 from taskdecomp.train.config import TrainConfig
 
 #: loads a policy zip with SB3 alone (any import of taskdecomp fails), then writes its
@@ -126,3 +127,23 @@ def test_a_checkpoint_of_another_format_is_refused_naming_the_file_and_what_to_d
     (tmp_path / "checkpoint.json").write_text(json.dumps({**pointer, "format": FORMAT}))
     with pytest.raises(CheckpointError, match=r"not there \(update00002.json, update00002.pt\)"):
         read_pointer(tmp_path)
+
+
+def test_the_state_round_trips_through_json_and_tensors_in_its_memory_layout_and_holds_no_object(
+    tmp_path,
+):
+    image = np.arange(2 * 7 * 7 * 3, dtype=np.uint8).reshape(2, 7, 7, 3).transpose(0, 3, 1, 2)
+    state = {"obs": {"image": image}, "starts": np.array([True, False]), "rng": np.random.get_state(),
+             "python": (3, (1, 2), None), "optimizer": {0: {"step": torch.tensor(4.0)}},
+             "mean": np.float32(0.5)}  # fmt: skip
+    tensors: dict[str, torch.Tensor] = {}
+    document = json.loads(json.dumps(_encode(state, tensors)))
+    torch.save(tensors, tmp_path / "state.pt")
+    back = _decode(document, torch.load(tmp_path / "state.pt", weights_only=True))
+    assert back["obs"]["image"].strides == image.strides  # SB3's transposed view, as it was
+    assert np.array_equal(back["obs"]["image"], image) and back["starts"].dtype == bool
+    assert back["rng"][0] == "MT19937" and np.array_equal(back["rng"][1], state["rng"][1])
+    assert back["python"] == (3, (1, 2), None) and back["mean"] == 0.5
+    assert back["optimizer"][0]["step"].item() == 4.0
+    with pytest.raises(TypeError, match="a checkpoint holds no Random"):
+        _encode({"rng": random.Random(1)}, {})  # an object: its class's name would be kept
