@@ -17,8 +17,9 @@ import torch
 from gymnasium import spaces
 
 from run_folders import seed_columns, train_killed_writing
-from taskdecomp.train.checkpoint import FORMAT, CheckpointError, _decode, _encode, read_pointer
+from taskdecomp.train.checkpoint import FORMAT, CheckpointError, read_pointer
 from taskdecomp.train.config import TrainConfig
+from taskdecomp.train.plain import from_plain, to_plain
 
 #: loads a policy zip with SB3 alone (any import of taskdecomp fails), then writes its
 #: parameters and its greedy actions on the observations given
@@ -137,13 +138,13 @@ def test_the_state_round_trips_through_json_and_tensors_in_its_memory_layout_and
              "python": (3, (1, 2), None), "optimizer": {0: {"step": torch.tensor(4.0)}},
              "mean": np.float32(0.5)}  # fmt: skip
     tensors: dict[str, torch.Tensor] = {}
-    document = json.loads(json.dumps(_encode(state, tensors)))
+    document = json.loads(json.dumps(to_plain(state, tensors)))
     torch.save(tensors, tmp_path / "state.pt")
-    back = _decode(document, torch.load(tmp_path / "state.pt", weights_only=True))
+    back = from_plain(document, torch.load(tmp_path / "state.pt", weights_only=True))
     assert back["obs"]["image"].strides == image.strides  # SB3's transposed view, as it was
     assert np.array_equal(back["obs"]["image"], image) and back["starts"].dtype == bool
     assert back["rng"][0] == "MT19937" and np.array_equal(back["rng"][1], state["rng"][1])
     assert back["python"] == (3, (1, 2), None) and back["mean"] == 0.5
     assert back["optimizer"][0]["step"].item() == 4.0
     with pytest.raises(TypeError, match="a checkpoint holds no Random"):
-        _encode({"rng": random.Random(1)}, {})  # an object: its class's name would be kept
+        to_plain({"rng": random.Random(1)}, {})  # an object: its class's name would be kept

@@ -17,7 +17,8 @@ Holds:
     set_learning_rate -- Adam's rate from now on (kept in the checkpoint).
     clear_memory -- the LSTM states the next rollout starts from set to zeros.
 
-A checkpoint holds no object: JSON, and tensors that ``torch.load(weights_only=True)`` reads.
+A checkpoint holds no object: JSON, and tensors that ``torch.load(weights_only=True)`` reads
+(:mod:`taskdecomp.train.plain`).
 On resume the envs and the model are built again from the run's config, as a new run builds
 them, and the state is loaded into them: the envs by replaying their current episodes
 (:mod:`taskdecomp.train.replay`), the model by ``load_state_dict``. A class or an attribute
@@ -53,6 +54,7 @@ import torch
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.files import write_atomically, write_json
 from taskdecomp.train.guard import Guard
+from taskdecomp.train.plain import from_plain, to_plain
 from taskdecomp.train.replay import ReplayError, records_of, replayed
 
 __all__ = [
@@ -116,7 +118,7 @@ def save_checkpoint(model, run, run_dir: Path) -> None:
         "envs": records_of(model.get_env()),
     }
     tensors: dict[str, torch.Tensor] = {}
-    document = _encode(state, tensors)
+    document = to_plain(state, tensors)
     write_atomically(folder / f"{stem}.pt", lambda tmp: torch.save(tensors, tmp))
     write_atomically(folder / f"{stem}.json", lambda tmp: tmp.write_text(json.dumps(document)))
     previous = read_pointer(run_dir)
@@ -187,7 +189,7 @@ def _read(folder: Path, stem: str) -> dict:
             isinstance(t, torch.Tensor) for t in tensors.values()
         ):
             raise TypeError("not a dict of tensors")
-        state = _decode(document, tensors)
+        state = from_plain(document, tensors)
         state["guard"] = Guard(**state["guard"])
         return state
     except (OSError, EOFError, RuntimeError, ValueError, KeyError, TypeError,
@@ -301,76 +303,6 @@ def load_policy(path: Path, build: Callable[[], Any]):
     if isinstance(data.get("learning_rate"), float):
         set_learning_rate(model, data["learning_rate"])
     return model
-
-
-# -- the state as JSON and tensors: plain values as they are; a tuple, a dict with keys
-# that are not all strings, a tensor and an array by a tag; nothing else (no classes). An
-# array is kept as its bytes (a uint8 tensor) with its dtype, shape and memory layout.
-
-
-def _encode(value: Any, tensors: dict[str, torch.Tensor]) -> Any:
-    if isinstance(value, torch.Tensor):
-        return {"__tensor__": _keep(value.detach().cpu().clone(), tensors)}
-    if isinstance(value, np.ndarray):
-        if value.dtype.hasobject:
-            raise TypeError("a checkpoint holds no array of objects")
-        raw = torch.from_numpy(np.ascontiguousarray(value).reshape(-1).view(np.uint8))
-        layout = {"dtype": value.dtype.str, "shape": list(value.shape),
-                  "strides": list(value.strides)}  # fmt: skip
-        return {"__array__": {"name": _keep(raw.clone(), tensors), **layout}}
-    if isinstance(value, np.generic):
-        return value.item()
-    if isinstance(value, tuple):
-        return {"__tuple__": [_encode(v, tensors) for v in value]}
-    if isinstance(value, list | deque):
-        return [_encode(v, tensors) for v in value]
-    if isinstance(value, dict):
-        if all(isinstance(k, str) and not k.startswith("__") for k in value):
-            return {k: _encode(v, tensors) for k, v in value.items()}
-        return {"__items__": [[_encode(k, tensors), _encode(v, tensors)] for k, v in value.items()]}
-    if value is None or isinstance(value, bool | int | float | str):
-        return value
-    raise TypeError(f"a checkpoint holds no {type(value).__name__}")
-
-
-def _keep(tensor: torch.Tensor, tensors: dict[str, torch.Tensor]) -> str:
-    name = f"t{len(tensors)}"
-    tensors[name] = tensor
-    return name
-
-
-def _decode(value: Any, tensors: dict[str, torch.Tensor]) -> Any:
-    if isinstance(value, list):
-        return [_decode(v, tensors) for v in value]
-    if not isinstance(value, dict):
-        return value
-    if "__tensor__" in value:
-        return tensors[value["__tensor__"]]
-    if "__array__" in value:
-        return _array(value["__array__"], tensors)
-    if "__tuple__" in value:
-        return tuple(_decode(v, tensors) for v in value["__tuple__"])
-    if "__items__" in value:
-        return {_decode(k, tensors): _decode(v, tensors) for k, v in value["__items__"]}
-    return {k: _decode(v, tensors) for k, v in value.items()}
-
-
-def _array(ref: dict, tensors: dict[str, torch.Tensor]) -> np.ndarray:
-    raw = tensors[ref["name"]].numpy().tobytes()
-    array = np.frombuffer(raw, np.dtype(ref["dtype"])).reshape(ref["shape"]).copy()
-    # SB3 hands the policy the image as a transposed view, and a conv over another memory
-    # layout rounds differently: each array comes back in the layout it was saved in
-    return _with_strides(array, tuple(ref["strides"]))
-
-
-def _with_strides(array: np.ndarray, strides: tuple[int, ...]) -> np.ndarray:
-    """``array``'s values laid out in memory as an array of ``strides`` was: axes ordered by
-    stride, copied contiguously in that order, viewed back in the original order."""
-    if array.ndim < 2 or array.strides == strides:
-        return array
-    order = sorted(range(array.ndim), key=lambda axis: -strides[axis])
-    laid_out = np.ascontiguousarray(array.transpose(order)).transpose(np.argsort(order))
-    return laid_out if laid_out.strides == tuple(strides) else array
 
 
 def truncate_log(path: Path, rows: int) -> None:
