@@ -16,7 +16,7 @@ LAYERS = [
     {"simulator"},
     {"abstraction"},
     {"planner"},
-    {"reward", "wrappers"},
+    {"reward", "wrappers", "observations", "curriculum"},
     {"verify"},
     {"problem"},
     {"train"},

@@ -8,6 +8,8 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 
 import taskdecomp  # noqa: F401  (registers the ids)
+from taskdecomp.curriculum.plan_starts import PlanStarts
+from taskdecomp.observations.plan import ObserveSubtask, ObserveTarget
 from taskdecomp.planner import SubTask
 from taskdecomp.reward import (
     ADDONS,
@@ -15,9 +17,6 @@ from taskdecomp.reward import (
     AddOn,
     IdlePenalty,
     NavigationShaping,
-    ObserveSubtask,
-    ObserveTarget,
-    PlanStarts,
     RewardError,
     SubTaskReward,
     apply_addons,

@@ -6,11 +6,9 @@ from taskdecomp.registry import reward_env_id
 from taskdecomp.reward.addons import ADDONS, AddOn, apply_addons, register_addon
 from taskdecomp.reward.idle import IdlePenalty
 from taskdecomp.reward.navigation import NAVIGATION_WEIGHT, NavigationShaping
-from taskdecomp.reward.observe import ObserveSubtask, ObserveTarget
 from taskdecomp.reward.paths import KeepPaths
 from taskdecomp.reward.registration import make_reward_env
 from taskdecomp.reward.rules import completes, potential, subtask_reward, time_factor
-from taskdecomp.reward.starts import PlanStarts
 from taskdecomp.reward.wrapper import REWARDS, RewardError, SubTaskReward, core_of
 
 __all__ = [
@@ -21,9 +19,6 @@ __all__ = [
     "IdlePenalty",
     "KeepPaths",
     "NavigationShaping",
-    "ObserveSubtask",
-    "ObserveTarget",
-    "PlanStarts",
     "RewardError",
     "SubTaskReward",
     "apply_addons",

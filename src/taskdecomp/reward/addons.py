@@ -26,15 +26,7 @@ import gymnasium as gym
 
 from taskdecomp.reward.idle import IdlePenalty
 from taskdecomp.reward.navigation import NavigationShaping
-from taskdecomp.reward.observe import (
-    ObserveKind,
-    ObserveRoute,
-    ObserveSubtask,
-    ObserveTarget,
-    RouteDrops,
-)
 from taskdecomp.reward.paths import KeepPaths
-from taskdecomp.reward.starts import PlanStarts
 from taskdecomp.reward.wrapper import RewardError
 
 __all__ = [
@@ -47,6 +39,20 @@ __all__ = [
     "register_addon",
     "split_addons",
 ]
+
+
+def _observation(name: str):
+    """A wrapper of :mod:`taskdecomp.observations.plan` (imported here: it imports this
+    package's navigation)."""
+    from taskdecomp.observations import plan
+
+    return getattr(plan, name)
+
+
+def _plan_starts():
+    from taskdecomp.curriculum.plan_starts import PlanStarts
+
+    return PlanStarts
 
 
 def _flag(name: str, value: Any) -> bool:
@@ -126,7 +132,7 @@ register_addon(
         off=False,
         check=_flag,
         label=lambda value: "-subtask",
-        wrap=lambda env, value: ObserveSubtask(env),
+        wrap=lambda env, value: _observation("ObserveSubtask")(env),
         layer=30,
     )
 )
@@ -136,7 +142,7 @@ register_addon(
         off=False,
         check=_flag,
         label=lambda value: "-target",
-        wrap=lambda env, value: ObserveTarget(env),
+        wrap=lambda env, value: _observation("ObserveTarget")(env),
         layer=31,
     )
 )
@@ -146,7 +152,7 @@ register_addon(
         off=False,
         check=_flag,
         label=lambda value: "-kind",
-        wrap=lambda env, value: ObserveKind(env),
+        wrap=lambda env, value: _observation("ObserveKind")(env),
         layer=32,
     )
 )
@@ -156,7 +162,7 @@ register_addon(
         off=False,
         check=_flag,
         label=lambda value: "-route",
-        wrap=lambda env, value: ObserveRoute(env),
+        wrap=lambda env, value: _observation("ObserveRoute")(env),
         layer=33,
     )
 )
@@ -166,7 +172,7 @@ register_addon(
         off=False,
         check=_flag,
         label=lambda value: "-drops",
-        wrap=lambda env, value: RouteDrops(env),
+        wrap=lambda env, value: _observation("RouteDrops")(env),
         layer=34,
         needs="observe_route",
     )
@@ -189,7 +195,7 @@ register_addon(
         off=0.0,
         check=_fraction,
         label=lambda value: f"-starts{value:g}",
-        wrap=lambda env, value: PlanStarts(env, value),
+        wrap=lambda env, value: _plan_starts()(env, value),
         layer=40,  # outermost: its scripted steps pass through every other add-on
     )
 )

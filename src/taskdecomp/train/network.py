@@ -25,7 +25,7 @@ from torch import nn
 __all__ = ["VECTORS", "MiniGridCNN", "policy_kwargs"]
 
 #: the observed vectors the features append, in order: the target's compass, the sub-task's
-#: kind, the route (reward/observe.py)
+#: kind, the route (observations/plan.py)
 VECTORS = ("target", "kind", "route")
 
 

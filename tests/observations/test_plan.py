@@ -9,9 +9,9 @@ import pytest
 from gymnasium import spaces
 from gymnasium.utils.env_checker import check_env
 
+from taskdecomp.observations.plan import KINDS
 from taskdecomp.reward import make_reward_env
 from taskdecomp.reward.navigation import target_cell
-from taskdecomp.reward.observe import KINDS
 from taskdecomp.reward.rules import ACTION_OF_VERB
 from taskdecomp.reward.wrapper import RewardError, core_of
 from taskdecomp.scene import parse_scene
@@ -174,7 +174,7 @@ def test_a_route_pickled_before_the_drops_were_routed_reads_as_without():
     # a run's checkpoint pickles its envs: one of an earlier version has no ``drops``
     import pickle
 
-    from taskdecomp.reward.observe import ObserveRoute
+    from taskdecomp.observations.plan import ObserveRoute
 
     env = observed(parse_scene(generate_house(4, 3, 1, 1)), keep_paths=True)
     env.reset(seed=0)
