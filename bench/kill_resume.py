@@ -33,7 +33,7 @@ UPDATES = 12
 def command(runs: Path, algorithm: str, *extra: str) -> list[str]:
     return [
         sys.executable, "-m", "taskdecomp.cli", "train", "--scene", "medium", "--seed", "5",
-        "--algorithm", algorithm, "--procs", "4", "--frames-per-proc", "64", "--batch-size", "64",
+        "--algorithm", algorithm, "--n-envs", "4", "--n-steps", "64", "--batch-size", "64",
         "--frames", str(UPDATES * 256), "--max-steps", "150", "--save-interval", "2",
         "--no-progress", "--eval-episodes", "0", "--runs-dir", str(runs), *extra,
     ]  # fmt: skip

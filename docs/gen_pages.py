@@ -3,7 +3,6 @@ options from the code's own field lists, and the benchmarks from bench/results/*
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 
 import mkdocs_gen_files
@@ -64,15 +63,20 @@ def scene_format() -> str:
 
 def training_options() -> str:
     lines = ["# Training options reference", "",
-             "Every field of `TrainConfig` (`train/config.py`), generated from its metadata; each is",
-             "a flag of `taskdecomp train` (`--frames-per-proc` for `frames_per_proc`) and a key of",
-             "grid files and `config.json`.", "",
-             "| option | default | range | what it does |", "|---|---|---|---|"]  # fmt: skip
-    for item in dataclasses.fields(TrainConfig):
-        flag = "--" + item.name.replace("_", "-")
-        rule = item.metadata["range"]
-        help_text = item.metadata["help"].replace("|", "\\|")
-        lines.append(f"| `{flag}` | `{item.default}` | {rule or ''} | {help_text} |")
+             "Every setting of `TrainConfig`, generated from the settings' declarations: the",
+             "core's fields (`train/config.py`), the reward add-ons (`reward/addons.py`), the",
+             "trainer's components (`train/components.py`) and the research variants",
+             "(`reward/variants.py`, `train/variants.py`). Each is a flag of `taskdecomp train`",
+             "(`--n-steps` for `n_steps`) and a key of grid files and `config.json`; the default",
+             "is the base the presets are written over (the paper's, every component off).", "",
+             "| option | group | default | range | what it does |", "|---|---|---|---|---|"]  # fmt: skip
+    for setting in TrainConfig.settings():
+        flag = "--" + setting.name.replace("_", "-")
+        help_text = setting.help.replace("|", "\\|")
+        lines.append(
+            f"| `{flag}` | {setting.group} | `{setting.default}` | {setting.rule or ''} | "
+            f"{help_text} |"
+        )
     return "\n".join(lines) + "\n"
 
 

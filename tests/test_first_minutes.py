@@ -90,7 +90,7 @@ def small_run(tmp_path_factory):
     runs = tmp_path_factory.mktemp("runs")
     done = _run(
         "-m", "taskdecomp", "train", "--preset", "paper", "--scene", "easy", "--seed", "2",
-        "--procs", "2", "--frames-per-proc", "128", "--batch-size", "128", "--frames", "768",
+        "--n-envs", "2", "--n-steps", "128", "--batch-size", "128", "--frames", "768",
         "--eval-interval", "1", "--eval-episodes", "2", "--max-steps", "100", "--runs-dir", str(runs),
         env={"OMP_NUM_THREADS": "1"},
     )  # fmt: skip

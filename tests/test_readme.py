@@ -48,9 +48,9 @@ def test_the_headline_numbers_are_the_published_runs():
 # ---- every code block of the README and the docs, run ----------------------------------
 
 # the commands that train or sweep, run smaller: these flags appended ...
-SMALL = ["--procs", "2", "--frames-per-proc", "128", "--batch-size", "128", "--frames", "256",
+SMALL = ["--n-envs", "2", "--n-steps", "128", "--batch-size", "128", "--frames", "256",
          "--eval-episodes", "1", "--max-steps", "100", "--no-progress"]  # fmt: skip
-SMALL_GRID = ["--frames", "256", "--workers", "1", "--set", "procs=2", "--set", "frames_per_proc=128",
+SMALL_GRID = ["--frames", "256", "--workers", "1", "--set", "n_envs=2", "--set", "n_steps=128",
               "--set", "batch_size=128", "--set", "eval_episodes=1", "--set", "max_steps=100"]  # fmt: skip
 SHRINK = {"train": SMALL, "experiment": SMALL_GRID, "reproduce": ["--dry-run"]}
 # ... and a sweep cut to one run (then shrunk as above)

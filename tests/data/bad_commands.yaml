@@ -10,26 +10,26 @@
 - {args: [train, --learning-rate, nan], exit: 2, says: "learning_rate (--learning-rate) must be a finite number"}
 - {args: [train, --learning-rate, inf], exit: 2, says: "must be a finite number"}
 - {args: [train, --learning-rate, "0"], exit: 2, says: "learning_rate (--learning-rate) must be in (0, 1], got 0"}
-- {args: [train, --entropy-coef, "-0.5"], exit: 2, says: "entropy_coef (--entropy-coef) must be in [0, 10]"}
-- {args: [train, --clip-eps, "0"], exit: 2, says: "clip_eps (--clip-eps) must be in (0, 1)"}
-- {args: [train, --clip-eps, "1.5"], exit: 2, says: "clip_eps (--clip-eps) must be in (0, 1)"}
+- {args: [train, --ent-coef, "-0.5"], exit: 2, says: "ent_coef (--ent-coef) must be in [0, 10]"}
+- {args: [train, --clip-range, "0"], exit: 2, says: "clip_range (--clip-range) must be in (0, 1)"}
+- {args: [train, --clip-range, "1.5"], exit: 2, says: "clip_range (--clip-range) must be in (0, 1)"}
 - {args: [train, --eval-episodes, "-3"], exit: 2, says: "eval_episodes (--eval-episodes) must be in [0, 100000]"}
 - {args: [train, --torch-threads, "-1"], exit: 2, says: "torch_threads (--torch-threads) must be in [0, 256]"}
 - {args: [train, --frames, "0"], exit: 2, says: "frames (--frames) must be in [1, 10000000000]"}
 - {args: [train, --frames, abc], exit: 2, says: "argument --frames: invalid int value: 'abc'"}
-- {args: [train, --procs, "0"], exit: 2, says: "procs (--procs) must be in [1, 1024]"}
+- {args: [train, --n-envs, "0"], exit: 2, says: "n_envs (--n-envs) must be in [1, 1024]"}
 - {args: [train, --batch-size, "300"], exit: 2, says: "batch_size 300 must divide the 2048 frames of an update"}
 - {args: [train, --batch-size, "1"], exit: 2, says: "batch_size (--batch-size) must be at least 2"}
-- {args: [train, --discount, "0"], exit: 2, says: "discount (--discount) must be in (0, 1]"}
-- {args: [train, --discount, "1.5"], exit: 2, says: "discount (--discount) must be in (0, 1]"}
+- {args: [train, --gamma, "0"], exit: 2, says: "gamma (--gamma) must be in (0, 1]"}
+- {args: [train, --gamma, "1.5"], exit: 2, says: "gamma (--gamma) must be in (0, 1]"}
 - {args: [train, --gae-lambda, "-0.1"], exit: 2, says: "gae_lambda (--gae-lambda) must be in [0, 1]"}
 - {args: [train, --max-steps, "0"], exit: 2, says: "max_steps (--max-steps) must be in [1, 10000000]"}
-- {args: [train, --memory-size, "0"], exit: 2, says: "memory_size (--memory-size) must be in [1, 4096]"}
-- {args: [train, --epochs, "0"], exit: 2, says: "epochs (--epochs) must be in [1, 1000]"}
+- {args: [train, --lstm-hidden-size, "0"], exit: 2, says: "lstm_hidden_size (--lstm-hidden-size) must be in [1, 4096]"}
+- {args: [train, --n-epochs, "0"], exit: 2, says: "n_epochs (--n-epochs) must be in [1, 1000]"}
 - {args: [train, --save-interval, "0"], exit: 2, says: "save_interval (--save-interval) must be at least 1"}
 - {args: [train, --max-grad-norm, "0"], exit: 2, says: "max_grad_norm (--max-grad-norm) must be more than 0"}
 - {args: [train, --adam-eps, "0"], exit: 2, says: "adam_eps (--adam-eps) must be in (0, 1]"}
-- {args: [train, --value-loss-coef, "-1"], exit: 2, says: "value_loss_coef (--value-loss-coef) must be in [0, 100]"}
+- {args: [train, --vf-coef, "-1"], exit: 2, says: "vf_coef (--vf-coef) must be in [0, 100]"}
 - {args: [train, --target-kl, "0"], exit: 2, says: "target_kl (--target-kl) must be more than 0"}
 - {args: [train, --idle-penalty, "-1"], exit: 2, says: "idle_penalty (--idle-penalty) must be at least 0"}
 - {args: [train, --stop-when-optimal, "0.5", --eval-interval, "5"], exit: 2, says: "needs a factor of 1 or more"}
@@ -120,7 +120,7 @@
 - {args: [experiment, --grid, "{bad}/grids/unknown_axis.yaml", --dry-run], exit: 2, says: "sede: not a training setting. Did you mean 'seed'"}
 - {args: [experiment, --grid, "{bad}/grids/unknown_scene.yaml", --dry-run], exit: 2, says: "no scene 'attic'"}
 - {args: [experiment, --grid, "{bad}/grids/bad_learning_rate.yaml", --dry-run], exit: 2, says: "learning_rate (--learning-rate) must be in (0, 1]"}
-- {args: [experiment, --grid, "{bad}/grids/bool_for_int.yaml", --dry-run], exit: 2, says: "procs (--procs) must be a whole number, got True"}
+- {args: [experiment, --grid, "{bad}/grids/bool_for_int.yaml", --dry-run], exit: 2, says: "n_envs (--n-envs) must be a whole number, got True"}
 - {args: [experiment, --grid, "{bad}/grids/unknown_reward.yaml", --dry-run], exit: 2, says: "unknown reward 'shaped'"}
 - {args: [experiment, --grid, "{bad}/grids/broken_yaml.yaml", --dry-run], exit: 2, says: "broken_yaml.yaml:2: not valid YAML"}
 - {args: [experiment, --grid, "{tmp}/missing.yaml", --dry-run], exit: 2, says: "not a readable YAML grid"}
@@ -163,7 +163,7 @@
 - {args: [verify, medium, "take the apple out of the fridge"], exit: 2, says: "does not say where the apple goes"}
 - {args: [plan, medium, "put the apple on the table if the door is open"], exit: 2, says: "conditions and timing"}
 - {args: [train, --rollout-workers, "0"], exit: 2, says: "rollout_workers (--rollout-workers) must be in [1, 64], got 0"}
-- {args: [train, --recurrence, "3"], exit: 2, says: "recurrence 3 must divide frames_per_proc (128) and batch_size (256)"}
+- {args: [train, --recurrence, "3"], exit: 2, says: "recurrence 3 must divide n_steps (128) and batch_size (256)"}
 - {args: [train, --algorithm, ppo, --rollout-workers, "2"], exit: 2, says: "rollout_workers 2 is for recurrent-ppo"}
 - {args: [train, --algorithm, ppo, --update-threads, "2"], exit: 2, says: "update_threads 2 is for recurrent-ppo"}
 - {args: [train, --algorithm, recurrent-ppo-sgement], exit: 2, says: "unknown algorithm 'recurrent-ppo-sgement'"}

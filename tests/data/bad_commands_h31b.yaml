@@ -64,17 +64,17 @@
 - {args: [plan, medium, --seed, "99999999999"], exit: 2, says: "argument --seed: must be from 0 to 4294967295"}
 - {args: [verify, medium, --budget, "0"], exit: 2, says: "argument --budget: must be from 1"}
 - {args: [show, medium, --out, "{tmp}/x.png", --tile-size, "4.5"], exit: 2, says: "argument --tile-size: must be a whole number"}
-- {args: [train, --frames-per-proc, "1000000"], exit: 2, says: "frames_per_proc (--frames-per-proc) must be in [1, 65536], got 1000000"}
-- {args: [train, --frames-per-proc, "65536"], exit: 2, says: "procs 16 x frames_per_proc 65536 = 1,048,576 frames is more than the 262,144"}
-- {args: [train, --procs, "1024", --frames-per-proc, "512"], exit: 2, says: "is more than the 262,144 one update may gather"}
-- {args: [train, --memory-size, "100000"], exit: 2, says: "memory_size (--memory-size) must be in [1, 4096]"}
+- {args: [train, --n-steps, "1000000"], exit: 2, says: "n_steps (--n-steps) must be in [1, 65536], got 1000000"}
+- {args: [train, --n-steps, "65536"], exit: 2, says: "n_envs 16 x n_steps 65536 = 1,048,576 frames is more than the 262,144"}
+- {args: [train, --n-envs, "1024", --n-steps, "512"], exit: 2, says: "is more than the 262,144 one update may gather"}
+- {args: [train, --lstm-hidden-size, "100000"], exit: 2, says: "lstm_hidden_size (--lstm-hidden-size) must be in [1, 4096]"}
 - {args: [train, --batch-size, "0"], exit: 2, says: "batch_size (--batch-size) must be at least 2"}
 - {args: [train, --max-steps, "-5"], exit: 2, says: "max_steps (--max-steps) must be in [1, 10000000]"}
 - {args: [train, --seed, "1.5"], exit: 2, says: "argument --seed: invalid int value: '1.5'"}
 - {args: [train, --frames, "1e6"], exit: 2, says: "argument --frames: invalid int value: '1e6'"}
 - {args: [train, --learning-rate, "1e-400"], exit: 2, says: "learning_rate (--learning-rate) must be in (0, 1], got 0"}
 - {args: [train, --learning-rate, "0x1"], exit: 2, says: "argument --learning-rate: invalid"}
-- {args: [train, --discount, "-0"], exit: 2, says: "discount (--discount) must be in (0, 1]"}
+- {args: [train, --gamma, "-0"], exit: 2, says: "gamma (--gamma) must be in (0, 1]"}
 - {args: [train, --recurrence, "0"], exit: 2, says: "recurrence (--recurrence) must be"}
 - {args: [train, --torch-threads, "1000"], exit: 2, says: "torch_threads (--torch-threads) must be in [0, 256]"}
 - {args: [experiment, --workers, "1000", --dry-run], exit: 2, says: "argument --workers: must be from 1 to 256, got 1000"}
@@ -85,13 +85,13 @@
 - {args: [generate, --rooms, "48", --out, "{tmp}/h.yaml"], exit: 0, says: "generated, 48 rooms"}
 - {args: [generate, --rooms, "64", --movables, "16", --locked, "6", --out, "{tmp}/h.yaml"], exit: 0, says: "64 rooms, 16 movables, 6 locked"}
 # -- flags: pairs
-- {args: [train, --frames, "2048", --procs, "32"], exit: 2, says: "frames (--frames) 2,048 is not a whole number of updates of procs 32 x frames_per_proc 128 = 4,096 frames"}
+- {args: [train, --frames, "2048", --n-envs, "32"], exit: 2, says: "frames (--frames) 2,048 is not a whole number of updates of n_envs 32 x n_steps 128 = 4,096 frames"}
 - {args: [train, --frames, "3000"], exit: 2, says: "it would train 4,096; give --frames 2048 or 4096"}
 - {args: [train, --frames, "1"], exit: 2, says: "give --frames 2048"}
-- {args: [train, --procs, "3"], exit: 2, says: "batch_size 256 must divide the 384 frames of an update"}
-- {args: [train, --procs, "1024"], exit: 2, says: "is not a whole number of updates of procs 1024 x frames_per_proc 128 = 131,072 frames"}
-- {args: [experiment, --set, frames=2048, --set, procs=32, --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "is not a whole number of updates"}
-- {args: [experiment, --set, frames_per_proc=1000000, --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "frames_per_proc (--frames-per-proc) must be in [1, 65536]"}
+- {args: [train, --n-envs, "3"], exit: 2, says: "batch_size 256 must divide the 384 frames of an update"}
+- {args: [train, --n-envs, "1024"], exit: 2, says: "is not a whole number of updates of n_envs 1024 x n_steps 128 = 131,072 frames"}
+- {args: [experiment, --set, frames=2048, --set, n_envs=32, --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "is not a whole number of updates"}
+- {args: [experiment, --set, n_steps=1000000, --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "n_steps (--n-steps) must be in [1, 65536]"}
 - {args: [plan, medium, --object, apple, --support, table, --spec, "F on(apple, table)"], exit: 2, says: "not both"}
 # -- empty flags
 - {args: [experiment, --runs-dir, "", --dry-run], exit: 2, says: "argument --runs-dir: is empty; give a value"}
@@ -216,20 +216,20 @@
 - {args: [generate, --rooms, "64", --movables, "16", --locked, "6", --objectives, "3", --out, "{tmp}/h.yaml"], exit: 0, says: "64 rooms"}
 - {args: [generate, --rooms, "64", --seed, "7", --out, "{tmp}/h.yaml"], exit: 0, says: "seed 7"}
 - {args: [show, medium, --out, "{tmp}/x.png", --tile-size, "16"], exit: 0, says: "wrote"}
-- {args: [train, --frames, "4096", --procs, "32", --batch-size, "300"], exit: 2, says: "batch_size 300 must divide the 4096 frames of an update"}
-- {args: [train, --procs, "2", --frames-per-proc, "1"], exit: 2, says: "batch_size 256 must divide the 2 frames of an update"}
-- {args: [train, --procs, "1", --frames-per-proc, "1"], exit: 2, says: "frame is too few for PPO"}
+- {args: [train, --frames, "4096", --n-envs, "32", --batch-size, "300"], exit: 2, says: "batch_size 300 must divide the 4096 frames of an update"}
+- {args: [train, --n-envs, "2", --n-steps, "1"], exit: 2, says: "batch_size 256 must divide the 2 frames of an update"}
+- {args: [train, --n-envs, "1", --n-steps, "1"], exit: 2, says: "frame is too few for PPO"}
 - {args: [train, --frames, "10000000001"], exit: 2, says: "frames (--frames) must be in [1, 10000000000]"}
 - {args: [train, --frames, "614401"], exit: 2, says: "give --frames 614400 or 616448"}
 - {args: [train, --eval-interval, "-1"], exit: 2, says: "eval_interval (--eval-interval) must be"}
-- {args: [train, --procs, "1025"], exit: 2, says: "procs (--procs) must be in [1, 1024]"}
-- {args: [experiment, --set, "procs=0", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "procs (--procs) must be in [1, 1024], got 0"}
+- {args: [train, --n-envs, "1025"], exit: 2, says: "n_envs (--n-envs) must be in [1, 1024]"}
+- {args: [experiment, --set, "n_envs=0", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "n_envs (--n-envs) must be in [1, 1024], got 0"}
 - {args: [experiment, --set, "frames=", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "frames (--frames) must be given"}
 - {args: [experiment, --set, "seed=~", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "--set seed: seed is swept by --seeds; give --seeds"}
 - {args: [experiment, --set, "seed=5", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "--set seed: seed is swept by --seeds"}
 - {args: [experiment, --set, "scene=easy", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "--set scene: scene is swept by --scenes"}
 - {args: [experiment, --set, "task=put the apple on the table{nul}", --dry-run, --runs-dir, "{tmp}/runs"], exit: 2, says: "--set task: not valid YAML: unacceptable character #x0000"}
-- {args: [experiment, --set, "frames=4096", --set, "procs=32", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "start"}
+- {args: [experiment, --set, "frames=4096", --set, "n_envs=32", --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "start"}
 - {args: [experiment, --seeds, "1", "2", "3", --rewards, dense, --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "seed3"}
 - {args: [experiment, --scenes, "{bad}/h31b/copy_of_easy.yaml", --rewards, dense, --dry-run, --runs-dir, "{tmp}/runs"], exit: 0, says: "copy_of_easy"}
 - {args: [verify, medium, --spec, "F(on(apple, table))"], exit: 0, says: "A1"}

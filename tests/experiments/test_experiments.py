@@ -21,8 +21,8 @@ from taskdecomp.train.metrics import LOG_COLUMNS
 TINY = {
     "preset": "paper",
     "frames": 256,
-    "procs": 2,
-    "frames_per_proc": 128,
+    "n_envs": 2,
+    "n_steps": 128,
     "batch_size": 128,
     "eval_episodes": 2,
 }
@@ -192,7 +192,7 @@ def test_the_ray_backend_runs_two_tiny_runs_on_a_local_ray(tmp_path):
 @pytest.mark.slow
 def test_the_local_pool_runs_and_an_unknown_scene_fails_first(tmp_path, capsys):
     assert main(["experiment", "--scenes", "easy", "--rewards", "dense", "--frames", "256",
-                 "--set", "procs=2", "--set", "batch_size=128", "--set", "eval_episodes=2", "--runs-dir", str(tmp_path / "runs"),
+                 "--set", "n_envs=2", "--set", "batch_size=128", "--set", "eval_episodes=2", "--runs-dir", str(tmp_path / "runs"),
                  "--workers", "1"]) == 0  # fmt: skip
     assert len(list((tmp_path / "runs").glob("easy__home-v1*__seed1__*/summary.json"))) == 1
     assert (tmp_path / "runs" / "report" / "report.md").is_file()

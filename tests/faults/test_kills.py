@@ -40,8 +40,8 @@ def _killed(command: list[str], after: float, how: int, cwd: Path | None = None)
 
 
 def _train(runs: Path, *extra: str) -> list[str]:
-    return _cli("train", "--scene", "medium", "--seed", "5", "--algorithm", "ppo", "--procs", "4",
-                "--frames-per-proc", "64", "--batch-size", "64", "--frames", str(8 * 256),
+    return _cli("train", "--scene", "medium", "--seed", "5", "--algorithm", "ppo", "--n-envs", "4",
+                "--n-steps", "64", "--batch-size", "64", "--frames", str(8 * 256),
                 "--max-steps", "150", "--save-interval", "2", "--no-progress", "--eval-episodes",
                 "0", "--runs-dir", str(runs), *extra)  # fmt: skip
 
@@ -65,7 +65,7 @@ def test_train_killed_at_random_moments_resumes_into_the_same_log(tmp_path):
 
 
 def _experiment(runs: Path) -> list[str]:
-    settings = ["procs=4", "frames_per_proc=64", "batch_size=64", "save_interval=2",
+    settings = ["n_envs=4", "n_steps=64", "batch_size=64", "save_interval=2",
                 "eval_episodes=0", "max_steps=150"]  # fmt: skip
     return _cli("experiment", "--scenes", "medium", "--rewards", "dense", "sparse", "--frames",
                 str(6 * 256), "--workers", "1", "--runs-dir", str(runs),

@@ -88,7 +88,7 @@ def test_force_deletes_a_run_never_a_folder_of_other_files(tmp_path):
 
 def _command(runs: Path) -> list[str]:
     return [sys.executable, "-m", "taskdecomp.cli", "train", "--scene", "easy", "--algorithm",
-            "ppo", "--procs", "2", "--frames-per-proc", "64", "--batch-size", "64", "--frames",
+            "ppo", "--n-envs", "2", "--n-steps", "64", "--batch-size", "64", "--frames",
             str(2000 * 128), "--no-progress", "--eval-episodes", "0", "--runs-dir", str(runs)]  # fmt: skip
 
 

@@ -140,7 +140,7 @@ def test_the_rule_goes_into_a_checkpoint_and_an_older_one_still_loads(tmp_path):
     older = make_reward_env("medium", reward="dense")
     del core_of(older).__dict__["blockers"]  # as pickled before the rules existed
     assert core_of(pickle.loads(pickle.dumps(older))).blockers == []
-    config = TrainConfig(preset="paper", scene="medium", keep_paths=True, procs=4, frames_per_proc=64,
+    config = TrainConfig(preset="paper", scene="medium", keep_paths=True, n_envs=4, n_steps=64,
                          batch_size=64, frames=2 * 256, save_interval=1, eval_episodes=0)  # fmt: skip
     train(config, tmp_path / "run", progress=False)
     assert list((tmp_path / "run" / "checkpoints").glob("*.pkl"))

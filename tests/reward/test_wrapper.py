@@ -16,6 +16,7 @@ from taskdecomp.reward import (
     NAVIGATION_WEIGHT,
     AddOn,
     IdlePenalty,
+    KeepPaths,
     NavigationShaping,
     RewardError,
     SubTaskReward,
@@ -356,7 +357,7 @@ def test_bad_arguments_are_refused():
         SubTaskReward(make_env("easy"), [SubTask("put", "apple", "sofa")])
     with pytest.raises(RewardError, match="empty"):
         SubTaskReward(make_env("easy"), [])
-    with pytest.raises(RewardError, match="idle_penalty must be a number of 0 or more"):
+    with pytest.raises(RewardError, match="idle_penalty must be at least 0"):
         wrapped("dense", idle_penalty=-1)
     with pytest.raises(RewardError, match="navigation must be true or false, got 'no'"):
         wrapped("dense", navigation="no")
@@ -366,24 +367,24 @@ def test_bad_arguments_are_refused():
         SubTaskReward(gym.make("MiniGrid-Empty-5x5-v0"), list(EASY))
 
 
-def test_add_ons_stack_by_layer_over_one_core_and_each_can_be_asked_for_alone():
-    env = wrapped("dense", scene="medium", navigation=True, idle_penalty=0.1, observe_subtask=True)
+def test_add_ons_stack_by_kind_over_one_core_and_each_can_be_asked_for_alone():
+    env = wrapped("dense", scene="medium", navigation=True, idle_penalty=0.1, observe_subtask=True,
+                  keep_paths=True)  # fmt: skip
     stack, inner = [], env
     while not isinstance(inner, SubTaskReward):
         stack.append(type(inner))
         inner = inner.env
-    assert stack == [ObserveSubtask, NavigationShaping, IdlePenalty]  # outermost first
-    assert core_of(env) is inner and list(ADDONS) == [
-        "navigation",
-        "idle_penalty",
-        "observe_subtask",
-        "observe_target",
-        "observe_kind",
-        "observe_route",
+    # outermost first: the observation, the shaping terms as registered (the research
+    # variant's after the preset's), the shield's rule innermost
+    assert stack == [ObserveSubtask, IdlePenalty, NavigationShaping, KeepPaths]
+    assert core_of(env) is inner
+    assert [name for name, a in ADDONS.items() if not a.research] == [
+        "keep_paths", "navigation", "observe_subtask", "observe_kind", "observe_route",
         "route_drops",
-        "keep_paths",
-        "plan_starts",
-    ]
+    ]  # fmt: skip
+    assert [name for name, a in ADDONS.items() if a.research] == [
+        "idle_penalty", "observe_target", "plan_starts",
+    ]  # fmt: skip
     assert isinstance(wrapped("dense", scene="medium", observe_target=True), ObserveTarget)
     assert isinstance(wrapped("dense", scene="medium", idle_penalty=0.1), IdlePenalty)
     assert isinstance(wrapped("dense", scene="medium", navigation=False), SubTaskReward)
@@ -400,7 +401,8 @@ def test_a_registered_add_on_is_applied_by_name(monkeypatch):
         def reward(self, reward):
             return 2 * reward
 
-    addon = AddOn("doubled", False, lambda n, v: v, lambda v: "-x2", lambda e, v: Doubled(e), 99)
+    addon = AddOn("doubled", False, lambda n, v: v, lambda v: "-x2", lambda e, v: Doubled(e),
+                  "shaping")  # fmt: skip
     monkeypatch.setitem(ADDONS, "doubled", addon)
     env = wrapped("dense", scene="medium", doubled=True)
     assert isinstance(env, Doubled) and isinstance(env.env, SubTaskReward)

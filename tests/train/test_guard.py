@@ -129,7 +129,7 @@ def test_an_undone_update_is_not_trained_on_and_a_resumed_run_keeps_the_guard(
     assert summary["undone_updates"] == [4, 5] and summary["updates"] == 8
     assert summary["guard_released"] == []
     _, model = load_model(tmp_path / "whole")
-    assert model._n_updates == config.epochs * (8 - 2)  # two rollouts thrown away untrained
+    assert model._n_updates == config.n_epochs * (8 - 2)  # two rollouts thrown away untrained
     # the guard armed at rollout 2; rollouts 5 and 6 are collected by the policy of rollout
     # 2 or 3, the two kept when rollout 4 failed, whichever ended more episodes
     episodes = [int(r["episodes"]) for r in seed_columns(tmp_path / "whole" / "log.csv")]

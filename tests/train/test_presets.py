@@ -14,9 +14,18 @@ from taskdecomp.cli.common import config_from
 from taskdecomp.experiments.grid import parse_grid
 from taskdecomp.experiments.migrate import migrate_runs
 from taskdecomp.files import write_json
-from taskdecomp.train.config import ConfigError, TrainConfig, read_run_config
+from taskdecomp.train.config import (
+    SB3_ARGUMENTS,
+    ConfigError,
+    Setting,
+    TrainConfig,
+    read_run_config,
+)
 from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS, preset_config
 from taskdecomp.train.run_names import MAX_RUN_NAME
+from taskdecomp.train.settings import RENAMED
+
+RENAMED_BACK = {now: first for first, now in RENAMED.items()}
 
 ROOT = Path(__file__).resolve().parents[2]
 PUBLISHED = sorted((ROOT / "docs" / "results").rglob("config.json"))
@@ -36,10 +45,10 @@ def test_one_default_everywhere_the_recommended_preset_and_home_its_alias():
     assert from_command("--preset", "home").preset == "home-v1"
     grid = parse_grid({"scenes": ["hard"], "seeds": [2]}, "grid")
     assert grid.configs() == [TrainConfig(scene="hard", seed=2)]
-    # the paper's is a flag away: the fields' own defaults, Table A2
+    # the paper's is a flag away: the settings' own defaults, Table A2
     paper = TrainConfig(preset="paper")
-    fields = [f for f in dataclasses.fields(TrainConfig) if f.name != "preset"]
-    assert all(getattr(paper, f.name) == f.default for f in fields)
+    fields = [s for s in TrainConfig.settings() if s.name != "preset"]
+    assert all(getattr(paper, s.name) == s.default for s in fields)
     assert from_command("--preset", "paper") == paper
     assert parse_grid({"preset": "paper"}, "grid").configs() == [paper]
     for preset in PRESETS.values():
@@ -57,7 +66,7 @@ def test_the_run_label_is_the_preset_and_its_overrides_short():
     assert label("--preset", "paper", "--navigation") == "paper-nav"
     long = from_command("--preset", "paper", "--task", "put the apple in the fridge",
                         "--algorithm", "ppo", "--observe-subtask", "--seed", "4294967000",
-                        "--procs", "2")  # fmt: skip
+                        "--n-envs", "2")  # fmt: skip
     assert len(long.run_name) <= MAX_RUN_NAME
     assert len(TrainConfig(seed=123).run_name) <= MAX_RUN_NAME
 
@@ -98,6 +107,49 @@ def test_the_presets_guard_is_left_out_where_it_cannot_act_or_is_turned_off():
         from_command("--solved-guard", "0", "--solved-hold", "50")
     with pytest.raises(ConfigError, match="needs the recurrent-ppo algorithm"):
         from_command("--algorithm", "ppo", "--solved-guard", "1.5")
+
+
+def test_the_core_is_at_most_25_settings_in_sb3s_words_and_earlier_names_still_load(tmp_path):
+    import inspect
+
+    from stable_baselines3 import PPO
+
+    core = [s.name for s in TrainConfig.settings() if s.group == "core"]
+    assert len(core) <= 25 and core == [f.name for f in dataclasses.fields(TrainConfig)]
+    assert set(SB3_ARGUMENTS) <= set(inspect.signature(PPO).parameters) and set(
+        SB3_ARGUMENTS
+    ) <= set(core)
+    # a config.json and a grid written with torch-ac's names are read as the same run
+    config = TrainConfig(n_envs=4, n_steps=64, gamma=0.9, ent_coef=0.02, batch_size=64)
+    data = {RENAMED_BACK.get(k, k): v for k, v in config.to_dict().items()}
+    assert {"procs", "frames_per_proc", "discount", "entropy_coef"} <= set(data)
+    assert TrainConfig.from_dict(data) == config
+    grid = parse_grid({"settings": {"procs": 4, "frames_per_proc": 64, "discount": 0.9,
+                                    "entropy_coef": 0.02, "batch_size": 64}}, "grid")  # fmt: skip
+    assert grid.configs() == [config]
+    with pytest.raises(ConfigError, match="procs is the earlier name of n_envs; give one"):
+        TrainConfig.from_dict({"procs": 4, "n_envs": 4})
+    # the identity spells a renamed setting by its first name: renaming changed no hash
+    assert config.identity()["overrides"] == {"procs": 4, "frames_per_proc": 64,
+                                              "discount": 0.9, "entropy_coef": 0.02,
+                                              "batch_size": 64}  # fmt: skip
+    assert config.overrides() == {"n_envs": 4, "n_steps": 64, "gamma": 0.9, "ent_coef": 0.02,
+                                  "batch_size": 64}  # fmt: skip
+
+
+def test_a_registered_component_setting_renames_no_published_run(monkeypatch):
+    from taskdecomp.train import settings
+
+    compass = Setting("guard_patience", "int", 0, "a callback's setting, off at 0", None,
+                      "after solve")  # fmt: skip
+    monkeypatch.setitem(settings.SETTINGS, compass.name, compass)
+    assert TrainConfig().guard_patience == 0 and TrainConfig(guard_patience=3).overrides() == {
+        "guard_patience": 3
+    }
+    flags = build_parser()._subparsers._group_actions[0].choices["train"].format_help()
+    assert "--guard-patience" in flags
+    for path in PUBLISHED[::7]:
+        assert read_run_config(path.parent).run_name == path.parent.name
 
 
 def test_every_published_run_is_found_under_its_name_and_a_new_setting_renames_none():

@@ -86,7 +86,7 @@ def test_rollout_workers_give_the_same_log_twice_and_train_alike(tmp_path):
     from taskdecomp.train.trainer import train
 
     def log(name, **settings):
-        config = TrainConfig(preset="paper", scene="medium", seed=3, procs=4, frames_per_proc=64, batch_size=64,
+        config = TrainConfig(preset="paper", scene="medium", seed=3, n_envs=4, n_steps=64, batch_size=64,
                              frames=8 * 256, max_steps=150, eval_episodes=0, **settings)  # fmt: skip
         train(config, tmp_path / name, progress=False)
         with open(tmp_path / name / "log.csv") as handle:
@@ -120,7 +120,7 @@ def test_update_threads_serve_the_update_alone_and_repeat_a_run(tmp_path, monkey
     monkeypatch.setattr(RecurrentPPO, "train", counted)
 
     def log(name):
-        config = TrainConfig(preset="paper", scene="medium", seed=5, procs=4, frames_per_proc=64, batch_size=64,
+        config = TrainConfig(preset="paper", scene="medium", seed=5, n_envs=4, n_steps=64, batch_size=64,
                              frames=3 * 256, max_steps=100, eval_episodes=0,
                              update_threads=2)  # fmt: skip
         train(config, tmp_path / name, progress=False)
@@ -143,7 +143,7 @@ def test_a_separate_critic_keeps_the_value_loss_off_the_policy(tmp_path, separat
     from taskdecomp.train.config import TrainConfig
     from taskdecomp.train.trainer import load_model, train
 
-    config = TrainConfig(preset="paper", scene="medium", seed=2, procs=4, frames_per_proc=64, batch_size=64,
+    config = TrainConfig(preset="paper", scene="medium", seed=2, n_envs=4, n_steps=64, batch_size=64,
                          frames=2 * 256, max_steps=100, eval_episodes=0, observe_kind=True,
                          observe_route=True, navigation=True,
                          separate_critic=separate)  # fmt: skip

@@ -118,8 +118,8 @@ def test_an_existing_run_is_never_overwritten_unless_asked(tmp_path):
         preset="paper",
         scene="easy",
         frames=2048,
-        procs=4,
-        frames_per_proc=128,
+        n_envs=4,
+        n_steps=128,
         batch_size=128,
         eval_episodes=0,
     )
@@ -533,7 +533,7 @@ def test_a_task_in_words_and_sub_tasks_that_block_every_solution(tmp_path, monke
 def _small_command(runs_dir: Path, algorithm: str, *extra: str) -> list[str]:
     return [
         sys.executable, "-m", "taskdecomp.cli", "train", "--scene", "medium", "--seed", "5",
-        "--algorithm", algorithm, "--procs", "4", "--frames-per-proc", "64", "--batch-size", "64",
+        "--algorithm", algorithm, "--n-envs", "4", "--n-steps", "64", "--batch-size", "64",
         "--frames", str(12 * 256), "--max-steps", "150", "--save-interval", "2", "--no-progress",
         "--eval-episodes", "0", "--runs-dir", str(runs_dir), *extra,
     ]  # fmt: skip
@@ -629,7 +629,7 @@ def test_a_damaged_checkpoint_or_log_is_refused_and_nothing_is_touched(tmp_path)
 
 @pytest.mark.slow
 def test_a_run_killed_while_writing_a_checkpoint_resumes_from_the_one_before(tmp_path, monkeypatch):
-    config = TrainConfig(preset="paper", scene="medium", seed=5, procs=4, frames_per_proc=64, batch_size=64,
+    config = TrainConfig(preset="paper", scene="medium", seed=5, n_envs=4, n_steps=64, batch_size=64,
                          frames=8 * 256, max_steps=150, save_interval=2, eval_episodes=0)  # fmt: skip
     train(config, tmp_path / "whole", progress=False)
     # the process dies half-way through this file

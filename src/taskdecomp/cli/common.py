@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import dataclasses
 import sys
 import threading
 import time
@@ -145,27 +144,44 @@ def tasks_from(args: argparse.Namespace, scene: Scene, menu: bool = False, every
     return default_tasks(scene) if every else [default_task(scene)]
 
 
+#: the headings of ``train --help``, a group of settings each (Setting.group)
+GROUP_TITLES = {
+    "core": "the problem and PPO",
+    "shield rule": "reward add-ons: shield rules",
+    "shaping": "reward add-ons: shaping",
+    "observation": "reward add-ons: observations",
+    "start states": "reward add-ons: start states",
+    "after solve": "once solved: stops, the learning rate, the solved guard, the best kept",
+    "run": "how the run is carried out and measured",
+    "research variant": "research variants (no preset uses them)",
+}
+
+
 def add_config_arguments(parser: argparse.ArgumentParser, skip=()) -> None:
-    """One flag per TrainConfig field but the preset, its help from the field's description
-    and its default the recommended preset's (the paper's beside it where they differ)."""
+    """One flag per TrainConfig setting but the preset, under its group's heading, its help
+    the setting's line and its default the recommended preset's (the paper's beside it
+    where they differ): what runs without the flag."""
     from taskdecomp.train.config import TrainConfig
 
     shown, paper = TrainConfig(), TrainConfig(preset="paper")
-    for item in dataclasses.fields(TrainConfig):
-        if item.name in skip or item.name == "preset":
+    groups: dict[str, argparse._ArgumentGroup] = {}
+    for setting in TrainConfig.settings():
+        if setting.name in skip or setting.name == "preset":
             continue
-        flag = "--" + item.name.replace("_", "-")
-        default = getattr(shown, item.name)
-        other = getattr(paper, item.name)
-        note = f"default {default}" + (f"; paper: {other}" if other != default else "")
-        if item.type in ("bool", "bool | None"):
-            parser.add_argument(flag, action=argparse.BooleanOptionalAction, default=None,
-                                help=f"{item.metadata['help']} ({note})")  # fmt: skip
-        else:
-            kind = {"int": int, "float": float, "float | None": float}.get(str(item.type), str)
-            parser.add_argument(
-                flag, type=kind, default=None, help=f"{item.metadata['help']} ({note})"
+        if setting.group not in groups:
+            groups[setting.group] = parser.add_argument_group(
+                GROUP_TITLES.get(setting.group, setting.group)
             )
+        flag = "--" + setting.name.replace("_", "-")
+        default = getattr(shown, setting.name)
+        other = getattr(paper, setting.name)
+        note = f"default {default}" + (f"; paper: {other}" if other != default else "")
+        group, text = groups[setting.group], f"{setting.help} ({note})"
+        if setting.kind in ("bool", "bool | None"):
+            group.add_argument(flag, action=argparse.BooleanOptionalAction, default=None, help=text)
+        else:
+            kind = {"int": int, "float": float, "float | None": float}.get(setting.kind, str)
+            group.add_argument(flag, type=kind, default=None, help=text)
 
 
 def config_from(args: argparse.Namespace, **fixed):
@@ -174,9 +190,9 @@ def config_from(args: argparse.Namespace, **fixed):
     from taskdecomp.train.presets import DEFAULT_PRESET, preset_config
 
     values = {
-        f.name: getattr(args, f.name)
-        for f in dataclasses.fields(TrainConfig)
-        if f.name != "preset" and getattr(args, f.name, None) is not None
+        s.name: getattr(args, s.name)
+        for s in TrainConfig.settings()
+        if s.name != "preset" and getattr(args, s.name, None) is not None
     }
     values.update(fixed)
     return preset_config(getattr(args, "preset", None) or DEFAULT_PRESET, **values)

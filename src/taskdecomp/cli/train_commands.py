@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import dataclasses
 from pathlib import Path
 
 from taskdecomp.cli.common import (
@@ -28,7 +27,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
     if config.task is not None:
         reading = read_command(scene, config.task, args.yes)
         if reading.corrections:
-            config = dataclasses.replace(config, task=reading.corrected).check()
+            config = config.replace(task=reading.corrected).check()
     from taskdecomp.problem import resolve
 
     run_dir = output_folder(args.runs_dir, "--runs-dir") / config.run_name

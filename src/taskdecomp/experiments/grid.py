@@ -35,12 +35,12 @@ from taskdecomp.errors import TaskdecompError
 from taskdecomp.inputs import InputError, load_yaml, read_text
 from taskdecomp.scene.errors import did_you_mean
 from taskdecomp.train.config import TrainConfig
+from taskdecomp.train.settings import ConfigError, current_names
 
 __all__ = ["Grid", "GridError", "bundled_grids", "load_grid"]
 
 SHORT_AXES = {"scenes": "scene", "rewards": "reward", "shields": "shield", "seeds": "seed"}
 FILE_FIELDS = ("title", "publish", "preset", "axes", "settings", "variants", *SHORT_AXES)
-SETTINGS = tuple(f.name for f in dataclasses.fields(TrainConfig))
 MAX_GRID_BYTES = 100_000
 #: the most runs one grid may ask for (a typo in an axis should not start a million runs)
 MAX_RUNS = 10_000
@@ -101,12 +101,18 @@ def _shield(value: Any, where: str) -> bool | None:
 
 
 def _check_settings(data: Any, where: str) -> dict:
+    """A mapping of training settings, each under its name now (an earlier one is read)."""
     if not isinstance(data, dict):
         raise GridError(f"{where}: must be a mapping of training settings, got {data!r}")
+    names = [setting.name for setting in TrainConfig.settings()]
+    try:
+        data = current_names(data, where)
+    except ConfigError as error:
+        raise GridError(str(error)) from None
     for key in data:
-        if key not in SETTINGS:
-            raise GridError(f"{where}.{key}: not a training setting. {did_you_mean(key, SETTINGS)}")
-    return dict(data)
+        if key not in names:
+            raise GridError(f"{where}.{key}: not a training setting. {did_you_mean(key, names)}")
+    return data
 
 
 def parse_grid(data: Any, where: str) -> Grid:

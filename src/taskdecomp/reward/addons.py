@@ -2,39 +2,47 @@
 
 Holds:
     AddOn -- one add-on: its parameter (a keyword of ``make_reward_env`` and a TrainConfig
-        field of the same name, hence a command-line flag), the value that means off, how
-        a value is checked, how it names a run, and the wrapper it applies.
-    ADDONS -- every add-on by parameter name, in the order run labels list them.
-    register_addon -- add one (a new add-on is its wrapper module, this call, and a
-        TrainConfig field; see the Extending page of the docs).
+        setting of the same name, hence a command-line flag and a grid key), the value that
+        means off, its help line, how a value is checked, how it names a run, the wrapper it
+        applies and its kind (a shield rule, a shaping term, an observation, start states).
+    ADDONS -- every add-on by parameter name, in the order they were registered.
+    KINDS -- the add-ons' kinds, innermost first: the order of the stack.
+    register_addon -- add one (a new add-on is its wrapper module and this call; see the
+        Extending page of the docs).
     apply_addons -- wrap a core reward env in the add-ons whose values are on.
     addon_label -- the run-label part of the add-ons that are on ('-nav-idle0.1').
     check_addons -- the add-on values checked, each and together (make_reward_env's).
     check_needs -- the add-ons on together with the ones they work on (TrainConfig's).
 
-The add-ons change the reward by adding to it, so the order they are stacked in fixes the
-order of a float sum: ``layer`` (lowest innermost) keeps that order the same in every run.
+The stack goes by kind: the shield's rules innermost (the core's own step blocks what they
+block), then the shaping terms (each adds to the reward: their order fixes the order of a
+float sum, the same in every run), the observations, and the start states outermost (their
+scripted steps pass through every other add-on); add-ons of one kind in the order they were
+registered. An add-on reads the core through ``core_of(env)`` and its own state, never
+another add-on's.
+
+The research variants no preset uses register in :mod:`taskdecomp.reward.variants`.
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import gymnasium as gym
+from taskdecomp.reward.errors import RewardError
 
-from taskdecomp.reward.idle import IdlePenalty
-from taskdecomp.reward.navigation import NavigationShaping
-from taskdecomp.reward.paths import KeepPaths
-from taskdecomp.reward.wrapper import RewardError
+if TYPE_CHECKING:  # the wrappers are imported when they wrap: every command reads this table
+    import gymnasium as gym
 
 __all__ = [
     "ADDONS",
+    "KINDS",
     "AddOn",
     "addon_label",
     "apply_addons",
     "check_addons",
+    "check_flag",
     "check_needs",
     "register_addon",
     "split_addons",
@@ -42,35 +50,29 @@ __all__ = [
 
 
 def _observation(name: str):
-    """A wrapper of :mod:`taskdecomp.observations.plan` (imported here: it imports this
-    package's navigation)."""
+    """A wrapper of :mod:`taskdecomp.observations.plan` (imported when it wraps)."""
     from taskdecomp.observations import plan
 
     return getattr(plan, name)
 
 
-def _plan_starts():
-    from taskdecomp.curriculum.plan_starts import PlanStarts
+def _keep_paths(env):
+    from taskdecomp.reward.paths import KeepPaths
 
-    return PlanStarts
+    return KeepPaths(env)
 
 
-def _flag(name: str, value: Any) -> bool:
+def _navigation(env):
+    from taskdecomp.reward.navigation import NavigationShaping
+
+    return NavigationShaping(env)
+
+
+def check_flag(name: str, value: Any) -> bool:
+    """An on/off add-on's check."""
     if not isinstance(value, bool):
         raise RewardError(f"{name} must be true or false, got {value!r}")
     return value
-
-
-def _nonnegative(name: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not value >= 0:
-        raise RewardError(f"{name} must be a number of 0 or more, got {value!r}")
-    return float(value)
-
-
-def _fraction(name: str, value: Any) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float) or not 0 <= value <= 1:
-        raise RewardError(f"{name} must be a number from 0 to 1, got {value!r}")
-    return float(value)
 
 
 @dataclass(frozen=True)
@@ -78,13 +80,15 @@ class AddOn:
     """A reward add-on.
 
     Attributes:
-        name: its parameter: the keyword of ``make_reward_env`` and the TrainConfig field.
+        name: its parameter: the keyword of ``make_reward_env`` and the TrainConfig setting.
         off: the parameter's value that leaves the add-on out (its default).
         check: ``check(name, value)`` -> the value, or RewardError naming what is allowed.
         label: ``label(value)`` -> the part of a run's readable label ('-nav').
         wrap: ``wrap(env, value)`` -> the wrapped env (env holds a SubTaskReward).
-        layer: where it sits in the stack, lowest nearest the core reward.
+        kind: one of KINDS: where it sits in the stack.
+        help: its line of ``train --help``.
         needs: the add-on it works on, which must be on with it (None: none).
+        research: a research variant no preset uses (listed apart in ``train --help``).
     """
 
     name: str
@@ -92,14 +96,24 @@ class AddOn:
     check: Callable[[str, Any], Any]
     label: Callable[[Any], str]
     wrap: Callable[[gym.Env, Any], gym.Env]
-    layer: int
+    kind: str
+    help: str = ""
     needs: str | None = None
+    research: bool = False
+
+
+#: the add-ons' kinds, innermost first
+KINDS = ("shield rule", "shaping", "observation", "start states")
 
 
 ADDONS: dict[str, AddOn] = {}
 
 
 def register_addon(addon: AddOn) -> AddOn:
+    if addon.kind not in KINDS:
+        raise RewardError(
+            f"a reward add-on's kind is one of {', '.join(KINDS)}, not {addon.kind!r}"
+        )
     if addon.name in ADDONS:
         raise RewardError(f"a reward add-on called '{addon.name}' is already registered")
     ADDONS[addon.name] = addon
@@ -108,95 +122,69 @@ def register_addon(addon: AddOn) -> AddOn:
 
 register_addon(
     AddOn(
-        "navigation",
+        "keep_paths",
         off=False,
-        check=_flag,
-        label=lambda value: "-nav",
-        wrap=lambda env, value: NavigationShaping(env),
-        layer=20,
+        check=check_flag,
+        label=lambda value: "-paths",
+        wrap=lambda env, value: _keep_paths(env),
+        kind="shield rule",
+        help="the shield also blocks a drop that cuts the agent off from a cell (ours)",
     )
 )
 register_addon(
     AddOn(
-        "idle_penalty",
-        off=0.0,
-        check=_nonnegative,
-        label=lambda value: f"-idle{value:g}",
-        wrap=lambda env, value: IdlePenalty(env, value),
-        layer=10,
+        "navigation",
+        off=False,
+        check=check_flag,
+        label=lambda value: "-nav",
+        wrap=lambda env, value: _navigation(env),
+        kind="shaping",
+        help="add the navigation potential (distance to the sub-task's target; ours)",
     )
 )
 register_addon(
     AddOn(
         "observe_subtask",
         off=False,
-        check=_flag,
+        check=check_flag,
         label=lambda value: "-subtask",
         wrap=lambda env, value: _observation("ObserveSubtask")(env),
-        layer=30,
-    )
-)
-register_addon(
-    AddOn(
-        "observe_target",
-        off=False,
-        check=_flag,
-        label=lambda value: "-target",
-        wrap=lambda env, value: _observation("ObserveTarget")(env),
-        layer=31,
+        kind="observation",
+        help="add the sub-task index to the observation",
     )
 )
 register_addon(
     AddOn(
         "observe_kind",
         off=False,
-        check=_flag,
+        check=check_flag,
         label=lambda value: "-kind",
         wrap=lambda env, value: _observation("ObserveKind")(env),
-        layer=32,
+        kind="observation",
+        help="add the sub-task's verb and whether its target is ahead (ours)",
     )
 )
 register_addon(
     AddOn(
         "observe_route",
         off=False,
-        check=_flag,
+        check=check_flag,
         label=lambda value: "-route",
         wrap=lambda env, value: _observation("ObserveRoute")(env),
-        layer=33,
+        kind="observation",
+        help="add the moves toward the sub-task's target (ours)",
     )
 )
 register_addon(
     AddOn(
         "route_drops",
         off=False,
-        check=_flag,
+        check=check_flag,
         label=lambda value: "-drops",
         wrap=lambda env, value: _observation("RouteDrops")(env),
-        layer=34,
+        kind="observation",
+        help="observe_route also routes a drop, into the next sub-task's target's room (ours)",
         needs="observe_route",
-    )
-)
-
-
-register_addon(
-    AddOn(
-        "keep_paths",
-        off=False,
-        check=_flag,
-        label=lambda value: "-paths",
-        wrap=lambda env, value: KeepPaths(env),
-        layer=5,  # a rule of the shield: the core's own step blocks the drop
-    )
-)
-register_addon(
-    AddOn(
-        "plan_starts",
-        off=0.0,
-        check=_fraction,
-        label=lambda value: f"-starts{value:g}",
-        wrap=lambda env, value: _plan_starts()(env, value),
-        layer=40,  # outermost: its scripted steps pass through every other add-on
     )
 )
 
@@ -225,24 +213,33 @@ def split_addons(kwargs: Mapping[str, Any]) -> tuple[dict[str, Any], dict[str, A
 
 
 def apply_addons(env: gym.Env, values: Mapping[str, Any]) -> gym.Env:
-    """``env`` wrapped in each add-on of ``values`` that is not off, by layer."""
+    """``env`` wrapped in each add-on of ``values`` that is not off, by kind (KINDS)."""
     unknown = sorted(set(values) - set(ADDONS))
     if unknown:
         raise RewardError(
             f"unknown reward add-on(s) {', '.join(unknown)}; known: {', '.join(ADDONS)}"
         )
     checked = check_addons(values)
-    for addon in sorted(ADDONS.values(), key=lambda a: a.layer):
+    for addon in sorted(ADDONS.values(), key=lambda a: KINDS.index(a.kind)):
         value = checked.get(addon.name, addon.off)
         if value != addon.off:
             env = addon.wrap(env, value)
     return env
 
 
+#: the order run labels list the add-ons of the runs published before the add-ons had kinds
+#: (a label is a run's name: it stays); an add-on registered later follows, as registered
+LABEL_ORDER = (
+    "navigation", "idle_penalty", "observe_subtask", "observe_target", "observe_kind",
+    "observe_route", "route_drops", "keep_paths", "plan_starts",
+)  # fmt: skip
+
+
 def addon_label(values: Mapping[str, Any]) -> str:
-    """The label parts of the add-ons that are on, in ADDONS order."""
+    """The label parts of the add-ons that are on, in LABEL_ORDER, then as registered."""
+    order = [*LABEL_ORDER, *(name for name in ADDONS if name not in LABEL_ORDER)]
     return "".join(
-        addon.label(values[name])
-        for name, addon in ADDONS.items()
-        if values.get(name, addon.off) != addon.off
+        ADDONS[name].label(values[name])
+        for name in order
+        if name in ADDONS and values.get(name, ADDONS[name].off) != ADDONS[name].off
     )

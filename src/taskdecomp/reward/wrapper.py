@@ -17,8 +17,8 @@ from typing import Any, TypeVar
 
 import gymnasium as gym
 
-from taskdecomp.errors import TaskdecompError
 from taskdecomp.planner.subtasks import PlanError, SubTask, check_subtasks
+from taskdecomp.reward.errors import RewardError
 from taskdecomp.reward.rules import ACTION_OF_VERB, completes, potential, subtask_reward
 from taskdecomp.reward_names import REWARDS
 from taskdecomp.simulator.env import MANIPULATION, SceneEnv
@@ -26,10 +26,6 @@ from taskdecomp.simulator.env import MANIPULATION, SceneEnv
 __all__ = ["REWARDS", "RewardError", "SubTaskReward", "core_of", "wrapper_of"]
 
 W = TypeVar("W", bound=gym.Env)
-
-
-class RewardError(TaskdecompError):
-    """A reward wrapper asked for something it cannot do."""
 
 
 class SubTaskReward(gym.Wrapper):

@@ -33,7 +33,7 @@ from taskdecomp.files import write_atomically
 from taskdecomp.train.checkpoint import clear_memory, save_checkpoint, set_learning_rate
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.evaluation import GreedyCheck
-from taskdecomp.train.guard import Guard, GuardRule, guard_hold, judge
+from taskdecomp.train.guard import Guard, GuardRule, Holds, judge
 from taskdecomp.train.metrics import LOG_COLUMNS, solved_for, update_row
 
 __all__ = ["EVAL_COLUMNS", "RunState", "callbacks_for"]
@@ -225,7 +225,7 @@ def callbacks_for(
     """The jobs of a run in the order they run: at an update's end the row is logged before
     the stops read it; at the next update's start the checkpoint is written before the check
     (a resumed run checks that update again)."""
-    config = run.config
+    config, holds = run.config, Holds.of(run.config)
     jobs: list[BaseCallback] = [UpdateLog(run)]
     if progress:
         jobs.append(ProgressBar(run, config.frames, config.label))
@@ -233,11 +233,9 @@ def callbacks_for(
     checks = None
     if check is not None:
         checks = GreedyChecks(run, check, config.eval_interval, config.stop_when_optimal,
-                              config.optimal_measure, config.stop_when_solved)  # fmt: skip
+                              config.optimal_measure, holds.check)  # fmt: skip
         jobs.append(checks)
-    # the stop at a near-optimal check is the check's; the lower rate's hold the guard's
-    stop = 0 if config.stop_when_optimal else config.stop_when_solved
-    jobs.append(SolvedHold(run, stop, config.solved_learning_rate, guard_hold(config)))
+    jobs.append(SolvedHold(run, holds.stop, config.solved_learning_rate, holds.after))
     if run.config.solved_guard:
         jobs.append(SolvedGuard(run, GuardRule.of(run.config), run.config.guard_forget))
     return CallbackList(jobs), checks

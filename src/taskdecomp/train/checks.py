@@ -10,12 +10,11 @@ Holds:
 
 from __future__ import annotations
 
-import dataclasses
 from typing import TYPE_CHECKING
 
 from taskdecomp.reward_names import REWARDS
 from taskdecomp.train.backends import BACKENDS
-from taskdecomp.train.settings import ConfigError, check_value
+from taskdecomp.train.settings import ConfigError, check_value, flag_of
 
 if TYPE_CHECKING:
     from taskdecomp.train.config import TrainConfig
@@ -30,11 +29,21 @@ MAX_UPDATE_FRAMES = 2**18
 
 
 def check_config(config: TrainConfig) -> None:
-    for item in dataclasses.fields(config):
-        check_value(item.name, str(item.type), getattr(config, item.name), item.metadata["range"])
-    if config.seed + config.procs - 1 > 2**32 - 1:
+    from taskdecomp.reward.errors import RewardError
+
+    for setting in config.settings():
+        value = getattr(config, setting.name)
+        if setting.check is None:
+            check_value(setting.name, setting.kind, value, setting.rule)
+            continue
+        try:  # a reward add-on's own check, the one make_reward_env makes
+            setting.check(setting.name, value)
+        except RewardError as error:  # 'navigation must be ...': the flag after the name
+            rest = str(error).removeprefix(setting.name)
+            raise ConfigError(f"{setting.name} ({flag_of(setting.name)}){rest}") from None
+    if config.seed + config.n_envs - 1 > 2**32 - 1:
         raise ConfigError(
-            f"seed (--seed) {config.seed} + procs {config.procs} - 1 passes 2**32 - 1, "
+            f"seed (--seed) {config.seed} + n_envs {config.n_envs} - 1 passes 2**32 - 1, "
             "the largest seed NumPy takes; choose a smaller seed"
         )
     if config.reward not in REWARDS:
@@ -66,7 +75,7 @@ def check_config(config: TrainConfig) -> None:
             )
     if config.frames_per_update < 2:
         raise ConfigError(
-            f"an update of procs x frames_per_proc = {config.frames_per_update} frame is "
+            f"an update of n_envs x n_steps = {config.frames_per_update} frame is "
             "too few for PPO; use at least 2"
         )
     check_update_frames(config)
@@ -76,18 +85,17 @@ def check_config(config: TrainConfig) -> None:
             "frames of an update"
         )
     if config.algorithm == "recurrent-ppo" and (
-        config.frames_per_proc % config.recurrence or config.batch_size % config.recurrence
+        config.n_steps % config.recurrence or config.batch_size % config.recurrence
     ):
         raise ConfigError(
-            f"recurrence {config.recurrence} must divide frames_per_proc "
-            f"({config.frames_per_proc}) and batch_size ({config.batch_size}): "
+            f"recurrence {config.recurrence} must divide n_steps "
+            f"({config.n_steps}) and batch_size ({config.batch_size}): "
             "recurrent-ppo trains on chunks of that many steps"
         )
     from taskdecomp.train.guard import check_after_solve
 
     check_after_solve(config)
     from taskdecomp.reward.addons import check_needs
-    from taskdecomp.reward.wrapper import RewardError
 
     try:  # the values by the fields' ranges above; here what goes together
         check_needs(config.addon_values())
@@ -110,12 +118,12 @@ def check_config(config: TrainConfig) -> None:
 def check_update_frames(config: TrainConfig) -> None:
     """An update's frames fit in memory, and the frames are a whole number of updates (PPO
     trains whole updates: 2,048 frames at 32 x 128 a update would train 4,096)."""
-    per, size = config.frames_per_update, f"procs {config.procs} x frames_per_proc "
-    size += f"{config.frames_per_proc} = {config.frames_per_update:,} frames"
+    per, size = config.frames_per_update, f"n_envs {config.n_envs} x n_steps "
+    size += f"{config.n_steps} = {config.frames_per_update:,} frames"
     if per > MAX_UPDATE_FRAMES:
         raise ConfigError(
             f"an update of {size} is more than the {MAX_UPDATE_FRAMES:,} one update "
-            "may gather; lower --procs or --frames-per-proc"
+            "may gather; lower --n-envs or --n-steps"
         )
     if config.frames % per:
         low, high = config.frames // per * per, (config.frames // per + 1) * per

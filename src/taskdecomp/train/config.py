@@ -1,13 +1,19 @@
 """A training run's settings: a preset (:mod:`taskdecomp.train.presets`) and settings over it.
 
 Holds:
-    TrainConfig -- every setting of one run, each described in a line (the --help), its
-        field defaults the base (the paper's Table A2 with rl-starter-files' defaults) that
-        presets are written over. ``TrainConfig(**settings)`` is the recommended preset with
-        ``settings`` over it, ``TrainConfig(preset="paper", ...)`` the paper's. A run is
-        identified by ``identity()``: its preset, the settings it gives over it (resolved:
-        the shield the reward takes) and a digest of the scene file; ``run_name`` is
+    TrainConfig -- every setting of one run: its core (the problem and PPO, a field each in
+        Stable-Baselines3's words, described in a line: the --help), and the settings its
+        components register (the reward's add-ons, :mod:`taskdecomp.reward.addons`; what acts
+        once solved and how a run is carried out, :mod:`taskdecomp.train.components`; the
+        research variants, :mod:`taskdecomp.train.variants`), each a flag, a grid key and a
+        config.json key like a field. The defaults are the base (the paper's Table A2 with
+        rl-starter-files' defaults, every component off) that presets are written over.
+        ``TrainConfig(**settings)`` is the recommended preset with ``settings`` over it,
+        ``TrainConfig(preset="paper", ...)`` the paper's. A run is identified by
+        ``identity()``: its preset, the settings it gives over it (resolved: the shield the
+        reward takes) and a digest of the scene file; ``run_name`` is
         ``scene__label__seedN__<hash of the identity>``, at most 48 characters.
+    SB3_ARGUMENTS -- the core settings handed to SB3's PPO under their own names.
     ALGORITHMS -- the backends' names (:mod:`taskdecomp.train.backends`).
     OPTIMAL_MEASURES -- what a near-optimal stop bounds: the longest greedy episode, or the mean.
 """
@@ -20,10 +26,12 @@ import hashlib
 import json
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from taskdecomp.files import safe_slug
+from taskdecomp.reward.addons import ADDONS, KINDS, AddOn
 from taskdecomp.reward_names import REWARDS
+from taskdecomp.train import components, variants  # noqa: F401  (they register settings)
 from taskdecomp.train.checks import ALGORITHMS, OPTIMAL_MEASURES
 from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS, SCHEMA, resolve_settings
 from taskdecomp.train.run_names import (
@@ -34,31 +42,42 @@ from taskdecomp.train.run_names import (
     task_label,
 )
 from taskdecomp.train.settings import (
-    NONNEGATIVE,
-    POSITIVE,
+    RENAMED,
     SEEDS,
+    SETTINGS,
     ConfigError,
     Range,
+    Setting,
     _doc,
     check_value,
+    current_names,
     read_run_config,
 )
 
 __all__ = [
     "ALGORITHMS",
     "OPTIMAL_MEASURES",
+    "SB3_ARGUMENTS",
     "ConfigError",
     "Range",
+    "Setting",
     "TrainConfig",
     "check_value",
     "read_run_config",
 ]
 
+#: the core settings SB3's PPO takes under the same names
+SB3_ARGUMENTS = ("learning_rate", "n_steps", "batch_size", "n_epochs", "gamma", "gae_lambda",
+                 "clip_range", "ent_coef", "vf_coef", "max_grad_norm")  # fmt: skip
+#: a setting's name now -> the name a run's identity spells it by (its first)
+_FIRST_NAME = {now: first for first, now in RENAMED.items()}
 
-@dataclass(frozen=True, init=False)
+
+@dataclass(frozen=True, init=False, eq=False)
 class TrainConfig:
-    """One training run: a preset and settings over it (the field defaults: Table A2, the
-    rest rl-starter-files' defaults)."""
+    """One training run: a preset and settings over it. The fields are the core (the
+    problem and PPO; Table A2, the rest rl-starter-files' defaults); the components' settings
+    (:meth:`settings`) are attributes alike."""
 
     preset: str = _doc(
         "the named settings the others go over (presets: "
@@ -86,164 +105,81 @@ class TrainConfig:
         "optimal (A*, proven shortest) or q-learning (Table A1's, the paper's) for the sub-tasks",
         default="optimal",
     )
-    frames: int = _doc("frames to train (Table A2: 614,400)", Range(1, 10**10), default=614_400)
+    frames: int = _doc(
+        "frames to train: SB3's total_timesteps (Table A2: 614,400)", Range(1, 10**10),
+        default=614_400,
+    )  # fmt: skip
     algorithm: str = _doc(
         "recurrent-ppo (PPO + LSTM, truncated BPTT over recurrence steps, as torch-ac), "
         "recurrent-ppo-segment (sb3-contrib's RecurrentPPO: whole rollout segments; the "
         "published studies') or ppo (no memory)",
         default="recurrent-ppo",
     )
-    rollout_workers: int = _doc(
-        "processes collecting the rollouts of recurrent-ppo, each stepping a group of the envs "
-        "with a copy of the policy (1: all in this one; a run's log depends on the number)",
-        Range(1, 64),
-        default=1,
-    )
     recurrence: int = _doc(
         "steps of backpropagation through time of recurrent-ppo (torch-ac's, the paper's: 8); "
-        "divides frames_per_proc and batch_size",
+        "divides n_steps and batch_size",
         Range(1, 10**6),
         default=8,
     )
-    observe_subtask: bool = _doc("add the sub-task index to the observation", default=False)
-    observe_target: bool = _doc("add where the sub-task's target is (ours)", default=False)
-    observe_kind: bool = _doc(
-        "add the sub-task's verb and whether its target is ahead (ours)", default=False
-    )
-    observe_route: bool = _doc("add the moves toward the sub-task's target (ours)", default=False)
-    route_drops: bool = _doc(
-        "observe_route also routes a drop, into the next sub-task's target's room (ours)",
-        default=False,
-    )
-    keep_paths: bool = _doc(
-        "the shield also blocks a drop that cuts the agent off from a cell (ours)", default=False
-    )
-    plan_starts: float = _doc(
-        "part of the episodes started along the plan (ours)", Range(0, 1), default=0.0
-    )
-    navigation: bool = _doc(
-        "add the navigation potential (distance to the sub-task's target; ours)", default=False
-    )
-    idle_penalty: float = _doc(
-        "subtract this for a step that changes nothing (a wall bump, a blocked manipulation; ours)",
-        NONNEGATIVE,
-        default=0.0,
-    )
-    procs: int = _doc("parallel environments (Table A2: 16)", Range(1, 1024), default=16)
-    frames_per_proc: int = _doc(
+    n_envs: int = _doc("parallel environments (Table A2: 16)", Range(1, 1024), default=16)
+    n_steps: int = _doc(
         "frames per environment per update (Table A2: 128)", Range(1, 2**16), default=128
     )
     learning_rate: float = _doc("Adam's learning rate", Range(0, 1, low_open=True), default=0.001)
-    anneal_lr: bool = _doc(
-        "anneal the learning rate linearly to 0 over the frames (PPO's recipe; Table A2: constant)",
-        default=False,
-    )
-    solved_learning_rate: float | None = _doc(
-        "Adam's learning rate once success has held for solved_hold's or stop_when_solved's "
-        "updates, for a run trained on past the hold (ours; default: learning_rate throughout)",
-        Range(0, 1, low_open=True),
-        default=None,
-    )
-    solved_hold: int = _doc(
-        "updates success >= 0.9 holds before solved_learning_rate or solved_guard takes over "
-        "in a run trained to its frames (0: stop_when_solved's, with stop_when_optimal to "
-        "train on past it)",
-        NONNEGATIVE,
-        default=0,
-    )
-    solved_guard: float = _doc(
-        "after solved_hold, undo an update whose next rollout has this factor more frames per "
-        "ended episode than the last 10 rollouts that passed, or success under 0.9 (ours; 0: "
-        "never)",
-        NONNEGATIVE,
-        default=0.0,
-    )
-    guard_forget: bool = _doc(
-        "when the solved guard puts a policy back, clear the LSTM's memory of the episodes "
-        "in progress, written by the policy undone (ours)",
-        default=False,
-    )
-    discount: float = _doc("gamma", Range(0, 1, low_open=True), default=0.99)
+    gamma: float = _doc("the discount", Range(0, 1, low_open=True), default=0.99)
     gae_lambda: float = _doc("GAE's lambda", Range(0, 1), default=0.95)
-    entropy_coef: float = _doc("entropy bonus", Range(0, 10), default=0.01)
-    value_loss_coef: float = _doc("value loss weight", Range(0, 100), default=0.5)
+    ent_coef: float = _doc("the entropy bonus", Range(0, 10), default=0.01)
+    vf_coef: float = _doc("the value loss's weight", Range(0, 100), default=0.5)
     max_grad_norm: float = _doc("gradient clipping", Range(0, None, low_open=True), default=0.5)
-    clip_eps: float = _doc("PPO's clip range", Range(0, 1, True, True), default=0.2)
-    target_kl: float | None = _doc(
-        "end an update's epochs once the KL to the old policy passes 1.5x this (SB3's; "
-        "default: none, as Table A2)",
-        Range(0, None, low_open=True),
-        default=None,
-    )
-    epochs: int = _doc("PPO epochs per update", Range(1, 1000), default=4)
+    clip_range: float = _doc("PPO's clip range", Range(0, 1, True, True), default=0.2)
+    n_epochs: int = _doc("PPO epochs per update", Range(1, 1000), default=4)
     batch_size: int = _doc("minibatch size in frames (2 or more)", Range(2, None), default=256)
     adam_eps: float = _doc("Adam's epsilon", Range(0, 1, True), default=1e-8)
-    memory_size: int = _doc("LSTM hidden units (rl-starter-files: 64)", Range(1, 4096), default=64)
-    separate_critic: bool = _doc(
-        "the critic its own convolutions and LSTM, trained by the value loss (ours; by "
-        "default the critic is a head on the policy's LSTM, its gradient stopped there)",
-        default=False,
+    lstm_hidden_size: int = _doc(
+        "LSTM hidden units (rl-starter-files: 64)", Range(1, 4096), default=64
     )
     max_steps: int = _doc(
         "episode limit in steps (the seed code's 1000)", Range(1, 10**7), default=1000
     )
-    save_interval: int = _doc("updates between checkpoints (Table A2: 10)", POSITIVE, default=10)
-    stop_when_solved: int = _doc(
-        "stop after success >= 0.9 held this many updates (0: never)", NONNEGATIVE, default=0
-    )
-    stop_when_optimal: float = _doc(
-        "stop only at a greedy check that succeeds from every start within this factor of "
-        "verify's optimum (and after stop_when_solved's hold, if set); needs eval_interval "
-        "(0: no such rule)",
-        NONNEGATIVE,
-        default=0.0,
-    )
-    optimal_measure: str = _doc(
-        "what stop_when_optimal bounds: longest (every start within the factor) or mean (the "
-        "mean over the starts, as the table's greedy length / optimum)",
-        default="longest",
-    )
-    verify_budget: int = _doc(
-        "states per start direction verify's search may take before training (past it the "
-        "run trains anyway, saying so, unless strict_verify)",
-        Range(1, 10**8),
-        default=200_000,
-    )
-    strict_verify: bool = _doc(
-        "refuse to train when verify cannot prove a solution within verify_budget",
-        default=False,
-    )
-    torch_threads: int = _doc("torch CPU threads (0: torch's default)", Range(0, 256), default=1)
-    update_threads: int = _doc(
-        "torch CPU threads of recurrent-ppo's update alone (0: torch_threads)",
-        Range(0, 256),
-        default=0,
-    )
-    eval_interval: int = _doc(
-        "updates between greedy checks from every start direction during training, kept in "
-        "eval.csv; the best policy is saved as best_model.zip (0: none)",
-        NONNEGATIVE,
-        default=0,
-    )
-    eval_episodes: int = _doc(
-        "episodes of each evaluation (greedy, sampled) after training", Range(0, 10**5), default=20
-    )
-    keep_best: bool = _doc(
-        "the run's policy (model.zip) is the best of its greedy checks if one succeeded from "
-        "some start, the last update's last_model.zip (ours; needs eval_interval; default: "
-        "the last update's)",
-        default=False,
-    )
+
+    if TYPE_CHECKING:  # the components' settings (settings()), set by __init__
+
+        def __getattr__(self, name: str) -> Any: ...
+
+    @classmethod
+    def settings(cls) -> tuple[Setting, ...]:
+        """Every setting in order: the core's fields, the reward's add-ons by kind, the
+        trainer's components', then the research variants."""
+        return _settings(cls, tuple(ADDONS.values()), tuple(SETTINGS.values()))  # type: ignore[arg-type]
 
     def __init__(self, preset: str = DEFAULT_PRESET, **settings: Any) -> None:
-        name, values = resolve_settings(_base(type(self)), preset, settings)  # type: ignore[arg-type]
+        name, values = resolve_settings(_base(type(self)), preset, settings)
         object.__setattr__(self, "preset", name)
         for key, value in values.items():
             object.__setattr__(self, key, value)
 
+    def __eq__(self, other: object) -> bool:
+        return (
+            isinstance(other, TrainConfig)
+            and type(other) is type(self)
+            and (self.to_dict() == other.to_dict())
+        )
+
+    def __hash__(self) -> int:
+        return hash(json.dumps(self.to_dict(), sort_keys=True))
+
+    def __repr__(self) -> str:
+        overrides = ", ".join(f"{k}={v!r}" for k, v in self.overrides().items())
+        return f"TrainConfig(preset={self.preset!r}{', ' if overrides else ''}{overrides})"
+
+    def replace(self, **changes: Any) -> TrainConfig:
+        """This config with ``changes`` over it (the preset's rules for what it leaves out
+        do not apply again: every other setting is given)."""
+        return type(self)(**{**self.to_dict(), **changes})
+
     @property
     def frames_per_update(self) -> int:
-        return self.procs * self.frames_per_proc
+        return self.n_envs * self.n_steps
 
     @property
     def shield_on(self) -> bool:
@@ -275,8 +211,6 @@ class TrainConfig:
 
     def addon_values(self) -> dict:
         """The reward add-ons' settings (:data:`taskdecomp.reward.addons.ADDONS`) of this run."""
-        from taskdecomp.reward.addons import ADDONS
-
         return {name: getattr(self, name) for name in ADDONS}
 
     def resolved(self) -> dict:
@@ -310,10 +244,11 @@ class TrainConfig:
         text (two files of one stem, or one file edited, are different runs). Two configs
         are the same run exactly when their identities are equal; a setting added with a
         default is no override, so no published run's identity changes with it."""
+        overrides = {_FIRST_NAME.get(k, k): v for k, v in self.overrides().items()}
         return {
             "schema": SCHEMA,
             "preset": self.preset,
-            "overrides": self.overrides(),
+            "overrides": overrides,  # a renamed setting by its first name: the hash stays
             "scene_sha256": self.settings_identity()["scene_sha256"],
         }
 
@@ -349,14 +284,17 @@ class TrainConfig:
         return self
 
     def to_dict(self) -> dict:
-        return dataclasses.asdict(self)
+        """Every setting by name, in :meth:`settings` order (config.json's)."""
+        return {setting.name: getattr(self, setting.name) for setting in self.settings()}
 
     @classmethod
     def from_dict(cls, data: dict, where: str = "config") -> TrainConfig:
         """A config.json's settings; one written before presets (no ``preset``) is over the
         paper's, as every setting's default then was (the runs of a grid naming another
-        preset are migrated to it: :mod:`taskdecomp.experiments.migrate`)."""
-        names = {f.name for f in dataclasses.fields(cls)}
+        preset are migrated to it: :mod:`taskdecomp.experiments.migrate`). A setting under
+        an earlier name (RENAMED: ``procs``, ``discount``, ...) is read as its name now."""
+        data = current_names(data, where)
+        names = {setting.name for setting in cls.settings()}
         unknown = sorted(set(data) - names)
         if unknown:
             raise ConfigError(
@@ -367,6 +305,30 @@ class TrainConfig:
 
 
 @functools.cache
+def _settings(cls: Any, addons: tuple[AddOn, ...], others: tuple[Setting, ...]) -> tuple:
+    """TrainConfig.settings() of the registries as they are (kept: they are read at every
+    config's making)."""
+    core = [
+        Setting(f.name, str(f.type), f.default, f.metadata["help"], f.metadata["range"], "core")
+        for f in dataclasses.fields(cls)
+    ]
+    ordered = sorted(addons, key=lambda a: KINDS.index(a.kind))
+    added = [
+        Setting(
+            a.name,
+            "bool" if isinstance(a.off, bool) else "float",
+            a.off,
+            a.help,
+            group="research variant" if a.research else a.kind,
+            check=a.check,
+        )  # fmt: skip
+        for a in ordered
+    ]
+    parts = [*added, *others]
+    research = [s for s in parts if s.group == "research variant"]
+    return (*core, *(s for s in parts if s not in research), *research)
+
+
 def _base(cls: Any) -> dict[str, Any]:
-    """Every setting's field default: the base the presets are written over."""
-    return {f.name: f.default for f in dataclasses.fields(cls) if f.name != "preset"}
+    """Every setting's default: the base the presets are written over."""
+    return {s.name: s.default for s in cls.settings() if s.name != "preset"}

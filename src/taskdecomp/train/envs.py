@@ -5,7 +5,7 @@ Holds:
         takes no text space, and rl-starter-files' network reads the image alone.
     env_factory -- a thunk for a vector env: reward env (+ add-ons) -> PolicyObservation ->
         Monitor.
-    make_vec_env -- ``procs`` envs seeded ``seed, seed + 1, ...``, in one process or in
+    make_vec_env -- ``n_envs`` envs seeded ``seed, seed + 1, ...``, in one process or in
         rollout worker processes (:mod:`taskdecomp.train.workers`).
     InfoCopyVecEnv -- DummyVecEnv without the deep copy of the infos.
     vec_env_of -- env thunks -> InfoCopyVecEnv, or RolloutVecEnv for more than one worker.
@@ -23,7 +23,7 @@ from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 
 from taskdecomp.reward import make_reward_env
 from taskdecomp.train.config import TrainConfig
-from taskdecomp.train.network import VECTORS
+from taskdecomp.train.network import vector_keys
 
 __all__ = ["InfoCopyVecEnv", "PolicyObservation", "env_factory", "make_vec_env", "vec_env_of"]
 
@@ -31,14 +31,14 @@ MONITOR_KEYS = ("success", "subtasks_done")
 
 
 class PolicyObservation(gym.ObservationWrapper):
-    """{image, direction, mission[, subtask][, target][, kind][, route]} -> the same less
-    direction and mission: what the policy's network reads."""
+    """{image, direction, mission[, subtask][, vectors: target, kind, route, ...]} -> the
+    same less direction and mission: what the policy's network reads."""
 
     def __init__(self, env: gym.Env) -> None:
         super().__init__(env)
         space = env.observation_space
         assert isinstance(space, spaces.Dict)  # a scene env's observation
-        self.keys = [k for k in ("image", "subtask", *VECTORS) if k in space.spaces]
+        self.keys = [k for k in ("image", "subtask") if k in space.spaces] + vector_keys(space)
         self.observation_space = spaces.Dict({k: space[k] for k in self.keys})
 
     def observation(self, observation: dict) -> dict:
@@ -62,7 +62,7 @@ def env_factory(
             spec=problem.spec,
             reward=config.reward,
             shield=config.shield,
-            gamma=config.discount,
+            gamma=config.gamma,
             subtasks=problem.subtasks,
             max_steps=config.max_steps,
             **addons,
@@ -75,9 +75,9 @@ def env_factory(
 
 
 def make_vec_env(config: TrainConfig, problem) -> VecEnv:
-    """``config.procs`` envs seeded ``seed, seed + 1, ...``, in this process or in
+    """``config.n_envs`` envs seeded ``seed, seed + 1, ...``, in this process or in
     ``config.rollout_workers`` worker processes."""
-    fns = [env_factory(config, problem) for _ in range(config.procs)]
+    fns = [env_factory(config, problem) for _ in range(config.n_envs)]
     vec_env = vec_env_of(fns, config.rollout_workers)
     vec_env.seed(config.seed)
     return vec_env

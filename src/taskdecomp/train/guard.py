@@ -4,7 +4,9 @@ Holds:
     Guard -- the guard's state (the frames per episode of the last rollouts that passed,
         the policies of the last rollouts that passed with their optimizer states, the
         updates undone), kept in the run's checkpoints.
-    guard_hold -- the updates success must hold 0.9 before the guard takes over.
+    Holds -- the hold rule, in one place: after how many updates of success >= 0.9 a run
+        stops, a near-optimal check may stop it, and the solved settings (the learning rate
+        once solved, the guard) take over.
     GuardRule -- the guard's own settings (factor, hold, frames per update, patience).
     judge -- after a rollout: arm the guard, keep the policy that passed, or put an earlier
         one back and say that this rollout is not to be trained on.
@@ -42,7 +44,7 @@ from dataclasses import dataclass, field
 from taskdecomp.train.config import ConfigError
 from taskdecomp.train.metrics import SOLVED, solved_for
 
-__all__ = ["DELAY", "WINDOW", "Guard", "GuardRule", "check_after_solve", "guard_hold", "judge"]
+__all__ = ["DELAY", "WINDOW", "Guard", "GuardRule", "Holds", "check_after_solve", "judge"]
 
 #: how many of the last rollouts that passed the yardstick's median is taken over
 WINDOW = 10
@@ -66,10 +68,32 @@ class Guard:
     released: list[int] = field(default_factory=list)
 
 
-def guard_hold(config) -> int:
-    """The hold after which the guard acts: solved_hold, else stop_when_solved's in a run
-    trained on past it (stop_when_optimal); 0: the run never trains past a hold."""
-    return config.solved_hold or (config.stop_when_solved if config.stop_when_optimal else 0)
+@dataclass(frozen=True)
+class Holds:
+    """A run's holds, each in updates of success >= 0.9 (0: none).
+
+    Attributes:
+        stop: the stop once success has held (stop_when_solved; none with a near-optimal
+            stop, which stops at a check instead).
+        check: the hold a near-optimal check must follow to stop the run (stop_when_solved).
+        after: the hold after which the learning rate once solved and the guard act:
+            solved_hold, else stop_when_solved's in a run trained on past it
+            (stop_when_optimal); 0: the run never trains past a hold.
+    """
+
+    stop: int
+    check: int
+    after: int
+
+    @classmethod
+    def of(cls, config) -> Holds:
+        optimal = bool(config.stop_when_optimal)
+        solved = config.stop_when_solved
+        return cls(
+            stop=0 if optimal else solved,
+            check=solved,
+            after=config.solved_hold or (solved if optimal else 0),
+        )
 
 
 @dataclass(frozen=True)
@@ -85,13 +109,13 @@ class GuardRule:
 
     @classmethod
     def of(cls, config) -> GuardRule:
-        """A run's rule: solved_guard, guard_hold, and as many rollouts as the longest
-        episode spans."""
+        """A run's rule: solved_guard, the hold after which it acts (Holds.after), and as
+        many rollouts as the longest episode spans."""
         return cls(
             factor=config.solved_guard,
-            hold=guard_hold(config),
+            hold=Holds.of(config).after,
             frames=config.frames_per_update,
-            patience=math.ceil(config.max_steps / config.frames_per_proc),
+            patience=math.ceil(config.max_steps / config.n_steps),
         )
 
 
@@ -141,7 +165,7 @@ def judge(guard: Guard, rows: list[dict], rule: GuardRule, policy) -> bool:
 def check_after_solve(config) -> None:
     """Raise ConfigError for solved_learning_rate, solved_hold or solved_guard set so that
     they could not act, saying what to set."""
-    hold = guard_hold(config)
+    hold = Holds.of(config).after
     rate, guard = config.solved_learning_rate, config.solved_guard
     if rate is not None and (rate <= 0 or not hold or config.anneal_lr):
         raise ConfigError(

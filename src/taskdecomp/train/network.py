@@ -3,8 +3,9 @@
 Holds:
     MiniGridCNN -- three small convolutions over MiniGrid's 7x7x3 view (16, 32, 64 channels,
         2x2 kernels, a 2x2 max-pool after the first), 64 features; with the sub-task index in
-        the observation, its one-hot code is appended, and the observed vectors (the
-        target, the kind, the route) after it.
+        the observation, its one-hot code is appended, and the observed vectors after it.
+    vector_keys -- the vectors of an observation (its Box keys but the image), in the order
+        the features append them.
     policy_kwargs -- the rest of that network for SB3's policies: an LSTM of 64 units, the
         critic's head reading it with the gradient stopped (or, separate, the critic's own
         convolutions and LSTM), and 64-unit tanh heads.
@@ -22,11 +23,18 @@ from gymnasium import spaces
 from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
 from torch import nn
 
-__all__ = ["VECTORS", "MiniGridCNN", "policy_kwargs"]
+__all__ = ["VECTORS", "MiniGridCNN", "policy_kwargs", "vector_keys"]
 
-#: the observed vectors the features append, in order: the target's compass, the sub-task's
-#: kind, the route (observations/plan.py)
+#: the vectors of the published runs' observations, in the order their networks read them:
+#: the target's compass, the sub-task's kind, the route (observations/plan.py)
 VECTORS = ("target", "kind", "route")
+
+
+def vector_keys(space: spaces.Dict) -> list[str]:
+    """The Box keys of ``space`` but the image: VECTORS' in their order, then any other in
+    the order of their names (an observation added later is read with no change here)."""
+    boxes = {k for k, v in space.spaces.items() if isinstance(v, spaces.Box) and k != "image"}
+    return [k for k in VECTORS if k in boxes] + sorted(boxes - set(VECTORS))
 
 
 class MiniGridCNN(BaseFeaturesExtractor):
@@ -39,10 +47,7 @@ class MiniGridCNN(BaseFeaturesExtractor):
         embedding = ((height - 1) // 2 - 2) * ((width - 1) // 2 - 2) * 64
         subtask = observation_space.spaces.get("subtask")
         extra = int(subtask.n) if isinstance(subtask, spaces.Discrete) else 0
-        # the observed vectors, in this order (a run's network depends on it)
-        self.vectors = [
-            key for key in VECTORS if isinstance(observation_space.spaces.get(key), spaces.Box)
-        ]
+        self.vectors = vector_keys(observation_space)  # in order: a run's network depends on it
         sizes = sum(math.prod(observation_space[key].shape or ()) for key in self.vectors)
         super().__init__(observation_space, features_dim=embedding + extra + sizes)
         self.image_conv = nn.Sequential(
@@ -66,12 +71,10 @@ class MiniGridCNN(BaseFeaturesExtractor):
         return features
 
 
-def policy_kwargs(
-    memory_size: int, adam_eps: float, recurrent: bool, separate: bool = False
-) -> dict:
+def policy_kwargs(lstm_hidden_size: int, adam_eps: float, recurrent: bool) -> dict:
     """SB3's policy arguments. The LSTM is the actor's, and sb3-contrib stops the value
     loss's gradient where the critic's head reads it, so the value loss trains only that
-    head; ``separate``: the critic has convolutions and an LSTM of its own, which it trains."""
+    head (the separate critic, a research variant, is :mod:`taskdecomp.train.variants`)."""
     kwargs = {
         "features_extractor_class": MiniGridCNN,
         "normalize_images": False,
@@ -81,10 +84,6 @@ def policy_kwargs(
         # numbers as one parameter at a time (a training log was checked equal)
         "optimizer_kwargs": {"eps": adam_eps, "foreach": True},
     }
-    if separate:
-        kwargs["share_features_extractor"] = False
     if recurrent:
-        kwargs.update(
-            lstm_hidden_size=memory_size, shared_lstm=not separate, enable_critic_lstm=separate
-        )
+        kwargs.update(lstm_hidden_size=lstm_hidden_size, shared_lstm=True, enable_critic_lstm=False)
     return kwargs

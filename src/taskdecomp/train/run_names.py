@@ -14,6 +14,7 @@ from __future__ import annotations
 import hashlib
 from typing import TYPE_CHECKING
 
+from taskdecomp.reward.addons import ADDONS, addon_label
 from taskdecomp.reward_names import REWARDS
 
 if TYPE_CHECKING:
@@ -22,15 +23,9 @@ if TYPE_CHECKING:
 __all__ = ["MAX_RUN_NAME", "label_parts", "reward_label", "run_label", "task_label"]
 
 MAX_RUN_NAME = 48
-#: a setting's short name in a run label; another setting's is its words' initials
+#: a setting's short name in a run label (a reward add-on's is its own label); another
+#: setting's is its words' initials
 SHORT = {
-    "navigation": "nav",
-    "keep_paths": "paths",
-    "observe_kind": "kind",
-    "observe_route": "route",
-    "route_drops": "drops",
-    "observe_subtask": "subtask",
-    "observe_target": "target",
     "solved_hold": "hold",
     "solved_guard": "guard",
     "guard_forget": "forget",
@@ -39,10 +34,12 @@ SHORT = {
     "stop_when_solved": "stop",
     "stop_when_optimal": "opt",
     "frames": "f",
+    "n_envs": "envs",
+    "n_steps": "steps",
+    "n_epochs": "epochs",
+    "lstm_hidden_size": "lstm",
     "learning_rate": "lr",
     "solved_learning_rate": "slr",
-    "idle_penalty": "idle",
-    "plan_starts": "starts",
     "separate_critic": "sep",
     "anneal_lr": "anneal",
     "target_kl": "kl",
@@ -60,9 +57,32 @@ _VALUE_ALONE = {
 }
 
 
+#: the settings' order when the published runs were named (TrainConfig's fields then): a
+#: label lists its parts in it, so no published name changes; a setting not in it follows
+#: them, in TrainConfig.settings() order
+PUBLISHED_ORDER = (
+    "preset", "scene", "task", "spec", "reward", "shield", "seed", "planner", "frames",
+    "algorithm", "rollout_workers", "recurrence", "observe_subtask", "observe_target",
+    "observe_kind", "observe_route", "route_drops", "keep_paths", "plan_starts", "navigation",
+    "idle_penalty", "n_envs", "n_steps", "learning_rate", "anneal_lr", "solved_learning_rate",
+    "solved_hold", "solved_guard", "guard_forget", "gamma", "gae_lambda", "ent_coef",
+    "vf_coef", "max_grad_norm", "clip_range", "target_kl", "n_epochs", "batch_size",
+    "adam_eps", "lstm_hidden_size", "separate_critic", "max_steps", "save_interval",
+    "stop_when_solved", "stop_when_optimal", "optimal_measure", "verify_budget",
+    "strict_verify", "torch_threads", "update_threads", "eval_interval", "eval_episodes",
+    "keep_best",
+)  # fmt: skip
+_RANK = {name: rank for rank, name in enumerate(PUBLISHED_ORDER)}
+
+
 def _part(name: str, value) -> str:
     if name in _VALUE_ALONE:
         return _VALUE_ALONE[name](value)
+    if name in ADDONS:  # the add-on's own label: '-nav', 'nonav', '-idle0.1'
+        addon = ADDONS[name]
+        if isinstance(addon.off, bool):
+            return addon.label(True).lstrip("-") if value else "no" + addon.label(True).lstrip("-")
+        return addon.label(value).lstrip("-")
     short = SHORT.get(name) or "".join(word[0] for word in name.split("_"))
     if isinstance(value, bool):
         return short if value else f"no{short}"
@@ -72,14 +92,15 @@ def _part(name: str, value) -> str:
 
 
 def label_parts(preset: str, overrides: dict) -> list[str]:
-    """The preset, then a part per override in the order of the settings, the reward and
-    the algorithm by their names ('paper', 'q', 'segment', 'stop50')."""
+    """The preset, then a part per override in PUBLISHED_ORDER, the reward and the
+    algorithm by their names ('paper', 'q', 'segment', 'stop50')."""
     reward = overrides.get("reward")
+    names = sorted(overrides, key=lambda name: _RANK.get(name, len(_RANK)))  # stable: then as given
     parts = [
-        _part(name, value)
-        for name, value in overrides.items()
+        _part(name, overrides[name])
+        for name in names
         if name not in _IN_NAME
-        and not (name == "shield" and reward is not None and value == REWARDS[reward])
+        and not (name == "shield" and reward is not None and overrides[name] == REWARDS[reward])
     ]
     return [preset, *parts]
 
@@ -103,8 +124,6 @@ def reward_label(config: TrainConfig) -> str:
     label = config.reward
     if config.shield is not None and config.shield != REWARDS[config.reward]:
         label += "-shield" if config.shield else "-noshield"
-    from taskdecomp.reward.addons import addon_label
-
     label += addon_label(config.addon_values())
     if config.algorithm != "recurrent-ppo":
         label += (

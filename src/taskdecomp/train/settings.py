@@ -2,6 +2,12 @@
 
 Holds:
     Range -- the values a number may take.
+    Setting -- one setting outside TrainConfig's core: its name (flag, grid key, config.json
+        key), type, default (the component off), help line, range and group.
+    register_setting, SETTINGS -- the components' settings by name (their own modules
+        register them: :mod:`taskdecomp.train.components`, :mod:`taskdecomp.train.variants`).
+    RENAMED -- a setting's earlier name -> its name now: config.json and grid files written
+        with the earlier one still load, and a run's identity spells it the earlier way.
     ConfigError -- a training setting out of range or unknown.
     check_value -- a value against a field's type and range; the message names the flag.
     SEEDS, POSITIVE, NONNEGATIVE -- common ranges.
@@ -12,9 +18,10 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from taskdecomp.errors import TaskdecompError
 
@@ -24,11 +31,17 @@ if TYPE_CHECKING:
 __all__ = [
     "NONNEGATIVE",
     "POSITIVE",
+    "RENAMED",
     "SEEDS",
+    "SETTINGS",
     "ConfigError",
     "Range",
+    "Setting",
     "check_value",
+    "current_names",
+    "flag_of",
     "read_run_config",
+    "register_setting",
 ]
 
 
@@ -71,11 +84,72 @@ def _doc(text: str, rule: Range | None = None, **kwargs):
     return field(metadata={"help": text, "range": rule}, **kwargs)
 
 
+@dataclass(frozen=True)
+class Setting:
+    """A setting of a component: a key of TrainConfig beside the core's fields.
+
+    Attributes:
+        name: the flag (``--name-with-dashes``), the grid files' and config.json's key.
+        kind: its type as a field's is written: 'bool', 'int', 'float', 'float | None', 'str'.
+        default: the value that leaves the component out (every preset over it says its own).
+        help: its line of ``train --help``.
+        rule: the range of a number (None: any of its type).
+        group: the heading it is listed under ('after solve', 'run', 'research variant', ...).
+        check: ``check(name, value)`` -> the value or an error naming what is allowed, in
+            place of kind and rule (a reward add-on's own check; None: by kind and rule).
+    """
+
+    name: str
+    kind: str
+    default: Any
+    help: str
+    rule: Range | None = None
+    group: str = "run"
+    check: Callable[[str, Any], Any] | None = None
+
+
+#: the components' settings by name, in the order they were registered
+SETTINGS: dict[str, Setting] = {}
+
+
+def register_setting(*settings: Setting) -> None:
+    """Add settings to TrainConfig (a flag, a grid key, a config.json key each)."""
+    for setting in settings:
+        if setting.name in SETTINGS:
+            raise ConfigError(f"a setting called '{setting.name}' is already registered")
+        SETTINGS[setting.name] = setting
+
+
+#: a setting's earlier name -> its name now (torch-ac's, the paper's, -> Stable-Baselines3's)
+RENAMED = {
+    "procs": "n_envs",
+    "frames_per_proc": "n_steps",
+    "discount": "gamma",
+    "entropy_coef": "ent_coef",
+    "value_loss_coef": "vf_coef",
+    "clip_eps": "clip_range",
+    "epochs": "n_epochs",
+    "memory_size": "lstm_hidden_size",
+}
+
+
+def current_names(data: Mapping[str, Any], where: str) -> dict[str, Any]:
+    """``data`` with each setting of an earlier name under its name now, or ConfigError
+    for a setting given under both."""
+    renamed = {}
+    for key, value in data.items():
+        name = RENAMED.get(key, key)
+        if name in renamed:
+            earlier = next(k for k in data if k != name and RENAMED.get(k) == name)
+            raise ConfigError(f"{where}: {earlier} is the earlier name of {name}; give one of them")
+        renamed[name] = value
+    return renamed
+
+
 def check_value(name: str, kind: str, value, rule: Range | None, where: str = "") -> None:
     """Raise ConfigError unless ``value`` is of ``kind`` (a field's type: 'int', 'float |
     None', ...) and within ``rule``; the message names the field and its flag."""
-    flag = "--" + name.replace("_", "-")
-    label = f"{where}{name} ({flag})"
+    label = f"{where}{name} ({flag_of(name)})"
     base, optional = kind.split(" | ")[0], kind.endswith("| None")
     if value is None:
         if optional:
@@ -93,6 +167,11 @@ def check_value(name: str, kind: str, value, rule: Range | None, where: str = ""
         raise ConfigError(f"{label} must be a finite number, got {value!r}")
     if rule is not None and base in ("int", "float") and not rule.admits(value):
         raise ConfigError(f"{label} must be {rule}, got {value!r}")
+
+
+def flag_of(name: str) -> str:
+    """A setting's command-line flag ('--n-envs')."""
+    return "--" + name.replace("_", "-")
 
 
 def read_run_config(run_dir: str | Path) -> TrainConfig:

@@ -34,7 +34,7 @@ from taskdecomp.files import RunLock, named, write_atomically, write_json
 from taskdecomp.train.backends import backend_of
 from taskdecomp.train.callbacks import EVAL_COLUMNS, RunState, callbacks_for
 from taskdecomp.train.checkpoint import read_pointer, restore, truncate_log
-from taskdecomp.train.config import TrainConfig, read_run_config
+from taskdecomp.train.config import SB3_ARGUMENTS, TrainConfig, read_run_config
 from taskdecomp.train.envs import make_vec_env
 from taskdecomp.train.evaluation import GreedyCheck, evaluate
 from taskdecomp.train.metrics import LOG_COLUMNS, frames_to_solve, solved_for
@@ -163,34 +163,20 @@ def _locked(run_dir: Path, wait: float = 2.0) -> RunLock:
 
 
 def _hyperparameters(config: TrainConfig) -> dict:
-    from stable_baselines3.common.utils import LinearSchedule
-
     from taskdecomp.train.network import policy_kwargs
+    from taskdecomp.train.variants import apply_variants
 
-    return {
-        # SB3's progress runs over config.frames across resumes (reset_num_timesteps=False)
-        "learning_rate": LinearSchedule(config.learning_rate, 0.0, 1.0)
-        if config.anneal_lr
-        else config.learning_rate,
-        "n_steps": config.frames_per_proc,
-        "batch_size": config.batch_size,
-        "n_epochs": config.epochs,
-        "gamma": config.discount,
-        "gae_lambda": config.gae_lambda,
-        "clip_range": config.clip_eps,
-        "target_kl": config.target_kl,
-        "ent_coef": config.entropy_coef,
-        "vf_coef": config.value_loss_coef,
-        "max_grad_norm": config.max_grad_norm,
-        "policy_kwargs": policy_kwargs(
-            config.memory_size,
-            config.adam_eps,
-            recurrent=backend_of(config).recurrent,
-            separate=config.separate_critic,
-        ),
-        "seed": config.seed,
-        "device": "cpu",
-    }
+    recurrent = backend_of(config).recurrent
+    return apply_variants(
+        config,
+        {
+            **{name: getattr(config, name) for name in SB3_ARGUMENTS},  # SB3's own names
+            "policy_kwargs": policy_kwargs(config.lstm_hidden_size, config.adam_eps, recurrent),
+            "seed": config.seed,
+            "device": "cpu",
+        },
+        recurrent,
+    )
 
 
 def _new_model(config: TrainConfig, problem):

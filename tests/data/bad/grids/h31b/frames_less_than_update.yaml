@@ -1,2 +1,2 @@
 scenes: [medium]
-settings: {frames: 2048, procs: 32}
+settings: {frames: 2048, n_envs: 32}

@@ -1,2 +1,2 @@
 scenes: [medium]
-settings: {frames_per_proc: 1000000}
+settings: {n_steps: 1000000}

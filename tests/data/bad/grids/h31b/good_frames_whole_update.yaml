@@ -1,2 +1,2 @@
 scenes: [medium]
-settings: {frames: 4096, procs: 32}
+settings: {frames: 4096, n_envs: 32}
