@@ -3,7 +3,7 @@
 Holds:
     add_task_arguments, tasks_from -- SCENE [TEXT] or --object/--support/--room -> tasks.
     read_command -- a command in words -> its Reading, printed, near misses confirmed.
-    add_config_arguments, config_from -- one flag per TrainConfig field, and back.
+    add_config_arguments, config_from -- one flag per TrainConfig setting, and back.
     add_backend_arguments -- where a grid's runs go (local workers or Ray).
     bounded_int, bounded_float, SEED -- argparse types for numbers in a range.
     output_file, output_folder, reads_of -- output paths checked before any work starts.

@@ -1,4 +1,4 @@
-"""The ``train`` command: one run, its flags one per TrainConfig field."""
+"""The ``train`` command: one run, its flags one per TrainConfig setting."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """Experiments as data: sweep axes over any training setting, variants, shared settings.
 
 Holds:
-    Grid -- ``axes`` (a TrainConfig field -> the values to sweep, crossed), ``variants``
+    Grid -- ``axes`` (a TrainConfig setting -> the values to sweep, crossed), ``variants``
         (setting overrides, each crossed with the axes) and ``settings`` (shared by all).
     load_grid -- a YAML grid file, checked field by field.
     bundled_grids -- the grid files that ship with taskdecomp (``experiments/grids``): the
