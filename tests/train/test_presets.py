@@ -135,6 +135,11 @@ def test_the_core_is_at_most_25_settings_in_sb3s_words_and_earlier_names_still_l
                                               "batch_size": 64}  # fmt: skip
     assert config.overrides() == {"n_envs": 4, "n_steps": 64, "gamma": 0.9, "ent_coef": 0.02,
                                   "batch_size": 64}  # fmt: skip
+    # and its label too: a run trained before the rename (--procs 2 --frames-per-proc 64
+    # --discount 0.95) is found under the folder it was given then
+    before = TrainConfig(scene="medium", seed=3, n_envs=2, n_steps=64, gamma=0.95, batch_size=64,
+                         frames=512, eval_interval=0, eval_episodes=0, max_steps=200)  # fmt: skip
+    assert before.run_name == "medium__home-v1-p2-fpp64-d0.95__seed3__4dda93d9"
 
 
 def test_a_registered_component_setting_renames_no_published_run(monkeypatch):

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 
 from taskdecomp.reward.addons import ADDONS, addon_label
 from taskdecomp.reward_names import REWARDS
+from taskdecomp.train.settings import RENAMED
 
 if TYPE_CHECKING:
     from taskdecomp.train.config import TrainConfig
@@ -34,10 +35,6 @@ SHORT = {
     "stop_when_solved": "stop",
     "stop_when_optimal": "opt",
     "frames": "f",
-    "n_envs": "envs",
-    "n_steps": "steps",
-    "n_epochs": "epochs",
-    "lstm_hidden_size": "lstm",
     "learning_rate": "lr",
     "solved_learning_rate": "slr",
     "separate_critic": "sep",
@@ -73,6 +70,7 @@ PUBLISHED_ORDER = (
     "keep_best",
 )  # fmt: skip
 _RANK = {name: rank for rank, name in enumerate(PUBLISHED_ORDER)}
+_FIRST_NAME = {now: first for first, now in RENAMED.items()}
 
 
 def _part(name: str, value) -> str:
@@ -83,7 +81,8 @@ def _part(name: str, value) -> str:
         if isinstance(addon.off, bool):
             return addon.label(True).lstrip("-") if value else "no" + addon.label(True).lstrip("-")
         return addon.label(value).lstrip("-")
-    short = SHORT.get(name) or "".join(word[0] for word in name.split("_"))
+    # a renamed setting by its first name's initials: a run's folder keeps its name
+    short = SHORT.get(name) or "".join(word[0] for word in _FIRST_NAME.get(name, name).split("_"))
     if isinstance(value, bool):
         return short if value else f"no{short}"
     if value is None:
