@@ -66,7 +66,7 @@ def training_options() -> str:
              "Every setting of `TrainConfig`, generated from the settings' declarations: the",
              "core's fields (`train/config.py`), the reward add-ons (`reward/addons.py`), the",
              "trainer's components (`train/components.py`) and the research variants",
-             "(`reward/variants.py`, `train/variants.py`). Each is a flag of `taskdecomp train`",
+             "(`reward/research.py`, `train/research.py`). Each is a flag of `taskdecomp train`",
              "(`--n-steps` for `n_steps`) and a key of grid files and `config.json`; the default",
              "is the base the presets are written over (the paper's, every component off).", "",
              "| option | group | default | range | what it does |", "|---|---|---|---|---|"]  # fmt: skip

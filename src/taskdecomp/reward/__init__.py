@@ -1,7 +1,7 @@
 """Rewards from sub-tasks: the sub-task rules, Algorithm 1's dense reward, sparse and
 potential-based variants and the shield in one core wrapper, and the add-ons (the navigation
 potential, the ways kept open, the observations of the plan) as wrappers over it, the
-research variants no preset uses registered apart (:mod:`taskdecomp.reward.variants`).
+research variants no preset uses registered apart (:mod:`taskdecomp.reward.research`).
 
 The add-ons' table is read by every command's flags, so importing this package imports
 only it; the wrappers are imported when first named here or when they wrap.
@@ -12,7 +12,7 @@ from __future__ import annotations
 import importlib
 from typing import TYPE_CHECKING, Any
 
-from taskdecomp.reward import variants  # registers the research variants after the add-ons
+from taskdecomp.reward import research  # registers the research variants after the add-ons
 from taskdecomp.reward.addons import ADDONS, AddOn, apply_addons, register_addon
 from taskdecomp.reward.errors import RewardError
 
@@ -44,7 +44,7 @@ __all__ = [
     "reward_env_id",
     "subtask_reward",
     "time_factor",
-    "variants",
+    "research",
 ]
 
 _LAZY = {

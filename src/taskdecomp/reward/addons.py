@@ -21,7 +21,7 @@ scripted steps pass through every other add-on); add-ons of one kind in the orde
 registered. An add-on reads the core through ``core_of(env)`` and its own state, never
 another add-on's.
 
-The research variants no preset uses register in :mod:`taskdecomp.reward.variants`.
+The research variants no preset uses register in :mod:`taskdecomp.reward.research`.
 """
 
 from __future__ import annotations

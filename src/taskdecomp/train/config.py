@@ -5,7 +5,7 @@ Holds:
         Stable-Baselines3's words, described in a line: the --help), and the settings its
         components register (the reward's add-ons, :mod:`taskdecomp.reward.addons`; what acts
         once solved and how a run is carried out, :mod:`taskdecomp.train.components`; the
-        research variants, :mod:`taskdecomp.train.variants`), each a flag, a grid key and a
+        research variants, :mod:`taskdecomp.train.research`), each a flag, a grid key and a
         config.json key like a field. The defaults are the base (the paper's Table A2 with
         rl-starter-files' defaults, every component off) that presets are written over.
         ``TrainConfig(**settings)`` is the recommended preset with ``settings`` over it,
@@ -31,7 +31,7 @@ from typing import TYPE_CHECKING, Any
 from taskdecomp.files import safe_slug
 from taskdecomp.reward.addons import ADDONS, KINDS, AddOn
 from taskdecomp.reward_names import REWARDS
-from taskdecomp.train import components, variants  # noqa: F401  (they register settings)
+from taskdecomp.train import components, research  # noqa: F401  (they register settings)
 from taskdecomp.train.checks import ALGORITHMS, OPTIMAL_MEASURES
 from taskdecomp.train.presets import DEFAULT_PRESET, PRESETS, SCHEMA, resolve_settings
 from taskdecomp.train.run_names import (
@@ -325,8 +325,8 @@ def _settings(cls: Any, addons: tuple[AddOn, ...], others: tuple[Setting, ...]) 
         for a in ordered
     ]
     parts = [*added, *others]
-    research = [s for s in parts if s.group == "research variant"]
-    return (*core, *(s for s in parts if s not in research), *research)
+    apart = [s for s in parts if s.group == "research variant"]
+    return (*core, *(s for s in parts if s not in apart), *apart)
 
 
 def _base(cls: Any) -> dict[str, Any]:

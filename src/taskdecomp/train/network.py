@@ -74,7 +74,7 @@ class MiniGridCNN(BaseFeaturesExtractor):
 def policy_kwargs(lstm_hidden_size: int, adam_eps: float, recurrent: bool) -> dict:
     """SB3's policy arguments. The LSTM is the actor's, and sb3-contrib stops the value
     loss's gradient where the critic's head reads it, so the value loss trains only that
-    head (the separate critic, a research variant, is :mod:`taskdecomp.train.variants`)."""
+    head (the separate critic, a research variant, is :mod:`taskdecomp.train.research`)."""
     kwargs = {
         "features_extractor_class": MiniGridCNN,
         "normalize_images": False,

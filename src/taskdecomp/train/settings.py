@@ -5,7 +5,7 @@ Holds:
     Setting -- one setting outside TrainConfig's core: its name (flag, grid key, config.json
         key), type, default (the component off), help line, range and group.
     register_setting, SETTINGS -- the components' settings by name (their own modules
-        register them: :mod:`taskdecomp.train.components`, :mod:`taskdecomp.train.variants`).
+        register them: :mod:`taskdecomp.train.components`, :mod:`taskdecomp.train.research`).
     RENAMED -- a setting's earlier name -> its name now: config.json and grid files written
         with the earlier one still load, and a run's identity spells it the earlier way.
     ConfigError -- a training setting out of range or unknown.

@@ -164,10 +164,10 @@ def _locked(run_dir: Path, wait: float = 2.0) -> RunLock:
 
 def _hyperparameters(config: TrainConfig) -> dict:
     from taskdecomp.train.network import policy_kwargs
-    from taskdecomp.train.variants import apply_variants
+    from taskdecomp.train.research import apply_research
 
     recurrent = backend_of(config).recurrent
-    return apply_variants(
+    return apply_research(
         config,
         {
             **{name: getattr(config, name) for name in SB3_ARGUMENTS},  # SB3's own names

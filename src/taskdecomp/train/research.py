@@ -5,10 +5,10 @@ variants' in ``train --help``) and reproducible (a run that used one keeps its n
 
 Holds:
     VARIANTS -- anneal_lr, target_kl, separate_critic.
-    apply_variants -- SB3's keyword arguments of a run with its variants applied.
+    apply_research -- SB3's keyword arguments of a run with its variants applied.
 
 The reward's research variants (the idle penalty, the target's compass, the plan starts)
-are add-ons: :mod:`taskdecomp.reward.variants`.
+are add-ons: :mod:`taskdecomp.reward.research`.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from typing import Any
 
 from taskdecomp.train.settings import Range, Setting, register_setting
 
-__all__ = ["VARIANTS", "apply_variants"]
+__all__ = ["VARIANTS", "apply_research"]
 
 GROUP = "research variant"
 
@@ -52,7 +52,7 @@ VARIANTS = (
 register_setting(*VARIANTS)
 
 
-def apply_variants(config, hyperparameters: dict[str, Any], recurrent: bool) -> dict[str, Any]:
+def apply_research(config, hyperparameters: dict[str, Any], recurrent: bool) -> dict[str, Any]:
     """``hyperparameters`` (SB3's keywords of the core settings) with the run's variants."""
     from stable_baselines3.common.utils import LinearSchedule
 

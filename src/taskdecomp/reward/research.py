@@ -9,7 +9,7 @@ Holds:
         (:mod:`taskdecomp.curriculum.plan_starts`).
 
 The training's research variants (an annealed learning rate, a target KL, a separate
-critic) are :mod:`taskdecomp.train.variants`.
+critic) are :mod:`taskdecomp.train.research`.
 """
 
 from __future__ import annotations
