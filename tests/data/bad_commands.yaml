@@ -175,3 +175,4 @@
 - {args: [plan, medium, "don't open the fridge"], exit: 2, says: "is a constraint with no objective"}
 - {args: [train, --spec, "F(on(apple, table)) )"], exit: 2, says: "spec (--spec): column 21"}
 - {args: [train, --scene, hard, --spec, "F on(key, tabel)"], exit: 2, says: "did you mean 'table'"}
+- {args: [train, --procs, "2", --clip-eps=0.1], exit: 2, says: "--procs is now --n-envs; --clip-eps is now --clip-range"}

@@ -54,8 +54,24 @@ class _Parser(argparse.ArgumentParser):
     """argparse's parser, but a bad flag is one line on stderr (its usage is under --help)."""
 
     def error(self, message: str):
-        message = clip_echoes(message)
+        message = clip_echoes(message) + _renamed_flags(message)
         self.exit(2, f"{self.prog}: error: {message} (see '{self.prog} --help')\n")
+
+
+def _renamed_flags(message: str) -> str:
+    """'; --procs is now --n-envs' for each flag of an earlier setting's name in argparse's
+    message of unrecognized arguments (a config.json or grid file of those names still
+    loads; the command line takes the names now)."""
+    if "unrecognized arguments" not in message:
+        return ""
+    from taskdecomp.train.settings import RENAMED, flag_of
+
+    words = {w.split("=")[0] for w in message.split("unrecognized arguments:", 1)[1].split()}
+    return "".join(
+        f"; {flag_of(first)} is now {flag_of(now)}"
+        for first, now in RENAMED.items()
+        if flag_of(first) in words
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:
