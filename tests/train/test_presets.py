@@ -142,6 +142,22 @@ def test_the_core_is_at_most_25_settings_in_sb3s_words_and_earlier_names_still_l
     assert before.run_name == "medium__home-v1-p2-fpp64-d0.95__seed3__4dda93d9"
 
 
+def test_the_published_configs_earlier_names_are_rewritten_and_no_run_renamed(tmp_path):
+    from taskdecomp.experiments.migrate import rename_settings
+
+    config = TrainConfig(preset="paper", scene="easy", n_envs=8, batch_size=128)
+    data = {RENAMED_BACK.get(k, k): v for k, v in config.to_dict().items()}
+    folder = tmp_path / "logs" / config.run_name
+    folder.mkdir(parents=True)
+    write_json(folder / "config.json", data)
+    assert rename_settings(tmp_path) == [folder / "config.json"]
+    written = json.loads((folder / "config.json").read_text())
+    assert list(written) == [RENAMED.get(k, k) for k in data]  # in place, in order
+    assert read_run_config(folder) == config and config.run_name == folder.name
+    assert rename_settings(tmp_path) == []  # once renamed, left alone
+    assert not any(set(json.loads(p.read_text())) & set(RENAMED) for p in PUBLISHED)
+
+
 def test_a_registered_component_setting_renames_no_published_run(monkeypatch):
     from taskdecomp.train import settings
 

@@ -10,9 +10,16 @@ by their settings, as before.
 
     python -m taskdecomp.experiments.migrate docs/results [GRID.yaml ...]
 
+The same command then writes each config.json's settings of an earlier name
+(:data:`taskdecomp.train.settings.RENAMED`: ``procs``, ``discount``, ...) under its name now,
+in its place; the run's identity and name stay (the identity spells a renamed setting by its
+first name), which it checks.
+
 Holds:
     migrate_runs -- the run folders under a root, migrated; returns (old, new) names.
     rename_in_reports -- the old names in the reports under a root replaced by the new.
+    rename_settings -- the settings of earlier names in the config.json files under a root
+        written under their names now; returns the files rewritten.
 """
 
 from __future__ import annotations
@@ -24,8 +31,9 @@ from pathlib import Path
 from taskdecomp.experiments.grid import bundled_grids, load_grid
 from taskdecomp.files import write_json
 from taskdecomp.train.config import TrainConfig
+from taskdecomp.train.settings import RENAMED, current_names
 
-__all__ = ["migrate_runs", "rename_in_reports"]
+__all__ = ["migrate_runs", "rename_in_reports", "rename_settings"]
 
 
 def _grid_presets(grid_files: list[Path]) -> dict[str, str]:
@@ -77,7 +85,27 @@ def rename_in_reports(root: Path, moved: list[tuple[str, str]]) -> None:
             report.write_text(text)
 
 
+def rename_settings(root: Path) -> list[Path]:
+    """Each config.json under ``root`` with a setting of an earlier name, rewritten with it
+    under its name now (the others as they are, in their order); a run whose name would
+    change is refused (SystemExit) before anything is written."""
+    rewritten = []
+    for config_path in sorted(root.rglob("config.json")):
+        data = json.loads(config_path.read_text())
+        if not set(data) & set(RENAMED):
+            continue
+        renamed = current_names(data, str(config_path))
+        before = TrainConfig.from_dict(data, str(config_path))
+        after = TrainConfig.from_dict(renamed, str(config_path))
+        if (before.identity(), before.run_name) != (after.identity(), after.run_name):
+            raise SystemExit(f"{config_path}: its run would be renamed")
+        write_json(config_path, renamed)
+        rewritten.append(config_path)
+    return rewritten
+
+
 if __name__ == "__main__":
     root, *grids = sys.argv[1:]
     for old, new in migrate_runs(Path(root), [Path(g) for g in grids]):
         print(f"{old} -> {new}")
+    print(f"{len(rename_settings(Path(root)))} config.json files: settings under their names now")
