@@ -11,8 +11,8 @@ import pytest
 from taskdecomp.executor import budget_of
 from taskdecomp.executor.api import prepare
 from taskdecomp.executor.world import perturb, scene_now
+from taskdecomp.observations.plan import observation_now
 from taskdecomp.planner.subtasks import SubTask
-from taskdecomp.reward.observe import observation_now
 from taskdecomp.reward.wrapper import RewardError, core_of
 from taskdecomp.scene import load_scene
 from taskdecomp.train.presets import preset_config

@@ -28,9 +28,9 @@ import gymnasium as gym
 from taskdecomp.executor.planning import Command, Optimum, optimum_now, plan_now
 from taskdecomp.executor.policies import Policy
 from taskdecomp.executor.world import perturb, surprised, world_of
+from taskdecomp.observations.plan import observation_now
 from taskdecomp.planner.search import ImpossibleTaskError, SearchBudgetError
 from taskdecomp.planner.subtasks import SubTask
-from taskdecomp.reward.observe import observation_now
 from taskdecomp.reward.wrapper import core_of
 from taskdecomp.simulator.env import SceneEnv
 from taskdecomp.verify import SceneDFA

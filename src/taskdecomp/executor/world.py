@@ -43,8 +43,9 @@ def _stand_cell(env: SceneEnv) -> Cell:
         return here
     ahead = as_cell(env.front_pos)
     sides = [ahead] + [(here[0] + dx, here[1] + dy) for dx, dy in STEPS.values()]
+    free = walkable(env)
     for cell in sides:
-        if env.scene.zone_of(cell) is not None and walkable(env, cell):
+        if env.scene.zone_of(cell) is not None and free(cell):
             return cell
     return here
 
