@@ -16,11 +16,11 @@ LAYERS = [
     {"simulator"},
     {"abstraction"},
     {"planner"},
-    {"reward", "wrappers"},
+    {"reward", "wrappers", "observations", "curriculum"},
     {"verify"},
     {"problem"},
     {"train"},
-    {"experiments"},
+    {"experiments", "executor"},
     {"web"},
     {"cli", "__main__"},
 ]

@@ -34,7 +34,7 @@ REFUSALS = {
     "quantity": r"quantities",
     "verb": r"is not a task this version can plan",
     "relation": r"is not a place this version can plan for",
-    "choice": r"alternatives \('or', 'either'\) are not supported",
+    "choice": r"alternatives \('or', 'either', 'somewhere'\) are not supported",
     "no-objective": r"names no objective",
     "no-antecedent": r"names nothing said before",
     "not-movable": r"cannot be moved",
@@ -56,6 +56,8 @@ REFUSALS = {
     "time": r"times .* are not read",
     "empty-room": r"has no support or container",
     "order-step": r"orders a step",
+    "broken-constraint": r"\) cannot hold: .*; drop the constraint|is broken before anything",
+    "instead": r"instead': it is not clear what it replaces",
 }
 
 

@@ -26,10 +26,10 @@ from minigrid.core.constants import DIR_TO_VEC
 from taskdecomp.reward.navigation import target_cell
 from taskdecomp.reward.paths import cuts_off
 from taskdecomp.reward.wrapper import core_of, wrapper_of
-from taskdecomp.scene.geometry import STEPS, as_cell, cheapest
+from taskdecomp.scene.geometry import as_cell
 from taskdecomp.scene.model import Cell
 from taskdecomp.simulator.env import HomeActions
-from taskdecomp.simulator.navigation import walkable
+from taskdecomp.simulator.navigation import distances, neighbours
 
 __all__ = [
     "KINDS",
@@ -38,6 +38,7 @@ __all__ = [
     "ObserveSubtask",
     "ObserveTarget",
     "RouteDrops",
+    "observation_now",
 ]
 
 
@@ -189,38 +190,27 @@ class ObserveRoute(_Observed):
         self._fields = {}
         return super().reset(seed=seed, options=options)
 
+    def redraw(self) -> None:
+        """Forget the distance fields: the grid changed other than by the agent's step."""
+        self._fields = {}
+
     def step(self, action):
         if action in (HomeActions.pickup, HomeActions.drop, HomeActions.toggle):
             self._fields = {}  # a door or a thing may have moved: the fields are redrawn
         return super().step(action)
 
     def _field(self, env, target: Cell | str) -> dict:
-        """cell -> the fewest moves to a side of ``target`` (a cell), or into it (a room)."""
+        """cell -> the fewest moves to a side of ``target`` (a cell), or into it (a room), over
+        the grid as it is now (:func:`~taskdecomp.simulator.navigation.distances`, open
+        doors only)."""
         if target in self._fields:
             return self._fields[target]
         if isinstance(target, str):
-            starts = [
-                cell
-                for cell in np.ndindex(env.width, env.height)
-                if env.scene.room_of(cell) == target and walkable(env, cell)
-            ]
+            starts = [cell for cell in np.ndindex(env.width, env.height)
+                      if env.scene.room_of(cell) == target]  # fmt: skip
+            self._fields[target] = distances(env, starts)
         else:
-            starts = [
-                side
-                for dx, dy in STEPS.values()
-                if walkable(env, side := (target[0] + dx, target[1] + dy))
-            ]
-
-        def edges(cell):
-            if cell is None:  # the start: the target's sides (or the room), at distance 0
-                return [(start, 0) for start in starts]
-            return [
-                (side, 1)
-                for dx, dy in STEPS.values()
-                if walkable(env, side := (cell[0] + dx, cell[1] + dy)) and side != target
-            ]
-
-        self._fields[target] = cheapest(None, edges)
+            self._fields[target] = distances(env, neighbours(target), avoid=(target,))
         return self._fields[target]
 
     def _target(self, env) -> Cell | str | None:
@@ -283,3 +273,26 @@ class RouteDrops(gym.Wrapper):
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
         return self._observe(obs), reward, terminated, truncated, info
+
+
+def observation_now(env: gym.Env) -> dict:
+    """The observation the stack of wrappers ``env`` would give in the state it is in now,
+    without a step: the scene env's, each observing add-on's entry, each observation
+    wrapper's change, innermost first (after the world or the plan changed between steps);
+    the route's fields redrawn."""
+    stack = []
+    inner = env
+    while isinstance(inner, gym.Wrapper):
+        stack.append(inner)
+        inner = inner.env
+    obs = inner.gen_obs()  # type: ignore[attr-defined]  # a SceneEnv, under SubTaskReward
+    for wrapper in reversed(stack):
+        if isinstance(wrapper, ObserveRoute):
+            wrapper.redraw()
+        if isinstance(wrapper, _Observed):
+            obs = {**obs, wrapper.key: wrapper.value()}
+        elif isinstance(wrapper, RouteDrops):
+            obs = wrapper._observe(obs)
+        elif isinstance(wrapper, gym.ObservationWrapper):
+            obs = wrapper.observation(obs)
+    return obs
