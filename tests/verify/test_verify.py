@@ -12,10 +12,11 @@ import pytest
 from taskdecomp.abstraction.game import build_game
 from taskdecomp.cli import main
 from taskdecomp.planner import SubTask, make_plan
-from taskdecomp.planner.execute import CarryOutError
 from taskdecomp.planner.grounded import GroundedGame, optimal_plan
+from taskdecomp.planner.search import ImpossibleTaskError
 from taskdecomp.planner.subtasks import merge
 from taskdecomp.scene import load_scene, parse_scene
+from taskdecomp.scene.structure import StructureError, require_structure
 from taskdecomp.simulator import make_env
 from taskdecomp.task import default_task, make_task
 from taskdecomp.verify import SceneDFA, Solution, solve, verify
@@ -128,18 +129,45 @@ def test_a_room_cut_in_two_by_a_support_fails_a2_a3():
     assert not report.passed
 
 
-def test_a_table_in_front_of_a_door_fails_a4_and_the_theorem():
+def test_a_table_in_front_of_the_only_door_fails_a4_and_the_theorem():
     text = load_scene("medium").source.read_text().replace("#..D.#\n  #.T#.#", "#.TD.#\n  #..#.#")
     scene = parse_scene(text)
-    # plan refuses what the robot cannot carry out; the text game's plan, checked by verify:
-    with pytest.raises(CarryOutError, match="command 1 'open door'"):
+    # the blocked door is no exit of the text game: the kitchen is out of reach for both
+    assert [d.name for d in scene.blocked_doors] == ["door"]
+    with pytest.raises(ImpossibleTaskError, match="the player never reaches: kitchen"):
         make_plan(scene, [default_task(scene)], learn=False)
-    commands = optimal_plan(GroundedGame(build_game(scene, [default_task(scene)]))).plan
-    report = verify(scene, default_task(scene), merge(scene, commands), commands)
+    with pytest.raises(StructureError, match="the kitchen cannot be entered: door 'door'"):
+        require_structure(scene)
+    medium = load_scene("medium")  # the sub-tasks of the door as it was drawn
+    commands = optimal_plan(GroundedGame(build_game(medium, [default_task(medium)]))).plan
+    report = verify(scene, default_task(scene), merge(medium, commands))
     failed = {c.name: c.detail for c in report.checks if not c.passed}
+    assert "cannot be entered" in failed["A4 doors join rooms"]
     assert "holds the table" in failed["A4 doors join rooms"]
-    assert "cannot be carried out" in failed["abstraction faithful"]
     assert "'open door', is never completed" in failed["Theorem 1 sub-tasks leave a solution"]
+
+
+def test_a_bed_against_one_of_two_doors_plan_and_verify_agree_it_is_done_by_the_other(capsys):
+    # plan refused it (A4: the bed in front of the bedroom door) while verify's search
+    # found 15-17 actions; the rooms are joined through the back door, as A4 asks
+    home = DATA / "homes" / "bed_before_door.yaml"
+    scene = load_scene(home)
+    assert [d.name for d in scene.blocked_doors] == ["bedroom door"]
+    assert main(["plan", str(home)]) == 0
+    printed = capsys.readouterr().out
+    assert "open back door" in printed and "bedroom door" not in printed
+    assert main(["verify", str(home)]) == 0
+    printed = capsys.readouterr().out
+    assert "PASS  A4 doors join rooms" in printed and "not used: door 'bedroom door'" in printed
+    assert "PASS  abstraction faithful" in printed
+    # with the back door walled up, the bedroom is entered by no door: both refuse
+    walled = parse_scene(home.read_text().replace("#....E..#", "#....#..#").replace(
+        "  E: {name: back door, kind: door}\n", ""))  # fmt: skip
+    with pytest.raises(StructureError, match="the bedroom cannot be entered"):
+        require_structure(walled)
+    task = default_task(walled)
+    report = verify(walled, task, (SubTask("take", "pillow", "bed"),))
+    assert not {c.name: c for c in report.checks}["A4 doors join rooms"].passed
 
 
 def test_the_verify_command_searches_within_the_default_budget():

@@ -29,7 +29,10 @@ def facts_of_state(scene: Scene, state: SimState) -> frozenset[NamedFact]:
     if state.carrying is None:
         facts.add(("handsfree", "I"))
     kinds = {obj.name: obj.spec for obj in scene.objects}
+    blocked = {obj.name for obj in scene.blocked_doors}  # no exit, not in the text game
     for obj in state.objects:
+        if obj.name in blocked:
+            continue
         if kinds[obj.name].movable:
             if obj.carried:
                 facts.add(("in", obj.name, "I"))

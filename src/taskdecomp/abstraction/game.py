@@ -9,8 +9,9 @@ Holds:
 
 The game's rooms are the scene's zones (:mod:`taskdecomp.scene.zones`): a room keeps its name
 when it is one zone; each door is an exit on the side of each zone its cell lies on, and the
-zones of one room are joined by open passages;
-containers, supports and movables keep their names; keys match the locked doors of their colour.
+zones of one room are joined by open passages; a door with furniture in front of it is no
+exit and not in the game (Scene.blocked_doors); containers, supports and movables keep their
+names; keys match the locked doors of their colour.
 """
 
 from __future__ import annotations
@@ -110,8 +111,8 @@ def build_game(scene: Scene, tasks: tuple[Task, ...] | list[Task]) -> TextGame:
         else:
             rooms[scene.zone_of_object(obj.name) or ""].add(entities[obj.name])
     for key in scene.keys:
-        for door in scene.door_objects:
-            if door.state == "locked" and door.color == key.color:
+        for door in scene.door_objects:  # a blocked door is no exit: not in the game
+            if door.state == "locked" and door.color == key.color and door.name in entities:
                 maker.add_fact("match", entities[key.name], entities[door.name])
     maker.set_player(rooms[scene.zone_of(scene.agent_cell) or ""])
     maker.add_fact("handsfree", maker.inventory)

@@ -35,6 +35,7 @@ from taskdecomp.scene.model import Cell, Scene
 from taskdecomp.scene.parse_map import MapParsing
 from taskdecomp.scene.parse_objects import ObjectParsing
 from taskdecomp.scene.parse_rooms import RoomParsing
+from taskdecomp.scene.structure import blocked_door_names
 from taskdecomp.scene.zones import ZoneError, plan_zones
 
 __all__ = [
@@ -254,10 +255,11 @@ class _SceneParser(MapParsing, ObjectParsing, RoomParsing):
         express, at its first cell."""
         obstacles = {c: o.name for o in objects if o.is_holder for c in o.covers}
         floor = [o.cell for o in objects if o.is_movable and o.holder is None]
+        blocked = blocked_door_names(doors, obstacles)  # no exit: no agent passes them
         try:
             return plan_zones(
                 ((r.name, r.cells) for r in rooms),
-                ((d.name, d.cell, d.rooms, d.sides) for d in doors),
+                ((d.name, d.cell, d.rooms, d.sides) for d in doors if d.name not in blocked),
                 obstacles,
                 floor,
             )

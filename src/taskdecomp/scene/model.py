@@ -225,6 +225,13 @@ class Scene:
     def door_objects(self) -> tuple[SceneObject, ...]:
         return tuple(obj for obj in self.objects if obj.spec.door)
 
+    @property
+    def blocked_doors(self) -> tuple[SceneObject, ...]:
+        """The doors no exit of the text game goes through: furniture stands in front of
+        them (:func:`taskdecomp.scene.structure.blocked_door_names`), so no agent passes."""
+        used = {link.door for link in self.exits}
+        return tuple(obj for obj in self.door_objects if obj.name not in used)
+
     def room(self, name: str) -> Room:
         for room in self.rooms:
             if room.name == name:

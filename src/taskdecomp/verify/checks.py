@@ -15,7 +15,7 @@ from taskdecomp.ltl.task_spec import TaskSpec
 from taskdecomp.planner.subtasks import SubTask
 from taskdecomp.reward.rules import time_factor
 from taskdecomp.scene.model import DIRECTIONS, Scene
-from taskdecomp.scene.structure import door_blocked, rooms_disconnected
+from taskdecomp.scene.structure import door_blocked, rooms_cut_off, rooms_disconnected
 from taskdecomp.task.model import Task
 from taskdecomp.verify.dfa import SceneDFA
 from taskdecomp.verify.search import (
@@ -113,7 +113,9 @@ def check_a1(scene: Scene, task: Task, subtasks: tuple[SubTask, ...]) -> Check:
     scene_names = {o.name for o in scene.objects} | {r.name for r in scene.rooms}
     missing_scene = sorted({n for n in named if n not in scene_names})
     # a room cut into zones is in the game as its zones (taskdecomp.scene.zones)
-    in_game = {o.name for o in scene.objects} | {z.name for z in scene.zones}
+    # a door with furniture in front of it is no exit and not in the game
+    in_game = {o.name for o in scene.objects} - {o.name for o in scene.blocked_doors}
+    in_game |= {z.name for z in scene.zones}
     missing_text = sorted(in_game - text_names)
     if missing_scene or missing_text:
         parts = []
@@ -142,10 +144,19 @@ def check_a2_a3(scene: Scene) -> Check:
 
 
 def check_a4(scene: Scene) -> Check:
-    """Each door, open, joins its two rooms: the cell on each side is free."""
-    problem = door_blocked(scene)
-    detail = problem or f"all {len(scene.doors)} doors pass between free cells"
-    return Check("A4 doors join rooms", problem is None, detail)
+    """The rooms are connected through their doors: every room is entered from the start
+    through doors whose cell on each side is free (a door with furniture in front of it is
+    a wall to the agent; the planners never use it)."""
+    problem = rooms_cut_off(scene)
+    if problem is not None:
+        return Check("A4 doors join rooms", False, problem)
+    blocked = scene.blocked_doors
+    passable = len(scene.doors) - len(blocked)
+    doors = f"{passable} door{'s' * (passable != 1)}"
+    detail = f"all {len(scene.rooms)} rooms joined through {doors} between free cells"
+    if blocked:
+        detail += f"; not used: {door_blocked(scene)}"
+    return Check("A4 doors join rooms", True, detail)
 
 
 def check_theorem(report: VerifyReport, dfa: SceneDFA, budget: int) -> Check:
