@@ -386,7 +386,7 @@ commands:
   - {scene: apartment, say: "put every book on the bed", refused: quantity}
   - {scene: medium, say: "put the apple on the table or don't", refused: negation}
   - {scene: hard, say: "put the apple or the key on the table", refused: choice}
-  - {scene: medium, say: "put the apple on the table and then put it back in the fridge", refused: contradictory}
+  - {scene: medium, say: "put the apple on the table and then put it back in the fridge", tasks: [apple -> fridge], note: "on the way: it ends in the fridge", spec: "F(in(apple, fridge) & at(kitchen)) & F(on(apple, table) & F(in(apple, fridge) & at(kitchen)))"}
   - {scene: pear, say: "swap the apple and the pear", refused: verb}
   # the verbs people use for placing and taking
   - {scene: medium, say: "shove the apple onto the table", tasks: [apple -> table]}

@@ -130,6 +130,10 @@ def cases(draw):
             f"!open({y}) U {a}",
             f"F(open({y}) & F({a} & closed({y})))",
         ]
+    if start[thing] != "floor":  # put somewhere, then back where it starts, as read
+        here = start[thing]
+        back = f"{'in' if kinds[here] == 'container' else 'on'}({thing}, {here}) & at({room})"
+        forms.append(f"F({back}) & F({placement(thing)} & F({back}))")
     text = draw(st.sampled_from(forms))
     try:
         spec = make_spec(scene, text)

@@ -38,13 +38,17 @@ class Task:
         return f"put the {self.object} {self.relation} the {self.support} in the {self.room}"
 
 
-def make_task(scene: Scene, object: str, support: str, room: str) -> Task:
+def make_task(scene: Scene, object: str, support: str, room: str, *, back: bool = False) -> Task:
     """Check (object, support, room) against the scene and return the Task.
+
+    Args:
+        back: the object is put back where it starts, after being put elsewhere on the way
+            ("..., then put the key back in the drawer"): starting there is no fault.
 
     Raises:
         TaskError: the object is not movable, the support is not a support or container, the
-            room does not exist or does not hold the support, or the object starts there.
-            The message lists valid choices.
+            room does not exist or does not hold the support, or the object starts there
+            (unless ``back``). The message lists valid choices.
     """
     movables = [o.name for o in scene.objects if o.is_movable]
     holders = list(scene.holders)
@@ -78,7 +82,7 @@ def make_task(scene: Scene, object: str, support: str, room: str) -> Task:
             f"choose room '{support_room}' or {other}"
         )
     relation = by_name[support].spec.holds or "on"
-    if scene.object(object).holder == support:
+    if scene.object(object).holder == support and not back:
         raise TaskError(
             f"{scene.label}: the {object} is already {relation} the {support} at the start: "
             "nothing to do; choose another support or container"
@@ -104,11 +108,15 @@ def default_task(scene: Scene) -> Task:
             "one Task holds one: give it in words or with --object/--support, or let "
             "plan, verify and train take them all together (taskdecomp.problem.resolve)"
         )
-    return make_task(scene, **scene.task)
+    return _task_of(scene, scene.task)
 
 
 def default_tasks(scene: Scene) -> list[Task]:
     """Every objective of the scene's ``task:``, checked (the plan's default)."""
     if len(scene.objectives) <= 1:
         return [default_task(scene)]
-    return [make_task(scene, **objective) for objective in scene.objectives]
+    return [_task_of(scene, objective) for objective in scene.objectives]
+
+
+def _task_of(scene: Scene, fields: dict[str, str]) -> Task:
+    return make_task(scene, fields["object"], fields["support"], fields["room"])

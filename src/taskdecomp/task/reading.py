@@ -21,7 +21,9 @@ things of the last clause; "the other one" is the thing of the same name not yet
 drawer") is checked against the scene and names the thing for "it", never an objective; a
 thing sent to a room alone and then to a support there is one objective. Each objective has
 the group of the clause that gives its place, one more after each order word ("A and B, then
-C": A and B in 0, C in 1).
+C": A and B in 0, C in 1). A thing put back, in a later group, where it starts ("put the key
+on the table, then put it back in the drawer") is put on the first place on the way and ends
+where it was; any other two places for one thing are refused.
 
 Names: among the entities of the role wanted (and, for a thing, at the place said), a name or
 alias said word for word wins over longer names ending with it ("the table" beside a "hall
@@ -62,6 +64,9 @@ class _Objective:
 
 class _Reader(Namer):
     """Clauses -> objectives, with the checks of the scene."""
+
+    #: how many of the tasks read, the first ones, are places on the way (see read_clauses)
+    waypoints = 0
 
     # -- clauses ----------------------------------------------------------------------------
 
@@ -327,11 +332,25 @@ class _Reader(Namer):
         merged (with a note), two ends for one thing refused, before each is checked against
         the scene."""
         chosen: dict[str, tuple[Entity, _Objective, Entity, str | None]] = {}
+        on_the_way: list[tuple[Entity, _Objective, Entity, str | None]] = []
         for objective in objectives:
             support, said = self.support_of(objective)
             for thing in objective.things:
                 earlier = chosen[thing.name][2] if thing.name in chosen else None
-                if earlier is not None and earlier != support:
+                group = objective.early.get(thing.name, objective.group)
+                back = self.scene.object(thing.name).holder == support.name
+                if (
+                    earlier is not None
+                    and earlier != support
+                    and back
+                    and group > self.group_of(chosen[thing.name][1], thing)
+                ):  # "put the key on the table, then back in the drawer": a place on the way
+                    on_the_way.append(chosen.pop(thing.name))
+                    self.notes.append(
+                        f"the {thing.name} {self.relation_to(earlier)} the {earlier.name} on "
+                        f"the way: it ends {self.relation_to(support)} the {support.name}"
+                    )
+                elif earlier is not None and earlier != support:
                     raise self.fail(
                         f"the {thing.name} cannot end both {self.relation_to(earlier)} the "
                         f"{earlier.name} and {self.relation_to(support)} the {support.name}"
@@ -344,18 +363,23 @@ class _Reader(Namer):
         tasks: list[Task] = []
         roles: list[dict] = []
         groups: list[int] = []
-        for thing, objective, support, said in chosen.values():
-            groups.append(objective.early.get(thing.name, objective.group))
+        self.waypoints = len(on_the_way)  # the first ones: places on the way, not ends
+        for thing, objective, support, said in [*on_the_way, *chosen.values()]:
+            groups.append(self.group_of(objective, thing))
             room = objective.room.name if objective.room else None
             task = make_task(self.scene, thing.name, support.name,
                              room or self.scene.room_of(self.scene.object(support.name).cell)
-                             or "")  # fmt: skip
+                             or "", back=any(w[0] is thing for w in on_the_way))  # fmt: skip
             self.note_relation(said, task)
             tasks.append(task)
             sources = sorted({e.name for _, e in objective.sources})
             roles.append({"object": task.object, "source": sources or None,
                           "destination": task.support, "room": task.room})  # fmt: skip
         return tasks, roles, groups
+
+    @staticmethod
+    def group_of(objective: _Objective, thing: Entity) -> int:
+        return objective.early.get(thing.name, objective.group)
 
     def support_of(self, objective: _Objective) -> tuple[Entity, str | None]:
         if objective.destination is not None:
@@ -384,10 +408,12 @@ class _Reader(Namer):
 
 
 def read_clauses(vocabulary: Vocabulary, command: str, clauses: list[Clause]):
-    """(tasks, roles, notes, groups) of parsed clauses: ``groups`` the group of each task in
-    the order said, counting the clauses after an order word (see the module's docstring
-    for the rules)."""
+    """(tasks, roles, notes, groups, waypoints) of parsed clauses: ``groups`` the group of
+    each task in the order said, counting the clauses after an order word (see the module's
+    docstring for the rules); the first ``waypoints`` tasks are places a thing is put on the
+    way, in a group before the one that says where it ends ("put the key on the table, then
+    put it back in the drawer")."""
     reader = _Reader(vocabulary, command)
     objectives = reader.read(clauses)
     tasks, roles, groups = reader.tasks(objectives)
-    return tasks, roles, reader.notes, groups
+    return tasks, roles, reader.notes, groups, reader.waypoints

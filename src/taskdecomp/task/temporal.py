@@ -251,25 +251,43 @@ def says_order(words: list[str]) -> bool:
     return "first" in words or orders(" ".join(words))
 
 
-def spec_text(tasks: tuple[Task, ...], groups: tuple[int, ...], constraints) -> str:
+def spec_text(
+    tasks: tuple[Task, ...],
+    groups: tuple[int, ...],
+    constraints,
+    on_the_way: tuple[tuple[Task, int], ...] = (),
+) -> str:
     """``F(o1 & ... & on & at(room))``, the state every objective ends in, with each
     constraint conjoined; with groups in order (``groups[i]`` the group of ``tasks[i]``:
     "A and B, then C" is (0, 0, 1)), also ``(!y U x)`` for each objective y and each x of
     the group before y's: each objective is reached only after every one of the group
     before it (an objective that already held when its turn came would not be one said
     after), none inside a group before another, and the final state keeps the earlier
-    ones, so none is undone on the way. "First A, then B" is ``(!B U A)``."""
-    atoms = [f"{t.relation}({t.object}, {t.support})" for t in tasks]
-    parts = [f"F({' & '.join([*atoms, f'at({tasks[-1].room})'])})"]
-    order = list(dict.fromkeys(groups))
+    ones, so none is undone on the way. "First A, then B" is ``(!B U A)``.
+
+    ``on_the_way``: (task, group) of a place a thing is put before the group that says where
+    it ends: ordered with the groups, not in the final state. The end of such a thing may
+    hold from the start (it is put back), so it is ordered after the group before it by
+    ``F(x & F(final))``: the final state is reached again after x."""
+
+    def atom(task: Task) -> str:
+        return f"{task.relation}({task.object}, {task.support})"
+
+    atoms = [atom(t) for t in tasks]
+    final = " & ".join([*atoms, f"at({tasks[-1].room})"])
+    parts = [f"F({final})"]
+    said = [*on_the_way, *zip(tasks, groups, strict=True)]
+    moved = {t.object: g for t, g in on_the_way}  # things put somewhere on the way, first
+    order = sorted({g for _, g in said})
     for before, after in zip(order, order[1:], strict=False):
-        parts += [
-            f"(!{later} U {earlier})"
-            for later, g in zip(atoms, groups, strict=True)
-            if g == after
-            for earlier, h in zip(atoms, groups, strict=True)
-            if h == before
-        ]
+        for later, g in said:
+            for earlier, h in said:
+                if g != after or h != before:
+                    continue
+                if later in tasks and moved.get(later.object, after) < after:
+                    parts.append(f"F({atom(earlier)} & F({final}))")
+                else:
+                    parts.append(f"(!{atom(later)} U {atom(earlier)})")
     return " & ".join([*parts, *(c.formula for c in constraints)])
 
 

@@ -56,17 +56,19 @@ class Reading:
     #: in order, the group of each task (0, 1, ...): "A and B, then C" is (0, 0, 1), a group
     #: done after the whole group before it, in no order inside a group
     groups: tuple[int, ...] = ()
+    #: (task, group) of each place a thing is put on the way, not where it ends ("put the
+    #: key on the table, then put it back in the drawer": on(key, table) in group 0)
+    on_the_way: tuple[tuple[Task, int], ...] = ()
 
     @property
     def understood(self) -> str:
         """'put the apple on the table in the living room', objectives joined by ';' (in
         order, a group's by 'and' and the groups by '; then'), the constraints after."""
         if self.ordered:
+            said = [*self.on_the_way, *zip(self.tasks, self.groups, strict=True)]
             text = "; then ".join(
-                " and ".join(
-                    t.mission for t, g in zip(self.tasks, self.groups, strict=True) if g == group
-                )  # fmt: skip
-                for group in dict.fromkeys(self.groups)
+                " and ".join(t.mission for t, g in said if g == group)
+                for group in sorted({g for _, g in said})
             )
         else:
             text = "; ".join(task.mission for task in self.tasks)
@@ -79,7 +81,7 @@ class Reading:
         if not (self.ordered or self.constraints or len(self.tasks) > 1):
             return None
         groups = self.groups if self.ordered else (0,) * len(self.tasks)
-        return spec_text(self.tasks, groups, self.constraints)
+        return spec_text(self.tasks, groups, self.constraints, self.on_the_way)
 
     @property
     def corrected(self) -> str:
@@ -154,23 +156,27 @@ def parse_command(
         )
     lexed = vocabulary.lex(kept, text, suggestions)
     clauses = parse_clauses(lexed, text, scene.label)
-    tasks, roles, notes, said_in = read_clauses(vocabulary, text, clauses)
+    tasks, roles, notes, said_in, waypoints = read_clauses(vocabulary, text, clauses)
     notes[:0] = [f"'{w}' read as '{m}'" for w, m in corrections.items()] + rewritten
     if len(set(said_in)) == 1 and says_order(kept):
         said_in = list(range(len(tasks)))  # "first A and B", "A and B, in that order": in turn
     rank = {g: i for i, g in enumerate(sorted(set(said_in)))}
     ordered = len(rank) > 1
     groups = [rank[g] for g in said_in] if ordered else []
+    on_the_way = tuple(zip(tasks[:waypoints], groups[:waypoints], strict=True))
+    tasks, roles, groups = tasks[waypoints:], roles[waypoints:], groups[waypoints:]
     if ordered:  # a group's tasks together, the groups in the order said
         order = sorted(range(len(tasks)), key=lambda i: groups[i])
         tasks, roles = [tasks[i] for i in order], [roles[i] for i in order]
         groups = [groups[i] for i in order]
-        notes.append("in the order said: " + ", then ".join(
-            " and ".join(f"the {t.object}" for t, g in zip(tasks, groups, strict=True) if g == k)
-            for k in range(len(rank))))  # fmt: skip
+        in_order = [*on_the_way, *zip(tasks, groups, strict=True)]
+        moved = {t.object for t, _ in on_the_way}  # with its place: said more than once
+        notes.append("in the order said: " + ", then ".join(" and ".join(
+            f"the {t.object}" + (f" {t.relation} the {t.support}" if t.object in moved else "")
+            for t, g in in_order if g == k) for k in range(len(rank))))  # fmt: skip
     notes += [f"'{c.said}' read as the constraint {c.formula}" for c in constraints]
     return Reading(text, tuple(tasks), tuple(roles), tuple(notes), corrections, ordered,
-                   tuple(constraints), tuple(groups))  # fmt: skip
+                   tuple(constraints), tuple(groups), on_the_way)  # fmt: skip
 
 
 def parse_text(scene: Scene, text: str) -> list[Task]:
