@@ -14,6 +14,9 @@ Holds:
     read_files / write_files -- an entry of several files that others read by path (a
         compiled game's .json and .z8): a manifest of their sha256, written last; the files
         are trusted only when every one matches it.
+    lark_cache -- the path lark keeps a built LALR parser at (``Lark(cache=...)``): lark
+        checks it against its grammar's digest and builds anew when it differs or does not
+        read; False where the folder cannot be made.
 
 A cache that cannot be written is skipped (``write_*`` return False): only slower.
 """
@@ -36,6 +39,7 @@ __all__ = [
     "CacheError",
     "cache_root",
     "describe_os_error",
+    "lark_cache",
     "read_entry",
     "read_files",
     "under_cache",
@@ -66,6 +70,17 @@ def cache_root() -> Path:
             f"make it or set {CACHE_VARIABLE} to another folder"
         )
     return root
+
+
+def lark_cache(name: str) -> str | bool:
+    """The file lark keeps the parser of ``name`` in, in the cache folder (read back in a
+    few milliseconds where building it takes a few hundred), or False (built each time)."""
+    try:
+        root = cache_root()
+        root.mkdir(parents=True, exist_ok=True)
+    except (OSError, CacheError):
+        return False
+    return str(root / f"{name}.lark")
 
 
 def under_cache(path: str | Path) -> bool:

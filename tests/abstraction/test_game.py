@@ -273,3 +273,29 @@ def test_the_kept_knowledge_base_works_in_a_process_of_another_hash_seed(tmp_pat
         outputs.append(done.stdout.split())
     assert list((tmp_path / "logic").glob("kb2-*.pickle"))
     assert outputs[0] == outputs[1] and outputs[1][1] == "True" and int(outputs[1][0]) > 10
+
+
+def _scenes_with_tasks():
+    from pathlib import Path
+
+    from taskdecomp.scene import bundled_scenes
+    from taskdecomp.scene.home import generate_home
+
+    homes = sorted((Path(__file__).parents[1] / "data" / "homes").glob("*.yaml"))
+    for scene in [*map(load_scene, bundled_scenes()), *map(load_scene, homes)]:
+        if scene.task is not None:
+            yield scene
+    for seed in range(3):  # stacks, things in the way, keys in containers
+        yield parse_scene(generate_home(rooms=6, movables=5, locked=1, seed=seed, objectives=2))
+
+
+def test_the_game_holds_textworlds_constraints_it_is_built_without_checking():
+    # build_game skips TextWorld's check of its constraints (a tenth of a plan's time): the
+    # facts it writes from a loaded scene hold them by construction
+    from taskdecomp.task import default_tasks
+
+    checked = 0
+    for scene in _scenes_with_tasks():
+        assert build_game(scene, default_tasks(scene)).maker.validate(), scene.label
+        checked += 1
+    assert checked >= 10

@@ -1,5 +1,6 @@
 """A damaged cache entry of each kind is made again, never trusted: the parsed grammar, the
-knowledge base, a compiled game's .json and .z8 (the plan cache's: tests/test_plan_cache.py)."""
+knowledge base, a compiled game's .json and .z8, lark's parsers of commands and specs (the
+plan cache's: tests/test_plan_cache.py)."""
 
 from __future__ import annotations
 
@@ -145,3 +146,22 @@ def test_a_kept_knowledge_base_works_in_a_process_of_another_hash_seed(cache):
                               text=True, timeout=300)  # fmt: skip
         assert done.stdout.split() == ["True", "True"], done.stderr
     assert list((cache / "logic").glob("kb2-*.pickle"))
+
+
+@pytest.mark.parametrize("damage", [None, b"not a parser", b""])
+def test_the_parsers_are_kept_in_the_cache_and_a_damaged_one_built_again(cache, damage):
+    # building lark's LALR tables took a twentieth of a cold plan; lark keeps them
+    from taskdecomp.ltl import formula
+    from taskdecomp.task import grammar
+
+    for module, name in ((formula, "ltl-grammar"), (grammar, "command-grammar")):
+        module._parser.cache_clear()
+        kept = cache / f"{name}.lark"
+        if damage is not None:
+            module._parser()
+            module._parser.cache_clear()
+            kept.write_bytes(damage)
+        module._parser()
+        module._parser.cache_clear()
+        assert kept.stat().st_size > 1000, name
+    assert str(formula.parse_formula("F(on(apple, table))")) == "F on(apple, table)"

@@ -130,7 +130,10 @@ def build_game(scene: Scene, tasks: tuple[Task, ...] | list[Task]) -> TextGame:
         maker.quests = [Quest(win_events=events)]
     files = _grammar_files(options)
     _load_grammar(files)
-    game = maker.build()
+    # TextWorld's check of its constraints (a thing in one place, a door not both open and
+    # locked) takes a tenth of a plan; the facts above hold them by construction from a
+    # loaded scene (tests/abstraction: every bundled scene and home passes maker.validate())
+    game = maker.build(validate=False)
     _keep_grammar(files)
     game.metadata["taskdecomp_scene"] = scene.name
     game.metadata["taskdecomp_tasks"] = [task.mission for task in tasks]

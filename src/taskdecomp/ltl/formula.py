@@ -26,6 +26,7 @@ from functools import cache
 from lark import Lark, Transformer, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
+from taskdecomp.cachefile import lark_cache
 from taskdecomp.errors import TaskdecompError
 from taskdecomp.scene.kinds import kind_of
 from taskdecomp.scene.model import Scene
@@ -244,7 +245,8 @@ class _Build(Transformer):
 
 @cache
 def _parser() -> Lark:
-    return Lark(GRAMMAR, parser="lalr", maybe_placeholders=False)
+    """Kept by lark in the cache folder: read back in milliseconds, not built anew."""
+    return Lark(GRAMMAR, parser="lalr", maybe_placeholders=False, cache=lark_cache("ltl-grammar"))
 
 
 def _expected(error: UnexpectedInput) -> str:

@@ -21,15 +21,14 @@ a source, a destination or the destination's room is decided with the scene
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass, field
 from functools import cache
-from pathlib import Path
 
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedEOF, UnexpectedInput, UnexpectedToken
 from lark.lexer import Lexer
 
+from taskdecomp.cachefile import lark_cache
 from taskdecomp.task.lexicon import CLASS_NAMES, orders
 from taskdecomp.task.words import CommandError, Word
 
@@ -109,24 +108,11 @@ class _WordLexer(Lexer):
         yield from data
 
 
-def _cache_file() -> str | bool:
-    """Where lark keeps the parser it builds from GRAMMAR ($TASKDECOMP_CACHE, else
-    ~/.cache/taskdecomp): read back in a few milliseconds, checked by lark against the
-    grammar's digest and rebuilt when it differs or does not read; none where the folder
-    cannot be made."""
-    root = Path(os.environ.get("TASKDECOMP_CACHE") or Path.home() / ".cache" / "taskdecomp")
-    try:
-        root.mkdir(parents=True, exist_ok=True)
-    except OSError:
-        return False
-    return str(root / "command-grammar.lark")
-
-
 @cache
 def _parser() -> Lark:
     """LALR(1): the grammar has no conflicts (lark refuses one), and its parser loads from
     lark's cache in milliseconds where Earley's is built anew in every process."""
-    return Lark(GRAMMAR, parser="lalr", lexer=_WordLexer, cache=_cache_file())
+    return Lark(GRAMMAR, parser="lalr", lexer=_WordLexer, cache=lark_cache("command-grammar"))
 
 
 def _noun(tree: Tree) -> NounPhrase:
