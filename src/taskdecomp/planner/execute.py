@@ -107,13 +107,20 @@ def _any_placement(scene: Scene) -> tuple[str, str, str]:
     return thing.name, holder.name, scene.room_of(holder.cell) or ""
 
 
-def _named(grounded, state: int) -> frozenset[tuple[str, ...]]:
+def _fact_names(grounded) -> list[tuple[str, ...]]:
+    """The named tuple of each fact of the grounded game, by its bit."""
     name = grounded.text_game.name_of
-    return frozenset(
-        (f.name, *(name(v.name) for v in f.arguments))
-        for i, f in enumerate(grounded.facts)
-        if state >> i & 1
-    )
+    return [(f.name, *(name(v.name) for v in f.arguments)) for f in grounded.facts]
+
+
+def _named(names: list[tuple[str, ...]], state: int) -> frozenset[tuple[str, ...]]:
+    """The facts of ``state`` named, visiting its set bits only."""
+    facts = []
+    while state:
+        low = state & -state
+        facts.append(names[low.bit_length() - 1])
+        state ^= low
+    return frozenset(facts)
 
 
 def _step(grounded, state: int, command: str) -> int | None:
@@ -125,6 +132,7 @@ def _step(grounded, state: int, command: str) -> int | None:
 
 def _check(scene: Scene, tasks, spec, commands, grounded) -> None:
     directions = range(4) if scene.agent_direction is None else [scene.agent_direction]
+    names = _fact_names(grounded)
     for direction in directions:
         env = _start(scene, tasks, spec, direction)
         state = grounded.start
@@ -143,7 +151,7 @@ def _check(scene: Scene, tasks, spec, commands, grounded) -> None:
             state = after
             if not comparable:  # the robot in a doorway, taking what lies past the door
                 continue
-            ours, theirs = facts_of_state(scene, env.dfa_state()), _named(grounded, state)
+            ours, theirs = facts_of_state(scene, env.dfa_state()), _named(names, state)
             if ours != theirs:
                 diff = ", ".join(sorted(map(str, ours ^ theirs)))
                 raise _StepFailedError(direction, index, f"the worlds disagree on {diff}", None)
@@ -157,12 +165,13 @@ def _start(scene: Scene, tasks, spec, direction: int) -> SceneEnv:
 
 
 def _summary(scene: Scene, env: SceneEnv) -> tuple:
+    objects = env.dfa_state().objects
     floor = {
         o.cell: o.name
-        for o in env.dfa_state().objects
+        for o in objects
         if scene.object(o.name).is_movable and not o.carried and o.holder is None
     }
-    carried = next((o.name for o in env.dfa_state().objects if o.carried), None)
+    carried = next((o.name for o in objects if o.carried), None)
     return carried, scene.zone_of(env.agent_pos), floor
 
 
