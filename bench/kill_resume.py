@@ -3,7 +3,8 @@
 For each algorithm: one uninterrupted ``train`` of a small run (medium, 4 envs of 64 frames,
 12 updates, a checkpoint every 2), then ``--points`` runs each killed (SIGKILL or SIGTERM, at
 random) at a random moment of the uninterrupted run's duration, and resumed (``--resume``
-once its config.json is written, else started again, as ``experiment`` does); the resumed
+once its config.json is written, else started again, as ``experiment`` does); a run that
+ends before its kill is no point (another is drawn, within the shortest run seen); the resumed
 log.csv is compared with the uninterrupted one row for row, the columns that depend on the
 machine's speed left out. Prints, per algorithm, how many points resumed into the same log.
 
@@ -79,21 +80,27 @@ def main() -> None:
             started = time.monotonic()
             subprocess.run(command(tmp / "whole", algorithm), check=True, capture_output=True)
             seconds = time.monotonic() - started
+            span = seconds  # the points are drawn in it: the shortest whole run seen
             (whole_log,) = (tmp / "whole").glob("*/log.csv")
             whole = seed_columns(whole_log)
             kills, same, early, wrong = 0, 0, 0, []
             for attempt in range(4 * args.points):
                 if kills == args.points:
                     break
-                after = chance.uniform(0.2, 0.95 * seconds)
+                after = chance.uniform(0.2, 0.95 * span)
                 how = chance.choice((signal.SIGKILL, signal.SIGTERM))
+                started = time.monotonic()
                 outcome, log = killed_and_resumed(tmp / f"try{attempt}", algorithm, after, how)
                 if outcome == "finished before the kill":  # not a point: another is drawn
-                    early += 1
+                    early += 1  # in less time than the first run: the points drawn within it
+                    span = min(span, time.monotonic() - started)
                     continue
                 kills += 1
                 matched = log.is_file() and seed_columns(log) == whole
                 same += matched
+                said = "same log" if matched else outcome
+                print(f"    {algorithm} kill {kills}: {how.name} at {after:.1f} s, {said}",
+                      file=sys.stderr, flush=True)  # fmt: skip
                 if not matched:
                     wrong.append(f"    {how.name} at {after:.1f} s: {outcome}")
             print(
