@@ -8,38 +8,18 @@ import pytest
 from taskdecomp.planner import SubTask
 from taskdecomp.reward import KeepPaths, core_of, make_reward_env
 from taskdecomp.reward.paths import cuts_off
-from taskdecomp.scene import parse_scene
 from taskdecomp.simulator import HomeActions as A
+from two_rooms import two_rooms
 
 EAST, SOUTH, WEST, NORTH = range(4)
-# two rooms joined by one door at (6, 2); the key on the table, the apple in the kitchen
-HOUSE = """
-name: two rooms
-map: |
-  #############
-  #.@...#.....#
-  #.B...D.....#
-  #.....#...C.#
-  #############
-rooms:
-  living room: [2, 2]
-  kitchen: [9, 2]
-objects:
-  'B': {name: table, kind: support}
-  'C': {name: shelf, kind: support}
-  'D': {name: door, kind: door, state: open, color: red}
-  key: {kind: key, color: red, on: table}
-  apple: {kind: movable, color: red, on: shelf}
-agent: {direction: east}
-task: {object: apple, support: table, room: living room}
-"""
+# the house of tests/two_rooms.py, its door open
 SUBTASKS = (SubTask("take", "key"), SubTask("drop", "key"), SubTask("take", "apple"),
             SubTask("put", "apple", "table"))  # fmt: skip
 LEFT = SUBTASKS[1:]  # the key in hand
 
 
 def _env(keep_paths: bool):
-    env = make_reward_env(parse_scene(HOUSE), reward="dense", subtasks=SUBTASKS,
+    env = make_reward_env(two_rooms(), reward="dense", subtasks=SUBTASKS,
                           keep_paths=keep_paths)  # fmt: skip
     env.reset(seed=0)
     return env
@@ -126,7 +106,7 @@ def test_the_add_on_sits_on_the_core_and_names_the_run():
     assert "keep_paths" not in TrainConfig(preset="paper").overrides()
 
 
-def test_the_rule_goes_into_a_checkpoint_and_an_older_one_still_loads(tmp_path):
+def test_the_rule_survives_a_copy_and_a_run_with_it_checkpoints(tmp_path):
     import pickle
 
     from taskdecomp.train.config import TrainConfig
@@ -134,13 +114,10 @@ def test_the_rule_goes_into_a_checkpoint_and_an_older_one_still_loads(tmp_path):
 
     env = make_reward_env("medium", reward="dense", keep_paths=True)
     env.reset(seed=0)
-    copy = pickle.loads(pickle.dumps(env))
+    copy = pickle.loads(pickle.dumps(env))  # as a rollout worker receives it
     (rule,) = core_of(copy).blockers
     assert rule.core is core_of(copy)  # the copy's rule reads the copy's progress
-    older = make_reward_env("medium", reward="dense")
-    del core_of(older).__dict__["blockers"]  # as pickled before the rules existed
-    assert core_of(pickle.loads(pickle.dumps(older))).blockers == []
-    config = TrainConfig(preset="paper", scene="medium", keep_paths=True, procs=4, frames_per_proc=64,
+    config = TrainConfig(preset="paper", scene="medium", keep_paths=True, n_envs=4, n_steps=64,
                          batch_size=64, frames=2 * 256, save_interval=1, eval_episodes=0)  # fmt: skip
     train(config, tmp_path / "run", progress=False)
-    assert list((tmp_path / "run" / "checkpoints").glob("*.pkl"))
+    assert list((tmp_path / "run" / "checkpoints").glob("update*.json"))

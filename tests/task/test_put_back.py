@@ -68,3 +68,14 @@ def test_the_plan_puts_the_key_on_the_table_then_back_in_the_drawer_shortest():
     assert commands[-1] == "insert study key into bedside drawer"
     assert commands[put + 1] == "take study key from table"
     assert len(commands) == 12  # the sweater over the key taken out and set down first
+
+
+def test_a_constraint_the_place_on_the_way_breaks_is_refused_naming_it():
+    # the table is in the living room: kept out of it, the key cannot be put there first
+    words = (
+        "put the key on the table, then put it back in the drawer, and stay out of the living room"
+    )
+    with pytest.raises(
+        TaskError, match=r"cannot hold: the living room holds the table \(the destin"
+    ):
+        parse_command(load_scene(APARTMENT), words)

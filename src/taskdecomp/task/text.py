@@ -28,7 +28,13 @@ from taskdecomp.task import phrasing, temporal
 from taskdecomp.task.grammar import parse_clauses
 from taskdecomp.task.model import Task, TaskError, default_task
 from taskdecomp.task.reading import read_clauses
-from taskdecomp.task.temporal import Constraint, says_order, spec_text, split_constraints
+from taskdecomp.task.temporal import (
+    Constraint,
+    check_constraints,
+    says_order,
+    spec_text,
+    split_constraints,
+)
 from taskdecomp.task.words import CommandError, Vocabulary
 from taskdecomp.task.words import _split as split_words
 
@@ -124,6 +130,22 @@ def _vocabulary(scene: Scene) -> Vocabulary:
 MAX_COMMAND = 1000
 
 
+def _rewritten(vocabulary: Vocabulary, text: str, words: list[str]):
+    """(the words without the constraints, the constraints, the notes of the rewrites)."""
+    words, rewritten = phrasing.rephrase(vocabulary, text, words)
+    kept, constraints = split_constraints(vocabulary, text, words)
+    return kept, constraints, rewritten
+
+
+def _reads(scene: Scene, text: str) -> bool:
+    """Whether the command is read with every near miss applied."""
+    try:
+        parse_command(scene, text, lambda written, meant: True)
+    except CommandError:
+        return False
+    return True
+
+
 def parse_command(
     scene: Scene, text: str, confirm: Callable[[str, str], bool] | None = None
 ) -> Reading:
@@ -146,8 +168,12 @@ def parse_command(
         raise CommandError(f"{scene.label}: the command {fault}; retype it as plain text")
     vocabulary = _vocabulary(scene)
     words, corrections, suggestions = vocabulary.correct(split_words(text), _READ, confirm)
-    words, rewritten = phrasing.rephrase(vocabulary, text, words)
-    kept, constraints = split_constraints(vocabulary, text, words)
+    try:
+        kept, constraints, rewritten = _rewritten(vocabulary, text, words)
+    except CommandError:
+        if suggestions and _reads(scene, text):
+            vocabulary.refuse_near_misses(text, suggestions)  # the typo is the fault
+        raise
     if constraints and not [w for w in kept if w not in (",", ";")]:
         said = "; ".join(c.said for c in constraints)
         raise CommandError(
@@ -174,6 +200,8 @@ def parse_command(
         notes.append("in the order said: " + ", then ".join(" and ".join(
             f"the {t.object}" + (f" {t.relation} the {t.support}" if t.object in moved else "")
             for t, g in in_order if g == k) for k in range(len(rank))))  # fmt: skip
+    # a place on the way counts: the thing is put there, so a constraint must let it be
+    check_constraints(scene, text, [*tasks, *(t for t, _ in on_the_way)], constraints)
     notes += [f"'{c.said}' read as the constraint {c.formula}" for c in constraints]
     return Reading(text, tuple(tasks), tuple(roles), tuple(notes), corrections, ordered,
                    tuple(constraints), tuple(groups), on_the_way)  # fmt: skip
