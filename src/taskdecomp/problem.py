@@ -8,6 +8,7 @@ Holds:
         cache, one search per start direction, refused with verify's reason when no policy
         could succeed.
     read_problem -- a run folder's ``problem.json`` back, checked against its scene.
+    problem_from_dict -- the same from its JSON, read already.
     problem_of_run -- a run folder's problem: its problem.json, or its config resolved now
         (a run from before runs recorded one).
     ProblemError -- a problem with no solution, or a problem.json that does not read.
@@ -34,6 +35,7 @@ __all__ = [
     "PROBLEM_FORMAT",
     "Problem",
     "ProblemError",
+    "problem_from_dict",
     "problem_of_run",
     "read_problem",
     "resolve",
@@ -77,6 +79,23 @@ class Problem:
     notes: tuple[str, ...] = ()
     #: the task with time, when the run has one (``task`` is then its last placement)
     spec: TaskSpec | None = None
+
+    def reward_env(self, **kwargs):
+        """The reward env of this problem (:func:`taskdecomp.reward.make_reward_env` over its
+        scene, task, spec and sub-tasks; ``kwargs`` the reward, the add-ons and the scene
+        env's settings): what a run's envs are made of. A problem of many tasks (the
+        any-command runs' pool) gives an env that draws one of them each episode."""
+        from taskdecomp.reward import make_reward_env
+
+        return make_reward_env(
+            self.scene, task=self.task, spec=self.spec, subtasks=self.subtasks, **kwargs
+        )
+
+    def write(self, run_dir: str | Path) -> None:
+        """A run folder's record of what the run trains on: ``problem.json``."""
+        from taskdecomp.files import write_json
+
+        write_json(Path(run_dir) / "problem.json", self.to_dict())
 
     def to_dict(self) -> dict:
         return {
@@ -159,11 +178,24 @@ def read_problem(path: str | Path) -> Problem:
     Raises:
         ProblemError: the file is not a problem, or its scene changed since the run.
     """
+    path = Path(path)
+    return problem_from_dict(read_document(path, PROBLEM_FORMAT, ProblemError, "problem"), path)
+
+
+def problem_from_dict(
+    data: dict, where: str | Path = "problem", scenes: dict[str, Scene] | None = None
+) -> Problem:
+    """A Problem from its JSON (``Problem.to_dict``), its scene loaded and its names checked
+    (``where`` names it in a message; ``scenes``: the scenes loaded already, by reference,
+    shared by the problems read with it).
+
+    Raises:
+        ProblemError: a field missing or malformed, or the scene changed since.
+    """
     from taskdecomp.ltl import make_spec
     from taskdecomp.task import make_task
 
-    path = Path(path)
-    data = read_document(path, PROBLEM_FORMAT, ProblemError, "problem")
+    path = where
     try:
         scene_ref = str(data["scene"])
         if _sha256(scene_ref) != data["scene_sha256"]:
@@ -171,7 +203,8 @@ def read_problem(path: str | Path) -> Problem:
                 f"{path}: the scene '{scene_ref}' changed since this run; its problem.json "
                 "describes the old one"
             )
-        scene = load_scene(scene_ref)
+        scenes = {} if scenes is None else scenes
+        scene = scenes.get(scene_ref) or scenes.setdefault(scene_ref, load_scene(scene_ref))
         t = data["task"]
         task = make_task(scene, t["object"], t["support"], t["room"])
         subtasks = tuple(

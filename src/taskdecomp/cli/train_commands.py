@@ -6,6 +6,7 @@ import argparse
 import dataclasses
 from pathlib import Path
 
+from taskdecomp.cli.any_command import ANY_FLAGS, add_any_command_arguments
 from taskdecomp.cli.common import (
     add_config_arguments,
     add_yes_argument,
@@ -23,6 +24,10 @@ def _cmd_train(args: argparse.Namespace) -> int:
     from taskdecomp.scene import load_scene as check_scene
     from taskdecomp.train.trainer import check_run_folder, train
 
+    if args.any_command or any(getattr(args, name) is not None for name in ANY_FLAGS):
+        from taskdecomp.cli.any_command import train_any
+
+        return train_any(args)
     config = config_from(args)
     scene = check_scene(config.scene)
     if config.task is not None:
@@ -107,18 +112,17 @@ def seconds(text: str) -> float:
 
 def add_commands(commands) -> None:
     train = commands.add_parser("train", help="train PPO + LSTM on a reward env (Table A2)")
-    from taskdecomp.train.presets import ALIASES, DEFAULT_PRESET, PRESETS
+    from taskdecomp.train.presets import ALIASES, ANY_COMMAND_PRESET, DEFAULT_PRESET, PRESETS
 
     train.add_argument(
         "--preset",
         choices=(*PRESETS, *ALIASES),
-        default=DEFAULT_PRESET,
         help="the settings the flags go over (the defaults shown are "
         + f"{DEFAULT_PRESET}'s): "
         + "; ".join(f"{name}: {preset.text}" for name, preset in PRESETS.items())
         + "; "
         + "; ".join(f"{alias}: {name}" for alias, name in ALIASES.items())
-        + f" (default {DEFAULT_PRESET})",
+        + f" (default {DEFAULT_PRESET}; with --any-command, {ANY_COMMAND_PRESET})",
     )
     add_config_arguments(train)
     train.add_argument(
@@ -132,6 +136,7 @@ def add_commands(commands) -> None:
     )
     train.add_argument("--no-progress", action="store_true", help="no progress bar")
     add_yes_argument(train)
+    add_any_command_arguments(train)
     train.set_defaults(run=_cmd_train)
 
     watch = commands.add_parser(

@@ -24,6 +24,7 @@ from typing import Any
 
 import gymnasium as gym
 
+from taskdecomp.reward.identity import ObserveIdentity
 from taskdecomp.reward.idle import IdlePenalty
 from taskdecomp.reward.navigation import NavigationShaping
 from taskdecomp.reward.observe import (
@@ -169,6 +170,18 @@ register_addon(
         wrap=lambda env, value: RouteDrops(env),
         layer=34,
         needs="observe_route",
+    )
+)
+
+
+register_addon(
+    AddOn(
+        "observe_identity",
+        off=False,
+        check=_flag,
+        label=lambda value: "-ident",
+        wrap=lambda env, value: ObserveIdentity(env),
+        layer=35,
     )
 )
 

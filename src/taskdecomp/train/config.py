@@ -115,6 +115,10 @@ class TrainConfig:
         "observe_route also routes a drop, into the next sub-task's target's room (ours)",
         default=False,
     )
+    observe_identity: bool = _doc(
+        "add the kind and colour of the sub-task's thing and its target (ours; --any-command's)",
+        default=False,
+    )
     keep_paths: bool = _doc(
         "the shield also blocks a drop that cuts the agent off from a cell (ours)", default=False
     )

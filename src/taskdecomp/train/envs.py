@@ -21,7 +21,6 @@ from gymnasium import spaces
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 
-from taskdecomp.reward import make_reward_env
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.network import VECTORS
 
@@ -56,14 +55,10 @@ def env_factory(
     keys = MONITOR_KEYS + (("plan_start",) if addons["plan_starts"] else ())
 
     def thunk() -> gym.Env:
-        env = make_reward_env(
-            problem.scene,
-            task=problem.task,
-            spec=problem.spec,
+        env = problem.reward_env(
             reward=config.reward,
             shield=config.shield,
             gamma=config.discount,
-            subtasks=problem.subtasks,
             max_steps=config.max_steps,
             **addons,
             **env_kwargs,

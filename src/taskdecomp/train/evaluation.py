@@ -3,6 +3,7 @@ evaluation after it.
 
 Holds:
     episode -- one episode of a model from a seeded reset.
+    direction_seeds -- the seeds whose resets face each start direction.
     GreedyCheck -- the greedy episode from each start direction, the check of eval.csv.
     evaluate -- greedy and sampled rollouts of a trained model beside verify's optimum.
 
@@ -17,7 +18,7 @@ import torch
 from taskdecomp.train.config import OPTIMAL_MEASURES, TrainConfig
 from taskdecomp.train.envs import env_factory
 
-__all__ = ["GreedyCheck", "episode", "evaluate"]
+__all__ = ["GreedyCheck", "direction_seeds", "episode", "evaluate"]
 
 
 def episode(model, env, seed: int, greedy: bool, limit: int | None = None):
@@ -36,6 +37,18 @@ def episode(model, env, seed: int, greedy: bool, limit: int | None = None):
     return bool(info.get("success")), steps, direction
 
 
+def direction_seeds(env, directions, first_seed: int = 10_000) -> dict[int, int]:
+    """The first seeds from ``first_seed`` whose reset faces each of ``directions`` (the
+    start is the scene's, the direction random): direction -> seed."""
+    seeds: dict[int, int] = {}
+    for seed in range(first_seed, first_seed + 1000):
+        env.reset(seed=seed)
+        seeds.setdefault(int(env.unwrapped.agent_dir), seed)
+        if set(seeds) >= set(directions):
+            break
+    return seeds
+
+
 class GreedyCheck:
     """The greedy (argmax) episode from each start direction of the task, the first seeds
     from 10,000 that draw it: the whole start distribution, since the scene is fixed. An
@@ -45,12 +58,7 @@ class GreedyCheck:
     def __init__(self, config: TrainConfig, problem, first_seed: int = 10_000) -> None:
         self.env = env_factory(config, problem, evaluation=True)()
         self.optimum = problem.optimum
-        self.seeds: dict[int, int] = {}
-        for seed in range(first_seed, first_seed + 1000):
-            self.env.reset(seed=seed)
-            self.seeds.setdefault(int(self.env.unwrapped.agent_dir), seed)  # type: ignore[attr-defined]
-            if set(self.seeds) >= set(self.optimum):
-                break
+        self.seeds = direction_seeds(self.env, self.optimum, first_seed)
 
     def __call__(self, model) -> dict:
         successes, ratios = 0, []

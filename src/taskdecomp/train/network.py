@@ -25,8 +25,8 @@ from torch import nn
 __all__ = ["VECTORS", "MiniGridCNN", "policy_kwargs"]
 
 #: the observed vectors the features append, in order: the target's compass, the sub-task's
-#: kind, the route (reward/observe.py)
-VECTORS = ("target", "kind", "route")
+#: kind, the route (reward/observe.py), the identity of its things (reward/identity.py)
+VECTORS = ("target", "kind", "route", "identity")
 
 
 class MiniGridCNN(BaseFeaturesExtractor):

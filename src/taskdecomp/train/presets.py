@@ -4,9 +4,11 @@ paper's exact settings one flag away.
 Holds:
     Preset -- a name, its settings over the base (TrainConfig's field defaults: the paper's
         Table A2 with rl-starter-files' defaults) and a line saying what it is.
-    PRESETS -- every preset by name; ALIASES -- other names of a preset ('home').
+    PRESETS -- every preset by name; ALIASES -- other names of a preset ('home',
+        'any-command').
     DEFAULT_PRESET -- the recommendation: what ``TrainConfig()``, ``train``, a grid file,
         ``demo`` and ``reproduce`` take when no preset is named.
+    ANY_COMMAND_PRESET -- what ``train --any-command`` takes when no preset is named.
     SCHEMA -- the version of a run's identity (``TrainConfig.identity``).
     preset_named -- a preset by name or alias, or ConfigError listing them.
     resolve_settings -- a preset with settings over it: every setting's value.
@@ -30,6 +32,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "ALIASES",
+    "ANY_COMMAND_PRESET",
     "DEFAULT_PRESET",
     "PRESETS",
     "SCHEMA",
@@ -80,10 +83,32 @@ PRESETS: dict[str, Preset] = {
             {},
             "the paper's: Algorithm 1's dense reward with the shield, Table A2's PPO + LSTM",
         ),
+        Preset(
+            "any-command-v1",
+            {
+                "navigation": True,
+                "keep_paths": True,
+                "observe_kind": True,
+                "observe_identity": True,
+                "observe_route": True,
+                "route_drops": True,
+                "solved_hold": 50,
+                "solved_guard": 1.5,
+                "guard_forget": True,
+                "eval_episodes": 0,
+            },
+            "one policy for every command of a home (train --any-command): home-v1's reward, "
+            "shield, solved guard and observation, the policy also told the kind and colour "
+            "of the sub-task's thing and its target (the same in every task and home); no "
+            "greedy checks or evaluation of one task (the run's measure is its held-out "
+            "commands: bench/any_command.py)",
+        ),
     )
 }
-ALIASES = {"home": "home-v1"}
+ALIASES = {"home": "home-v1", "any-command": "any-command-v1"}
 DEFAULT_PRESET = "home-v1"
+#: what train --any-command takes when no preset is named
+ANY_COMMAND_PRESET = "any-command-v1"
 
 
 def preset_named(name: str) -> Preset:

@@ -31,6 +31,7 @@ SHORT = {
     "route_drops": "drops",
     "observe_subtask": "subtask",
     "observe_target": "target",
+    "observe_identity": "ident",
     "solved_hold": "hold",
     "solved_guard": "guard",
     "guard_forget": "forget",

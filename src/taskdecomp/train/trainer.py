@@ -262,7 +262,7 @@ def _train(config: TrainConfig, run_dir: Path, pointer: dict | None, problem, pr
         if config.eval_interval:
             # the checkpoint was written before its update's check: that one runs again
             truncate_log(run_dir / "eval.csv", (run.update - 1) // config.eval_interval)
-    write_json(run_dir / "problem.json", problem.to_dict())
+    problem.write(run_dir)  # problem.json (and a pool's tasks.json)
     try:
         checks = _learn(config, model, run, run_dir, progress, problem)
     finally:

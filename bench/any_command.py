@@ -1,0 +1,109 @@
+"""One policy for every command of a home: a short any-command training run, then its greedy
+episodes on the commands it trained on and on the held-out ones, beside verify's optimum.
+
+Per observation level (``way``: the sub-task, its things and the way to its target;
+``task``: the same without the way), one run of ``taskdecomp train --any-command`` on the
+home (default: the houses study's four-room house), its pool of planned commands and the
+held-out ones drawn with another seed (tasks.json); then, with no further frames, the greedy
+episode of every command from every start direction, cut at 3x verify's optimum: success,
+success within 1.2x, and the mean and longest length over the optimum of the successes.
+Prints the frames and the seconds of the training beside them. A run folder given with
+``--run`` is evaluated as it is (no training).
+
+    python bench/any_command.py [--frames 100352] [--observe way task] [--tasks 60]
+    python bench/any_command.py --run RUN_DIR
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+import time
+from pathlib import Path
+
+from taskdecomp.train.anycommand import (
+    AnyCommand,
+    any_command_config,
+    evaluate_commands,
+    read_tasks,
+    train_any_command,
+)
+from taskdecomp.train.presets import ANY_COMMAND_PRESET, preset_config
+
+ROOT = Path(__file__).parents[1]
+SCENE = ROOT / "docs" / "results" / "houses" / "scenes" / "house4.yaml"
+
+
+def line(name: str, result: dict) -> str:
+    def share(value) -> str:
+        return "-" if value is None else f"{value:.0%}"
+
+    def ratio(value) -> str:
+        return "-" if value is None else f"{value:.2f}x"
+
+    return (f"  {name:<10} {result['commands']:>8} {result['episodes']:>8} "
+            f"{share(result['success_rate']):>8} {share(result['within_rate']):>11} "
+            f"{ratio(result['length_over_optimum']):>9} "
+            f"{ratio(result['longest_over_optimum']):>8}")  # fmt: skip
+
+
+def report(run_dir: Path, trained_sample: int) -> dict:
+    pool = read_tasks(run_dir)
+    summary = json.loads((run_dir / "summary.json").read_text())
+    print(f"run {run_dir.name}: {summary['frames']} frames, {summary['seconds']} s of training "
+          f"({summary['frames'] / max(summary['seconds'], 1e-9):.0f} frames/s), final "
+          f"rollout success {summary['final_success_rate']}")  # fmt: skip
+    drawn = pool.draw["trained"]["drawn"], pool.draw["held_out"]["drawn"]
+    print(f"  tasks: {len(pool.problems)} trained on, {len(pool.held_out)} held out "
+          f"(drawn: {drawn[0]} and {drawn[1]})")  # fmt: skip
+    print(f"  {'commands':<10} {'count':>8} {'episodes':>8} {'success':>8} "
+          f"{'within 1.2x':>11} {'mean len':>9} {'longest':>8}   (greedy, over verify's "
+          "optimum, no further frames)")  # fmt: skip
+    results = {
+        "trained": evaluate_commands(run_dir, pool.trained[:trained_sample]),
+        "held out": evaluate_commands(run_dir, pool.held_out),
+    }
+    for name, result in results.items():
+        print(line(name, result))
+    return results
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--run", type=Path, help="evaluate this run folder, train nothing")
+    parser.add_argument("--scene", default=str(SCENE))
+    parser.add_argument("--observe", nargs="+", default=["way", "task"], choices=["way", "task"])
+    parser.add_argument("--frames", type=int, default=49 * 2048)
+    parser.add_argument("--tasks", type=int, default=60)
+    parser.add_argument("--held-out", type=int, default=20)
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--runs-dir", type=Path, help="keep the runs here (default: a temporary)")
+    parser.add_argument("--trained-sample", type=int, default=20,
+                        help="the trained commands evaluated (the pool's first N)")  # fmt: skip
+    args = parser.parse_args()
+    if args.run is not None:
+        report(args.run, args.trained_sample)
+        return
+    with tempfile.TemporaryDirectory() as temporary:
+        runs = args.runs_dir or Path(temporary)
+        print(f"any-command training on {Path(args.scene).name}: preset {ANY_COMMAND_PRESET}, "
+              f"{args.frames} frames, {args.tasks} tasks and {args.held_out} held out, seed "
+              f"{args.seed}")  # fmt: skip
+        for level in args.observe:
+            settings = AnyCommand(observe=level, tasks=args.tasks, held_out=args.held_out)
+            config = any_command_config(
+                preset_config(ANY_COMMAND_PRESET, scene=args.scene, seed=args.seed,
+                              frames=args.frames),
+                settings,
+            )  # fmt: skip
+            run_dir = runs / f"{level}-seed{args.seed}"
+            started = time.perf_counter()
+            train_any_command(config, settings, run_dir, progress=False)
+            print(f"observe {level}: {time.perf_counter() - started:.0f} s in all (drawing and "
+                  "planning the tasks included)")  # fmt: skip
+            report(run_dir, args.trained_sample)
+
+
+if __name__ == "__main__":
+    main()
