@@ -9,7 +9,7 @@ Holds (from its modules):
         train one policy on them (a training run's folder with tasks.json).
     env_for -- ``env_for(run_dir, scene, subtasks, task, spec) -> gym.Env``: the env of a
         run's policy for one planned task, as training made it (for the closed-loop
-        executor).
+        executor); load_policy -- the run's policy.
     TaskPool, MultiTaskEnv, read_tasks -- the pool, its env, a run's tasks.json.
     draw_command, draw_problems, task_key -- the task sampler.
     evaluate_commands -- greedy success and length over verify's optimum on commands.
@@ -24,6 +24,7 @@ from taskdecomp.train.anycommand.run import (
     build_pool,
     env_for,
     expand_scenes,
+    load_policy,
     run_name,
     train_any_command,
 )
@@ -41,6 +42,7 @@ __all__ = [
     "env_for",
     "evaluate_commands",
     "expand_scenes",
+    "load_policy",
     "read_tasks",
     "run_name",
     "task_key",

@@ -26,11 +26,10 @@ def evaluate_commands(run_dir: str | Path, commands, model=None, cap: float = 3.
     (pairs of words and their Problem, as :func:`~taskdecomp.train.anycommand.sampler.
     draw_problems` gives them), each from every start direction verify has an optimum for,
     cut at ``cap`` times it. Returns the totals and a row per command."""
-    from taskdecomp.train.anycommand.run import env_for
-    from taskdecomp.train.trainer import load_model
+    from taskdecomp.train.anycommand.run import env_for, load_policy
 
     if model is None:
-        model = load_model(run_dir)[1]
+        model = load_policy(run_dir)
     rows, ratios, successes, within, episodes = [], [], 0, 0, 0
     for words, problem in commands:
         env = env_for(run_dir, problem.scene, problem.subtasks, problem.task, problem.spec)

@@ -14,6 +14,7 @@ Holds:
     train_any_command -- draw (or read) the pool and train on it (taskdecomp.train.trainer's
         train: the same run folder, checkpoints, --resume, model.zip).
     env_for -- the env of a run's policy for one planned task in one scene.
+    load_policy -- the run's policy, to act in that env.
     expand_scenes -- scene names, paths and generated houses (``house:ROOMS:FIRST-LAST``).
 """
 
@@ -41,6 +42,7 @@ __all__ = [
     "build_pool",
     "env_for",
     "expand_scenes",
+    "load_policy",
     "run_name",
     "train_any_command",
 ]
@@ -214,12 +216,12 @@ def env_for(
     **env_kwargs,
 ) -> gym.Env:
     """The env a run's policy acts in for one planned task: ``scene`` (a Scene, a bundled
-    name or a path), ``subtasks`` (the plan's SubTasks), ``task`` (a Task or words) and
+    name or a path), ``subtasks`` (the plan's SubTasks, or a Plan), ``task`` (a Task or words) and
     ``spec`` (a TaskSpec or a formula; None: the task's, or the scene's default), with
     the run's reward, shield, add-ons and observation, as training made each episode's
     env (``Monitor(PolicyObservation(reward env))``); ``env_kwargs`` go to the scene env
     (``max_steps``, ``render_mode``). Load the policy with
-    ``taskdecomp.train.trainer.load_model(run_dir)`` and act with ``model.predict(obs,
+    :func:`load_policy` and act with ``model.predict(obs,
     state, episode_start, deterministic=True)``. Works for any run folder (a per-command
     run's too); the sub-tasks are the env's for good: a re-plan makes a new env.
 
@@ -235,6 +237,7 @@ def env_for(
     config = read_run_config(run_dir)
     loaded = scene if isinstance(scene, Scene) else load_scene(scene)
     task, spec = resolve_task(loaded, task, spec)
+    subtasks = getattr(subtasks, "subtasks", subtasks)  # a Plan: its sub-tasks
     problem = Problem(
         scene=loaded,
         scene_ref=scene if isinstance(scene, str) else loaded.name,
@@ -247,6 +250,14 @@ def env_for(
         spec=spec,
     )
     return env_factory(config, problem, evaluation=True, **env_kwargs)()
+
+
+def load_policy(run_dir: str | Path):
+    """A run's policy (its ``model.zip``, on the CPU): SB3's model, whose ``predict(obs,
+    state, episode_start, deterministic=True)`` acts in :func:`env_for`'s env."""
+    from taskdecomp.train.trainer import load_model
+
+    return load_model(run_dir)[1]
 
 
 def expand_scenes(items, houses_dir: Path) -> list[str]:
