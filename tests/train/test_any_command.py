@@ -54,7 +54,7 @@ def run_dir(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="module")
 def pool():
-    settings = AnyCommand(tasks=4, held_out=2)
+    settings = AnyCommand(tasks=4, held_out=2, scenes=("hard",))  # two homes, in turn
     return build_pool(config_of(), settings, progress=False)
 
 
@@ -80,7 +80,8 @@ def test_the_pool_is_planned_seeded_and_its_held_out_tasks_are_none_of_its_own(p
     trained = {task_key(p) for p in pool.problems}
     held = {task_key(p) for _, p in pool.held_out}
     assert len(trained) == 4 and len(held) == 2 and not trained & held
-    again = draw_problems(config_of(), [HOUSE], 2, seed=1)  # the plans are cached now
+    assert [p.scene.name for p in pool.problems] == ["house4-s1", "hard"] * 2
+    again = draw_problems(config_of(), [HOUSE, "hard"], 2, seed=1)  # the plans are cached now
     assert [w for w, _ in again.tasks] == list(pool.words[:2])
     assert [p.commands for _, p in again.tasks] == [p.commands for p in pool.problems[:2]]
     # tasks.json: which commands were trained on and which held out, read back the same
@@ -93,7 +94,7 @@ def test_the_pool_is_planned_seeded_and_its_held_out_tasks_are_none_of_its_own(p
     assert back.held_out == pool.held_out and back.settings == pool.settings
 
 
-def test_one_observation_space_for_every_task_and_both_levels(pool):
+def test_one_observation_space_for_every_task_home_and_both_levels(pool):
     for level, keys in (("way", {"image", "kind", "identity", "route"}),
                         ("task", {"image", "kind", "identity"})):  # fmt: skip
         env = env_factory(config_of(level), pool)()
@@ -103,11 +104,14 @@ def test_one_observation_space_for_every_task_and_both_levels(pool):
         for index in range(len(pool.problems)):
             obs, info = env.reset(seed=index, options={"task": index})
             assert info["task_index"] == index and space.contains(obs)
+            # the episode's task all through the stack: its scene env, its reward core
+            assert env.unwrapped.scene is pool.problems[index].scene
+            assert core_of(env).subtasks == pool.problems[index].subtasks
             seen.add(info["subtask"])
             for _ in range(5):
                 obs, *_ = env.step(int(env.action_space.sample()))
                 assert space.contains(obs)
-        assert len(seen) > 1  # the tasks differ, the space does not
+        assert len(seen) > 1  # the tasks and homes differ, the space does not
         drawn = {env.reset(seed=seed)[1]["task_index"] for seed in range(20)}
         assert len(drawn) > 1
         with pytest.raises(ValueError, match="not one of the pool's"):

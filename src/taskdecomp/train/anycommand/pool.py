@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
+import numpy as np
 
 from taskdecomp.files import read_document, write_json
 from taskdecomp.problem import Problem, ProblemError, problem_from_dict
@@ -119,55 +120,52 @@ def read_tasks(run_dir: str | Path) -> TaskPool:
         raise ProblemError(f"{path}: missing or malformed field ({error})") from error
 
 
-class MultiTaskEnv(gym.Env):
+class MultiTaskEnv(gym.Wrapper):
     """One policy's env over many tasks: at each reset a task of ``problems`` (uniformly,
     by this env's seed; ``options={"task": i}`` fixes it) and its reward env, made with
     ``kwargs`` (the reward, the add-ons, the scene env's settings) as a per-command run
-    makes it, seeded from this env's generator. Steps are that env's. Every task's
-    observation has the same space (the add-ons' vectors are of fixed size, the view is
-    7x7), so the spaces are the first task's. ``info`` gains ``task_index``."""
-
-    metadata = {"render_modes": ["rgb_array", "human"]}
+    makes it, seeded from this env's generator. A wrapper of that env, swapped at each
+    reset, so its steps, ``unwrapped`` (the task's scene env) and reward core are the
+    task's. Every task's observation has one space (the add-ons' vectors are of fixed
+    size, the view is 7x7): the first task's, checked at each reset. ``info`` gains
+    ``task_index``."""
 
     def __init__(self, problems, kwargs: dict[str, Any]) -> None:
-        super().__init__()
         self.problems = tuple(problems)
         self.kwargs = dict(kwargs)
         self.index = 0
-        self.env = self.problems[0].reward_env(**self.kwargs)
+        #: the draws of the tasks and of each task env's seed (a wrapper's np_random is its
+        #: env's, which changes with the task)
+        self.tasks_rng = np.random.default_rng()
+        super().__init__(self.problems[0].reward_env(**self.kwargs))
         self.observation_space = self.env.observation_space
         self.action_space = self.env.action_space
-        self.render_mode = self.kwargs.get("render_mode")
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
-        super().reset(seed=seed)
+        if seed is not None:
+            self.tasks_rng = np.random.default_rng(seed)
         chosen = (options or {}).get("task")
         if chosen is None:
-            chosen = int(self.np_random.integers(len(self.problems)))
+            chosen = int(self.tasks_rng.integers(len(self.problems)))
         if not 0 <= chosen < len(self.problems):
             raise ValueError(f"task {chosen} is not one of the pool's 0..{len(self.problems) - 1}")
         self.env.close()
         self.index = int(chosen)
         self.env = self.problems[self.index].reward_env(**self.kwargs)
+        if _numbers(self.env.observation_space) != _numbers(self.observation_space):
+            raise ValueError(
+                f"task {self.index} observes {self.env.observation_space}, the pool's first "
+                f"{self.observation_space}: a setting of per-task size (observe_subtask?)"
+            )
         inner = {k: v for k, v in (options or {}).items() if k != "task"} or None
-        obs, info = self.env.reset(seed=int(self.np_random.integers(2**31)), options=inner)
+        obs, info = self.env.reset(seed=int(self.tasks_rng.integers(2**31)), options=inner)
         return obs, {**info, "task_index": self.index}
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
         return obs, reward, terminated, truncated, {**info, "task_index": self.index}
 
-    def render(self):
-        return self.env.render()
 
-    def close(self) -> None:
-        self.env.close()
-
-    @property
-    def task_env(self) -> gym.Env:
-        """The reward env of the episode's task."""
-        return self.env
-
-    @property
-    def agent_dir(self) -> int:
-        return int(self.env.unwrapped.agent_dir)
+def _numbers(space) -> dict:
+    """An observation space less its mission (the task's text, which the policy never reads)."""
+    return {key: value for key, value in space.spaces.items() if key != "mission"}
