@@ -1,6 +1,9 @@
 """One policy for every command of a home: a short any-command training run, then its greedy
 episodes on the commands it trained on and on the held-out ones, beside verify's optimum.
 
+Across homes: ``--scenes`` adds training homes, ``--held-out-scenes`` draws the held-out
+commands in homes never trained on.
+
 Per observation level (``way``: the sub-task, its things and the way to its target;
 ``task``: the same without the way), one run of ``taskdecomp train --any-command`` on the
 home (default: the houses study's four-room house), its pool of planned commands and the
@@ -11,6 +14,8 @@ Prints the frames and the seconds of the training beside them. A run folder give
 ``--run`` is evaluated as it is (no training).
 
     python bench/any_command.py [--frames 100352] [--observe way task] [--tasks 60]
+    python bench/any_command.py --scene house:4:1 --scenes house:4:2-20 \
+        --held-out-scenes house:4:21-25
     python bench/any_command.py --run RUN_DIR
 """
 
@@ -26,6 +31,7 @@ from taskdecomp.train.anycommand import (
     AnyCommand,
     any_command_config,
     evaluate_commands,
+    expand_scenes,
     read_tasks,
     train_any_command,
 )
@@ -73,6 +79,18 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--run", type=Path, help="evaluate this run folder, train nothing")
     parser.add_argument("--scene", default=str(SCENE))
+    parser.add_argument(
+        "--scenes",
+        nargs="+",
+        default=[],
+        help="more training homes (as train --scenes: house:ROOMS:A-B too)",
+    )
+    parser.add_argument(
+        "--held-out-scenes",
+        nargs="+",
+        default=[],
+        help="homes the held-out commands are drawn in (default: the training's)",
+    )
     parser.add_argument("--observe", nargs="+", default=["way", "task"], choices=["way", "task"])
     parser.add_argument("--frames", type=int, default=49 * 2048)
     parser.add_argument("--tasks", type=int, default=60)
@@ -90,10 +108,19 @@ def main() -> None:
         print(f"any-command training on {Path(args.scene).name}: preset {ANY_COMMAND_PRESET}, "
               f"{args.frames} frames, {args.tasks} tasks and {args.held_out} held out, seed "
               f"{args.seed}")  # fmt: skip
+        (scene,) = expand_scenes([args.scene], runs / "houses")
+        scenes = expand_scenes(args.scenes, runs / "houses")
+        unseen = expand_scenes(args.held_out_scenes, runs / "houses")
         for level in args.observe:
-            settings = AnyCommand(observe=level, tasks=args.tasks, held_out=args.held_out)
+            settings = AnyCommand(
+                observe=level,
+                tasks=args.tasks,
+                held_out=args.held_out,
+                scenes=tuple(scenes),
+                held_out_scenes=tuple(unseen),
+            )
             config = any_command_config(
-                preset_config(ANY_COMMAND_PRESET, scene=args.scene, seed=args.seed,
+                preset_config(ANY_COMMAND_PRESET, scene=scene, seed=args.seed,
                               frames=args.frames),
                 settings,
             )  # fmt: skip
