@@ -27,6 +27,8 @@ import tempfile
 import time
 from pathlib import Path
 
+import torch
+
 from taskdecomp.train.anycommand import (
     AnyCommand,
     any_command_config,
@@ -100,6 +102,7 @@ def main() -> None:
     parser.add_argument("--trained-sample", type=int, default=20,
                         help="the trained commands evaluated (the pool's first N)")  # fmt: skip
     args = parser.parse_args()
+    torch.set_num_threads(1)  # a greedy episode's forward passes: more threads only wait
     if args.run is not None:
         report(args.run, args.trained_sample)
         return
