@@ -382,6 +382,7 @@ def test_add_ons_stack_by_layer_over_one_core_and_each_can_be_asked_for_alone():
         "observe_kind",
         "observe_route",
         "route_drops",
+        "observe_identity",
         "keep_paths",
         "plan_starts",
     ]
@@ -446,3 +447,21 @@ def test_an_episode_started_along_the_plan_still_ends_at_the_goal():
     for action in solution.actions:
         _, reward, terminated, *_ = env.step(action)
     assert terminated and reward > 90  # the goal's 100, times the time factor from 0
+
+
+def test_observe_identity_gives_the_type_and_colour_of_the_sub_tasks_things():
+    from minigrid.core.constants import COLOR_TO_IDX, OBJECT_TO_IDX
+
+    from taskdecomp.reward.identity import IDENTITY_TYPES, ObserveIdentity
+
+    env = wrapped("dense", scene="medium", observe_identity=True)
+    assert isinstance(env, ObserveIdentity)
+    obs, info = env.reset(seed=1)
+    first = core_of(env).subtasks[0]
+    assert info["subtask"] == first.text and first.target is None  # open door
+    door = env.unwrapped.objects[first.object]
+    code = obs["identity"]
+    part = len(IDENTITY_TYPES) + len(COLOR_TO_IDX)
+    assert code[IDENTITY_TYPES.index(OBJECT_TO_IDX["door"])] == 1
+    assert code[len(IDENTITY_TYPES) + COLOR_TO_IDX[door.color]] == 1
+    assert code.sum() == 2 and not code[part:].any()  # no target: the second part is 0
