@@ -97,7 +97,9 @@ def train_any(args: argparse.Namespace) -> int:
         max_objectives=args.max_objectives or defaults.max_objectives,
         scenes=tuple(expand_scenes(args.scenes or (), Path(runs) / "houses")),
         held_out=defaults.held_out if args.held_out is None else args.held_out,
-        held_out_scenes=tuple(expand_scenes(args.held_out_scenes or (), Path(runs) / "houses")),
+        held_out_scenes=tuple(
+            expand_scenes(args.held_out_scenes or (), Path(runs) / "houses", "--held-out-scenes")
+        ),
     ).check()
     args.preset = args.preset or ANY_COMMAND_PRESET
     config = any_command_config(config_from(args), settings)

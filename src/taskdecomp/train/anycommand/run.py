@@ -260,10 +260,10 @@ def load_policy(run_dir: str | Path):
     return load_model(run_dir)[1]
 
 
-def expand_scenes(items, houses_dir: Path) -> list[str]:
+def expand_scenes(items, houses_dir: Path, flag: str = "--scenes") -> list[str]:
     """Scene references of ``items``: a bundled name or a path as it is, ``house:R:A-B`` the
     houses ``taskdecomp generate --rooms R --seed S`` writes for S from A to B (its other
-    defaults), written once under ``houses_dir``."""
+    defaults), written once under ``houses_dir``; ``flag`` names the items in an error."""
     from taskdecomp.scene.generate import generate_house
 
     refs: list[str] = []
@@ -278,7 +278,7 @@ def expand_scenes(items, houses_dir: Path) -> list[str]:
             count = int(rooms)
         except ValueError:
             raise ConfigError(
-                f"--scenes: '{item}' is not house:ROOMS:FIRST-LAST (e.g. house:4:1-20)"
+                f"{flag}: '{item}' is not house:ROOMS:FIRST-LAST (e.g. house:4:1-20)"
             ) from None
         houses_dir.mkdir(parents=True, exist_ok=True)
         for seed in numbers:
