@@ -47,13 +47,26 @@ def test_swapped_letters_are_one_edit_and_get_a_suggestion(scene, text, suggeste
 
 
 def test_a_correction_inside_a_constraint_is_applied_before_the_constraint_is_read():
-    text = "put the apple on the table withuot opening the fridge"
+    text = "put the apple on the table withuot closing the door"
     assert getattr(_refused("medium", text), "suggestions", None) == {"withuot": "without"}
     reading = parse_command(_scene("medium"), text, lambda written, meant: True)
-    assert reading.spec_text == "F(on(apple, table) & at(living room)) & G !open(fridge)"
+    assert (
+        reading.spec_text == "F(on(apple, table) & at(living room)) & G(open(door) -> G open(door))"
+    )
     locked = parse_command(_scene("hard"), "put the apple on the table and keep the door lokced",
                            lambda written, meant: True)  # fmt: skip
     assert locked.corrections == {"lokced": "locked"} and locked.spec_text.endswith("G !open(door)")
+
+
+def test_a_typo_that_a_constraint_trips_on_is_refused_as_the_typo():
+    studio = load_scene(Path(__file__).parents[1] / "data" / "language" / "studio.yaml")
+    text = "put the book on the bed and keep teh fridge closed"
+    with pytest.raises(CommandError) as caught:
+        parse_command(studio, text)
+    assert caught.value.suggestions == {"teh": "the"}, str(caught.value)
+    # where the command is not read with the suggestion either, the later step says why
+    refused = _refused("medium", "put the apple on the table for an hour")
+    assert "times" in str(refused) and not getattr(refused, "suggestions", None)
 
 
 def test_no_suggestion_is_a_word_the_parser_would_refuse():

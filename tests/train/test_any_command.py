@@ -37,9 +37,7 @@ HOUSE = str(ROOT / "docs" / "results" / "houses" / "scenes" / "house4.yaml")
 
 def config_of(level: str = "way", **settings):
     return any_command_config(
-        preset_config(
-            "any-command", scene=HOUSE, procs=2, frames_per_proc=16, batch_size=32, **settings
-        ),
+        preset_config("any-command", scene=HOUSE, n_envs=2, n_steps=16, batch_size=32, **settings),
         AnyCommand(observe=level),
     )
 
@@ -155,7 +153,7 @@ def test_settings_an_any_command_run_cannot_take_are_refused():
 @pytest.mark.slow
 def test_train_any_command_from_the_command_line(tmp_path, capsys):
     code = main(["train", "--scene", HOUSE, "--any-command", "--tasks", "2", "--held-out", "1",
-                 "--frames", "64", "--procs", "2", "--frames-per-proc", "32", "--batch-size", "64",
+                 "--frames", "64", "--n-envs", "2", "--n-steps", "32", "--batch-size", "64",
                  "--runs-dir", str(tmp_path), "--no-progress"])  # fmt: skip
     out = capsys.readouterr().out
     assert code == 0 and "2 trained on" in out and "1 held out" in out

@@ -1,9 +1,8 @@
-"""The ``train`` command: one run, its flags one per TrainConfig field."""
+"""The ``train`` command: one run, its flags one per TrainConfig setting."""
 
 from __future__ import annotations
 
 import argparse
-import dataclasses
 from pathlib import Path
 
 from taskdecomp.cli.any_command import ANY_FLAGS, add_any_command_arguments
@@ -33,7 +32,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
     if config.task is not None:
         reading = read_command(scene, config.task, args.yes)
         if reading.corrections:
-            config = dataclasses.replace(config, task=reading.corrected).check()
+            config = config.replace(task=reading.corrected).check()
     from taskdecomp.problem import resolve
 
     run_dir = output_folder(args.runs_dir, "--runs-dir") / config.run_name

@@ -29,7 +29,6 @@ from pathlib import Path
 import gymnasium as gym
 
 from taskdecomp.files import safe_slug
-from taskdecomp.problem import Problem
 from taskdecomp.train.anycommand.pool import TaskPool, read_tasks
 from taskdecomp.train.anycommand.sampler import draw_problems, task_key
 from taskdecomp.train.config import ConfigError, TrainConfig
@@ -232,24 +231,13 @@ def env_for(
     from taskdecomp.ltl import resolve_task
     from taskdecomp.scene import Scene, load_scene
     from taskdecomp.train.config import read_run_config
-    from taskdecomp.train.envs import env_factory
+    from taskdecomp.train.envs import plan_env
 
     config = read_run_config(run_dir)
     loaded = scene if isinstance(scene, Scene) else load_scene(scene)
     task, spec = resolve_task(loaded, task, spec)
     subtasks = getattr(subtasks, "subtasks", subtasks)  # a Plan: its sub-tasks
-    problem = Problem(
-        scene=loaded,
-        scene_ref=scene if isinstance(scene, str) else loaded.name,
-        scene_sha256="",
-        task=task,
-        commands=(),
-        subtasks=tuple(subtasks),
-        shield=config.shield_on,
-        optimum={},
-        spec=spec,
-    )
-    return env_factory(config, problem, evaluation=True, **env_kwargs)()
+    return plan_env(config, loaded, task, subtasks, spec, **env_kwargs)
 
 
 def load_policy(run_dir: str | Path):

@@ -14,7 +14,7 @@ import numpy as np
 from gymnasium import spaces
 from minigrid.core.constants import COLOR_TO_IDX, OBJECT_TO_IDX
 
-from taskdecomp.reward.observe import _Observed
+from taskdecomp.observations.plan import _Observed
 from taskdecomp.simulator.objects import CONTAINER_TYPE, SUPPORT_TYPE
 
 __all__ = ["IDENTITY_SIZE", "IDENTITY_TYPES", "ObserveIdentity"]
