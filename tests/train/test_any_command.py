@@ -165,6 +165,15 @@ def test_train_any_command_from_the_command_line(tmp_path, capsys):
     assert summary["run"] == run_dir.name and summary["frames"] == 64
     config = json.loads((run_dir / "config.json").read_text())
     assert config["preset"] == "any-command-v1" and config["observe_identity"]
+    # taskdecomp run carries out a held-out command with the run's policy (its env and
+    # observation are training's: load_policy checks the model observes what it gives)
+    words, _ = pool.held_out[0]
+    code = main(["run", str(run_dir), words, "--max-replans", "0", "--json",
+                 str(tmp_path / "run.json")])  # fmt: skip
+    out = capsys.readouterr().out
+    assert code in (0, 3) and "understood: " in out
+    result = json.loads((tmp_path / "run.json").read_text())
+    assert result["success"] == (code == 0) and result["trace"]
     # a flag of --any-command alone is refused, naming the flag
     assert main(["train", "--scene", HOUSE, "--tasks", "3"]) != 0
     assert "--tasks is a setting of --any-command" in capsys.readouterr().err
