@@ -191,3 +191,24 @@ def test_env_for_a_plan_is_the_env_the_policy_trained_on(pool, run_dir):
     meant = problem.spec.text if problem.spec is not None else problem.task.mission
     scene_env = env.unwrapped
     assert (scene_env.task_spec.text if scene_env.task_spec else scene_env.task.mission) == meant
+
+
+def test_a_checkpoint_replays_the_pool_envs_episodes(pool):
+    """A checkpoint keeps each env's record (seed, generators, actions): a pool env made
+    anew is brought to the same task and the same observation, mid-episode too."""
+    from taskdecomp.train.replay import EpisodeRecord, replayed
+
+    thunk = env_factory(config_of(), pool)
+    records, last = [], []
+    for seed in (None, 4):
+        env = EpisodeRecord(thunk())
+        env.reset(seed=7)  # the episode before: its draws move the pool's generator on
+        env.step(0)
+        obs, info = env.reset(seed=seed)
+        for action in (2, 1, 2, 3, 2):
+            obs, *_, info = env.step(action)
+        records.append(env.record())
+        last.append((obs, info["task_index"]))
+    for (env, obs), (shown, index) in zip(replayed([thunk, thunk], records), last, strict=True):
+        assert env.env.unwrapped.scene is pool.problems[index].scene
+        assert all(np.array_equal(obs[k], shown[k]) for k in shown)
