@@ -381,6 +381,7 @@ def test_add_ons_stack_by_kind_over_one_core_and_each_can_be_asked_for_alone():
     assert [name for name, a in ADDONS.items() if not a.research] == [
         "keep_paths", "navigation", "observe_subtask", "observe_kind", "observe_route",
         "route_drops",
+        "observe_identity",
     ]  # fmt: skip
     assert [name for name, a in ADDONS.items() if a.research] == [
         "idle_penalty", "observe_target", "plan_starts",

@@ -4,7 +4,7 @@ have been trained on, in closed loop.
 Holds:
     RunRefusedError -- a command refused before anything moves, with the reason.
     run_env -- the env of a run's wrapper stack, its reward core following a given plan
-        (the one place that builds it: a run of another kind builds its own here).
+        (training's plan_env, as an any-command run's env_for builds it).
     prepare -- read, plan and check a command on a scene: refused here, or the env reset,
         its plan and verify's optimum.
     run -- the whole: prepare, carry out with the run's policy (or one given), the GIF.
@@ -45,20 +45,14 @@ class RunRefusedError(TaskdecompError):
 
 def run_env(config: Any, scene: Scene, command: Command, subtasks: tuple[SubTask, ...],
             **env_kwargs: Any) -> gym.Env:  # fmt: skip
-    """The env a run's policy acts in, as training's evaluation makes it (the reward, its
-    add-ons, the policy's observation, the monitor: :func:`taskdecomp.train.envs.env_factory`)
-    over ``scene``, its reward core following ``subtasks`` for the command, the env's own
-    step limit far past any budget (the loop stops the run)."""
-    import dataclasses
+    """The env a run's policy acts in, as training's evaluation makes it
+    (:func:`taskdecomp.train.envs.plan_env`: the reward, its add-ons, the policy's
+    observation, the monitor) over ``scene``, its reward core following ``subtasks`` for the
+    command, the env's own step limit far past any budget (the loop stops the run)."""
+    from taskdecomp.train.envs import plan_env
 
-    from taskdecomp.problem import Problem
-    from taskdecomp.train.envs import env_factory
-
-    problem = Problem(scene=scene, scene_ref=scene.name, scene_sha256="", task=command.task,
-                      commands=(), subtasks=subtasks, shield=config.shield_on, optimum={},
-                      spec=command.spec)  # fmt: skip
-    limited = dataclasses.replace(config, max_steps=ENV_STEPS)
-    return env_factory(limited, problem, evaluation=True, **env_kwargs)()
+    return plan_env(config, scene, command.task, subtasks, command.spec, max_steps=ENV_STEPS,
+                    **env_kwargs)  # fmt: skip
 
 
 @dataclass

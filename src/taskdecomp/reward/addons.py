@@ -68,6 +68,12 @@ def _navigation(env):
     return NavigationShaping(env)
 
 
+def _identity(env):
+    from taskdecomp.observations.identity import ObserveIdentity
+
+    return ObserveIdentity(env)
+
+
 def check_flag(name: str, value: Any) -> bool:
     """An on/off add-on's check."""
     if not isinstance(value, bool):
@@ -185,6 +191,18 @@ register_addon(
         kind="observation",
         help="observe_route also routes a drop, into the next sub-task's target's room (ours)",
         needs="observe_route",
+    )
+)
+register_addon(
+    AddOn(
+        "observe_identity",
+        off=False,
+        check=check_flag,
+        label=lambda value: "-ident",
+        wrap=lambda env, value: _identity(env),
+        kind="observation",
+        help="add the kind and colour of the sub-task's thing and its target (ours; "
+        "--any-command's)",
     )
 )
 
