@@ -5,6 +5,8 @@ Holds:
         takes no text space, and rl-starter-files' network reads the image alone.
     env_factory -- a thunk for a vector env: reward env (+ add-ons) -> PolicyObservation ->
         Monitor.
+    plan_env -- that env over a task planned elsewhere: the env a run's policy acts in for
+        any plan (the executor's and an any-command run's, one code path).
     make_vec_env -- ``n_envs`` envs seeded ``seed, seed + 1, ...``, in one process or in
         rollout worker processes (:mod:`taskdecomp.train.workers`), each recorded for the
         checkpoints (:mod:`taskdecomp.train.replay`).
@@ -22,12 +24,18 @@ from gymnasium import spaces
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 
-from taskdecomp.reward import make_reward_env
 from taskdecomp.train.config import TrainConfig
 from taskdecomp.train.network import vector_keys
 from taskdecomp.train.replay import EpisodeRecord
 
-__all__ = ["InfoCopyVecEnv", "PolicyObservation", "env_factory", "make_vec_env", "vec_env_of"]
+__all__ = [
+    "InfoCopyVecEnv",
+    "PolicyObservation",
+    "env_factory",
+    "make_vec_env",
+    "plan_env",
+    "vec_env_of",
+]
 
 MONITOR_KEYS = ("success", "subtasks_done")
 
@@ -58,14 +66,10 @@ def env_factory(
     keys = MONITOR_KEYS + (("plan_start",) if addons["plan_starts"] else ())
 
     def thunk() -> gym.Env:
-        env = make_reward_env(
-            problem.scene,
-            task=problem.task,
-            spec=problem.spec,
+        env = problem.reward_env(
             reward=config.reward,
             shield=config.shield,
             gamma=config.gamma,
-            subtasks=problem.subtasks,
             max_steps=config.max_steps,
             **addons,
             **env_kwargs,
@@ -74,6 +78,32 @@ def env_factory(
         return Monitor(env, info_keywords=keys)
 
     return thunk
+
+
+def plan_env(
+    config: TrainConfig,
+    scene,
+    task,
+    subtasks,
+    spec=None,
+    max_steps: int | None = None,
+    **env_kwargs,
+) -> gym.Env:
+    """The evaluation env of ``config`` (its reward, shield, add-ons, the policy's observation,
+    the monitor: :func:`env_factory`) over ``scene`` (a Scene), ``task`` and ``spec``, its
+    reward core following ``subtasks``, a plan made elsewhere (the sub-tasks are the env's
+    for good: a re-plan makes a new env); ``max_steps`` in place of the config's, and
+    ``env_kwargs`` the scene env's (``render_mode``)."""
+    import dataclasses
+
+    from taskdecomp.problem import Problem
+
+    problem = Problem(scene=scene, scene_ref=scene.name, scene_sha256="", task=task,
+                      commands=(), subtasks=tuple(subtasks), shield=config.shield_on,
+                      optimum={}, spec=spec)  # fmt: skip
+    if max_steps is not None:
+        config = dataclasses.replace(config, max_steps=max_steps)
+    return env_factory(config, problem, evaluation=True, **env_kwargs)()
 
 
 def make_vec_env(config: TrainConfig, problem) -> VecEnv:
