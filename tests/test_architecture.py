@@ -52,3 +52,27 @@ def test_no_source_file_is_over_400_lines():
         str(p.relative_to(SRC)): n for p in MODULES if (n := len(p.read_text().splitlines())) > 400
     }
     assert long == {}
+
+
+def test_a_second_copy_of_the_package_module_leaves_imports_working():
+    """pytest's doctests import ``taskdecomp/__init__.py`` afresh: its import hooks must not
+    stack with the first copy's (they asked each other for the spec, without end)."""
+    import subprocess
+    import sys
+
+    import taskdecomp
+
+    script = (
+        "import importlib.util, sys\n"
+        "import taskdecomp\n"
+        f"spec = importlib.util.spec_from_file_location('taskdecomp_again', {taskdecomp.__file__!r})\n"
+        "spec.loader.exec_module(importlib.util.module_from_spec(spec))\n"
+        "import gymnasium, textworld.generator.data\n"
+        "hooks = [f for f in sys.meta_path if getattr(type(f), 'TASKDECOMP_HOOK', False)]\n"
+        "assert hooks == [], hooks\n"
+        "assert 'taskdecomp/Medium-Dense-v0' in gymnasium.registry\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, timeout=120
+    )
+    assert done.returncode == 0, done.stderr[-2000:]

@@ -86,3 +86,22 @@ def test_the_new_observation_renames_no_published_run(progress):
         config = read_run_config(path.parent)
         assert config.observe_progress is False and config.run_name == path.parent.name
         assert json.loads(path.read_text()).get("observe_progress") is None
+
+
+def test_a_setting_registered_again_as_written_is_no_clash_and_another_of_its_name_is():
+    """pytest's doctests import a module afresh: its settings registered a second time are
+    the same settings; a different setting under a registered name is refused."""
+    import importlib.util
+
+    from taskdecomp.train import components
+    from taskdecomp.train.settings import SETTINGS, ConfigError, Setting, register_setting
+
+    before = dict(SETTINGS)
+    spec = importlib.util.spec_from_file_location("components_again", components.__file__)
+    assert spec is not None and spec.loader is not None
+    spec.loader.exec_module(importlib.util.module_from_spec(spec))  # registers them again
+    assert before == SETTINGS
+    taken = next(iter(SETTINGS.values()))
+    with pytest.raises(ConfigError, match=f"'{taken.name}' is already registered"):
+        register_setting(Setting(taken.name, "int", 7, "another meaning"))
+    assert before == SETTINGS

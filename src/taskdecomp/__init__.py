@@ -37,10 +37,16 @@ def _register() -> None:
     register_envs()
 
 
+def _hooked(finder, name: str) -> bool:
+    """Whether ``finder`` is one of our hooks for ``name``: from this module or from a second
+    copy of it (pytest's doctests import a module afresh), whose classes are others."""
+    return getattr(type(finder), "TASKDECOMP_HOOK", False) and name == finder.NAME
+
+
 def _spec_of(hook, name, path, target) -> ModuleSpec | None:
     """The spec the other finders of ``sys.meta_path`` give ``name``."""
     for finder in sys.meta_path:
-        if finder is hook or not hasattr(finder, "find_spec"):
+        if _hooked(finder, hook.NAME) or not hasattr(finder, "find_spec"):
             continue
         spec = finder.find_spec(name, path, target)
         if spec is not None:
@@ -55,6 +61,7 @@ class _OnImport:
     wrapped by :meth:`run`."""
 
     NAME = ""
+    TASKDECOMP_HOOK = True
 
     def find_spec(self, name, path=None, target=None) -> ModuleSpec | None:
         if name != self.NAME:
@@ -110,9 +117,9 @@ class _DefaultLogicFromCache(_OnImport):
 
 if "gymnasium" in sys.modules:
     _register()
-elif not any(isinstance(f, _RegisterWithGymnasium) for f in sys.meta_path):
+elif not any(_hooked(f, _RegisterWithGymnasium.NAME) for f in sys.meta_path):
     sys.meta_path.insert(0, _RegisterWithGymnasium())
 if "textworld.generator.data" not in sys.modules and not any(
-    isinstance(f, _DefaultLogicFromCache) for f in sys.meta_path
+    _hooked(f, _DefaultLogicFromCache.NAME) for f in sys.meta_path
 ):
     sys.meta_path.insert(0, _DefaultLogicFromCache())

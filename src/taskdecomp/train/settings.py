@@ -115,9 +115,19 @@ SETTINGS: dict[str, Setting] = {}
 def register_setting(*settings: Setting) -> None:
     """Add settings to TrainConfig (a flag, a grid key, a config.json key each)."""
     for setting in settings:
-        if setting.name in SETTINGS:
+        known = SETTINGS.get(setting.name)
+        if known is not None and _origin(known) != _origin(setting):
             raise ConfigError(f"a setting called '{setting.name}' is already registered")
-        SETTINGS[setting.name] = setting
+        SETTINGS.setdefault(setting.name, setting)
+
+
+def _origin(setting: Setting) -> tuple:
+    """A setting as written: the same one registered again by a second import of its module
+    (pytest's doctests import a module afresh) is no clash."""
+    check = setting.check
+    where = None if check is None else (check.__module__, check.__qualname__)
+    return (setting.name, setting.kind, repr(setting.default), setting.help, setting.rule,
+            setting.group, where)  # fmt: skip
 
 
 #: a setting's earlier name -> its name now (torch-ac's, the paper's, -> Stable-Baselines3's)

@@ -224,9 +224,10 @@ def env_for(
     state, episode_start, deterministic=True)``. Works for any run folder (a per-command
     run's too); the sub-tasks are the env's for good: a re-plan makes a new env.
 
-    Example:
-        >>> env = env_for(run_dir, "medium", plan.subtasks, task="put the apple on the table")
-        >>> obs, info = env.reset(seed=1)   # info["subtask"]: the first sub-task's text
+    Example (``run_dir`` a run trained with ``--any-command``, ``plan`` a :class:`Plan`)::
+
+        env = env_for(run_dir, "medium", plan.subtasks, task="put the apple on the table")
+        obs, info = env.reset(seed=1)  # info["subtask"]: the first sub-task's text
     """
     from taskdecomp.ltl import resolve_task
     from taskdecomp.scene import Scene, load_scene
