@@ -5,7 +5,8 @@ Holds:
     Namer -- what a reading keeps as it goes (the things named, the last ones for "it" and
         "them", the last destination for "there" and "it" as a place, the notes), and
         ``resolve``: a noun phrase -> its entities of the role wanted, or a refusal that says
-        what the scene has.
+        what the scene has; ``fact``: a statement ("the key is in the drawer") checked
+        against the scene, naming the thing for "it".
 
 A name or alias said word for word wins over longer names ending with it ("the table" beside a
 "hall table"); a room's name before a name is the room it is in ("the kitchen counter");
@@ -15,8 +16,8 @@ A name or alias said word for word wins over longer names ending with it ("the t
 from __future__ import annotations
 
 from taskdecomp.scene.model import Scene
-from taskdecomp.task.facts import is_at, relation_to, where
-from taskdecomp.task.grammar import NounPhrase
+from taskdecomp.task.facts import check_fact, is_at, relation_to, where
+from taskdecomp.task.grammar import Clause, NounPhrase
 from taskdecomp.task.words import CommandError, Entity, Vocabulary, choices, either, exact_first
 
 __all__ = ["Namer"]
@@ -160,3 +161,46 @@ class Namer:
         if self.last_place is None:
             raise self.fail("'there' names nothing said before it: name the place")
         return self.last_place
+
+    def fact(self, clause: Clause) -> None:
+        """'the key is in the drawer': checked against the scene, never an objective; 'it'
+        names the thing after it."""
+        assert clause.np is not None
+        if clause.state is not None and clause.state not in ("open", "closed", "shut", "locked",
+                                                             "unlocked"):  # fmt: skip
+            raise self.fail(f"cannot read '{clause.np.text} is {clause.state}': say what goes "
+                            "where ('put the apple on the table')")  # fmt: skip
+        things = self.resolve(clause.np, ("movable", "holder", "fixed", "room"), many=True)
+        if len(things) > 1:
+            things = [t for t in things if t.role == "movable"] or things
+        said = clause.np.text
+        places: list[Entity | None] = [
+            self.resolve(p.np, ("holder", "room", "floor"))[0] if p.cls != "THERE" else self.there()
+            for p in clause.phrases
+        ] or [None]  # a state ("the fridge is closed"), no place
+        wrongs = {
+            thing.name: [w for p in places if (w := check_fact(self.scene, thing, p,
+                                                                        clause.state))]
+            for thing in things
+        }  # fmt: skip
+        fits = [thing for thing in things if not wrongs[thing.name]]
+        what = " and ".join(
+            f"{self.relation_to(p)} the {p.name}" if p is not None else str(clause.state)
+            for p in places
+        )
+        if not fits:
+            now = "; ".join(dict.fromkeys(w for t in things for w in wrongs[t.name]))
+            raise self.fail(
+                f"'the {said} is {what}' does not fit the scene: {now}; a statement of how "
+                "things are is checked, not made true (to move a thing, say where it goes: "
+                "'put the ... on the ...')"
+            )
+        if len(fits) > 1:
+            raise self.fail(f"'the {said}' could be {either(fits)}; say which")
+        things = fits
+        note = (f"'the {said} is {what}' checked against the scene: so the "
+                f"{things[0].name} is (not an objective)")  # fmt: skip
+        self.notes.append(note)
+        self.last = things
+        if things[0].role in ("holder", "room"):
+            self.last_place = things[0]  # "the drawer is closed; take the key out of it"

@@ -34,7 +34,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from taskdecomp.task.facts import check_fact
 from taskdecomp.task.grammar import Clause, Phrase
 from taskdecomp.task.model import Task, make_task
 from taskdecomp.task.naming import Namer
@@ -174,53 +173,6 @@ class _Reader(Namer):
             self.notes.append(f"'the {said}' read as the {fits[0].name}: the one {where}")
         self.mentioned.append(fits[0])
         return fits
-
-    def fact(self, clause: Clause) -> None:
-        """'the key is in the drawer': checked against the scene, never an objective; 'it'
-        names the thing after it."""
-        assert clause.np is not None
-        if clause.state is not None and clause.state not in ("open", "closed", "shut", "locked",
-                                                             "unlocked"):  # fmt: skip
-            raise self.fail(f"cannot read '{clause.np.text} is {clause.state}': say what goes "
-                            "where ('put the apple on the table')")  # fmt: skip
-        things = self.resolve(clause.np, ("movable", "holder", "fixed", "room"), many=True)
-        if len(things) > 1:
-            things = [t for t in things if t.role == "movable"] or things
-        said = clause.np.text
-        places: list[Entity | None] = [
-            self.resolve(p.np, ("holder", "room", "floor"))[0] if p.cls != "THERE" else self.there()
-            for p in clause.phrases
-        ] or [None]  # a state ("the fridge is closed"), no place
-        wrongs = {
-            thing.name: [w for p in places if (w := check_fact(self.scene, thing, p,
-                                                                        clause.state))]
-            for thing in things
-        }  # fmt: skip
-        fits = [thing for thing in things if not wrongs[thing.name]]
-        if not fits:
-            what = " and ".join(
-                f"{self.relation_to(p)} the {p.name}" if p is not None else str(clause.state)
-                for p in places
-            )
-            now = "; ".join(dict.fromkeys(w for t in things for w in wrongs[t.name]))
-            raise self.fail(
-                f"'the {said} is {what}' does not fit the scene: {now}; a statement of how "
-                "things are is checked, not made true (to move a thing, say where it goes: "
-                "'put the ... on the ...')"
-            )
-        if len(fits) > 1:
-            raise self.fail(f"'the {said}' could be {either(fits)}; say which")
-        things = fits
-        where_said = " and ".join(
-            f"{self.relation_to(p)} the {p.name}" if p is not None else str(clause.state)
-            for p in places
-        )
-        note = (f"'the {said} is {where_said}' checked against the scene: so the "
-                f"{things[0].name} is (not an objective)")  # fmt: skip
-        self.notes.append(note)
-        self.last = things
-        if things[0].role in ("holder", "room"):
-            self.last_place = things[0]  # "the drawer is closed; take the key out of it"
 
     def step(self, clause: Clause) -> None:
         any_role = ("movable", "holder", "room", "fixed")
