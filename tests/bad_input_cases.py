@@ -66,7 +66,11 @@ class Outcome:
         if kind == "accepted":
             return "silent accept"
         # a step that ran past a second says so first ("planning (...) ..."): not the refusal
-        said = [line for line in self.stderr.strip().splitlines() if not line.endswith(" ...")]
+        said = [
+            line
+            for line in self.stderr.strip().splitlines()
+            if not (line.endswith(" ...") and not line.startswith("taskdecomp: error:"))
+        ]
         if len(said) != 1:
             return "multi-line refusal"
         if self.status != case.exit or says not in self.stderr:

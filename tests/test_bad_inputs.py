@@ -32,4 +32,5 @@ def test_a_bad_input_is_refused_in_one_line_leaving_nothing(case, tmp_path, monk
         outcome.files_lost,
     )
     assert case.says, "a case says what its refusal must say"
-    assert outcome.stderr.startswith("taskdecomp"), outcome.stderr
+    # the refusal is the last line (a step that ran past a second said so before it)
+    assert outcome.stderr.strip().splitlines()[-1].startswith("taskdecomp"), outcome.stderr
