@@ -193,7 +193,7 @@ def test_a_trained_runs_policy_is_loaded_and_driven(tmp_path):
     from taskdecomp.train.config import TrainConfig
     from taskdecomp.train.trainer import train
 
-    config = TrainConfig(scene="easy", seed=1, procs=2, frames_per_proc=64, batch_size=64,
+    config = TrainConfig(scene="easy", seed=1, n_envs=2, n_steps=64, batch_size=64,
                          frames=128, eval_episodes=0)  # fmt: skip
     train(config, tmp_path / "run", progress=False)
     first = taskdecomp.run(tmp_path / "run", "put the apple on the table", max_replans=1)

@@ -69,7 +69,7 @@ def test_a_run_resumes_exactly_after_a_wrapper_class_is_renamed_and_its_zip_is_p
     import taskdecomp.train.envs as envs
     from taskdecomp.train.trainer import load_model, train
 
-    config = TrainConfig(preset="paper", scene="medium", seed=5, procs=4, frames_per_proc=64, batch_size=64,
+    config = TrainConfig(preset="paper", scene="medium", seed=5, n_envs=4, n_steps=64, batch_size=64,
                          frames=6 * 256, max_steps=150, save_interval=2, eval_episodes=0)  # fmt: skip
     train(config, tmp_path / "whole", progress=False)
     train_killed_writing(config, tmp_path / "killed", "update00004", monkeypatch)
@@ -79,7 +79,7 @@ def test_a_run_resumes_exactly_after_a_wrapper_class_is_renamed_and_its_zip_is_p
     # the checkpoint is data: JSON and tensors that torch reads with weights_only
     state = json.loads((run / "checkpoints" / "update00002.json").read_text())
     assert state["format"] == FORMAT and state["config"] == config.to_dict()
-    assert state["update"] == 2 and len(state["envs"]) == config.procs
+    assert state["update"] == 2 and len(state["envs"]) == config.n_envs
     tensors = torch.load(run / "checkpoints" / "update00002.pt", weights_only=True)
     assert tensors and all(isinstance(t, torch.Tensor) for t in tensors.values())
     assert {p.suffix for p in (run / "checkpoints").iterdir()} == {".json", ".pt"}  # no pickle

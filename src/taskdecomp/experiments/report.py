@@ -95,10 +95,13 @@ def _gif(records, path: Path, skipped: list[str], agent: str | None = None):
     dense.sort(key=lambda r: (identity_key(r.config) != agent, not near_optimal_runs([r]),
                               r.config.scene_label != "medium", r.config.reward_label != "dense",
                               r.config.seed))  # fmt: skip
+    from taskdecomp.train.checkpoint import CheckpointError  # torch's, once a run has a model
+
     for record in dense:
         try:
             episode = rollout_gif(record.path, path)
-        except (OSError, ValueError, KeyError, RuntimeError, zipfile.BadZipFile) as error:
+        except (OSError, ValueError, KeyError, RuntimeError, zipfile.BadZipFile,
+                CheckpointError) as error:  # fmt: skip
             path.unlink(missing_ok=True)
             skipped.append(f"{record.path / 'model.zip'}: not a readable model ({error})")
             continue
