@@ -23,11 +23,12 @@ browser:
 demo: install
 	$(BIN)/taskdecomp demo
 
+# the tests over the cores (pytest-xdist; each worker its own game cache), at most 4 workers
 test: install browser
-	$(BIN)/pytest -q
+	$(BIN)/pytest -q -n auto --maxprocesses 4
 
 test-quick: install browser
-	$(BIN)/pytest -q -m "not slow"
+	$(BIN)/pytest -q -n auto --maxprocesses 4 -m "not slow"
 
 docs: install
 	DISABLE_MKDOCS_2_WARNING=true NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet
