@@ -163,6 +163,10 @@ commands:
   - {scene: hard, say: "take the key from the fridge and put it on the table", refused: source}
   - {scene: hard, say: "put the key in the door", refused: not-a-holder}
   - {scene: hard, say: "put them on the table", refused: no-antecedent}
+  - {scene: hard, say: "take the key and the apple and put them both on the table", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "take the key and the apple and put both on the table", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "grab the key and the apple and put the two of them on the table", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
+  - {scene: hard, say: "take the key and put them both on the table", refused: not-two}
   # -- several objectives ------------------------------------------------------------------
   - {scene: pear, say: "put the apple on the table and the pear in the fridge", tasks: [apple -> table, pear -> fridge], spec: "F(on(apple, table) & in(pear, fridge) & at(kitchen))"}
   - {scene: pear, say: "swap them: put the apple on the table and the pear in the fridge", refused: verb}

@@ -37,6 +37,7 @@ REFUSALS = {
     "choice": r"alternatives \('or', 'either', 'somewhere'\) are not supported",
     "no-objective": r"names no objective",
     "no-antecedent": r"names nothing said before",
+    "not-two": r"names two things; said before it",
     "not-movable": r"cannot be moved",
     "not-a-holder": r"is not a support or container",
     "wrong-room": r"is in the .*, not in the",

@@ -50,7 +50,8 @@ PHRASES: dict[tuple[str, ...], tuple[str, str]] = {
                           "|towards|toward|up to|down on|down in|back on|back in"),  # fmt: skip
     **_words("WITH", "with|using"),
     **_words("DET", "the|a|an|my|your|our|his|her|their|this|that"),
-    **_words("PRON", "it|them|they|both of them|the both of them|this one|that one"
+    **_words("PRON", "it|them|they|both of them|the both of them|them both|the two of them"
+                     "|this one|that one"
                      "|those|these|those ones|these ones"),  # fmt: skip
     **_words("THERE", "there|over there|right there|in there|on there|back there"),
     **_words("VIA", "through|via|past|by way of"),

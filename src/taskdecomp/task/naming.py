@@ -51,6 +51,10 @@ class Namer:
         if np.pronoun is not None:
             if not self.last:
                 raise self.fail(f"'{np.pronoun}' names nothing said before it")
+            two = ("both of them", "the both of them", "them both", "the two of them")
+            if np.pronoun in two and len(self.last) != 2:
+                named = " and ".join(f"the {e.name}" for e in self.last)
+                raise self.fail(f"'{np.pronoun}' names two things; said before it: {named}")
             if np.pronoun in ("it", "this one") and len(self.last) > 1:
                 both = " or ".join(dict.fromkeys(f"the {e.name}" for e in self.last))
                 raise self.fail(f"'it' could be {both}; name the thing")

@@ -7,7 +7,8 @@ Holds:
     parentheses -- "the book (the blue one)" -> "the blue book".
     fronted -- places said first: "on the table, put the apple", "into the fridge goes the
         key", "the table is where the apple should go".
-    both -- "both the apple and the key" -> "the apple and the key".
+    both -- "both the apple and the key" -> "the apple and the key"; "put both on the bed"
+        -> "put both of them on the bed".
     away -- "put away the key in the fridge" -> "put the key in the fridge".
     particles -- "bring over the apple" (a particle, not "over the"), "put that on the table".
     placed_back -- "it" as a place and "there" in words said after what they refer to.
@@ -95,7 +96,11 @@ def both(text: str) -> str:
     place of a thing said between commas is where it is, as 'the red ball on the table'."""
     text = re.sub(r" , (?:the one|the one that is|the one that's|which is|that is) "
                   r"((?:on|in|inside|from|off) [^,;]+?) , ", r" \1 ", text)  # fmt: skip
-    return re.sub(rf"\bboth (?={_NP_START} [^,;]+? and )", "", text)
+    text = re.sub(rf"\bboth (?={_NP_START} [^,;]+? and )", "", text)
+    # 'put both on the bed': 'both' before a place is 'both of them'
+    return re.sub(
+        r"(?<!them )\bboth (?=(?:on|onto|in|into|inside|to|back|away)\b)", "both of them ", text
+    )
 
 
 def away(words: list[str]) -> list[str]:
