@@ -167,6 +167,7 @@ commands:
   - {scene: hard, say: "take the key and the apple and put both on the table", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
   - {scene: hard, say: "grab the key and the apple and put the two of them on the table", tasks: [key -> table, apple -> table], spec: "F(on(key, table) & on(apple, table) & at(living room))"}
   - {scene: hard, say: "take the key and put them both on the table", refused: not-two}
+  - {scene: flat, say: "put the red ball in the box. Oh, and the blue ball on the dining table too", tasks: [red ball -> box, blue ball -> dining table], spec: "F(in(red ball, box) & on(blue ball, dining table) & at(kitchen))"}
   # -- several objectives ------------------------------------------------------------------
   - {scene: pear, say: "put the apple on the table and the pear in the fridge", tasks: [apple -> table, pear -> fridge], spec: "F(on(apple, table) & in(pear, fridge) & at(kitchen))"}
   - {scene: pear, say: "swap them: put the apple on the table and the pear in the fridge", refused: verb}

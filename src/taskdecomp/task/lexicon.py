@@ -68,7 +68,7 @@ PHRASES: dict[tuple[str, ...], tuple[str, str]] = {
                     "as well as|plus|and then also|after which|once done|when done|"
                     "once that's done|when that's done|once you're done|when you're done|so|and so"
                     "|and then after that|after which"),
-    **_words("WRAP", "please|pls|plz|kindly|robot|hey|hey robot|hi|hello|ok|okay|now|right now|"
+    **_words("WRAP", "please|pls|plz|kindly|robot|hey|hey robot|hi|hello|ok|okay|oh|now|right now|"
                      "for me|thanks|thank you|thank you very much|cheers|could you|can you|"
                      "would you|will you|could you please|can you please|would you please|"
                      "will you please|would you kindly|you could|you can|you should|you must|"

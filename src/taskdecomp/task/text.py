@@ -165,7 +165,8 @@ def parse_command(
     spaced = text.replace("\n", " ").replace("\r", " ").replace("\t", " ")  # all spaces
     fault = text_fault(spaced, limit=MAX_COMMAND)
     if fault:
-        raise CommandError(f"{scene.label}: the command {fault}; retype it as plain text")
+        fix = "say it shorter" if "characters long" in fault else "retype it as plain text"
+        raise CommandError(f"{scene.label}: the command {fault}; {fix}")
     vocabulary = _vocabulary(scene)
     words, corrections, suggestions = vocabulary.correct(split_words(text), _READ, confirm)
     try:
