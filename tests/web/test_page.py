@@ -201,8 +201,10 @@ def test_a_bundled_scene_from_the_command_to_the_verified_plan(page):
     browser.wait(page, lambda: "hard" in _text(page, "scene-status"))
     browser.screenshot(page, "web-1-bundled-scene")
     page.find_element("id", "command").send_keys("put the appel on the table")
-    button = browser.wait(page, lambda: page.find_element("css selector", "#suggestions button"))
-    button.click()
+    # found and clicked in one go: the list is drawn again as the reading arrives (stale)
+    browser.wait(
+        page, lambda: page.find_element("css selector", "#suggestions button").click() or True
+    )
     browser.wait(page, lambda: _text(page, "understood").startswith("understood: put the apple"))
     page.find_element("id", "plan-button").click()
     browser.wait(
