@@ -588,7 +588,9 @@ def test_a_run_killed_at_any_update_resumes_into_the_uninterrupted_log(tmp_path,
     subprocess.run(whole_command, check=True, capture_output=True)
     (whole_log,) = (tmp_path / "whole").glob("*/log.csv")
     whole = seed_columns(whole_log)
-    for rows in (3, 6, 9):
+    # the default algorithm killed early, midway and late; the others midway (the suite's
+    # time: bench/kill_resume.py draws 20 random points per algorithm)
+    for rows in (3, 6, 9) if not extra and algorithm == "recurrent-ppo" else (6,):
         runs = tmp_path / f"killed{rows}"
         run = _kill_after(_small_command(runs, algorithm, *extra), runs, rows)
         assert not (run / "summary.json").exists()
