@@ -126,83 +126,77 @@ def register_addon(addon: AddOn) -> AddOn:
     return addon
 
 
+def flag_addon(name: str, suffix: str, wrap: Callable[[gym.Env], gym.Env], kind: str, help: str,
+               needs: str | None = None, research: bool = False) -> AddOn:  # fmt: skip
+    """An add-on that is on or off: ``False`` leaves it out, its label is ``suffix`` when on,
+    and ``wrap(env)`` wraps the env."""
+    return AddOn(name, off=False, check=check_flag, label=lambda value: suffix,
+                 wrap=lambda env, value: wrap(env), kind=kind, help=help, needs=needs,
+                 research=research)  # fmt: skip
+
+
 register_addon(
-    AddOn(
+    flag_addon(
         "keep_paths",
-        off=False,
-        check=check_flag,
-        label=lambda value: "-paths",
-        wrap=lambda env, value: _keep_paths(env),
-        kind="shield rule",
-        help="the shield also blocks a drop that cuts the agent off from a cell (ours)",
+        "-paths",
+        _keep_paths,
+        "shield rule",
+        "the shield also blocks a drop that cuts the agent off from a cell (ours)",
     )
 )
 register_addon(
-    AddOn(
+    flag_addon(
         "navigation",
-        off=False,
-        check=check_flag,
-        label=lambda value: "-nav",
-        wrap=lambda env, value: _navigation(env),
-        kind="shaping",
-        help="add the navigation potential (distance to the sub-task's target; ours)",
+        "-nav",
+        _navigation,
+        "shaping",
+        "add the navigation potential (distance to the sub-task's target; ours)",
     )
 )
 register_addon(
-    AddOn(
+    flag_addon(
         "observe_subtask",
-        off=False,
-        check=check_flag,
-        label=lambda value: "-subtask",
-        wrap=lambda env, value: _observation("ObserveSubtask")(env),
-        kind="observation",
-        help="add the sub-task index to the observation",
+        "-subtask",
+        lambda env: _observation("ObserveSubtask")(env),  # imported when it wraps
+        "observation",
+        "add the sub-task index to the observation",
     )
 )
 register_addon(
-    AddOn(
+    flag_addon(
         "observe_kind",
-        off=False,
-        check=check_flag,
-        label=lambda value: "-kind",
-        wrap=lambda env, value: _observation("ObserveKind")(env),
-        kind="observation",
-        help="add the sub-task's verb and whether its target is ahead (ours)",
+        "-kind",
+        lambda env: _observation("ObserveKind")(env),  # imported when it wraps
+        "observation",
+        "add the sub-task's verb and whether its target is ahead (ours)",
     )
 )
 register_addon(
-    AddOn(
+    flag_addon(
         "observe_route",
-        off=False,
-        check=check_flag,
-        label=lambda value: "-route",
-        wrap=lambda env, value: _observation("ObserveRoute")(env),
-        kind="observation",
-        help="add the moves toward the sub-task's target (ours)",
+        "-route",
+        lambda env: _observation("ObserveRoute")(env),  # imported when it wraps
+        "observation",
+        "add the moves toward the sub-task's target (ours)",
     )
 )
 register_addon(
-    AddOn(
+    flag_addon(
         "route_drops",
-        off=False,
-        check=check_flag,
-        label=lambda value: "-drops",
-        wrap=lambda env, value: _observation("RouteDrops")(env),
-        kind="observation",
-        help="observe_route also routes a drop, into the next sub-task's target's room (ours)",
+        "-drops",
+        lambda env: _observation("RouteDrops")(env),  # imported when it wraps
+        "observation",
+        "observe_route also routes a drop, into the next sub-task's target's room (ours)",
         needs="observe_route",
     )
 )
 register_addon(
-    AddOn(
+    flag_addon(
         "observe_identity",
-        off=False,
-        check=check_flag,
-        label=lambda value: "-ident",
-        wrap=lambda env, value: _identity(env),
-        kind="observation",
-        help="add the kind and colour of the sub-task's thing and its target (ours; "
-        "--any-command's)",
+        "-ident",
+        _identity,
+        "observation",
+        "add the kind and colour of the sub-task's thing and its target (ours; --any-command's)",
     )
 )
 

@@ -16,7 +16,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from taskdecomp.reward.addons import AddOn, check_flag, register_addon
+from taskdecomp.reward.addons import AddOn, flag_addon, register_addon
 from taskdecomp.reward.errors import RewardError
 
 __all__ = ["VARIANTS"]
@@ -64,14 +64,12 @@ VARIANTS = (
         "manipulation; ours)",
         research=True,
     ),
-    AddOn(
+    flag_addon(
         "observe_target",
-        off=False,
-        check=check_flag,
-        label=lambda value: "-target",
-        wrap=lambda env, value: _observe_target(env),
-        kind="observation",
-        help="add where the sub-task's target is (ours)",
+        "-target",
+        _observe_target,
+        "observation",
+        "add where the sub-task's target is (ours)",
         research=True,
     ),
     AddOn(
