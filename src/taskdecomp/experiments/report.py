@@ -95,7 +95,9 @@ def _gif(records, path: Path, skipped: list[str], agent: str | None = None):
     dense.sort(key=lambda r: (identity_key(r.config) != agent, not near_optimal_runs([r]),
                               r.config.scene_label != "medium", r.config.reward_label != "dense",
                               r.config.seed))  # fmt: skip
-    from taskdecomp.train.checkpoint import CheckpointError  # torch's, once a run has a model
+    if not dense:
+        return None, None
+    from taskdecomp.train.checkpoint import CheckpointError  # torch: only with a model
 
     for record in dense:
         try:
