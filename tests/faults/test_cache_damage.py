@@ -89,7 +89,7 @@ def test_a_knowledge_base_entry_with_wrong_values_is_built_again(cache):
 
     knowledge.knowledge_base.cache_clear()
     knowledge.knowledge_base()
-    key = f"kb-{textworld.__version__}-{knowledge.logic_digest()}"
+    key = f"kb2-{textworld.__version__}-{knowledge.logic_digest()}"
     path = cache / "logic" / f"{key}.pickle"
     write_entry(path, key, pickle.dumps({"rules": "none"}))
     knowledge.knowledge_base.cache_clear()

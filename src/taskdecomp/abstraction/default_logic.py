@@ -22,7 +22,9 @@ skipped.
 
 from __future__ import annotations
 
+import functools
 import hashlib
+import importlib.util
 import io
 import os
 import pickle
@@ -33,7 +35,7 @@ from typing import Any, TypeVar
 
 T = TypeVar("T")
 
-__all__ = ["dumps", "load_kept"]
+__all__ = ["dumps", "load_kept", "logic_digest", "logic_files", "textworld_folder"]
 
 #: TextWorld's classes that keep their hash in the slot ``_hash``, and the slots it is made of
 HASHED = {
@@ -116,3 +118,34 @@ def load_kept(logic_class: type, parse: Callable[[list[str]], Any], paths: Itera
     if found is not None:
         return found
     return keep(kept, key, parse(paths))
+
+
+def textworld_folder() -> Path:
+    """TextWorld's package folder, found without importing it."""
+    spec = importlib.util.find_spec("textworld")
+    if spec is None or not spec.submodule_search_locations:
+        raise ModuleNotFoundError("TextWorld is not installed: pip install textworld")
+    return Path(list(spec.submodule_search_locations)[0])
+
+
+@functools.cache
+def logic_digest() -> str:
+    """A hash of every logic file the knowledge base is built from (TextWorld's and ours,
+    :mod:`taskdecomp.abstraction.knowledge`), and of TextWorld's version; TextWorld is not
+    imported."""
+    digest = hashlib.sha256()
+    for path in sorted(logic_files(), key=lambda p: p.name):
+        digest.update(path.name.encode() + path.read_bytes())
+    digest.update((textworld_folder() / "version.py").read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def logic_files() -> list[Path]:
+    """The knowledge base's ``*.twl`` files: TextWorld's, each of ours in place of its own."""
+    ours = {p.name: p for p in (Path(__file__).parent / "logic").glob("*.twl")}
+    theirs = [
+        p
+        for p in (textworld_folder() / "generator" / "data" / "logic").glob("*.twl")
+        if p.name not in ours
+    ]
+    return theirs + list(ours.values())

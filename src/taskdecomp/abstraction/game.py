@@ -66,6 +66,10 @@ class TextGame:
     z8_path: Path | None = None
     maker: GameMaker | None = field(default=None, repr=False, compare=False)
 
+    def full(self) -> TextGame:
+        """This game (a home kept in the cache, planner.homes.KeptGame, builds its own)."""
+        return self
+
     def name_of(self, entity_id: str) -> str:
         """A TextWorld entity id ('r_0', 'c_0', 'P', 'I') -> the scene's name for it."""
         if entity_id in ("P", "I"):

@@ -27,6 +27,7 @@ from taskdecomp.scene.geometry import OPPOSITE
 from taskdecomp.scene.model import DIRECTIONS, Scene
 from taskdecomp.scene.zones import zones_without_drop
 from taskdecomp.simulator.env import SceneEnv
+from taskdecomp.simulator.state import SimState
 from taskdecomp.task.model import Task
 
 __all__ = ["CarryOutError", "carry_out"]
@@ -138,8 +139,9 @@ def _check(scene: Scene, tasks, spec, commands, grounded) -> None:
         state = grounded.start
         seen: list = []
         steps = realize_all(env, commands)
+        now = env.dfa_state()  # the simulator's state before each command, read once
         for index, command in enumerate(commands):
-            seen.append(_summary(scene, env))
+            seen.append(_summary(scene, now))
             try:
                 comparable = next(steps)
             except (RealizationError, KeyError) as error:
@@ -149,9 +151,10 @@ def _check(scene: Scene, tasks, spec, commands, grounded) -> None:
                 reason = "not a command of the text game here"
                 raise _StepFailedError(direction, index, reason, None)
             state = after
+            now = env.dfa_state()
             if not comparable:  # the robot in a doorway, taking what lies past the door
                 continue
-            ours, theirs = facts_of_state(scene, env.dfa_state()), _named(names, state)
+            ours, theirs = facts_of_state(scene, now), _named(names, state)
             if ours != theirs:
                 diff = ", ".join(sorted(map(str, ours ^ theirs)))
                 raise _StepFailedError(direction, index, f"the worlds disagree on {diff}", None)
@@ -164,15 +167,15 @@ def _start(scene: Scene, tasks, spec, direction: int) -> SceneEnv:
     return env
 
 
-def _summary(scene: Scene, env: SceneEnv) -> tuple:
-    objects = env.dfa_state().objects
+def _summary(scene: Scene, now: SimState) -> tuple:
+    objects = now.objects
     floor = {
         o.cell: o.name
         for o in objects
         if scene.object(o.name).is_movable and not o.carried and o.holder is None
     }
     carried = next((o.name for o in objects if o.carried), None)
-    return carried, scene.zone_of(env.agent_pos), floor
+    return carried, scene.zone_of(now.agent_cell), floor
 
 
 def _repairs(scene: Scene, tasks, spec, commands, failure: _StepFailedError):

@@ -30,17 +30,17 @@ import heapq
 import itertools
 import time
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-from textworld.logic import Proposition
-
-from taskdecomp.abstraction.game import TextGame
-from taskdecomp.planner.grounding import ground
 from taskdecomp.planner.heuristic import QuestBound
-from taskdecomp.planner.model import EXCLUDED_VERBS
 from taskdecomp.planner.prune import useless_actions
 from taskdecomp.planner.search import DEFAULT_BUDGET, SearchResult
 from taskdecomp.planner.stacks import Stacks
 from taskdecomp.scene.zones import zones_without_drop
+
+if TYPE_CHECKING:
+    from taskdecomp.abstraction.game import TextGame
+    from taskdecomp.planner.homes import KeptGame
 
 __all__ = ["SKIPPED_VERBS", "GroundedAction", "GroundedGame", "optimal_plan"]
 
@@ -55,22 +55,27 @@ class GroundedAction:
 
 
 class GroundedGame(QuestBound):
-    """A TextGame's reachable actions as bit masks over its facts."""
+    """A TextGame's reachable actions as bit masks over its facts.
+
+    ``text_game`` is the TextWorld game, or a home kept in the cache with the quest's goal
+    (:class:`~taskdecomp.planner.homes.KeptGame`: the same facts, actions, start and goal,
+    TextWorld not loaded)."""
 
     def __init__(
         self,
-        text_game: TextGame,
+        text_game: TextGame | KeptGame,
         skipped: set[str] | frozenset[str] | None = None,
         prune: bool = True,
     ) -> None:
         """``skipped``: the verbs not grounded (SKIPPED_VERBS unless told; a task with time
         grounds 'close'); ``prune``: leave out the actions no shortest plan of the quest
         uses (sound for the quest only)."""
-        game = text_game.game
         self.text_game = text_game
         leave_out = SKIPPED_VERBS if skipped is None else skipped
-        start = list(game.world.state.facts)
-        self.facts, reachable = ground(text_game, leave_out)
+        self.skipped, self.prune = leave_out, prune
+        self.facts, reachable, start, events = game_parts(text_game, leave_out)
+        #: the facts of the start state
+        self.start_facts = start
         self.index = {fact: i for i, fact in enumerate(self.facts)}
         self.actions: list[GroundedAction] = []
         # nothing is dropped where it would block the way (a corridor one cell wide)
@@ -94,9 +99,6 @@ class GroundedGame(QuestBound):
                 )
             )
         self.start = self.mask(start)
-        events = (
-            [e.condition.preconditions for e in game.quests[0].win_events] if game.quests else [[]]
-        )
         goal = [f for f in events[0] if all(f in other for other in events[1:])]
         # a goal fact no action can ever make true: a bit no state has, so the search
         # explores what it can reach and says why the goal is not there
@@ -118,7 +120,7 @@ class GroundedGame(QuestBound):
         return state & self.goal == self.goal and (not self.goal_any or bool(state & self.goal_any))
 
     @staticmethod
-    def _player_at(fact: Proposition) -> bool:
+    def _player_at(fact) -> bool:
         return fact.name == "at" and fact.arguments[0].name == "P"
 
     @staticmethod
@@ -150,8 +152,24 @@ class GroundedGame(QuestBound):
         return [str(self.facts[i]) for i in range(len(self.facts)) if state >> i & 1]
 
 
-#: the verbs whose rules are never grounded (see the module docstring)
-SKIPPED_VERBS = {"close", "lock", "look", "inventory", "examine", "eat"} | set(EXCLUDED_VERBS)
+#: the verbs whose rules are never grounded (see the module docstring): 'close', 'eat', and
+#: the verbs no planner takes (planner.model.EXCLUDED_VERBS)
+SKIPPED_VERBS = {"close", "lock", "look", "inventory", "examine", "eat"}
+
+
+def game_parts(text_game, leave_out) -> tuple[list, list, list, list]:
+    """The grounding's facts and actions (:func:`taskdecomp.planner.grounding.ground`), the
+    start's facts and each winning event's facts (``[[]]`` without a quest) of a TextGame,
+    or of a KeptGame, which has them without TextWorld."""
+    kept = getattr(text_game, "parts", None)
+    if kept is not None:
+        return kept(leave_out)
+    from taskdecomp.planner.grounding import ground
+
+    game = text_game.game
+    facts, reachable = ground(text_game, leave_out)
+    events = [e.condition.preconditions for e in game.quests[0].win_events] if game.quests else [[]]
+    return facts, reachable, list(game.world.state.facts), events
 
 
 def optimal_plan(grounded: GroundedGame, budget: int = DEFAULT_BUDGET) -> SearchResult:
@@ -193,6 +211,9 @@ def optimal_plan(grounded: GroundedGame, budget: int = DEFAULT_BUDGET) -> Search
                 parent[child] = (node, action.command)
                 f = cost + 1 + grounded.heuristic(after)
                 heapq.heappush(frontier, (f, -(cost + 1), next(counter), cost + 1, child))
+    full = grounded.text_game.full()
+    if full is not grounded.text_game:  # a kept home: why there is no plan, from TextWorld's
+        return optimal_plan(GroundedGame(full, grounded.skipped, grounded.prune), budget)
     from taskdecomp.planner.model import TextWorldModel
     from taskdecomp.planner.search import _why_unreachable
 

@@ -123,6 +123,10 @@ class QuestBound:
             for door, key in keys.items()
         }
         self._bridges, self._side = _bridges(self._rooms, self._doors)
+        self._ways: dict[str, list[tuple[str, str]]] = {}  # room -> (door, room) out of it
+        for here, door, there in self._doors:
+            self._ways.setdefault(here, []).append((door, there))
+        self._prepare_doors()
 
     def player_room(self, state: int) -> str | None:
         for room in self._rooms:
@@ -173,67 +177,89 @@ class QuestBound:
         of the keys of the bridges on the ways to those, until none is added: the walk is at
         least twice the bridges less the most on the way to one place (the walk need not
         come back from its last), and each bridge's door commands are needed once."""
-        side = self._side
+        side, bridges = self._side, self._bridge_info
+        here = side[room]
         targets, used = list(rooms), 0
         frontier = list(rooms)
         while frontier:
-            target = frontier.pop()
-            new = (side[room] ^ side[target]) & ~used
+            new = (here ^ side[frontier.pop()]) & ~used
             used |= new
             while new:
                 low = new & -new
                 new ^= low
-                door = self._bridges[low.bit_length() - 1]
-                place = self._key_place(state, door)
+                place = _key_room(state, bridges[low.bit_length() - 1])
                 if place is not None and place not in targets:
                     targets.append(place)
                     frontier.append(place)
-        most = max(((side[room] ^ side[t]).bit_count() for t in targets), default=0)
+        most = max(((here ^ side[t]).bit_count() for t in targets), default=0)
         walk = 2 * used.bit_count() - most
         doors = 0
         while used:
             low = used & -used
-            doors += self._door_step(state, self._bridges[low.bit_length() - 1])
+            doors += _door_step(state, bridges[low.bit_length() - 1])
             used ^= low
         return walk, doors, targets
 
     def _key_place(self, state: int, door: str) -> str | None:
         """The room of the key a locked ``door`` still needs fetched, else None."""
-        status = self._status
-        if not (("locked", door) in status and state >> status["locked", door] & 1):
-            return None
-        held = self._key_held.get(door, -1)
-        if (held >= 0 and state >> held & 1) or door in self._goal_key_doors:
-            return None
-        places = self._key_places.get(door, {})
-        return next((r for i, r in places.items() if state >> i & 1), None)
+        return _key_room(state, self._door_info[door])
 
     def _door_step(self, state: int, door: str) -> int:
-        """The door commands a pass through ``door`` needs now: none if open, an 'open' if
-        closed; 'unlock', 'open' and, unless its key is in hand (or moved by the task), the
-        key's 'take' if locked."""
+        """The door commands a pass through ``door`` needs now (:func:`_door_step`)."""
+        return _door_step(state, self._door_info[door])
+
+    def _prepare_doors(self) -> None:
+        """Each door's (and passage's) :data:`DoorInfo`, by name and by bridge."""
         status = self._status
-        if door.startswith(PASSAGE):
-            return 0
-        if ("locked", door) in status and state >> status["locked", door] & 1:
-            held = self._key_held.get(door, -1)
-            in_hand = held >= 0 and state >> held & 1
-            return 2 + (0 if in_hand or door in self._goal_key_doors else 1)
-        if ("open", door) in status and state >> status["open", door] & 1:
-            return 0
-        return 1
+        self._door_info: dict[str, DoorInfo] = {}
+        for _, door, _ in self._doors:
+            self._door_info[door] = (
+                door.startswith(PASSAGE),
+                status.get(("locked", door), -1),
+                status.get(("open", door), -1),
+                self._key_held.get(door, -1),
+                door in self._goal_key_doors,
+                tuple(self._key_places.get(door, {}).items()),
+            )
+        self._bridge_info = [self._door_info[door] for door in self._bridges]
 
     def _door_costs(self, state: int, start: str) -> dict[str, int]:
         """Room -> the fewest door commands on a way there from ``start``: an 'open' per
         closed door, and for a locked one its 'unlock', its 'open' and, unless its key is in
         hand, the key's 'take' (Dijkstra; not a 'go', nor a put or take of a goal object)."""
 
+        info, ways = self._door_info, self._ways
+
         def edges(room: str):
-            for here, door, there in self._doors:
-                if here == room:
-                    yield there, self._door_step(state, door)
+            return [(there, _door_step(state, info[door])) for door, there in ways.get(room, ())]
 
         return cheapest(start, edges)
+
+
+#: what the bounds read of a door or passage: (a passage, the bit of locked(door) or -1, of
+#: open(door) or -1, of its key in hand or -1, whether the task moves its key, and the
+#: places its key may lie: (fact bit, room) each)
+DoorInfo = tuple[bool, int, int, int, bool, tuple[tuple[int, str | None], ...]]
+
+
+def _door_step(state: int, info: DoorInfo) -> int:
+    """The door commands a pass through a door needs now: none if open (or a passage), an
+    'open' if closed; 'unlock', 'open' and, unless its key is in hand (or moved by the
+    task), the key's 'take' if locked."""
+    passage, locked, opened, held, moved, _ = info
+    if passage:
+        return 0
+    if locked >= 0 and state >> locked & 1:
+        return 2 if moved or (held >= 0 and state >> held & 1) else 3
+    return 0 if opened >= 0 and state >> opened & 1 else 1
+
+
+def _key_room(state: int, info: DoorInfo) -> str | None:
+    """The room of the key a locked door still needs fetched, else None."""
+    _, locked, _, held, moved, places = info
+    if locked < 0 or not state >> locked & 1 or moved or (held >= 0 and state >> held & 1):
+        return None
+    return next((room for bit, room in places if state >> bit & 1), None)
 
 
 def _bridges(rooms: list[str], doors: list[tuple[str, str, str]]):

@@ -214,11 +214,9 @@ def make_plan(
     (:func:`~taskdecomp.planner.execute.carry_out`: CarryOutError if the robot cannot);
     ``check=False`` returns the text game's plan unchecked (verify reports on it).
     """
-    from taskdecomp.abstraction.game import build_game
     from taskdecomp.planner.execute import carry_out
     from taskdecomp.planner.grounded import GroundedGame, optimal_plan
-    from taskdecomp.planner.model import TextWorldModel
-    from taskdecomp.planner.qlearning import q_learning
+    from taskdecomp.planner.homes import quest_game
 
     if planner not in PLANNERS:
         raise PlanError(f"unknown planner '{planner}'; choose one of: {', '.join(PLANNERS)}")
@@ -234,21 +232,26 @@ def make_plan(
     config = config or QLearningConfig()
     seconds = {}
     started = time.perf_counter()
-    text_game = build_game(scene, tasks)
     if temporal and spec is not None:
+        from taskdecomp.abstraction.game import build_game
         from taskdecomp.planner.temporal import product_plan
 
+        text_game = build_game(scene, tasks)
         seconds["abstraction"] = time.perf_counter() - started
         search = product_plan(text_game, spec, budget)
     else:
-        grounded = GroundedGame(text_game)
+        # the home kept in the cache when it was planned before (no TextWorld loaded)
+        grounded = quest_game(scene, tasks)
         seconds["abstraction"] = time.perf_counter() - started
         search = optimal_plan(grounded, budget)
     seconds["search"] = search.seconds
     shortest = require_plan(search, scene.label)
     learning = None
     if planner != "optimal":
-        learning = q_learning(TextWorldModel(text_game), config, seed, q_seconds)
+        from taskdecomp.planner.model import TextWorldModel
+        from taskdecomp.planner.qlearning import q_learning
+
+        learning = q_learning(TextWorldModel(grounded.text_game.full()), config, seed, q_seconds)
         seconds["q_learning"] = learning.seconds
     learned = learning.plan if planner == "q-learning" and learning is not None else None
     commands = learned if learned is not None else shortest

@@ -96,7 +96,7 @@ def useless_actions(grounded: GroundedGame) -> set[GroundedAction]:
         thing, holder = facts[bit].arguments
         goals.add((thing.name, holder.name))
     goal_holders = {holder for _, holder in goals}
-    start = list(grounded.text_game.game.world.state.facts)
+    start = grounded.start_facts
     room_of = {f.arguments[0].name: f.arguments[1].name for f in start
                if f.name == "at" and f.arguments[0].name[0] in "cs"}  # fmt: skip
     holding = {f.arguments[1].name for f in start

@@ -162,8 +162,14 @@ class Scene:
     holder_zones: dict[str, str] = field(default_factory=dict, compare=False)
     _room_of_cell: dict[Cell, str] = field(default_factory=dict, repr=False, compare=False)
     _zone_of_cell: dict[Cell, str] = field(default_factory=dict, repr=False, compare=False)
+    #: name -> object (the first of a name), built anew for every Scene (dataclasses.replace too)
+    _by_name: dict[str, SceneObject] = field(
+        default_factory=dict, init=False, repr=False, compare=False
+    )
 
     def __post_init__(self) -> None:
+        for obj in self.objects:
+            self._by_name.setdefault(obj.name, obj)
         if not self._room_of_cell:
             for room in self.rooms:
                 for cell in room.cells:
@@ -204,10 +210,7 @@ class Scene:
 
     def object(self, name: str) -> SceneObject:
         """The object called ``name`` (KeyError if there is none)."""
-        for obj in self.objects:
-            if obj.name == name:
-                return obj
-        raise KeyError(name)
+        return self._by_name[name]
 
     def objects_of_kind(self, *kinds: str) -> tuple[SceneObject, ...]:
         return tuple(obj for obj in self.objects if obj.kind in kinds)
