@@ -81,3 +81,22 @@ def test_a_ball_just_past_an_open_door_into_a_corridor_is_taken_from_the_doorway
     )  # fmt: skip
     assert plan.commands[-1] == "put cup on table" and "from the doorway" in plan.repairs[0]
     assert check_abstraction(scene, tasks[0], plan.commands).passed
+
+
+@pytest.mark.parametrize(
+    "words",
+    ["put the cup on the table but leave the ball where it is",
+     "put the cup on the table and don't touch the ball"],
+)  # fmt: skip
+def test_a_repair_that_breaks_the_commands_constraint_is_refused_with_the_constraint(words):
+    # once printed as a plan (exit 0) whose first commands were 'take ball', 'drop ball'
+    from taskdecomp.planner.execute import CarryOutError
+
+    with pytest.raises(CarryOutError) as caught:
+        _plan("ball_in_hall.yaml", words)
+    message = str(caught.value)
+    assert "without breaking" in message and "G !holding(ball)" in message
+    assert "the ball at (6, 2) stood in the way" in message and "'take ball'" in message
+    # without the constraint the same repair is the plan
+    _, _, plan = _plan("ball_in_hall.yaml", "put the cup on the table")
+    assert "take ball" in plan.commands

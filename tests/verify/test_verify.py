@@ -170,6 +170,19 @@ def test_a_bed_against_one_of_two_doors_plan_and_verify_agree_it_is_done_by_the_
     assert not {c.name: c for c in report.checks}["A4 doors join rooms"].passed
 
 
+def test_verify_on_a_home_plan_refuses_shows_the_checks_and_searches_nothing(tmp_path, capsys):
+    # once: verify searched every state the plan could reach (over 120 s on a 14-room home)
+    # where plan refused at once; now it prints A2/A3 and A4 and stops, exit 1
+    text = load_scene("medium").source.read_text().replace("#..D.#\n  #.T#.#", "#.TD.#\n  #..#.#")
+    home = tmp_path / "blocked.yaml"
+    home.write_text(text)
+    assert main(["verify", str(home)]) == 1
+    printed = capsys.readouterr().out
+    assert "FAIL  A4 doors join rooms: the kitchen cannot be entered" in printed
+    assert "PASS  A2/A3" in printed and "FAIL  plan: not planned" in printed
+    assert "Theorem 1" not in printed
+
+
 def test_the_verify_command_searches_within_the_default_budget():
     from taskdecomp.cli import build_parser
     from taskdecomp.verify.search import DEFAULT_STATE_BUDGET

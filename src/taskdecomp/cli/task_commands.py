@@ -173,6 +173,8 @@ def _cmd_verify(args: argparse.Namespace) -> int:
 
     out = output_file(args.json, args.force, "--json", reads_of(SCENE=args.scene, plan=args.plan))
     scene = load_scene(args.scene)
+    if _structure_fails(scene):
+        return 1
     spec = spec_from(args, scene)
     if spec is not None:
         return _verify_spec(args, scene, spec, out)
@@ -199,6 +201,25 @@ def _cmd_verify(args: argparse.Namespace) -> int:
     with working("verifying (A1-A4, Theorem 1's search, the abstraction)"):
         report = verify(scene, task, subtasks, commands, budget=args.budget)
     return _report(report, out, args.force)
+
+
+def _structure_fails(scene) -> bool:
+    """Whether furniture cuts a room in two or off (plan refuses such a home): then the
+    checks that say where are printed, and no search is run (on such a home the plan's
+    search would explore every state it can reach before it found none)."""
+    from taskdecomp.scene.structure import rooms_cut_off, rooms_disconnected
+    from taskdecomp.verify.checks import check_a2_a3, check_a4
+
+    if not (rooms_disconnected(scene) or rooms_cut_off(scene)):
+        return False
+    print(f"scene: {scene.name} ({scene.label})")
+    for check in (check_a2_a3(scene), check_a4(scene)):
+        print(check.line())
+    print(
+        "FAIL  plan: not planned: furniture cuts a room in two or blocks its only way in "
+        "(above); move it on the map"
+    )
+    return True
 
 
 def _verify_spec(args: argparse.Namespace, scene, spec, out) -> int:

@@ -61,19 +61,26 @@ def carry_out(
     frontier: list[tuple[tuple[str, ...], tuple[str, ...]]] = [(commands, ())]
     tried = {commands}
     first = None
+    broken: CarryOutError | None = None
     for _ in range(MAX_TRIES):
         if not frontier:
             break
         plan, notes = frontier.pop(0)
         try:
             _check(scene, tasks, spec, plan, grounded)
+            if notes and spec is not None:
+                _keeps_spec(scene, spec, plan, grounded, notes)
             return plan, notes
+        except CarryOutError as error:  # carried out, but the repair breaks the spec
+            broken = broken or error
         except _StepFailedError as failure:
             first = first or (plan, failure)
             for fixed, note in _repairs(scene, tasks, spec, plan, failure):
                 if fixed not in tried:
                     tried.add(fixed)
                     frontier.append((fixed, (*notes, note)))
+    if broken is not None:
+        raise broken
     assert first is not None  # the loop ran at least once
     plan, why = first
     raise CarryOutError(
@@ -82,6 +89,41 @@ def carry_out(
         f"'{plan[why.index]}': {why.reason}"
         + ("" if not frontier else f" (and no repair of {MAX_TRIES} tried carried it out)")
         + (_FLOOR if "no free cell" in why.reason else _MOVE)
+    )
+
+
+def _keeps_spec(scene: Scene, spec, commands, grounded, notes) -> None:
+    """Raises CarryOutError when the repaired ``commands`` break ``spec`` (a constraint the
+    planned commands kept, such as 'leave the ball where it is', that the moves a repair put
+    in break), or no longer end where it is kept."""
+    from taskdecomp.planner.product import fact_letters
+
+    automaton = spec.automaton
+    masks = fact_letters(grounded, automaton.atoms)
+
+    def letter(state: int) -> int:
+        return sum(1 << i for i, mask in enumerate(masks) if state & mask)
+
+    state = grounded.start
+    q = automaton.start(letter(state))
+    index = len(commands) - 1  # the command that breaks it: the last, if it ends unkept
+    for at, command in enumerate(commands):
+        after = _step(grounded, state, command)
+        if after is None:  # not a command of the text game here: the check above says so
+            return
+        state = after
+        q = automaton.step(q, letter(state))
+        if q == automaton.dead:
+            index = at
+            break
+    else:
+        if q in automaton.accepting:
+            return
+    raise CarryOutError(
+        f"{scene.label}: the plan cannot be carried out in the simulator without breaking "
+        f"'{spec.text}': {'; '.join(notes)}, and command {index + 1} '{commands[index]}' "
+        f"breaks it. Move what stands in the way on the map, or leave out the constraint "
+        f"(taskdecomp verify shows every check)"
     )
 
 
