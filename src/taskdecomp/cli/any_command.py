@@ -116,6 +116,6 @@ def train_any(args: argparse.Namespace) -> int:
           f"{run_dir / 'tasks.json'}")  # fmt: skip
     print_summary(summary)
     print("next:")
-    print(f"  python bench/any_command.py {run_dir}   # held-out commands, greedy, vs verify")
+    print(f"  python bench/any_command.py --run {run_dir}   # held-out commands, greedy, vs verify")
     print(f"  taskdecomp watch {run_dir}   # the policy on the first task drawn")
     return 0
