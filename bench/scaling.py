@@ -17,11 +17,14 @@ hand-drawn homes of tests/data/homes (a hallway with several doors a side, furni
 several cells, stacks, keys in drawers) and houses of ``taskdecomp generate --layout home``
 (seed 1), measured alike; the Q-learning and BFS columns where the home has at most
 --q-rooms and --bfs-rooms rooms.
-Writes the plot (the grid houses) to docs/results/scaling/scaling.png, or --plot. Runs with
+Writes the plot (the grid houses' A* time) to docs/results/scaling/scaling.png, or --plot;
+--replot TXT redraws it from a run's printed output (bench/results/scaling.txt) without
+measuring anything. Runs with
 an empty cache folder of its own, so 'build' grounds each home (the first one also parses
 TextWorld's logic and grammar).
 
     python bench/scaling.py [--quick] [--homes-only] [--plot PNG]
+    python bench/scaling.py --replot bench/results/scaling.txt
 """
 
 from __future__ import annotations
@@ -144,12 +147,12 @@ def main() -> None:
         help="states per search (default: verify's)",
     )
     args = parser.parse_args()
+    if args.replot:  # no measuring: the plot from a run's printed table
+        plot(read_rows(Path(args.replot)), args.plot)
+        return
     # an empty cache folder: each home grounded here, not read from an earlier run's
     # (taskdecomp.planner.grounding); the first build parses TextWorld's logic too
     os.environ["TASKDECOMP_CACHE"] = tempfile.mkdtemp(prefix="scaling-")
-    if args.replot:
-        plot(read_rows(Path(args.replot)), args.plot)
-        return
     sizes = () if args.homes_only else (2, 4, 8) if args.quick else (2, 4, 8, 16, 32)
     rows = []
     if sizes:
@@ -244,34 +247,42 @@ def read_rows(path: Path) -> list[dict]:
 
 
 def plot(rows, where: Path = PLOT) -> None:
-    import matplotlib
+    """A* plan time against rooms, a panel per objective count and a line per movables
+    count, at the docs' width (taskdecomp.experiments.figures), one legend below."""
+    from matplotlib.lines import Line2D
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from taskdecomp.experiments import figures as fig
 
-    figure, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
+    figure, axes = fig.panel_grid(3, row_height=2.6, sharey=True)
+    movables_counts, past = (1, 3, 6), False
     for axis, objectives in zip(axes, (1, 2, 3), strict=True):
-        for movables, style, color in ((1, "o-", "tab:blue"), (3, "s-", "tab:orange"),
-                                       (6, "^-", "tab:green")):  # fmt: skip
+        for index, movables in enumerate(movables_counts):
+            style = {**fig.line_style(index), "marker": fig.marker_of(index), "markersize": 4}
             points = [(r["rooms"], r["astar"]) for r in rows
                       if r["objectives"] == objectives and r["movables"] == movables]  # fmt: skip
             solved = [(x, y) for x, y in points if y is not None]
             if solved:
-                axis.plot(*zip(*solved, strict=True), style, color=color,
-                          label=f"{movables} movables")  # fmt: skip
+                axis.plot(*zip(*solved, strict=True), linewidth=1.1, **style)
             for x, y in points:
                 if y is None:  # past the budget: marked at the top
-                    axis.plot([x], [10], "x", color=color)
+                    axis.plot([x], [10], "x", color=style["color"])
+                    past = True
         axis.set_xscale("log", base=2)
         axis.set_yscale("log")
-        axis.set_title(f"A*, {objectives} objective(s); x: past the budget")
-        axis.legend(fontsize=8)
-        axis.set_xlabel("rooms")
-        axis.grid(alpha=0.3)
-    axes[0].set_ylabel("plan time, grounded game (s)")
-    figure.tight_layout()
+        rooms = sorted({r["rooms"] for r in rows})
+        axis.set_xticks(rooms, [str(r) for r in rooms])
+        axis.minorticks_off()
+        fig.style_axis(axis, f"{objectives} objective{'s' if objectives > 1 else ''}", 3)
+    fig.label_bottom(axes, 3, "rooms")
+    axes[0].set_ylabel("A* plan time (s)", fontsize=8)
+    figure.suptitle("A* on the grounded game, generated houses (seed 1)"
+                    + ("; x: past the budget" if past else ""), fontsize=9)  # fmt: skip
+    handles = [Line2D([], [], linewidth=1.1, **fig.line_style(i), marker=fig.marker_of(i),
+                      markersize=4) for i in range(len(movables_counts))]  # fmt: skip
+    names = [f"{m} movable{'s' if m > 1 else ''}" for m in movables_counts]
+    fig.legend_below(figure, handles, names)
     where.parent.mkdir(parents=True, exist_ok=True)
-    figure.savefig(where, dpi=100)
+    fig.save(figure, where)
 
 
 if __name__ == "__main__":

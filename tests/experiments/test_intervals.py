@@ -54,3 +54,16 @@ def test_the_markdown_names_each_variant_and_the_reference():
     text = aggregate_markdown(_table())
     assert "| dense | medium, hard | 3 |" in text and "| dense-nav | medium, hard | 3 |" in text
     assert "Probability of improvement over `dense`" in text
+
+
+def test_the_profiles_title_names_grey_only_beside_other_variants(monkeypatch, tmp_path):
+    import taskdecomp.experiments.figures as figures
+    from taskdecomp.experiments.intervals import plot_profiles
+
+    titles = []
+    monkeypatch.setattr(figures, "save", lambda f, path: titles.append(f._suptitle.get_text()))
+    scores = score_table(_table())
+    plot_profiles(scores, tmp_path / "both.png")
+    plot_profiles({"dense": scores["dense"]}, tmp_path / "one.png")
+    assert "grey: the other variants" in titles[0]
+    assert "grey" not in titles[1] and "band" in titles[1]

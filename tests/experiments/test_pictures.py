@@ -169,3 +169,46 @@ def test_the_demo_trains_the_recommended_preset_beside_the_papers_rewards(tmp_pa
     assert recommended.run_name in names
     assert len(set(names) - {names[0], recommended.run_name}) == 1  # and the paper's dense
     assert not runs.exists()
+
+
+def test_a_crowded_panel_is_smoothed_over_its_faint_raw_mean(tmp_path, monkeypatch):
+    import taskdecomp.experiments.plots as plots
+
+    runs = collect(_runs(tmp_path, seeds=(1,)))  # two lines a panel, one seed
+    alone = curves_figure(runs, "success_rate", "success", (0.0, 1.0))
+    panel = alone.axes[0]
+    assert len(panel.get_lines()) == 2 and not panel.collections  # one seed: no band
+    assert "band" not in alone._suptitle.get_text()
+    monkeypatch.setattr(plots, "CROWDED", 1)
+    crowded = curves_figure(runs, "success_rate", "success", (0.0, 1.0))
+    panel = crowded.axes[0]
+    raw = [line for line in panel.get_lines() if line.get_alpha()]
+    smooth = [line for line in panel.get_lines() if not line.get_alpha()]
+    assert len(raw) == len(smooth) == 2
+    for faint, mean in zip(raw, smooth, strict=True):
+        # a rolling mean: within the raw's range, less spread than the 0/1 rates
+        assert np.std(mean.get_ydata()) < np.std(faint.get_ydata())
+    assert "rolling mean" in crowded._suptitle.get_text()
+
+
+def test_a_constant_return_keeps_an_axis_a_unit_wide(tmp_path):
+    runs = tmp_path / "runs"
+    write_run(runs, TrainConfig(scene="medium"), [0.25] * 6)
+    figure = curves_figure(collect(runs), "return_mean", "return")
+    [panel] = [axis for axis in figure.axes if axis.get_visible()]
+    low, high = panel.get_ylim()
+    assert high - low >= 1.0 and low < 0.25 < high
+
+
+def test_equal_checks_of_two_runs_are_dodged_and_hollow(tmp_path):
+    runs = _runs(tmp_path, scenes=("medium",), seeds=(1,))
+    for record in collect(runs):  # the same checks, the last failing from a start
+        _checks(record.path, [(1.0, 1.3), (1.0, 1.2), (0.5, 1.0)])
+    figure = checks_figure(collect(runs))
+    mean = next(axis for axis in figure.axes if axis.get_visible())
+    series = [line for line in mean.get_lines() if line.get_marker() in MARKERS]
+    assert len(series) == 2
+    assert not np.allclose(series[0].get_xdata(), series[1].get_xdata())
+    assert [line.get_markerfacecolor() for line in series][1] == "none"
+    assert not [line for line in mean.get_lines() if line.get_marker() == "x"]
+    assert "x: the last check" not in figure._suptitle.get_text()  # none drawn

@@ -3,6 +3,9 @@ section for runs on scenes of several plan lengths."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
+import numpy as np
 import pytest
 
 from run_folders import write_run
@@ -62,3 +65,42 @@ def test_the_report_of_scenes_of_several_lengths_has_the_scaling_section(tmp_pat
     # hard solved at its fifth update, 15 seconds in
     assert "| hard | 2 | 9 |" in table and "| dense | 2/2 | 10k | 15 | 18 |" in table
     assert "| sparse | 3 | 0/3 | - | - |" in table
+
+
+def test_the_plot_keeps_twelve_variants_apart_and_its_fits_within_the_budget(monkeypatch):
+    import taskdecomp.experiments.figures as figures
+    from taskdecomp.experiments.scaling import plot_scaling
+
+    drawn = []
+    monkeypatch.setattr(figures, "save", lambda figure, path: drawn.append(figure))
+    # twelve variants, the same frames on every scene; the fits leave [0, budget] past 40
+    points = [_point(n, 30_000 * n - 200_000, f"v{index:02}") for index in range(12)
+              for n in (10, 20, 40)]  # fmt: skip
+    plot_scaling(points, Path("unused.png"))
+    [figure] = drawn
+    optimum, rooms = [axis for axis in figure.axes if axis.get_visible()]
+    handles = figure.legends[0].legend_handles
+    pairs = {(h.get_color(), h.get_marker(), h.get_linestyle()) for h in handles}
+    assert len(pairs) == 12  # no two variants share colour, marker and dash
+    xs = [tuple(np.round(c.get_offsets()[:, 0], 6)) for c in optimum.collections]
+    assert len(set(xs)) == len(xs)  # equal points of two variants dodged apart
+    for line in optimum.get_lines()[1:]:  # the fits (after the budget's line)
+        ys = np.asarray(line.get_ydata(), dtype=float)
+        assert np.nanmin(ys) >= 0 and np.nanmax(ys) <= 10**6 / 1000
+    assert [t.get_text() for t in rooms.get_xticklabels()] == ["10", "20", "40"]
+
+
+def test_one_room_count_is_one_column_of_points_under_its_tick(monkeypatch):
+    import taskdecomp.experiments.figures as figures
+    from taskdecomp.experiments.scaling import plot_scaling
+
+    drawn = []
+    monkeypatch.setattr(figures, "save", lambda figure, path: drawn.append(figure))
+    plot_scaling([_point(30, 5000 * s, v, s) for v in ("a", "b") for s in (1, 2, 3)],
+                 Path("unused.png"))  # fmt: skip
+    rooms = [axis for axis in drawn[0].axes if axis.get_visible()][1]
+    assert [t.get_text() for t in rooms.get_xticklabels()] == ["30"]
+    low, high = np.log2(rooms.get_xlim())
+    xs = np.log2(np.concatenate([c.get_offsets()[:, 0] for c in rooms.collections]))
+    # the seeds' and variants' dodge: a narrow column about the count, not the whole axis
+    assert xs.max() - xs.min() < 0.2 * (high - low)

@@ -6,6 +6,10 @@ Holds:
         is scaled down (and no text shrunk) where the pages show it.
     line_style -- the colour and line style of the i-th line: both change from one line to
         the next, no two of the first twenty share both.
+    MARKERS, marker_of -- the marker of the i-th series: with line_style's colour, no two of
+        the first forty share both.
+    dodge -- a small sideways offset of the i-th of n series, so that equal points of two
+        series stay apart.
     panel_grid -- a figure of n panels in rows of at most three, the unused cells hidden.
     legend_below -- one legend for the whole figure, under its panels (never over data).
     wrap, style_axis -- a label broken into lines that fit a panel's title; a panel's title,
@@ -22,9 +26,12 @@ from typing import Any
 
 __all__ = [
     "DPI",
+    "MARKERS",
     "WIDTH",
+    "dodge",
     "legend_below",
     "line_style",
+    "marker_of",
     "panel_grid",
     "label_bottom",
     "save",
@@ -36,12 +43,25 @@ WIDTH, DPI = 8.0, 100
 COLUMNS = 3
 _STYLES = ("-", "--", "-.", ":")
 _COLOURS = 10
+MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
 
 
 def line_style(index: int) -> dict[str, Any]:
     """Matplotlib keywords of line ``index``: tab10 colour and a dash pattern, both cycling
     (colours by 10, dashes by 4: the pairs repeat after 20 lines)."""
     return {"color": f"C{index % _COLOURS}", "linestyle": _STYLES[index % len(_STYLES)]}
+
+
+def marker_of(index: int) -> str:
+    """The marker of series ``index``: eight shapes cycling, beside line_style's ten colours
+    (the pairs repeat after 40 series)."""
+    return MARKERS[index % len(MARKERS)]
+
+
+def dodge(index: int, count: int, span: float, share: float = 0.012) -> float:
+    """The offset of series ``index`` of ``count``: steps of ``share`` of ``span`` (the
+    axis's data range), centred on zero; 0 for a lone series."""
+    return (index - (count - 1) / 2) * share * span if count > 1 else 0.0
 
 
 def panel_grid(count: int, row_height: float = 2.4, sharey: bool = False, columns: int = COLUMNS):

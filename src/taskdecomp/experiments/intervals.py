@@ -186,8 +186,9 @@ def plot_profiles(scores: dict[str, tuple[list[str], np.ndarray]], path: Path) -
         style_axis(axis, variant, min(3, len(scores)))
     label_bottom(axes, min(3, len(scores)), "threshold tau (1 - frames to solve / budget)")
     figure.supylabel("fraction of runs with score > tau", fontsize=8)
-    figure.suptitle("performance profiles (band: 95% bootstrap interval; grey: the other "
-                    "variants)", fontsize=9)  # fmt: skip
+    grey = "; grey: the other variants" if len(scores) > 1 else ""
+    title = "performance profiles" if len(scores) > 1 else "performance profile"
+    figure.suptitle(f"{title} (band: 95% bootstrap interval{grey})", fontsize=9)
     save(figure, path)
 
 

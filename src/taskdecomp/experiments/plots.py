@@ -2,12 +2,15 @@
 
 Holds:
     plot_curves -- mean over seeds of a log column against frames, a band of one standard
-        deviation (clipped to ``bounds``, [0, 1] for a rate): a panel per scene and a line
-        per reward variant, or, when there are more variants than scenes, a panel per
-        variant and a line per scene; one legend under the panels.
+        deviation where there are several seeds (clipped to ``bounds``, [0, 1] for a rate):
+        a panel per scene and a line per reward variant, or, when there are more variants
+        than scenes, a panel per variant and a line per scene; a panel of more than
+        CROWDED lines shows rolling means over the faint raw ones; one legend under the
+        panels; y limits ``bounds``, or at least a unit wide.
     plot_checks -- the greedy checks of each run (eval.csv): the mean and the longest greedy
         episode over verify's optimum when every start succeeds, against frames; a row per
-        scene, a colour and line style per variant, a marker per seed.
+        scene, a colour and line style per variant, a marker per seed, the runs of a panel
+        dodged sideways and hollow after the first.
 
 Both draw nothing and return False when there is nothing to draw (no log rows; no check that
 succeeded from every start), so that a report never shows an empty picture.
@@ -23,18 +26,19 @@ import numpy as np
 from taskdecomp.experiments.aggregate import RunRecord, scene_key, variants
 from taskdecomp.experiments.figures import (
     COLUMNS,
+    MARKERS,
+    dodge,
     label_bottom,
     legend_below,
     line_style,
+    marker_of,
     panel_grid,
     save,
     style_axis,
 )
 from taskdecomp.train.config import OPTIMAL_MEASURES
 
-__all__ = ["plot_checks", "plot_curves"]
-
-MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*")
+__all__ = ["MARKERS", "plot_checks", "plot_curves"]
 
 
 def _series(runs: list[RunRecord], column: str):
@@ -67,10 +71,42 @@ def _seeds(counts: set[int]) -> str:
     return f"{text} seed{'s' if high > 1 else ''}"
 
 
+#: more lines than this in a panel are smoothed (a rolling mean), the raw means faint behind
+CROWDED = 4
+
+
+def _rolling(values: np.ndarray, window: int) -> np.ndarray:
+    """The trailing mean over ``window`` values (fewer at the start)."""
+    sums = np.cumsum(np.insert(values, 0, 0.0))
+    ends = np.arange(1, len(values) + 1)
+    starts = np.maximum(0, ends - window)
+    return (sums[ends] - sums[starts]) / (ends - starts)
+
+
+def _unit_range(axis, values: list[np.ndarray], bounds: tuple[float, float] | None) -> None:
+    """Y limits: ``bounds`` padded by 4%; otherwise the data's range, at least one unit wide
+    (a constant series keeps a readable axis)."""
+    if bounds is not None:
+        span = bounds[1] - bounds[0]
+        axis.set_ylim(bounds[0] - 0.04 * span, bounds[1] + 0.04 * span)
+        return
+    finite = np.concatenate([v[np.isfinite(v)] for v in values]) if values else np.array([])
+    if not finite.size:
+        return
+    low, high = float(finite.min()), float(finite.max())
+    if high - low < 1.0:
+        middle = (low + high) / 2
+        low, high = middle - 0.5, middle + 0.5
+    pad = 0.05 * (high - low)
+    axis.set_ylim(low - pad, high + pad)
+
+
 def curves_figure(
     records: list[RunRecord], column: str, ylabel: str, bounds: tuple[float, float] | None = None
 ):
-    """The figure of :func:`plot_curves`, or None when no run logged ``column``."""
+    """The figure of :func:`plot_curves`, or None when no run logged ``column``. A panel of
+    more than CROWDED lines shows each line's rolling mean over 5% of its updates, the raw
+    mean faint behind it, and no band."""
     groups: dict[tuple[str, str], list[RunRecord]] = {}
     for scene, variant, runs in variants(records):  # named as the table names them
         logged = [r for r in runs if any(row.get(column) is not None for row in r.rows)]
@@ -82,34 +118,52 @@ def curves_figure(
     names = sorted({v for _, v in groups})
     by_variant = len(names) > len(scenes)  # the longer list makes the panels
     panels, lines = (names, scenes) if by_variant else (scenes, names)
+
+    def key_of(line: str, panel: str) -> tuple[str, str]:
+        return (line, panel) if by_variant else (panel, line)
+
+    crowded = max(sum(key_of(line, p) in groups for line in lines) for p in panels) > CROWDED
+    several = any(len(runs) > 1 for runs in groups.values())  # a mean and a band over seeds
     figure, axes = panel_grid(len(panels), sharey=bounds is not None)
     columns = min(COLUMNS, len(panels))
     handles: dict[str, object] = {}
     seeds: dict[str, set[int]] = {}
     for axis, panel in zip(axes, panels, strict=True):
+        drawn_values = []
         for index, line in enumerate(lines):
-            key = (line, panel) if by_variant else (panel, line)
-            if key not in groups:
+            if key_of(line, panel) not in groups:
                 continue
-            runs = groups[key]
+            runs = groups[key_of(line, panel)]
             frames, mean, std = _series(runs, column)
             style = line_style(index)
-            drawn = axis.plot(frames / 1000, mean, linewidth=1.1, **style)[0]
-            low, high = mean - std, mean + std
-            if bounds is not None:
-                low, high = np.clip(low, *bounds), np.clip(high, *bounds)
-            axis.fill_between(frames / 1000, low, high, alpha=0.15, color=style["color"],
-                              linewidth=0)  # fmt: skip
+            if crowded:
+                axis.plot(frames / 1000, mean, linewidth=0.5, alpha=0.25, color=style["color"])
+                shown = _rolling(mean, max(2, len(mean) // 20))
+            else:
+                shown = mean
+            drawn = axis.plot(frames / 1000, shown, linewidth=1.1 if not crowded else 1.3,
+                              **style)[0]  # fmt: skip
+            drawn_values.append(mean)
+            if len(runs) > 1 and not crowded:
+                low, high = mean - std, mean + std
+                if bounds is not None:
+                    low, high = np.clip(low, *bounds), np.clip(high, *bounds)
+                axis.fill_between(frames / 1000, low, high, alpha=0.15, color=style["color"],
+                                  linewidth=0)  # fmt: skip
+                drawn_values += [low, high]
             handles.setdefault(line, drawn)
             seeds.setdefault(line, set()).add(len(runs))
         style_axis(axis, panel, columns)
-        if bounds is not None:
-            span = bounds[1] - bounds[0]
-            axis.set_ylim(bounds[0] - 0.04 * span, bounds[1] + 0.04 * span)
+        _unit_range(axis, drawn_values, bounds)
     label_bottom(axes, columns, "frames (thousands)")
     figure.supylabel(ylabel, fontsize=8)
-    band = "one standard deviation" + (f", within [{bounds[0]:g}, {bounds[1]:g}]" if bounds else "")
-    title = f"{ylabel}: the mean over seeds (band: {band})"
+    title = f"{ylabel}: the mean over seeds" if several else ylabel
+    if crowded:
+        title += ", a rolling mean over 5% of the updates (faint: unsmoothed)"
+    elif several:
+        title += " (band: one standard deviation" + (
+            f", within [{bounds[0]:g}, {bounds[1]:g}])" if bounds else ")"
+        )
     if len(lines) == 1:
         title += f"\n{'scene' if by_variant else 'variant'} {lines[0]}, {_seeds(seeds[lines[0]])}"
         figure.suptitle(title, fontsize=9)
@@ -143,7 +197,9 @@ def _ratios(record: RunRecord, key: str) -> np.ndarray:
 
 
 def checks_figure(records: list[RunRecord], factor: float | None = 1.1):
-    """The figure of :func:`plot_checks`, or None when no check succeeded from every start."""
+    """The figure of :func:`plot_checks`, or None when no check succeeded from every start.
+    The runs of a panel are dodged sideways a little, and all but the first drawn with
+    hollow markers, so that equal series of two runs stay apart."""
     measures = ("mean", "longest")
     name = {id(r): variant for _, variant, runs in variants(records) for r in runs}
     checked = [
@@ -160,28 +216,44 @@ def checks_figure(records: list[RunRecord], factor: float | None = 1.1):
     one = len(labels) == 1  # then the seeds take the colours and styles
     figure, axes = panel_grid(len(scenes) * len(measures), 2.3, columns=len(measures))
     handles: dict[str, object] = {}
+    crosses, dodged = False, False
     for row, scene in enumerate(scenes):
+        runs = sorted((r for r in checked if r.config.scene_label == scene),
+                      key=lambda r: (name[id(r)], r.config.seed))  # fmt: skip
+        # the frames of the checks drawn (that succeeded from every start): the panel's range
+        every = [c["frames"] / 1000 for r in runs for c in r.checks if c["success_rate"] == 1.0]
+        span = max(every) - min(every)
+        dodged = dodged or len(runs) > 1
         for column, measure in enumerate(measures):
             axis = axes[row * len(measures) + column]
-            for record in sorted(checked, key=lambda r: (name[id(r)], r.config.seed)):
-                if record.config.scene_label != scene:
-                    continue
+            for place, record in enumerate(runs):
                 frames = np.array([c["frames"] for c in record.checks]) / 1000
+                frames = frames + dodge(place, len(runs), span)
                 ratio = _ratios(record, OPTIMAL_MEASURES[measure])
                 seed = seeds.index(record.config.seed)
                 style = line_style(seed if one else everyone.index(name[id(record)]))
-                marker = MARKERS[seed % len(MARKERS)]
-                drawn = axis.plot(frames, ratio, marker=marker, markersize=3.5, linewidth=1.1,
-                                  **style)[0]  # fmt: skip
-                axis.plot(frames[-1:], ratio[-1:], "x", color=style["color"], markersize=7)
+                face = style["color"] if place == 0 else "none"
+                drawn = axis.plot(frames, ratio, marker=marker_of(seed), markersize=3.5,
+                                  markerfacecolor=face, linewidth=1.1, **style)[0]  # fmt: skip
+                if np.isfinite(ratio[-1]):
+                    axis.plot(frames[-1:], ratio[-1:], "x", color=style["color"], markersize=7)
+                    crosses = True
                 key = f"seed {record.config.seed}" if one else name[id(record)]
                 handles.setdefault(key, drawn)
             if factor:
                 axis.axhline(factor, linestyle="--", color="grey", linewidth=0.8)
             style_axis(axis, f"{scene}: {measure} greedy episode / optimum", 2)
-    label_bottom(axes, len(measures), "frames (thousands)")
+    ranges = {tuple(np.round(axis.get_xlim(), 1)) for axis in axes}
+    if len(ranges) > 1:  # the rows' frames differ: each panel its label
+        for axis in axes:
+            axis.set_xlabel("frames (thousands)", fontsize=8)
+    else:
+        label_bottom(axes, len(measures), "frames (thousands)")
+    notes = ["x: the last check, where every start succeeded"] if crosses else []
+    notes += [f"dashed: {factor:g}"] if factor else []
+    notes += ["runs dodged sideways, hollow after the first"] if dodged else []
     title = "greedy checks: episode over verify's optimum where every start succeeded"
-    title += f" (x: last check; dashed: {factor:g})" if factor else " (x: last check)"
+    title += f"\n({'; '.join(notes)})" if notes else ""
     if one:
         title += f"\nvariant {labels[0]}"
     figure.suptitle(title, fontsize=9)
@@ -190,7 +262,7 @@ def checks_figure(records: list[RunRecord], factor: float | None = 1.1):
 
         for index, seed in enumerate(seeds):
             handles[f"seed {seed}"] = Line2D([], [], color="grey", linestyle="none",
-                                             marker=MARKERS[index % len(MARKERS)])  # fmt: skip
+                                             marker=marker_of(index))  # fmt: skip
     legend_below(figure, list(handles.values()), list(handles), None if one else "variant, seed")
     return figure
 

@@ -7,8 +7,8 @@ Holds:
     growth -- per variant, fitted over its solved runs: frames per optimum action (a least
         squares line) and the growth exponent (the slope of log frames against log optimum;
         at most 1 is at most linear growth).
-    plot_scaling -- frames to solve against the optimum and against the rooms, one colour
-        per variant, runs that never solved drawn at the budget.
+    plot_scaling -- frames to solve against the optimum and against the rooms, a colour and
+        a marker per variant, runs that never solved drawn at the budget.
     scaling_markdown -- the per-scene medians and the fits as Markdown tables.
     spans_sizes -- whether the runs cover tasks of more than one length.
 
@@ -115,10 +115,18 @@ def growth(points: list[ScalePoint]) -> dict[str, dict]:
 
 def plot_scaling(points: list[ScalePoint], path: Path) -> None:
     """Frames to solve against verify's optimum and against the rooms, two panels at the
-    docs' width; a colour and marker per variant, one legend below."""
+    docs' width, one legend below. A variant has its colour and its marker (no two variants
+    share both), hollow, and a small sideways dodge of its own, so that equal points of two
+    variants stay apart; runs that never solved are drawn at the budget with a cross over
+    the variant's marker; the fits within [0, the budget]. The rooms axis is log 2, the
+    dodge proportional there, its ticks the room counts."""
+    from matplotlib.lines import Line2D
+
     from taskdecomp.experiments.figures import (
+        dodge,
         legend_below,
         line_style,
+        marker_of,
         panel_grid,
         save,
         style_axis,
@@ -127,29 +135,50 @@ def plot_scaling(points: list[ScalePoint], path: Path) -> None:
     figure, axes = panel_grid(2, row_height=3.0)
     fits = growth(points)
     budget = max(p.budget for p in points)
-    markers = ("o", "s", "^", "D", "v", "P", "*", "h")
+    by_variant = _by_variant(points)
+    optima = [p.optimum for p in points]
+    rooms = sorted({p.rooms for p in points})
+    seeds = sorted({p.seed for p in points})
+    spans = {"optimum": max(optima) - min(optima) or 1.0, "rooms": 1.0}  # rooms: in log 2
     handles, labels = [], []
-    for index, (variant, runs) in enumerate(_by_variant(points).items()):
+    never_drawn = False
+    for index, (variant, runs) in enumerate(by_variant.items()):
         style = line_style(index)
-        color, marker = style["color"], markers[index % len(markers)]
-        # a small spread keeps the seeds of one scene apart
-        spread = {p: 0.6 * (p.seed % 3 - 1) for p in runs}
+        color, marker = style["color"], marker_of(index)
         for axis, measure in zip(axes, ("optimum", "rooms"), strict=True):
-            scale = 1.0 if measure == "optimum" else 0.05
+            # the variant's dodge, and within it its seeds' (a third of a variant's step)
+            step = 0.012 if measure == "optimum" else 0.015
+            shift = {p: dodge(index, len(by_variant), spans[measure], step)
+                     + dodge(seeds.index(p.seed), len(seeds), spans[measure], step / 3)
+                     for p in runs}  # fmt: skip
+
+            def where(p: ScalePoint, measure: str = measure, shift: dict = shift) -> float:
+                if measure == "optimum":
+                    return p.optimum + shift[p]
+                return p.rooms * 2 ** shift[p]  # proportional on the log axis
+
             solved = [p for p in runs if p.frames_to_solve is not None]
             never = [p for p in runs if p.frames_to_solve is None]
-            drawn = axis.scatter([getattr(p, measure) + scale * spread[p] for p in solved],
-                                 [(p.frames_to_solve or 0) / 1000 for p in solved], color=color,
-                                 s=16, marker=marker)  # fmt: skip
-            axis.scatter([getattr(p, measure) + scale * spread[p] for p in never],
-                         [budget / 1000] * len(never), color=color, marker="x", s=22)  # fmt: skip
-        handles.append(drawn)
+            axis.scatter([where(p) for p in solved],
+                         [(p.frames_to_solve or 0) / 1000 for p in solved], s=18,
+                         marker=marker, facecolors="none", edgecolors=color,
+                         linewidths=0.9)  # fmt: skip
+            if never:
+                never_drawn = True
+                xs = [where(p) for p in never]
+                axis.scatter(xs, [budget / 1000] * len(never), s=22, marker=marker,
+                             facecolors="none", edgecolors=color, linewidths=0.9)  # fmt: skip
+                axis.scatter(xs, [budget / 1000] * len(never), s=14, marker="x", color=color,
+                             linewidths=0.7)  # fmt: skip
+        handles.append(Line2D([], [], marker=marker, markerfacecolor="none",
+                              markeredgecolor=color, linewidth=0.8, **style))  # fmt: skip
         labels.append(variant)
         fit = fits[variant]
         if "slope" in fit:
-            xs = np.linspace(min(p.optimum for p in runs), max(p.optimum for p in runs), 20)
-            axes[0].plot(xs, (fit["intercept"] + fit["slope"] * xs) / 1000, linewidth=0.8,
-                         **style)  # fmt: skip
+            along = np.linspace(min(p.optimum for p in runs), max(p.optimum for p in runs), 200)
+            ys = fit["intercept"] + fit["slope"] * along
+            ys = np.where((ys >= 0) & (ys <= budget), ys, np.nan)  # within [0, the budget]
+            axes[0].plot(along, ys / 1000, linewidth=0.8, **style)
     for axis, label in zip(axes, ("verify's optimum (actions, mean over starts)", "rooms"),
                            strict=True):  # fmt: skip
         axis.axhline(budget / 1000, color="grey", linewidth=0.6, linestyle=":")
@@ -157,8 +186,13 @@ def plot_scaling(points: list[ScalePoint], path: Path) -> None:
         style_axis(axis, "", 2)
     axes[0].set_ylabel("frames to solve (k)", fontsize=8)
     axes[1].set_xscale("log", base=2)
-    figure.suptitle("frames to solve (x: never, drawn at the budget; lines: fit over solved)",
-                    fontsize=9)  # fmt: skip
+    axes[1].set_xticks(rooms, [str(r) for r in rooms])
+    axes[1].minorticks_off()
+    axes[1].set_xlim(rooms[0] / 2**0.5, rooms[-1] * 2**0.5)
+    notes = ["x: never solved (at the dotted budget)"] if never_drawn else ["dotted: the budget"]
+    notes += ["lines: fit over solved"] if any("slope" in f for f in fits.values()) else []
+    notes += ["dodged sideways per variant and seed"]
+    figure.suptitle("frames to solve\n" + "; ".join(notes), fontsize=9)
     legend_below(figure, handles, labels, "variant")
     save(figure, path)
 
