@@ -8,10 +8,10 @@ and ``bench/scenes/four_rooms.yaml``, or any given. Per scene:
 
 - ``first``: the very first ``plan`` with an empty ``TASKDECOMP_CACHE`` (TextWorld's text
   grammar parsed and kept, the game built, the search run);
-- ``new home``: ``plan`` with the plan cache and the kept groundings emptied before each
+- ``new home``: ``plan`` with the plan cache, the kept groundings and homes emptied before each
   call (a home never planned; TextWorld's logic and text grammar kept);
 - ``cold``: ``plan`` with the plan cache emptied before each call (a new command on a home
-  planned before: its grounding kept, ``taskdecomp.planner.grounding``);
+  planned before: the home kept, ``taskdecomp.planner.homes``; TextWorld not loaded);
 - ``warm``: ``plan`` again (the plan read from the cache: no TextWorld, no game built).
 
 Each is wall time to the first line (``scene: ...``) and to exit, and the process's CPU
@@ -103,7 +103,7 @@ def main() -> None:
                 run(name, "--help", ["--help"])
                 run(name, "task", ["task", "medium", "put the apple on the table"])
                 for scene in args.scenes:
-                    for kept in ("plans", "grounded"):
+                    for kept in ("plans", "grounded", "homes"):
                         shutil.rmtree(Path(env["TASKDECOMP_CACHE"]) / kept, ignore_errors=True)
                     run(name, f"new home {scene}", ["plan", scene])
                     shutil.rmtree(Path(env["TASKDECOMP_CACHE"]) / "plans", ignore_errors=True)

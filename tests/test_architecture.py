@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import ast
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -76,3 +79,20 @@ def test_a_second_copy_of_the_package_module_leaves_imports_working():
         [sys.executable, "-c", script], capture_output=True, text=True, timeout=120
     )
     assert done.returncode == 0, done.stderr[-2000:]
+
+
+def test_networkx_runs_only_when_used_and_then_whole():
+    # MiniGrid's package imports networkx for an env of its own; a plan never uses it
+    code = (
+        "import sys, taskdecomp, minigrid\n"
+        "print('networkx.algorithms' in sys.modules)\n"
+        "import networkx.algorithms.shortest_paths as paths\n"  # a submodule: the package first
+        "import networkx as nx\n"
+        "g = nx.Graph(); g.add_edge(1, 2)\n"
+        "print(nx.shortest_path(g, 1, 2) == [1, 2], 'networkx.algorithms' in sys.modules)\n"
+        "import textworld.generator.world\n"  # which reads networkx.Graph as it is defined
+        "print(type(sys.modules['networkx']).__name__)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True, env={**os.environ, "PYTHONPATH": str(SRC.parent)})  # fmt: skip
+    assert done.stdout.split() == ["False", "True", "True", "module"]

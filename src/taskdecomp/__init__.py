@@ -10,6 +10,7 @@ the command line, most of whose commands need no Gymnasium) does not load it.
 from __future__ import annotations
 
 import sys
+from types import ModuleType
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -115,6 +116,44 @@ class _DefaultLogicFromCache(_OnImport):
             GameLogic.load = own
 
 
+class _RunWhenUsed(ModuleType):
+    """A module whose code has not run yet: it runs on the first attribute asked of it that
+    the import system has not set (``__spec__``, ``__name__`` and the like are there;
+    ``__path__`` is held back, so that importing a submodule runs the package first)."""
+
+    def __getattr__(self, name: str):
+        state = self.__dict__.pop("_taskdecomp_pending", None)
+        if state is None:  # already run (or running): a missing attribute
+            raise AttributeError(f"module {self.__name__!r} has no attribute {name!r}")
+        loader, path = state
+        self.__class__ = ModuleType  # type: ignore[assignment]
+        if path is not None:
+            self.__path__ = path
+        loader.exec_module(self)
+        return getattr(self, name)
+
+
+class _NetworkxWhenUsed(_OnImport):
+    """For ``networkx``, which MiniGrid's package imports for an env of its own and a plan
+    never uses (a third of a cold plan's imports): its code runs when it is first used
+    (:class:`_RunWhenUsed`). Leaves ``sys.meta_path`` once it has run."""
+
+    NAME = "networkx"
+
+    def run(self, execute, module) -> None:
+        self.leave()
+        path = module.__dict__.pop("__path__", None)
+        module.__dict__["_taskdecomp_pending"] = (_Executes(execute), path)
+        module.__class__ = _RunWhenUsed
+
+
+class _Executes:
+    """The loader's ``exec_module`` as a loader (what :class:`_RunWhenUsed` calls)."""
+
+    def __init__(self, execute) -> None:
+        self.exec_module = execute
+
+
 if "gymnasium" in sys.modules:
     _register()
 elif not any(_hooked(f, _RegisterWithGymnasium.NAME) for f in sys.meta_path):
@@ -123,3 +162,7 @@ if "textworld.generator.data" not in sys.modules and not any(
     _hooked(f, _DefaultLogicFromCache.NAME) for f in sys.meta_path
 ):
     sys.meta_path.insert(0, _DefaultLogicFromCache())
+if "networkx" not in sys.modules and not any(
+    _hooked(f, _NetworkxWhenUsed.NAME) for f in sys.meta_path
+):
+    sys.meta_path.insert(0, _NetworkxWhenUsed())
