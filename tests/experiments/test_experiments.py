@@ -301,3 +301,34 @@ def test_a_published_run_keeps_the_identity_its_folder_is_named_by(study, monkey
     assert folders
     for folder in folders:
         assert read_run_config(folder).run_name == folder.name, folder
+
+
+def test_a_grid_on_local_workers_reports_each_runs_frames_as_it_moves(tmp_path):
+    # the demo's three runs trained for minutes with nothing printed between their starts
+    # and their ends
+    import time
+
+    from taskdecomp.experiments.runner import Progress
+
+    run = tmp_path / "medium__home-v1__seed1__00000000"
+    run.mkdir()
+    log = run / "log.csv"
+    log.write_text(",".join(LOG_COLUMNS) + "\n")
+
+    def row(frames: int, success: str) -> str:
+        values = {c: "1" for c in LOG_COLUMNS} | {"frames": str(frames), "success_rate": success}
+        return ",".join(values[c] for c in LOG_COLUMNS) + "\n"
+
+    said: list[str] = []
+    progress = Progress([({"frames": 409600}, str(run), "start")], said.append, every=0.05)
+    assert progress.lines() == []  # no update yet
+    log.write_text(log.read_text() + row(2048, ""))
+    assert progress.lines() == [f"  {run.name}: 2,048 of 409,600 frames (0%), success -"]
+    assert progress.lines() == []  # nothing moved
+    log.write_text(log.read_text() + row(204800, "0.75") + "3,206848,1")  # the last row cut
+    (line,) = progress.lines()
+    assert line.endswith("204,800 of 409,600 frames (50%), success 0.75")
+    log.write_text(log.read_text() + "\n" + row(409600, "1.0"))  # the cut row is an odd one
+    with progress:
+        time.sleep(0.3)
+    assert said and said[-1].endswith("409,600 of 409,600 frames (100%), success 1.00")

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import multiprocessing
 import os
+import threading
 from pathlib import Path
 
 from taskdecomp.errors import TaskdecompError
@@ -82,11 +83,81 @@ def run_grid(
         return _run_ray(jobs, address, say)
     workers = workers or max(1, min(len(jobs), os.cpu_count() or 1))
     say(f"running {len(jobs)} run(s) on {workers} local worker(s)")
-    if workers == 1:
-        return [_announce(run_one(*job), say) for job in jobs]
-    context = multiprocessing.get_context("spawn")
-    with context.Pool(workers, maxtasksperchild=1) as pool:
-        return [_announce(summary, say) for summary in pool.imap_unordered(_run_one_star, jobs)]
+    with Progress(jobs, say):
+        if workers == 1:
+            return [_announce(run_one(*job), say) for job in jobs]
+        context = multiprocessing.get_context("spawn")
+        with context.Pool(workers, maxtasksperchild=1) as pool:
+            return [_announce(s, say) for s in pool.imap_unordered(_run_one_star, jobs)]
+
+
+#: seconds between two progress reports of a grid's local runs
+PROGRESS_SECONDS = 30.0
+
+
+class Progress:
+    """While a grid runs on local workers (which train without a bar), every ``every``
+    seconds a line per run that moved since the last: its frames of its budget and the
+    success rate of its last update, read from its log.csv."""
+
+    def __init__(self, jobs, say, every: float = PROGRESS_SECONDS) -> None:
+        self.runs = [(Path(run_dir), config["frames"]) for config, run_dir, _ in jobs]
+        self.say, self.every = say, every
+        self.seen: dict[Path, float] = {}
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._loop, daemon=True)
+
+    def __enter__(self) -> Progress:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self._stop.set()
+        self._thread.join()
+
+    def _loop(self) -> None:
+        while not self._stop.wait(self.every):
+            for line in self.lines():
+                self.say(line)
+
+    def lines(self) -> list[str]:
+        """The report of the runs that moved since the last call."""
+        found = []
+        for run_dir, budget in self.runs:
+            last = _last_row(run_dir / "log.csv")
+            if last is None or last.get("frames") is None:
+                continue
+            frames = last["frames"]
+            if self.seen.get(run_dir) == frames:
+                continue
+            self.seen[run_dir] = frames
+            success = last.get("success_rate")
+            rate = "-" if success is None else f"{success:.2f}"
+            found.append(f"  {run_dir.name}: {frames:,.0f} of {budget:,} frames "
+                         f"({frames / budget:.0%}), success {rate}")  # fmt: skip
+        return found
+
+
+def _last_row(path: Path) -> dict | None:
+    """The last whole row of a run's log.csv (its numbers), None while there is none."""
+    try:
+        with open(path, "rb") as handle:
+            header = handle.readline().decode().strip().split(",")
+            handle.seek(0, os.SEEK_END)
+            handle.seek(max(0, handle.tell() - 4096))
+            rows = handle.read().decode(errors="replace").split("\n")
+    except OSError:
+        return None
+    whole = [r for r in rows[:-1] if r.count(",") == len(header) - 1]  # the last may be cut
+    if not whole or whole[-1].split(",")[0] == header[0]:
+        return None
+    values = {}
+    for name, value in zip(header, whole[-1].split(","), strict=True):
+        try:
+            values[name] = float(value) if value else None
+        except ValueError:
+            return None
+    return values
 
 
 def _announce(summary: dict, say) -> dict:
