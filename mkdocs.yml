@@ -65,4 +65,5 @@ nav:
       - "2026-12-15: routing the drops, and stability": results/2026-12-15-drops-and-stability.md
       - "2026-12-15: the solved guard": results/2026-12-15-guard.md
       - "2026-12-15: the guard clears the memory, the best check kept": results/2026-12-15-forget.md
+      - "2026-12-22: one policy for any command": results/2026-12-22-any-command.md
   - Benchmarks: benchmarks.md

@@ -17,6 +17,7 @@ Prints the frames and the seconds of the training beside them. A run folder give
     python bench/any_command.py --scene house:4:1 --scenes house:4:2-20 \
         --held-out-scenes house:4:21-25
     python bench/any_command.py --run RUN_DIR
+    python bench/any_command.py --curve OUT.png RUN_DIR [RUN_DIR ...]   # the training curves
 """
 
 from __future__ import annotations
@@ -77,9 +78,59 @@ def report(run_dir: Path, trained_sample: int) -> dict:
     return results
 
 
+def curves(out: Path, runs: list[Path]) -> None:
+    """The training of each run from its log.csv: the share of the episodes ending in an
+    update that carry out their command, and their mean length, against frames."""
+    from taskdecomp.experiments.figures import (
+        label_bottom,
+        legend_below,
+        line_style,
+        panel_grid,
+        save,
+        style_axis,
+    )
+    from taskdecomp.train.metrics import read_log
+
+    figure, (success, length) = panel_grid(2, row_height=2.6)
+    handles, labels = [], []
+    for index, run in enumerate(runs):
+        rows = [r for r in read_log(run / "log.csv") if r["success_rate"] is not None]
+        frames = [r["frames"] / 1000 for r in rows]
+        settings = json.loads((run / "anycommand.json").read_text())
+        config = json.loads((run / "config.json").read_text())
+        level, count = settings["any_command"]["observe"], len(read_tasks(run).problems)
+        label = f"{level} level, {count} commands, {config['frames'] / 1e6:.2f}M frames"
+        style = line_style(index)
+        for axis, column in ((success, "success_rate"), (length, "length_mean")):
+            values = [r[column] for r in rows]
+            axis.plot(frames, values, lw=0.6, alpha=0.25, color=style["color"])
+            (handle,) = axis.plot(frames, _rolling(values), lw=1.4, **style)
+        handles.append(handle)
+        labels.append(label)
+    style_axis(success, "rollouts that carry out their command (faint: per update)", 2)
+    style_axis(length, "mean episode length, steps (faint: per update)", 2)
+    success.set_ylim(-0.04, 1.04)
+    label_bottom([success, length], 2, "frames (thousands)")
+    legend_below(figure, handles, labels)
+    save(figure, out)
+    print(f"curves: {out}")
+
+
+def _rolling(values: list[float], share: float = 0.05) -> list[float]:
+    """The mean of each value and those before it over ``share`` of the series."""
+    window = max(1, int(len(values) * share))
+    total, out = 0.0, []
+    for i, value in enumerate(values):
+        total += value - (values[i - window] if i >= window else 0.0)
+        out.append(total / min(i + 1, window))
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--run", type=Path, help="evaluate this run folder, train nothing")
+    parser.add_argument("--curve", nargs="+", type=Path, metavar=("OUT", "RUN"),
+                        help="draw the training curves of the run folders to OUT")  # fmt: skip
     parser.add_argument("--scene", default=str(SCENE))
     parser.add_argument(
         "--scenes",
@@ -103,6 +154,11 @@ def main() -> None:
                         help="the trained commands evaluated (the pool's first N)")  # fmt: skip
     args = parser.parse_args()
     torch.set_num_threads(1)  # a greedy episode's forward passes: more threads only wait
+    if args.curve is not None:
+        if len(args.curve) < 2:
+            parser.error("--curve takes the picture's path, then one run folder or more")
+        curves(args.curve[0], args.curve[1:])
+        return
     if args.run is not None:
         report(args.run, args.trained_sample)
         return

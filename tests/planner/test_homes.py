@@ -57,7 +57,7 @@ def _same_game_and_plan(scene) -> None:
     kept = quest_game(scene, tasks)  # from the kept home
     assert not isinstance(built.text_game, KeptGame), scene.label
     assert isinstance(kept.text_game, KeptGame), scene.label
-    assert _seen(kept) == _seen(GroundedGame(build_game(scene, tasks))), scene.label
+    assert _seen(kept) == _seen(built), scene.label
     a, b = optimal_plan(built), optimal_plan(kept)
     assert (a.plan, a.states_explored) == (b.plan, b.states_explored), scene.label
     assert b.plan is not None, scene.label
