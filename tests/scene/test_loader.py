@@ -175,6 +175,14 @@ def test_in_a_container_that_does_not_exist(tmp_path):
     assert "no object named 'fridgee'" in str(error) and "Did you mean 'fridge'" in str(error)
 
 
+def test_a_holder_that_does_not_exist_is_offered_only_holders_of_its_kind(tmp_path):
+    # once offered every name, the apple itself and the table for an 'in:'
+    error = _load_bad(tmp_path, _edit("in: fridge", "in: shelf"), SceneObjectError)
+    assert str(error).endswith("no object named 'shelf'. Allowed: fridge")
+    error = _load_bad(tmp_path, _edit("in: fridge", "on: shelf"), SceneObjectError)
+    assert str(error).endswith("no object named 'shelf'. Allowed: table")
+
+
 def test_locked_door_without_its_key(tmp_path):
     error = _load_bad(
         tmp_path,

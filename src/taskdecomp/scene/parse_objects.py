@@ -185,14 +185,17 @@ class ObjectParsing:
                 field,
                 f"Remove its letter from the map or remove '{relation}:'",
             )
+        wanted = "container" if relation == "in" else "support"
         if holder not in kinds_by_name:
+            holders = [n for n, k in kinds_by_name.items() if KINDS[k].holds == relation]
             self.fail(
                 SceneObjectError,
                 f"no object named '{holder}'",
                 field,
-                _did_you_mean(holder, kinds_by_name),
+                _did_you_mean(holder, holders)
+                if holders
+                else f"The scene has no {wanted}: add one to the objects",
             )
-        wanted = "container" if relation == "in" else "support"
         if KINDS[kinds_by_name[holder]].holds != relation:
             self.fail(
                 SceneObjectError,
