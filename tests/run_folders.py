@@ -63,3 +63,19 @@ def train_killed_writing(
     with pytest.raises(KeyboardInterrupt):
         train(config, run_dir, progress=False)
     monkeypatch.setattr(checkpoint, "write_atomically", real)
+
+
+def published_run_name(folder: Path, config=None) -> str:
+    """The name the project gives the published run in ``folder``: an any-command run's
+    (its anycommand.json beside config.json: taskdecomp.train.anycommand.run_name), else its
+    config's ``run_name``; ``config``: the run's config as read (or read here)."""
+    from taskdecomp.train.anycommand.run import AnyCommand, run_name
+    from taskdecomp.train.config import read_run_config
+
+    config = config if config is not None else read_run_config(folder)
+    kept = folder / "anycommand.json"
+    if not kept.is_file():
+        return config.run_name
+    data = json.loads(kept.read_text())["any_command"]
+    lists = {key: tuple(data[key]) for key in ("scenes", "held_out_scenes")}
+    return run_name(config, AnyCommand(**{**data, **lists}))

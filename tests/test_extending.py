@@ -11,6 +11,7 @@ import types
 from pathlib import Path
 
 import pytest
+from tests.run_folders import published_run_name
 
 from doc_blocks import code_blocks
 from taskdecomp.reward import addons
@@ -84,7 +85,8 @@ def test_the_new_observation_renames_no_published_run(progress):
     assert len(published) > 300
     for path in published:
         config = read_run_config(path.parent)
-        assert config.observe_progress is False and config.run_name == path.parent.name
+        assert config.observe_progress is False
+        assert published_run_name(path.parent, config) == path.parent.name
         assert json.loads(path.read_text()).get("observe_progress") is None
 
 

@@ -8,6 +8,7 @@ import json
 from pathlib import Path
 
 import pytest
+from tests.run_folders import published_run_name
 
 from taskdecomp.cli import build_parser
 from taskdecomp.cli.common import config_from
@@ -170,7 +171,7 @@ def test_a_registered_component_setting_renames_no_published_run(monkeypatch):
     flags = build_parser()._subparsers._group_actions[0].choices["train"].format_help()
     assert "--guard-patience" in flags
     for path in PUBLISHED[::7]:
-        assert read_run_config(path.parent).run_name == path.parent.name
+        assert published_run_name(path.parent) == path.parent.name
 
 
 def test_every_published_run_is_found_under_its_name_and_a_new_setting_renames_none():
@@ -185,10 +186,11 @@ def test_every_published_run_is_found_under_its_name_and_a_new_setting_renames_n
     for path in PUBLISHED:
         config = read_run_config(path.parent)
         data = json.loads(path.read_text())
-        assert "preset" in data and config.run_name == path.parent.name
+        assert "preset" in data and published_run_name(path.parent, config) == path.parent.name
         later = extended.from_dict(data, str(path))
         assert later.observe_compass is False
         assert later.identity() == config.identity() and later.run_name == config.run_name
+        assert published_run_name(path.parent, later) == path.parent.name
 
 
 def test_a_run_from_before_presets_is_migrated_to_its_name(tmp_path):
