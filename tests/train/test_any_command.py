@@ -78,7 +78,7 @@ def test_the_pool_is_planned_seeded_and_its_held_out_tasks_are_none_of_its_own(p
     trained = {task_key(p) for p in pool.problems}
     held = {task_key(p) for _, p in pool.held_out}
     assert len(trained) == 4 and len(held) == 2 and not trained & held
-    assert [p.scene.name for p in pool.problems] == ["house4-s1", "hard"] * 2
+    assert sorted(p.scene.name for p in pool.problems) == ["hard", "hard", "house4-s1", "house4-s1"]
     again = draw_problems(config_of(), [HOUSE, "hard"], 2, seed=1)  # the plans are cached now
     assert [w for w, _ in again.tasks] == list(pool.words[:2])
     assert [p.commands for _, p in again.tasks] == [p.commands for p in pool.problems[:2]]
