@@ -154,3 +154,10 @@ def test_a_new_command_on_a_kept_home_plans_without_loading_textworld(game_cache
     ]  # fmt: skip
     assert runs[0][1] == "True"  # the home built from TextWorld and kept
     assert runs[1][1] == "False" and int(runs[1][0]) > 0
+
+
+def test_the_verbs_no_planner_takes_are_never_grounded():
+    from taskdecomp.planner.grounded import SKIPPED_VERBS
+    from taskdecomp.planner.model import EXCLUDED_VERBS
+
+    assert set(EXCLUDED_VERBS) <= SKIPPED_VERBS

@@ -207,11 +207,14 @@ def _structure_fails(scene) -> bool:
     """Whether furniture cuts a room in two or off (plan refuses such a home): then the
     checks that say where are printed, and no search is run (on such a home the plan's
     search would explore every state it can reach before it found none)."""
-    from taskdecomp.scene.structure import rooms_cut_off, rooms_disconnected
+    from taskdecomp.scene.structure import StructureError, require_structure
     from taskdecomp.verify.checks import check_a2_a3, check_a4
 
-    if not (rooms_disconnected(scene) or rooms_cut_off(scene)):
+    try:
+        require_structure(scene)  # the check plan makes
         return False
+    except StructureError:
+        pass
     print(f"scene: {scene.name} ({scene.label})")
     for check in (check_a2_a3(scene), check_a4(scene)):
         print(check.line())
